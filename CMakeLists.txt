@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.20)
+project(moorfarm VERSION 0.1.0 LANGUAGES C CXX)
+
+# Release unless told otherwise: the physics loops need -O2/-O3 to mean anything.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(MOORFARM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(MOORFARM_BUILD_BENCH "Build the Google Benchmark programs (needs libbenchmark-dev)" OFF)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(MPI REQUIRED COMPONENTS C CXX)
+set(HDF5_PREFER_PARALLEL TRUE)
+find_package(HDF5 REQUIRED COMPONENTS C)
+if(NOT HDF5_IS_PARALLEL)
+  message(FATAL_ERROR
+    "moorfarm needs a parallel (MPI) HDF5, but CMake found a serial one (${HDF5_C_LIBRARIES}). "
+    "On Debian install libhdf5-openmpi-dev, then reconfigure with `cmake --fresh`.")
+endif()
+find_package(yaml-cpp REQUIRED)
+if(TARGET yaml-cpp AND NOT TARGET yaml-cpp::yaml-cpp)
+  add_library(yaml-cpp::yaml-cpp ALIAS yaml-cpp)
+endif()
+find_package(CLI11 QUIET CONFIG)
+if(NOT CLI11_FOUND AND NOT EXISTS /usr/include/CLI/CLI.hpp)
+  message(FATAL_ERROR "moorfarm's command line needs CLI11 (Debian: libcli11-dev).")
+endif()
+
+set(MOORFARM_OPT -fno-math-errno)  # sqrt inline, no errno path; we never read errno after math
+set(MOORFARM_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
+# Debug builds check bounds in the standard library and start Eigen matrices as NaN.
+set(MOORFARM_DEBUG_DEFS $<$<CONFIG:Debug>:_GLIBCXX_ASSERTIONS EIGEN_INITIALIZE_MATRICES_BY_NAN>)
+
+add_subdirectory(src)
+if(MOORFARM_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,27 @@
+# moorfarm_core: every layer in one library; the executable is a thin CLI on top (STYLE.md 1).
+add_library(moorfarm_core
+  core/Types.cpp
+  core/Curve.cpp
+  env/Environment.cpp
+  model/Line.cpp
+  model/Platform.cpp
+  model/Catenary.cpp
+  system/System.cpp
+  solve/Integrator.cpp
+  solve/Simulation.cpp
+  io/YamlField.cpp
+  io/FarmReader.cpp
+  io/ResultWriter.cpp
+  app/Commands.cpp
+)
+target_include_directories(moorfarm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(moorfarm_core PUBLIC Eigen3::Eigen MPI::MPI_CXX HDF5::HDF5 yaml-cpp::yaml-cpp)
+target_compile_options(moorfarm_core PRIVATE ${MOORFARM_WARNINGS} ${MOORFARM_OPT})
+target_compile_definitions(moorfarm_core PUBLIC ${MOORFARM_DEBUG_DEFS})
+
+add_executable(moorfarm app/main.cpp)
+target_link_libraries(moorfarm PRIVATE moorfarm_core)
+if(TARGET CLI11::CLI11)
+  target_link_libraries(moorfarm PRIVATE CLI11::CLI11)
+endif()
+target_compile_options(moorfarm PRIVATE ${MOORFARM_WARNINGS})

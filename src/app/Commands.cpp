@@ -1,0 +1,148 @@
+#include "app/Commands.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "core/Error.hpp"
+#include "io/FarmReader.hpp"
+#include "io/ResultWriter.hpp"
+#include "system/System.hpp"
+
+namespace moorfarm::app {
+namespace {
+
+/// Forwards records to the result file and shows progress on a terminal (one updating line).
+class Reporter final : public solve::Observer {
+ public:
+  Reporter(io::ResultWriter* writer, bool show) : writer_(writer), show_(show) {}
+  ~Reporter() override { endLine(); }
+  void record(double t, const system::System& sys) override {
+    if (writer_) writer_->record(t, sys);
+  }
+  void progress(const char* phase, double fraction, const std::string& detail) override {
+    if (!show_) return;
+    const double elapsed = seconds();
+    std::fprintf(stderr, "\r%-9s %5.1f %%", phase, 100.0 * fraction);
+    if (fraction > 0.01 && fraction < 1.0)
+      std::fprintf(stderr, "  ETA %6.1f s", elapsed * (1.0 - fraction) / fraction);
+    if (!detail.empty()) std::fprintf(stderr, "  %s", detail.c_str());
+    std::fprintf(stderr, "   ");
+    std::fflush(stderr);
+    dirty_ = true;
+  }
+  void restartClock() { start_ = std::chrono::steady_clock::now(); }
+  void endLine() {
+    if (dirty_) std::fprintf(stderr, "\n");
+    dirty_ = false;
+  }
+  double seconds() const {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+
+ private:
+  io::ResultWriter* writer_;
+  bool show_;
+  bool dirty_ = false;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+void requireOneRank(MPI_Comm comm) {
+  int size = 1;
+  MPI_Comm_size(comm, &size);
+  if (size != 1)
+    throw InputError("this build runs a farm on one MPI rank; partitioning a farm across " +
+                     std::to_string(size) + " ranks is not available yet: run without mpirun "
+                     "or with -n 1");
+}
+
+}  // namespace
+
+RunSummary runFarm(const RunOptions& options, MPI_Comm comm, std::ostream& log) {
+  requireOneRank(comm);
+  const system::FarmSpec spec = io::readFarm(options.farm, options.overrides);
+  system::System sys(spec);
+  RunSummary summary;
+  summary.nodes = sys.totalNodes();
+  const bool dynamics = !options.statics_only && spec.solver.duration > 0.0;
+  // Refuse an unstable dt before anything is written.
+  solve::TimeStepChoice step{0.0, sys.stableTimeStep()};
+  if (dynamics) step = solve::chooseTimeStep(spec.solver, sys, options.force);
+  summary.dt = step.dt;
+  summary.dt_estimate = step.estimate.dt;
+
+  io::ResultWriter writer(options.output, comm, sys, spec.output);
+  writer.setAttribute("farm", options.farm);
+  writer.setAttribute("scheme", spec.solver.scheme);
+  writer.setAttribute("dt", step.dt);
+  writer.setAttribute("dt_estimate", step.estimate.dt);
+  Reporter reporter(&writer, options.progress);
+  try {
+    VecX x = sys.initialState();
+    if (spec.statics.enabled) {
+      reporter.restartClock();
+      summary.statics = solve::solveStatics(sys, x, spec.statics, &reporter);
+      summary.wall_statics = reporter.seconds();
+      reporter.endLine();
+      std::ostringstream m;
+      m << "statics: residual " << summary.statics.residual << " m/s^2 after "
+        << summary.statics.iterations << " iterations";
+      log << "moorfarm: " << m.str() << (summary.statics.converged ? " (converged)" : "") << "\n";
+      writer.setAttribute("statics", m.str());
+      if (!summary.statics.converged) {
+        std::ostringstream e;
+        e << "static equilibrium not reached: the largest residual node acceleration is "
+          << summary.statics.residual << " m/s^2 after " << summary.statics.iterations
+          << " iterations, above statics.tolerance = " << spec.statics.tolerance
+          << " m/s^2; raise statics.max_iterations or statics.tolerance, or check that every "
+             "line can hang in equilibrium (lengths, anchors, free points)";
+        throw NumericalError(e.str(), "statics", -1, 0.0, 0.0);
+      }
+    }
+    if (!dynamics) {
+      VecX dxdt(x.size());
+      sys.rhs(0.0, x, dxdt);
+      reporter.record(0.0, sys);
+    } else {
+      auto integrator = solve::makeIntegrator(spec.solver.scheme);
+      const long every = std::max(1L, std::lround(spec.output.interval / step.dt));
+      reporter.restartClock();
+      const auto r = solve::runDynamics(sys, x, *integrator, step.dt, spec.solver.duration, every, reporter);
+      summary.wall_dynamics = reporter.seconds();
+      summary.steps = r.steps;
+      reporter.endLine();
+      log << "moorfarm: " << r.steps << " steps of " << step.dt << " s (" << spec.solver.scheme
+          << ", estimate " << step.estimate.dt << " s) in " << summary.wall_dynamics << " s, "
+          << std::setprecision(3)
+          << double(r.steps) * summary.nodes / std::max(summary.wall_dynamics, 1e-9)
+          << " node-steps/s\n";
+    }
+    writer.finish("complete");
+  } catch (const std::exception& e) {
+    reporter.endLine();
+    writer.finish(std::string("failed: ") + e.what());
+    throw;
+  }
+  log << "moorfarm: wrote " << options.output << "\n";
+  return summary;
+}
+
+void checkFarm(const RunOptions& options, std::ostream& out) {
+  const system::FarmSpec spec = io::readFarm(options.farm, options.overrides);
+  system::System sys(spec);
+  const auto est = sys.stableTimeStep();
+  out << options.farm << ": valid\n"
+      << "  platforms " << spec.platforms.size() << ", points " << spec.points.size()
+      << ", lines " << spec.lines.size() << ", nodes " << sys.totalNodes() << ", state size "
+      << sys.stateSize() << "\n"
+      << "  stable time step estimate " << est.dt << " s (" << est.object << ", "
+      << est.mechanism << ")\n";
+  const double dt = spec.solver.dt > 0.0 ? spec.solver.dt : spec.solver.cfl * est.dt;
+  out << "  solver: " << spec.solver.scheme << ", dt " << dt << " s, duration "
+      << spec.solver.duration << " s" << (dt > spec.solver.dt_margin * est.dt ? "  (dt above the estimate: run would be refused without --force)" : "") << "\n";
+}
+
+}  // namespace moorfarm::app

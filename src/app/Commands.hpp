@@ -1,0 +1,39 @@
+#pragma once
+// What the CLI's subcommands do, as functions the tests can call in-process.
+#include <mpi.h>
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "solve/Simulation.hpp"
+
+namespace moorfarm::app {
+
+struct RunOptions {
+  std::string farm;                    ///< farm description (YAML)
+  std::string output;                  ///< result file (HDF5)
+  std::vector<std::string> overrides;  ///< --set KEY=VALUE
+  bool force = false;                  ///< run even if dt exceeds the stable-step estimate
+  bool statics_only = false;           ///< stop after the static equilibrium
+  bool progress = false;               ///< show progress (on a terminal)
+};
+
+struct RunSummary {
+  solve::StaticsResult statics;
+  double dt = 0.0;
+  double dt_estimate = 0.0;
+  long steps = 0;
+  long nodes = 0;
+  double wall_dynamics = 0.0;  ///< [s]
+  double wall_statics = 0.0;   ///< [s]
+};
+
+/// `moorfarm run` / `moorfarm statics`. Writes the result file and a short report to `log`.
+/// Throws InputError or NumericalError; the result file then says status "failed: ...".
+RunSummary runFarm(const RunOptions& options, MPI_Comm comm, std::ostream& log);
+
+/// `moorfarm check`: validate and describe the farm (objects, nodes, stable time step).
+void checkFarm(const RunOptions& options, std::ostream& out);
+
+}  // namespace moorfarm::app

@@ -1,0 +1,65 @@
+// moorfarm: the command line. Parses arguments and hands over to app/Commands.
+#include <mpi.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
+
+#include "app/Commands.hpp"
+#include "core/Error.hpp"
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+
+  CLI::App cli{"moorfarm: lumped-mass mooring dynamics for floating wind farms"};
+  cli.require_subcommand(1);
+  moorfarm::app::RunOptions opt;
+  bool quiet = false;
+  auto addCommon = [&](CLI::App* sub) {
+    sub->add_option("farm", opt.farm, "farm description (YAML)")->required()->check(CLI::ExistingFile);
+    sub->add_option("--set", opt.overrides, "override a key, e.g. --set solver.dt=0.002 (repeatable)");
+  };
+  CLI::App* run = cli.add_subcommand("run", "static equilibrium, then the dynamic run");
+  addCommon(run);
+  run->add_option("-o,--output", opt.output, "result file (HDF5)")->required();
+  run->add_flag("--force", opt.force, "run even when dt exceeds the stable-step estimate");
+  run->add_flag("-q,--quiet", quiet, "no progress display");
+  CLI::App* statics = cli.add_subcommand("statics", "static equilibrium only");
+  addCommon(statics);
+  statics->add_option("-o,--output", opt.output, "result file (HDF5)")->required();
+  statics->add_flag("-q,--quiet", quiet, "no progress display");
+  CLI::App* check = cli.add_subcommand("check", "validate a farm description and describe it");
+  addCommon(check);
+
+  int code = 0;
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    code = rank == 0 ? cli.exit(e) : 1;
+    MPI_Finalize();
+    return code;
+  }
+  try {
+    opt.progress = !quiet && rank == 0 && isatty(fileno(stderr));
+    if (check->parsed()) {
+      moorfarm::app::checkFarm(opt, std::cout);
+    } else {
+      opt.statics_only = statics->parsed();
+      moorfarm::app::runFarm(opt, MPI_COMM_WORLD, std::cerr);
+    }
+  } catch (const moorfarm::InputError& e) {
+    if (rank == 0) std::cerr << "moorfarm: error: " << e.what() << "\n";
+    code = 2;
+  } catch (const moorfarm::NumericalError& e) {
+    if (rank == 0) std::cerr << "moorfarm: numerical error: " << e.what() << "\n";
+    code = 3;
+  } catch (const std::exception& e) {
+    if (rank == 0) std::cerr << "moorfarm: error: " << e.what() << "\n";
+    code = 1;
+  }
+  MPI_Finalize();
+  return code;
+}

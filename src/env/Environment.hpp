@@ -1,0 +1,41 @@
+#pragma once
+// Water, seabed and current: what every object needs to know about its surroundings.
+// Waves arrive with a later issue; this layer answers "what is the water doing at (x, t)".
+#include <vector>
+
+#include "core/Types.hpp"
+
+namespace moorfarm::env {
+
+/// Flat seabed at z = -depth, acting on nodes that touch it as a spring-damper per unit area
+/// of contact (diameter x node length) with Coulomb-like friction.
+struct Seabed {
+  double stiffness = 3.0e6;         ///< kbot [Pa/m]
+  double damping = 3.0e5;           ///< cbot [Pa s/m]
+  double friction = 0.0;            ///< Coulomb coefficient mu [-]
+  double friction_velocity = 0.01;  ///< sliding speed at which full friction develops [m/s]
+};
+
+/// A current given as velocity at a list of depths, linear in between and constant beyond.
+class CurrentProfile {
+ public:
+  CurrentProfile() = default;
+  /// z strictly decreasing from the top (z <= 0) downwards.
+  CurrentProfile(std::vector<double> z, std::vector<Vec3> velocity);
+  bool active() const { return !z_.empty(); }
+  Vec3 at(double z) const;
+
+ private:
+  std::vector<double> z_;  // decreasing
+  std::vector<Vec3> u_;
+};
+
+struct Environment {
+  double depth = 200.0;           ///< water depth [m]; the seabed is the plane z = -depth
+  double water_density = 1025.0;  ///< rho [kg/m^3]
+  double gravity = 9.80665;       ///< g [m/s^2]
+  Seabed seabed;
+  CurrentProfile current;
+};
+
+}  // namespace moorfarm::env

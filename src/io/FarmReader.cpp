@@ -1,0 +1,463 @@
+#include "io/FarmReader.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "core/Error.hpp"
+#include "io/YamlField.hpp"
+#include "solve/Integrator.hpp"
+
+namespace moorfarm::io {
+namespace {
+
+using model::PointKind;
+using system::FarmSpec;
+using system::LineSpec;
+
+/// User-given names become parts of dotted names (T12.L3), so they may not contain dots.
+std::string objectName(const Field& key_owner, const std::string& name) {
+  if (name.empty()) key_owner.fail("an empty name is not allowed");
+  for (char c : name)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'))
+      key_owner.fail("name '" + name + "' may contain only letters, digits, '_' and '-'");
+  return name;
+}
+
+env::Environment readEnvironment(const Field& f) {
+  f.expectMap({"depth", "water_density", "gravity", "seabed", "current"});
+  env::Environment e;
+  e.depth = f.requiredNumber("depth", positive("m"));
+  e.water_density = f.number("water_density", e.water_density, nonNegative("kg/m^3"));
+  e.gravity = f.number("gravity", e.gravity, nonNegative("m/s^2"));
+  if (f.has("seabed")) {
+    const Field s = f["seabed"];
+    s.expectMap({"stiffness", "damping", "friction", "friction_velocity"});
+    e.seabed.stiffness = s.number("stiffness", e.seabed.stiffness, nonNegative("Pa/m"));
+    e.seabed.damping = s.number("damping", e.seabed.damping, nonNegative("Pa s/m"));
+    e.seabed.friction = s.number("friction", e.seabed.friction, nonNegative("-"));
+    e.seabed.friction_velocity =
+        s.number("friction_velocity", e.seabed.friction_velocity, positive("m/s"));
+  }
+  if (f.has("current")) {
+    std::vector<double> z;
+    std::vector<Vec3> u;
+    for (const Field& row : f["current"].items()) {
+      row.expectMap({"z", "velocity"});
+      const double zi = row.requiredNumber("z", Range{-e.depth, 0.0, false, false, "m"});
+      if (!z.empty() && !(zi < z.back()))
+        row["z"].fail("current entries must go strictly downwards (decreasing z); " +
+                      std::to_string(zi) + " follows " + std::to_string(z.back()));
+      z.push_back(zi);
+      u.push_back(row["velocity"].vec3("m/s"));
+    }
+    if (z.empty()) f["current"].fail("an empty current profile; give at least one {z, velocity}");
+    e.current = env::CurrentProfile(z, u);
+  }
+  return e;
+}
+
+core::Curve readCurve(const Field& f) {
+  const auto rows = f.table(2, 2);
+  std::vector<double> x, y;
+  for (const auto& r : rows) {
+    x.push_back(r[0]);
+    y.push_back(r[1]);
+  }
+  return core::Curve(x, y);
+}
+
+model::LineType readLineType(const Field& f, const std::string& name) {
+  f.expectMap({"diameter", "mass_per_length", "EA", "BA", "Cd", "Ca", "CdAx", "CaAx", "EI",
+               "breaking_strength"});
+  model::LineType t;
+  t.name = name;
+  t.diameter = f.requiredNumber("diameter", positive("m"));
+  t.mass_per_length = f.requiredNumber("mass_per_length", positive("kg/m"));
+  const Field ea = f["EA"];
+  if (ea.isSequence()) {
+    t.EA_table = readCurve(ea);
+    if (t.EA_table.x().front() < 0.0 || t.EA_table.maxSlope() <= 0.0)
+      ea.fail("a strain->tension table needs strains >= 0 and tension rising somewhere");
+  } else {
+    t.EA = ea.number(positive("N"));
+  }
+  if (f.has("BA")) {
+    const Field ba = f["BA"];
+    if (ba.isSequence())
+      t.BA_table = readCurve(ba);
+    else
+      t.BA = ba.number(Range{-10.0, INFINITY, false, false, "N s, or -zeta"});
+  }
+  t.Cd = f.number("Cd", 0.0, nonNegative("-"));
+  t.Ca = f.number("Ca", 0.0, nonNegative("-"));
+  t.CdAx = f.number("CdAx", 0.0, nonNegative("-"));
+  t.CaAx = f.number("CaAx", 0.0, nonNegative("-"));
+  t.EI = f.number("EI", 0.0, nonNegative("N m^2"));
+  if (t.EI > 0.0)
+    f["EI"].fail("bending stiffness is not modelled yet; allowed: 0 (or leave EI out)");
+  t.breaking_strength = f.number("breaking_strength", 0.0, nonNegative("N"));
+  return t;
+}
+
+model::Motion readMotion(const Field& f, const std::string& base_dir) {
+  model::Motion m;
+  const std::string type = f.choice("type", "", {"fixed", "harmonic", "table"});
+  if (type == "fixed") {
+    f.expectMap({"type"});
+  } else if (type == "harmonic") {
+    f.expectMap({"type", "amplitude", "period", "phase"});
+    m.kind = model::Motion::Kind::Harmonic;
+    const auto amp = f["amplitude"].numbers(6, any("m, m, m, deg, deg, deg"));
+    const auto per = f["period"].numbers(6, nonNegative("s; 0 switches a DOF off"));
+    std::vector<double> ph(6, 0.0);
+    if (f.has("phase")) ph = f["phase"].numbers(6, any("deg"));
+    for (int k = 0; k < 6; ++k) {
+      m.amplitude[k] = k < 3 ? amp[k] : deg2rad(amp[k]);
+      m.period[k] = per[k];
+      m.phase[k] = deg2rad(ph[k]);
+    }
+  } else {
+    f.expectMap({"type", "rows", "file"});
+    m.kind = model::Motion::Kind::Table;
+    std::vector<std::vector<double>> rows;
+    if (f.has("rows") == f.has("file")) f.fail("a motion table needs exactly one of 'rows' or 'file'");
+    if (f.has("rows")) {
+      rows = f["rows"].table(7, 2);
+    } else {
+      const Field ff = f["file"];
+      const std::string path = (std::filesystem::path(base_dir) / ff.text()).string();
+      std::ifstream in(path);
+      if (!in) ff.fail("cannot open motion table '" + path + "'");
+      std::string line;
+      for (int lineno = 1; std::getline(in, line); ++lineno) {
+        if (const auto h = line.find('#'); h != std::string::npos) line.erase(h);
+        for (char& c : line)
+          if (c == ',') c = ' ';
+        std::istringstream ls(line);
+        std::vector<double> row;
+        for (double v; ls >> v;) row.push_back(v);
+        if (!ls.eof())
+          ff.fail(path + ":" + std::to_string(lineno) + ": not a number in the motion table");
+        if (row.empty()) continue;
+        if (row.size() != 7)
+          ff.fail(path + ":" + std::to_string(lineno) + ": expected 7 columns (t, surge, sway, heave, roll, pitch, yaw), found " + std::to_string(row.size()));
+        if (!rows.empty() && !(row[0] > rows.back()[0]))
+          ff.fail(path + ":" + std::to_string(lineno) + ": times must increase strictly");
+        rows.push_back(row);
+      }
+      if (rows.size() < 2) ff.fail("a motion table needs at least 2 rows");
+    }
+    for (const auto& r : rows) {
+      m.times.push_back(r[0]);
+      m.values.push_back({r[1], r[2], r[3], deg2rad(r[4]), deg2rad(r[5]), deg2rad(r[6])});
+    }
+  }
+  return m;
+}
+
+/// A point as written: local coordinates until a template is placed.
+struct PointDef {
+  model::Point point;
+  Field where;
+};
+struct LineDef {
+  std::string name, type, end_a, end_b;
+  double length;
+  int segments;
+  Field where;
+};
+
+PointDef readPoint(const Field& f, const std::string& name, bool in_template) {
+  model::Point p;
+  p.name = name;
+  const std::vector<std::string> kinds =
+      in_template ? std::vector<std::string>{"fixed", "coupled", "free"}
+                  : std::vector<std::string>{"fixed", "free"};
+  const std::string kind = f.choice("type", "", kinds);
+  if (kind == "free") {
+    f.expectMap({"type", "position", "mass", "volume", "CdA", "Ca"});
+    p.kind = PointKind::Free;
+    p.mass = f.number("mass", 0.0, nonNegative("kg"));
+    p.volume = f.number("volume", 0.0, nonNegative("m^3"));
+    p.CdA = f.number("CdA", 0.0, nonNegative("m^2"));
+    p.Ca = f.number("Ca", 0.0, nonNegative("-"));
+  } else {
+    f.expectMap({"type", "position"});
+    p.kind = kind == "fixed" ? PointKind::Fixed : PointKind::Coupled;
+  }
+  p.position = f["position"].vec3("m");
+  return {p, f};
+}
+
+LineDef readLine(const Field& f, const std::string& name) {
+  f.expectMap({"type", "length", "segments", "end_a", "end_b"});
+  return {name,
+          f["type"].text(),
+          f["end_a"].text(),
+          f["end_b"].text(),
+          f.requiredNumber("length", positive("m")),
+          f.integer("segments", 20, 1, 100000),
+          f};
+}
+
+struct TemplateDef {
+  std::string name;
+  model::Motion motion;
+  std::vector<PointDef> points;
+  std::vector<LineDef> lines;
+  Field where;
+};
+
+TemplateDef readTemplate(const Field& f, const std::string& name, const std::string& base_dir) {
+  f.expectMap({"motion", "points", "lines"});
+  TemplateDef t{name, {}, {}, {}, f};
+  if (f.has("motion")) t.motion = readMotion(f["motion"], base_dir);
+  std::map<std::string, int> local;
+  if (f.has("points")) {
+    const Field pts = f["points"];
+    for (const std::string& key : pts.mapKeys()) {
+      t.points.push_back(readPoint(pts[key], objectName(pts[key], key), true));
+      local[key] = static_cast<int>(t.points.size()) - 1;
+    }
+  }
+  if (f.has("lines")) {
+    const Field ls = f["lines"];
+    for (const std::string& key : ls.mapKeys()) {
+      LineDef d = readLine(ls[key], objectName(ls[key], key));
+      for (const char* end : {"end_a", "end_b"}) {
+        const std::string ref = std::string(end) == "end_a" ? d.end_a : d.end_b;
+        if (!local.count(ref)) {
+          std::string list;
+          for (const auto& [n, i] : local) list += (list.empty() ? "" : ", ") + n;
+          ls[key][end].fail("'" + ref + "' is not a point of template '" + name +
+                            "'; allowed: " + (list.empty() ? "(no points defined)" : list));
+        }
+      }
+      t.lines.push_back(d);
+    }
+  }
+  return t;
+}
+
+struct Placement {
+  std::string name;
+  const TemplateDef* tmpl;
+  Vec3 origin;
+  double heading;
+  model::Motion motion;
+  Field where;
+};
+
+class FarmBuilder {
+ public:
+  FarmBuilder(FarmSpec& spec) : spec_(spec) {}
+
+  void addLineType(const Field& f, const std::string& name) {
+    if (type_index_.count(name)) f.fail("line type '" + name + "' is defined twice");
+    type_index_[name] = static_cast<int>(spec_.line_types.size());
+    spec_.line_types.push_back(readLineType(f, name));
+  }
+
+  int addPoint(const model::Point& p, const Field& where) {
+    if (point_index_.count(p.name)) where.fail("a point named '" + p.name + "' exists already");
+    point_index_[p.name] = static_cast<int>(spec_.points.size());
+    spec_.points.push_back(p);
+    return point_index_[p.name];
+  }
+
+  void addLine(LineDef d, const std::string& prefix) {
+    const std::string name = prefix + d.name;
+    if (line_names_.count(name)) d.where.fail("a line named '" + name + "' exists already");
+    line_names_.insert(name);
+    LineSpec ls;
+    ls.name = name;
+    ls.length = d.length;
+    ls.segments = d.segments;
+    const auto t = type_index_.find(d.type);
+    if (t == type_index_.end()) {
+      std::string list;
+      for (const auto& [n, i] : type_index_) list += (list.empty() ? "" : ", ") + n;
+      d.where["type"].fail("unknown line type '" + d.type + "'; allowed: " +
+                           (list.empty() ? "(no line_types defined)" : list));
+    }
+    ls.type = t->second;
+    ls.end_a = resolve(d.where["end_a"], prefix + d.end_a);
+    ls.end_b = resolve(d.where["end_b"], prefix + d.end_b);
+    if (ls.end_a == ls.end_b) d.where["end_b"].fail("end_a and end_b are the same point");
+    spec_.lines.push_back(ls);
+  }
+
+  int resolve(const Field& where, const std::string& name) const {
+    const auto it = point_index_.find(name);
+    if (it == point_index_.end())
+      where.fail("'" + where.text() + "' names no point; use a farm-level point name or "
+                 "PLATFORM.POINT for a point of a placed template (e.g. T1.F1)");
+    return it->second;
+  }
+
+  void place(const Placement& pl) {
+    model::Platform platform;
+    platform.name = pl.name;
+    platform.origin = pl.origin;
+    platform.heading = pl.heading;
+    platform.motion = pl.motion;
+    const int pidx = static_cast<int>(spec_.platforms.size());
+    spec_.platforms.push_back(platform);
+    const Mat3 rz = rotationRPY(0.0, 0.0, pl.heading);
+    for (const PointDef& d : pl.tmpl->points) {
+      model::Point p = d.point;
+      p.name = pl.name + "." + p.name;
+      if (p.kind == PointKind::Coupled) {
+        p.platform = pidx;
+      } else {
+        // Anchors and free points: x, y relative to the placement, turned with its heading;
+        // z stays absolute (depth below the mean water line).
+        const Vec3 local(p.position.x(), p.position.y(), 0.0);
+        p.position = pl.origin + rz * local + Vec3(0.0, 0.0, p.position.z());
+      }
+      addPoint(p, d.where);
+    }
+    for (const LineDef& d : pl.tmpl->lines) addLine(d, pl.name + ".");
+  }
+
+ private:
+  FarmSpec& spec_;
+  std::map<std::string, int> type_index_, point_index_;
+  std::set<std::string> line_names_;
+};
+
+void readSolver(const Field& f, system::SolverSpec& s) {
+  f.expectMap({"scheme", "dt", "cfl", "dt_margin", "duration"});
+  s.scheme = f.choice("scheme", s.scheme, solve::integratorNames());
+  if (f.has("dt") && f.has("cfl")) f["cfl"].fail("give either solver.dt or solver.cfl, not both");
+  s.dt = f.number("dt", 0.0, positive("s"));
+  s.cfl = f.number("cfl", s.cfl, Range{0.0, 10.0, true, false, "fraction of the stable-step estimate"});
+  s.dt_margin = f.number("dt_margin", s.dt_margin, positive("-"));
+  s.duration = f.number("duration", s.duration, nonNegative("s"));
+}
+
+void readStatics(const Field& f, system::StaticsSpec& s) {
+  f.expectMap({"enabled", "tolerance", "max_iterations", "cfl"});
+  s.enabled = f.boolean("enabled", s.enabled);
+  s.tolerance = f.number("tolerance", s.tolerance, positive("m/s^2"));
+  s.max_iterations = f.integer("max_iterations", s.max_iterations, 1, 2000000000);
+  s.cfl = f.number("cfl", s.cfl, Range{0.0, 2.0, true, false, "fraction of the stable-step estimate"});
+}
+
+void readOutput(const Field& f, system::OutputSpec& o) {
+  f.expectMap({"interval", "points", "node_positions", "segment_tensions"});
+  o.interval = f.number("interval", o.interval, positive("s"));
+  o.points = f.boolean("points", o.points);
+  o.node_positions = f.boolean("node_positions", o.node_positions);
+  o.segment_tensions = f.boolean("segment_tensions", o.segment_tensions);
+}
+
+}  // namespace
+
+FarmSpec readFarm(const std::string& file, const std::vector<std::string>& overrides) {
+  const Field root = loadYaml(file, overrides);
+  root.expectMap({"include", "environment", "line_types", "templates", "layout", "points",
+                  "lines", "solver", "statics", "output"});
+  const std::string base_dir = std::filesystem::path(file).parent_path().string();
+  FarmSpec spec;
+  spec.source = file;
+  spec.environment = readEnvironment(root["environment"]);
+  FarmBuilder b(spec);
+
+  // Included files contribute line types and templates (the reusable pieces in configs/).
+  std::vector<Field> sources;
+  if (root.has("include")) {
+    for (const Field& inc : root["include"].items()) {
+      const std::string path = (std::filesystem::path(base_dir) / inc.text()).string();
+      if (!std::filesystem::exists(path)) inc.fail("included file '" + path + "' does not exist");
+      Field sub = loadYaml(path, {});
+      sub.expectMap({"line_types", "templates"});
+      sources.push_back(sub);
+    }
+  }
+  sources.push_back(root);
+
+  std::map<std::string, TemplateDef> templates;
+  for (const Field& src : sources) {
+    if (src.has("line_types")) {
+      const Field lt = src["line_types"];
+      for (const std::string& key : lt.mapKeys()) b.addLineType(lt[key], objectName(lt[key], key));
+    }
+  }
+  for (const Field& src : sources) {
+    if (!src.has("templates")) continue;
+    const Field ts = src["templates"];
+    for (const std::string& key : ts.mapKeys()) {
+      if (templates.count(key)) ts[key].fail("template '" + key + "' is defined twice");
+      templates.emplace(key, readTemplate(ts[key], objectName(ts[key], key), base_dir));
+    }
+  }
+
+  auto findTemplate = [&](const Field& f) -> const TemplateDef* {
+    const std::string name = f.text();
+    const auto it = templates.find(name);
+    if (it == templates.end()) {
+      std::string list;
+      for (const auto& [n, t] : templates) list += (list.empty() ? "" : ", ") + n;
+      f.fail("unknown template '" + name + "'; allowed: " + (list.empty() ? "(no templates defined)" : list));
+    }
+    return &it->second;
+  };
+
+  if (root.has("layout")) {
+    for (const Field& entry : root["layout"].items()) {
+      if (entry.has("grid")) {
+        entry.expectMap({"grid"});
+        const Field g = entry["grid"];
+        g.expectMap({"template", "rows", "columns", "spacing", "origin", "heading", "prefix", "motion"});
+        const TemplateDef* t = findTemplate(g["template"]);
+        const int rows = g.integer("rows", 1, 1, 100000);
+        const int cols = g.integer("columns", 1, 1, 100000);
+        const auto spacing = g["spacing"].numbers(2, positive("m"));
+        std::vector<double> origin{0.0, 0.0};
+        if (g.has("origin")) origin = g["origin"].numbers(2, any("m"));
+        const double heading = deg2rad(g.number("heading", 0.0, any("deg")));
+        const std::string prefix = objectName(g, g.text("prefix", "T"));
+        const model::Motion motion = g.has("motion") ? readMotion(g["motion"], base_dir) : t->motion;
+        int n = 0;
+        for (int r = 0; r < rows; ++r)
+          for (int c = 0; c < cols; ++c)
+            b.place({prefix + std::to_string(++n), t,
+                     Vec3(origin[0] + c * spacing[0], origin[1] + r * spacing[1], 0.0), heading,
+                     motion, g});
+      } else {
+        entry.expectMap({"name", "template", "position", "heading", "motion"});
+        const TemplateDef* t = findTemplate(entry["template"]);
+        const std::string name = objectName(entry["name"], entry["name"].text());
+        const auto pos = entry.has("position") ? entry["position"].numbers(2, any("m"))
+                                               : std::vector<double>{0.0, 0.0};
+        const double heading = deg2rad(entry.number("heading", 0.0, any("deg")));
+        const model::Motion motion =
+            entry.has("motion") ? readMotion(entry["motion"], base_dir) : t->motion;
+        b.place({name, t, Vec3(pos[0], pos[1], 0.0), heading, motion, entry});
+      }
+    }
+  }
+  if (root.has("points")) {
+    const Field pts = root["points"];
+    for (const std::string& key : pts.mapKeys()) {
+      const PointDef d = readPoint(pts[key], objectName(pts[key], key), false);
+      b.addPoint(d.point, d.where);
+    }
+  }
+  if (root.has("lines")) {
+    const Field ls = root["lines"];
+    for (const std::string& key : ls.mapKeys()) b.addLine(readLine(ls[key], objectName(ls[key], key)), "");
+  }
+  if (spec.lines.empty()) root.fail("the farm has no lines; add 'lines' at the top level or in a placed template");
+
+  if (root.has("solver")) readSolver(root["solver"], spec.solver);
+  if (root.has("statics")) readStatics(root["statics"], spec.statics);
+  if (root.has("output")) readOutput(root["output"], spec.output);
+  return spec;
+}
+
+}  // namespace moorfarm::io

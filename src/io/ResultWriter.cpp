@@ -1,0 +1,227 @@
+#include "io/ResultWriter.hpp"
+
+#include <hdf5.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "core/Error.hpp"
+
+namespace moorfarm::io {
+namespace {
+
+void check(herr_t status, const char* what) {
+  if (status < 0) throw std::runtime_error(std::string("HDF5: ") + what + " failed");
+}
+hid_t checkId(hid_t id, const char* what) {
+  if (id < 0) throw std::runtime_error(std::string("HDF5: ") + what + " failed");
+  return id;
+}
+
+void stringAttribute(hid_t obj, const char* name, const std::string& value) {
+  const hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, std::max<std::size_t>(value.size(), 1));
+  H5Tset_strpad(type, H5T_STR_NULLPAD);
+  const hid_t space = H5Screate(H5S_SCALAR);
+  if (H5Aexists(obj, name) > 0) H5Adelete(obj, name);
+  const hid_t attr = checkId(H5Acreate2(obj, name, type, space, H5P_DEFAULT, H5P_DEFAULT), "attribute create");
+  check(H5Awrite(attr, type, value.empty() ? "" : value.c_str()), "attribute write");
+  H5Aclose(attr);
+  H5Sclose(space);
+  H5Tclose(type);
+}
+
+void numberAttribute(hid_t obj, const char* name, double value) {
+  const hid_t space = H5Screate(H5S_SCALAR);
+  if (H5Aexists(obj, name) > 0) H5Adelete(obj, name);
+  const hid_t attr = checkId(H5Acreate2(obj, name, H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT), "attribute create");
+  check(H5Awrite(attr, H5T_NATIVE_DOUBLE, &value), "attribute write");
+  H5Aclose(attr);
+  H5Sclose(space);
+}
+
+}  // namespace
+
+ResultWriter::ResultWriter(const std::string& path, MPI_Comm comm, const system::System& sys,
+                           const system::OutputSpec& output, int records_per_block)
+    : comm_(comm), output_(output), block_(records_per_block) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by our checks instead
+  const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+  H5Pset_fapl_mpio(fapl, comm, MPI_INFO_NULL);
+  file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+  H5Pclose(fapl);
+  if (file_ < 0) throw InputError(path + ": cannot create the result file (check the directory exists and is writable)");
+  open_ = true;
+  xfer_ = H5Pcreate(H5P_DATASET_XFER);
+  H5Pset_dxpl_mpio(xfer_, H5FD_MPIO_COLLECTIVE);
+  stringAttribute(file_, "status", "running");
+  stringAttribute(file_, "format", "moorfarm results 1");
+
+  for (const char* g : {"/lines", "/points"})
+    H5Gclose(checkId(H5Gcreate2(file_, g, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "group create"));
+
+  const auto nl = static_cast<unsigned long long>(sys.lines().size());
+  const auto np = static_cast<unsigned long long>(sys.points().size());
+  addChannel(time_ch_, "/time", {}, "s", "simulated time of each record");
+  addChannel(tension_a_, "/lines/tension_a", {nl}, "N",
+             "magnitude of the force each line exerts on its end A attachment");
+  addChannel(tension_b_, "/lines/tension_b", {nl}, "N",
+             "magnitude of the force each line exerts on its end B attachment");
+  std::vector<std::string> names;
+  for (const auto& l : sys.lines()) names.push_back(l.name());
+  writeNames("/lines/names", names);
+  names.clear();
+  for (const auto& p : sys.points()) names.push_back(p.name);
+  writeNames("/points/names", names);
+  if (output_.points) {
+    addChannel(point_pos_, "/points/position", {np, 3}, "m", "position of each point");
+    addChannel(point_force_, "/points/force", {np, 3}, "N", "net force all attached lines exert on each point");
+  }
+  std::vector<long long> offsets{0}, seg_offsets{0};
+  for (const auto& l : sys.lines()) {
+    offsets.push_back(offsets.back() + l.segments() + 1);
+    seg_offsets.push_back(seg_offsets.back() + l.segments());
+  }
+  if (output_.node_positions) {
+    addChannel(node_pos_, "/lines/node_position", {static_cast<unsigned long long>(offsets.back()), 3}, "m",
+               "node positions of all lines; line k owns rows node_offset[k] .. node_offset[k+1]-1, end A first");
+    writeIndex("/lines/node_offset", offsets, "first node row of each line in node_position (and the total)");
+  }
+  if (output_.segment_tensions) {
+    addChannel(seg_tension_, "/lines/segment_tension", {static_cast<unsigned long long>(seg_offsets.back())}, "N",
+               "axial force (elastic + damping) in every segment; line k owns columns segment_offset[k] ..");
+    writeIndex("/lines/segment_offset", seg_offsets, "first segment column of each line (and the total)");
+  }
+}
+
+ResultWriter::~ResultWriter() {
+  if (!open_) return;
+  try {
+    finish("incomplete: the run was interrupted before it finished");
+  } catch (...) {
+  }
+}
+
+void ResultWriter::addChannel(Channel& ch, const std::string& name,
+                              std::vector<unsigned long long> shape, const char* units,
+                              const char* description) {
+  ch.shape = shape;
+  ch.per_record = 1;
+  for (auto s : shape) ch.per_record *= s;
+  std::vector<hsize_t> dims{0}, maxdims{H5S_UNLIMITED}, chunk{static_cast<hsize_t>(block_)};
+  for (auto s : shape) {
+    dims.push_back(s);
+    maxdims.push_back(s);
+    chunk.push_back(std::max<hsize_t>(s, 1));
+  }
+  const hid_t space = H5Screate_simple(static_cast<int>(dims.size()), dims.data(), maxdims.data());
+  const hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+  H5Pset_chunk(dcpl, static_cast<int>(chunk.size()), chunk.data());
+  ch.dset = checkId(H5Dcreate2(file_, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), "dataset create");
+  H5Pclose(dcpl);
+  H5Sclose(space);
+  stringAttribute(ch.dset, "units", units);
+  stringAttribute(ch.dset, "description", description);
+}
+
+void ResultWriter::writeNames(const std::string& name, const std::vector<std::string>& names) {
+  std::size_t width = 1;
+  for (const auto& n : names) width = std::max(width, n.size());
+  std::vector<char> data(names.size() * width, '\0');
+  for (std::size_t i = 0; i < names.size(); ++i) std::copy(names[i].begin(), names[i].end(), data.begin() + i * width);
+  const hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, width);
+  H5Tset_strpad(type, H5T_STR_NULLPAD);
+  const hsize_t dims[1] = {names.size()};
+  const hid_t space = H5Screate_simple(1, dims, nullptr);
+  const hid_t d = checkId(H5Dcreate2(file_, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "names create");
+  if (!names.empty()) check(H5Dwrite(d, type, H5S_ALL, H5S_ALL, xfer_, data.data()), "names write");
+  H5Dclose(d);
+  H5Sclose(space);
+  H5Tclose(type);
+}
+
+void ResultWriter::writeIndex(const std::string& name, const std::vector<long long>& values, const char* description) {
+  const hsize_t dims[1] = {values.size()};
+  const hid_t space = H5Screate_simple(1, dims, nullptr);
+  const hid_t d = checkId(H5Dcreate2(file_, name.c_str(), H5T_NATIVE_LLONG, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "index create");
+  check(H5Dwrite(d, H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, xfer_, values.data()), "index write");
+  stringAttribute(d, "description", description);
+  H5Dclose(d);
+  H5Sclose(space);
+}
+
+void ResultWriter::record(double t, const system::System& sys) {
+  time_.push_back(t);
+  time_ch_.buffer.push_back(t);
+  const int nl = static_cast<int>(sys.lines().size());
+  for (int k = 0; k < nl; ++k) {
+    tension_a_.buffer.push_back(sys.endTension(k, false));
+    tension_b_.buffer.push_back(sys.endTension(k, true));
+  }
+  if (output_.points) {
+    for (int p = 0; p < static_cast<int>(sys.points().size()); ++p) {
+      const Vec3 r = sys.pointPosition(p), f = sys.pointForce(p);
+      point_pos_.buffer.insert(point_pos_.buffer.end(), r.data(), r.data() + 3);
+      point_force_.buffer.insert(point_force_.buffer.end(), f.data(), f.data() + 3);
+    }
+  }
+  if (output_.node_positions) {
+    for (const auto& l : sys.lines())
+      for (int i = 0; i <= l.segments(); ++i) {
+        const Vec3& r = l.nodePosition(i);
+        node_pos_.buffer.insert(node_pos_.buffer.end(), r.data(), r.data() + 3);
+      }
+  }
+  if (output_.segment_tensions) {
+    for (const auto& l : sys.lines())
+      for (int i = 0; i < l.segments(); ++i) seg_tension_.buffer.push_back(l.segmentTension(i));
+  }
+  if (static_cast<int>(time_.size()) >= block_) flush();
+}
+
+void ResultWriter::flush() {
+  const auto n = static_cast<hsize_t>(time_.size());
+  if (n == 0) return;
+  for (Channel* ch : {&time_ch_, &tension_a_, &tension_b_, &point_pos_, &point_force_, &node_pos_, &seg_tension_}) {
+    if (ch->dset < 0) continue;
+    std::vector<hsize_t> dims{static_cast<hsize_t>(written_) + n}, start{static_cast<hsize_t>(written_)}, count{n};
+    for (auto s : ch->shape) {
+      dims.push_back(s);
+      start.push_back(0);
+      count.push_back(s);
+    }
+    check(H5Dset_extent(ch->dset, dims.data()), "dataset extend");
+    const hid_t fspace = H5Dget_space(ch->dset);
+    H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
+    const hid_t mspace = H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr);
+    check(H5Dwrite(ch->dset, H5T_NATIVE_DOUBLE, mspace, fspace, xfer_, ch->buffer.data()), "dataset write");
+    H5Sclose(mspace);
+    H5Sclose(fspace);
+    ch->buffer.clear();
+  }
+  written_ += static_cast<long>(n);
+  time_.clear();
+  H5Fflush(file_, H5F_SCOPE_GLOBAL);
+}
+
+void ResultWriter::setAttribute(const std::string& name, const std::string& value) {
+  stringAttribute(file_, name.c_str(), value);
+}
+void ResultWriter::setAttribute(const std::string& name, double value) {
+  numberAttribute(file_, name.c_str(), value);
+}
+
+void ResultWriter::finish(const std::string& status) {
+  if (!open_) return;
+  open_ = false;
+  flush();
+  stringAttribute(file_, "status", status);
+  numberAttribute(file_, "records", static_cast<double>(written_));
+  for (Channel* ch : {&time_ch_, &tension_a_, &tension_b_, &point_pos_, &point_force_, &node_pos_, &seg_tension_})
+    if (ch->dset >= 0) H5Dclose(ch->dset);
+  H5Pclose(xfer_);
+  H5Fclose(file_);
+}
+
+}  // namespace moorfarm::io

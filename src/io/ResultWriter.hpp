@@ -1,0 +1,57 @@
+#pragma once
+// The result file (README "Result file reference"): one HDF5 file written through MPI-IO, with
+// time-major global datasets that every rank fills by hyperslab. Records are buffered in memory
+// and written in blocks; after each block the file is flushed, so a run that dies leaves a file
+// that opens, whose `status` attribute says it did not finish.
+#include <mpi.h>
+
+#include <string>
+#include <vector>
+
+#include "solve/Simulation.hpp"
+#include "system/FarmSpec.hpp"
+
+namespace moorfarm::io {
+
+class ResultWriter final : public solve::Observer {
+ public:
+  /// Creates (truncates) `path`; status is "running" until finish(). Collective over comm.
+  ResultWriter(const std::string& path, MPI_Comm comm, const system::System& sys,
+               const system::OutputSpec& output, int records_per_block = 64);
+  ~ResultWriter() override;
+  ResultWriter(const ResultWriter&) = delete;
+  ResultWriter& operator=(const ResultWriter&) = delete;
+
+  void record(double t, const system::System& sys) override;
+  /// A root attribute (string), e.g. the input file or the scheme. Collective.
+  void setAttribute(const std::string& name, const std::string& value);
+  void setAttribute(const std::string& name, double value);
+  /// Write what is buffered, set `status` (e.g. "complete", or "failed: reason") and close.
+  void finish(const std::string& status);
+  long recordsWritten() const { return written_ + static_cast<long>(time_.size()); }
+
+ private:
+  struct Channel {
+    long long dset = -1;         // hid_t
+    std::vector<unsigned long long> shape;  // per-record shape (without the time axis)
+    std::size_t per_record = 0;
+    std::vector<double> buffer;
+  };
+  void addChannel(Channel& ch, const std::string& name, std::vector<unsigned long long> shape,
+                  const char* units, const char* description);
+  void flush();
+  void writeNames(const std::string& name, const std::vector<std::string>& names);
+  void writeIndex(const std::string& name, const std::vector<long long>& values, const char* description);
+
+  MPI_Comm comm_;
+  long long file_ = -1;  // hid_t
+  long long xfer_ = -1;
+  const system::OutputSpec output_;
+  int block_;
+  long written_ = 0;
+  bool open_ = false;
+  std::vector<double> time_;
+  Channel time_ch_, tension_a_, tension_b_, point_pos_, point_force_, node_pos_, seg_tension_;
+};
+
+}  // namespace moorfarm::io

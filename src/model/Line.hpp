@@ -1,0 +1,105 @@
+#pragma once
+// The lumped-mass mooring line (MoorDyn v2, paper eq. 1 and 5): N segments, N+1 nodes.
+//
+// Node 0 is end A, node N end B. The ends move with whatever they are attached to; the N-1
+// internal nodes are the line's own degrees of freedom, whose positions and velocities the
+// integrator owns and passes in. A Line holds parameters and scratch space only: it evaluates
+// accelerations of its internal nodes and the loads its ends put on their attachments.
+#include <string>
+#include <vector>
+
+#include "core/Types.hpp"
+#include "env/Environment.hpp"
+#include "model/LineType.hpp"
+
+namespace moorfarm::model {
+
+/// What one line end contributes to the object it is attached to.
+struct EndLoad {
+  /// Sum of the forces on the end node except the attachment's reaction: the end segment's
+  /// axial force plus the node's share of weight, buoyancy, drag and seabed contact [N].
+  Vec3 force = Vec3::Zero();
+  /// The end node's mass matrix a*I + b*q*q^T (own mass plus paper eq. 5 added mass) [kg].
+  double mass_iso = 0.0;
+  double mass_axial = 0.0;
+  Vec3 tangent = Vec3::UnitZ();
+
+  /// Force the line exerts on its attachment when that point accelerates at `accel` [N].
+  Vec3 forceOnAttachment(const Vec3& accel) const {
+    return force - mass_iso * accel - mass_axial * tangent * tangent.dot(accel);
+  }
+};
+
+class Line {
+ public:
+  Line(std::string name, const LineType& type, double unstretched_length, int segments,
+       const env::Environment& env);
+
+  const std::string& name() const { return name_; }
+  const LineType& type() const { return type_; }
+  int segments() const { return n_; }
+  int internalNodes() const { return n_ - 1; }
+  /// Doubles this line owns in the state vector: positions then velocities of internal nodes.
+  int stateSize() const { return 6 * (n_ - 1); }
+  double unstretchedLength() const { return length_; }
+  double segmentLength() const { return l0_; }
+
+  /// Evaluate the line at one instant. `pos`/`vel` point at the 3*(N-1) internal-node
+  /// positions/velocities (x0,y0,z0,x1,...), `acc` receives their accelerations. The end
+  /// kinematics are those of the attachments; `endA()`/`endB()` hold the end loads afterwards.
+  void evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& vB,
+                const double* pos, const double* vel, double* acc);
+
+  const EndLoad& endA() const { return end_a_; }
+  const EndLoad& endB() const { return end_b_; }
+  /// Axial force (elastic + damping) in segment i after the last evaluate() [N].
+  double segmentTension(int i) const { return axial_[i]; }
+  /// Node i position after the last evaluate() [m].
+  const Vec3& nodePosition(int i) const { return r_[i]; }
+
+  /// Characteristic explicit time step of the line's fastest mechanisms [s] and which one it is.
+  struct StepLimit {
+    double dt;
+    const char* mechanism;
+  };
+  /// With `undamped`, the internal damping is left out (as in the static solve).
+  StepLimit stableTimeStep(bool undamped = false) const;
+
+  /// Static solve mode: internal axial damping is switched off, since it does not change the
+  /// equilibrium and would only limit the pseudo-time step. (Seabed damping stays: it stops
+  /// grounded nodes bouncing on the seabed spring.)
+  void setUndamped(bool on) { undamped_ = on; }
+
+  /// Wet weight per unit length (weight minus buoyancy) [N/m].
+  double wetWeightPerLength() const;
+
+ private:
+  double axialTension(double strain) const;
+  Vec3 nodeLoad(int i, const Vec3& q, double share) const;
+  double segmentForce(int i, Vec3& q) const;
+  double dampingForce(double strain_rate) const;
+
+  std::string name_;
+  LineType type_;
+  const env::Environment* env_;
+  int n_;
+  double length_, l0_, inv_l0_;
+
+  // Per-internal-node constants (end nodes carry half of each).
+  double weight_z_;     // net vertical force from weight and buoyancy [N]
+  double drag_n_;       // 0.5 rho Cd d l0 [kg/m]
+  double drag_t_;       // 0.5 rho CdAx pi d l0 [kg/m]
+  double mass_iso_;     // w l0 + rho V Ca [kg]
+  double mass_axial_;   // rho V (CaAx - Ca) [kg]
+  double bed_k_, bed_c_;  // kbot d l0 [N/m], cbot d l0 [N s/m]
+  double damping_ba_;   // effective BA [N s] when constant
+  bool has_drag_, has_added_axial_, has_seabed_, has_current_;
+  bool undamped_ = false;
+
+  // Scratch, sized once.
+  std::vector<Vec3> r_, v_, seg_dir_;
+  std::vector<double> axial_;
+  EndLoad end_a_, end_b_;
+};
+
+}  // namespace moorfarm::model

@@ -1,0 +1,58 @@
+#pragma once
+// A platform whose 6-DOF motion is given: held fixed, harmonic per degree of freedom, or a
+// time-series table. Its coupled points follow it rigidly. (Floating platforms as Bodies come
+// with the Rods/Bodies work.)
+#include <array>
+#include <string>
+#include <vector>
+
+#include "core/Types.hpp"
+
+namespace moorfarm::model {
+
+/// Position, orientation and their first two time derivatives of a rigid frame.
+struct Pose {
+  Vec3 position = Vec3::Zero();
+  Mat3 rotation = Mat3::Identity();
+  Vec3 velocity = Vec3::Zero();
+  Vec3 omega = Vec3::Zero();  ///< angular velocity, global frame [rad/s]
+  Vec3 accel = Vec3::Zero();
+  Vec3 alpha = Vec3::Zero();  ///< angular acceleration, global frame [rad/s^2]
+
+  /// Kinematics of a point fixed in the body at body-frame offset `body_offset`.
+  void pointKinematics(const Vec3& body_offset, Vec3& r, Vec3& v, Vec3& a) const {
+    const Vec3 arm = rotation * body_offset;
+    r = position + arm;
+    const Vec3 w_arm = omega.cross(arm);
+    v = velocity + w_arm;
+    a = accel + alpha.cross(arm) + omega.cross(w_arm);
+  }
+};
+
+/// Prescribed motion in the six DOFs surge, sway, heave [m], roll, pitch, yaw [rad], about the
+/// platform's placed reference point, in global axes.
+struct Motion {
+  enum class Kind { Fixed, Harmonic, Table };
+  Kind kind = Kind::Fixed;
+  // Harmonic: dof(t) = amplitude sin(2 pi t / period + phase); period 0 switches a DOF off.
+  std::array<double, 6> amplitude{}, period{}, phase{};
+  // Table: times strictly increasing, one row of six DOF values per time; piecewise linear,
+  // held at the last row after the table ends.
+  std::vector<double> times;
+  std::vector<std::array<double, 6>> values;
+
+  /// DOF values, rates and second derivatives at time t.
+  void evaluate(double t, std::array<double, 6>& q, std::array<double, 6>& qd,
+                std::array<double, 6>& qdd) const;
+};
+
+struct Platform {
+  std::string name;
+  Vec3 origin = Vec3::Zero();  ///< placed reference point [m]
+  double heading = 0.0;        ///< rotation of the body frame about z at placement [rad]
+  Motion motion;
+
+  Pose pose(double t) const;
+};
+
+}  // namespace moorfarm::model

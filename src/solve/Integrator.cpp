@@ -1,0 +1,163 @@
+#include "solve/Integrator.hpp"
+
+#include <deque>
+#include <map>
+#include <stdexcept>
+
+namespace moorfarm::solve {
+namespace {
+
+/// Forward Euler: x += dt f(t, x). First order.
+class Euler final : public Integrator {
+ public:
+  void step(const RhsFn& f, double& t, VecX& x, double dt) override {
+    k1_.resize(x.size());
+    f(t, x, k1_);
+    x += dt * k1_;
+    t += dt;
+  }
+  int evaluationsPerStep() const override { return 1; }
+  int order() const override { return 1; }
+
+ private:
+  VecX k1_;
+};
+
+/// Explicit midpoint (the RK2 of MoorDyn): half an Euler step, then the full step with the
+/// midpoint slope. Second order.
+class Midpoint final : public Integrator {
+ public:
+  void step(const RhsFn& f, double& t, VecX& x, double dt) override {
+    k_.resize(x.size());
+    xm_.resize(x.size());
+    f(t, x, k_);
+    xm_ = x + 0.5 * dt * k_;
+    f(t + 0.5 * dt, xm_, k_);
+    x += dt * k_;
+    t += dt;
+  }
+  int evaluationsPerStep() const override { return 2; }
+  int order() const override { return 2; }
+
+ private:
+  VecX k_, xm_;
+};
+
+/// Heun: Euler predictor, trapezoidal corrector. Second order.
+class Heun final : public Integrator {
+ public:
+  void step(const RhsFn& f, double& t, VecX& x, double dt) override {
+    k1_.resize(x.size());
+    k2_.resize(x.size());
+    xp_.resize(x.size());
+    f(t, x, k1_);
+    xp_ = x + dt * k1_;
+    f(t + dt, xp_, k2_);
+    x += 0.5 * dt * (k1_ + k2_);
+    t += dt;
+  }
+  int evaluationsPerStep() const override { return 2; }
+  int order() const override { return 2; }
+
+ private:
+  VecX k1_, k2_, xp_;
+};
+
+/// Classical fourth-order Runge-Kutta.
+class RK4 final : public Integrator {
+ public:
+  void step(const RhsFn& f, double& t, VecX& x, double dt) override {
+    const auto n = x.size();
+    k_.resize(n);
+    acc_.resize(n);
+    xs_.resize(n);
+    f(t, x, k_);
+    acc_ = k_;
+    xs_ = x + 0.5 * dt * k_;
+    f(t + 0.5 * dt, xs_, k_);
+    acc_ += 2.0 * k_;
+    xs_ = x + 0.5 * dt * k_;
+    f(t + 0.5 * dt, xs_, k_);
+    acc_ += 2.0 * k_;
+    xs_ = x + dt * k_;
+    f(t + dt, xs_, k_);
+    acc_ += k_;
+    x += (dt / 6.0) * acc_;
+    t += dt;
+  }
+  int evaluationsPerStep() const override { return 4; }
+  int order() const override { return 4; }
+
+ private:
+  VecX k_, acc_, xs_;
+};
+
+/// Adams-Bashforth of order 2 or 3 with constant dt. Until enough past derivatives exist it
+/// takes RK4 steps (whose error is below the multistep method's), recording f at each step
+/// start, so the method has its full order from the first step.
+class AdamsBashforth final : public Integrator {
+ public:
+  explicit AdamsBashforth(int order) : order_(order) {}
+  void step(const RhsFn& f, double& t, VecX& x, double dt) override {
+    if (!history_.empty() && dt != dt_) reset();
+    dt_ = dt;
+    VecX fn = std::move(spare_);  // reuse the oldest derivative's storage: no allocation
+    fn.resize(x.size());
+    f(t, x, fn);
+    history_.push_front(std::move(fn));
+    if (static_cast<int>(history_.size()) > order_) {
+      spare_ = std::move(history_.back());
+      history_.pop_back();
+    }
+    if (static_cast<int>(history_.size()) < order_) {
+      starter_.step(f, t, x, dt);  // recomputes f(t, x) once: only during start-up
+      return;
+    }
+    if (order_ == 2) {
+      x += dt * (1.5 * history_[0] - 0.5 * history_[1]);
+    } else {
+      x += dt * ((23.0 / 12.0) * history_[0] - (16.0 / 12.0) * history_[1] +
+                 (5.0 / 12.0) * history_[2]);
+    }
+    t += dt;
+  }
+  void reset() override { history_.clear(); }
+  int evaluationsPerStep() const override { return 1; }
+  int order() const override { return order_; }
+
+ private:
+  int order_;
+  double dt_ = 0.0;
+  std::deque<VecX> history_;  // f at the current and previous step starts, newest first
+  VecX spare_;
+  RK4 starter_;
+};
+
+using Factory = std::unique_ptr<Integrator> (*)();
+const std::map<std::string, Factory>& registry() {
+  static const std::map<std::string, Factory> r = {
+      {"euler", [] { return std::unique_ptr<Integrator>(new Euler); }},
+      {"rk2", [] { return std::unique_ptr<Integrator>(new Midpoint); }},
+      {"heun", [] { return std::unique_ptr<Integrator>(new Heun); }},
+      {"rk4", [] { return std::unique_ptr<Integrator>(new RK4); }},
+      {"ab2", [] { return std::unique_ptr<Integrator>(new AdamsBashforth(2)); }},
+      {"ab3", [] { return std::unique_ptr<Integrator>(new AdamsBashforth(3)); }},
+  };
+  return r;
+}
+
+}  // namespace
+
+std::unique_ptr<Integrator> makeIntegrator(const std::string& name) {
+  const auto it = registry().find(name);
+  if (it == registry().end()) throw std::invalid_argument("unknown integrator '" + name + "'");
+  return it->second();
+}
+
+std::vector<std::string> integratorNames() {
+  std::vector<std::string> names;
+  for (const auto& [name, factory] : registry()) names.push_back(name);
+  return names;
+}
+
+}  // namespace moorfarm::solve

@@ -1,0 +1,34 @@
+#pragma once
+// Explicit time integrators over one contiguous state vector (DESIGN.md rule 2). The integrator
+// owns the state's history (Adams-Bashforth derivatives); the model only evaluates f(t, x).
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/Types.hpp"
+
+namespace moorfarm::solve {
+
+/// dx/dt = f(t, x). Writes into dxdt, which has x's size.
+using RhsFn = std::function<void(double t, const VecX& x, VecX& dxdt)>;
+
+class Integrator {
+ public:
+  virtual ~Integrator() = default;
+  /// Advance x from t to t + dt in place; t is advanced too.
+  virtual void step(const RhsFn& f, double& t, VecX& x, double dt) = 0;
+  /// Forget any history (after a topology change or a change of dt).
+  virtual void reset() {}
+  /// Right-hand-side evaluations per step, once started.
+  virtual int evaluationsPerStep() const = 0;
+  /// Nominal order of accuracy.
+  virtual int order() const = 0;
+};
+
+/// Build an integrator by name. Throws std::invalid_argument for an unknown name.
+std::unique_ptr<Integrator> makeIntegrator(const std::string& name);
+/// The names makeIntegrator accepts, for messages and docs.
+std::vector<std::string> integratorNames();
+
+}  // namespace moorfarm::solve

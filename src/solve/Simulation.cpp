@@ -1,0 +1,117 @@
+#include "solve/Simulation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/Error.hpp"
+
+namespace moorfarm::solve {
+
+TimeStepChoice chooseTimeStep(const system::SolverSpec& solver, const system::System& sys,
+                              bool force) {
+  TimeStepChoice c{0.0, sys.stableTimeStep()};
+  c.dt = solver.dt > 0.0 ? solver.dt : solver.cfl * c.estimate.dt;
+  if (c.dt > solver.dt_margin * c.estimate.dt && !force) {
+    std::ostringstream m;
+    m << "solver.dt: " << c.dt << " s exceeds the stable time step estimated for this scene, "
+      << c.estimate.dt << " s (" << c.estimate.object << ", " << c.estimate.mechanism
+      << "), times solver.dt_margin = " << solver.dt_margin << "; allowed: dt <= "
+      << solver.dt_margin * c.estimate.dt
+      << " s. Use a smaller solver.dt, set solver.cfl instead, or pass --force to run anyway.";
+    throw InputError(m.str());
+  }
+  return c;
+}
+
+StaticsResult solveStatics(system::System& sys, VecX& x, const system::StaticsSpec& spec,
+                           Observer* observer) {
+  StaticsResult res;
+  // Damping does not move the equilibrium: switch it off and let kinetic damping dissipate,
+  // so the pseudo-time step is limited by stiffness alone.
+  sys.setUndamped(true);
+  struct Restore {
+    system::System& s;
+    ~Restore() { s.setUndamped(false); }
+  } restore{sys};
+  const double dt = spec.cfl * sys.stableTimeStep(true).dt;
+  const int check_every = 20;
+  VecX dxdt(x.size()), probe(x.size());
+  sys.zeroVelocities(x);
+  double ke_prev = 0.0;
+  for (int it = 0;; ++it) {
+    if (it % check_every == 0) {
+      probe = x;
+      sys.zeroVelocities(probe);
+      sys.rhs(0.0, probe, dxdt);
+      res.residual = sys.maxAcceleration(dxdt);
+      res.iterations = it;
+      if (!std::isfinite(res.residual)) return res;
+      if (res.residual < spec.tolerance) {
+        res.converged = true;
+        x = probe;
+        return res;
+      }
+      if (it >= spec.max_iterations) return res;
+      if (observer && it % (check_every * 500) == 0) {
+        std::ostringstream d;
+        d << "residual " << res.residual << " m/s^2 (tolerance " << spec.tolerance << ")";
+        // Progress on a log scale: from a residual of ~g down to the tolerance.
+        const double f = std::log(9.81 / res.residual) / std::log(9.81 / spec.tolerance);
+        observer->progress("statics", std::clamp(f, 0.0, 1.0), d.str());
+      }
+    }
+    sys.rhs(0.0, x, dxdt);
+    sys.semiImplicitStep(x, dxdt, dt);
+    // Kinetic damping: at a peak of kinetic energy the system is passing through its
+    // equilibrium configuration along the dominant mode; stopping there removes that energy.
+    const double ke = sys.kineticEnergy(x);
+    if (ke < ke_prev) {
+      sys.zeroVelocities(x);
+      ke_prev = 0.0;
+    } else {
+      ke_prev = ke;
+    }
+  }
+}
+
+RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, double dt,
+                      double duration, long output_every, Observer& observer) {
+  RunResult r;
+  const long n_steps = std::lround(duration / dt);
+  const RhsFn f = [&sys](double t, const VecX& s, VecX& ds) { sys.rhs(t, s, ds); };
+  VecX scratch(x.size());
+  double t = 0.0;
+  sys.rhs(t, x, scratch);
+  observer.record(t, sys);
+  const long progress_every = std::max(1L, n_steps / 200);
+  // Anything beyond 1e7 m or m/s is a run that has blown up, even before it turns into NaN.
+  const double blowup = 1e7;
+  for (long step = 1; step <= n_steps; ++step) {
+    integrator.step(f, t, x, dt);
+    t = step * dt;  // no accumulated round-off in the clock
+    // One vectorised reduction per step: false for NaN, infinity or a runaway value.
+    if (!(x.squaredNorm() < blowup * blowup)) {
+      int bad = 0;
+      while (bad + 1 < x.size() && std::abs(x[bad]) < blowup) ++bad;
+      int node = -1;
+      const std::string object = sys.describeStateIndex(bad, &node);
+      const double suggested = std::min(0.5 * dt, 0.5 * sys.stableTimeStep().dt);
+      std::ostringstream m;
+      m << "the simulation diverged at t = " << t << " s in " << object << ", node " << node
+        << " (a state value became " << x[bad] << ") with dt = " << dt
+        << " s; try solver.dt = " << suggested << " s or a smaller solver.cfl";
+      throw NumericalError(m.str(), object, node, t, suggested);
+    }
+    if (step % output_every == 0 || step == n_steps) {
+      sys.rhs(t, x, scratch);
+      observer.record(t, sys);
+    }
+    if (step % progress_every == 0) observer.progress("dynamics", double(step) / n_steps, "");
+    r.steps = step;
+  }
+  r.t_end = t;
+  return r;
+}
+
+}  // namespace moorfarm::solve

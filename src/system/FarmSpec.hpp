@@ -1,0 +1,57 @@
+#pragma once
+// A farm after reading, validation and template expansion: plain structs, SI units, every
+// reference resolved to an index. The YAML reader (io) produces it; System builds from it.
+#include <string>
+#include <vector>
+
+#include "env/Environment.hpp"
+#include "model/LineType.hpp"
+#include "model/Platform.hpp"
+#include "model/Point.hpp"
+
+namespace moorfarm::system {
+
+struct LineSpec {
+  std::string name;
+  int type = -1;          ///< index into FarmSpec::line_types
+  double length = 0.0;    ///< unstretched length [m]
+  int segments = 20;
+  int end_a = -1;         ///< index into FarmSpec::points (end A: node 0, conventionally the anchor)
+  int end_b = -1;         ///< index into FarmSpec::points
+};
+
+struct SolverSpec {
+  std::string scheme = "rk2";
+  double dt = 0.0;          ///< [s]; 0 means "cfl times the estimated stable step"
+  double cfl = 0.5;         ///< fraction of the estimated stable step, used when dt is 0
+  double dt_margin = 1.0;   ///< a dt above dt_margin x estimate is refused (unless forced)
+  double duration = 60.0;   ///< simulated time [s]
+};
+
+struct StaticsSpec {
+  bool enabled = true;
+  double tolerance = 1.0e-4;   ///< largest residual node acceleration accepted [m/s^2]
+  int max_iterations = 500000; ///< pseudo-time steps before giving up
+  double cfl = 0.4;            ///< pseudo-time step as a fraction of the estimated stable step
+};
+
+struct OutputSpec {
+  double interval = 1.0;          ///< [s]
+  bool points = true;             ///< /points/position and /points/force
+  bool node_positions = false;    ///< /lines/node_position
+  bool segment_tensions = false;  ///< /lines/segment_tension
+};
+
+struct FarmSpec {
+  std::string source;  ///< the file it came from, for messages
+  env::Environment environment;
+  std::vector<model::LineType> line_types;
+  std::vector<model::Platform> platforms;
+  std::vector<model::Point> points;
+  std::vector<LineSpec> lines;
+  SolverSpec solver;
+  StaticsSpec statics;
+  OutputSpec output;
+};
+
+}  // namespace moorfarm::system

@@ -1,0 +1,256 @@
+#include "system/System.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+#include "model/Catenary.hpp"
+
+namespace moorfarm::system {
+
+using model::PointKind;
+
+System::System(const FarmSpec& spec)
+    : env_(std::make_unique<env::Environment>(spec.environment)),
+      points_(spec.points),
+      platforms_(spec.platforms) {
+  const int np = static_cast<int>(points_.size());
+  point_lines_.resize(np);
+  lines_.reserve(spec.lines.size());
+  for (const LineSpec& ls : spec.lines) {
+    const int k = static_cast<int>(lines_.size());
+    lines_.emplace_back(ls.name, spec.line_types.at(ls.type), ls.length, ls.segments, *env_);
+    line_end_a_.push_back(ls.end_a);
+    line_end_b_.push_back(ls.end_b);
+    point_lines_.at(ls.end_a).push_back({k, false});
+    point_lines_.at(ls.end_b).push_back({k, true});
+    total_nodes_ += ls.segments + 1;
+  }
+  // State layout: every line's internal nodes (positions, then velocities), then free points.
+  for (const model::Line& line : lines_) {
+    line_offset_.push_back(state_size_);
+    state_size_ += line.stateSize();
+  }
+  point_offset_.assign(np, -1);
+  std::vector<bool> platform_used(platforms_.size(), false);
+  for (int p = 0; p < np; ++p) {
+    if (points_[p].kind == PointKind::Free) {
+      point_offset_[p] = state_size_;
+      state_size_ += 6;
+      free_points_.push_back(p);
+    } else if (points_[p].kind == PointKind::Coupled) {
+      platform_used.at(points_[p].platform) = true;
+    }
+  }
+  poses_.resize(platforms_.size());
+  for (int k = 0; k < static_cast<int>(platforms_.size()); ++k) {
+    poses_[k] = platforms_[k].pose(0.0);
+    // A fixed platform's pose never changes: evaluate it once, here.
+    if (platform_used[k] && platforms_[k].motion.kind != model::Motion::Kind::Fixed)
+      moving_platforms_.push_back(k);
+  }
+  point_r_.resize(np);
+  point_v_.assign(np, Vec3::Zero());
+  point_a_.assign(np, Vec3::Zero());
+  for (int p = 0; p < np; ++p) point_r_[p] = points_[p].position;
+}
+
+void System::rhs(double t, const VecX& x, VecX& dxdt) {
+  assert(x.size() == state_size_ && dxdt.size() == state_size_);
+  // 1. Kinematics top-down: platforms -> coupled points; free points from the state.
+  for (int k : moving_platforms_) poses_[k] = platforms_[k].pose(t);
+  for (int p = 0; p < static_cast<int>(points_.size()); ++p) {
+    const model::Point& pt = points_[p];
+    if (pt.kind == PointKind::Coupled) {
+      poses_[pt.platform].pointKinematics(pt.position, point_r_[p], point_v_[p], point_a_[p]);
+    } else if (pt.kind == PointKind::Free) {
+      const int o = point_offset_[p];
+      point_r_[p] = x.segment<3>(o);
+      point_v_[p] = x.segment<3>(o + 3);
+    }
+  }
+  // 2. Lines: internal-node accelerations and end loads.
+  for (int k = 0; k < static_cast<int>(lines_.size()); ++k) {
+    model::Line& line = lines_[k];
+    const int o = line_offset_[k];
+    const int half = line.stateSize() / 2;
+    const int a = line_end_a_[k], b = line_end_b_[k];
+    line.evaluate(point_r_[a], point_v_[a], point_r_[b], point_v_[b], x.data() + o,
+                  x.data() + o + half, dxdt.data() + o + half);
+    dxdt.segment(o, half) = x.segment(o + half, half);
+  }
+  // 3. Forces bottom-up onto free points, summed in line order (fixed, partition-independent).
+  for (int p : free_points_) {
+    const model::Point& pt = points_[p];
+    const Vec3 u = env_->current.active() ? env_->current.at(point_r_[p].z()) : Vec3::Zero();
+    Vec3 f = pt.ownForce(point_v_[p], u, *env_);
+    Mat3 m = Mat3::Identity() * pt.ownMass(*env_);
+    for (const Attachment& at : point_lines_[p]) {
+      const model::EndLoad& e = at.end_b ? lines_[at.line].endB() : lines_[at.line].endA();
+      f += e.force;
+      m.diagonal().array() += e.mass_iso;
+      m += e.mass_axial * e.tangent * e.tangent.transpose();
+    }
+    const Vec3 acc = m.ldlt().solve(f);
+    point_a_[p] = acc;
+    const int o = point_offset_[p];
+    dxdt.segment<3>(o) = point_v_[p];
+    dxdt.segment<3>(o + 3) = acc;
+  }
+}
+
+VecX System::initialState() const {
+  VecX x = VecX::Zero(state_size_);
+  std::vector<Vec3> r(points_.size());
+  for (int p = 0; p < static_cast<int>(points_.size()); ++p) {
+    const model::Point& pt = points_[p];
+    if (pt.kind == PointKind::Coupled) {
+      Vec3 v, a;
+      platforms_[pt.platform].pose(0.0).pointKinematics(pt.position, r[p], v, a);
+    } else {
+      r[p] = pt.position;
+    }
+    if (point_offset_[p] >= 0) x.segment<3>(point_offset_[p]) = r[p];
+  }
+  const double bed_tol = 1e-2;  // an end within 1 cm of the seabed counts as resting on it
+  for (int k = 0; k < static_cast<int>(lines_.size()); ++k) {
+    const model::Line& line = lines_[k];
+    const Vec3 ra = r[line_end_a_[k]], rb = r[line_end_b_[k]];
+    const bool a_lower = ra.z() <= rb.z();
+    const Vec3 lower = a_lower ? ra : rb, upper = a_lower ? rb : ra;
+    Vec3 horiz(upper.x() - lower.x(), upper.y() - lower.y(), 0.0);
+    model::CatenaryProblem cp;
+    cp.span_x = horiz.norm();
+    cp.span_z = upper.z() - lower.z();
+    cp.length = line.unstretchedLength();
+    cp.weight = line.wetWeightPerLength();
+    cp.EA = std::max(line.type().maxAxialStiffness(), 1.0);
+    cp.seabed = std::abs(lower.z() + env_->depth) < bed_tol;
+    model::CatenarySolution sol;
+    if (cp.span_x > 1e-6 * cp.length) sol = model::solveCatenary(cp);
+    if (sol.converged) horiz /= cp.span_x;
+    const int n = line.segments();
+    const int o = line_offset_[k];
+    for (int i = 1; i < n; ++i) {
+      Vec3 pos;
+      if (sol.converged) {
+        const double s = line.segmentLength() * (a_lower ? i : n - i);
+        double hx, hz;
+        sol.shapeAt(cp, s, hx, hz);
+        pos = lower + hx * horiz + hz * Vec3::UnitZ();
+      } else {
+        pos = ra + (rb - ra) * (static_cast<double>(i) / n);  // straight between the ends
+      }
+      x.segment<3>(o + 3 * (i - 1)) = pos;
+    }
+  }
+  return x;
+}
+
+void System::semiImplicitStep(VecX& x, const VecX& dxdt, double dt) const {
+  auto advance = [&](int o, int half) {
+    x.segment(o + half, half) += dt * dxdt.segment(o + half, half);
+    x.segment(o, half) += dt * x.segment(o + half, half);
+  };
+  for (int k = 0; k < static_cast<int>(lines_.size()); ++k)
+    advance(line_offset_[k], lines_[k].stateSize() / 2);
+  for (int p : free_points_) advance(point_offset_[p], 3);
+}
+
+void System::zeroVelocities(VecX& x) const {
+  for (int k = 0; k < static_cast<int>(lines_.size()); ++k) {
+    const int half = lines_[k].stateSize() / 2;
+    x.segment(line_offset_[k] + half, half).setZero();
+  }
+  for (int p : free_points_) x.segment<3>(point_offset_[p] + 3).setZero();
+}
+
+double System::kineticEnergy(const VecX& x) const {
+  double e = 0.0;
+  for (int k = 0; k < static_cast<int>(lines_.size()); ++k) {
+    const model::Line& line = lines_[k];
+    const int half = line.stateSize() / 2;
+    const double m = line.type().mass_per_length * line.segmentLength();
+    e += 0.5 * m * x.segment(line_offset_[k] + half, half).squaredNorm();
+  }
+  for (int p : free_points_)
+    e += 0.5 * points_[p].ownMass(*env_) * x.segment<3>(point_offset_[p] + 3).squaredNorm();
+  return e;
+}
+
+double System::maxAcceleration(const VecX& dxdt) const {
+  double m = 0.0;
+  auto scan = [&](int o, int nodes) {
+    for (int i = 0; i < nodes; ++i) {
+      const double a = dxdt.segment<3>(o + 3 * i).norm();
+      m = a > m || !std::isfinite(a) ? a : m;  // a NaN must not hide behind max()
+    }
+  };
+  for (int k = 0; k < static_cast<int>(lines_.size()); ++k) {
+    const int half = lines_[k].stateSize() / 2;
+    scan(line_offset_[k] + half, half / 3);
+  }
+  for (int p : free_points_) scan(point_offset_[p] + 3, 1);
+  return m;
+}
+
+std::string System::describeStateIndex(int i, int* node) const {
+  for (int k = 0; k < static_cast<int>(lines_.size()); ++k) {
+    const int o = line_offset_[k], size = lines_[k].stateSize();
+    if (i >= o && i < o + size) {
+      *node = 1 + ((i - o) % (size / 2)) / 3;  // internal nodes are numbered from 1
+      return "line " + lines_[k].name();
+    }
+  }
+  for (int p : free_points_) {
+    if (i >= point_offset_[p] && i < point_offset_[p] + 6) {
+      *node = 0;
+      return "point " + points_[p].name;
+    }
+  }
+  *node = -1;
+  return "state";
+}
+
+void System::setUndamped(bool on) {
+  for (model::Line& line : lines_) line.setUndamped(on);
+}
+
+System::StepEstimate System::stableTimeStep(bool undamped) const {
+  StepEstimate best{1e300, "scene", "nothing limits the step"};
+  for (const model::Line& line : lines_) {
+    const auto lim = line.stableTimeStep(undamped);
+    if (lim.dt < best.dt) best = {lim.dt, "line " + line.name(), lim.mechanism};
+  }
+  // A free point on springs: the attached segments' axial stiffness against the point's mass
+  // plus its share of the end nodes.
+  for (int p : free_points_) {
+    double k = 0.0, m = points_[p].ownMass(*env_);
+    for (const Attachment& at : point_lines_[p]) {
+      const model::Line& line = lines_[at.line];
+      k += line.type().maxAxialStiffness() / line.segmentLength();
+      m += 0.5 * line.type().mass_per_length * line.segmentLength();
+    }
+    if (k > 0.0 && m > 0.0) {
+      const double dt = 2.0 / std::sqrt(k / m);
+      if (dt < best.dt) best = {dt, "point " + points_[p].name, "point mass on line stiffness"};
+    }
+  }
+  return best;
+}
+
+Vec3 System::endForce(int line, bool end_b) const {
+  const model::Line& l = lines_[line];
+  const int p = end_b ? line_end_b_[line] : line_end_a_[line];
+  return (end_b ? l.endB() : l.endA()).forceOnAttachment(point_a_[p]);
+}
+
+double System::endTension(int line, bool end_b) const { return endForce(line, end_b).norm(); }
+
+Vec3 System::pointForce(int p) const {
+  Vec3 f = Vec3::Zero();
+  for (const Attachment& at : point_lines_[p]) f += endForce(at.line, at.end_b);
+  return f;
+}
+
+}  // namespace moorfarm::system
