@@ -1,1 +1,44 @@
+# GoogleTest suite: unit tests per module and validation against analytic and published numbers.
+# Everything links moorfarm_core; MPI is initialised by test_main.cpp (one rank here: the
+# multi-rank tests arrive with the partitioning work).
+include(GoogleTest)
 
+add_executable(moorfarm_tests
+  test_main.cpp
+  TestFarms.cpp
+  unit/test_curve.cpp
+  unit/test_catenary.cpp
+  unit/test_integrators.cpp
+  unit/test_platform.cpp
+  unit/test_line.cpp
+  unit/test_yaml.cpp
+  unit/test_results.cpp
+  validation/test_oc4.cpp
+  validation/test_dynamics.cpp
+  validation/test_chains.cpp
+)
+target_link_libraries(moorfarm_tests PRIVATE moorfarm_core GTest::gtest)
+target_include_directories(moorfarm_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(moorfarm_tests PRIVATE
+  MOORFARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MOORFARM_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+gtest_discover_tests(moorfarm_tests
+  PROPERTIES ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_pml=ob1;OMPI_MCA_btl=self,vader;OMPI_MCA_osc=^ucx"
+  DISCOVERY_TIMEOUT 60)
+
+# The shipped examples must stay valid and runnable.
+foreach(farm oc4_semi oc4_array_2x2)
+  add_test(NAME example.check.${farm} COMMAND moorfarm check ${PROJECT_SOURCE_DIR}/farm/${farm}.yaml)
+  set_tests_properties(example.check.${farm} PROPERTIES
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endforeach()
+add_test(NAME example.run.oc4_semi
+  COMMAND moorfarm run ${PROJECT_SOURCE_DIR}/farm/oc4_semi.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/tmp/example_oc4.h5 --set solver.duration=5)
+set_tests_properties(example.run.oc4_semi PROPERTIES
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+# A bad key on the command line is refused with exit code 2 and a message naming the key.
+add_test(NAME cli.bad_override
+  COMMAND moorfarm check ${PROJECT_SOURCE_DIR}/farm/oc4_semi.yaml --set solver.dt=-1)
+set_tests_properties(cli.bad_override PROPERTIES WILL_FAIL TRUE
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")

@@ -344,7 +344,7 @@ void readStatics(const Field& f, system::StaticsSpec& s) {
   s.enabled = f.boolean("enabled", s.enabled);
   s.tolerance = f.number("tolerance", s.tolerance, positive("m/s^2"));
   s.max_iterations = f.integer("max_iterations", s.max_iterations, 1, 2000000000);
-  s.cfl = f.number("cfl", s.cfl, Range{0.0, 2.0, true, false, "fraction of the stable-step estimate"});
+  s.cfl = f.number("cfl", s.cfl, Range{0.0, 0.41, true, false, "fraction of the stable-step estimate"});
 }
 
 void readOutput(const Field& f, system::OutputSpec& o) {

@@ -88,8 +88,7 @@ inline double Line::segmentForce(int i, Vec3& q) const {
   q = dr * (1.0 / l);
   const double strain = l * inv_l0_ - 1.0;
   double t = axialTension(strain);
-  if (!undamped_) t += dampingForce(q.dot(v_[i + 1] - v_[i]) * inv_l0_);
-  return t;
+  return t + dampingForce(q.dot(v_[i + 1] - v_[i]) * inv_l0_);
 }
 
 void Line::evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& vB,
@@ -140,7 +139,7 @@ void Line::evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& 
   end_b_.mass_axial = 0.5 * mass_axial_;
 }
 
-Line::StepLimit Line::stableTimeStep(bool undamped) const {
+Line::StepLimit Line::stableTimeStep() const {
   // Highest axial mode of the lumped chain: omega = 2 c / l0 with c = sqrt(EA / m'), where m'
   // is the mass per length including axial added mass. With damping ratio zeta > 1 the fast
   // real eigenvalue is omega (zeta + sqrt(zeta^2 - 1)). An explicit step resolves it when
@@ -152,7 +151,7 @@ Line::StepLimit Line::stableTimeStep(bool undamped) const {
     const double omega = 2.0 * std::sqrt(ea / m_axial) * inv_l0_;
     // zeta = c / sqrt(k m) for the antiphase mode, with c = BA / l0, k = EA / l0, m = w l0.
     const double ba = type_.BA_table.empty() ? damping_ba_ : std::abs(type_.BA_table.maxSlope());
-    const double zeta = undamped ? 0.0 : ba * inv_l0_ / std::sqrt(ea * type_.mass_per_length);
+    const double zeta = ba * inv_l0_ / std::sqrt(ea * type_.mass_per_length);
     const double lambda = zeta > 1.0 ? omega * (zeta + std::sqrt(zeta * zeta - 1.0)) : omega;
     best = {2.0 / lambda, "axial stiffness"};
   }

@@ -62,13 +62,7 @@ class Line {
     double dt;
     const char* mechanism;
   };
-  /// With `undamped`, the internal damping is left out (as in the static solve).
-  StepLimit stableTimeStep(bool undamped = false) const;
-
-  /// Static solve mode: internal axial damping is switched off, since it does not change the
-  /// equilibrium and would only limit the pseudo-time step. (Seabed damping stays: it stops
-  /// grounded nodes bouncing on the seabed spring.)
-  void setUndamped(bool on) { undamped_ = on; }
+  StepLimit stableTimeStep() const;
 
   /// Wet weight per unit length (weight minus buoyancy) [N/m].
   double wetWeightPerLength() const;
@@ -94,7 +88,6 @@ class Line {
   double bed_k_, bed_c_;  // kbot d l0 [N/m], cbot d l0 [N s/m]
   double damping_ba_;   // effective BA [N s] when constant
   bool has_drag_, has_added_axial_, has_seabed_, has_current_;
-  bool undamped_ = false;
 
   // Scratch, sized once.
   std::vector<Vec3> r_, v_, seg_dir_;

@@ -27,14 +27,11 @@ TimeStepChoice chooseTimeStep(const system::SolverSpec& solver, const system::Sy
 StaticsResult solveStatics(system::System& sys, VecX& x, const system::StaticsSpec& spec,
                            Observer* observer) {
   StaticsResult res;
-  // Damping does not move the equilibrium: switch it off and let kinetic damping dissipate,
-  // so the pseudo-time step is limited by stiffness alone.
-  sys.setUndamped(true);
-  struct Restore {
-    system::System& s;
-    ~Restore() { s.setUndamped(false); }
-  } restore{sys};
-  const double dt = spec.cfl * sys.stableTimeStep(true).dt;
+  // Semi-implicit Euler with the damping evaluated explicitly is stable for a critically
+  // damped mode only while omega dt < 2 (sqrt 2 - 1), i.e. about 0.41 of the estimate: the
+  // default cfl of 0.3 leaves a margin. Internal damping stays on: it is what removes the
+  // highest axial modes, which kinetic damping alone can leave ringing.
+  const double dt = spec.cfl * sys.stableTimeStep().dt;
   const int check_every = 20;
   VecX dxdt(x.size()), probe(x.size());
   sys.zeroVelocities(x);

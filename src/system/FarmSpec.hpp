@@ -32,7 +32,7 @@ struct StaticsSpec {
   bool enabled = true;
   double tolerance = 1.0e-4;   ///< largest residual node acceleration accepted [m/s^2]
   int max_iterations = 500000; ///< pseudo-time steps before giving up
-  double cfl = 0.4;            ///< pseudo-time step as a fraction of the estimated stable step
+  double cfl = 0.3;            ///< pseudo-time step as a fraction of the estimated stable step
 };
 
 struct OutputSpec {

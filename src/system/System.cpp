@@ -212,14 +212,10 @@ std::string System::describeStateIndex(int i, int* node) const {
   return "state";
 }
 
-void System::setUndamped(bool on) {
-  for (model::Line& line : lines_) line.setUndamped(on);
-}
-
-System::StepEstimate System::stableTimeStep(bool undamped) const {
+System::StepEstimate System::stableTimeStep() const {
   StepEstimate best{1e300, "scene", "nothing limits the step"};
   for (const model::Line& line : lines_) {
-    const auto lim = line.stableTimeStep(undamped);
+    const auto lim = line.stableTimeStep();
     if (lim.dt < best.dt) best = {lim.dt, "line " + line.name(), lim.mechanism};
   }
   // A free point on springs: the attached segments' axial stiffness against the point's mass

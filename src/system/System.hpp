@@ -46,9 +46,7 @@ class System {
     std::string mechanism;
   };
   /// The scene's characteristic explicit time step: the smallest over lines and free points.
-  StepEstimate stableTimeStep(bool undamped = false) const;
-  /// Switch internal and seabed damping off (static solve) or back on.
-  void setUndamped(bool on);
+  StepEstimate stableTimeStep() const;
 
   // Read-outs valid after rhs().
   const std::vector<model::Line>& lines() const { return lines_; }

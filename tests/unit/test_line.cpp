@@ -1,0 +1,109 @@
+// Line physics in isolation: axial law, tables, tension-only, added mass (paper eq. 5), seabed.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "TestFarms.hpp"
+#include "solve/Simulation.hpp"
+#include "system/System.hpp"
+
+using namespace moorfarm;
+
+namespace {
+system::System relaxed(const system::FarmSpec& spec, VecX& x) {
+  system::System sys(spec);
+  x = sys.initialState();
+  system::StaticsSpec st;
+  st.tolerance = 1e-9;
+  const auto r = solve::solveStatics(sys, x, st, nullptr);
+  EXPECT_TRUE(r.converged) << "residual " << r.residual;
+  VecX d(x.size());
+  sys.rhs(0.0, x, d);
+  return sys;
+}
+}  // namespace
+
+TEST(Line, TautLineAtRestCarriesEAStrain) {
+  const auto spec = testfarms::tautLineSpec(100.0, 101.0, 10, 1.0e6, 1.0);
+  VecX x;
+  const auto sys = relaxed(spec, x);
+  // Without gravity or water every segment has strain 0.01 exactly: T = EA * 0.01.
+  EXPECT_NEAR(sys.endTension(0, false), 1.0e4, 1e-6);
+  EXPECT_NEAR(sys.endTension(0, true), 1.0e4, 1e-6);
+  for (int i = 0; i < 10; ++i) EXPECT_NEAR(sys.lines()[0].segmentTension(i), 1.0e4, 1e-6);
+}
+
+TEST(Line, StrainTableLineReproducesItsTableAtRest) {
+  auto spec = testfarms::tautLineSpec(100.0, 101.0, 10, 0.0, 1.0);
+  spec.line_types[0].EA_table = core::Curve({0.0, 0.005, 0.02}, {0.0, 2.0e3, 2.0e4});
+  VecX x;
+  const auto sys = relaxed(spec, x);
+  // Strain 0.01 lies on the second table segment: 2e3 + (0.005 / 0.015) * 1.8e4 = 8e3 N.
+  EXPECT_NEAR(sys.endTension(0, true), 8.0e3, 1e-6);
+}
+
+TEST(Line, SlackLineCarriesNoCompression) {
+  const auto spec = testfarms::tautLineSpec(100.0, 99.0, 10, 1.0e6, 1.0);
+  system::System sys(spec);
+  VecX x = sys.initialState(), d(x.size());  // straight and 1 % short of its length
+  sys.rhs(0.0, x, d);
+  EXPECT_EQ(sys.endTension(0, false), 0.0);
+  EXPECT_EQ(d.norm(), 0.0);
+}
+
+TEST(Line, AddedMassFollowsPaperEquation5) {
+  // One internal node pulled sideways in still water: its acceleration must equal
+  // (m I + rho V [Ca (I - q q^T) + CaAx q q^T])^-1 F with the full 3x3 matrix.
+  auto spec = testfarms::tautLineSpec(2.0, 2.0, 2, 1.0e5, 5.0);
+  spec.environment.water_density = 1025.0;
+  auto& t = spec.line_types[0];
+  t.diameter = 0.1;
+  t.Ca = 1.0;
+  t.CaAx = 0.2;
+  system::System sys(spec);
+  VecX x = sys.initialState(), d(x.size());
+  x.segment<3>(0) += Vec3(0.0, 0.3, 0.1);  // displace the middle node
+  sys.rhs(0.0, x, d);
+  const Vec3 r1 = x.segment<3>(0);
+  const Vec3 ra = spec.points[0].position;
+  const Vec3 rb = spec.points[1].position;
+  const Vec3 q = ((r1 - ra).normalized() + (rb - r1).normalized()).normalized();
+  auto tension = [&](const Vec3& from, const Vec3& to) {
+    const double l = (to - from).norm();
+    return 1.0e5 * std::max(l / 1.0 - 1.0, 0.0) * (to - from) / l;
+  };
+  const Vec3 f = tension(r1, rb) - tension(ra, r1);
+  const double vol = 0.25 * kPi * 0.01 * 1.0, rho = 1025.0;
+  const Mat3 qq = q * q.transpose();
+  const Mat3 m = 5.0 * Mat3::Identity() + rho * vol * (1.0 * (Mat3::Identity() - qq) + 0.2 * qq);
+  const Vec3 f_net = f + Vec3(0, 0, 0);  // gravity is off in this scene; buoyancy is rho V g = 0
+  const Vec3 expected = m.inverse() * f_net;
+  EXPECT_LT((d.segment<3>(3) - expected).norm(), 1e-9 * expected.norm());
+}
+
+TEST(Line, CriticalDampingGivesTheAxialWaveStep) {
+  // BA = -1 damps the highest axial mode critically; its explicit step limit is then l0 / c.
+  auto spec = testfarms::tautLineSpec(100.0, 101.0, 10, 1.0e6, 1.0);
+  spec.line_types[0].BA = -1.0;
+  system::System sys(spec);
+  const auto lim = sys.lines()[0].stableTimeStep();
+  EXPECT_NEAR(lim.dt, 10.0 / std::sqrt(1.0e6 / 1.0), 1e-12);
+}
+
+TEST(Line, RestsOnTheSeabedWherePenetrationCarriesItsWetWeight) {
+  // A slack line lying on the seabed between two anchors: each node sinks until
+  // kbot d l0 * penetration = wet weight of l0.
+  auto spec = testfarms::tautLineSpec(50.0, 49.0, 10, 1.0e8, 20.0);
+  spec.environment.depth = 100.0;
+  spec.environment.water_density = 1025.0;
+  spec.environment.gravity = 9.81;
+  spec.environment.seabed.stiffness = 1.0e5;
+  spec.environment.seabed.damping = 1.0e4;
+  for (auto& p : spec.points) p.position.z() = -100.0;
+  VecX x;
+  const auto sys = relaxed(spec, x);
+  const auto& t = spec.line_types[0];
+  const double wet = (t.mass_per_length - 1025.0 * 0.25 * kPi * t.diameter * t.diameter) * 9.81;
+  const double penetration = wet / (1.0e5 * t.diameter);
+  EXPECT_NEAR(x[2 + 3 * 4], -100.0 - penetration, 1e-6 * penetration);
+}

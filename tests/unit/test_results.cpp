@@ -1,0 +1,123 @@
+// The result file: datasets, units, the status attribute, and what a failed or refused run
+// leaves behind.
+#include <gtest/gtest.h>
+#include <hdf5.h>
+
+#include <filesystem>
+#include <sstream>
+
+#include "TestFarms.hpp"
+#include "app/Commands.hpp"
+#include "core/Error.hpp"
+
+using namespace moorfarm;
+
+namespace {
+
+const char* kFarm = R"(include: [CONFIGS/oc4_chain.yaml]
+environment: {depth: 200}
+layout:
+  - {name: T1, template: oc4}
+solver: {scheme: rk2, dt: 0.002, duration: 2.0}
+output: {interval: 0.5, node_positions: true, segment_tensions: true}
+)";
+
+std::string farmFile() {
+  std::string text = kFarm;
+  text.replace(text.find("CONFIGS"), 7, testfarms::sourcePath("configs"));
+  return testfarms::writeTmp("results_farm.yaml", text);
+}
+
+std::string statusOf(const std::string& path) {
+  const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  EXPECT_GE(f, 0);
+  const hid_t a = H5Aopen(f, "status", H5P_DEFAULT);
+  const hid_t t = H5Aget_type(a);
+  std::string s(H5Tget_size(t), '\0');
+  H5Aread(a, t, s.data());
+  H5Tclose(t);
+  H5Aclose(a);
+  H5Fclose(f);
+  return s.substr(0, s.find('\0'));
+}
+
+std::vector<hsize_t> dimsOf(hid_t f, const char* name) {
+  const hid_t d = H5Dopen2(f, name, H5P_DEFAULT);
+  EXPECT_GE(d, 0) << name;
+  const hid_t s = H5Dget_space(d);
+  std::vector<hsize_t> dims(H5Sget_simple_extent_ndims(s));
+  H5Sget_simple_extent_dims(s, dims.data(), nullptr);
+  H5Sclose(s);
+  H5Dclose(d);
+  return dims;
+}
+
+}  // namespace
+
+TEST(Results, CompleteRunWritesEveryDatasetAndSaysComplete) {
+  app::RunOptions o;
+  o.farm = farmFile();
+  o.output = testfarms::tmpPath("results_ok.h5");
+  std::ostringstream log;
+  const auto summary = app::runFarm(o, MPI_COMM_SELF, log);
+  EXPECT_TRUE(summary.statics.converged);
+  EXPECT_EQ(summary.steps, 1000);
+  EXPECT_EQ(statusOf(o.output), "complete");
+  const hid_t f = H5Fopen(o.output.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  EXPECT_EQ(dimsOf(f, "/time"), (std::vector<hsize_t>{5}));  // t = 0, 0.5, ..., 2
+  EXPECT_EQ(dimsOf(f, "/lines/tension_a"), (std::vector<hsize_t>{5, 3}));
+  EXPECT_EQ(dimsOf(f, "/lines/tension_b"), (std::vector<hsize_t>{5, 3}));
+  EXPECT_EQ(dimsOf(f, "/lines/names"), (std::vector<hsize_t>{3}));
+  EXPECT_EQ(dimsOf(f, "/points/position"), (std::vector<hsize_t>{5, 6, 3}));
+  EXPECT_EQ(dimsOf(f, "/points/force"), (std::vector<hsize_t>{5, 6, 3}));
+  EXPECT_EQ(dimsOf(f, "/lines/node_position"), (std::vector<hsize_t>{5, 63, 3}));
+  EXPECT_EQ(dimsOf(f, "/lines/segment_tension"), (std::vector<hsize_t>{5, 60}));
+  // Fairlead tensions at rest are those of the OC4 mooring (about 1.1 MN).
+  double tb[15];
+  const hid_t d = H5Dopen2(f, "/lines/tension_b", H5P_DEFAULT);
+  H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, tb);
+  H5Dclose(d);
+  H5Fclose(f);
+  for (double v : tb) EXPECT_NEAR(v, 1.104e6, 0.01e6);
+}
+
+TEST(Results, DivergedRunSaysFailedAndNamesWhere) {
+  app::RunOptions o;
+  o.farm = farmFile();
+  o.output = testfarms::tmpPath("results_diverged.h5");
+  o.overrides = {"solver.dt=0.08", "solver.scheme=euler"};
+  o.force = true;
+  std::ostringstream log;
+  try {
+    app::runFarm(o, MPI_COMM_SELF, log);
+    FAIL() << "expected divergence";
+  } catch (const NumericalError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("diverged at t = "), std::string::npos) << m;
+    EXPECT_NE(m.find("line T1.L"), std::string::npos) << m;
+    EXPECT_NE(m.find("node "), std::string::npos) << m;
+    EXPECT_NE(m.find("try solver.dt = "), std::string::npos) << m;
+    EXPECT_GT(e.time(), 0.0);
+    EXPECT_LT(e.suggestedDt(), 0.08);
+  }
+  const std::string status = statusOf(o.output);
+  EXPECT_EQ(status.rfind("failed: ", 0), 0u) << status;
+}
+
+TEST(Results, UnstableStepIsRefusedBeforeAnyFileIsWritten) {
+  app::RunOptions o;
+  o.farm = farmFile();
+  o.output = testfarms::tmpPath("results_refused.h5");
+  std::filesystem::remove(o.output);
+  o.overrides = {"solver.dt=0.05"};
+  std::ostringstream log;
+  try {
+    app::runFarm(o, MPI_COMM_SELF, log);
+    FAIL() << "expected refusal";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("exceeds the stable time step estimated for this scene"), std::string::npos) << m;
+    EXPECT_NE(m.find("--force"), std::string::npos) << m;
+  }
+  EXPECT_FALSE(std::filesystem::exists(o.output));
+}

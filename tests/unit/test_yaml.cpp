@@ -1,0 +1,179 @@
+// The farm description reader: template expansion, overrides, and one test per class of error,
+// each asserting that the message names the location and the key (DESIGN.md rule 7).
+#include <gtest/gtest.h>
+
+#include <regex>
+
+#include "TestFarms.hpp"
+#include "core/Error.hpp"
+#include "io/FarmReader.hpp"
+
+using namespace moorfarm;
+
+namespace {
+
+const char* kBase = R"(environment:
+  depth: 200
+line_types:
+  chain: {diameter: 0.0766, mass_per_length: 113.35, EA: 7.536e8, BA: -1, Cd: 2.0, Ca: 0.8}
+templates:
+  oc4:
+    points:
+      F1: {type: coupled, position: [20.434, 35.393, -14]}
+      A1: {type: fixed, position: [418.8, 725.383, -200]}
+      F2: {type: coupled, position: [-40.868, 0, -14]}
+      A2: {type: fixed, position: [-837.6, 0, -200]}
+    lines:
+      L1: {type: chain, length: 835.35, segments: 10, end_a: A1, end_b: F1}
+      L2: {type: chain, length: 835.35, segments: 10, end_a: A2, end_b: F2}
+layout:
+  - grid: {template: oc4, rows: 2, columns: 3, spacing: [2000, 1500], origin: [0, 0]}
+lines:
+  S1: {type: chain, length: 1500, segments: 30, end_a: T1.F1, end_b: T2.F2}
+solver: {scheme: rk2, dt: 0.002, duration: 10}
+)";
+
+/// Reads `text` as a farm file and returns the InputError message (fails if none is thrown).
+std::string errorOf(const std::string& text, const std::vector<std::string>& overrides = {}) {
+  const std::string path = testfarms::writeTmp("yaml_case.yaml", text);
+  try {
+    io::readFarm(path, overrides);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no InputError for:\n" << text;
+  return "";
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+// file:line:column at the start of the message.
+const std::regex kLocated(R"(^.*yaml_case\.yaml:\d+:\d+: )");
+
+}  // namespace
+
+TEST(FarmYaml, GridLayoutExpandsTemplatesWithStableNames) {
+  const auto spec = io::readFarm(testfarms::writeTmp("yaml_case.yaml", kBase));
+  ASSERT_EQ(spec.platforms.size(), 6u);
+  EXPECT_EQ(spec.platforms[4].name, "T5");
+  EXPECT_DOUBLE_EQ(spec.platforms[4].origin.x(), 2000.0);  // row 1, column 1
+  EXPECT_DOUBLE_EQ(spec.platforms[4].origin.y(), 1500.0);
+  ASSERT_EQ(spec.lines.size(), 13u);
+  EXPECT_EQ(spec.lines[5].name, "T3.L2");
+  EXPECT_EQ(spec.lines.back().name, "S1");
+  EXPECT_EQ(spec.points[spec.lines.back().end_b].name, "T2.F2");
+  // Anchors move with their platform; coupled points stay in the platform frame.
+  const auto& a1 = spec.points[spec.lines[2].end_a];  // T2.L1 end A = T2.A1
+  EXPECT_EQ(a1.name, "T2.A1");
+  EXPECT_DOUBLE_EQ(a1.position.x(), 2000.0 + 418.8);
+  EXPECT_DOUBLE_EQ(a1.position.z(), -200.0);
+}
+
+TEST(FarmYaml, HeadingTurnsTheAnchorPattern) {
+  const std::string text = replaced(kBase, "  - grid: {template: oc4, rows: 2, columns: 3, spacing: [2000, 1500], origin: [0, 0]}",
+                                    "  - {name: T1, template: oc4, position: [100, 0], heading: 90}\n  - {name: T2, template: oc4, position: [5000, 0]}");
+  const auto spec = io::readFarm(testfarms::writeTmp("yaml_case.yaml", text));
+  const auto& a = spec.points[spec.lines[0].end_a];  // (418.8, 725.383) turned by 90 deg
+  EXPECT_NEAR(a.position.x(), 100.0 - 725.383, 1e-9);
+  EXPECT_NEAR(a.position.y(), 418.8, 1e-9);
+}
+
+TEST(FarmYaml, OverridesReplaceValues) {
+  const auto spec = io::readFarm(testfarms::writeTmp("yaml_case.yaml", kBase),
+                                 {"solver.dt=0.001", "templates.oc4.lines.L1.segments=7"});
+  EXPECT_DOUBLE_EQ(spec.solver.dt, 0.001);
+  EXPECT_EQ(spec.lines[0].segments, 7);
+}
+
+TEST(FarmYamlError, UnknownKeyNamesKeyAndAllowedKeys) {
+  const std::string m = errorOf(replaced(kBase, "duration: 10", "duration: 10, dtt: 3"));
+  EXPECT_TRUE(std::regex_search(m, kLocated)) << m;
+  EXPECT_NE(m.find("yaml_case.yaml:19:"), std::string::npos) << m;  // the solver line
+  EXPECT_NE(m.find("solver.dtt"), std::string::npos) << m;
+  EXPECT_NE(m.find("unknown key 'dtt'"), std::string::npos) << m;
+  EXPECT_NE(m.find("allowed keys here: cfl, dt, dt_margin, duration, scheme"), std::string::npos) << m;
+}
+
+TEST(FarmYamlError, WrongTypeNamesValueAndExpectation) {
+  const std::string m = errorOf(replaced(kBase, "depth: 200", "depth: deep"));
+  EXPECT_TRUE(std::regex_search(m, kLocated)) << m;
+  EXPECT_NE(m.find("yaml_case.yaml:2:10: environment.depth: 'deep' is not a number"), std::string::npos) << m;
+  EXPECT_NE(m.find("> 0 [m]"), std::string::npos) << m;
+}
+
+TEST(FarmYamlError, OutOfRangeNamesValueAndRange) {
+  const std::string m = errorOf(replaced(kBase, "mass_per_length: 113.35", "mass_per_length: -1"));
+  EXPECT_TRUE(std::regex_search(m, kLocated)) << m;
+  EXPECT_NE(m.find("line_types.chain.mass_per_length: -1 is out of range; allowed: > 0 [kg/m]"), std::string::npos) << m;
+}
+
+TEST(FarmYamlError, DanglingPointReference) {
+  const std::string m = errorOf(replaced(kBase, "end_b: T2.F2", "end_b: T2.F9"));
+  EXPECT_TRUE(std::regex_search(m, kLocated)) << m;
+  EXPECT_NE(m.find("lines.S1.end_b: 'T2.F9' names no point"), std::string::npos) << m;
+}
+
+TEST(FarmYamlError, DanglingLineTypeListsTheTypes) {
+  const std::string m = errorOf(replaced(kBase, "S1: {type: chain", "S1: {type: rope"));
+  EXPECT_TRUE(std::regex_search(m, kLocated)) << m;
+  EXPECT_NE(m.find("lines.S1.type: unknown line type 'rope'; allowed: chain"), std::string::npos) << m;
+}
+
+TEST(FarmYamlError, DanglingTemplatePoint) {
+  const std::string m = errorOf(replaced(kBase, "end_a: A1, end_b: F1", "end_a: A7, end_b: F1"));
+  EXPECT_NE(m.find("templates.oc4.lines.L1.end_a: 'A7' is not a point of template 'oc4'"), std::string::npos) << m;
+}
+
+TEST(FarmYamlError, DuplicateIdInAMapping) {
+  const std::string text = replaced(kBase, "lines:\n  S1:", "lines:\n  S2: {type: chain, length: 10, end_a: T1.F1, end_b: T2.F2}\n  S2:");
+  const std::string m = errorOf(text);
+  EXPECT_TRUE(std::regex_search(m, kLocated)) << m;
+  EXPECT_NE(m.find("yaml_case.yaml:19:3: lines.S2: duplicate key 'S2'"), std::string::npos) << m;
+}
+
+TEST(FarmYamlError, DuplicatePlatformName) {
+  const std::string text = replaced(kBase, "  - grid: {template: oc4, rows: 2, columns: 3, spacing: [2000, 1500], origin: [0, 0]}",
+                                    "  - {name: T1, template: oc4}\n  - {name: T2, template: oc4, position: [3000, 0]}\n  - {name: T1, template: oc4, position: [6000, 0]}");
+  const std::string m = errorOf(text);
+  EXPECT_TRUE(std::regex_search(m, kLocated)) << m;
+  EXPECT_NE(m.find("exists already"), std::string::npos) << m;
+  EXPECT_NE(m.find("T1."), std::string::npos) << m;
+}
+
+TEST(FarmYamlError, MissingRequiredKey) {
+  const std::string m = errorOf(replaced(kBase, "length: 1500, ", ""));
+  EXPECT_TRUE(std::regex_search(m, kLocated)) << m;
+  EXPECT_NE(m.find("lines.S1: missing required key 'length'"), std::string::npos) << m;
+}
+
+TEST(FarmYamlError, BadChoiceListsTheChoices) {
+  const std::string m = errorOf(replaced(kBase, "scheme: rk2", "scheme: rk9"));
+  EXPECT_NE(m.find("solver.scheme: 'rk9' is not allowed; allowed: ab2, ab3, euler, heun, rk2, rk4"), std::string::npos) << m;
+}
+
+TEST(FarmYamlError, BadTableNamesTheRow) {
+  const std::string m = errorOf(replaced(kBase, "EA: 7.536e8", "EA: [[0, 0], [0.02, 1e6], [0.01, 2e6]]"));
+  EXPECT_NE(m.find("line_types.chain.EA[2]: the first column must increase strictly"), std::string::npos) << m;
+}
+
+TEST(FarmYamlError, BadOverrideNamesTheCommandLine) {
+  const std::string m = errorOf(kBase, {"solver.dt=-1"});
+  EXPECT_NE(m.find("command line (--set solver.dt=-1): solver.dt: -1 is out of range"), std::string::npos) << m;
+  const std::string m2 = errorOf(kBase, {"solver.dtt=1"});
+  EXPECT_NE(m2.find("unknown key 'dtt'"), std::string::npos) << m2;
+}
+
+TEST(FarmYamlError, SyntaxErrorGivesLineAndColumn) {
+  const std::string m = errorOf("environment:\n  depth: [200\nsolver: {}\n");
+  EXPECT_TRUE(std::regex_search(m, kLocated)) << m;
+  EXPECT_NE(m.find("YAML syntax error"), std::string::npos) << m;
+}
+
+TEST(FarmYamlError, DtTogetherWithCflIsAmbiguous) {
+  const std::string m = errorOf(replaced(kBase, "dt: 0.002", "dt: 0.002, cfl: 0.5"));
+  EXPECT_NE(m.find("solver.cfl: give either solver.dt or solver.cfl"), std::string::npos) << m;
+}

@@ -1,0 +1,87 @@
+// The three quasi-static chains of REFERENCE.md (MoorDyn's validation against OrcaFlex) in 50,
+// 200 and 600 m of water: static fairlead and anchor tensions.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "model/Catenary.hpp"
+#include "solve/Simulation.hpp"
+#include "system/System.hpp"
+
+using namespace moorfarm;
+
+namespace {
+
+struct ChainCase {
+  const char* name;
+  double depth, anchor_x, length;
+  int segments;
+  double fairlead_kN, anchor_kN;  // OrcaFlex static values
+};
+
+void PrintTo(const ChainCase& c, std::ostream* os) { *os << c.name; }
+
+system::FarmSpec chainSpec(const ChainCase& c) {
+  system::FarmSpec s;
+  s.environment.depth = c.depth;
+  s.environment.water_density = 1025.0;
+  s.environment.gravity = 9.80665;
+  s.environment.seabed.stiffness = 1.0e5;
+  s.environment.seabed.damping = 1.0e4;
+  s.environment.seabed.friction = 0.5;
+  model::LineType t;
+  t.name = "chain";
+  t.diameter = 0.252;
+  t.mass_per_length = 390.0;
+  t.EA = 1.674e9;
+  t.BA = -1.0;
+  t.Cd = 1.37;
+  t.Ca = 1.0;
+  t.CdAx = 0.64;
+  t.CaAx = 0.0;
+  s.line_types.push_back(t);
+  model::Point anchor, fair;
+  anchor.name = "anchor";
+  anchor.position = Vec3(c.anchor_x, 0.0, -c.depth);
+  fair.name = "fairlead";
+  fair.position = Vec3(0.0, 0.0, 0.0);
+  s.points = {anchor, fair};
+  system::LineSpec l;
+  l.name = c.name;
+  l.type = 0;
+  l.length = c.length;
+  l.segments = c.segments;
+  l.end_a = 0;
+  l.end_b = 1;
+  s.lines.push_back(l);
+  return s;
+}
+
+}  // namespace
+
+class QuasiStaticChain : public ::testing::TestWithParam<ChainCase> {};
+
+TEST_P(QuasiStaticChain, StaticTensionsWithinTwoPercentOfOrcaFlex) {
+  const ChainCase c = GetParam();
+  const auto spec = chainSpec(c);
+  system::System sys(spec);
+  VecX x = sys.initialState();
+  system::StaticsSpec st;
+  st.tolerance = 1e-5;
+  const auto r = solve::solveStatics(sys, x, st, nullptr);
+  ASSERT_TRUE(r.converged) << r.residual << " after " << r.iterations;
+  VecX d(x.size());
+  sys.rhs(0.0, x, d);
+  const double fair = sys.endTension(0, true) / 1e3, anchor = sys.endTension(0, false) / 1e3;
+  RecordProperty("fairlead_kN", std::to_string(fair));
+  RecordProperty("anchor_kN", std::to_string(anchor));
+  EXPECT_NEAR(fair, c.fairlead_kN, 0.02 * c.fairlead_kN);
+  EXPECT_NEAR(anchor, c.anchor_kN, 0.02 * c.anchor_kN);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    OrcaFlex, QuasiStaticChain,
+    ::testing::Values(ChainCase{"WD0050", 50.0, 400.0, 410.0, 41, 991.6, 826.2},
+                      ChainCase{"WD0200", 200.0, 700.0, 760.0, 76, 2065.4, 1402.2},
+                      ChainCase{"WD0600", 600.0, 1500.0, 1700.0, 170, 5232.6, 3244.2}),
+    [](const auto& info) { return std::string(info.param.name); });
