@@ -12,6 +12,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(MOORFARM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MOORFARM_BUILD_BENCH "Build the Google Benchmark programs (needs libbenchmark-dev)" OFF)
+# Tuned for the machine that builds it (measured: ~15 % faster OC4 stepping on this machine's
+# AVX-512 Xeon). Turn off to build a binary for another machine.
+option(MOORFARM_NATIVE "Compile with -march=native" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(MPI REQUIRED COMPONENTS C CXX)
@@ -32,7 +35,13 @@ if(NOT CLI11_FOUND AND NOT EXISTS /usr/include/CLI/CLI.hpp)
 endif()
 
 set(MOORFARM_OPT -fno-math-errno)  # sqrt inline, no errno path; we never read errno after math
-set(MOORFARM_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter)
+if(MOORFARM_NATIVE)
+  # For every target alike: Eigen's alignment and vector width must agree across the library,
+  # the CLI and the tests.
+  add_compile_options(-march=native)
+endif()
+# -Wno-maybe-uninitialized: GCC 12 false positives inside its AVX-512 headers (via Eigen).
+set(MOORFARM_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter -Wno-maybe-uninitialized)
 # Debug builds check bounds in the standard library and start Eigen matrices as NaN.
 set(MOORFARM_DEBUG_DEFS $<$<CONFIG:Debug>:_GLIBCXX_ASSERTIONS EIGEN_INITIALIZE_MATRICES_BY_NAN>)
 

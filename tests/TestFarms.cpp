@@ -3,10 +3,17 @@
 #include <filesystem>
 #include <fstream>
 
+#include <gtest/gtest.h>
+
 namespace moorfarm::testfarms {
 
 std::string tmpPath(const std::string& name) {
-  return (std::filesystem::path(MOORFARM_TEST_TMP) / name).string();
+  // ctest runs tests in parallel processes: every test gets its own file names.
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string prefix = info ? std::string(info->test_suite_name()) + "." + info->name() + "." : "";
+  for (char& c : prefix)
+    if (c == '/') c = '_';
+  return (std::filesystem::path(MOORFARM_TEST_TMP) / (prefix + name)).string();
 }
 
 std::string writeTmp(const std::string& name, const std::string& text) {

@@ -6,7 +6,7 @@
 
 namespace moorfarm::testfarms {
 
-/// Path of a fresh file under the build's test tmp folder.
+/// Path of a file under the build's test tmp folder, unique to the running test.
 std::string tmpPath(const std::string& name);
 /// Write `text` to tmpPath(name) and return the path.
 std::string writeTmp(const std::string& name, const std::string& text);

@@ -357,11 +357,51 @@ void readOutput(const Field& f, system::OutputSpec& o) {
 
 }  // namespace
 
+namespace {
+
+/// Does the YAML file at `path` define the first two keys of the dotted override `ov`?
+bool definesOverride(const std::string& path, const std::string& ov) {
+  const std::string key_path = ov.substr(0, ov.find('='));
+  const auto dot1 = key_path.find('.');
+  if (dot1 == std::string::npos) return false;
+  const auto dot2 = key_path.find('.', dot1 + 1);
+  const std::string k0 = key_path.substr(0, dot1);
+  const std::string k1 = key_path.substr(dot1 + 1, dot2 == std::string::npos ? std::string::npos : dot2 - dot1 - 1);
+  try {
+    const YAML::Node doc = YAML::LoadFile(path);
+    return doc.IsMap() && doc[k0].IsMap() && doc[k0][k1].IsDefined();
+  } catch (const YAML::Exception&) {
+    return false;  // reported properly when the file is read
+  }
+}
+
+}  // namespace
+
 FarmSpec readFarm(const std::string& file, const std::vector<std::string>& overrides) {
-  const Field root = loadYaml(file, overrides);
+  // An override such as templates.oc4.lines.L1.segments=40 goes to the file that defines
+  // templates.oc4, which may be an included one; every other override goes to the farm file.
+  const std::string base_dir = std::filesystem::path(file).parent_path().string();
+  std::vector<std::string> include_paths;
+  {
+    const Field plain = loadYaml(file, {});
+    if (plain.has("include"))
+      for (const Field& inc : plain["include"].items())
+        include_paths.push_back((std::filesystem::path(base_dir) / inc.text()).string());
+  }
+  std::vector<std::vector<std::string>> include_overrides(include_paths.size());
+  std::vector<std::string> own_overrides;
+  for (const std::string& ov : overrides) {
+    bool taken = false;
+    for (std::size_t i = 0; i < include_paths.size() && !taken; ++i)
+      if (definesOverride(include_paths[i], ov)) {
+        include_overrides[i].push_back(ov);
+        taken = true;
+      }
+    if (!taken) own_overrides.push_back(ov);
+  }
+  const Field root = loadYaml(file, own_overrides);
   root.expectMap({"include", "environment", "line_types", "templates", "layout", "points",
                   "lines", "solver", "statics", "output"});
-  const std::string base_dir = std::filesystem::path(file).parent_path().string();
   FarmSpec spec;
   spec.source = file;
   spec.environment = readEnvironment(root["environment"]);
@@ -370,10 +410,12 @@ FarmSpec readFarm(const std::string& file, const std::vector<std::string>& overr
   // Included files contribute line types and templates (the reusable pieces in configs/).
   std::vector<Field> sources;
   if (root.has("include")) {
-    for (const Field& inc : root["include"].items()) {
+    const auto includes = root["include"].items();
+    for (std::size_t i = 0; i < includes.size(); ++i) {
+      const Field& inc = includes[i];
       const std::string path = (std::filesystem::path(base_dir) / inc.text()).string();
       if (!std::filesystem::exists(path)) inc.fail("included file '" + path + "' does not exist");
-      Field sub = loadYaml(path, {});
+      Field sub = loadYaml(path, i < include_overrides.size() ? include_overrides[i] : std::vector<std::string>{});
       sub.expectMap({"line_types", "templates"});
       sources.push_back(sub);
     }

@@ -89,6 +89,15 @@ TEST(FarmYaml, OverridesReplaceValues) {
   EXPECT_EQ(spec.lines[0].segments, 7);
 }
 
+TEST(FarmYaml, OverridesReachIntoIncludedFiles) {
+  // farm/oc4_semi.yaml takes its template from configs/oc4_chain.yaml.
+  const auto spec = io::readFarm(testfarms::sourcePath("farm/oc4_semi.yaml"),
+                                 {"templates.oc4.lines.L2.segments=33", "solver.dt=0.001"});
+  EXPECT_EQ(spec.lines[0].segments, 20);
+  EXPECT_EQ(spec.lines[1].segments, 33);
+  EXPECT_DOUBLE_EQ(spec.solver.dt, 0.001);
+}
+
 TEST(FarmYamlError, UnknownKeyNamesKeyAndAllowedKeys) {
   const std::string m = errorOf(replaced(kBase, "duration: 10", "duration: 10, dtt: 3"));
   EXPECT_TRUE(std::regex_search(m, kLocated)) << m;
