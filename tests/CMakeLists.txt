@@ -42,3 +42,9 @@ add_test(NAME cli.bad_override
   COMMAND moorfarm check ${PROJECT_SOURCE_DIR}/farm/oc4_semi.yaml --set solver.dt=-1)
 set_tests_properties(cli.bad_override PROPERTIES WILL_FAIL TRUE
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
+# Post-processing runs on the example's result file and produces its PNG.
+add_test(NAME postproc.plot_tensions
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/postproc/plot_tensions.py
+          ${CMAKE_CURRENT_BINARY_DIR}/tmp/example_oc4.h5 -o ${CMAKE_CURRENT_BINARY_DIR}/tmp/example_oc4_tensions.png --end both)
+set_tests_properties(postproc.plot_tensions PROPERTIES DEPENDS example.run.oc4_semi)
