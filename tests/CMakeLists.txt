@@ -35,7 +35,7 @@ foreach(farm oc4_semi oc4_array_2x2)
 endforeach()
 add_test(NAME example.run.oc4_semi
   COMMAND moorfarm run ${PROJECT_SOURCE_DIR}/farm/oc4_semi.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/tmp/example_oc4.h5 --set solver.duration=5)
-set_tests_properties(example.run.oc4_semi PROPERTIES
+set_tests_properties(example.run.oc4_semi PROPERTIES FIXTURES_SETUP oc4_result
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 # A bad key on the command line is refused with exit code 2 and a message naming the key.
 add_test(NAME cli.bad_override
@@ -47,4 +47,4 @@ set_tests_properties(cli.bad_override PROPERTIES WILL_FAIL TRUE
 add_test(NAME postproc.plot_tensions
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/postproc/plot_tensions.py
           ${CMAKE_CURRENT_BINARY_DIR}/tmp/example_oc4.h5 -o ${CMAKE_CURRENT_BINARY_DIR}/tmp/example_oc4_tensions.png --end both)
-set_tests_properties(postproc.plot_tensions PROPERTIES DEPENDS example.run.oc4_semi)
+set_tests_properties(postproc.plot_tensions PROPERTIES FIXTURES_REQUIRED oc4_result)

@@ -10,13 +10,13 @@
 using namespace moorfarm;
 
 namespace {
-system::System relaxed(const system::FarmSpec& spec, VecX& x) {
+system::System relaxed(const system::FarmSpec& spec, VecX& x, double tolerance = 1e-9) {
   system::System sys(spec);
   x = sys.initialState();
   system::StaticsSpec st;
-  st.tolerance = 1e-9;
+  st.tolerance = tolerance;
   const auto r = solve::solveStatics(sys, x, st, nullptr);
-  EXPECT_TRUE(r.converged) << "residual " << r.residual;
+  EXPECT_TRUE(r.converged) << "residual " << r.residual << " after " << r.iterations;
   VecX d(x.size());
   sys.rhs(0.0, x, d);
   return sys;
@@ -106,4 +106,56 @@ TEST(Line, RestsOnTheSeabedWherePenetrationCarriesItsWetWeight) {
   const double wet = (t.mass_per_length - 1025.0 * 0.25 * kPi * t.diameter * t.diameter) * 9.81;
   const double penetration = wet / (1.0e5 * t.diameter);
   EXPECT_NEAR(x[2 + 3 * 4], -100.0 - penetration, 1e-6 * penetration);
+}
+
+TEST(Line, MorisonDragAgainstACurrentNormalAndTangential) {
+  // A straight, unstretched 2-segment line at rest in a uniform current: its middle node feels
+  // only drag, 0.5 rho Cd d l |U| U across and 0.5 rho CdAx pi d l |U| U along the line.
+  for (bool along : {false, true}) {
+    auto spec = testfarms::tautLineSpec(2.0, 2.0, 2, 1.0e5, 5.0);
+    spec.environment.water_density = 1025.0;
+    auto& t = spec.line_types[0];
+    t.diameter = 0.1;
+    t.Cd = 1.2;
+    t.CdAx = 0.4;
+    t.Ca = 1.0;
+    t.CaAx = 0.5;
+    const Vec3 u = along ? Vec3(0.7, 0.0, 0.0) : Vec3(0.0, 0.7, 0.0);
+    spec.environment.current = env::CurrentProfile({0.0, -1000.0}, {u, u});
+    system::System sys(spec);
+    VecX x = sys.initialState(), d(x.size());
+    sys.rhs(0.0, x, d);
+    const double rho = 1025.0, dia = 0.1, l = 1.0, vol = 0.25 * kPi * dia * dia * l;
+    const double force = along ? 0.5 * rho * 0.4 * kPi * dia * l * 0.7 * 0.7
+                               : 0.5 * rho * 1.2 * dia * l * 0.7 * 0.7;
+    const double mass = 5.0 * l + rho * vol * (along ? 0.5 : 1.0);
+    EXPECT_NEAR(d[3 + (along ? 0 : 1)], force / mass, 1e-12) << (along ? "along" : "across");
+    EXPECT_NEAR(d.segment<3>(3).norm(), force / mass, 1e-12);
+  }
+}
+
+TEST(Point, BuoyHoldsItsLineWithItsNetBuoyancy) {
+  // A free buoy (2 m^3, 500 kg) on a 30 m vertical line from an anchor in 100 m of water: at
+  // rest the line pulls on the buoy with exactly rho V g - m g.
+  auto spec = testfarms::tautLineSpec(30.0, 0.0, 10, 1.0e7, 10.0);
+  spec.environment.depth = 100.0;
+  spec.environment.water_density = 1025.0;
+  spec.environment.gravity = 9.81;
+  spec.line_types[0].Cd = 1.0;
+  spec.line_types[0].Ca = 1.0;
+  spec.points[0].position = Vec3(0.0, 0.0, -100.0);
+  spec.points[1].kind = model::PointKind::Free;
+  spec.points[1].position = Vec3(0.0, 0.0, -70.0);
+  spec.points[1].mass = 500.0;
+  spec.points[1].volume = 2.0;
+  spec.points[1].CdA = 1.0;
+  spec.points[1].Ca = 0.5;
+  VecX x;
+  // A residual of 1e-6 m/s^2 on masses of ~1500 kg is a force error of ~1e-3 N: 1e-7 of the
+  // 15 kN checked below.
+  const auto sys = relaxed(spec, x, 1e-6);
+  const double net = (1025.0 * 2.0 - 500.0) * 9.81;
+  EXPECT_NEAR(sys.endTension(0, true), net, 1e-6 * net);
+  EXPECT_NEAR(sys.pointForce(1).z(), -net, 1e-6 * net);
+  EXPECT_GT(sys.pointPosition(1).z(), -70.0);  // it rose as the line stretched
 }
