@@ -96,8 +96,6 @@ model::LineType readLineType(const Field& f, const std::string& name) {
   t.CdAx = f.number("CdAx", 0.0, nonNegative("-"));
   t.CaAx = f.number("CaAx", 0.0, nonNegative("-"));
   t.EI = f.number("EI", 0.0, nonNegative("N m^2"));
-  if (t.EI > 0.0)
-    f["EI"].fail("bending stiffness is not modelled yet; allowed: 0 (or leave EI out)");
   t.breaking_strength = f.number("breaking_strength", 0.0, nonNegative("N"));
   return t;
 }

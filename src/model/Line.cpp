@@ -40,6 +40,8 @@ Line::Line(std::string name, const LineType& type, double unstretched_length, in
   has_added_axial_ = mass_axial_ != 0.0;
   has_seabed_ = env.seabed.stiffness > 0.0 || env.seabed.damping > 0.0;
   has_current_ = env.current.active() && has_drag_;
+  has_bending_ = type.EI > 0.0;
+  if (has_bending_) bend_.assign(segments + 1, Vec3::Zero());
 }
 
 double Line::axialTension(double strain) const {
@@ -91,6 +93,25 @@ inline double Line::segmentForce(int i, Vec3& q) const {
   return t + dampingForce(q.dot(v_[i + 1] - v_[i]) * inv_l0_);
 }
 
+void Line::addBendingForces() {
+  // Discrete bending energy E_i = (EI / l0) (1 - q_a . q_b) at every internal node i, with q_a,
+  // q_b the unit directions of the segments before and after it: for small angles this is
+  // EI kappa^2 / 2 over the node's length l0 with kappa = angle / l0. The forces are -dE/dr,
+  // using dq/dr_end = (I - q q^T) / l; the ends are pinned (no end moments).
+  const double k = type_.EI * inv_l0_;
+  for (auto& f : bend_) f.setZero();
+  for (int i = 1; i < n_; ++i) {
+    const Vec3 da = r_[i] - r_[i - 1], db = r_[i + 1] - r_[i];
+    const double la = da.norm(), lb = db.norm();
+    const Vec3 qa = da / la, qb = db / lb;
+    const Vec3 f_prev = -k * (qb - qa * qa.dot(qb)) / la;  // -dE/dr_{i-1}
+    const Vec3 f_next = k * (qa - qb * qb.dot(qa)) / lb;   // -dE/dr_{i+1}
+    bend_[i - 1] += f_prev;
+    bend_[i + 1] += f_next;
+    bend_[i] -= f_prev + f_next;
+  }
+}
+
 void Line::evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& vB,
                     const double* pos, const double* vel, double* acc) {
   const int n = n_;
@@ -102,6 +123,7 @@ void Line::evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& 
     r_[i] = Vec3(pos[3 * (i - 1)], pos[3 * (i - 1) + 1], pos[3 * (i - 1) + 2]);
     v_[i] = Vec3(vel[3 * (i - 1)], vel[3 * (i - 1) + 1], vel[3 * (i - 1) + 2]);
   }
+  if (has_bending_) addBendingForces();
   // One pass along the line: segment i is computed once and used by nodes i and i+1.
   Vec3 q_prev;
   double t_prev = segmentForce(0, q_prev);
@@ -118,6 +140,7 @@ void Line::evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& 
     const double qn2 = q.squaredNorm();
     q = qn2 > 1e-24 ? Vec3(q * (1.0 / std::sqrt(qn2))) : q_next;  // node tangent
     Vec3 f = nodeLoad(i, q, 1.0);
+    if (has_bending_) f += bend_[i];
     f += t_next * q_next - t_prev * q_prev;
     // (a I + b q q^T)^-1 f = (f - b/(a+b) q (q.f)) / a   (paper eq. 5 added mass)
     if (has_added_axial_) f -= (axial_fraction * q.dot(f)) * q;
@@ -131,10 +154,12 @@ void Line::evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& 
 
   end_a_.tangent = seg_dir_[0];
   end_a_.force = nodeLoad(0, end_a_.tangent, 0.5) + axial_[0] * seg_dir_[0];
+  if (has_bending_) end_a_.force += bend_[0];
   end_a_.mass_iso = 0.5 * mass_iso_;
   end_a_.mass_axial = 0.5 * mass_axial_;
   end_b_.tangent = seg_dir_[n - 1];
   end_b_.force = nodeLoad(n, end_b_.tangent, 0.5) - axial_[n - 1] * seg_dir_[n - 1];
+  if (has_bending_) end_b_.force += bend_[n];
   end_b_.mass_iso = 0.5 * mass_iso_;
   end_b_.mass_axial = 0.5 * mass_axial_;
 }
@@ -154,6 +179,12 @@ Line::StepLimit Line::stableTimeStep() const {
     const double zeta = ba * inv_l0_ / std::sqrt(ea * type_.mass_per_length);
     const double lambda = zeta > 1.0 ? omega * (zeta + std::sqrt(zeta * zeta - 1.0)) : omega;
     best = {2.0 / lambda, "axial stiffness"};
+  }
+  if (has_bending_) {
+    // Zig-zag mode of the bending springs: each node turns by 4u / l0, and three node angles
+    // act on every node; 16 sqrt(EI / m') / l0^2 bounds the fastest bending frequency.
+    const double omega = 16.0 * std::sqrt(type_.EI / (mass_iso_ * inv_l0_)) * inv_l0_ * inv_l0_;
+    if (2.0 / omega < best.dt) best = {2.0 / omega, "bending stiffness"};
   }
   if (has_seabed_ && env_->seabed.stiffness > 0.0) {
     // A node resting on the seabed: vertical spring kbot d l0 on the node's transverse mass.

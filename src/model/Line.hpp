@@ -71,6 +71,7 @@ class Line {
   double axialTension(double strain) const;
   Vec3 nodeLoad(int i, const Vec3& q, double share) const;
   double segmentForce(int i, Vec3& q) const;
+  void addBendingForces();
   double dampingForce(double strain_rate) const;
 
   std::string name_;
@@ -87,11 +88,12 @@ class Line {
   double mass_axial_;   // rho V (CaAx - Ca) [kg]
   double bed_k_, bed_c_;  // kbot d l0 [N/m], cbot d l0 [N s/m]
   double damping_ba_;   // effective BA [N s] when constant
-  bool has_drag_, has_added_axial_, has_seabed_, has_current_;
+  bool has_drag_, has_added_axial_, has_seabed_, has_current_, has_bending_;
 
   // Scratch, sized once.
   std::vector<Vec3> r_, v_, seg_dir_;
   std::vector<double> axial_;
+  std::vector<Vec3> bend_;  // bending forces per node, only when EI > 0
   EndLoad end_a_, end_b_;
 };
 

@@ -93,3 +93,44 @@ TEST_P(TautLineMode, FirstNaturalFrequencyWithinTwoPercent) {
 
 INSTANTIATE_TEST_SUITE_P(AxialAndTransverse, TautLineMode, ::testing::Values(true, false),
                          [](const auto& info) { return info.param ? "axial" : "transverse"; });
+
+TEST(BendingValidation, PinnedBeamFirstFrequency) {
+  // A 10 m line with EI = 1e3 N m^2 and no tension, pinned at both ends: its first bending mode
+  // is that of a simply supported beam, omega = (pi / L)^2 sqrt(EI / w). The amplitude (1 mm)
+  // keeps the stretch-induced tension's share of the stiffness below 0.03 %.
+  const double L = 10.0, EI = 1.0e3, w = 1.0;
+  const int n = 40;
+  auto spec = testfarms::tautLineSpec(L, L, n, 1.0e6, w);
+  spec.line_types[0].EI = EI;
+  system::System sys(spec);
+  VecX x = sys.initialState();
+  for (int i = 1; i < n; ++i) x[3 * (i - 1) + 1] += 1e-3 * std::sin(kPi * i / n);
+  auto rk4 = solve::makeIntegrator("rk4");
+  const double dt = 0.5 * sys.stableTimeStep().dt;
+  const solve::RhsFn f = [&](double t, const VecX& s, VecX& d) { sys.rhs(t, s, d); };
+  const double expected_f = (kPi / L) * (kPi / L) * std::sqrt(EI / w) / (2.0 * kPi);
+  std::vector<double> ts, ys;
+  double t = 0.0;
+  while (t < 4.0 / expected_f) {
+    rk4->step(f, t, x, dt);
+    ts.push_back(t);
+    ys.push_back(x[3 * (n / 2 - 1) + 1]);
+  }
+  const double measured_f = 1.0 / meanPeriod(ts, ys);
+  EXPECT_NEAR(measured_f, expected_f, 0.02 * expected_f);
+  EXPECT_NEAR(measured_f, expected_f, 0.005 * expected_f) << "tighter than needed: 0.5 %";
+}
+
+TEST(BendingValidation, NoBendingTermsWhenEIIsZero) {
+  // EI = 0 skips bending: a kinked line without tension feels no force at all.
+  auto spec = testfarms::tautLineSpec(10.0, 9.0, 2, 1.0e6, 1.0);
+  system::System sys(spec);
+  VecX x = sys.initialState(), d(x.size());
+  x[1] += 0.5;  // kink the middle node sideways, still slack
+  sys.rhs(0.0, x, d);
+  EXPECT_EQ(d.segment<3>(3).norm(), 0.0);
+  spec.line_types[0].EI = 100.0;
+  system::System bent(spec);
+  bent.rhs(0.0, x, d);
+  EXPECT_LT(d[4], 0.0);  // bending pushes the kink back towards straight
+}
