@@ -34,7 +34,9 @@ if(NOT CLI11_FOUND AND NOT EXISTS /usr/include/CLI/CLI.hpp)
   message(FATAL_ERROR "moorfarm's command line needs CLI11 (Debian: libcli11-dev).")
 endif()
 
-set(MOORFARM_OPT -fno-math-errno)  # sqrt inline, no errno path; we never read errno after math
+# -fno-math-errno: sqrt inline, no errno path (nothing reads errno after math);
+# -fopenmp-simd: honour `#pragma omp simd` on the node loops (no OpenMP runtime involved).
+set(MOORFARM_OPT -fno-math-errno -fopenmp-simd)
 if(MOORFARM_NATIVE)
   # For every target alike: Eigen's alignment and vector width must agree across the library,
   # the CLI and the tests.

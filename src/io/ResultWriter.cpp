@@ -169,7 +169,7 @@ void ResultWriter::record(double t, const system::System& sys) {
   if (output_.node_positions) {
     for (const auto& l : sys.lines())
       for (int i = 0; i <= l.segments(); ++i) {
-        const Vec3& r = l.nodePosition(i);
+        const Vec3 r = l.nodePosition(i);
         node_pos_.buffer.insert(node_pos_.buffer.end(), r.data(), r.data() + 3);
       }
   }

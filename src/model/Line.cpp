@@ -5,6 +5,98 @@
 #include <cmath>
 
 namespace moorfarm::model {
+namespace {
+
+/// Everything the internal-node loop reads, as plain pointers and numbers, so that the loop
+/// compiles to SIMD code. Optional inputs (bending, current) are null when absent; optional
+/// coefficients are zero when their term is off.
+struct NodeKernel {
+  int m = 0;  // internal nodes
+  const double *sx, *sy, *sz, *ten;            // segments 0..N-1
+  const double *vx, *vy, *vz, *pz;             // nodes 0..N
+  const double *bx, *by, *bz;                  // bending forces on nodes 0..N, or null
+  const double *cx, *cy, *cz;                  // current at internal nodes, or null
+  double *ax, *ay, *az;                        // accelerations of internal nodes
+  double weight_z, drag_n, drag_t, z_bed, bed_k, bed_c, mu, v_slip, axial_fraction, inv_mass;
+};
+
+template <bool Drag, bool Grounded>
+void runNodeKernel(const NodeKernel& k) {
+  const int m = k.m;
+  const double* __restrict sx = k.sx;
+  const double* __restrict sy = k.sy;
+  const double* __restrict sz = k.sz;
+  const double* __restrict ten = k.ten;
+  const double* __restrict vx = k.vx;
+  const double* __restrict vy = k.vy;
+  const double* __restrict vz = k.vz;
+  const double* __restrict pz = k.pz;
+  double* __restrict ax = k.ax;
+  double* __restrict ay = k.ay;
+  double* __restrict az = k.az;
+  const double wz = k.weight_z, dn = k.drag_n, dt = k.drag_t, z_bed = k.z_bed;
+  const double bk = k.bed_k, bc = k.bed_c, mu = k.mu, v_slip = k.v_slip;
+  const double frac = k.axial_fraction, inv_mass = k.inv_mass;
+  const double* __restrict cx = k.cx;
+  const double* __restrict cy = k.cy;
+  const double* __restrict cz = k.cz;
+  const double* __restrict bx = k.bx;
+  const double* __restrict by = k.by;
+  const double* __restrict bz = k.bz;
+  const bool current = cx != nullptr, bending = bx != nullptr;
+#pragma omp simd
+  for (int j = 0; j < m; ++j) {
+    const int i = j + 1;  // node i sits between segments j and i
+    // Tangent: normalised sum of the two segment directions (the next segment's where the
+    // line folds back on itself).
+    double tx = sx[j] + sx[i], ty = sy[j] + sy[i], tz = sz[j] + sz[i];
+    const double t2 = tx * tx + ty * ty + tz * tz;
+    const bool ok = t2 > 1e-24;
+    const double it = 1.0 / std::sqrt(ok ? t2 : 1.0);
+    tx = ok ? tx * it : sx[i];
+    ty = ok ? ty * it : sy[i];
+    tz = ok ? tz * it : sz[i];
+    // Axial forces of the two segments, weight and buoyancy.
+    double fx = ten[i] * sx[i] - ten[j] * sx[j];
+    double fy = ten[i] * sy[i] - ten[j] * sy[j];
+    double fz = ten[i] * sz[i] - ten[j] * sz[j] + wz;
+    if constexpr (Drag) {
+      // Morison drag on the water velocity relative to the node, split along and across t.
+      double ux = -vx[i], uy = -vy[i], uz = -vz[i];
+      if (current) ux += cx[j], uy += cy[j], uz += cz[j];
+      const double ut = ux * tx + uy * ty + uz * tz;
+      ux -= ut * tx;
+      uy -= ut * ty;
+      uz -= ut * tz;
+      const double cn = dn * std::sqrt(ux * ux + uy * uy + uz * uz);
+      const double ct = dt * std::abs(ut) * ut;
+      fx += cn * ux + ct * tx;
+      fy += cn * uy + ct * ty;
+      fz += cn * uz + ct * tz;
+    }
+    if constexpr (Grounded) {
+      // Spring-damper over the contact area d*l below the seabed (it never pulls), and
+      // regularised Coulomb friction (mu = 0 when the scene has none).
+      const double pen = z_bed - pz[i];
+      const double spring = bk * pen - bc * vz[i];
+      const double normal = pen > 0.0 && spring > 0.0 ? spring : 0.0;
+      fz += normal;
+      const double vh = std::sqrt(vx[i] * vx[i] + vy[i] * vy[i]);
+      const double c = mu * normal / (vh > v_slip ? vh : v_slip);
+      fx -= c * vx[i];
+      fy -= c * vy[i];
+    }
+    if (bending) fx += bx[i], fy += by[i], fz += bz[i];
+    // (a I + b t t^T)^-1 f = (f - b/(a+b) t (t.f)) / a   (paper eq. 5 added mass; frac = 0
+    // when Ca = CaAx)
+    const double tf = frac * (tx * fx + ty * fy + tz * fz);
+    ax[j] = (fx - tf * tx) * inv_mass;
+    ay[j] = (fy - tf * ty) * inv_mass;
+    az[j] = (fz - tf * tz) * inv_mass;
+  }
+}
+
+}  // namespace
 
 Line::Line(std::string name, const LineType& type, double unstretched_length, int segments,
            const env::Environment& env)
@@ -15,10 +107,11 @@ Line::Line(std::string name, const LineType& type, double unstretched_length, in
       length_(unstretched_length),
       l0_(unstretched_length / segments),
       inv_l0_(segments / unstretched_length),
-      r_(segments + 1),
-      v_(segments + 1),
-      seg_dir_(segments),
-      axial_(segments) {
+      px_(segments + 1), py_(segments + 1), pz_(segments + 1),
+      vx_(segments + 1), vy_(segments + 1), vz_(segments + 1),
+      sx_(segments), sy_(segments), sz_(segments), len_(segments), rate_(segments), ten_(segments),
+      fx_(segments - 1), fy_(segments - 1), fz_(segments - 1),
+      ux_(segments - 1), uy_(segments - 1), uz_(segments - 1) {
   assert(segments >= 1 && unstretched_length > 0.0);
   const double rho = env.water_density;
   const double d = type.diameter;
@@ -41,16 +134,16 @@ Line::Line(std::string name, const LineType& type, double unstretched_length, in
   has_seabed_ = env.seabed.stiffness > 0.0 || env.seabed.damping > 0.0;
   has_current_ = env.current.active() && has_drag_;
   has_bending_ = type.EI > 0.0;
-  if (has_bending_) bend_.assign(segments + 1, Vec3::Zero());
+  if (has_bending_) {
+    bend_x_.setZero(segments + 1);
+    bend_y_.setZero(segments + 1);
+    bend_z_.setZero(segments + 1);
+  }
 }
 
 double Line::axialTension(double strain) const {
   if (strain <= 0.0) return 0.0;  // a line carries no compression
   return type_.EA_table.empty() ? type_.EA * strain : std::max(0.0, type_.EA_table(strain));
-}
-
-double Line::dampingForce(double strain_rate) const {
-  return type_.BA_table.empty() ? damping_ba_ * strain_rate : type_.BA_table(strain_rate);
 }
 
 double Line::wetWeightPerLength() const { return -weight_z_ / l0_; }
@@ -60,8 +153,8 @@ inline Vec3 Line::nodeLoad(int i, const Vec3& q, double share) const {
   // Everything acting on node i except the segments' axial forces and an attachment's reaction;
   // `share` is the node's fraction of a segment (1 inside, 1/2 at the ends).
   Vec3 f(0.0, 0.0, share * weight_z_);
-  const Vec3& r = r_[i];
-  const Vec3& v = v_[i];
+  const Vec3 r = nodePosition(i);
+  const Vec3 v(vx_[i], vy_[i], vz_[i]);
   if (has_drag_) {
     Vec3 u = -v;
     if (has_current_) u += env_->current.at(r.z());
@@ -83,83 +176,140 @@ inline Vec3 Line::nodeLoad(int i, const Vec3& q, double share) const {
   return f;
 }
 
-inline double Line::segmentForce(int i, Vec3& q) const {
-  // Axial force in segment i (paper eq. 1): tension-only elasticity plus internal damping.
-  const Vec3 dr = r_[i + 1] - r_[i];
-  const double l = dr.norm();
-  q = dr * (1.0 / l);
-  const double strain = l * inv_l0_ - 1.0;
-  double t = axialTension(strain);
-  return t + dampingForce(q.dot(v_[i + 1] - v_[i]) * inv_l0_);
-}
-
 void Line::addBendingForces() {
   // Discrete bending energy E_i = (EI / l0) (1 - q_a . q_b) at every internal node i, with q_a,
   // q_b the unit directions of the segments before and after it: for small angles this is
   // EI kappa^2 / 2 over the node's length l0 with kappa = angle / l0. The forces are -dE/dr,
   // using dq/dr_end = (I - q q^T) / l; the ends are pinned (no end moments).
   const double k = type_.EI * inv_l0_;
-  for (auto& f : bend_) f.setZero();
+  bend_x_.setZero();
+  bend_y_.setZero();
+  bend_z_.setZero();
   for (int i = 1; i < n_; ++i) {
-    const Vec3 da = r_[i] - r_[i - 1], db = r_[i + 1] - r_[i];
+    const Vec3 da = nodePosition(i) - nodePosition(i - 1), db = nodePosition(i + 1) - nodePosition(i);
     const double la = da.norm(), lb = db.norm();
     const Vec3 qa = da / la, qb = db / lb;
     const Vec3 f_prev = -k * (qb - qa * qa.dot(qb)) / la;  // -dE/dr_{i-1}
     const Vec3 f_next = k * (qa - qb * qb.dot(qa)) / lb;   // -dE/dr_{i+1}
-    bend_[i - 1] += f_prev;
-    bend_[i + 1] += f_next;
-    bend_[i] -= f_prev + f_next;
+    const Vec3 f_mid = -(f_prev + f_next);
+    bend_x_[i - 1] += f_prev.x(), bend_y_[i - 1] += f_prev.y(), bend_z_[i - 1] += f_prev.z();
+    bend_x_[i + 1] += f_next.x(), bend_y_[i + 1] += f_next.y(), bend_z_[i + 1] += f_next.z();
+    bend_x_[i] += f_mid.x(), bend_y_[i] += f_mid.y(), bend_z_[i] += f_mid.z();
   }
 }
 
 void Line::evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& vB,
                     const double* pos, const double* vel, double* acc) {
-  const int n = n_;
-  r_[0] = rA;
-  v_[0] = vA;
-  r_[n] = rB;
-  v_[n] = vB;
-  for (int i = 1; i < n; ++i) {
-    r_[i] = Vec3(pos[3 * (i - 1)], pos[3 * (i - 1) + 1], pos[3 * (i - 1) + 2]);
-    v_[i] = Vec3(vel[3 * (i - 1)], vel[3 * (i - 1) + 1], vel[3 * (i - 1) + 2]);
-  }
-  if (has_bending_) addBendingForces();
-  // One pass along the line: segment i is computed once and used by nodes i and i+1.
-  Vec3 q_prev;
-  double t_prev = segmentForce(0, q_prev);
-  axial_[0] = t_prev;
-  seg_dir_[0] = q_prev;
-  const double inv_mass = 1.0 / mass_iso_;
-  const double axial_fraction = mass_axial_ / (mass_iso_ + mass_axial_);
-  for (int i = 1; i < n; ++i) {
-    Vec3 q_next;
-    const double t_next = segmentForce(i, q_next);
-    axial_[i] = t_next;
-    seg_dir_[i] = q_next;
-    Vec3 q = q_prev + q_next;
-    const double qn2 = q.squaredNorm();
-    q = qn2 > 1e-24 ? Vec3(q * (1.0 / std::sqrt(qn2))) : q_next;  // node tangent
-    Vec3 f = nodeLoad(i, q, 1.0);
-    if (has_bending_) f += bend_[i];
-    f += t_next * q_next - t_prev * q_prev;
-    // (a I + b q q^T)^-1 f = (f - b/(a+b) q (q.f)) / a   (paper eq. 5 added mass)
-    if (has_added_axial_) f -= (axial_fraction * q.dot(f)) * q;
-    f *= inv_mass;
-    acc[3 * (i - 1)] = f.x();
-    acc[3 * (i - 1) + 1] = f.y();
-    acc[3 * (i - 1) + 2] = f.z();
-    q_prev = q_next;
-    t_prev = t_next;
+  // Structure of arrays: every quantity is an Eigen array over segments or nodes, so the
+  // per-node arithmetic (square roots included) runs in SIMD lanes.
+  using Strided = Eigen::Map<const Eigen::ArrayXd, 0, Eigen::InnerStride<3>>;
+  using StridedOut = Eigen::Map<Eigen::ArrayXd, 0, Eigen::InnerStride<3>>;
+  const int n = n_, m = n_ - 1;  // segments, internal nodes
+  px_[0] = rA.x(), py_[0] = rA.y(), pz_[0] = rA.z();
+  vx_[0] = vA.x(), vy_[0] = vA.y(), vz_[0] = vA.z();
+  px_[n] = rB.x(), py_[n] = rB.y(), pz_[n] = rB.z();
+  vx_[n] = vB.x(), vy_[n] = vB.y(), vz_[n] = vB.z();
+  if (m > 0) {
+    px_.segment(1, m) = Strided(pos, m);
+    py_.segment(1, m) = Strided(pos + 1, m);
+    pz_.segment(1, m) = Strided(pos + 2, m);
+    vx_.segment(1, m) = Strided(vel, m);
+    vy_.segment(1, m) = Strided(vel + 1, m);
+    vz_.segment(1, m) = Strided(vel + 2, m);
   }
 
-  end_a_.tangent = seg_dir_[0];
-  end_a_.force = nodeLoad(0, end_a_.tangent, 0.5) + axial_[0] * seg_dir_[0];
-  if (has_bending_) end_a_.force += bend_[0];
+  // Segments (paper eq. 1): unit direction s, tension-only elasticity plus internal damping on
+  // the strain rate s . (v_{i+1} - v_i) / l0. Plain loops over arrays, which the compiler
+  // vectorises (square roots and divisions included); loop-invariant switches are hoisted.
+  const double* __restrict px = px_.data();
+  const double* __restrict py = py_.data();
+  const double* __restrict pz = pz_.data();
+  const double* __restrict vx = vx_.data();
+  const double* __restrict vy = vy_.data();
+  const double* __restrict vz = vz_.data();
+  double* __restrict sx = sx_.data();
+  double* __restrict sy = sy_.data();
+  double* __restrict sz = sz_.data();
+  double* __restrict strain = len_.data();
+  double* __restrict rate = rate_.data();
+  double* __restrict ten = ten_.data();
+  const bool linear_ea = type_.EA_table.empty(), linear_ba = type_.BA_table.empty();
+  const double ea = linear_ea ? type_.EA : 0.0, ba = linear_ba ? damping_ba_ : 0.0;
+  const double inv_l0 = inv_l0_;
+#pragma omp simd
+  for (int i = 0; i < n; ++i) {
+    const double dx = px[i + 1] - px[i], dy = py[i + 1] - py[i], dz = pz[i + 1] - pz[i];
+    const double l = std::sqrt(dx * dx + dy * dy + dz * dz);
+    const double il = 1.0 / l;
+    const double qx = dx * il, qy = dy * il, qz = dz * il;
+    sx[i] = qx;
+    sy[i] = qy;
+    sz[i] = qz;
+    const double e = l * inv_l0 - 1.0;
+    const double de = (qx * (vx[i + 1] - vx[i]) + qy * (vy[i + 1] - vy[i]) + qz * (vz[i + 1] - vz[i])) * inv_l0;
+    strain[i] = e;
+    rate[i] = de;
+    ten[i] = ea * std::max(e, 0.0) + ba * de;
+  }
+  if (!linear_ea)
+    for (int i = 0; i < n; ++i) ten[i] += axialTension(strain[i]);
+  if (!linear_ba)
+    for (int i = 0; i < n; ++i) ten[i] += type_.BA_table(rate[i]);
+  if (has_bending_) addBendingForces();
+
+  if (m > 0) {
+    const double z_bed = -env_->depth;
+    bool grounded = false;
+    if (has_seabed_)
+      for (int i = 1; i < n; ++i) grounded |= pz[i] < z_bed;  // contact only where it happens
+    const bool drag = has_drag_, current = has_current_, added_axial = has_added_axial_;
+    const bool bending = has_bending_;
+    const double mu = env_->seabed.friction, v_slip = env_->seabed.friction_velocity;
+    const bool friction = grounded && mu > 0.0;
+    if (current) {
+      for (int j = 0; j < m; ++j) {
+        const Vec3 u = env_->current.at(pz[j + 1]);
+        ux_[j] = u.x(), uy_[j] = u.y(), uz_[j] = u.z();
+      }
+    }
+    NodeKernel k;
+    k.m = m;
+    k.sx = sx, k.sy = sy, k.sz = sz, k.ten = ten;
+    k.vx = vx, k.vy = vy, k.vz = vz, k.pz = pz;
+    k.bx = bending ? bend_x_.data() : nullptr, k.by = bending ? bend_y_.data() : nullptr;
+    k.bz = bending ? bend_z_.data() : nullptr;
+    k.cx = current ? ux_.data() : nullptr, k.cy = current ? uy_.data() : nullptr;
+    k.cz = current ? uz_.data() : nullptr;
+    k.ax = fx_.data(), k.ay = fy_.data(), k.az = fz_.data();
+    k.weight_z = weight_z_, k.drag_n = drag ? drag_n_ : 0.0, k.drag_t = drag ? drag_t_ : 0.0;
+    k.z_bed = z_bed, k.bed_k = bed_k_, k.bed_c = bed_c_, k.mu = friction ? mu : 0.0;
+    k.v_slip = v_slip;
+    k.axial_fraction = added_axial ? mass_axial_ / (mass_iso_ + mass_axial_) : 0.0;
+    k.inv_mass = 1.0 / mass_iso_;
+    // Only the terms the scene needs: each switch picks a kernel compiled without the others.
+    if (drag && grounded)
+      runNodeKernel<true, true>(k);
+    else if (drag)
+      runNodeKernel<true, false>(k);
+    else if (grounded)
+      runNodeKernel<false, true>(k);
+    else
+      runNodeKernel<false, false>(k);
+    StridedOut(acc, m) = fx_;
+    StridedOut(acc + 1, m) = fy_;
+    StridedOut(acc + 2, m) = fz_;
+  }
+
+  // End nodes: their loads go to the attachments.
+  const Vec3 q0(sx_[0], sy_[0], sz_[0]), qn(sx_[n - 1], sy_[n - 1], sz_[n - 1]);
+  end_a_.tangent = q0;
+  end_a_.force = nodeLoad(0, q0, 0.5) + ten_[0] * q0;
+  if (has_bending_) end_a_.force += Vec3(bend_x_[0], bend_y_[0], bend_z_[0]);
   end_a_.mass_iso = 0.5 * mass_iso_;
   end_a_.mass_axial = 0.5 * mass_axial_;
-  end_b_.tangent = seg_dir_[n - 1];
-  end_b_.force = nodeLoad(n, end_b_.tangent, 0.5) - axial_[n - 1] * seg_dir_[n - 1];
-  if (has_bending_) end_b_.force += bend_[n];
+  end_b_.tangent = qn;
+  end_b_.force = nodeLoad(n, qn, 0.5) - ten_[n - 1] * qn;
+  if (has_bending_) end_b_.force += Vec3(bend_x_[n], bend_y_[n], bend_z_[n]);
   end_b_.mass_iso = 0.5 * mass_iso_;
   end_b_.mass_axial = 0.5 * mass_axial_;
 }

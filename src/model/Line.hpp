@@ -53,9 +53,9 @@ class Line {
   const EndLoad& endA() const { return end_a_; }
   const EndLoad& endB() const { return end_b_; }
   /// Axial force (elastic + damping) in segment i after the last evaluate() [N].
-  double segmentTension(int i) const { return axial_[i]; }
+  double segmentTension(int i) const { return ten_[i]; }
   /// Node i position after the last evaluate() [m].
-  const Vec3& nodePosition(int i) const { return r_[i]; }
+  Vec3 nodePosition(int i) const { return Vec3(px_[i], py_[i], pz_[i]); }
 
   /// Characteristic explicit time step of the line's fastest mechanisms [s] and which one it is.
   struct StepLimit {
@@ -70,9 +70,7 @@ class Line {
  private:
   double axialTension(double strain) const;
   Vec3 nodeLoad(int i, const Vec3& q, double share) const;
-  double segmentForce(int i, Vec3& q) const;
   void addBendingForces();
-  double dampingForce(double strain_rate) const;
 
   std::string name_;
   LineType type_;
@@ -90,10 +88,12 @@ class Line {
   double damping_ba_;   // effective BA [N s] when constant
   bool has_drag_, has_added_axial_, has_seabed_, has_current_, has_bending_;
 
-  // Scratch, sized once.
-  std::vector<Vec3> r_, v_, seg_dir_;
-  std::vector<double> axial_;
-  std::vector<Vec3> bend_;  // bending forces per node, only when EI > 0
+  // Scratch, sized once: node positions and velocities (N+1); segment unit directions, strain,
+  // strain rate and axial force (N); internal-node accelerations and current velocity (N-1).
+  Eigen::ArrayXd px_, py_, pz_, vx_, vy_, vz_;
+  Eigen::ArrayXd sx_, sy_, sz_, len_, rate_, ten_;
+  Eigen::ArrayXd fx_, fy_, fz_, ux_, uy_, uz_;
+  Eigen::ArrayXd bend_x_, bend_y_, bend_z_;  // bending forces per node, only when EI > 0
   EndLoad end_a_, end_b_;
 };
 
