@@ -48,3 +48,10 @@ add_test(NAME postproc.plot_tensions
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/postproc/plot_tensions.py
           ${CMAKE_CURRENT_BINARY_DIR}/tmp/example_oc4.h5 -o ${CMAKE_CURRENT_BINARY_DIR}/tmp/example_oc4_tensions.png --end both)
 set_tests_properties(postproc.plot_tensions PROPERTIES FIXTURES_REQUIRED oc4_result)
+
+# A run killed with SIGKILL leaves a readable file that does not claim to be complete.
+add_test(NAME cli.killed_run_leaves_readable_file
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/killed_run.sh $<TARGET_FILE:moorfarm>
+          ${PROJECT_SOURCE_DIR}/farm/oc4_semi.yaml ${CMAKE_CURRENT_BINARY_DIR}/tmp/killed_run.h5)
+set_tests_properties(cli.killed_run_leaves_readable_file PROPERTIES
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# A run killed with SIGKILL part-way leaves a result file that opens, holds every record
+# written so far (blocks are flushed as they are written), and whose status is not "complete".
+#   tests/scripts/killed_run.sh MOORFARM FARM OUT.h5
+set -euo pipefail
+exe=$1 farm=$2 out=$3
+rm -f "$out"
+"$exe" run "$farm" -o "$out" -q --set solver.duration=100000 --set output.interval=0.1 &
+pid=$!
+# Wait until at least one block of records has reached the file, then kill without warning.
+for _ in $(seq 200); do
+  sleep 0.05
+  n=$(/usr/bin/python3 -c "import h5py,sys; print(h5py.File(sys.argv[1],'r')['/time'].shape[0])" "$out" 2>/dev/null || echo 0)
+  [ "$n" -ge 64 ] && break
+done
+kill -9 "$pid"
+wait "$pid" 2>/dev/null || true
+/usr/bin/python3 - "$out" <<'PY'
+import sys
+import h5py
+with h5py.File(sys.argv[1], "r") as f:
+    status = f.attrs["status"].decode()
+    n = f["/time"].shape[0]
+    assert status == "running", f"status {status!r}: a killed run must not look complete"
+    assert n >= 64, f"only {n} records survived"
+    assert f["/lines/tension_b"].shape[0] == n
+    t = f["/time"][:]
+    assert (t[1:] > t[:-1]).all(), "times not increasing"
+    print(f"killed run: file opens, status {status!r}, {n} records up to t = {t[-1]:.1f} s")
+PY
