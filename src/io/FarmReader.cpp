@@ -204,6 +204,7 @@ LineDef readLine(const Field& f, const std::string& name) {
 struct TemplateDef {
   std::string name;
   model::Motion motion;
+  bool has_motion = false;
   std::vector<PointDef> points;
   std::vector<LineDef> lines;
   Field where;
@@ -211,42 +212,31 @@ struct TemplateDef {
 
 TemplateDef readTemplate(const Field& f, const std::string& name, const std::string& base_dir) {
   f.expectMap({"motion", "points", "lines"});
-  TemplateDef t{name, {}, {}, {}, f};
-  if (f.has("motion")) t.motion = readMotion(f["motion"], base_dir);
-  std::map<std::string, int> local;
+  TemplateDef t{name, {}, false, {}, {}, f};
+  t.has_motion = f.has("motion");
+  if (t.has_motion) t.motion = readMotion(f["motion"], base_dir);
   if (f.has("points")) {
     const Field pts = f["points"];
-    for (const std::string& key : pts.mapKeys()) {
+    for (const std::string& key : pts.mapKeys())
       t.points.push_back(readPoint(pts[key], objectName(pts[key], key), true));
-      local[key] = static_cast<int>(t.points.size()) - 1;
-    }
   }
+  // Line ends are resolved when the template is placed, since a mooring-pattern template may
+  // name the fairleads of the platform template it is placed with.
   if (f.has("lines")) {
     const Field ls = f["lines"];
-    for (const std::string& key : ls.mapKeys()) {
-      LineDef d = readLine(ls[key], objectName(ls[key], key));
-      for (const char* end : {"end_a", "end_b"}) {
-        const std::string ref = std::string(end) == "end_a" ? d.end_a : d.end_b;
-        if (!local.count(ref)) {
-          std::string list;
-          for (const auto& [n, i] : local) list += (list.empty() ? "" : ", ") + n;
-          ls[key][end].fail("'" + ref + "' is not a point of template '" + name +
-                            "'; allowed: " + (list.empty() ? "(no points defined)" : list));
-        }
-      }
-      t.lines.push_back(d);
-    }
+    for (const std::string& key : ls.mapKeys()) t.lines.push_back(readLine(ls[key], objectName(ls[key], key)));
   }
   return t;
 }
 
+/// One platform: a name, the templates it is made of (a platform type and a mooring pattern,
+/// say, or one template holding both), where it stands and how it moves.
 struct Placement {
   std::string name;
-  const TemplateDef* tmpl;
+  std::vector<const TemplateDef*> templates;
   Vec3 origin;
   double heading;
   model::Motion motion;
-  Field where;
 };
 
 class FarmBuilder {
@@ -305,20 +295,39 @@ class FarmBuilder {
     const int pidx = static_cast<int>(spec_.platforms.size());
     spec_.platforms.push_back(platform);
     const Mat3 rz = rotationRPY(0.0, 0.0, pl.heading);
-    for (const PointDef& d : pl.tmpl->points) {
-      model::Point p = d.point;
-      p.name = pl.name + "." + p.name;
-      if (p.kind == PointKind::Coupled) {
-        p.platform = pidx;
-      } else {
-        // Anchors and free points: x, y relative to the placement, turned with its heading;
-        // z stays absolute (depth below the mean water line).
-        const Vec3 local(p.position.x(), p.position.y(), 0.0);
-        p.position = pl.origin + rz * local + Vec3(0.0, 0.0, p.position.z());
+    std::set<std::string> local;
+    std::string template_names;
+    for (const TemplateDef* t : pl.templates) {
+      template_names += (template_names.empty() ? "'" : ", '") + t->name + "'";
+      for (const PointDef& d : t->points) {
+        model::Point p = d.point;
+        local.insert(p.name);
+        p.name = pl.name + "." + p.name;
+        if (p.kind == PointKind::Coupled) {
+          p.platform = pidx;
+        } else {
+          // Anchors and free points: x, y relative to the placement, turned with its heading;
+          // z stays absolute (depth below the mean water line).
+          const Vec3 offset(p.position.x(), p.position.y(), 0.0);
+          p.position = pl.origin + rz * offset + Vec3(0.0, 0.0, p.position.z());
+        }
+        addPoint(p, d.where);
       }
-      addPoint(p, d.where);
     }
-    for (const LineDef& d : pl.tmpl->lines) addLine(d, pl.name + ".");
+    for (const TemplateDef* t : pl.templates) {
+      for (const LineDef& d : t->lines) {
+        for (const char* end : {"end_a", "end_b"}) {
+          const std::string ref = std::string(end) == "end_a" ? d.end_a : d.end_b;
+          if (local.count(ref)) continue;
+          std::string list;
+          for (const auto& n : local) list += (list.empty() ? "" : ", ") + n;
+          d.where[end].fail("'" + ref + "' is not a point of template " + template_names +
+                            " (placed as " + pl.name + "); allowed: " +
+                            (list.empty() ? "(no points defined)" : list));
+        }
+        addLine(d, pl.name + ".");
+      }
+    }
   }
 
  private:
@@ -436,15 +445,34 @@ FarmSpec readFarm(const std::string& file, const std::vector<std::string>& overr
     }
   }
 
-  auto findTemplate = [&](const Field& f) -> const TemplateDef* {
-    const std::string name = f.text();
-    const auto it = templates.find(name);
-    if (it == templates.end()) {
-      std::string list;
-      for (const auto& [n, t] : templates) list += (list.empty() ? "" : ", ") + n;
-      f.fail("unknown template '" + name + "'; allowed: " + (list.empty() ? "(no templates defined)" : list));
+  // `template: NAME` or `template: [PLATFORM_TYPE, MOORING_PATTERN, ...]`; the motion comes
+  // from the one template that declares it, unless the placement gives its own.
+  auto findTemplates = [&](const Field& f, std::string* motion_owner) {
+    std::vector<Field> names = f.isSequence() ? f.items() : std::vector<Field>{f};
+    if (names.empty()) f.fail("an empty list of templates");
+    std::vector<const TemplateDef*> out;
+    for (const Field& n : names) {
+      const auto it = templates.find(n.text());
+      if (it == templates.end()) {
+        std::string list;
+        for (const auto& [name, t] : templates) list += (list.empty() ? "" : ", ") + name;
+        n.fail("unknown template '" + n.text() + "'; allowed: " + (list.empty() ? "(no templates defined)" : list));
+      }
+      if (it->second.has_motion) {
+        if (!motion_owner->empty())
+          n.fail("templates '" + *motion_owner + "' and '" + it->first +
+                 "' both give a motion; give it in one of them or in the placement");
+        *motion_owner = it->first;
+      }
+      out.push_back(&it->second);
     }
-    return &it->second;
+    return out;
+  };
+  auto motionOf = [&](const Field& placement, const std::vector<const TemplateDef*>& ts) {
+    if (placement.has("motion")) return readMotion(placement["motion"], base_dir);
+    for (const TemplateDef* t : ts)
+      if (t->has_motion) return t->motion;
+    return model::Motion{};
   };
 
   if (root.has("layout")) {
@@ -453,7 +481,8 @@ FarmSpec readFarm(const std::string& file, const std::vector<std::string>& overr
         entry.expectMap({"grid"});
         const Field g = entry["grid"];
         g.expectMap({"template", "rows", "columns", "spacing", "origin", "heading", "prefix", "motion"});
-        const TemplateDef* t = findTemplate(g["template"]);
+        std::string owner;
+        const auto ts = findTemplates(g["template"], &owner);
         const int rows = g.integer("rows", 1, 1, 100000);
         const int cols = g.integer("columns", 1, 1, 100000);
         const auto spacing = g["spacing"].numbers(2, positive("m"));
@@ -461,23 +490,22 @@ FarmSpec readFarm(const std::string& file, const std::vector<std::string>& overr
         if (g.has("origin")) origin = g["origin"].numbers(2, any("m"));
         const double heading = deg2rad(g.number("heading", 0.0, any("deg")));
         const std::string prefix = objectName(g, g.text("prefix", "T"));
-        const model::Motion motion = g.has("motion") ? readMotion(g["motion"], base_dir) : t->motion;
+        const model::Motion motion = motionOf(g, ts);
         int n = 0;
         for (int r = 0; r < rows; ++r)
           for (int c = 0; c < cols; ++c)
-            b.place({prefix + std::to_string(++n), t,
+            b.place({prefix + std::to_string(++n), ts,
                      Vec3(origin[0] + c * spacing[0], origin[1] + r * spacing[1], 0.0), heading,
-                     motion, g});
+                     motion});
       } else {
         entry.expectMap({"name", "template", "position", "heading", "motion"});
-        const TemplateDef* t = findTemplate(entry["template"]);
+        std::string owner;
+        const auto ts = findTemplates(entry["template"], &owner);
         const std::string name = objectName(entry["name"], entry["name"].text());
         const auto pos = entry.has("position") ? entry["position"].numbers(2, any("m"))
                                                : std::vector<double>{0.0, 0.0};
         const double heading = deg2rad(entry.number("heading", 0.0, any("deg")));
-        const model::Motion motion =
-            entry.has("motion") ? readMotion(entry["motion"], base_dir) : t->motion;
-        b.place({name, t, Vec3(pos[0], pos[1], 0.0), heading, motion, entry});
+        b.place({name, ts, Vec3(pos[0], pos[1], 0.0), heading, motionOf(entry, ts)});
       }
     }
   }

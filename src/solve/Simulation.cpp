@@ -104,7 +104,11 @@ RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, doub
       sys.rhs(t, x, scratch);
       observer.record(t, sys);
     }
-    if (step % progress_every == 0) observer.progress("dynamics", double(step) / n_steps, "");
+    if (step % progress_every == 0) {
+      std::ostringstream d;
+      d << "t = " << t << " of " << duration << " s";
+      observer.progress("dynamics", double(step) / n_steps, d.str());
+    }
     r.steps = step;
   }
   r.t_end = t;

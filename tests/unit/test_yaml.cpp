@@ -82,6 +82,47 @@ TEST(FarmYaml, HeadingTurnsTheAnchorPattern) {
   EXPECT_NEAR(a.position.y(), 418.8, 1e-9);
 }
 
+TEST(FarmYaml, PlatformTypeAndMooringPatternCompose) {
+  // A platform type (fairleads, motion) and a mooring pattern (anchors, lines naming the
+  // fairleads) placed together as one platform.
+  const char* text = R"(environment: {depth: 100}
+line_types:
+  rope: {diameter: 0.1, mass_per_length: 10, EA: 1e7}
+templates:
+  spar:
+    motion: {type: harmonic, amplitude: [1, 0, 0, 0, 0, 0], period: [30, 0, 0, 0, 0, 0]}
+    points:
+      F1: {type: coupled, position: [5, 0, -10]}
+      F2: {type: coupled, position: [-5, 0, -10]}
+  two_leg:
+    points:
+      A1: {type: fixed, position: [300, 0, -100]}
+      A2: {type: fixed, position: [-300, 0, -100]}
+    lines:
+      L1: {type: rope, length: 320, end_a: A1, end_b: F1}
+      L2: {type: rope, length: 320, end_a: A2, end_b: F2}
+layout:
+  - {name: P1, template: [spar, two_leg], position: [1000, 0]}
+)";
+  const auto spec = io::readFarm(testfarms::writeTmp("compose.yaml", text));
+  ASSERT_EQ(spec.platforms.size(), 1u);
+  EXPECT_EQ(spec.platforms[0].motion.kind, model::Motion::Kind::Harmonic);
+  ASSERT_EQ(spec.lines.size(), 2u);
+  EXPECT_EQ(spec.lines[1].name, "P1.L2");
+  EXPECT_EQ(spec.points[spec.lines[1].end_b].name, "P1.F2");
+  EXPECT_DOUBLE_EQ(spec.points[spec.lines[1].end_a].position.x(), 700.0);
+  // Placed alone, the mooring pattern has no fairleads to hang from.
+  std::string alone = text;
+  alone.replace(alone.find("[spar, two_leg]"), 15, "two_leg");
+  const std::string m = errorOf(alone);
+  EXPECT_NE(m.find("templates.two_leg.lines.L1.end_b: 'F1' is not a point of template 'two_leg' (placed as P1); allowed: A1, A2"), std::string::npos) << m;
+  // Two templates that both move the platform are ambiguous.
+  std::string twice = text;
+  twice.replace(twice.find("  two_leg:\n"), 11, "  two_leg:\n    motion: {type: fixed}\n");
+  const std::string m2 = errorOf(twice);
+  EXPECT_NE(m2.find("templates 'spar' and 'two_leg' both give a motion"), std::string::npos) << m2;
+}
+
 TEST(FarmYaml, OverridesReplaceValues) {
   const auto spec = io::readFarm(testfarms::writeTmp("yaml_case.yaml", kBase),
                                  {"solver.dt=0.001", "templates.oc4.lines.L1.segments=7"});
@@ -134,7 +175,7 @@ TEST(FarmYamlError, DanglingLineTypeListsTheTypes) {
 
 TEST(FarmYamlError, DanglingTemplatePoint) {
   const std::string m = errorOf(replaced(kBase, "end_a: A1, end_b: F1", "end_a: A7, end_b: F1"));
-  EXPECT_NE(m.find("templates.oc4.lines.L1.end_a: 'A7' is not a point of template 'oc4'"), std::string::npos) << m;
+  EXPECT_NE(m.find("templates.oc4.lines.L1.end_a: 'A7' is not a point of template 'oc4' (placed as T1); allowed: A1, A2, F1, F2"), std::string::npos) << m;
 }
 
 TEST(FarmYamlError, DuplicateIdInAMapping) {
