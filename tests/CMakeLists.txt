@@ -37,6 +37,11 @@ add_test(NAME example.run.oc4_semi
   COMMAND moorfarm run ${PROJECT_SOURCE_DIR}/farm/oc4_semi.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/tmp/example_oc4.h5 --set solver.duration=5)
 set_tests_properties(example.run.oc4_semi PROPERTIES FIXTURES_SETUP oc4_result
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+add_test(NAME example.statics.oc4_semi
+  COMMAND moorfarm statics ${PROJECT_SOURCE_DIR}/farm/oc4_semi.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/tmp/example_oc4_statics.h5)
+set_tests_properties(example.statics.oc4_semi PROPERTIES
+  PASS_REGULAR_EXPRESSION "statics: residual [0-9.e-]+ m/s\\^2 after [0-9]+ iterations \\(converged\\)"
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 # A bad key on the command line is refused with exit code 2 and a message naming the key.
 add_test(NAME cli.bad_override
   COMMAND moorfarm check ${PROJECT_SOURCE_DIR}/farm/oc4_semi.yaml --set solver.dt=-1)

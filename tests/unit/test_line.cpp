@@ -159,3 +159,21 @@ TEST(Point, BuoyHoldsItsLineWithItsNetBuoyancy) {
   EXPECT_NEAR(sys.pointForce(1).z(), -net, 1e-6 * net);
   EXPECT_GT(sys.pointPosition(1).z(), -70.0);  // it rose as the line stretched
 }
+
+TEST(Line, DampingTableGivesItsForceAtTheStrainRate) {
+  // A 1-segment line whose end B moves away at 0.5 m/s: strain rate 0.5 / 10 = 0.05 1/s, and
+  // the table gives 2e3 + (0.05 - 0.02) / 0.08 * 6e3 = 4250 N on top of the elastic 1e4 N.
+  auto spec = testfarms::tautLineSpec(10.0, 10.1, 1, 1.0e6, 1.0);
+  spec.line_types[0].BA_table = core::Curve({-0.1, 0.02, 0.1}, {-5.0e3, 2.0e3, 8.0e3});
+  spec.platforms.push_back(model::Platform{});
+  spec.platforms[0].motion.kind = model::Motion::Kind::Table;
+  spec.platforms[0].motion.times = {0.0, 1.0};
+  spec.platforms[0].motion.values = {{0, 0, 0, 0, 0, 0}, {0.5, 0, 0, 0, 0, 0}};
+  spec.points[1].kind = model::PointKind::Coupled;
+  spec.points[1].platform = 0;
+  system::System sys(spec);
+  VecX x = sys.initialState(), d(x.size());
+  sys.rhs(0.5, x, d);
+  const double stretch = 10.1 + 0.25;  // end B has moved 0.25 m by t = 0.5 s
+  EXPECT_NEAR(sys.lines()[0].segmentTension(0), 1.0e6 * (stretch / 10.0 - 1.0) + 4250.0, 1e-6);
+}

@@ -123,6 +123,24 @@ layout:
   EXPECT_NE(m2.find("templates 'spar' and 'two_leg' both give a motion"), std::string::npos) << m2;
 }
 
+TEST(FarmYaml, MotionTableFromAFile) {
+  testfarms::writeTmp("motion.csv", "# t, surge, sway, heave, roll, pitch, yaw\n0, 0, 0, 0, 0, 0, 0\n10, 2, 0, 0, 0, 0, 90\n");
+  std::string text = kBase;
+  text = replaced(text, "  - grid: {template: oc4, rows: 2, columns: 3, spacing: [2000, 1500], origin: [0, 0]}",
+                  "  - {name: T1, template: oc4, motion: {type: table, file: FILE}}\n  - {name: T2, template: oc4, position: [3000, 0]}");
+  text = replaced(text, "FILE", testfarms::tmpPath("motion.csv"));
+  const auto spec = io::readFarm(testfarms::writeTmp("yaml_case.yaml", text));
+  const auto& m = spec.platforms[0].motion;
+  ASSERT_EQ(m.kind, model::Motion::Kind::Table);
+  ASSERT_EQ(m.times.size(), 2u);
+  EXPECT_DOUBLE_EQ(m.values[1][0], 2.0);
+  EXPECT_DOUBLE_EQ(m.values[1][5], kPi / 2);  // degrees in the file, radians inside
+  // A bad row names the file and its line.
+  testfarms::writeTmp("motion.csv", "0 0 0 0 0 0 0\n10 2 0 0 0 0\n");
+  const std::string msg = errorOf(text);
+  EXPECT_NE(msg.find("motion.csv:2: expected 7 columns"), std::string::npos) << msg;
+}
+
 TEST(FarmYaml, OverridesReplaceValues) {
   const auto spec = io::readFarm(testfarms::writeTmp("yaml_case.yaml", kBase),
                                  {"solver.dt=0.001", "templates.oc4.lines.L1.segments=7"});
