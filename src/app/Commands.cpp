@@ -18,10 +18,28 @@ namespace {
 /// Forwards records to the result file and shows progress on a terminal (one updating line).
 class Reporter final : public solve::Observer {
  public:
-  Reporter(io::ResultWriter* writer, bool show) : writer_(writer), show_(show) {}
+  Reporter(io::ResultWriter* writer, bool show, std::ostream& log)
+      : writer_(writer), show_(show), log_(log) {}
   ~Reporter() override { endLine(); }
   void record(double t, const system::System& sys) override {
     if (writer_) writer_->record(t, sys);
+  }
+  void event(const system::FailureEvent& e, const system::System& sys) override {
+    if (writer_) writer_->event(e, sys);
+    endLine();
+    std::ostringstream m;
+    m << "moorfarm: t = " << e.time << " s: line " << sys.lines()[e.line].name() << " let go of "
+      << sys.points()[e.point].name << " (" << e.cause << ", tension " << e.tension << " N)\n";
+    log_ << m.str();
+    failed_.push_back(sys.lines()[e.line].name() + " at " + sys.points()[e.point].name + " (" +
+                      std::to_string(e.time) + " s)");
+  }
+  /// The farm summary: lines failed, in order.
+  std::string failureSummary() const {
+    if (failed_.empty()) return "no line failed";
+    std::string s = std::to_string(failed_.size()) + " line end(s) failed, in order: ";
+    for (std::size_t i = 0; i < failed_.size(); ++i) s += (i ? ", " : "") + failed_[i];
+    return s;
   }
   void progress(const char* phase, double fraction, const std::string& detail) override {
     if (!show_) return;
@@ -46,7 +64,9 @@ class Reporter final : public solve::Observer {
  private:
   io::ResultWriter* writer_;
   bool show_;
+  std::ostream& log_;
   bool dirty_ = false;
+  std::vector<std::string> failed_;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
@@ -79,7 +99,7 @@ RunSummary runFarm(const RunOptions& options, MPI_Comm comm, std::ostream& log) 
   writer.setAttribute("scheme", spec.solver.scheme);
   writer.setAttribute("dt", step.dt);
   writer.setAttribute("dt_estimate", step.estimate.dt);
-  Reporter reporter(&writer, options.progress);
+  Reporter reporter(&writer, options.progress, log);
   try {
     VecX x = sys.initialState();
     if (spec.statics.enabled) {
@@ -119,6 +139,7 @@ RunSummary runFarm(const RunOptions& options, MPI_Comm comm, std::ostream& log) 
           << std::setprecision(3)
           << double(r.steps) * summary.nodes / std::max(summary.wall_dynamics, 1e-9)
           << " node-steps/s\n";
+      if (!spec.failures.empty()) log << "moorfarm: " << reporter.failureSummary() << "\n";
     }
     writer.finish("complete");
   } catch (const std::exception& e) {

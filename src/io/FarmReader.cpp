@@ -207,12 +207,14 @@ struct TemplateDef {
   bool has_motion = false;
   std::vector<PointDef> points;
   std::vector<LineDef> lines;
+  std::vector<Field> failures;  // read when placed: they name the placed objects
   Field where;
 };
 
 TemplateDef readTemplate(const Field& f, const std::string& name, const std::string& base_dir) {
-  f.expectMap({"motion", "points", "lines"});
-  TemplateDef t{name, {}, false, {}, {}, f};
+  f.expectMap({"motion", "points", "lines", "failures"});
+  TemplateDef t{name, {}, false, {}, {}, {}, f};
+  if (f.has("failures")) t.failures = f["failures"].items();
   t.has_motion = f.has("motion");
   if (t.has_motion) t.motion = readMotion(f["motion"], base_dir);
   if (f.has("points")) {
@@ -258,8 +260,8 @@ class FarmBuilder {
 
   void addLine(LineDef d, const std::string& prefix) {
     const std::string name = prefix + d.name;
-    if (line_names_.count(name)) d.where.fail("a line named '" + name + "' exists already");
-    line_names_.insert(name);
+    if (line_index_.count(name)) d.where.fail("a line named '" + name + "' exists already");
+    line_index_[name] = static_cast<int>(spec_.lines.size());
     LineSpec ls;
     ls.name = name;
     ls.length = d.length;
@@ -328,12 +330,51 @@ class FarmBuilder {
         addLine(d, pl.name + ".");
       }
     }
+    for (const TemplateDef* t : pl.templates)
+      for (const Field& f : t->failures) addFailure(f, pl.name + ".");
+  }
+
+  /// A failure definition; `prefix` is "T3." inside a placed template, "" at the farm level.
+  void addFailure(const Field& f, const std::string& prefix) {
+    f.expectMap({"point", "lines", "time", "tension", "joined"});
+    system::FailureSpec fs;
+    fs.point = resolve(f["point"], prefix + f["point"].text());
+    if (!f.has("time") && !f.has("tension"))
+      f.fail("a failure needs a trigger: 'time' [s], 'tension' [N], or both (whichever comes first)");
+    fs.time = f.number("time", fs.time, nonNegative("s"));
+    fs.tension = f.number("tension", fs.tension, positive("N"));
+    fs.joined = f.boolean("joined", true);
+    for (const Field& lf : f["lines"].items()) {
+      const std::string name = prefix + lf.text();
+      const auto it = line_index_.find(name);
+      if (it == line_index_.end()) lf.fail("'" + lf.text() + "' names no line");
+      const auto& ls = spec_.lines[it->second];
+      if (ls.end_a != fs.point && ls.end_b != fs.point)
+        lf.fail("line '" + name + "' is not attached to point '" + spec_.points[fs.point].name + "'");
+      for (int k : fs.lines)
+        if (k == it->second) lf.fail("line '" + name + "' is listed twice");
+      fs.lines.push_back(it->second);
+    }
+    if (fs.lines.empty()) f["lines"].fail("a failure needs at least one line");
+    // The new free points, dormant until the failure happens: named after the failure's number
+    // and point (and line, when the lines part).
+    const int number = static_cast<int>(spec_.failures.size()) + 1;
+    const std::string base = "fail" + std::to_string(number) + "@" + spec_.points[fs.point].name;
+    const int count = fs.joined ? 1 : static_cast<int>(fs.lines.size());
+    for (int j = 0; j < count; ++j) {
+      model::Point p;
+      p.name = fs.joined ? base : base + "/" + spec_.lines[fs.lines[j]].name;
+      p.kind = PointKind::Free;
+      p.dormant = true;
+      fs.new_points.push_back(addPoint(p, f));
+    }
+    spec_.failures.push_back(fs);
   }
 
  private:
   FarmSpec& spec_;
   std::map<std::string, int> type_index_, point_index_;
-  std::set<std::string> line_names_;
+  std::map<std::string, int> line_index_;
 };
 
 void readSolver(const Field& f, system::SolverSpec& s) {
@@ -408,7 +449,7 @@ FarmSpec readFarm(const std::string& file, const std::vector<std::string>& overr
   }
   const Field root = loadYaml(file, own_overrides);
   root.expectMap({"include", "environment", "line_types", "templates", "layout", "points",
-                  "lines", "solver", "statics", "output"});
+                  "lines", "failures", "solver", "statics", "output"});
   FarmSpec spec;
   spec.source = file;
   spec.environment = readEnvironment(root["environment"]);
@@ -520,6 +561,8 @@ FarmSpec readFarm(const std::string& file, const std::vector<std::string>& overr
     const Field ls = root["lines"];
     for (const std::string& key : ls.mapKeys()) b.addLine(readLine(ls[key], objectName(ls[key], key)), "");
   }
+  if (root.has("failures"))
+    for (const Field& f : root["failures"].items()) b.addFailure(f, "");
   if (spec.lines.empty()) root.fail("the farm has no lines; add 'lines' at the top level or in a placed template");
 
   if (root.has("solver")) readSolver(root["solver"], spec.solver);

@@ -82,6 +82,38 @@ ResultWriter::ResultWriter(const std::string& path, MPI_Comm comm, const system:
     offsets.push_back(offsets.back() + l.segments() + 1);
     seg_offsets.push_back(seg_offsets.back() + l.segments());
   }
+  {
+    // /events: one row per failed line end, in the order applied.
+    auto str = [](std::size_t n) {
+      const hid_t t = H5Tcopy(H5T_C_S1);
+      H5Tset_size(t, n);
+      H5Tset_strpad(t, H5T_STR_NULLPAD);
+      return t;
+    };
+    const hid_t type = H5Tcreate(H5T_COMPOUND, sizeof(EventRow));
+    const hid_t s16 = str(16), s64 = str(64), s128 = str(128);
+    H5Tinsert(type, "time", HOFFSET(EventRow, time), H5T_NATIVE_DOUBLE);
+    H5Tinsert(type, "cause", HOFFSET(EventRow, cause), s16);
+    H5Tinsert(type, "point", HOFFSET(EventRow, point), s64);
+    H5Tinsert(type, "line", HOFFSET(EventRow, line), s64);
+    H5Tinsert(type, "new_point", HOFFSET(EventRow, new_point), s128);
+    H5Tinsert(type, "tension", HOFFSET(EventRow, tension), H5T_NATIVE_DOUBLE);
+    H5Tclose(s16);
+    H5Tclose(s64);
+    H5Tclose(s128);
+    const hsize_t dims[1] = {0}, maxdims[1] = {H5S_UNLIMITED}, chunk[1] = {16};
+    const hid_t space = H5Screate_simple(1, dims, maxdims);
+    const hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+    H5Pset_chunk(dcpl, 1, chunk);
+    events_dset_ = checkId(H5Dcreate2(file_, "/events", type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), "events create");
+    events_type_ = type;
+    H5Pclose(dcpl);
+    H5Sclose(space);
+    stringAttribute(events_dset_, "description",
+                    "line failures in the order applied: time [s], cause (time or tension), the point "
+                    "the line let go of, the line, the new free point its end hangs from, and the "
+                    "force the line exerted on the point just before [N]");
+  }
   if (output_.node_positions) {
     addChannel(node_pos_, "/lines/node_position", {static_cast<unsigned long long>(offsets.back()), 3}, "m",
                "node positions of all lines; line k owns rows node_offset[k] .. node_offset[k+1]-1, end A first");
@@ -180,7 +212,34 @@ void ResultWriter::record(double t, const system::System& sys) {
   if (static_cast<int>(time_.size()) >= block_) flush();
 }
 
+void ResultWriter::event(const system::FailureEvent& e, const system::System& sys) {
+  EventRow row{};
+  row.time = e.time;
+  row.tension = e.tension;
+  auto put = [](char* dst, std::size_t n, const std::string& src) {
+    std::copy_n(src.c_str(), std::min(n - 1, src.size()), dst);
+  };
+  put(row.cause, sizeof row.cause, e.cause);
+  put(row.point, sizeof row.point, sys.points()[e.point].name);
+  put(row.line, sizeof row.line, sys.lines()[e.line].name());
+  put(row.new_point, sizeof row.new_point, sys.points()[e.new_point].name);
+  events_.push_back(row);
+}
+
 void ResultWriter::flush() {
+  if (!events_.empty()) {
+    const hsize_t start[1] = {static_cast<hsize_t>(events_written_)}, count[1] = {events_.size()};
+    const hsize_t dims[1] = {start[0] + count[0]};
+    check(H5Dset_extent(events_dset_, dims), "events extend");
+    const hid_t fspace = H5Dget_space(events_dset_);
+    H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start, nullptr, count, nullptr);
+    const hid_t mspace = H5Screate_simple(1, count, nullptr);
+    check(H5Dwrite(events_dset_, events_type_, mspace, fspace, xfer_, events_.data()), "events write");
+    H5Sclose(mspace);
+    H5Sclose(fspace);
+    events_written_ += static_cast<long>(events_.size());
+    events_.clear();
+  }
   const auto n = static_cast<hsize_t>(time_.size());
   if (n == 0) return;
   for (Channel* ch : {&time_ch_, &tension_a_, &tension_b_, &point_pos_, &point_force_, &node_pos_, &seg_tension_}) {
@@ -220,6 +279,8 @@ void ResultWriter::finish(const std::string& status) {
   numberAttribute(file_, "records", static_cast<double>(written_));
   for (Channel* ch : {&time_ch_, &tension_a_, &tension_b_, &point_pos_, &point_force_, &node_pos_, &seg_tension_})
     if (ch->dset >= 0) H5Dclose(ch->dset);
+  H5Dclose(events_dset_);
+  H5Tclose(events_type_);
   H5Pclose(xfer_);
   H5Fclose(file_);
 }

@@ -23,6 +23,8 @@ class ResultWriter final : public solve::Observer {
   ResultWriter& operator=(const ResultWriter&) = delete;
 
   void record(double t, const system::System& sys) override;
+  /// Queue a failure for /events (written with the next block).
+  void event(const system::FailureEvent& e, const system::System& sys) override;
   /// A root attribute (string), e.g. the input file or the scheme. Collective.
   void setAttribute(const std::string& name, const std::string& value);
   void setAttribute(const std::string& name, double value);
@@ -51,6 +53,17 @@ class ResultWriter final : public solve::Observer {
   long written_ = 0;
   bool open_ = false;
   std::vector<double> time_;
+  struct EventRow {
+    double time;
+    char cause[16];
+    char point[64];
+    char line[64];
+    char new_point[128];
+    double tension;
+  };
+  std::vector<EventRow> events_;
+  long events_written_ = 0;
+  long long events_dset_ = -1, events_type_ = -1;
   Channel time_ch_, tension_a_, tension_b_, point_pos_, point_force_, node_pos_, seg_tension_;
 };
 

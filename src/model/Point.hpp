@@ -22,6 +22,8 @@ struct Point {
   double volume = 0.0;   ///< displaced volume [m^3]
   double CdA = 0.0;      ///< drag coefficient times frontal area [m^2]
   double Ca = 0.0;       ///< added-mass coefficient on the displaced volume [-]
+  /// A free point that exists only once a failure creates it (no state, no lines until then).
+  bool dormant = false;
 
   /// The point's own loads at velocity `v`: weight, buoyancy, and drag against the current `u`.
   Vec3 ownForce(const Vec3& v, const Vec3& u, const env::Environment& env) const {

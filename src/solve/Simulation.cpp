@@ -79,6 +79,15 @@ RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, doub
   const RhsFn f = [&sys](double t, const VecX& s, VecX& ds) { sys.rhs(t, s, ds); };
   VecX scratch(x.size());
   double t = 0.0;
+  auto failures = [&] {
+    if (!sys.failuresPending()) return;
+    const auto events = sys.applyFailures(t, x);
+    if (events.empty()) return;
+    integrator.reset();
+    scratch.resize(x.size());
+    for (const auto& e : events) observer.event(e, sys);
+  };
+  failures();
   sys.rhs(t, x, scratch);
   observer.record(t, sys);
   const long progress_every = std::max(1L, n_steps / 200);
@@ -100,6 +109,7 @@ RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, doub
         << " s; try solver.dt = " << suggested << " s or a smaller solver.cfl";
       throw NumericalError(m.str(), object, node, t, suggested);
     }
+    failures();
     if (step % output_every == 0 || step == n_steps) {
       sys.rhs(t, x, scratch);
       observer.record(t, sys);

@@ -17,6 +17,8 @@ class Observer {
   virtual void record(double t, const system::System& sys) = 0;
   /// Called now and then during long loops; `fraction` in [0, 1].
   virtual void progress(const char* phase, double fraction, const std::string& detail) {}
+  /// Called for every line end that fails, in the order the failures are applied.
+  virtual void event(const system::FailureEvent& e, const system::System& sys) {}
 };
 
 /// Chooses dt from the solver settings and the scene's stable-step estimate. Throws InputError
@@ -44,7 +46,9 @@ struct RunResult {
   double t_end = 0.0;
 };
 /// Step from t = 0 to duration with a fixed dt, calling observer.record every output_every
-/// steps (and at t = 0). Throws NumericalError naming object, node and time on divergence.
+/// steps (and at t = 0). After every step pending failures are checked and applied (the
+/// integrator then restarts: its history belongs to the old topology). Throws NumericalError
+/// naming object, node and time on divergence.
 RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, double dt,
                       double duration, long output_every, Observer& observer);
 

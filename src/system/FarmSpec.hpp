@@ -1,6 +1,7 @@
 #pragma once
 // A farm after reading, validation and template expansion: plain structs, SI units, every
 // reference resolved to an index. The YAML reader (io) produces it; System builds from it.
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,19 @@ struct LineSpec {
   int segments = 20;
   int end_a = -1;         ///< index into FarmSpec::points (end A: node 0, conventionally the anchor)
   int end_b = -1;         ///< index into FarmSpec::points
+};
+
+/// A line failure (paper, "failure simulation"): the listed lines let go of `point` at `time`
+/// or when the tension any of them puts on it exceeds `tension`, whichever comes first. Each
+/// failed end carries on attached to a new massless free point created where the end was.
+struct FailureSpec {
+  int point = -1;                 ///< index into FarmSpec::points
+  std::vector<int> lines;         ///< lines attached to `point` that fail together
+  double time = std::numeric_limits<double>::infinity();     ///< [s]
+  double tension = std::numeric_limits<double>::infinity();  ///< threshold [N]
+  bool joined = true;             ///< lines failing together stay joined by one new point
+  /// The dormant free points this failure brings to life: one if joined, else one per line.
+  std::vector<int> new_points;
 };
 
 struct SolverSpec {
@@ -49,6 +63,7 @@ struct FarmSpec {
   std::vector<model::Platform> platforms;
   std::vector<model::Point> points;
   std::vector<LineSpec> lines;
+  std::vector<FailureSpec> failures;  ///< in the order failures apply within one step
   SolverSpec solver;
   StaticsSpec statics;
   OutputSpec output;

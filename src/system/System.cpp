@@ -13,7 +13,10 @@ using model::PointKind;
 System::System(const FarmSpec& spec)
     : env_(std::make_unique<env::Environment>(spec.environment)),
       points_(spec.points),
-      platforms_(spec.platforms) {
+      platforms_(spec.platforms),
+      failures_(spec.failures),
+      failed_(spec.failures.size(), false),
+      pending_failures_(static_cast<int>(spec.failures.size())) {
   const int np = static_cast<int>(points_.size());
   point_lines_.resize(np);
   lines_.reserve(spec.lines.size());
@@ -34,6 +37,7 @@ System::System(const FarmSpec& spec)
   point_offset_.assign(np, -1);
   std::vector<bool> platform_used(platforms_.size(), false);
   for (int p = 0; p < np; ++p) {
+    if (points_[p].dormant) continue;  // gets its state when a failure creates it
     if (points_[p].kind == PointKind::Free) {
       point_offset_[p] = state_size_;
       state_size_ += 6;
@@ -52,7 +56,8 @@ System::System(const FarmSpec& spec)
   point_r_.resize(np);
   point_v_.assign(np, Vec3::Zero());
   point_a_.assign(np, Vec3::Zero());
-  for (int p = 0; p < np; ++p) point_r_[p] = points_[p].position;
+  for (int p = 0; p < np; ++p)
+    point_r_[p] = points_[p].dormant ? Vec3::Constant(std::nan("")) : points_[p].position;
 }
 
 void System::rhs(double t, const VecX& x, VecX& dxdt) {
@@ -63,7 +68,7 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
     const model::Point& pt = points_[p];
     if (pt.kind == PointKind::Coupled) {
       poses_[pt.platform].pointKinematics(pt.position, point_r_[p], point_v_[p], point_a_[p]);
-    } else if (pt.kind == PointKind::Free) {
+    } else if (pt.kind == PointKind::Free && point_offset_[p] >= 0) {
       const int o = point_offset_[p];
       point_r_[p] = x.segment<3>(o);
       point_v_[p] = x.segment<3>(o + 3);
@@ -192,6 +197,103 @@ double System::maxAcceleration(const VecX& dxdt) const {
   }
   for (int p : free_points_) scan(point_offset_[p] + 3, 1);
   return m;
+}
+
+void System::setPointKinematics(double t, const VecX& x, int p) {
+  const model::Point& pt = points_[p];
+  if (pt.kind == PointKind::Coupled) {
+    platforms_[pt.platform].pose(t).pointKinematics(pt.position, point_r_[p], point_v_[p], point_a_[p]);
+  } else if (pt.kind == PointKind::Free && point_offset_[p] >= 0) {
+    point_r_[p] = x.segment<3>(point_offset_[p]);
+    point_v_[p] = x.segment<3>(point_offset_[p] + 3);
+  }
+}
+
+double System::attachmentTension(double t, const VecX& x, int point, int line) {
+  // Evaluate only what the answer needs: the lines at `point` (and, for a free point, its
+  // acceleration from all of them), with their far ends' kinematics at time t.
+  VecX scratch;
+  for (const Attachment& at : point_lines_[point]) {
+    const int k = at.line;
+    const int a = line_end_a_[k], b = line_end_b_[k];
+    setPointKinematics(t, x, a);
+    setPointKinematics(t, x, b);
+    model::Line& l = lines_[k];
+    const int half = l.stateSize() / 2;
+    scratch.resize(half);
+    l.evaluate(point_r_[a], point_v_[a], point_r_[b], point_v_[b], x.data() + line_offset_[k],
+               x.data() + line_offset_[k] + half, scratch.data());
+  }
+  const model::Point& pt = points_[point];
+  if (pt.kind == PointKind::Free) {
+    const Vec3 u = env_->current.active() ? env_->current.at(point_r_[point].z()) : Vec3::Zero();
+    Vec3 f = pt.ownForce(point_v_[point], u, *env_);
+    Mat3 m = Mat3::Identity() * pt.ownMass(*env_);
+    for (const Attachment& at : point_lines_[point]) {
+      const model::EndLoad& e = at.end_b ? lines_[at.line].endB() : lines_[at.line].endA();
+      f += e.force;
+      m.diagonal().array() += e.mass_iso;
+      m += e.mass_axial * e.tangent * e.tangent.transpose();
+    }
+    point_a_[point] = m.ldlt().solve(f);
+  }
+  return endTension(line, line_end_b_[line] == point);
+}
+
+void System::detach(int line, int from, int to) {
+  auto& list = point_lines_[from];
+  const bool end_b = line_end_b_[line] == from;
+  list.erase(std::remove_if(list.begin(), list.end(),
+                            [&](const Attachment& a) { return a.line == line && a.end_b == end_b; }),
+             list.end());
+  (end_b ? line_end_b_ : line_end_a_)[line] = to;
+  auto& dest = point_lines_[to];
+  dest.push_back({line, end_b});
+  std::sort(dest.begin(), dest.end(), [](const Attachment& p, const Attachment& q) {
+    return p.line != q.line ? p.line < q.line : (!p.end_b && q.end_b);
+  });
+}
+
+std::vector<FailureEvent> System::applyFailures(double t, VecX& x) {
+  std::vector<FailureEvent> events;
+  for (bool again = true; again && pending_failures_ > 0;) {
+    again = false;
+    for (int f = 0; f < static_cast<int>(failures_.size()); ++f) {
+      if (failed_[f]) continue;
+      const FailureSpec& fs = failures_[f];
+      // The step's clock is step * dt: allow for its last-bit rounding against the given time.
+      const bool timed = t >= fs.time - 1e-9 * std::max(1.0, std::abs(fs.time));
+      std::vector<double> tensions;
+      bool over = false;
+      for (int k : fs.lines) {
+        tensions.push_back(attachmentTension(t, x, fs.point, k));
+        over |= tensions.back() > fs.tension;
+      }
+      if (!timed && !over) continue;
+      failed_[f] = true;
+      --pending_failures_;
+      again = true;
+      setPointKinematics(t, x, fs.point);
+      for (std::size_t j = 0; j < fs.lines.size(); ++j) {
+        const int np = fs.joined ? fs.new_points.front() : fs.new_points[j];
+        if (point_offset_[np] < 0) {
+          // Bring the new free point to life where the end is, moving as it moves.
+          points_[np].dormant = false;
+          point_offset_[np] = state_size_;
+          state_size_ += 6;
+          free_points_.push_back(np);
+          x.conservativeResize(state_size_);
+          x.segment<3>(point_offset_[np]) = point_r_[fs.point];
+          x.segment<3>(point_offset_[np] + 3) = point_v_[fs.point];
+          point_r_[np] = point_r_[fs.point];
+          point_v_[np] = point_v_[fs.point];
+        }
+        detach(fs.lines[j], fs.point, np);
+        events.push_back({t, f, fs.point, fs.lines[j], np, tensions[j], timed ? "time" : "tension"});
+      }
+    }
+  }
+  return events;
 }
 
 std::string System::describeStateIndex(int i, int* node) const {

@@ -17,6 +17,17 @@ struct Attachment {
   bool end_b;
 };
 
+/// One line end letting go of its attachment (an entry of the result file's /events table).
+struct FailureEvent {
+  double time;        ///< [s]
+  int failure;        ///< index into FarmSpec::failures
+  int point;          ///< the point the line let go of
+  int line;
+  int new_point;      ///< the free point the line end now hangs from
+  double tension;     ///< force the line exerted on `point` just before [N]
+  const char* cause;  ///< "time" or "tension"
+};
+
 class System {
  public:
   explicit System(const FarmSpec& spec);
@@ -36,6 +47,16 @@ class System {
   double kineticEnergy(const VecX& x) const;
   /// Largest acceleration of any DOF node in dxdt [m/s^2].
   double maxAcceleration(const VecX& dxdt) const;
+
+  /// Check every pending failure at the end of a step (time t, state x) and apply those that
+  /// trigger, in FarmSpec order; then check again, so a failure that the first one causes at
+  /// the same instant is caught too. Applying a failure appends the new free points' states to
+  /// x and keeps every other state value exactly. Returns the events in the order applied.
+  std::vector<FailureEvent> applyFailures(double t, VecX& x);
+  /// True while some failure has not happened yet.
+  bool failuresPending() const { return pending_failures_ > 0; }
+  /// Line indices attached to point p, in order.
+  const std::vector<Attachment>& attachments(int p) const { return point_lines_[p]; }
 
   /// Which object and node state index i belongs to (for error messages).
   std::string describeStateIndex(int i, int* node) const;
@@ -73,6 +94,14 @@ class System {
   std::vector<int> moving_platforms_;  // non-fixed platforms with at least one coupled point
   int state_size_ = 0;
   int total_nodes_ = 0;
+
+  // Failures: definitions, which have happened, and the lines whose end tensions they watch.
+  std::vector<FailureSpec> failures_;
+  std::vector<bool> failed_;
+  int pending_failures_ = 0;
+  void setPointKinematics(double t, const VecX& x, int p);
+  double attachmentTension(double t, const VecX& x, int point, int line);
+  void detach(int line, int from, int to);
 
   // Scratch per point.
   std::vector<Vec3> point_r_, point_v_, point_a_;

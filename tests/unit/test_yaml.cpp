@@ -245,3 +245,29 @@ TEST(FarmYamlError, DtTogetherWithCflIsAmbiguous) {
   const std::string m = errorOf(replaced(kBase, "dt: 0.002", "dt: 0.002, cfl: 0.5"));
   EXPECT_NE(m.find("solver.cfl: give either solver.dt or solver.cfl"), std::string::npos) << m;
 }
+
+TEST(FarmYamlError, FailureOfALineNotAttachedToThePoint) {
+  const std::string text = std::string(kBase) + "failures:\n  - {point: T1.F1, lines: [T2.L1], time: 10}\n";
+  const std::string m = errorOf(text);
+  EXPECT_TRUE(std::regex_search(m, kLocated)) << m;
+  EXPECT_NE(m.find("failures[0].lines[0]: line 'T2.L1' is not attached to point 'T1.F1'"), std::string::npos) << m;
+}
+
+TEST(FarmYamlError, FailureWithoutATrigger) {
+  const std::string m = errorOf(std::string(kBase) + "failures:\n  - {point: T1.F1, lines: [T1.L1]}\n");
+  EXPECT_NE(m.find("failures[0]: a failure needs a trigger"), std::string::npos) << m;
+}
+
+TEST(FarmYaml, TemplateFailuresArePlacedWithEveryPlatform) {
+  std::string text = replaced(kBase, "    lines:\n      L1:", "    failures:\n      - {point: F1, lines: [L1], tension: 3.0e6, joined: false}\n    lines:\n      L1:");
+  const auto spec = io::readFarm(testfarms::writeTmp("yaml_case.yaml", text));
+  ASSERT_EQ(spec.failures.size(), 6u);  // one per placed platform
+  const auto& f = spec.failures[4];
+  EXPECT_EQ(spec.points[f.point].name, "T5.F1");
+  EXPECT_EQ(spec.lines[f.lines[0]].name, "T5.L1");
+  EXPECT_EQ(f.tension, 3.0e6);
+  EXPECT_FALSE(f.joined);
+  ASSERT_EQ(f.new_points.size(), 1u);
+  EXPECT_EQ(spec.points[f.new_points[0]].name, "fail5@T5.F1/T5.L1");
+  EXPECT_TRUE(spec.points[f.new_points[0]].dormant);
+}

@@ -1,0 +1,273 @@
+// Line failures: triggers, the detach mechanism, events, cascades (paper "failure simulation").
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "TestFarms.hpp"
+#include "io/FarmReader.hpp"
+#include "solve/Integrator.hpp"
+#include "solve/Simulation.hpp"
+#include "system/System.hpp"
+
+using namespace moorfarm;
+
+namespace {
+
+/// Records every step's time and the events, nothing else.
+struct EventLog : solve::Observer {
+  std::vector<system::FailureEvent> events;
+  std::vector<double> times;
+  std::vector<std::vector<double>> tension_b;  // per record, per line
+  void record(double t, const system::System& sys) override {
+    times.push_back(t);
+    std::vector<double> row;
+    for (int k = 0; k < static_cast<int>(sys.lines().size()); ++k) row.push_back(sys.endTension(k, true));
+    tension_b.push_back(row);
+  }
+  void event(const system::FailureEvent& e, const system::System&) override { events.push_back(e); }
+};
+
+/// The OC4 mooring with its platform surging 8 m over 30 s, and one failure at fairlead F2.
+system::FarmSpec surgingOC4(double fail_time, double fail_tension) {
+  auto spec = testfarms::oc4Spec(20);
+  spec.platforms[0].motion.kind = model::Motion::Kind::Harmonic;
+  spec.platforms[0].motion.amplitude = {-8.0, 0, 0, 0, 0, 0};  // towards -x: line 2 tightens
+  spec.platforms[0].motion.period = {30.0, 0, 0, 0, 0, 0};
+  system::FailureSpec f;
+  f.point = 3;  // T1.F2 (oc4Spec lists A1, F1, A2, F2, ...)
+  f.lines = {1};
+  f.time = fail_time;
+  f.tension = fail_tension;
+  model::Point p;
+  p.name = "fail1@T1.F2";
+  p.kind = model::PointKind::Free;
+  p.dormant = true;
+  spec.points.push_back(p);
+  f.new_points = {static_cast<int>(spec.points.size()) - 1};
+  spec.failures.push_back(f);
+  return spec;
+}
+
+EventLog run(const system::FarmSpec& spec, double dt, double duration, const char* scheme = "rk2") {
+  system::System sys(spec);
+  VecX x = sys.initialState();
+  system::StaticsSpec st;
+  EXPECT_TRUE(solve::solveStatics(sys, x, st, nullptr).converged);
+  auto integ = solve::makeIntegrator(scheme);
+  EventLog log;
+  solve::runDynamics(sys, x, *integ, dt, duration, 1, log);
+  return log;
+}
+
+}  // namespace
+
+TEST(FailureTrigger, TensionThresholdFailsAtTheFirstStepAboveItAtEveryDt) {
+  const double threshold = 1.6e6;
+  for (double dt : {0.001, 0.002, 0.004}) {
+    const auto log = run(surgingOC4(INFINITY, threshold), dt, 20.0);
+    ASSERT_EQ(log.events.size(), 1u) << "dt " << dt;
+    const auto& e = log.events[0];
+    EXPECT_STREQ(e.cause, "tension");
+    EXPECT_GT(e.tension, threshold);
+    // The record of the step before the event holds the last tension below the threshold.
+    const auto it = std::find(log.times.begin(), log.times.end(), e.time);
+    ASSERT_NE(it, log.times.end());
+    const std::size_t k = it - log.times.begin();
+    ASSERT_GT(k, 0u);
+    EXPECT_LE(log.tension_b[k - 1][1], threshold) << "dt " << dt << ": it should have failed a step earlier";
+    EXPECT_NEAR(log.times[k] - log.times[k - 1], dt, 1e-12);
+    // After the event the line's end B hangs from a massless point: it carries nothing.
+    EXPECT_LT(log.tension_b[k][1], 1e-6 * threshold);
+  }
+}
+
+TEST(FailureTrigger, TimedFailureHappensAtItsTime) {
+  auto spec = testfarms::oc4Spec(20);
+  system::FailureSpec f;
+  f.point = 1;  // T1.F1
+  f.lines = {0};
+  f.time = 300.0;
+  model::Point p;
+  p.name = "fail1@T1.F1";
+  p.kind = model::PointKind::Free;
+  p.dormant = true;
+  spec.points.push_back(p);
+  f.new_points = {static_cast<int>(spec.points.size()) - 1};
+  spec.failures.push_back(f);
+  for (double dt : {0.002, 0.0035}) {
+    system::System sys(spec);
+    VecX x = sys.initialState();
+    system::StaticsSpec st;
+    ASSERT_TRUE(solve::solveStatics(sys, x, st, nullptr).converged);
+    auto integ = solve::makeIntegrator("rk2");
+    EventLog log;
+    solve::runDynamics(sys, x, *integ, dt, 300.0 + 2 * dt, 1000000, log);
+    ASSERT_EQ(log.events.size(), 1u);
+    // With dt dividing 300 s the failure is at 300 s exactly; otherwise at the first step end
+    // at or after it.
+    EXPECT_GE(log.events[0].time, 300.0 - 1e-9);
+    EXPECT_LT(log.events[0].time, 300.0 + dt);
+    if (dt == 0.002) EXPECT_NEAR(log.events[0].time, 300.0, 1e-9);
+  }
+}
+
+TEST(FailureMechanism, SurvivingStatesAreKeptExactly) {
+  auto spec = surgingOC4(0.5, INFINITY);
+  system::System sys(spec);
+  VecX x = sys.initialState();
+  const VecX before = x;
+  EXPECT_TRUE(sys.applyFailures(0.2, x).empty());  // not yet
+  const auto events = sys.applyFailures(0.5, x);
+  ASSERT_EQ(events.size(), 1u);
+  ASSERT_EQ(x.size(), before.size() + 6);
+  EXPECT_TRUE((x.head(before.size()).array() == before.array()).all());  // bit for bit
+  // The new free point starts where the fairlead is at t = 0.5 s, moving with it.
+  Vec3 r, v, a;
+  sys.platforms()[0].pose(0.5).pointKinematics(spec.points[3].position, r, v, a);
+  EXPECT_EQ(Vec3(x.segment<3>(before.size())), r);
+  EXPECT_EQ(Vec3(x.segment<3>(before.size() + 3)), v);
+  EXPECT_FALSE(sys.failuresPending());
+  EXPECT_TRUE(sys.applyFailures(1.0, x).empty());  // a failure happens once
+}
+
+TEST(FailureMechanism, FreeEndUnloadsWithinAFewSteps) {
+  // A neutrally buoyant synthetic line (w = rho A), taut between an anchor and a fixed
+  // fairlead, lets go of the fairlead: the stress wave leaves the free end, whose segment
+  // tension drops to nothing within a few segment transit times l0 / c.
+  const char* text = R"(environment: {depth: 100}
+line_types:
+  rope: {diameter: 0.1, mass_per_length: 8.05033, EA: 1.0e6, BA: -0.5, Cd: 1.2, Ca: 1.0, CdAx: 0.1}
+points:
+  anchor: {type: fixed, position: [0, 0, -100]}
+  fair: {type: fixed, position: [61, 0, -20]}
+lines:
+  L: {type: rope, length: 100, segments: 20, end_a: anchor, end_b: fair}
+failures:
+  - {point: fair, lines: [L], time: 1.0}
+)";
+  const auto spec = io::readFarm(testfarms::writeTmp("free_end.yaml", text));
+  system::System sys(spec);
+  VecX x = sys.initialState();
+  system::StaticsSpec st;
+  ASSERT_TRUE(solve::solveStatics(sys, x, st, nullptr).converged);
+  VecX d(x.size());
+  sys.rhs(0.0, x, d);
+  const double t0 = sys.lines()[0].segmentTension(19);
+  ASSERT_GT(t0, 1e3);  // pretension from the 1 % stretch
+  const double c = std::sqrt(1.0e6 / 8.05033), l0 = 5.0, dt = 0.2 * sys.stableTimeStep().dt;
+  auto integ = solve::makeIntegrator("rk4");
+  const solve::RhsFn f = [&](double t, const VecX& s, VecX& ds) { sys.rhs(t, s, ds); };
+  double t = 0.0;
+  while (t < 1.0 - 1e-12) integ->step(f, t, x, dt);
+  ASSERT_EQ(sys.applyFailures(t, x).size(), 1u);
+  integ->reset();
+  const int steps = static_cast<int>(std::ceil(3.0 * l0 / c / dt));  // three transit times
+  for (int i = 0; i < steps; ++i) integ->step(f, t, x, dt);
+  d.resize(x.size());
+  sys.rhs(t, x, d);
+  EXPECT_LT(std::abs(sys.lines()[0].segmentTension(19)), 0.05 * t0)
+      << "after " << steps << " steps of " << dt << " s";
+}
+
+TEST(FailureMechanism, JoinedLinesShareOneNewPointPartedLinesGetOneEach) {
+  for (bool joined : {true, false}) {
+    std::string text = R"(environment: {depth: 100}
+line_types:
+  rope: {diameter: 0.1, mass_per_length: 20, EA: 1.0e7}
+points:
+  A: {type: fixed, position: [-50, 0, -100]}
+  B: {type: fixed, position: [50, 0, -100]}
+  J: {type: free, position: [0, 0, -60], volume: 2.0}
+lines:
+  LA: {type: rope, length: 60, segments: 6, end_a: A, end_b: J}
+  LB: {type: rope, length: 60, segments: 6, end_a: B, end_b: J}
+failures:
+  - {point: J, lines: [LA, LB], time: 0.1, joined: JOINED}
+)";
+    text.replace(text.find("JOINED"), 6, joined ? "true" : "false");
+    const auto spec = io::readFarm(testfarms::writeTmp("joined.yaml", text));
+    system::System sys(spec);
+    VecX x = sys.initialState();
+    const auto n0 = x.size();
+    const auto events = sys.applyFailures(0.1, x);
+    ASSERT_EQ(events.size(), 2u);
+    EXPECT_EQ(events[0].line, 0);  // in the order the failure lists them
+    EXPECT_EQ(events[1].line, 1);
+    EXPECT_EQ(x.size(), n0 + (joined ? 6 : 12));
+    EXPECT_EQ(events[0].new_point == events[1].new_point, joined);
+    EXPECT_TRUE(sys.attachments(spec.failures[0].point).empty());  // the buoy is on its own
+  }
+}
+
+TEST(FailureCascade, ShedLoadFailsTheNextLineTheSameWayEveryRun) {
+  // Three buoys in a row (free points, 40 t of net buoyancy each), 300 m apart, joined by
+  // shared lines and held down to anchors on the seabed. The first shared line fails at
+  // t = 5 s; the middle buoy, now pulled by the second shared line alone, drags its anchor
+  // line M2 over, which overloads and fails by tension later. The events (order, times, tensions) are identical on every run.
+  const char* text = R"(environment: {depth: 150}
+line_types:
+  rope: {diameter: 0.12, mass_per_length: 15, EA: 5.0e7, BA: -0.8, Cd: 1.2, Ca: 1.0, CdAx: 0.2}
+points:
+  B1: {type: free, position: [0, 0, -30], mass: 10000, volume: 50, CdA: 20, Ca: 0.5}
+  B2: {type: free, position: [300, 0, -30], mass: 10000, volume: 50, CdA: 20, Ca: 0.5}
+  B3: {type: free, position: [600, 0, -30], mass: 10000, volume: 50, CdA: 20, Ca: 0.5}
+  K1: {type: fixed, position: [-100, 0, -150]}
+  K2: {type: fixed, position: [300, 0, -150]}
+  K3: {type: fixed, position: [700, 0, -150]}
+lines:
+  S12: {type: rope, length: 300, segments: 20, end_a: B1, end_b: B2}
+  S23: {type: rope, length: 300, segments: 20, end_a: B2, end_b: B3}
+  M1: {type: rope, length: 150, segments: 15, end_a: K1, end_b: B1}
+  M2: {type: rope, length: 118, segments: 12, end_a: K2, end_b: B2}
+  M3: {type: rope, length: 150, segments: 15, end_a: K3, end_b: B3}
+failures:
+  - {point: B2, lines: [S12], time: 5.0}
+  - {point: B2, lines: [M2], tension: TENSION}
+solver: {scheme: rk2, dt: 0.001, duration: 60}
+)";
+  // Calibrate the threshold between the anchor line's static tension and its peak after the
+  // first failure, so that the second failure is a consequence of the first.
+  std::string base = text;
+  base.replace(base.find("TENSION"), 7, "1.0e12");
+  auto spec = io::readFarm(testfarms::writeTmp("cascade.yaml", base));
+  system::System probe(spec);
+  VecX x = probe.initialState();
+  system::StaticsSpec st;
+  ASSERT_TRUE(solve::solveStatics(probe, x, st, nullptr).converged);
+  VecX d(x.size());
+  probe.rhs(0.0, x, d);
+  const double static_m2 = probe.endTension(3, true);
+  auto once = [&](const std::string& tension) {
+    std::string t = text;
+    t.replace(t.find("TENSION"), 7, tension);
+    const auto s = io::readFarm(testfarms::writeTmp("cascade.yaml", t));
+    system::System sys(s);
+    VecX y = sys.initialState();
+    EXPECT_TRUE(solve::solveStatics(sys, y, s.statics, nullptr).converged);
+    auto integ = solve::makeIntegrator(s.solver.scheme);
+    EventLog log;
+    solve::runDynamics(sys, y, *integ, solve::chooseTimeStep(s.solver, sys, false).dt, 60.0, 100, log);
+    return log;
+  };
+  const auto free_run = once("1.0e12");  // how far M2's tension rises without a second failure
+  double peak = 0.0;
+  for (const auto& row : free_run.tension_b) peak = std::max(peak, row[3]);
+  // A clear rise (measured: 387 kN static, 444 kN peak), far above the ~1 N wobble at rest.
+  ASSERT_GT(peak, 1.05 * static_m2) << "the first failure must load M2";
+  const double threshold = 0.5 * (static_m2 + peak);
+  const auto a = once(std::to_string(threshold));
+  const auto b = once(std::to_string(threshold));
+  ASSERT_EQ(a.events.size(), 2u);
+  EXPECT_EQ(a.events[0].time, 5.0);
+  EXPECT_STREQ(a.events[0].cause, "time");
+  EXPECT_STREQ(a.events[1].cause, "tension");
+  EXPECT_GT(a.events[1].time, 5.0);
+  EXPECT_GT(a.events[1].tension, threshold);
+  ASSERT_EQ(b.events.size(), a.events.size());
+  for (std::size_t i = 0; i < a.events.size(); ++i) {
+    EXPECT_EQ(a.events[i].time, b.events[i].time);
+    EXPECT_EQ(a.events[i].line, b.events[i].line);
+    EXPECT_EQ(a.events[i].tension, b.events[i].tension);  // bit for bit
+  }
+  RecordProperty("second_failure_time", std::to_string(a.events[1].time));
+}
