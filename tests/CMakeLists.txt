@@ -2,6 +2,7 @@
 # Everything links moorfarm_core; MPI is initialised by test_main.cpp (one rank here: the
 # multi-rank tests arrive with the partitioning work).
 include(GoogleTest)
+add_subdirectory(bench)
 
 add_executable(moorfarm_tests
   test_main.cpp

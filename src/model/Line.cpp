@@ -148,13 +148,11 @@ double Line::axialTension(double strain) const {
 
 double Line::wetWeightPerLength() const { return -weight_z_ / l0_; }
 
-inline Vec3 Line::nodeLoad(int i, const Vec3& q, double share) const {
+Vec3 Line::nodeLoad(const Vec3& r, const Vec3& v, const Vec3& q, double share) const {
   // Weight and buoyancy, Morison drag split along and across the tangent q, seabed contact.
-  // Everything acting on node i except the segments' axial forces and an attachment's reaction;
+  // Everything acting on a node except the segments' axial forces and an attachment's reaction;
   // `share` is the node's fraction of a segment (1 inside, 1/2 at the ends).
   Vec3 f(0.0, 0.0, share * weight_z_);
-  const Vec3 r = nodePosition(i);
-  const Vec3 v(vx_[i], vy_[i], vz_[i]);
   if (has_drag_) {
     Vec3 u = -v;
     if (has_current_) u += env_->current.at(r.z());
@@ -174,6 +172,64 @@ inline Vec3 Line::nodeLoad(int i, const Vec3& q, double share) const {
     }
   }
   return f;
+}
+
+double Line::segmentAxial(const Vec3& r0, const Vec3& r1, const Vec3& v0, const Vec3& v1,
+                          Vec3& q) const {
+  // The same law as the vectorised segment loop, for the end segments, so that an end's load
+  // is the same number whether the whole line is evaluated or only that end.
+  const Vec3 d = r1 - r0;
+  const double l = std::sqrt(d.x() * d.x() + d.y() * d.y() + d.z() * d.z());
+  q = d * (1.0 / l);
+  const double e = l * inv_l0_ - 1.0;
+  const double de = q.dot(v1 - v0) * inv_l0_;
+  double t = type_.EA_table.empty() ? type_.EA * std::max(e, 0.0) : axialTension(e);
+  t += type_.BA_table.empty() ? damping_ba_ * de : type_.BA_table(de);
+  return t;
+}
+
+EndLoad Line::endLoad(bool end_b, const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& vB,
+                      const double* pos, const double* vel) const {
+  // The neighbour of the end: the first or last internal node, or the other end.
+  const int n = n_;
+  Vec3 rn, vn;
+  if (n == 1) {
+    rn = end_b ? rA : rB;
+    vn = end_b ? vA : vB;
+  } else {
+    const int j = end_b ? 3 * (n - 2) : 0;
+    rn = Vec3(pos[j], pos[j + 1], pos[j + 2]);
+    vn = Vec3(vel[j], vel[j + 1], vel[j + 2]);
+  }
+  EndLoad e;
+  Vec3 q;
+  if (!end_b) {
+    const double t = segmentAxial(rA, rn, vA, vn, q);
+    e.force = nodeLoad(rA, vA, q, 0.5) + t * q;
+  } else {
+    const double t = segmentAxial(rn, rB, vn, vB, q);
+    e.force = nodeLoad(rB, vB, q, 0.5) - t * q;
+  }
+  if (has_bending_ && n >= 2) {
+    // The end node's share of the bending energy at its neighbour (see addBendingForces).
+    Vec3 r2;
+    if (n == 2) {
+      r2 = end_b ? rA : rB;
+    } else {
+      const int j = end_b ? 3 * (n - 3) : 3;
+      r2 = Vec3(pos[j], pos[j + 1], pos[j + 2]);
+    }
+    const double k = type_.EI * inv_l0_;
+    const Vec3 r_end = end_b ? rB : rA;
+    const Vec3 da = rn - r_end, db = r2 - rn;  // from the end inwards
+    const double la = da.norm();
+    const Vec3 qa = da / la, qb = db / db.norm();
+    e.force += -k * (qb - qa * qa.dot(qb)) / la;
+  }
+  e.tangent = q;
+  e.mass_iso = 0.5 * mass_iso_;
+  e.mass_axial = 0.5 * mass_axial_;
+  return e;
 }
 
 void Line::addBendingForces() {
@@ -255,6 +311,12 @@ void Line::evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& 
     for (int i = 0; i < n; ++i) ten[i] += axialTension(strain[i]);
   if (!linear_ba)
     for (int i = 0; i < n; ++i) ten[i] += type_.BA_table(rate[i]);
+  for (int i : {0, n - 1}) {
+    Vec3 q;
+    ten[i] = segmentAxial(nodePosition(i), nodePosition(i + 1), Vec3(vx[i], vy[i], vz[i]),
+                          Vec3(vx[i + 1], vy[i + 1], vz[i + 1]), q);
+    sx[i] = q.x(), sy[i] = q.y(), sz[i] = q.z();
+  }
   if (has_bending_) addBendingForces();
 
   if (m > 0) {
@@ -303,12 +365,12 @@ void Line::evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& 
   // End nodes: their loads go to the attachments.
   const Vec3 q0(sx_[0], sy_[0], sz_[0]), qn(sx_[n - 1], sy_[n - 1], sz_[n - 1]);
   end_a_.tangent = q0;
-  end_a_.force = nodeLoad(0, q0, 0.5) + ten_[0] * q0;
+  end_a_.force = nodeLoad(rA, vA, q0, 0.5) + ten_[0] * q0;
   if (has_bending_) end_a_.force += Vec3(bend_x_[0], bend_y_[0], bend_z_[0]);
   end_a_.mass_iso = 0.5 * mass_iso_;
   end_a_.mass_axial = 0.5 * mass_axial_;
   end_b_.tangent = qn;
-  end_b_.force = nodeLoad(n, qn, 0.5) - ten_[n - 1] * qn;
+  end_b_.force = nodeLoad(rB, vB, qn, 0.5) - ten_[n - 1] * qn;
   if (has_bending_) end_b_.force += Vec3(bend_x_[n], bend_y_[n], bend_z_[n]);
   end_b_.mass_iso = 0.5 * mass_iso_;
   end_b_.mass_axial = 0.5 * mass_axial_;

@@ -210,34 +210,31 @@ void System::setPointKinematics(double t, const VecX& x, int p) {
 }
 
 double System::attachmentTension(double t, const VecX& x, int point, int line) {
-  // Evaluate only what the answer needs: the lines at `point` (and, for a free point, its
-  // acceleration from all of them), with their far ends' kinematics at time t.
-  VecX scratch;
+  // Only what the answer needs: the end loads of the lines at `point` (and, for a free point,
+  // its acceleration from all of them), with their far ends' kinematics at time t.
+  const model::Point& pt = points_[point];
+  setPointKinematics(t, x, point);
+  model::EndLoad wanted;
+  Vec3 f = Vec3::Zero();
+  Mat3 m = Mat3::Identity() * pt.ownMass(*env_);
   for (const Attachment& at : point_lines_[point]) {
     const int k = at.line;
     const int a = line_end_a_[k], b = line_end_b_[k];
-    setPointKinematics(t, x, a);
-    setPointKinematics(t, x, b);
-    model::Line& l = lines_[k];
-    const int half = l.stateSize() / 2;
-    scratch.resize(half);
-    l.evaluate(point_r_[a], point_v_[a], point_r_[b], point_v_[b], x.data() + line_offset_[k],
-               x.data() + line_offset_[k] + half, scratch.data());
+    setPointKinematics(t, x, at.end_b ? a : b);  // the far end
+    const model::Line& l = lines_[k];
+    const int o = line_offset_[k], half = l.stateSize() / 2;
+    const model::EndLoad e = l.endLoad(at.end_b, point_r_[a], point_v_[a], point_r_[b], point_v_[b],
+                                       x.data() + o, x.data() + o + half);
+    if (k == line) wanted = e;
+    f += e.force;
+    m.diagonal().array() += e.mass_iso;
+    m += e.mass_axial * e.tangent * e.tangent.transpose();
   }
-  const model::Point& pt = points_[point];
   if (pt.kind == PointKind::Free) {
     const Vec3 u = env_->current.active() ? env_->current.at(point_r_[point].z()) : Vec3::Zero();
-    Vec3 f = pt.ownForce(point_v_[point], u, *env_);
-    Mat3 m = Mat3::Identity() * pt.ownMass(*env_);
-    for (const Attachment& at : point_lines_[point]) {
-      const model::EndLoad& e = at.end_b ? lines_[at.line].endB() : lines_[at.line].endA();
-      f += e.force;
-      m.diagonal().array() += e.mass_iso;
-      m += e.mass_axial * e.tangent * e.tangent.transpose();
-    }
-    point_a_[point] = m.ldlt().solve(f);
+    point_a_[point] = m.ldlt().solve(f + pt.ownForce(point_v_[point], u, *env_));
   }
-  return endTension(line, line_end_b_[line] == point);
+  return wanted.forceOnAttachment(point_a_[point]).norm();
 }
 
 void System::detach(int line, int from, int to) {

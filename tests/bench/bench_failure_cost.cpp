@@ -1,0 +1,89 @@
+// What failures cost in a farm: the step with all tension triggers armed against the bare step,
+// and applying one failure (the topology change) against one step.
+//   build/tests/bench/bench_failure_cost farm/oc4_array_4x4_failures.yaml [steps=3000] [reps=7]
+#include <mpi.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+#include "io/FarmReader.hpp"
+#include "solve/Integrator.hpp"
+#include "solve/Simulation.hpp"
+#include "system/System.hpp"
+
+using namespace moorfarm;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+/// Seconds per step over `steps` steps from state x (copied), failures as in `sys`.
+double stepTime(system::System& sys, VecX x, double dt, int steps) {
+  auto integ = solve::makeIntegrator("rk2");
+  const solve::RhsFn f = [&](double t, const VecX& s, VecX& d) { sys.rhs(t, s, d); };
+  double t = 0.0;
+  const auto t0 = Clock::now();
+  for (int i = 0; i < steps; ++i) {
+    integ->step(f, t, x, dt);
+    if (sys.failuresPending()) sys.applyFailures(t, x);
+  }
+  return std::chrono::duration<double>(Clock::now() - t0).count() / steps;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: %s FARM.yaml [steps] [reps]\n", argv[0]);
+    return 2;
+  }
+  const int steps = argc > 2 ? std::atoi(argv[2]) : 3000;
+  const int reps = argc > 3 ? std::atoi(argv[3]) : 7;
+  system::FarmSpec spec = io::readFarm(argv[1]);
+  system::FarmSpec bare = spec;
+  bare.failures.clear();
+  // Tension triggers only (the timed one would fire during the timing otherwise).
+  system::FarmSpec armed = spec;
+  armed.failures.erase(std::remove_if(armed.failures.begin(), armed.failures.end(),
+                                      [](const system::FailureSpec& f) { return std::isfinite(f.time); }),
+                       armed.failures.end());
+  const double dt = spec.solver.dt;
+
+  system::System base(spec);
+  VecX x0 = base.initialState();
+  solve::solveStatics(base, x0, spec.statics, nullptr);
+
+  std::vector<double> t_bare, t_armed, t_apply;
+  for (int r = 0; r < reps; ++r) {
+    system::System a(bare), b(armed);
+    t_bare.push_back(stepTime(a, x0, dt, steps));
+    t_armed.push_back(stepTime(b, x0, dt, steps));
+    // Apply the timed failure to a fresh system at its time, from the same state.
+    system::System c(spec);
+    VecX x = x0;
+    double fail_time = 0.0;
+    for (const auto& f : spec.failures) fail_time = std::max(fail_time, std::isfinite(f.time) ? f.time : 0.0);
+    const auto t0 = Clock::now();
+    const auto events = c.applyFailures(fail_time, x);
+    t_apply.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+    if (events.empty()) {
+      std::fprintf(stderr, "no timed failure in %s\n", argv[1]);
+      return 1;
+    }
+  }
+  std::printf("farm %s: %zu lines, %d nodes, %zu failures (%zu tension-triggered)\n", argv[1],
+              spec.lines.size(), base.totalNodes(), spec.failures.size(), armed.failures.size());
+  std::printf("step, no failures defined      : %10.2f us (median of %d x %d steps)\n", 1e6 * median(t_bare), reps, steps);
+  std::printf("step, tension triggers checked : %10.2f us (%+.1f %%)\n", 1e6 * median(t_armed),
+              100.0 * (median(t_armed) / median(t_bare) - 1.0));
+  std::printf("applying one failure           : %10.2f us (%.3f of a step)\n", 1e6 * median(t_apply),
+              median(t_apply) / median(t_bare));
+  MPI_Finalize();
+  return 0;
+}
