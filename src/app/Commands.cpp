@@ -27,12 +27,13 @@ class Reporter final : public solve::Observer {
   void event(const system::FailureEvent& e, const system::System& sys) override {
     if (writer_) writer_->event(e, sys);
     endLine();
+    const std::string where =
+        e.point >= 0 ? "let go of " + sys.points()[e.point].name : "split at node " + std::to_string(e.node);
     std::ostringstream m;
-    m << "moorfarm: t = " << e.time << " s: line " << sys.lines()[e.line].name() << " let go of "
-      << sys.points()[e.point].name << " (" << e.cause << ", tension " << e.tension << " N)\n";
+    m << "moorfarm: t = " << e.time << " s: line " << sys.reportedName(e.line) << " " << where
+      << " (" << e.cause << ", tension " << e.tension << " N)\n";
     log_ << m.str();
-    failed_.push_back(sys.lines()[e.line].name() + " at " + sys.points()[e.point].name + " (" +
-                      std::to_string(e.time) + " s)");
+    failed_.push_back(sys.reportedName(e.line) + " " + where + " (" + std::to_string(e.time) + " s)");
   }
   /// The farm summary: lines failed, in order.
   std::string failureSummary() const {
@@ -139,7 +140,8 @@ RunSummary runFarm(const RunOptions& options, MPI_Comm comm, std::ostream& log) 
           << std::setprecision(3)
           << double(r.steps) * summary.nodes / std::max(summary.wall_dynamics, 1e-9)
           << " node-steps/s\n";
-      if (!spec.failures.empty()) log << "moorfarm: " << reporter.failureSummary() << "\n";
+      if (!spec.failures.empty() || spec.breaking.enabled)
+        log << "moorfarm: " << reporter.failureSummary() << "\n";
     }
     writer.finish("complete");
   } catch (const std::exception& e) {

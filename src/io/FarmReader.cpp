@@ -334,6 +334,23 @@ class FarmBuilder {
       for (const Field& f : t->failures) addFailure(f, pl.name + ".");
   }
 
+  /// Two dormant free points for every line whose type has a breaking strength: where its
+  /// ends go when it breaks (named after the line).
+  void addBreakPoints() {
+    for (system::LineSpec& ls : spec_.lines) {
+      if (!(spec_.line_types[ls.type].breaking_strength > 0.0)) continue;
+      for (int j = 1; j <= 2; ++j) {
+        model::Point p;
+        p.name = "break" + std::to_string(j) + "@" + ls.name;
+        p.kind = PointKind::Free;
+        p.dormant = true;
+        point_index_[p.name] = static_cast<int>(spec_.points.size());
+        spec_.points.push_back(p);
+        ls.break_points.push_back(point_index_[p.name]);
+      }
+    }
+  }
+
   /// A failure definition; `prefix` is "T3." inside a placed template, "" at the farm level.
   void addFailure(const Field& f, const std::string& prefix) {
     f.expectMap({"point", "lines", "time", "tension", "joined"});
@@ -449,7 +466,7 @@ FarmSpec readFarm(const std::string& file, const std::vector<std::string>& overr
   }
   const Field root = loadYaml(file, own_overrides);
   root.expectMap({"include", "environment", "line_types", "templates", "layout", "points",
-                  "lines", "failures", "solver", "statics", "output"});
+                  "lines", "failures", "breaking", "solver", "statics", "output"});
   FarmSpec spec;
   spec.source = file;
   spec.environment = readEnvironment(root["environment"]);
@@ -563,6 +580,13 @@ FarmSpec readFarm(const std::string& file, const std::vector<std::string>& overr
   }
   if (root.has("failures"))
     for (const Field& f : root["failures"].items()) b.addFailure(f, "");
+  if (root.has("breaking")) {
+    const Field br = root["breaking"];
+    br.expectMap({"enabled", "scale"});
+    spec.breaking.enabled = br.boolean("enabled", false);
+    spec.breaking.scale = br.number("scale", 1.0, positive("-"));
+  }
+  if (spec.breaking.enabled) b.addBreakPoints();
   if (spec.lines.empty()) root.fail("the farm has no lines; add 'lines' at the top level or in a placed template");
 
   if (root.has("solver")) readSolver(root["solver"], spec.solver);

@@ -60,7 +60,7 @@ ResultWriter::ResultWriter(const std::string& path, MPI_Comm comm, const system:
   for (const char* g : {"/lines", "/points"})
     H5Gclose(checkId(H5Gcreate2(file_, g, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "group create"));
 
-  const auto nl = static_cast<unsigned long long>(sys.lines().size());
+  const auto nl = static_cast<unsigned long long>(sys.reportedLines());
   const auto np = static_cast<unsigned long long>(sys.points().size());
   addChannel(time_ch_, "/time", {}, "s", "simulated time of each record");
   addChannel(tension_a_, "/lines/tension_a", {nl}, "N",
@@ -68,7 +68,7 @@ ResultWriter::ResultWriter(const std::string& path, MPI_Comm comm, const system:
   addChannel(tension_b_, "/lines/tension_b", {nl}, "N",
              "magnitude of the force each line exerts on its end B attachment");
   std::vector<std::string> names;
-  for (const auto& l : sys.lines()) names.push_back(l.name());
+  for (int r = 0; r < sys.reportedLines(); ++r) names.push_back(sys.reportedName(r));
   writeNames("/lines/names", names);
   names.clear();
   for (const auto& p : sys.points()) names.push_back(p.name);
@@ -110,9 +110,10 @@ ResultWriter::ResultWriter(const std::string& path, MPI_Comm comm, const system:
     H5Pclose(dcpl);
     H5Sclose(space);
     stringAttribute(events_dset_, "description",
-                    "line failures in the order applied: time [s], cause (time or tension), the point "
-                    "the line let go of, the line, the new free point its end hangs from, and the "
-                    "force the line exerted on the point just before [N]");
+                    "line failures in the order applied: time [s], cause (time, tension or "
+                    "breaking), the point the line let go of (or 'node K' for a mid-line split), the "
+                    "line, the new free point its end hangs from (for a split, the first of two), "
+                    "and the tension there just before [N]");
   }
   if (output_.node_positions) {
     addChannel(node_pos_, "/lines/node_position", {static_cast<unsigned long long>(offsets.back()), 3}, "m",
@@ -186,10 +187,9 @@ void ResultWriter::writeIndex(const std::string& name, const std::vector<long lo
 void ResultWriter::record(double t, const system::System& sys) {
   time_.push_back(t);
   time_ch_.buffer.push_back(t);
-  const int nl = static_cast<int>(sys.lines().size());
-  for (int k = 0; k < nl; ++k) {
-    tension_a_.buffer.push_back(sys.endTension(k, false));
-    tension_b_.buffer.push_back(sys.endTension(k, true));
+  for (int r = 0; r < sys.reportedLines(); ++r) {
+    tension_a_.buffer.push_back(sys.reportedTension(r, false));
+    tension_b_.buffer.push_back(sys.reportedTension(r, true));
   }
   if (output_.points) {
     for (int p = 0; p < static_cast<int>(sys.points().size()); ++p) {
@@ -198,16 +198,26 @@ void ResultWriter::record(double t, const system::System& sys) {
       point_force_.buffer.insert(point_force_.buffer.end(), f.data(), f.data() + 3);
     }
   }
+  // A line split by a break is still one reported line: its pieces' nodes and segments in
+  // order (the split node's row shows piece A's end; piece B's is its break point).
   if (output_.node_positions) {
-    for (const auto& l : sys.lines())
-      for (int i = 0; i <= l.segments(); ++i) {
-        const Vec3 r = l.nodePosition(i);
-        node_pos_.buffer.insert(node_pos_.buffer.end(), r.data(), r.data() + 3);
+    for (int r = 0; r < sys.reportedLines(); ++r) {
+      bool first = true;
+      for (int k : sys.pieces(r)) {
+        const auto& l = sys.lines()[k];
+        for (int i = first ? 0 : 1; i <= l.segments(); ++i) {
+          const Vec3 p = l.nodePosition(i);
+          node_pos_.buffer.insert(node_pos_.buffer.end(), p.data(), p.data() + 3);
+        }
+        first = false;
       }
+    }
   }
   if (output_.segment_tensions) {
-    for (const auto& l : sys.lines())
-      for (int i = 0; i < l.segments(); ++i) seg_tension_.buffer.push_back(l.segmentTension(i));
+    for (int r = 0; r < sys.reportedLines(); ++r)
+      for (int k : sys.pieces(r))
+        for (int i = 0; i < sys.lines()[k].segments(); ++i)
+          seg_tension_.buffer.push_back(sys.lines()[k].segmentTension(i));
   }
   if (static_cast<int>(time_.size()) >= block_) flush();
 }
@@ -220,8 +230,9 @@ void ResultWriter::event(const system::FailureEvent& e, const system::System& sy
     std::copy_n(src.c_str(), std::min(n - 1, src.size()), dst);
   };
   put(row.cause, sizeof row.cause, e.cause);
-  put(row.point, sizeof row.point, sys.points()[e.point].name);
-  put(row.line, sizeof row.line, sys.lines()[e.line].name());
+  put(row.point, sizeof row.point,
+      e.point >= 0 ? sys.points()[e.point].name : "node " + std::to_string(e.node));
+  put(row.line, sizeof row.line, sys.reportedName(e.line));
   put(row.new_point, sizeof row.new_point, sys.points()[e.new_point].name);
   events_.push_back(row);
 }

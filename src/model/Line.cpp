@@ -174,64 +174,6 @@ Vec3 Line::nodeLoad(const Vec3& r, const Vec3& v, const Vec3& q, double share) c
   return f;
 }
 
-double Line::segmentAxial(const Vec3& r0, const Vec3& r1, const Vec3& v0, const Vec3& v1,
-                          Vec3& q) const {
-  // The same law as the vectorised segment loop, for the end segments, so that an end's load
-  // is the same number whether the whole line is evaluated or only that end.
-  const Vec3 d = r1 - r0;
-  const double l = std::sqrt(d.x() * d.x() + d.y() * d.y() + d.z() * d.z());
-  q = d * (1.0 / l);
-  const double e = l * inv_l0_ - 1.0;
-  const double de = q.dot(v1 - v0) * inv_l0_;
-  double t = type_.EA_table.empty() ? type_.EA * std::max(e, 0.0) : axialTension(e);
-  t += type_.BA_table.empty() ? damping_ba_ * de : type_.BA_table(de);
-  return t;
-}
-
-EndLoad Line::endLoad(bool end_b, const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& vB,
-                      const double* pos, const double* vel) const {
-  // The neighbour of the end: the first or last internal node, or the other end.
-  const int n = n_;
-  Vec3 rn, vn;
-  if (n == 1) {
-    rn = end_b ? rA : rB;
-    vn = end_b ? vA : vB;
-  } else {
-    const int j = end_b ? 3 * (n - 2) : 0;
-    rn = Vec3(pos[j], pos[j + 1], pos[j + 2]);
-    vn = Vec3(vel[j], vel[j + 1], vel[j + 2]);
-  }
-  EndLoad e;
-  Vec3 q;
-  if (!end_b) {
-    const double t = segmentAxial(rA, rn, vA, vn, q);
-    e.force = nodeLoad(rA, vA, q, 0.5) + t * q;
-  } else {
-    const double t = segmentAxial(rn, rB, vn, vB, q);
-    e.force = nodeLoad(rB, vB, q, 0.5) - t * q;
-  }
-  if (has_bending_ && n >= 2) {
-    // The end node's share of the bending energy at its neighbour (see addBendingForces).
-    Vec3 r2;
-    if (n == 2) {
-      r2 = end_b ? rA : rB;
-    } else {
-      const int j = end_b ? 3 * (n - 3) : 3;
-      r2 = Vec3(pos[j], pos[j + 1], pos[j + 2]);
-    }
-    const double k = type_.EI * inv_l0_;
-    const Vec3 r_end = end_b ? rB : rA;
-    const Vec3 da = rn - r_end, db = r2 - rn;  // from the end inwards
-    const double la = da.norm();
-    const Vec3 qa = da / la, qb = db / db.norm();
-    e.force += -k * (qb - qa * qa.dot(qb)) / la;
-  }
-  e.tangent = q;
-  e.mass_iso = 0.5 * mass_iso_;
-  e.mass_axial = 0.5 * mass_axial_;
-  return e;
-}
-
 void Line::addBendingForces() {
   // Discrete bending energy E_i = (EI / l0) (1 - q_a . q_b) at every internal node i, with q_a,
   // q_b the unit directions of the segments before and after it: for small angles this is
@@ -254,12 +196,11 @@ void Line::addBendingForces() {
   }
 }
 
-void Line::evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& vB,
-                    const double* pos, const double* vel, double* acc) {
+void Line::evaluateSegments(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& vB,
+                            const double* pos, const double* vel) {
   // Structure of arrays: every quantity is an Eigen array over segments or nodes, so the
   // per-node arithmetic (square roots included) runs in SIMD lanes.
   using Strided = Eigen::Map<const Eigen::ArrayXd, 0, Eigen::InnerStride<3>>;
-  using StridedOut = Eigen::Map<Eigen::ArrayXd, 0, Eigen::InnerStride<3>>;
   const int n = n_, m = n_ - 1;  // segments, internal nodes
   px_[0] = rA.x(), py_[0] = rA.y(), pz_[0] = rA.z();
   vx_[0] = vA.x(), vy_[0] = vA.y(), vz_[0] = vA.z();
@@ -311,13 +252,22 @@ void Line::evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& 
     for (int i = 0; i < n; ++i) ten[i] += axialTension(strain[i]);
   if (!linear_ba)
     for (int i = 0; i < n; ++i) ten[i] += type_.BA_table(rate[i]);
-  for (int i : {0, n - 1}) {
-    Vec3 q;
-    ten[i] = segmentAxial(nodePosition(i), nodePosition(i + 1), Vec3(vx[i], vy[i], vz[i]),
-                          Vec3(vx[i + 1], vy[i + 1], vz[i + 1]), q);
-    sx[i] = q.x(), sy[i] = q.y(), sz[i] = q.z();
-  }
+}
+
+void Line::evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& vB,
+                    const double* pos, const double* vel, double* acc) {
+  using StridedOut = Eigen::Map<Eigen::ArrayXd, 0, Eigen::InnerStride<3>>;
+  evaluateSegments(rA, vA, rB, vB, pos, vel);
   if (has_bending_) addBendingForces();
+  const int n = n_, m = n_ - 1;  // segments, internal nodes
+  const double* __restrict pz = pz_.data();
+  const double* __restrict vx = vx_.data();
+  const double* __restrict vy = vy_.data();
+  const double* __restrict vz = vz_.data();
+  const double* __restrict sx = sx_.data();
+  const double* __restrict sy = sy_.data();
+  const double* __restrict sz = sz_.data();
+  const double* __restrict ten = ten_.data();
 
   if (m > 0) {
     const double z_bed = -env_->depth;

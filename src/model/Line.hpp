@@ -50,11 +50,6 @@ class Line {
   void evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& vB,
                 const double* pos, const double* vel, double* acc);
 
-  /// The load of one end alone, from the same inputs as evaluate(): what a failure trigger
-  /// needs, at the cost of one segment (two with bending) instead of the whole line.
-  EndLoad endLoad(bool end_b, const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& vB,
-                  const double* pos, const double* vel) const;
-
   const EndLoad& endA() const { return end_a_; }
   const EndLoad& endB() const { return end_b_; }
   /// Axial force (elastic + damping) in segment i after the last evaluate() [N].
@@ -75,7 +70,9 @@ class Line {
  private:
   double axialTension(double strain) const;
   Vec3 nodeLoad(const Vec3& r, const Vec3& v, const Vec3& q, double share) const;
-  double segmentAxial(const Vec3& r0, const Vec3& r1, const Vec3& v0, const Vec3& v1, Vec3& q) const;
+  /// The segments alone (axial force and direction, node positions); evaluate() starts here.
+  void evaluateSegments(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& vB,
+                        const double* pos, const double* vel);
   void addBendingForces();
 
   std::string name_;

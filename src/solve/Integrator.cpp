@@ -10,10 +10,13 @@ namespace {
 /// Forward Euler: x += dt f(t, x). First order.
 class Euler final : public Integrator {
  public:
-  void step(const RhsFn& f, double& t, VecX& x, double dt) override {
-    k1_.resize(x.size());
-    f(t, x, k1_);
-    x += dt * k1_;
+  void step(const RhsFn& f, double& t, VecX& x, double dt, const VecX* start) override {
+    if (!start) {
+      k1_.resize(x.size());
+      f(t, x, k1_);
+      start = &k1_;
+    }
+    x += dt * *start;
     t += dt;
   }
   int evaluationsPerStep() const override { return 1; }
@@ -27,11 +30,15 @@ class Euler final : public Integrator {
 /// midpoint slope. Second order.
 class Midpoint final : public Integrator {
  public:
-  void step(const RhsFn& f, double& t, VecX& x, double dt) override {
+  void step(const RhsFn& f, double& t, VecX& x, double dt, const VecX* start) override {
     k_.resize(x.size());
     xm_.resize(x.size());
-    f(t, x, k_);
-    xm_ = x + 0.5 * dt * k_;
+    if (start)
+      xm_ = x + 0.5 * dt * *start;
+    else {
+      f(t, x, k_);
+      xm_ = x + 0.5 * dt * k_;
+    }
     f(t + 0.5 * dt, xm_, k_);
     x += dt * k_;
     t += dt;
@@ -46,11 +53,14 @@ class Midpoint final : public Integrator {
 /// Heun: Euler predictor, trapezoidal corrector. Second order.
 class Heun final : public Integrator {
  public:
-  void step(const RhsFn& f, double& t, VecX& x, double dt) override {
+  void step(const RhsFn& f, double& t, VecX& x, double dt, const VecX* start) override {
     k1_.resize(x.size());
     k2_.resize(x.size());
     xp_.resize(x.size());
-    f(t, x, k1_);
+    if (start)
+      k1_ = *start;
+    else
+      f(t, x, k1_);
     xp_ = x + dt * k1_;
     f(t + dt, xp_, k2_);
     x += 0.5 * dt * (k1_ + k2_);
@@ -66,12 +76,15 @@ class Heun final : public Integrator {
 /// Classical fourth-order Runge-Kutta.
 class RK4 final : public Integrator {
  public:
-  void step(const RhsFn& f, double& t, VecX& x, double dt) override {
+  void step(const RhsFn& f, double& t, VecX& x, double dt, const VecX* start) override {
     const auto n = x.size();
     k_.resize(n);
     acc_.resize(n);
     xs_.resize(n);
-    f(t, x, k_);
+    if (start)
+      k_ = *start;
+    else
+      f(t, x, k_);
     acc_ = k_;
     xs_ = x + 0.5 * dt * k_;
     f(t + 0.5 * dt, xs_, k_);
@@ -98,19 +111,22 @@ class RK4 final : public Integrator {
 class AdamsBashforth final : public Integrator {
  public:
   explicit AdamsBashforth(int order) : order_(order) {}
-  void step(const RhsFn& f, double& t, VecX& x, double dt) override {
+  void step(const RhsFn& f, double& t, VecX& x, double dt, const VecX* start) override {
     if (!history_.empty() && dt != dt_) reset();
     dt_ = dt;
     VecX fn = std::move(spare_);  // reuse the oldest derivative's storage: no allocation
     fn.resize(x.size());
-    f(t, x, fn);
+    if (start)
+      fn = *start;
+    else
+      f(t, x, fn);
     history_.push_front(std::move(fn));
     if (static_cast<int>(history_.size()) > order_) {
       spare_ = std::move(history_.back());
       history_.pop_back();
     }
     if (static_cast<int>(history_.size()) < order_) {
-      starter_.step(f, t, x, dt);  // recomputes f(t, x) once: only during start-up
+      starter_.step(f, t, x, dt, &history_.front());
       return;
     }
     if (order_ == 2) {

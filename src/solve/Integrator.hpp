@@ -16,8 +16,9 @@ using RhsFn = std::function<void(double t, const VecX& x, VecX& dxdt)>;
 class Integrator {
  public:
   virtual ~Integrator() = default;
-  /// Advance x from t to t + dt in place; t is advanced too.
-  virtual void step(const RhsFn& f, double& t, VecX& x, double dt) = 0;
+  /// Advance x from t to t + dt in place; t is advanced too. `start`, when given, is
+  /// f(t, x) already evaluated by the caller: the first stage then costs nothing.
+  virtual void step(const RhsFn& f, double& t, VecX& x, double dt, const VecX* start = nullptr) = 0;
   /// Forget any history (after a topology change or a change of dt).
   virtual void reset() {}
   /// Right-hand-side evaluations per step, once started.

@@ -77,24 +77,25 @@ RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, doub
   RunResult r;
   const long n_steps = std::lround(duration / dt);
   const RhsFn f = [&sys](double t, const VecX& s, VecX& ds) { sys.rhs(t, s, ds); };
-  VecX scratch(x.size());
+  // f(t, x) at the start of every step, evaluated here once and used three times: by the
+  // failure triggers, by the recorder, and as the integrator's first stage.
+  VecX start(x.size());
   double t = 0.0;
-  auto failures = [&] {
+  auto evaluate = [&] {
+    sys.rhs(t, x, start);
     if (!sys.failuresPending()) return;
-    const auto events = sys.applyFailures(t, x);
+    const auto events = sys.applyFailures(t, x, start);
     if (events.empty()) return;
-    integrator.reset();
-    scratch.resize(x.size());
+    integrator.reset();  // its history belongs to the old topology
     for (const auto& e : events) observer.event(e, sys);
   };
-  failures();
-  sys.rhs(t, x, scratch);
+  evaluate();
   observer.record(t, sys);
   const long progress_every = std::max(1L, n_steps / 200);
   // Anything beyond 1e7 m or m/s is a run that has blown up, even before it turns into NaN.
   const double blowup = 1e7;
   for (long step = 1; step <= n_steps; ++step) {
-    integrator.step(f, t, x, dt);
+    integrator.step(f, t, x, dt, &start);
     t = step * dt;  // no accumulated round-off in the clock
     // One vectorised reduction per step: false for NaN, infinity or a runaway value.
     if (!(x.squaredNorm() < blowup * blowup)) {
@@ -109,11 +110,8 @@ RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, doub
         << " s; try solver.dt = " << suggested << " s or a smaller solver.cfl";
       throw NumericalError(m.str(), object, node, t, suggested);
     }
-    failures();
-    if (step % output_every == 0 || step == n_steps) {
-      sys.rhs(t, x, scratch);
-      observer.record(t, sys);
-    }
+    evaluate();
+    if (step % output_every == 0 || step == n_steps) observer.record(t, sys);
     if (step % progress_every == 0) {
       std::ostringstream d;
       d << "t = " << t << " of " << duration << " s";

@@ -19,6 +19,17 @@ struct LineSpec {
   int segments = 20;
   int end_a = -1;         ///< index into FarmSpec::points (end A: node 0, conventionally the anchor)
   int end_b = -1;         ///< index into FarmSpec::points
+  /// With breaking on and a breaking strength for the type: the two dormant free points a
+  /// break creates (the first alone for a break at an end; both for a mid-line split).
+  std::vector<int> break_points;
+};
+
+/// Failures from the line types' breaking strengths: a line breaks where its tension first
+/// exceeds scale x breaking_strength, at an end (it lets go of the attachment) or mid-line
+/// (it splits at that node into two lines, the node's mass shared between the new ends).
+struct BreakingSpec {
+  bool enabled = false;
+  double scale = 1.0;
 };
 
 /// A line failure (paper, "failure simulation"): the listed lines let go of `point` at `time`
@@ -64,6 +75,7 @@ struct FarmSpec {
   std::vector<model::Point> points;
   std::vector<LineSpec> lines;
   std::vector<FailureSpec> failures;  ///< in the order failures apply within one step
+  BreakingSpec breaking;
   SolverSpec solver;
   StaticsSpec statics;
   OutputSpec output;

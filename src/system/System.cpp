@@ -16,7 +16,8 @@ System::System(const FarmSpec& spec)
       platforms_(spec.platforms),
       failures_(spec.failures),
       failed_(spec.failures.size(), false),
-      pending_failures_(static_cast<int>(spec.failures.size())) {
+      pending_failures_(static_cast<int>(spec.failures.size())),
+      breaking_(spec.breaking) {
   const int np = static_cast<int>(points_.size());
   point_lines_.resize(np);
   lines_.reserve(spec.lines.size());
@@ -28,6 +29,15 @@ System::System(const FarmSpec& spec)
     point_lines_.at(ls.end_a).push_back({k, false});
     point_lines_.at(ls.end_b).push_back({k, true});
     total_nodes_ += ls.segments + 1;
+    reported_names_.push_back(ls.name);
+    pieces_.push_back({k});
+    reported_of_.push_back(k);
+    break_points_.push_back(ls.break_points);
+    if (breaking_.enabled && spec.line_types.at(ls.type).breaking_strength > 0.0 &&
+        ls.break_points.size() == 2) {
+      breakable_.push_back(k);
+      ++pending_failures_;
+    }
   }
   // State layout: every line's internal nodes (positions, then velocities), then free points.
   for (const model::Line& line : lines_) {
@@ -199,42 +209,10 @@ double System::maxAcceleration(const VecX& dxdt) const {
   return m;
 }
 
-void System::setPointKinematics(double t, const VecX& x, int p) {
-  const model::Point& pt = points_[p];
-  if (pt.kind == PointKind::Coupled) {
-    platforms_[pt.platform].pose(t).pointKinematics(pt.position, point_r_[p], point_v_[p], point_a_[p]);
-  } else if (pt.kind == PointKind::Free && point_offset_[p] >= 0) {
-    point_r_[p] = x.segment<3>(point_offset_[p]);
-    point_v_[p] = x.segment<3>(point_offset_[p] + 3);
-  }
-}
-
-double System::attachmentTension(double t, const VecX& x, int point, int line) {
-  // Only what the answer needs: the end loads of the lines at `point` (and, for a free point,
-  // its acceleration from all of them), with their far ends' kinematics at time t.
-  const model::Point& pt = points_[point];
-  setPointKinematics(t, x, point);
-  model::EndLoad wanted;
-  Vec3 f = Vec3::Zero();
-  Mat3 m = Mat3::Identity() * pt.ownMass(*env_);
-  for (const Attachment& at : point_lines_[point]) {
-    const int k = at.line;
-    const int a = line_end_a_[k], b = line_end_b_[k];
-    setPointKinematics(t, x, at.end_b ? a : b);  // the far end
-    const model::Line& l = lines_[k];
-    const int o = line_offset_[k], half = l.stateSize() / 2;
-    const model::EndLoad e = l.endLoad(at.end_b, point_r_[a], point_v_[a], point_r_[b], point_v_[b],
-                                       x.data() + o, x.data() + o + half);
-    if (k == line) wanted = e;
-    f += e.force;
-    m.diagonal().array() += e.mass_iso;
-    m += e.mass_axial * e.tangent * e.tangent.transpose();
-  }
-  if (pt.kind == PointKind::Free) {
-    const Vec3 u = env_->current.active() ? env_->current.at(point_r_[point].z()) : Vec3::Zero();
-    point_a_[point] = m.ldlt().solve(f + pt.ownForce(point_v_[point], u, *env_));
-  }
-  return wanted.forceOnAttachment(point_a_[point]).norm();
+int System::pieceAt(int reported, int point) const {
+  for (int k : pieces_[reported])
+    if (line_end_a_[k] == point || line_end_b_[k] == point) return k;
+  return pieces_[reported].front();
 }
 
 void System::detach(int line, int from, int to) {
@@ -251,46 +229,152 @@ void System::detach(int line, int from, int to) {
   });
 }
 
-std::vector<FailureEvent> System::applyFailures(double t, VecX& x) {
+std::vector<FailureEvent> System::applyFailures(double t, VecX& x, VecX& dxdt) {
+  // The scratch describes (t, x): rhs() has just run. Scan the pending failures in order; at
+  // the first that triggers, apply it, evaluate again (the topology changed) and scan again
+  // from the start, so a failure it causes at this same instant is caught too.
   std::vector<FailureEvent> events;
-  for (bool again = true; again && pending_failures_ > 0;) {
-    again = false;
-    for (int f = 0; f < static_cast<int>(failures_.size()); ++f) {
+  while (pending_failures_ > 0) {
+    const std::size_t before = events.size();
+    for (int f = 0; f < static_cast<int>(failures_.size()) && events.size() == before; ++f) {
       if (failed_[f]) continue;
       const FailureSpec& fs = failures_[f];
       // The step's clock is step * dt: allow for its last-bit rounding against the given time.
       const bool timed = t >= fs.time - 1e-9 * std::max(1.0, std::abs(fs.time));
-      std::vector<double> tensions;
+      auto tensionOf = [&](int r) {
+        const int k = pieceAt(r, fs.point);
+        return endTension(k, line_end_b_[k] == fs.point);
+      };
       bool over = false;
-      for (int k : fs.lines) {
-        tensions.push_back(attachmentTension(t, x, fs.point, k));
-        over |= tensions.back() > fs.tension;
-      }
+      if (std::isfinite(fs.tension))
+        for (int r : fs.lines) over |= tensionOf(r) > fs.tension;
       if (!timed && !over) continue;
+      std::vector<double> tensions;  // only for a failure that happens: no allocation per step
+      for (int r : fs.lines) tensions.push_back(tensionOf(r));
       failed_[f] = true;
       --pending_failures_;
-      again = true;
-      setPointKinematics(t, x, fs.point);
       for (std::size_t j = 0; j < fs.lines.size(); ++j) {
         const int np = fs.joined ? fs.new_points.front() : fs.new_points[j];
-        if (point_offset_[np] < 0) {
-          // Bring the new free point to life where the end is, moving as it moves.
-          points_[np].dormant = false;
-          point_offset_[np] = state_size_;
-          state_size_ += 6;
-          free_points_.push_back(np);
-          x.conservativeResize(state_size_);
-          x.segment<3>(point_offset_[np]) = point_r_[fs.point];
-          x.segment<3>(point_offset_[np] + 3) = point_v_[fs.point];
-          point_r_[np] = point_r_[fs.point];
-          point_v_[np] = point_v_[fs.point];
-        }
-        detach(fs.lines[j], fs.point, np);
-        events.push_back({t, f, fs.point, fs.lines[j], np, tensions[j], timed ? "time" : "tension"});
+        if (point_offset_[np] < 0) activatePoint(np, point_r_[fs.point], point_v_[fs.point], x);
+        detach(pieceAt(fs.lines[j], fs.point), fs.point, np);
+        events.push_back({t, f, fs.point, fs.lines[j], -1, np, tensions[j], timed ? "time" : "tension"});
       }
     }
+    if (events.size() == before && !breakable_.empty()) checkBreaking(t, x, events);
+    if (events.size() == before) break;
+    dxdt.resize(x.size());
+    rhs(t, x, dxdt);
   }
   return events;
+}
+
+void System::activatePoint(int p, const Vec3& r, const Vec3& v, VecX& x) {
+  // Bring a dormant free point to life at r, moving at v; its state goes after all others.
+  points_[p].dormant = false;
+  point_offset_[p] = state_size_;
+  state_size_ += 6;
+  free_points_.push_back(p);
+  x.conservativeResize(state_size_);
+  x.segment<3>(point_offset_[p]) = r;
+  x.segment<3>(point_offset_[p] + 3) = v;
+  point_r_[p] = r;
+  point_v_[p] = v;
+}
+
+bool System::checkBreaking(double t, VecX& x, std::vector<FailureEvent>& events) {
+  // Node tensions from the scratch of the last evaluation: the forces on the two attachments
+  // at the ends, the mean of the two adjacent segments' axial forces inside. The first line
+  // (in order) over its limit breaks; the caller evaluates again before looking further.
+  for (std::size_t b = 0; b < breakable_.size(); ++b) {
+    const int r = breakable_[b];
+    const int k = pieces_[r].front();  // still one piece: a line breaks once
+    const model::Line& line = lines_[k];
+    const int n = line.segments();
+    const double ta = endTension(k, false), tb = endTension(k, true);
+    int node = ta >= tb ? 0 : n;
+    double peak = std::max(ta, tb);
+    for (int i = 1; i < n; ++i) {
+      const double ti = 0.5 * (line.segmentTension(i - 1) + line.segmentTension(i));
+      if (ti > peak) peak = ti, node = i;
+    }
+    if (!(peak > breaking_.scale * line.type().breaking_strength)) continue;
+    breakable_.erase(breakable_.begin() + b);
+    --pending_failures_;
+    const int np = break_points_[r][0];
+    if (node == 0 || node == n) {
+      const int at = node == 0 ? line_end_a_[k] : line_end_b_[k];
+      activatePoint(np, point_r_[at], point_v_[at], x);
+      detach(k, at, np);
+      events.push_back({t, -1, at, r, -1, np, peak, "breaking"});
+    } else {
+      splitLine(k, node, x);
+      events.push_back({t, -1, -1, r, node, np, peak, "breaking"});
+    }
+    return true;
+  }
+  return false;
+}
+
+void System::splitLine(int k, int s, VecX& x) {
+  // Line k (N segments) becomes piece A (nodes 0..s) in its place and piece B (nodes s..N)
+  // appended as a new line; the two new ends are the line's break points, both starting at
+  // node s's position and velocity, each carrying half of node s's mass as its piece's end
+  // node. Every state value is kept: the vector is rebuilt object by object.
+  const model::Line old = lines_[k];
+  const int n = old.segments();
+  const int r = reported_of_[k];
+  const int pa = break_points_[r][0], pb = break_points_[r][1];
+  const int o = line_offset_[k], half = old.stateSize() / 2;
+  const Vec3 rs = x.segment<3>(o + 3 * (s - 1)), vs = x.segment<3>(o + half + 3 * (s - 1));
+
+  const VecX prev = x;
+  const std::vector<int> prev_line_offset = line_offset_, prev_point_offset = point_offset_;
+  lines_[k] = model::Line(old.name(), old.type(), s * old.segmentLength(), s, *env_);
+  lines_.emplace_back(old.name() + "/b", old.type(), (n - s) * old.segmentLength(), n - s, *env_);
+  const int kb = static_cast<int>(lines_.size()) - 1;
+  const int end_b = line_end_b_[k];
+  line_end_a_.push_back(pb);
+  line_end_b_.push_back(end_b);
+  line_end_b_[k] = pa;
+  for (Attachment& at : point_lines_[end_b])
+    if (at.line == k && at.end_b) at.line = kb;
+  std::sort(point_lines_[end_b].begin(), point_lines_[end_b].end(),
+            [](const Attachment& p, const Attachment& q) {
+              return p.line != q.line ? p.line < q.line : (!p.end_b && q.end_b);
+            });
+  point_lines_[pa].push_back({k, true});
+  point_lines_[pb].push_back({kb, false});
+  pieces_[r].push_back(kb);
+  reported_of_.push_back(r);
+  ++total_nodes_;
+
+  // New layout: lines in order, then free points in activation order, then the two new points.
+  state_size_ = 0;
+  line_offset_.assign(lines_.size(), 0);
+  for (int j = 0; j < static_cast<int>(lines_.size()); ++j) {
+    line_offset_[j] = state_size_;
+    state_size_ += lines_[j].stateSize();
+  }
+  for (int p : free_points_) {
+    point_offset_[p] = state_size_;
+    state_size_ += 6;
+  }
+  x.setZero(state_size_);
+  auto copyNodes = [&](int dst_line, int src_first, int count) {  // internal nodes, pos and vel
+    const int dst = line_offset_[dst_line], dhalf = lines_[dst_line].stateSize() / 2;
+    x.segment(dst, 3 * count) = prev.segment(o + 3 * src_first, 3 * count);
+    x.segment(dst + dhalf, 3 * count) = prev.segment(o + half + 3 * src_first, 3 * count);
+  };
+  for (int j = 0; j < static_cast<int>(lines_.size()); ++j) {
+    if (j == k || j == kb) continue;
+    const int size = lines_[j].stateSize();
+    x.segment(line_offset_[j], size) = prev.segment(prev_line_offset[j], size);
+  }
+  copyNodes(k, 0, s - 1);           // old internal nodes 1 .. s-1
+  copyNodes(kb, s, n - s - 1);      // old internal nodes s+1 .. N-1
+  for (int p : free_points_) x.segment<6>(point_offset_[p]) = prev.segment<6>(prev_point_offset[p]);
+  activatePoint(pa, rs, vs, x);
+  activatePoint(pb, rs, vs, x);
 }
 
 std::string System::describeStateIndex(int i, int* node) const {

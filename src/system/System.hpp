@@ -20,12 +20,13 @@ struct Attachment {
 /// One line end letting go of its attachment (an entry of the result file's /events table).
 struct FailureEvent {
   double time;        ///< [s]
-  int failure;        ///< index into FarmSpec::failures
-  int point;          ///< the point the line let go of
-  int line;
-  int new_point;      ///< the free point the line end now hangs from
-  double tension;     ///< force the line exerted on `point` just before [N]
-  const char* cause;  ///< "time" or "tension"
+  int failure;        ///< index into FarmSpec::failures; -1 for a break from breaking strength
+  int point;          ///< the point the line let go of; -1 for a mid-line split
+  int line;           ///< the line as the farm names it (a reported line)
+  int node;           ///< the node a mid-line split happened at; -1 at an attachment
+  int new_point;      ///< the free point the failed end now hangs from
+  double tension;     ///< tension there just before [N]
+  const char* cause;  ///< "time", "tension" or "breaking"
 };
 
 class System {
@@ -48,15 +49,27 @@ class System {
   /// Largest acceleration of any DOF node in dxdt [m/s^2].
   double maxAcceleration(const VecX& dxdt) const;
 
-  /// Check every pending failure at the end of a step (time t, state x) and apply those that
-  /// trigger, in FarmSpec order; then check again, so a failure that the first one causes at
-  /// the same instant is caught too. Applying a failure appends the new free points' states to
-  /// x and keeps every other state value exactly. Returns the events in the order applied.
-  std::vector<FailureEvent> applyFailures(double t, VecX& x);
+  /// Check every pending failure at time t against the evaluation rhs(t, x, dxdt) has just
+  /// made, and apply those that trigger, in FarmSpec order (breaks from breaking strength
+  /// after the listed failures); after each, evaluate again into dxdt and check again, so a
+  /// failure it causes at the same instant is caught too. Applying a failure adds the new free
+  /// points' states to x and keeps every other state value exactly. Returns the events in the
+  /// order applied; dxdt is f(t, x) for the final topology.
+  std::vector<FailureEvent> applyFailures(double t, VecX& x, VecX& dxdt);
   /// True while some failure has not happened yet.
   bool failuresPending() const { return pending_failures_ > 0; }
   /// Line indices attached to point p, in order.
   const std::vector<Attachment>& attachments(int p) const { return point_lines_[p]; }
+
+  /// Lines as the farm description names them (the result file's /lines). A line split by a
+  /// mid-line break stays one reported line made of pieces, end A's piece first.
+  int reportedLines() const { return static_cast<int>(pieces_.size()); }
+  const std::string& reportedName(int r) const { return reported_names_[r]; }
+  const std::vector<int>& pieces(int r) const { return pieces_[r]; }
+  /// Force reported line r exerts on its end A / end B attachment [N].
+  double reportedTension(int r, bool end_b) const {
+    return endTension(end_b ? pieces_[r].back() : pieces_[r].front(), end_b);
+  }
 
   /// Which object and node state index i belongs to (for error messages).
   std::string describeStateIndex(int i, int* node) const;
@@ -99,9 +112,18 @@ class System {
   std::vector<FailureSpec> failures_;
   std::vector<bool> failed_;
   int pending_failures_ = 0;
-  void setPointKinematics(double t, const VecX& x, int p);
-  double attachmentTension(double t, const VecX& x, int point, int line);
   void detach(int line, int from, int to);
+  int pieceAt(int reported, int point) const;
+  void activatePoint(int p, const Vec3& r, const Vec3& v, VecX& x);
+  void splitLine(int line, int node, VecX& x);
+  bool checkBreaking(double t, VecX& x, std::vector<FailureEvent>& events);
+
+  std::vector<std::string> reported_names_;
+  std::vector<std::vector<int>> pieces_;  // reported line -> its line pieces
+  std::vector<int> reported_of_;          // line piece -> reported line
+  BreakingSpec breaking_;
+  std::vector<int> breakable_;            // reported lines still watched for breaking
+  std::vector<std::vector<int>> break_points_;  // reported line -> its dormant break points
 
   // Scratch per point.
   std::vector<Vec3> point_r_, point_v_, point_a_;

@@ -1,12 +1,14 @@
 // What failures cost in a farm: the step with all tension triggers armed against the bare step,
 // and applying one failure (the topology change) against one step.
-//   build/tests/bench/bench_failure_cost farm/oc4_array_4x4_failures.yaml [steps=3000] [reps=7]
+//   build/tests/bench/bench_failure_cost farm/oc4_array_4x4_failures.yaml [steps=3000] [reps=7] [KEY=VALUE...]
+// Extra arguments are --set overrides, e.g. breaking.enabled=true.
 #include <mpi.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 #include <vector>
 
 #include "io/FarmReader.hpp"
@@ -23,16 +25,16 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-/// Seconds per step over `steps` steps from state x (copied), failures as in `sys`.
+struct Quiet : solve::Observer {
+  void record(double, const system::System&) override {}
+};
+
+/// Seconds per step over `steps` steps from state x (copied), through the driver loop.
 double stepTime(system::System& sys, VecX x, double dt, int steps) {
   auto integ = solve::makeIntegrator("rk2");
-  const solve::RhsFn f = [&](double t, const VecX& s, VecX& d) { sys.rhs(t, s, d); };
-  double t = 0.0;
+  Quiet quiet;
   const auto t0 = Clock::now();
-  for (int i = 0; i < steps; ++i) {
-    integ->step(f, t, x, dt);
-    if (sys.failuresPending()) sys.applyFailures(t, x);
-  }
+  solve::runDynamics(sys, x, *integ, dt, steps * dt, 1L << 40, quiet);
   return std::chrono::duration<double>(Clock::now() - t0).count() / steps;
 }
 }  // namespace
@@ -45,9 +47,11 @@ int main(int argc, char** argv) {
   }
   const int steps = argc > 2 ? std::atoi(argv[2]) : 3000;
   const int reps = argc > 3 ? std::atoi(argv[3]) : 7;
-  system::FarmSpec spec = io::readFarm(argv[1]);
+  std::vector<std::string> overrides(argv + std::min(argc, 4), argv + argc);
+  system::FarmSpec spec = io::readFarm(argv[1], overrides);
   system::FarmSpec bare = spec;
   bare.failures.clear();
+  bare.breaking.enabled = false;
   // Tension triggers only (the timed one would fire during the timing otherwise).
   system::FarmSpec armed = spec;
   armed.failures.erase(std::remove_if(armed.failures.begin(), armed.failures.end(),
@@ -64,25 +68,30 @@ int main(int argc, char** argv) {
     system::System a(bare), b(armed);
     t_bare.push_back(stepTime(a, x0, dt, steps));
     t_armed.push_back(stepTime(b, x0, dt, steps));
-    // Apply the timed failure to a fresh system at its time, from the same state.
-    system::System c(spec);
-    VecX x = x0;
-    double fail_time = 0.0;
-    for (const auto& f : spec.failures) fail_time = std::max(fail_time, std::isfinite(f.time) ? f.time : 0.0);
+    // Apply the timed failure to a fresh system from the same (static, t = 0) state: moved to
+    // t = 0 so that the state and the platforms agree and only that failure triggers.
+    system::FarmSpec now = spec;
+    for (auto& f : now.failures)
+      if (std::isfinite(f.time)) f.time = 0.0;
+    system::System c(now);
+    VecX x = x0, dxdt(x.size());
+    for (int w = 0; w < 20; ++w) c.rhs(0.0, x, dxdt);  // warm, as a running system is; the
+    // last of these is the driver's start-of-step evaluation, done with or without failures
     const auto t0 = Clock::now();
-    const auto events = c.applyFailures(fail_time, x);
+    const auto events = c.applyFailures(0.0, x, dxdt);
     t_apply.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
-    if (events.empty()) {
-      std::fprintf(stderr, "no timed failure in %s\n", argv[1]);
+    if (events.size() != 1) {
+      std::fprintf(stderr, "expected one failure at t = 0 in %s, got %zu\n", argv[1], events.size());
       return 1;
     }
   }
   std::printf("farm %s: %zu lines, %d nodes, %zu failures (%zu tension-triggered)\n", argv[1],
               spec.lines.size(), base.totalNodes(), spec.failures.size(), armed.failures.size());
   std::printf("step, no failures defined      : %10.2f us (median of %d x %d steps)\n", 1e6 * median(t_bare), reps, steps);
-  std::printf("step, tension triggers checked : %10.2f us (%+.1f %%)\n", 1e6 * median(t_armed),
+  std::printf("step, %s checked : %10.2f us (%+.1f %%)\n",
+              spec.breaking.enabled ? "triggers + breaking" : "tension triggers   ", 1e6 * median(t_armed),
               100.0 * (median(t_armed) / median(t_bare) - 1.0));
-  std::printf("applying one failure           : %10.2f us (%.3f of a step)\n", 1e6 * median(t_apply),
+  std::printf("applying one failure (incl. the re-evaluation after it): %.2f us (%.3f of a step)\n", 1e6 * median(t_apply),
               median(t_apply) / median(t_bare));
   MPI_Finalize();
   return 0;

@@ -27,7 +27,7 @@ MOTION = "{type: harmonic, amplitude: [5, 0, 1, 0, 2, 0], period: [20, 0, 10, 0,
 def run(exe, out, scheme, dt, duration):
     cmd = ["taskset", "-c", "1", exe, "run", FARM, "-o", out, "-q", "--force",
            "--set", f"solver.scheme={scheme}", "--set", f"solver.dt={dt}",
-           "--set", f"solver.duration={duration}", "--set", "output.interval=0.5",
+           "--set", f"solver.duration={duration}", "--set", "output.interval=1.0",
            "--set", f"templates.oc4.motion={MOTION}"]
     p = subprocess.run(cmd, capture_output=True, text=True)
     m = re.search(r" in ([0-9.e+-]+) s,", p.stderr)

@@ -177,33 +177,3 @@ TEST(Line, DampingTableGivesItsForceAtTheStrainRate) {
   const double stretch = 10.1 + 0.25;  // end B has moved 0.25 m by t = 0.5 s
   EXPECT_NEAR(sys.lines()[0].segmentTension(0), 1.0e6 * (stretch / 10.0 - 1.0) + 4250.0, 1e-6);
 }
-
-TEST(Line, EndLoadAloneEqualsTheWholeLineEvaluation) {
-  // Failure triggers evaluate one end only; it must give the very numbers evaluate() gives,
-  // with drag, current, seabed contact, a tension table and bending all active.
-  auto spec = testfarms::oc4Spec(12);
-  spec.environment.current = env::CurrentProfile({0.0, -200.0}, {Vec3(0.8, 0.3, 0.0), Vec3(0.1, 0.0, 0.0)});
-  auto& t = spec.line_types[0];
-  t.EI = 5.0e4;
-  t.EA_table = core::Curve({0.0, 0.001, 0.01}, {0.0, 5.0e5, 7.5e6});
-  spec.platforms[0].motion.kind = model::Motion::Kind::Harmonic;
-  spec.platforms[0].motion.amplitude = {3.0, 1.0, 0.5, 0.02, 0.03, 0.01};
-  spec.platforms[0].motion.period = {20, 25, 10, 30, 27, 60};
-  system::System sys(spec);
-  VecX x = sys.initialState(), d(x.size());
-  for (int i = 0; i < x.size(); ++i) x[i] += 1e-3 * std::sin(0.37 * i);  // perturb, move
-  const double time = 3.3;
-  sys.rhs(time, x, d);
-  const auto& line = sys.lines()[1];
-  const int half = line.stateSize() / 2, o = line.stateSize();  // line 1's block follows line 0's
-  Vec3 ra, va, aa, rb, vb, ab;
-  ra = spec.points[2].position;
-  va.setZero();
-  sys.platforms()[0].pose(time).pointKinematics(spec.points[3].position, rb, vb, ab);
-  for (bool end_b : {false, true}) {
-    const model::EndLoad e = line.endLoad(end_b, ra, va, rb, vb, x.data() + o, x.data() + o + half);
-    const model::EndLoad& full = end_b ? line.endB() : line.endA();
-    EXPECT_EQ(e.force, full.force) << (end_b ? "end B" : "end A");
-    EXPECT_EQ(e.tangent, full.tangent);
-  }
-}

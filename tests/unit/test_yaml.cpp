@@ -271,3 +271,18 @@ TEST(FarmYaml, TemplateFailuresArePlacedWithEveryPlatform) {
   EXPECT_EQ(spec.points[f.new_points[0]].name, "fail5@T5.F1/T5.L1");
   EXPECT_TRUE(spec.points[f.new_points[0]].dormant);
 }
+
+TEST(FarmYaml, BreakingDeclaresTwoBreakPointsPerBreakableLine) {
+  std::string text = replaced(kBase, "EA: 7.536e8, BA: -1", "EA: 7.536e8, BA: -1, breaking_strength: 6.0e6");
+  text += "breaking: {enabled: true, scale: 0.8}\n";
+  const auto spec = io::readFarm(testfarms::writeTmp("yaml_case.yaml", text));
+  EXPECT_TRUE(spec.breaking.enabled);
+  EXPECT_DOUBLE_EQ(spec.breaking.scale, 0.8);
+  const auto& s1 = spec.lines.back();
+  ASSERT_EQ(s1.break_points.size(), 2u);
+  EXPECT_EQ(spec.points[s1.break_points[0]].name, "break1@S1");
+  EXPECT_EQ(spec.points[s1.break_points[1]].name, "break2@S1");
+  EXPECT_TRUE(spec.points[s1.break_points[1]].dormant);
+  const std::string m = errorOf(text + "", {"breaking.scale=0"});
+  EXPECT_NE(m.find("breaking.scale: 0 is out of range"), std::string::npos) << m;
+}

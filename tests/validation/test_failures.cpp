@@ -59,6 +59,13 @@ EventLog run(const system::FarmSpec& spec, double dt, double duration, const cha
   return log;
 }
 
+/// Evaluate at (t, x), then check and apply the failures, as the driver does after a step.
+std::vector<system::FailureEvent> checkAt(system::System& sys, double t, VecX& x) {
+  VecX d(x.size());
+  sys.rhs(t, x, d);
+  return sys.applyFailures(t, x, d);
+}
+
 }  // namespace
 
 TEST(FailureTrigger, TensionThresholdFailsAtTheFirstStepAboveItAtEveryDt) {
@@ -116,8 +123,8 @@ TEST(FailureMechanism, SurvivingStatesAreKeptExactly) {
   system::System sys(spec);
   VecX x = sys.initialState();
   const VecX before = x;
-  EXPECT_TRUE(sys.applyFailures(0.2, x).empty());  // not yet
-  const auto events = sys.applyFailures(0.5, x);
+  EXPECT_TRUE(checkAt(sys, 0.2, x).empty());  // not yet
+  const auto events = checkAt(sys, 0.5, x);
   ASSERT_EQ(events.size(), 1u);
   ASSERT_EQ(x.size(), before.size() + 6);
   EXPECT_TRUE((x.head(before.size()).array() == before.array()).all());  // bit for bit
@@ -127,7 +134,7 @@ TEST(FailureMechanism, SurvivingStatesAreKeptExactly) {
   EXPECT_EQ(Vec3(x.segment<3>(before.size())), r);
   EXPECT_EQ(Vec3(x.segment<3>(before.size() + 3)), v);
   EXPECT_FALSE(sys.failuresPending());
-  EXPECT_TRUE(sys.applyFailures(1.0, x).empty());  // a failure happens once
+  EXPECT_TRUE(checkAt(sys, 1.0, x).empty());  // a failure happens once
 }
 
 TEST(FailureMechanism, FreeEndUnloadsWithinAFewSteps) {
@@ -159,7 +166,7 @@ failures:
   const solve::RhsFn f = [&](double t, const VecX& s, VecX& ds) { sys.rhs(t, s, ds); };
   double t = 0.0;
   while (t < 1.0 - 1e-12) integ->step(f, t, x, dt);
-  ASSERT_EQ(sys.applyFailures(t, x).size(), 1u);
+  ASSERT_EQ(checkAt(sys, t, x).size(), 1u);
   integ->reset();
   const int steps = static_cast<int>(std::ceil(3.0 * l0 / c / dt));  // three transit times
   for (int i = 0; i < steps; ++i) integ->step(f, t, x, dt);
@@ -189,7 +196,7 @@ failures:
     system::System sys(spec);
     VecX x = sys.initialState();
     const auto n0 = x.size();
-    const auto events = sys.applyFailures(0.1, x);
+    const auto events = checkAt(sys, 0.1, x);
     ASSERT_EQ(events.size(), 2u);
     EXPECT_EQ(events[0].line, 0);  // in the order the failure lists them
     EXPECT_EQ(events[1].line, 1);
@@ -270,4 +277,116 @@ solver: {scheme: rk2, dt: 0.001, duration: 60}
     EXPECT_EQ(a.events[i].tension, b.events[i].tension);  // bit for bit
   }
   RecordProperty("second_failure_time", std::to_string(a.events[1].time));
+}
+
+namespace {
+
+/// A 10-segment line between two fixed points, in air, stretched 1 %, breaking strength given;
+/// with breaking on and its two break points declared.
+system::FarmSpec breakableLine(double mbl) {
+  auto spec = testfarms::tautLineSpec(100.0, 101.0, 10, 1.0e6, 2.0);
+  spec.line_types[0].breaking_strength = mbl;
+  spec.line_types[0].BA = 50.0;
+  spec.breaking.enabled = true;
+  for (int j = 1; j <= 2; ++j) {
+    model::Point p;
+    p.name = "break" + std::to_string(j) + "@L";
+    p.kind = model::PointKind::Free;
+    p.dormant = true;
+    spec.points.push_back(p);
+    spec.lines[0].break_points.push_back(static_cast<int>(spec.points.size()) - 1);
+  }
+  return spec;
+}
+
+}  // namespace
+
+TEST(Breaking, MidLineSplitConservesMassMomentumAndPositionsExactly) {
+  // Nodes 1..4 shifted 3 cm towards end A: segment 4 (nodes 4-5) carries the most tension, so
+  // node 4 is where the line breaks. Every node also moves, so momentum is not trivially zero.
+  auto spec = breakableLine(1.0e4 + 1.0e2);  // base tension 1e4 N, segment 4 about 1.3e4 N
+  system::System sys(spec);
+  VecX x = sys.initialState();
+  const int n = 10, m = n - 1;
+  for (int i = 1; i <= 4; ++i) x[3 * (i - 1)] -= 0.03;
+  for (int i = 0; i < m; ++i) x.segment<3>(3 * m + 3 * i) = Vec3(0.1 * i, -0.2 + 0.05 * i, 0.3 - 0.01 * i * i);
+  const auto& line = sys.lines()[0];
+  const double mass = line.type().mass_per_length * line.segmentLength();
+  // Before: positions and momentum of every node of the line (the ends are fixed, at rest).
+  std::vector<Vec3> pos_before;
+  pos_before.push_back(spec.points[0].position);
+  for (int i = 0; i < m; ++i) pos_before.push_back(x.segment<3>(3 * i));
+  pos_before.push_back(spec.points[1].position);
+  Vec3 p_before = Vec3::Zero();
+  for (int i = 0; i < m; ++i) p_before += mass * Vec3(x.segment<3>(3 * m + 3 * i));
+
+  const auto events = checkAt(sys, 0.0, x);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_STREQ(events[0].cause, "breaking");
+  EXPECT_EQ(events[0].node, 4);
+  EXPECT_EQ(events[0].point, -1);
+  ASSERT_EQ(sys.pieces(0).size(), 2u);
+  const int ka = sys.pieces(0)[0], kb = sys.pieces(0)[1];
+  EXPECT_EQ(sys.lines()[ka].segments(), 4);
+  EXPECT_EQ(sys.lines()[kb].segments(), 6);
+  // After: piece A's internal nodes, the two new points (each carrying half of node 4's mass as
+  // its piece's end node), piece B's internal nodes.
+  VecX d(x.size());
+  sys.rhs(0.0, x, d);
+  std::vector<Vec3> pos_after;
+  for (int i = 0; i <= 4; ++i) pos_after.push_back(sys.lines()[ka].nodePosition(i));
+  for (int i = 1; i <= 6; ++i) pos_after.push_back(sys.lines()[kb].nodePosition(i));
+  ASSERT_EQ(pos_after.size(), pos_before.size());
+  for (std::size_t i = 0; i < pos_before.size(); ++i) EXPECT_EQ(pos_after[i], pos_before[i]) << "node " << i;
+  EXPECT_EQ(sys.lines()[kb].nodePosition(0), pos_before[4]);  // piece B starts where A ends
+  const int oa = 0, ob = sys.lines()[ka].stateSize();
+  Vec3 p_after = Vec3::Zero();
+  for (int i = 0; i < 3; ++i) p_after += mass * Vec3(x.segment<3>(oa + 9 + 3 * i));  // A: 3 internal
+  for (int i = 0; i < 5; ++i) p_after += mass * Vec3(x.segment<3>(ob + 15 + 3 * i));  // B: 5 internal
+  // The two break points' states are the last two blocks, in activation order.
+  const Vec3 va = x.segment<3>(x.size() - 9), vb = x.segment<3>(x.size() - 3);
+  p_after += 0.5 * mass * va + 0.5 * mass * vb;
+  // Every value is copied, so only the order of the sums differs: agreement to round-off.
+  EXPECT_TRUE((p_after - p_before).norm() <= 1e-15 * p_before.norm()) << (p_after - p_before).transpose();
+  const double mass_after = mass * (3 + 5) + 0.5 * mass * 2 + 0.5 * mass * 2;  // + fixed ends' halves
+  EXPECT_EQ(mass_after, mass * n);
+  // The pieces carry on: a few hundred steps later they have let go of each other.
+  auto integ = solve::makeIntegrator("rk4");
+  const solve::RhsFn f = [&](double t, const VecX& s, VecX& ds) { sys.rhs(t, s, ds); };
+  double t = 0.0;
+  for (int i = 0; i < 400; ++i) integ->step(f, t, x, 0.25 * sys.stableTimeStep().dt);
+  d.resize(x.size());
+  sys.rhs(t, x, d);
+  EXPECT_TRUE(x.allFinite());
+  EXPECT_GT((sys.lines()[ka].nodePosition(4) - sys.lines()[kb].nodePosition(0)).norm(), 0.05);
+  EXPECT_NEAR(sys.reportedTension(0, true), sys.endTension(kb, true), 0.0);
+}
+
+TEST(Breaking, AtAnEndTheLineLetsGoOfItsAttachment) {
+  // Hung vertically under gravity, the line is tensest at its top end (B): about 1e4 N of
+  // stretch plus half its 2 kN weight (1.098e4 N). It breaks at that attachment.
+  auto spec = breakableLine(1.05e4);
+  spec.environment.gravity = 9.81;
+  spec.points[1].position = Vec3(0.0, 0.0, -500.0 + 101.0);
+  system::System sys(spec);
+  VecX x = sys.initialState();
+  system::StaticsSpec st;
+  ASSERT_TRUE(solve::solveStatics(sys, x, st, nullptr).converged);
+  const auto events = checkAt(sys, 0.0, x);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].point, 1);
+  EXPECT_EQ(events[0].node, -1);
+  EXPECT_GT(events[0].tension, 1.05e4);
+  EXPECT_EQ(sys.pieces(0).size(), 1u);
+  EXPECT_TRUE(sys.attachments(1).empty());
+  EXPECT_FALSE(sys.failuresPending());
+}
+
+TEST(Breaking, OffWhenNotEnabled) {
+  auto spec = breakableLine(1.0);
+  spec.breaking.enabled = false;
+  system::System sys(spec);
+  VecX x = sys.initialState();
+  EXPECT_FALSE(sys.failuresPending());
+  EXPECT_TRUE(checkAt(sys, 0.0, x).empty());
 }
