@@ -130,6 +130,10 @@ RunSummary runFarm(const RunOptions& options, MPI_Comm comm, std::ostream& log) 
     } else {
       auto integrator = solve::makeIntegrator(spec.solver.scheme);
       const long every = std::max(1L, std::lround(spec.output.interval / step.dt));
+      if (std::abs(every * step.dt - spec.output.interval) > 1e-9 * spec.output.interval)
+        log << "moorfarm: warning: output.interval = " << spec.output.interval
+            << " s is not a whole number of steps of " << step.dt << " s; recording every "
+            << every * step.dt << " s\n";
       reporter.restartClock();
       const auto r = solve::runDynamics(sys, x, *integrator, step.dt, spec.solver.duration, every, reporter);
       summary.wall_dynamics = reporter.seconds();

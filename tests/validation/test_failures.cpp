@@ -390,3 +390,74 @@ TEST(Breaking, OffWhenNotEnabled) {
   EXPECT_FALSE(sys.failuresPending());
   EXPECT_TRUE(checkAt(sys, 0.0, x).empty());
 }
+
+TEST(FailureMechanism, LineEnergyHasNoJumpAndOnlyDecaysAfterTheBreak) {
+  // The taut neutrally buoyant rope of FreeEndUnloads, with isotropic added mass (Ca = CaAx),
+  // so its mechanical energy is sum 1/2 (m + rho V Ca) v^2 + sum 1/2 (EA / l0) (l - l0)^2 over
+  // taut segments (buoyancy cancels weight). Once the fairlead lets go, no force does work on
+  // the line (the anchor is fixed, the free end carries nothing), damping and drag only take
+  // energy out: the energy must not jump at the break and never rise afterwards.
+  const char* text = R"(environment: {depth: 100}
+line_types:
+  rope: {diameter: 0.1, mass_per_length: 8.05033, EA: 1.0e6, BA: -0.5, Cd: 1.2, Ca: 0.5, CdAx: 0.1, CaAx: 0.5}
+points:
+  anchor: {type: fixed, position: [0, 0, -90]}
+  fair: {type: fixed, position: [61, 0, -10]}
+lines:
+  L: {type: rope, length: 100, segments: 20, end_a: anchor, end_b: fair}
+failures:
+  - {point: fair, lines: [L], time: 0.5}
+)";
+  const auto spec = io::readFarm(testfarms::writeTmp("energy.yaml", text));
+  system::System sys(spec);
+  VecX x = sys.initialState();
+  system::StaticsSpec st;
+  ASSERT_TRUE(solve::solveStatics(sys, x, st, nullptr).converged);
+  const auto& type = spec.line_types[0];
+  const double l0 = 5.0, vol = 0.25 * kPi * 0.01 * l0, m = type.mass_per_length * l0 + 1025.0 * vol * 0.5;
+  auto energy = [&](const VecX& s) {
+    VecX d(s.size());
+    sys.rhs(0.0, s, d);
+    const auto& line = sys.lines()[0];
+    double e = 0.0;
+    for (int i = 0; i < 19; ++i) e += 0.5 * m * s.segment<3>(57 + 3 * i).squaredNorm();  // internal
+    if (s.size() > 114) e += 0.5 * (0.5 * m) * s.segment<3>(117).squaredNorm();  // free end node
+    for (int i = 0; i < 20; ++i) {
+      const double l = (line.nodePosition(i + 1) - line.nodePosition(i)).norm();
+      if (l > l0) e += 0.5 * (type.EA / l0) * (l - l0) * (l - l0);
+    }
+    return e;
+  };
+  // Disturb it so that it has kinetic energy when it breaks.
+  for (int i = 0; i < 19; ++i) x[3 * i + 2] += 0.05 * std::sin(kPi * (i + 1) / 20.0);
+  auto integ = solve::makeIntegrator("rk4");
+  const solve::RhsFn f = [&](double t, const VecX& s, VecX& ds) { sys.rhs(t, s, ds); };
+  const double dt = 0.2 * sys.stableTimeStep().dt;
+  double t = 0.0;
+  VecX d(x.size());
+  std::vector<double> e_after;
+  double e_before = 0.0;
+  bool broken = false;
+  while (t < 3.0) {
+    integ->step(f, t, x, dt);
+    sys.rhs(t, x, d);
+    if (!broken && sys.failuresPending()) {
+      const double e0 = energy(x);
+      if (!sys.applyFailures(t, x, d).empty()) {
+        broken = true;
+        integ->reset();
+        e_before = e0;
+        EXPECT_EQ(energy(x), e0) << "the break itself changes no energy";
+      }
+    }
+    if (broken) e_after.push_back(energy(x));
+  }
+  ASSERT_TRUE(broken);
+  ASSERT_GT(e_after.size(), 100u);
+  EXPECT_LE(e_after[0], e_before * (1.0 + 1e-9));
+  // RK4 at a fifth of the stable step conserves energy far better than the damping removes it:
+  // allow a relative rise of 1e-9 per step for integration error.
+  for (std::size_t i = 1; i < e_after.size(); ++i)
+    ASSERT_LE(e_after[i], e_after[i - 1] * (1.0 + 1e-9)) << "step " << i << " after the break";
+  EXPECT_LT(e_after.back(), 0.5 * e_before);  // and the damping does take energy out
+}
