@@ -161,15 +161,19 @@ void checkFarm(const RunOptions& options, std::ostream& out) {
   const system::FarmSpec spec = io::readFarm(options.farm, options.overrides);
   system::System sys(spec);
   const auto est = sys.stableTimeStep();
+  const double scale = solve::makeIntegrator(spec.solver.scheme)->stabilityScale();
   out << options.farm << ": valid\n"
       << "  platforms " << spec.platforms.size() << ", points " << spec.points.size()
       << ", lines " << spec.lines.size() << ", nodes " << sys.totalNodes() << ", state size "
       << sys.stateSize() << "\n"
       << "  stable time step estimate " << est.dt << " s (" << est.object << ", "
       << est.mechanism << ")\n";
-  const double dt = spec.solver.dt > 0.0 ? spec.solver.dt : spec.solver.cfl * est.dt;
-  out << "  solver: " << spec.solver.scheme << ", dt " << dt << " s, duration "
-      << spec.solver.duration << " s" << (dt > spec.solver.dt_margin * est.dt ? "  (dt above the estimate: run would be refused without --force)" : "") << "\n";
+  const double limit = scale * est.dt;
+  const double dt = spec.solver.dt > 0.0 ? spec.solver.dt : spec.solver.cfl * limit;
+  out << "  solver: " << spec.solver.scheme << " (stable to " << limit << " s here), dt " << dt
+      << " s, duration " << spec.solver.duration << " s"
+      << (dt > spec.solver.dt_margin * limit ? "  (dt above the limit: the run would be refused without --force)" : "")
+      << "\n";
 }
 
 }  // namespace moorfarm::app

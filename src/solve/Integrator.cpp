@@ -21,6 +21,7 @@ class Euler final : public Integrator {
   }
   int evaluationsPerStep() const override { return 1; }
   int order() const override { return 1; }
+  double stabilityScale() const override { return 1.0; }  // |1 + z| <= 1: z in [-2, 0]
 
  private:
   VecX k1_;
@@ -45,6 +46,7 @@ class Midpoint final : public Integrator {
   }
   int evaluationsPerStep() const override { return 2; }
   int order() const override { return 2; }
+  double stabilityScale() const override { return 1.0; }  // |1 + z + z^2/2| <= 1: z in [-2, 0]
 
  private:
   VecX k_, xm_;
@@ -68,6 +70,7 @@ class Heun final : public Integrator {
   }
   int evaluationsPerStep() const override { return 2; }
   int order() const override { return 2; }
+  double stabilityScale() const override { return 1.0; }  // same polynomial as the midpoint
 
  private:
   VecX k1_, k2_, xp_;
@@ -100,6 +103,7 @@ class RK4 final : public Integrator {
   }
   int evaluationsPerStep() const override { return 4; }
   int order() const override { return 4; }
+  double stabilityScale() const override { return 2.7853 / 2.0; }  // real-axis limit -2.7853
 
  private:
   VecX k_, acc_, xs_;
@@ -140,6 +144,8 @@ class AdamsBashforth final : public Integrator {
   void reset() override { history_.clear(); }
   int evaluationsPerStep() const override { return 1; }
   int order() const override { return order_; }
+  // Real-axis stability intervals of AB2 and AB3: [-1, 0] and [-6/11, 0].
+  double stabilityScale() const override { return order_ == 2 ? 0.5 : 3.0 / 11.0; }
 
  private:
   int order_;

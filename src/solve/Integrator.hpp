@@ -25,6 +25,10 @@ class Integrator {
   virtual int evaluationsPerStep() const = 0;
   /// Nominal order of accuracy.
   virtual int order() const = 0;
+  /// How far the scheme reaches along the negative real axis (lambda dt) before it turns
+  /// unstable, relative to forward Euler's 2: the scene's stable-step estimate (2 / |lambda|)
+  /// times this is the scheme's own limit.
+  virtual double stabilityScale() const = 0;
 };
 
 /// Build an integrator by name. Throws std::invalid_argument for an unknown name.

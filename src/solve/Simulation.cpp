@@ -11,11 +11,15 @@ namespace moorfarm::solve {
 TimeStepChoice chooseTimeStep(const system::SolverSpec& solver, const system::System& sys,
                               bool force) {
   TimeStepChoice c{0.0, sys.stableTimeStep()};
+  // The scheme's own limit: the estimate assumes forward Euler's stability interval.
+  const double scale = makeIntegrator(solver.scheme)->stabilityScale();
+  c.estimate.dt *= scale;
   c.dt = solver.dt > 0.0 ? solver.dt : solver.cfl * c.estimate.dt;
   if (c.dt > solver.dt_margin * c.estimate.dt && !force) {
     std::ostringstream m;
-    m << "solver.dt: " << c.dt << " s exceeds the stable time step estimated for this scene, "
-      << c.estimate.dt << " s (" << c.estimate.object << ", " << c.estimate.mechanism
+    m << "solver.dt: " << c.dt << " s exceeds the stable time step estimated for this scene with "
+      << "scheme " << solver.scheme << ", " << c.estimate.dt << " s (" << c.estimate.object << ", "
+      << c.estimate.mechanism << (scale != 1.0 ? ", x " + std::to_string(scale) + " for the scheme" : "")
       << "), times solver.dt_margin = " << solver.dt_margin << "; allowed: dt <= "
       << solver.dt_margin * c.estimate.dt
       << " s. Use a smaller solver.dt, set solver.cfl instead, or pass --force to run anyway.";

@@ -68,20 +68,26 @@ int main(int argc, char** argv) {
     system::System a(bare), b(armed);
     t_bare.push_back(stepTime(a, x0, dt, steps));
     t_armed.push_back(stepTime(b, x0, dt, steps));
-    // Apply the timed failure to a fresh system from the same (static, t = 0) state: moved to
-    // t = 0 so that the state and the platforms agree and only that failure triggers.
+    // Apply the timed failure inside a running system: step it (warm, as in a real run) to
+    // just before the failure's time, then evaluate and apply as the driver does.
+    const int warm = 200;
     system::FarmSpec now = spec;
     for (auto& f : now.failures)
-      if (std::isfinite(f.time)) f.time = 0.0;
+      if (std::isfinite(f.time)) f.time = (warm + 0.5) * dt;
     system::System c(now);
-    VecX x = x0, dxdt(x.size());
-    for (int w = 0; w < 20; ++w) c.rhs(0.0, x, dxdt);  // warm, as a running system is; the
-    // last of these is the driver's start-of-step evaluation, done with or without failures
+    VecX x = x0;
+    {
+      auto integ = solve::makeIntegrator("rk2");
+      Quiet quiet;
+      solve::runDynamics(c, x, *integ, dt, warm * dt, 1L << 40, quiet);
+    }
+    VecX dxdt(x.size());
+    c.rhs((warm + 0.5) * dt, x, dxdt);  // the driver's start-of-step evaluation, done anyway
     const auto t0 = Clock::now();
-    const auto events = c.applyFailures(0.0, x, dxdt);
+    const auto events = c.applyFailures((warm + 0.5) * dt, x, dxdt);
     t_apply.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
     if (events.size() != 1) {
-      std::fprintf(stderr, "expected one failure at t = 0 in %s, got %zu\n", argv[1], events.size());
+      std::fprintf(stderr, "expected one failure in %s, got %zu\n", argv[1], events.size());
       return 1;
     }
   }

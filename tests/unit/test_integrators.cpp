@@ -69,3 +69,21 @@ TEST(Integrator, AdamsBashforthRestartsWhenDtChanges) {
   EXPECT_EQ(xa[0], xb[0]);
   EXPECT_EQ(xa[1], xb[1]);
 }
+
+TEST_P(IntegratorOrder, StabilityScaleIsTheRealAxisLimit) {
+  // y' = lambda y: just inside the scheme's real-axis interval (lambda dt = -2 scale) the
+  // solution must not grow over many steps; just outside it must.
+  const std::string scheme = GetParam();
+  const double limit = 2.0 * solve::makeIntegrator(scheme)->stabilityScale();
+  auto grows = [&](double z) {
+    auto integ = solve::makeIntegrator(scheme);
+    const solve::RhsFn f = [](double, const VecX& x, VecX& d) { d = -1.0 * x; };
+    VecX x(1);
+    x << 1.0;
+    double t = 0.0;
+    for (int i = 0; i < 4000; ++i) integ->step(f, t, x, z);  // lambda = -1, dt = z
+    return std::abs(x[0]) > 1.0;
+  };
+  EXPECT_FALSE(grows(limit * 0.99)) << scheme;
+  EXPECT_TRUE(grows(limit * 1.01)) << scheme;
+}

@@ -121,3 +121,21 @@ TEST(Results, UnstableStepIsRefusedBeforeAnyFileIsWritten) {
   }
   EXPECT_FALSE(std::filesystem::exists(o.output));
 }
+
+TEST(Results, TheRefusalLimitFollowsTheScheme) {
+  // The OC4 estimate is 10.2 ms: AB3 (a quarter of Euler's real-axis reach) is refused at 5 ms,
+  // where it was seen to diverge; RK4 (1.39 x) is accepted at 12 ms.
+  app::RunOptions o;
+  o.farm = farmFile();
+  o.output = testfarms::tmpPath("results_scheme.h5");
+  std::ostringstream log;
+  o.overrides = {"solver.dt=0.005", "solver.scheme=ab3"};
+  try {
+    app::runFarm(o, MPI_COMM_SELF, log);
+    FAIL() << "ab3 at 5 ms should be refused";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("with scheme ab3"), std::string::npos) << e.what();
+  }
+  o.overrides = {"solver.dt=0.012", "solver.scheme=rk4", "solver.duration=0.6"};
+  EXPECT_NO_THROW(app::runFarm(o, MPI_COMM_SELF, log));
+}
