@@ -1,5 +1,7 @@
 #include "io/YamlField.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -60,8 +62,16 @@ Field::Field(YAML::Node node, std::string path, std::shared_ptr<const YamlContex
     : node_(std::move(node)), path_(std::move(path)), ctx_(std::move(ctx)) {}
 
 std::string Field::location() const {
+  // Paths spell list elements as failures[0].time; overrides as failures.0.time.
+  std::string dotted;
+  for (char c : path_) {
+    if (c == '[')
+      dotted += '.';
+    else if (c != ']')
+      dotted += c;
+  }
   for (const auto& [key, text] : ctx_->overrides) {
-    if (path_ == key || path_.rfind(key + ".", 0) == 0)
+    if (dotted == key || dotted.rfind(key + ".", 0) == 0)
       return "command line (--set " + key + "=" + text + ")";
   }
   const YAML::Mark m = node_.Mark();
@@ -241,18 +251,36 @@ Field loadYaml(const std::string& file, const std::vector<std::string>& override
       if (k.empty()) throw InputError("command line: --set '" + ov + "': empty key in the path");
       keys.push_back(k);
     }
-    // Walk down, creating mappings where the path does not exist yet.
+    // Walk down, creating mappings where the path does not exist yet; a number indexes a list
+    // (failures.0.time=250).
+    auto isIndex = [](const std::string& k) {
+      return !k.empty() && std::all_of(k.begin(), k.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); });
+    };
+    auto child = [&](YAML::Node& node, const std::string& k, bool last) -> YAML::Node {
+      if (node.IsSequence()) {
+        if (!isIndex(k) || std::stoul(k) >= node.size())
+          throw InputError("command line: --set '" + ov + "': '" + k + "' is not an index of the list (0 to " +
+                           std::to_string(node.size() - 1) + ")");
+        return node[std::stoul(k)];
+      }
+      if (!node.IsMap())
+        throw InputError("command line: --set '" + ov + "': '" + k + "' is not inside a mapping or list");
+      if (!last && (!node[k].IsDefined() || node[k].IsNull())) node[k] = YAML::Node(YAML::NodeType::Map);
+      return node[k];
+    };
     YAML::Node cur = root;
     for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
-      if (!cur.IsMap())
-        throw InputError("command line: --set '" + ov + "': '" + keys[i] + "' is not inside a mapping");
-      if (!cur[keys[i]].IsDefined() || cur[keys[i]].IsNull()) cur[keys[i]] = YAML::Node(YAML::NodeType::Map);
-      YAML::Node next = cur[keys[i]];
+      YAML::Node next = child(cur, keys[i], false);
       cur.reset(next);
     }
-    if (!cur.IsMap())
-      throw InputError("command line: --set '" + ov + "': the parent of '" + keys.back() + "' is not a mapping");
-    cur[keys.back()] = value;
+    if (cur.IsSequence()) {
+      YAML::Node slot = child(cur, keys.back(), true);
+      slot = value;
+    } else {
+      if (!cur.IsMap())
+        throw InputError("command line: --set '" + ov + "': the parent of '" + keys.back() + "' is not a mapping");
+      cur[keys.back()] = value;
+    }
     ctx->overrides[path] = text;
   }
   return Field(root, "", ctx);

@@ -286,3 +286,13 @@ TEST(FarmYaml, BreakingDeclaresTwoBreakPointsPerBreakableLine) {
   const std::string m = errorOf(text + "", {"breaking.scale=0"});
   EXPECT_NE(m.find("breaking.scale: 0 is out of range"), std::string::npos) << m;
 }
+
+TEST(FarmYaml, OverridesIndexLists) {
+  const std::string text = std::string(kBase) + "failures:\n  - {point: T1.F1, lines: [T1.L1], time: 10}\n";
+  const auto spec = io::readFarm(testfarms::writeTmp("yaml_case.yaml", text), {"failures.0.time=250", "failures.0.lines.0=T1.L1"});
+  EXPECT_DOUBLE_EQ(spec.failures[0].time, 250.0);
+  const std::string m = errorOf(text, {"failures.3.time=1"});
+  EXPECT_NE(m.find("'3' is not an index of the list (0 to 0)"), std::string::npos) << m;
+  const std::string m2 = errorOf(text, {"failures.0.time=-5"});
+  EXPECT_NE(m2.find("command line (--set failures.0.time=-5): failures[0].time: -5 is out of range"), std::string::npos) << m2;
+}
