@@ -11,7 +11,6 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(MOORFARM_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(MOORFARM_BUILD_BENCH "Build the Google Benchmark programs (needs libbenchmark-dev)" OFF)
 # Tuned for the machine that builds it (measured: ~15 % faster OC4 stepping on this machine's
 # AVX-512 Xeon). Turn off to build a binary for another machine.
 option(MOORFARM_NATIVE "Compile with -march=native" ON)
