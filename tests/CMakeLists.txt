@@ -30,7 +30,7 @@ gtest_discover_tests(moorfarm_tests
   DISCOVERY_TIMEOUT 60)
 
 # The shipped examples must stay valid and runnable.
-foreach(farm oc4_semi oc4_array_2x2)
+foreach(farm oc4_semi oc4_array_2x2 oc4_array_4x4_failures)
   add_test(NAME example.check.${farm} COMMAND moorfarm check ${PROJECT_SOURCE_DIR}/farm/${farm}.yaml)
   set_tests_properties(example.check.${farm} PROPERTIES
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
@@ -43,6 +43,13 @@ add_test(NAME example.statics.oc4_semi
   COMMAND moorfarm statics ${PROJECT_SOURCE_DIR}/farm/oc4_semi.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/tmp/example_oc4_statics.h5)
 set_tests_properties(example.statics.oc4_semi PROPERTIES
   PASS_REGULAR_EXPRESSION "statics: residual [0-9.e-]+ m/s\\^2 after [0-9]+ iterations \\(converged\\)"
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+# The failure example: its timed failure happens at 20 s and shows on the console.
+add_test(NAME example.run.oc4_array_4x4_failures
+  COMMAND moorfarm run ${PROJECT_SOURCE_DIR}/farm/oc4_array_4x4_failures.yaml
+          -o ${CMAKE_CURRENT_BINARY_DIR}/tmp/example_4x4_failures.h5 --set solver.duration=21)
+set_tests_properties(example.run.oc4_array_4x4_failures PROPERTIES
+  PASS_REGULAR_EXPRESSION "t = 20 s: line T6.L2 let go of T6.F2 \\(time"
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 # A bad key on the command line is refused with exit code 2 and a message naming the key.
 add_test(NAME cli.bad_override
