@@ -69,3 +69,12 @@ add_test(NAME cli.killed_run_leaves_readable_file
           ${PROJECT_SOURCE_DIR}/farm/oc4_semi.yaml ${CMAKE_CURRENT_BINARY_DIR}/tmp/killed_run.h5)
 set_tests_properties(cli.killed_run_leaves_readable_file PROPERTIES
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
+# Several ranks on one farm are refused with one clear message, never a hang (partitioning is
+# the next layer): mpirun with 2 ranks, bounded by a timeout.
+add_test(NAME mpi.two_ranks_refused_clearly
+  COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:moorfarm> run
+          ${PROJECT_SOURCE_DIR}/farm/oc4_semi.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/tmp/mpi_refused.h5)
+set_tests_properties(mpi.two_ranks_refused_clearly PROPERTIES TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "partitioning a farm across 2 ranks is not available yet"
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_pml=ob1;OMPI_MCA_btl=self,vader;OMPI_MCA_osc=^ucx")
