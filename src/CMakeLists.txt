@@ -2,6 +2,7 @@
 add_library(moorfarm_core
   core/Types.cpp
   core/Curve.cpp
+  core/RigidBody.cpp
   env/Environment.cpp
   model/Line.cpp
   model/Platform.cpp

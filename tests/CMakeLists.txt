@@ -8,6 +8,7 @@ add_executable(moorfarm_tests
   test_main.cpp
   TestFarms.cpp
   unit/test_curve.cpp
+  unit/test_rigidbody.cpp
   unit/test_catenary.cpp
   unit/test_integrators.cpp
   unit/test_platform.cpp
