@@ -7,6 +7,7 @@ add_library(moorfarm_core
   model/Line.cpp
   model/Platform.cpp
   model/Catenary.cpp
+  model/Body.cpp
   system/System.cpp
   solve/Integrator.cpp
   solve/Simulation.cpp

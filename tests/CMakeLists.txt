@@ -19,6 +19,7 @@ add_executable(moorfarm_tests
   validation/test_dynamics.cpp
   validation/test_chains.cpp
   validation/test_failures.cpp
+  validation/test_bodies.cpp
 )
 target_link_libraries(moorfarm_tests PRIVATE moorfarm_core GTest::gtest)
 target_include_directories(moorfarm_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -163,7 +163,8 @@ void checkFarm(const RunOptions& options, std::ostream& out) {
   const auto est = sys.stableTimeStep();
   const double scale = solve::makeIntegrator(spec.solver.scheme)->stabilityScale();
   out << options.farm << ": valid\n"
-      << "  platforms " << spec.platforms.size() << ", points " << spec.points.size()
+      << "  platforms " << spec.platforms.size() << ", bodies " << spec.bodies.size()
+      << ", points " << spec.points.size()
       << ", lines " << spec.lines.size() << ", nodes " << sys.totalNodes() << ", state size "
       << sys.stateSize() << "\n"
       << "  stable time step estimate " << est.dt << " s (" << est.object << ", "

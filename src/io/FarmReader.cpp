@@ -173,11 +173,12 @@ PointDef readPoint(const Field& f, const std::string& name, bool in_template) {
   p.name = name;
   const std::vector<std::string> kinds =
       in_template ? std::vector<std::string>{"fixed", "coupled", "free"}
-                  : std::vector<std::string>{"fixed", "free"};
+                  : std::vector<std::string>{"fixed", "free", "body"};
   const std::string kind = f.choice("type", "", kinds);
-  if (kind == "free") {
-    f.expectMap({"type", "position", "mass", "volume", "CdA", "Ca"});
-    p.kind = PointKind::Free;
+  if (kind == "free" || kind == "body") {
+    f.expectMap(kind == "free" ? std::set<std::string>{"type", "position", "mass", "volume", "CdA", "Ca"}
+                               : std::set<std::string>{"type", "body", "position", "mass", "volume", "CdA", "Ca"});
+    p.kind = kind == "free" ? PointKind::Free : PointKind::Body;
     p.mass = f.number("mass", 0.0, nonNegative("kg"));
     p.volume = f.number("volume", 0.0, nonNegative("m^3"));
     p.CdA = f.number("CdA", 0.0, nonNegative("m^2"));
@@ -249,6 +250,43 @@ class FarmBuilder {
     if (type_index_.count(name)) f.fail("line type '" + name + "' is defined twice");
     type_index_[name] = static_cast<int>(spec_.line_types.size());
     spec_.line_types.push_back(readLineType(f, name));
+  }
+
+  void addBody(const Field& f, const std::string& name) {
+    f.expectMap({"position", "orientation", "mass", "cg", "volume", "inertia", "CdA", "Ca"});
+    if (body_index_.count(name)) f.fail("a body named '" + name + "' exists already");
+    model::Body b;
+    b.name = name;
+    b.position = f["position"].vec3("m");
+    if (f.has("orientation")) {
+      const Vec3 rpy = f["orientation"].vec3("deg");
+      b.orientation = Vec3(deg2rad(rpy.x()), deg2rad(rpy.y()), deg2rad(rpy.z()));
+    }
+    b.mass = f.requiredNumber("mass", positive("kg"));
+    if (f.has("cg")) b.cg = f["cg"].vec3("m");
+    b.volume = f.number("volume", 0.0, nonNegative("m^3"));
+    const auto inertia = f["inertia"].numbers(3, positive("kg m^2"));
+    b.inertia = Vec3(inertia[0], inertia[1], inertia[2]);
+    if (f.has("CdA")) {
+      const auto v = f["CdA"].numbers(3, nonNegative("m^2"));
+      b.CdA = Vec3(v[0], v[1], v[2]);
+    }
+    if (f.has("Ca")) {
+      const auto v = f["Ca"].numbers(3, nonNegative("-"));
+      b.Ca = Vec3(v[0], v[1], v[2]);
+    }
+    body_index_[name] = static_cast<int>(spec_.bodies.size());
+    spec_.bodies.push_back(b);
+  }
+
+  int bodyIndex(const Field& where) const {
+    const auto it = body_index_.find(where.text());
+    if (it == body_index_.end()) {
+      std::string list;
+      for (const auto& [n, i] : body_index_) list += (list.empty() ? "" : ", ") + n;
+      where.fail("'" + where.text() + "' names no body; allowed: " + (list.empty() ? "(no bodies defined)" : list));
+    }
+    return it->second;
   }
 
   int addPoint(const model::Point& p, const Field& where) {
@@ -390,7 +428,7 @@ class FarmBuilder {
 
  private:
   FarmSpec& spec_;
-  std::map<std::string, int> type_index_, point_index_;
+  std::map<std::string, int> type_index_, point_index_, body_index_;
   std::map<std::string, int> line_index_;
 };
 
@@ -465,8 +503,8 @@ FarmSpec readFarm(const std::string& file, const std::vector<std::string>& overr
     if (!taken) own_overrides.push_back(ov);
   }
   const Field root = loadYaml(file, own_overrides);
-  root.expectMap({"include", "environment", "line_types", "templates", "layout", "points",
-                  "lines", "failures", "breaking", "solver", "statics", "output"});
+  root.expectMap({"include", "environment", "line_types", "templates", "layout", "bodies",
+                  "points", "lines", "failures", "breaking", "solver", "statics", "output"});
   FarmSpec spec;
   spec.source = file;
   spec.environment = readEnvironment(root["environment"]);
@@ -567,10 +605,15 @@ FarmSpec readFarm(const std::string& file, const std::vector<std::string>& overr
       }
     }
   }
+  if (root.has("bodies")) {
+    const Field bs = root["bodies"];
+    for (const std::string& key : bs.mapKeys()) b.addBody(bs[key], objectName(bs[key], key));
+  }
   if (root.has("points")) {
     const Field pts = root["points"];
     for (const std::string& key : pts.mapKeys()) {
-      const PointDef d = readPoint(pts[key], objectName(pts[key], key), false);
+      PointDef d = readPoint(pts[key], objectName(pts[key], key), false);
+      if (d.point.kind == PointKind::Body) d.point.body = b.bodyIndex(pts[key]["body"]);
       b.addPoint(d.point, d.where);
     }
   }

@@ -3,6 +3,7 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "core/Error.hpp"
@@ -76,6 +77,19 @@ ResultWriter::ResultWriter(const std::string& path, MPI_Comm comm, const system:
   if (output_.points) {
     addChannel(point_pos_, "/points/position", {np, 3}, "m", "position of each point");
     addChannel(point_force_, "/points/force", {np, 3}, "N", "net force all attached lines exert on each point");
+  }
+  if (!sys.bodies().empty()) {
+    H5Gclose(checkId(H5Gcreate2(file_, "/bodies", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "group create"));
+    names.clear();
+    for (const auto& b : sys.bodies()) names.push_back(b.name);
+    writeNames("/bodies/names", names);
+    const auto nb = static_cast<unsigned long long>(sys.bodies().size());
+    addChannel(body_pose_, "/bodies/pose", {nb, 6}, "m, m, m, rad, rad, rad",
+               "reference-point position x, y, z and orientation roll, pitch, yaw (R = Rz Ry Rx)");
+    addChannel(body_velocity_, "/bodies/velocity", {nb, 6}, "m/s, rad/s",
+               "reference-point velocity and angular velocity, global axes");
+    addChannel(body_force_, "/bodies/force", {nb, 6}, "N, N m",
+               "net force and moment about the reference point that the lines exert on the body");
   }
   std::vector<long long> offsets{0}, seg_offsets{0};
   for (const auto& l : sys.lines()) {
@@ -198,6 +212,19 @@ void ResultWriter::record(double t, const system::System& sys) {
       point_force_.buffer.insert(point_force_.buffer.end(), f.data(), f.data() + 3);
     }
   }
+  for (int b = 0; b < static_cast<int>(sys.bodies().size()); ++b) {
+    const model::Pose& pose = sys.bodyPose(b);
+    const Mat3& r = pose.rotation;
+    // R = Rz(yaw) Ry(pitch) Rx(roll): pitch = -asin(R20), roll = atan2(R21, R22), yaw = atan2(R10, R00).
+    const double pose6[6] = {pose.position.x(), pose.position.y(), pose.position.z(),
+                             std::atan2(r(2, 1), r(2, 2)), -std::asin(std::clamp(r(2, 0), -1.0, 1.0)),
+                             std::atan2(r(1, 0), r(0, 0))};
+    body_pose_.buffer.insert(body_pose_.buffer.end(), pose6, pose6 + 6);
+    body_velocity_.buffer.insert(body_velocity_.buffer.end(), pose.velocity.data(), pose.velocity.data() + 3);
+    body_velocity_.buffer.insert(body_velocity_.buffer.end(), pose.omega.data(), pose.omega.data() + 3);
+    const core::Vec6 f = sys.bodyMooringLoad(b);
+    body_force_.buffer.insert(body_force_.buffer.end(), f.data(), f.data() + 6);
+  }
   // A line split by a break is still one reported line: its pieces' nodes and segments in
   // order (the split node's row shows piece A's end; piece B's is its break point).
   if (output_.node_positions) {
@@ -253,7 +280,8 @@ void ResultWriter::flush() {
   }
   const auto n = static_cast<hsize_t>(time_.size());
   if (n == 0) return;
-  for (Channel* ch : {&time_ch_, &tension_a_, &tension_b_, &point_pos_, &point_force_, &node_pos_, &seg_tension_}) {
+  for (Channel* ch : {&time_ch_, &tension_a_, &tension_b_, &point_pos_, &point_force_, &node_pos_,
+                      &seg_tension_, &body_pose_, &body_velocity_, &body_force_}) {
     if (ch->dset < 0) continue;
     std::vector<hsize_t> dims{static_cast<hsize_t>(written_) + n}, start{static_cast<hsize_t>(written_)}, count{n};
     for (auto s : ch->shape) {
@@ -288,7 +316,8 @@ void ResultWriter::finish(const std::string& status) {
   flush();
   stringAttribute(file_, "status", status);
   numberAttribute(file_, "records", static_cast<double>(written_));
-  for (Channel* ch : {&time_ch_, &tension_a_, &tension_b_, &point_pos_, &point_force_, &node_pos_, &seg_tension_})
+  for (Channel* ch : {&time_ch_, &tension_a_, &tension_b_, &point_pos_, &point_force_, &node_pos_,
+                      &seg_tension_, &body_pose_, &body_velocity_, &body_force_})
     if (ch->dset >= 0) H5Dclose(ch->dset);
   H5Dclose(events_dset_);
   H5Tclose(events_type_);

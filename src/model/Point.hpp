@@ -9,15 +9,16 @@
 
 namespace moorfarm::model {
 
-enum class PointKind { Fixed, Coupled, Free };
+enum class PointKind { Fixed, Coupled, Free, Body };
 
 struct Point {
   std::string name;
   PointKind kind = PointKind::Fixed;
-  /// Fixed and free: global position [m] (free: where it starts). Coupled: position in the
-  /// platform's body frame relative to its reference point [m].
+  /// Fixed and free: global position [m] (free: where it starts). Coupled and body: position
+  /// in the platform's or body's frame relative to its reference point [m].
   Vec3 position = Vec3::Zero();
   int platform = -1;     ///< index of the platform a coupled point moves with
+  int body = -1;         ///< index of the body a body point is fixed to
   double mass = 0.0;     ///< [kg]
   double volume = 0.0;   ///< displaced volume [m^3]
   double CdA = 0.0;      ///< drag coefficient times frontal area [m^2]

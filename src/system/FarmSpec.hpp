@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "env/Environment.hpp"
+#include "model/Body.hpp"
 #include "model/LineType.hpp"
 #include "model/Platform.hpp"
 #include "model/Point.hpp"
@@ -72,6 +73,7 @@ struct FarmSpec {
   env::Environment environment;
   std::vector<model::LineType> line_types;
   std::vector<model::Platform> platforms;
+  std::vector<model::Body> bodies;
   std::vector<model::Point> points;
   std::vector<LineSpec> lines;
   std::vector<FailureSpec> failures;  ///< in the order failures apply within one step

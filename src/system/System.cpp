@@ -14,6 +14,7 @@ System::System(const FarmSpec& spec)
     : env_(std::make_unique<env::Environment>(spec.environment)),
       points_(spec.points),
       platforms_(spec.platforms),
+      bodies_(spec.bodies),
       failures_(spec.failures),
       failed_(spec.failures.size(), false),
       pending_failures_(static_cast<int>(spec.failures.size())),
@@ -39,11 +40,23 @@ System::System(const FarmSpec& spec)
       ++pending_failures_;
     }
   }
-  // State layout: every line's internal nodes (positions, then velocities), then free points.
+  // State layout: every line's internal nodes (positions, then velocities), then bodies, then
+  // free points.
   for (const model::Line& line : lines_) {
     line_offset_.push_back(state_size_);
     state_size_ += line.stateSize();
   }
+  body_points_.resize(bodies_.size());
+  body_pose_.resize(bodies_.size());
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    body_offset_.push_back(state_size_);
+    state_size_ += model::Body::kStateSize;
+    body_pose_[b].position = bodies_[b].position;
+    body_pose_[b].rotation = rotationRPY(bodies_[b].orientation.x(), bodies_[b].orientation.y(),
+                                         bodies_[b].orientation.z());
+  }
+  for (int p = 0; p < np; ++p)
+    if (points_[p].kind == PointKind::Body) body_points_.at(points_[p].body).push_back(p);
   point_offset_.assign(np, -1);
   std::vector<bool> platform_used(platforms_.size(), false);
   for (int p = 0; p < np; ++p) {
@@ -74,9 +87,22 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
   assert(x.size() == state_size_ && dxdt.size() == state_size_);
   // 1. Kinematics top-down: platforms -> coupled points; free points from the state.
   for (int k : moving_platforms_) poses_[k] = platforms_[k].pose(t);
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    const int o = body_offset_[b];
+    model::Pose& pose = body_pose_[b];
+    pose.position = x.segment<3>(o);
+    pose.rotation = Eigen::Quaterniond(x[o + 3], x[o + 4], x[o + 5], x[o + 6]).normalized().toRotationMatrix();
+    pose.velocity = x.segment<3>(o + 7);
+    pose.omega = x.segment<3>(o + 10);
+  }
   for (int p = 0; p < static_cast<int>(points_.size()); ++p) {
     const model::Point& pt = points_[p];
-    if (pt.kind == PointKind::Coupled) {
+    if (pt.kind == PointKind::Body) {
+      const model::Pose& pose = body_pose_[pt.body];
+      const Vec3 arm = pose.rotation * pt.position;
+      point_r_[p] = pose.position + arm;
+      point_v_[p] = pose.velocity + pose.omega.cross(arm);
+    } else if (pt.kind == PointKind::Coupled) {
       poses_[pt.platform].pointKinematics(pt.position, point_r_[p], point_v_[p], point_a_[p]);
     } else if (pt.kind == PointKind::Free && point_offset_[p] >= 0) {
       const int o = point_offset_[p];
@@ -112,14 +138,71 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
     dxdt.segment<3>(o) = point_v_[p];
     dxdt.segment<3>(o + 3) = acc;
   }
+  // 4. Bodies: their own loads plus, through every point fixed to them, the point's own loads
+  // and its lines' end loads, lumped to the reference point (paper eqs. 3-8); one 6x6 LU solve.
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    const model::Body& body = bodies_[b];
+    const model::Pose& pose = body_pose_[b];
+    const Vec3 u = env_->current.active() ? env_->current.at(pose.position.z()) : Vec3::Zero();
+    core::Vec6 f;
+    core::Mat6 m;
+    body.ownLoads(pose.rotation, pose.velocity, pose.omega, u, *env_, f, m);
+    for (int p : body_points_[b]) {
+      const model::Point& pt = points_[p];
+      const Vec3 up = env_->current.active() ? env_->current.at(point_r_[p].z()) : Vec3::Zero();
+      Vec3 fp = pt.ownForce(point_v_[p], up, *env_);
+      Mat3 mp = Mat3::Identity() * pt.ownMass(*env_);
+      for (const Attachment& at : point_lines_[p]) {
+        const model::EndLoad& e = at.end_b ? lines_[at.line].endB() : lines_[at.line].endA();
+        fp += e.force;
+        mp.diagonal().array() += e.mass_iso;
+        mp += e.mass_axial * e.tangent * e.tangent.transpose();
+      }
+      const Vec3 arm = point_r_[p] - pose.position;
+      f += core::wrench(fp, arm);
+      m += core::pointMassAbout(mp, arm);
+    }
+    const core::Vec6 acc = m.partialPivLu().solve(f);
+    const int o = body_offset_[b];
+    const Eigen::Quaterniond q(x[o + 3], x[o + 4], x[o + 5], x[o + 6]);
+    const Eigen::Quaterniond w(0.0, pose.omega.x(), pose.omega.y(), pose.omega.z());
+    const Eigen::Quaterniond qdot = w * q;  // q' = (0, omega) q / 2, omega in global axes
+    dxdt.segment<3>(o) = pose.velocity;
+    dxdt[o + 3] = 0.5 * qdot.w();
+    dxdt[o + 4] = 0.5 * qdot.x();
+    dxdt[o + 5] = 0.5 * qdot.y();
+    dxdt[o + 6] = 0.5 * qdot.z();
+    dxdt.segment<6>(o + 7) = acc;
+    body_pose_[b].accel = acc.head<3>();
+    body_pose_[b].alpha = acc.tail<3>();
+    for (int p : body_points_[b]) {
+      const Vec3 arm = point_r_[p] - pose.position;
+      point_a_[p] = pose.accel + pose.alpha.cross(arm) + pose.omega.cross(pose.omega.cross(arm));
+    }
+  }
+}
+
+core::Vec6 System::bodyMooringLoad(int b) const {
+  core::Vec6 f = core::Vec6::Zero();
+  for (int p : body_points_[b])
+    f += core::wrench(pointForce(p), point_r_[p] - body_pose_[b].position);
+  return f;
 }
 
 VecX System::initialState() const {
   VecX x = VecX::Zero(state_size_);
   std::vector<Vec3> r(points_.size());
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    const int o = body_offset_[b];
+    const Eigen::Quaterniond q(body_pose_[b].rotation);
+    x.segment<3>(o) = bodies_[b].position;
+    x[o + 3] = q.w(), x[o + 4] = q.x(), x[o + 5] = q.y(), x[o + 6] = q.z();
+  }
   for (int p = 0; p < static_cast<int>(points_.size()); ++p) {
     const model::Point& pt = points_[p];
-    if (pt.kind == PointKind::Coupled) {
+    if (pt.kind == PointKind::Body) {
+      r[p] = body_pose_[pt.body].position + body_pose_[pt.body].rotation * pt.position;
+    } else if (pt.kind == PointKind::Coupled) {
       Vec3 v, a;
       platforms_[pt.platform].pose(0.0).pointKinematics(pt.position, r[p], v, a);
     } else {
@@ -170,6 +253,17 @@ void System::semiImplicitStep(VecX& x, const VecX& dxdt, double dt) const {
   for (int k = 0; k < static_cast<int>(lines_.size()); ++k)
     advance(line_offset_[k], lines_[k].stateSize() / 2);
   for (int p : free_points_) advance(point_offset_[p], 3);
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    const int o = body_offset_[b];
+    x.segment<6>(o + 7) += dt * dxdt.segment<6>(o + 7);
+    x.segment<3>(o) += dt * x.segment<3>(o + 7);
+    Eigen::Quaterniond q(x[o + 3], x[o + 4], x[o + 5], x[o + 6]);
+    const Vec3 w = x.segment<3>(o + 10);
+    const Eigen::Quaterniond qd = Eigen::Quaterniond(0.0, w.x(), w.y(), w.z()) * q;
+    q.coeffs() += 0.5 * dt * qd.coeffs();
+    q.normalize();
+    x[o + 3] = q.w(), x[o + 4] = q.x(), x[o + 5] = q.y(), x[o + 6] = q.z();
+  }
 }
 
 void System::zeroVelocities(VecX& x) const {
@@ -178,6 +272,7 @@ void System::zeroVelocities(VecX& x) const {
     x.segment(line_offset_[k] + half, half).setZero();
   }
   for (int p : free_points_) x.segment<3>(point_offset_[p] + 3).setZero();
+  for (int o : body_offset_) x.segment<6>(o + 7).setZero();
 }
 
 double System::kineticEnergy(const VecX& x) const {
@@ -190,6 +285,12 @@ double System::kineticEnergy(const VecX& x) const {
   }
   for (int p : free_points_)
     e += 0.5 * points_[p].ownMass(*env_) * x.segment<3>(point_offset_[p] + 3).squaredNorm();
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    const int o = body_offset_[b];
+    const Vec3 w = x.segment<3>(o + 10);
+    e += 0.5 * bodies_[b].mass * x.segment<3>(o + 7).squaredNorm() +
+         0.5 * (bodies_[b].inertia.array() * w.array().square()).sum();  // principal axes, approx.
+  }
   return e;
 }
 
@@ -206,6 +307,7 @@ double System::maxAcceleration(const VecX& dxdt) const {
     scan(line_offset_[k] + half, half / 3);
   }
   for (int p : free_points_) scan(point_offset_[p] + 3, 1);
+  for (int o : body_offset_) scan(o + 7, 2);  // linear [m/s^2] and angular [rad/s^2]
   return m;
 }
 
@@ -355,11 +457,19 @@ void System::splitLine(int k, int s, VecX& x) {
     line_offset_[j] = state_size_;
     state_size_ += lines_[j].stateSize();
   }
+  const std::vector<int> prev_body_offset = body_offset_;
+  for (int& o : body_offset_) {
+    o = state_size_;
+    state_size_ += model::Body::kStateSize;
+  }
   for (int p : free_points_) {
     point_offset_[p] = state_size_;
     state_size_ += 6;
   }
   x.setZero(state_size_);
+  for (std::size_t b = 0; b < bodies_.size(); ++b)
+    x.segment<model::Body::kStateSize>(body_offset_[b]) =
+        prev.segment<model::Body::kStateSize>(prev_body_offset[b]);
   auto copyNodes = [&](int dst_line, int src_first, int count) {  // internal nodes, pos and vel
     const int dst = line_offset_[dst_line], dhalf = lines_[dst_line].stateSize() / 2;
     x.segment(dst, 3 * count) = prev.segment(o + 3 * src_first, 3 * count);
@@ -383,6 +493,12 @@ std::string System::describeStateIndex(int i, int* node) const {
     if (i >= o && i < o + size) {
       *node = 1 + ((i - o) % (size / 2)) / 3;  // internal nodes are numbered from 1
       return "line " + lines_[k].name();
+    }
+  }
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    if (i >= body_offset_[b] && i < body_offset_[b] + model::Body::kStateSize) {
+      *node = 0;
+      return "body " + bodies_[b].name;
     }
   }
   for (int p : free_points_) {
@@ -413,6 +529,20 @@ System::StepEstimate System::stableTimeStep() const {
     if (k > 0.0 && m > 0.0) {
       const double dt = 2.0 / std::sqrt(k / m);
       if (dt < best.dt) best = {dt, "point " + points_[p].name, "point mass on line stiffness"};
+    }
+  }
+  // A body on its lines: their axial stiffness against the body's mass.
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    double k = 0.0, m = bodies_[b].mass;
+    for (int p : body_points_[b])
+      for (const Attachment& at : point_lines_[p]) {
+        const model::Line& line = lines_[at.line];
+        k += line.type().maxAxialStiffness() / line.segmentLength();
+        m += 0.5 * line.type().mass_per_length * line.segmentLength();
+      }
+    if (k > 0.0 && m > 0.0) {
+      const double dt = 2.0 / std::sqrt(k / m);
+      if (dt < best.dt) best = {dt, "body " + bodies_[b].name, "body mass on line stiffness"};
     }
   }
   return best;

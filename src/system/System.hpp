@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/RigidBody.hpp"
 #include "core/Types.hpp"
 #include "model/Line.hpp"
 #include "system/FarmSpec.hpp"
@@ -86,6 +87,11 @@ class System {
   const std::vector<model::Line>& lines() const { return lines_; }
   const std::vector<model::Point>& points() const { return points_; }
   const std::vector<model::Platform>& platforms() const { return platforms_; }
+  const std::vector<model::Body>& bodies() const { return bodies_; }
+  /// Body b's reference point, rotation, velocity and angular velocity after rhs().
+  const model::Pose& bodyPose(int b) const { return body_pose_[b]; }
+  /// Net force and moment (about the reference point) that the lines exert on body b [N, N m].
+  core::Vec6 bodyMooringLoad(int b) const;
   /// Magnitude of the force line k exerts on its end A / end B attachment [N].
   double endTension(int line, bool end_b) const;
   Vec3 endForce(int line, bool end_b) const;
@@ -100,6 +106,10 @@ class System {
   std::vector<model::Line> lines_;
   std::vector<model::Point> points_;
   std::vector<model::Platform> platforms_;
+  std::vector<model::Body> bodies_;
+  std::vector<int> body_offset_;
+  std::vector<std::vector<int>> body_points_;  // points fixed to each body, in index order
+  std::vector<model::Pose> body_pose_;
   std::vector<int> line_end_a_, line_end_b_;
   std::vector<std::vector<Attachment>> point_lines_;  // ordered by line index, A before B
   std::vector<int> line_offset_, point_offset_;       // -1 for points with no state

@@ -139,3 +139,38 @@ TEST(Results, TheRefusalLimitFollowsTheScheme) {
   o.overrides = {"solver.dt=0.012", "solver.scheme=rk4", "solver.duration=0.6"};
   EXPECT_NO_THROW(app::runFarm(o, MPI_COMM_SELF, log));
 }
+
+TEST(Results, BodiesHaveTheirPoseVelocityAndMooringLoad) {
+  const char* text = R"(environment: {depth: 100}
+line_types:
+  rope: {diameter: 0.1, mass_per_length: 10, EA: 1.0e7, BA: -1, Cd: 1.2, Ca: 1.0}
+bodies:
+  float: {position: [0, 0, -40], mass: 5000, volume: 8, inertia: [4000, 4000, 3000], CdA: [4, 4, 4], Ca: [1, 1, 1]}
+points:
+  anchor: {type: fixed, position: [0, 0, -100]}
+  eye: {type: body, body: float, position: [0.5, 0, -1]}
+lines:
+  L: {type: rope, length: 58, segments: 12, end_a: anchor, end_b: eye}
+solver: {scheme: rk2, cfl: 0.5, duration: 2}
+output: {interval: 0.5}
+)";
+  app::RunOptions o;
+  o.farm = testfarms::writeTmp("bodies.yaml", text);
+  o.output = testfarms::tmpPath("results_bodies.h5");
+  std::ostringstream log;
+  app::runFarm(o, MPI_COMM_SELF, log);
+  EXPECT_EQ(statusOf(o.output), "complete");
+  const hid_t f = H5Fopen(o.output.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  EXPECT_EQ(dimsOf(f, "/bodies/names"), (std::vector<hsize_t>{1}));
+  EXPECT_EQ(dimsOf(f, "/bodies/pose"), (std::vector<hsize_t>{5, 1, 6}));
+  EXPECT_EQ(dimsOf(f, "/bodies/velocity"), (std::vector<hsize_t>{5, 1, 6}));
+  EXPECT_EQ(dimsOf(f, "/bodies/force"), (std::vector<hsize_t>{5, 1, 6}));
+  double force[30];
+  const hid_t d = H5Dopen2(f, "/bodies/force", H5P_DEFAULT);
+  H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, force);
+  H5Dclose(d);
+  H5Fclose(f);
+  // At rest after statics the line holds the float down with its net buoyancy.
+  const double net = (1025.0 * 8.0 - 5000.0) * 9.80665;
+  EXPECT_NEAR(-force[2], net, 1e-3 * net);
+}

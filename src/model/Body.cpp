@@ -1,0 +1,35 @@
+#include "model/Body.hpp"
+
+#include <cmath>
+
+namespace moorfarm::model {
+
+void Body::ownLoads(const Mat3& R, const Vec3& v, const Vec3& w, const Vec3& u,
+                    const env::Environment& env, core::Vec6& f, core::Mat6& m) const {
+  const double rho = env.water_density, g = env.gravity;
+  const Vec3 c = R * cg;  // centre of mass from the reference point, global axes
+  f.setZero();
+  f += core::wrench(Vec3(0.0, 0.0, -mass * g), c);
+  f.head<3>() += Vec3(0.0, 0.0, rho * volume * g);
+  if (rho > 0.0 && CdA.any()) {
+    // Quadratic drag per body axis on the relative water velocity at the reference point.
+    const Vec3 rel = R.transpose() * (u - v);
+    const Vec3 drag = (0.5 * rho * CdA.array() * rel.array().abs() * rel.array()).matrix();
+    f.head<3>() += R * drag;
+  }
+  // Mass and inertia about the centre of mass, moved to the reference point (paper eqs. 6-11).
+  const Mat3 inertia_c = R * inertia.asDiagonal() * R.transpose();
+  core::Mat6 own = core::Mat6::Zero();
+  own.topLeftCorner<3, 3>() = mass * Mat3::Identity();
+  own.bottomRightCorner<3, 3>() = inertia_c;
+  m = core::translateMass(own, -c);
+  if (rho > 0.0 && Ca.any()) m.topLeftCorner<3, 3>() += rho * volume * R * Ca.asDiagonal() * R.transpose();
+  // With the reference point P accelerating at a and the body turning at w, alpha:
+  //   m a_c = m (a + alpha x c + w x (w x c)),  tau_P = I_c alpha + w x I_c w + c x (m a_c).
+  // The velocity-only terms move to the right-hand side.
+  const Vec3 centripetal = mass * w.cross(w.cross(c));
+  f.head<3>() -= centripetal;
+  f.tail<3>() -= w.cross(inertia_c * w) + c.cross(centripetal);
+}
+
+}  // namespace moorfarm::model

@@ -1,0 +1,38 @@
+#pragma once
+// A free rigid Body (paper, "Body objects"): 6 DOF about a reference point, with mass and
+// inertia at its centre of mass, displaced volume at the reference point, and drag and added
+// mass per body axis. Points (and through them lines) attach anywhere on it. A Body holds
+// parameters only; its pose and velocities live in the state vector:
+//   [ position (3), orientation quaternion w x y z (4) | velocity (3), angular velocity (3) ]
+// with the angular velocity in global axes.
+#include <string>
+
+#include "core/RigidBody.hpp"
+#include "core/Types.hpp"
+#include "env/Environment.hpp"
+
+namespace moorfarm::model {
+
+struct Body {
+  std::string name;
+  Vec3 position = Vec3::Zero();     ///< initial reference-point position [m]
+  Vec3 orientation = Vec3::Zero();  ///< initial roll, pitch, yaw [rad]
+  double mass = 0.0;                ///< [kg]
+  Vec3 cg = Vec3::Zero();           ///< centre of mass, body frame, from the reference point [m]
+  double volume = 0.0;              ///< displaced volume, centred on the reference point [m^3]
+  Vec3 inertia = Vec3::Zero();      ///< principal moments about the centre of mass, body axes [kg m^2]
+  Vec3 CdA = Vec3::Zero();          ///< drag coefficient x area along each body axis [m^2]
+  Vec3 Ca = Vec3::Zero();           ///< added-mass coefficient on the volume along each body axis [-]
+
+  static constexpr int kStateSize = 13;
+  static constexpr int kPositionPart = 7;  ///< position + quaternion; then 6 velocities
+
+  /// The body's own loads and mass about its reference point, at pose (r, R) and velocities
+  /// (v, w): weight at the centre of mass, buoyancy at the reference point, drag against the
+  /// current `u`, and the centripetal and gyroscopic terms of a rotating body (which go to the
+  /// right-hand side of M a = f). Mass: mass and inertia at the centre of mass plus added mass.
+  void ownLoads(const Mat3& R, const Vec3& v, const Vec3& w, const Vec3& u,
+                const env::Environment& env, core::Vec6& f, core::Mat6& m) const;
+};
+
+}  // namespace moorfarm::model
