@@ -206,18 +206,97 @@ struct TemplateDef {
   std::string name;
   model::Motion motion;
   bool has_motion = false;
+  bool floating = false;  // motion type free: the platform is a Body
+  model::Body body;
   std::vector<PointDef> points;
   std::vector<LineDef> lines;
   std::vector<Field> failures;  // read when placed: they name the placed objects
   Field where;
 };
 
+/// A 6x6 matrix given as 6 numbers (its diagonal) or 6 rows of 6.
+core::Mat6 readMatrix6(const Field& f, const char* unit) {
+  core::Mat6 m = core::Mat6::Zero();
+  const auto items = f.items();
+  if (items.size() != 6) f.fail("expected 6 numbers (a diagonal) or 6 rows of 6 numbers");
+  if (items[0].isSequence()) {
+    for (int i = 0; i < 6; ++i) {
+      const auto row = items[i].numbers(6, any(unit));
+      for (int j = 0; j < 6; ++j) m(i, j) = row[j];
+    }
+  } else {
+    const auto d = f.numbers(6, any(unit));
+    for (int i = 0; i < 6; ++i) m(i, i) = d[i];
+  }
+  return m;
+}
+
+core::Vec6 readVec6(const Field& f, const Range& r) {
+  const auto v = f.numbers(6, r);
+  core::Vec6 out;
+  for (int i = 0; i < 6; ++i) out[i] = v[i];
+  return out;
+}
+
+/// A body's properties; `placed` bodies (farm level) also give their position and orientation.
+model::Body readBody(const Field& f, const std::string& name, bool placed) {
+  std::set<std::string> keys{"mass", "cg", "volume", "inertia", "CdA", "Ca", "hydrostatic",
+                             "added_mass", "damping_linear", "damping_quadratic", "external"};
+  if (placed) keys.insert({"position", "orientation"});
+  f.expectMap(keys);
+  model::Body b;
+  b.name = name;
+  if (placed) {
+    b.position = f["position"].vec3("m");
+    if (f.has("orientation")) {
+      const Vec3 rpy = f["orientation"].vec3("deg");
+      b.orientation = Vec3(deg2rad(rpy.x()), deg2rad(rpy.y()), deg2rad(rpy.z()));
+    }
+    b.rest_position = b.position;
+    b.rest_orientation = b.orientation;
+  }
+  b.mass = f.requiredNumber("mass", positive("kg"));
+  if (f.has("cg")) b.cg = f["cg"].vec3("m");
+  b.volume = f.number("volume", 0.0, nonNegative("m^3"));
+  const auto inertia = f["inertia"].numbers(3, positive("kg m^2"));
+  b.inertia = Vec3(inertia[0], inertia[1], inertia[2]);
+  if (f.has("CdA")) {
+    const auto v = f["CdA"].numbers(3, nonNegative("m^2"));
+    b.CdA = Vec3(v[0], v[1], v[2]);
+  }
+  if (f.has("Ca")) {
+    const auto v = f["Ca"].numbers(3, nonNegative("-"));
+    b.Ca = Vec3(v[0], v[1], v[2]);
+  }
+  if (f.has("hydrostatic")) b.hydrostatic = readMatrix6(f["hydrostatic"], "N/m, N/rad, N m/m, N m/rad");
+  if (f.has("added_mass")) b.added_mass = readMatrix6(f["added_mass"], "kg, kg m, kg m^2");
+  if (f.has("damping_linear")) b.damping_linear = readVec6(f["damping_linear"], nonNegative("N s/m, N m s/rad"));
+  if (f.has("damping_quadratic"))
+    b.damping_quadratic = readVec6(f["damping_quadratic"], nonNegative("N s^2/m^2, N m s^2/rad^2"));
+  if (f.has("external")) b.external = readVec6(f["external"], any("N, N m"));
+  return b;
+}
+
 TemplateDef readTemplate(const Field& f, const std::string& name, const std::string& base_dir) {
-  f.expectMap({"motion", "points", "lines", "failures"});
-  TemplateDef t{name, {}, false, {}, {}, {}, f};
+  f.expectMap({"motion", "body", "points", "lines", "failures"});
+  TemplateDef t{name, {}, false, false, {}, {}, {}, {}, f};
   if (f.has("failures")) t.failures = f["failures"].items();
   t.has_motion = f.has("motion");
-  if (t.has_motion) t.motion = readMotion(f["motion"], base_dir);
+  if (t.has_motion) {
+    const Field m = f["motion"];
+    if (m.text("type", "") == "free") {
+      m.expectMap({"type"});
+      t.floating = true;
+      if (!f.has("body"))
+        f.fail("a template with motion type 'free' needs a 'body' with its mass, inertia and hydrodynamics");
+    } else {
+      t.motion = readMotion(m, base_dir);
+    }
+  }
+  if (f.has("body")) {
+    if (!t.floating) f["body"].fail("'body' describes a floating platform: give it with motion {type: free}");
+    t.body = readBody(f["body"], name, false);
+  }
   if (f.has("points")) {
     const Field pts = f["points"];
     for (const std::string& key : pts.mapKeys())
@@ -240,6 +319,7 @@ struct Placement {
   Vec3 origin;
   double heading;
   model::Motion motion;
+  bool motion_given = false;  // the placement prescribes a motion: even a floating template follows it
 };
 
 class FarmBuilder {
@@ -253,30 +333,13 @@ class FarmBuilder {
   }
 
   void addBody(const Field& f, const std::string& name) {
-    f.expectMap({"position", "orientation", "mass", "cg", "volume", "inertia", "CdA", "Ca"});
     if (body_index_.count(name)) f.fail("a body named '" + name + "' exists already");
-    model::Body b;
-    b.name = name;
-    b.position = f["position"].vec3("m");
-    if (f.has("orientation")) {
-      const Vec3 rpy = f["orientation"].vec3("deg");
-      b.orientation = Vec3(deg2rad(rpy.x()), deg2rad(rpy.y()), deg2rad(rpy.z()));
-    }
-    b.mass = f.requiredNumber("mass", positive("kg"));
-    if (f.has("cg")) b.cg = f["cg"].vec3("m");
-    b.volume = f.number("volume", 0.0, nonNegative("m^3"));
-    const auto inertia = f["inertia"].numbers(3, positive("kg m^2"));
-    b.inertia = Vec3(inertia[0], inertia[1], inertia[2]);
-    if (f.has("CdA")) {
-      const auto v = f["CdA"].numbers(3, nonNegative("m^2"));
-      b.CdA = Vec3(v[0], v[1], v[2]);
-    }
-    if (f.has("Ca")) {
-      const auto v = f["Ca"].numbers(3, nonNegative("-"));
-      b.Ca = Vec3(v[0], v[1], v[2]);
-    }
-    body_index_[name] = static_cast<int>(spec_.bodies.size());
+    addBody(readBody(f, name, true));
+  }
+  int addBody(const model::Body& b) {
+    body_index_[b.name] = static_cast<int>(spec_.bodies.size());
     spec_.bodies.push_back(b);
+    return body_index_[b.name];
   }
 
   int bodyIndex(const Field& where) const {
@@ -327,13 +390,26 @@ class FarmBuilder {
   }
 
   void place(const Placement& pl) {
-    model::Platform platform;
-    platform.name = pl.name;
-    platform.origin = pl.origin;
-    platform.heading = pl.heading;
-    platform.motion = pl.motion;
-    const int pidx = static_cast<int>(spec_.platforms.size());
-    spec_.platforms.push_back(platform);
+    // A floating platform is a free Body at the placement; a prescribed one a Platform.
+    const TemplateDef* floating = nullptr;
+    for (const TemplateDef* t : pl.templates)
+      if (t->floating) floating = t;
+    int pidx = -1, bidx = -1;
+    if (floating && !pl.motion_given) {
+      model::Body b = floating->body;
+      b.name = pl.name;
+      b.position = b.rest_position = pl.origin;
+      b.orientation = b.rest_orientation = Vec3(0.0, 0.0, pl.heading);
+      bidx = addBody(b);
+    } else {
+      model::Platform platform;
+      platform.name = pl.name;
+      platform.origin = pl.origin;
+      platform.heading = pl.heading;
+      platform.motion = pl.motion;
+      pidx = static_cast<int>(spec_.platforms.size());
+      spec_.platforms.push_back(platform);
+    }
     const Mat3 rz = rotationRPY(0.0, 0.0, pl.heading);
     std::set<std::string> local;
     std::string template_names;
@@ -343,7 +419,10 @@ class FarmBuilder {
         model::Point p = d.point;
         local.insert(p.name);
         p.name = pl.name + "." + p.name;
-        if (p.kind == PointKind::Coupled) {
+        if (p.kind == PointKind::Coupled && bidx >= 0) {
+          p.kind = PointKind::Body;  // fairleads of a floating platform ride on its body
+          p.body = bidx;
+        } else if (p.kind == PointKind::Coupled) {
           p.platform = pidx;
         } else {
           // Anchors and free points: x, y relative to the placement, turned with its heading;
@@ -592,7 +671,7 @@ FarmSpec readFarm(const std::string& file, const std::vector<std::string>& overr
           for (int c = 0; c < cols; ++c)
             b.place({prefix + std::to_string(++n), ts,
                      Vec3(origin[0] + c * spacing[0], origin[1] + r * spacing[1], 0.0), heading,
-                     motion});
+                     motion, g.has("motion")});
       } else {
         entry.expectMap({"name", "template", "position", "heading", "motion"});
         std::string owner;
@@ -601,7 +680,7 @@ FarmSpec readFarm(const std::string& file, const std::vector<std::string>& overr
         const auto pos = entry.has("position") ? entry["position"].numbers(2, any("m"))
                                                : std::vector<double>{0.0, 0.0};
         const double heading = deg2rad(entry.number("heading", 0.0, any("deg")));
-        b.place({name, ts, Vec3(pos[0], pos[1], 0.0), heading, motionOf(entry, ts)});
+        b.place({name, ts, Vec3(pos[0], pos[1], 0.0), heading, motionOf(entry, ts), entry.has("motion")});
       }
     }
   }

@@ -4,7 +4,7 @@
 
 namespace moorfarm::model {
 
-void Body::ownLoads(const Mat3& R, const Vec3& v, const Vec3& w, const Vec3& u,
+void Body::ownLoads(const Vec3& r, const Mat3& R, const Vec3& v, const Vec3& w, const Vec3& u,
                     const env::Environment& env, core::Vec6& f, core::Mat6& m) const {
   const double rho = env.water_density, g = env.gravity;
   const Vec3 c = R * cg;  // centre of mass from the reference point, global axes
@@ -30,6 +30,20 @@ void Body::ownLoads(const Mat3& R, const Vec3& v, const Vec3& w, const Vec3& u,
   const Vec3 centripetal = mass * w.cross(w.cross(c));
   f.head<3>() -= centripetal;
   f.tail<3>() -= w.cross(inertia_c * w) + c.cross(centripetal);
+  if (floating()) {
+    // Displacement from the rest pose: translation, and the small rotation vector of R R0^T
+    // (its skew part), which is (roll, pitch, yaw) to first order.
+    const Mat3 dr =
+        R * rotationRPY(rest_orientation.x(), rest_orientation.y(), rest_orientation.z()).transpose();
+    core::Vec6 q;
+    q << r - rest_position, 0.5 * Vec3(dr(2, 1) - dr(1, 2), dr(0, 2) - dr(2, 0), dr(1, 0) - dr(0, 1));
+    core::Vec6 qd;
+    qd << v, w;
+    f -= hydrostatic * q;
+    f -= (damping_linear.array() * qd.array() + damping_quadratic.array() * qd.array().abs() * qd.array()).matrix();
+    f += external;
+    m += added_mass;
+  }
 }
 
 }  // namespace moorfarm::model

@@ -24,6 +24,16 @@ struct Body {
   Vec3 CdA = Vec3::Zero();          ///< drag coefficient x area along each body axis [m^2]
   Vec3 Ca = Vec3::Zero();           ///< added-mass coefficient on the volume along each body axis [-]
 
+  // A floating platform's simplified hydrodynamics, about the reference point, in global axes,
+  // for motions from its rest pose (by default where it starts): all zero for a plain body.
+  Vec3 rest_position = Vec3::Zero();     ///< [m]
+  Vec3 rest_orientation = Vec3::Zero();  ///< roll, pitch, yaw [rad]
+  core::Mat6 hydrostatic = core::Mat6::Zero();  ///< restoring matrix [N/m, N/rad, N m/m, N m/rad]
+  core::Mat6 added_mass = core::Mat6::Zero();   ///< constant added-mass matrix [kg, kg m, kg m^2]
+  core::Vec6 damping_linear = core::Vec6::Zero();     ///< per DOF [N s/m, N m s/rad]
+  core::Vec6 damping_quadratic = core::Vec6::Zero();  ///< per DOF [N s^2/m^2, N m s^2/rad^2]
+  core::Vec6 external = core::Vec6::Zero();           ///< constant force and moment [N, N m]
+
   static constexpr int kStateSize = 13;
   static constexpr int kPositionPart = 7;  ///< position + quaternion; then 6 velocities
 
@@ -31,8 +41,10 @@ struct Body {
   /// (v, w): weight at the centre of mass, buoyancy at the reference point, drag against the
   /// current `u`, and the centripetal and gyroscopic terms of a rotating body (which go to the
   /// right-hand side of M a = f). Mass: mass and inertia at the centre of mass plus added mass.
-  void ownLoads(const Mat3& R, const Vec3& v, const Vec3& w, const Vec3& u,
+  void ownLoads(const Vec3& r, const Mat3& R, const Vec3& v, const Vec3& w, const Vec3& u,
                 const env::Environment& env, core::Vec6& f, core::Mat6& m) const;
+  bool floating() const { return !hydrostatic.isZero() || !added_mass.isZero() ||
+                                 !damping_linear.isZero() || !damping_quadratic.isZero() || !external.isZero(); }
 };
 
 }  // namespace moorfarm::model

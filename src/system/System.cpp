@@ -146,7 +146,7 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
     const Vec3 u = env_->current.active() ? env_->current.at(pose.position.z()) : Vec3::Zero();
     core::Vec6 f;
     core::Mat6 m;
-    body.ownLoads(pose.rotation, pose.velocity, pose.omega, u, *env_, f, m);
+    body.ownLoads(pose.position, pose.rotation, pose.velocity, pose.omega, u, *env_, f, m);
     for (int p : body_points_[b]) {
       const model::Point& pt = points_[p];
       const Vec3 up = env_->current.active() ? env_->current.at(point_r_[p].z()) : Vec3::Zero();

@@ -137,3 +137,52 @@ statics: {tolerance: 1.0e-5}
   const Vec3 weight_moment = (cg - pose.position).cross(Vec3(0.0, 0.0, -2000.0 * 9.80665));
   EXPECT_LT((Vec3(load.tail<3>()) + weight_moment).norm(), 0.1);
 }
+
+namespace {
+
+/// Period of a free decay from the upward zero crossings of the velocity (no need to know the
+/// equilibrium), averaged over the first `cycles` cycles.
+double decayPeriod(system::System& sys, VecX x, int dof, double dt, double duration, int cycles) {
+  auto integ = solve::makeIntegrator("rk2");
+  const solve::RhsFn f = [&](double t, const VecX& s, VecX& ds) { sys.rhs(t, s, ds); };
+  std::vector<double> crossings;
+  double t = 0.0, prev = 0.0;
+  const int o = static_cast<int>(x.size()) - 13;  // the body's block (no free points here)
+  while (t < duration && static_cast<int>(crossings.size()) <= cycles) {
+    integ->step(f, t, x, dt);
+    const double v = x[o + 7 + dof];
+    if (prev < 0.0 && v >= 0.0) crossings.push_back(t - dt * v / (v - prev));
+    prev = v;
+  }
+  EXPECT_GT(crossings.size(), 2u);
+  return (crossings.back() - crossings.front()) / (crossings.size() - 1);
+}
+
+}  // namespace
+
+TEST(FloatingPlatform, OC4FreeDecayPeriodsInSurgeAndHeave) {
+  // The OC4 platform of configs/oc4_floating.yaml on its three chains. Closed forms from its own
+  // matrices: surge 2 pi sqrt((M + A11) / K11) with the 20-segment mooring's K11 = 7.33e4 N/m
+  // (test_oc4.cpp measures it) gives 103.7 s; heave 2 pi sqrt((M + A33) / (rho g A_wp + K33))
+  // gives 17.2 s. REFERENCE.md's coupled periods: 107 s and 17.3 s, to be met within 10 %.
+  const auto base = io::readFarm(testfarms::sourcePath("farm/oc4_floating.yaml"));
+  const double dt = 0.004;
+  {
+    auto spec = base;
+    spec.bodies[0].position.x() += 3.0;  // released 3 m off in surge (no surge restoring but the lines)
+    system::System sys(spec);
+    const double period = decayPeriod(sys, sys.initialState(), 0, dt, 600.0, 3);
+    RecordProperty("surge_period", std::to_string(period));
+    EXPECT_NEAR(period, 2.0 * kPi * std::sqrt((1.3473e7 + 6.49e6) / 7.33e4), 0.03 * 103.7);
+    EXPECT_NEAR(period, 107.0, 0.10 * 107.0);
+  }
+  {
+    auto spec = base;
+    spec.bodies[0].position.z() -= 0.5;  // pushed 0.5 m down from its rest pose
+    system::System sys(spec);
+    const double period = decayPeriod(sys, sys.initialState(), 2, dt, 200.0, 4);
+    RecordProperty("heave_period", std::to_string(period));
+    EXPECT_NEAR(period, 2.0 * kPi * std::sqrt((1.3473e7 + 1.47e7) / (3.744e6 + 2.02e4)), 0.02 * 17.2);
+    EXPECT_NEAR(period, 17.3, 0.10 * 17.3);
+  }
+}
