@@ -461,3 +461,37 @@ failures:
     ASSERT_LE(e_after[i], e_after[i - 1] * (1.0 + 1e-9)) << "step " << i << " after the break";
   EXPECT_LT(e_after.back(), 0.5 * e_before);  // and the damping does take energy out
 }
+
+TEST(FailureCascade, ThreeFloatingPlatformsInARowSameEventsEveryRun) {
+  // farm/oc4_floating_row.yaml: three floating OC4 platforms joined by pretensioned shared
+  // lines. The first shared line fails at 20 s; the middle platform, pulled by the other shared
+  // line alone, drags its upwind chain to its 1.8 MN threshold later. Two runs from the same
+  // static state give the same events, bit for bit.
+  const auto spec = io::readFarm(testfarms::sourcePath("farm/oc4_floating_row.yaml"));
+  ASSERT_EQ(spec.bodies.size(), 3u);
+  system::System probe(spec);
+  VecX x0 = probe.initialState();
+  ASSERT_TRUE(solve::solveStatics(probe, x0, spec.statics, nullptr).converged);
+  auto once = [&] {
+    system::System sys(spec);
+    VecX x = x0;
+    auto integ = solve::makeIntegrator(spec.solver.scheme);
+    EventLog log;
+    solve::runDynamics(sys, x, *integ, spec.solver.dt, 100.0, 400, log);
+    return log;
+  };
+  const auto a = once(), b = once();
+  ASSERT_EQ(a.events.size(), 2u);
+  EXPECT_EQ(a.events[0].time, 20.0);
+  EXPECT_STREQ(a.events[0].cause, "time");
+  EXPECT_STREQ(a.events[1].cause, "tension");
+  EXPECT_GT(a.events[1].time, 25.0);  // the platform needs time to move: a consequence
+  EXPECT_GT(a.events[1].tension, 1.8e6);
+  ASSERT_EQ(b.events.size(), 2u);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_EQ(a.events[i].time, b.events[i].time);
+    EXPECT_EQ(a.events[i].line, b.events[i].line);
+    EXPECT_EQ(a.events[i].tension, b.events[i].tension);
+  }
+  RecordProperty("second_failure_time", std::to_string(a.events[1].time));
+}
