@@ -15,6 +15,8 @@ add_library(moorfarm_core
   io/FarmReader.cpp
   io/ResultWriter.cpp
   app/Commands.cpp
+  app/Coupling.cpp
+  app/moorfarm_c.cpp
 )
 target_include_directories(moorfarm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(moorfarm_core PUBLIC Eigen3::Eigen MPI::MPI_CXX HDF5::HDF5 yaml-cpp::yaml-cpp)
@@ -27,3 +29,7 @@ if(TARGET CLI11::CLI11)
   target_link_libraries(moorfarm PRIVATE CLI11::CLI11)
 endif()
 target_compile_options(moorfarm PRIVATE ${MOORFARM_WARNINGS})
+
+# A coupled code in miniature, in C, through app/moorfarm_c.h.
+add_executable(moorfarm_coupling_example app/coupling_example.c)
+target_link_libraries(moorfarm_coupling_example PRIVATE moorfarm_core m)

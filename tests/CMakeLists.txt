@@ -15,6 +15,7 @@ add_executable(moorfarm_tests
   unit/test_line.cpp
   unit/test_yaml.cpp
   unit/test_results.cpp
+  unit/test_coupling.cpp
   validation/test_oc4.cpp
   validation/test_dynamics.cpp
   validation/test_chains.cpp
@@ -80,3 +81,8 @@ add_test(NAME mpi.two_ranks_refused_clearly
 set_tests_properties(mpi.two_ranks_refused_clearly PROPERTIES TIMEOUT 60
   PASS_REGULAR_EXPRESSION "partitioning a farm across 2 ranks is not available yet"
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_pml=ob1;OMPI_MCA_btl=self,vader;OMPI_MCA_osc=^ucx")
+
+# The C coupling example drives the OC4 platform in surge and prints the mooring's surge force.
+add_test(NAME example.coupling_c
+  COMMAND moorfarm_coupling_example ${PROJECT_SOURCE_DIR}/farm/oc4_semi.yaml)
+set_tests_properties(example.coupling_c PROPERTIES PASS_REGULAR_EXPRESSION " 120\\.0 ")

@@ -19,8 +19,14 @@ void Motion::evaluate(double t, std::array<double, 6>& q, std::array<double, 6>&
       qd[k] = amplitude[k] * w * c;
       qdd[k] = -amplitude[k] * w * w * s;
     }
+  } else if (kind == Kind::External) {
+    const double h = t1 - t0, s = h > 0.0 ? std::clamp((t - t0) / h, 0.0, 1.0) : 1.0;
+    for (int j = 0; j < 6; ++j) {
+      q[j] = q0[j] + s * (q1[j] - q0[j]);
+      qd[j] = h > 0.0 ? (q1[j] - q0[j]) / h : 0.0;
+    }
   } else if (kind == Kind::Table) {
-    if (t <= times.front()) {
+    if (t < times.front()) {  // at times.front() itself the first segment's slope applies
       q = values.front();
       return;
     }

@@ -32,7 +32,9 @@ struct Pose {
 /// Prescribed motion in the six DOFs surge, sway, heave [m], roll, pitch, yaw [rad], about the
 /// platform's placed reference point, in global axes.
 struct Motion {
-  enum class Kind { Fixed, Harmonic, Table };
+  /// External: the pose comes from a coupled code, linear in time between the start and the
+  /// end of its current coupling step (see app/Coupling).
+  enum class Kind { Fixed, Harmonic, Table, External };
   Kind kind = Kind::Fixed;
   // Harmonic: dof(t) = amplitude sin(2 pi t / period + phase); period 0 switches a DOF off.
   std::array<double, 6> amplitude{}, period{}, phase{};
@@ -40,6 +42,9 @@ struct Motion {
   // held at the last row after the table ends.
   std::vector<double> times;
   std::vector<std::array<double, 6>> values;
+  // External: DOF values at t0 and t1, like the others relative to the placement.
+  double t0 = 0.0, t1 = 1.0;
+  std::array<double, 6> q0{}, q1{};
 
   /// DOF values, rates and second derivatives at time t.
   void evaluate(double t, std::array<double, 6>& q, std::array<double, 6>& qd,

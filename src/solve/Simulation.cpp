@@ -36,6 +36,11 @@ StaticsResult solveStatics(system::System& sys, VecX& x, const system::StaticsSp
   // default cfl of 0.3 leaves a margin. Internal damping stays on: it is what removes the
   // highest axial modes, which kinetic damping alone can leave ringing.
   const double dt = spec.cfl * sys.stableTimeStep().dt;
+  sys.setStatic(true);  // platforms at rest at their t = 0 pose
+  struct Restore {
+    system::System& s;
+    ~Restore() { s.setStatic(false); }
+  } restore{sys};
   const int check_every = 20;
   VecX dxdt(x.size()), probe(x.size());
   sys.zeroVelocities(x);
@@ -77,14 +82,14 @@ StaticsResult solveStatics(system::System& sys, VecX& x, const system::StaticsSp
 }
 
 RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, double dt,
-                      double duration, long output_every, Observer& observer) {
+                      double duration, long output_every, Observer& observer, double t_start) {
   RunResult r;
   const long n_steps = std::lround(duration / dt);
   const RhsFn f = [&sys](double t, const VecX& s, VecX& ds) { sys.rhs(t, s, ds); };
   // f(t, x) at the start of every step, evaluated here once and used three times: by the
   // failure triggers, by the recorder, and as the integrator's first stage.
   VecX start(x.size());
-  double t = 0.0;
+  double t = t_start;
   auto evaluate = [&] {
     sys.rhs(t, x, start);
     if (!sys.failuresPending()) return;
@@ -100,7 +105,7 @@ RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, doub
   const double blowup = 1e7;
   for (long step = 1; step <= n_steps; ++step) {
     integrator.step(f, t, x, dt, &start);
-    t = step * dt;  // no accumulated round-off in the clock
+    t = t_start + step * dt;  // no accumulated round-off in the clock
     // One vectorised reduction per step: false for NaN, infinity or a runaway value.
     if (!(x.squaredNorm() < blowup * blowup)) {
       int bad = 0;

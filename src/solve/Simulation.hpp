@@ -50,6 +50,6 @@ struct RunResult {
 /// integrator then restarts: its history belongs to the old topology). Throws NumericalError
 /// naming object, node and time on divergence.
 RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, double dt,
-                      double duration, long output_every, Observer& observer);
+                      double duration, long output_every, Observer& observer, double t_start = 0.0);
 
 }  // namespace moorfarm::solve

@@ -86,7 +86,15 @@ System::System(const FarmSpec& spec)
 void System::rhs(double t, const VecX& x, VecX& dxdt) {
   assert(x.size() == state_size_ && dxdt.size() == state_size_);
   // 1. Kinematics top-down: platforms -> coupled points; free points from the state.
-  for (int k : moving_platforms_) poses_[k] = platforms_[k].pose(t);
+  for (int k : moving_platforms_) {
+    poses_[k] = platforms_[k].pose(static_ ? 0.0 : t);
+    if (static_) {
+      poses_[k].velocity.setZero();
+      poses_[k].omega.setZero();
+      poses_[k].accel.setZero();
+      poses_[k].alpha.setZero();
+    }
+  }
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
     const int o = body_offset_[b];
     model::Pose& pose = body_pose_[b];
@@ -180,6 +188,15 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
       point_a_[p] = pose.accel + pose.alpha.cross(arm) + pose.omega.cross(pose.omega.cross(arm));
     }
   }
+}
+
+core::Vec6 System::platformMooringLoad(int k, double t) const {
+  const Vec3 ref = platforms_[k].pose(t).position;
+  core::Vec6 f = core::Vec6::Zero();
+  for (int p = 0; p < static_cast<int>(points_.size()); ++p)
+    if (points_[p].kind == PointKind::Coupled && points_[p].platform == k)
+      f += core::wrench(pointForce(p), point_r_[p] - ref);
+  return f;
 }
 
 core::Vec6 System::bodyMooringLoad(int b) const {

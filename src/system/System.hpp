@@ -40,6 +40,10 @@ class System {
   /// The state with every line in its catenary (or straight) shape and everything at rest.
   VecX initialState() const;
 
+  /// Static mode (the static solve): platforms stand still at their t = 0 pose whatever their
+  /// motion, so no fairlead velocity enters the equilibrium.
+  void setStatic(bool on) { static_ = on; }
+
   /// One semi-implicit Euler step (velocities first, then positions with the new velocities),
   /// given dxdt = f(x). Used by the static solver's pseudo-time stepping.
   void semiImplicitStep(VecX& x, const VecX& dxdt, double dt) const;
@@ -92,6 +96,12 @@ class System {
   const model::Pose& bodyPose(int b) const { return body_pose_[b]; }
   /// Net force and moment (about the reference point) that the lines exert on body b [N, N m].
   core::Vec6 bodyMooringLoad(int b) const;
+  /// Net force and moment that the lines exert on platform k about its reference point at
+  /// time t, through its coupled points [N, N m] (valid after rhs at t).
+  core::Vec6 platformMooringLoad(int k, double t) const;
+  /// Replace platform k's motion (a coupled code moving it); the kind must stay non-fixed if
+  /// it was so at construction.
+  void setPlatformMotion(int k, const model::Motion& m) { platforms_[k].motion = m; }
   /// Magnitude of the force line k exerts on its end A / end B attachment [N].
   double endTension(int line, bool end_b) const;
   Vec3 endForce(int line, bool end_b) const;
@@ -117,6 +127,7 @@ class System {
   std::vector<int> moving_platforms_;  // non-fixed platforms with at least one coupled point
   int state_size_ = 0;
   int total_nodes_ = 0;
+  bool static_ = false;
 
   // Failures: definitions, which have happened, and the lines whose end tensions they watch.
   std::vector<FailureSpec> failures_;

@@ -1,0 +1,82 @@
+#include "app/Coupling.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/Error.hpp"
+#include "io/FarmReader.hpp"
+#include "solve/Simulation.hpp"
+
+namespace moorfarm::app {
+namespace {
+struct Quiet final : solve::Observer {
+  void record(double, const system::System&) override {}
+};
+}  // namespace
+
+Coupling::Coupling(const std::string& farm_file, const std::vector<std::string>& overrides)
+    : spec_(io::readFarm(farm_file, overrides)) {
+  if (spec_.platforms.empty())
+    throw InputError(farm_file + ": the farm has no platforms for a coupled code to move");
+  for (auto& p : spec_.platforms) {
+    p.motion = model::Motion{};
+    p.motion.kind = model::Motion::Kind::External;
+  }
+  sys_ = std::make_unique<system::System>(spec_);
+  integrator_ = solve::makeIntegrator(spec_.solver.scheme);
+  dt_ = solve::chooseTimeStep(spec_.solver, *sys_, false).dt;
+  pose_.assign(spec_.platforms.size(), {});
+}
+
+void Coupling::init(const double* poses) {
+  for (int k = 0; k < platforms(); ++k) {
+    std::copy(poses + 6 * k, poses + 6 * k + 6, pose_[k].begin());
+    model::Motion m = spec_.platforms[k].motion;
+    m.t0 = 0.0;
+    m.t1 = 1.0;
+    m.q0 = m.q1 = pose_[k];
+    sys_->setPlatformMotion(k, m);
+  }
+  t_ = 0.0;
+  x_ = sys_->initialState();
+  if (spec_.statics.enabled) {
+    const auto r = solve::solveStatics(*sys_, x_, spec_.statics, nullptr);
+    if (!r.converged)
+      throw NumericalError("coupling: static equilibrium not reached (residual " +
+                               std::to_string(r.residual) + " m/s^2)",
+                           "statics", -1, 0.0, 0.0);
+  }
+  VecX d(x_.size());
+  sys_->rhs(t_, x_, d);
+}
+
+void Coupling::step(const double* poses, double dt) {
+  const long n = std::lround(dt / dt_);
+  if (n < 1 || std::abs(n * dt_ - dt) > 1e-9 * dt) {
+    std::ostringstream m;
+    m << "coupling: a coupling step of " << dt << " s is not a whole number of the farm's time "
+      << "step " << dt_ << " s (solver.dt)";
+    throw InputError(m.str());
+  }
+  for (int k = 0; k < platforms(); ++k) {
+    model::Motion m = spec_.platforms[k].motion;
+    m.t0 = t_;
+    m.t1 = t_ + dt;
+    m.q0 = pose_[k];
+    std::copy(poses + 6 * k, poses + 6 * k + 6, m.q1.begin());
+    pose_[k] = m.q1;
+    sys_->setPlatformMotion(k, m);
+  }
+  Quiet quiet;
+  solve::runDynamics(*sys_, x_, *integrator_, dt_, n * dt_, 1L << 40, quiet, t_);
+  t_ += n * dt_;
+}
+
+void Coupling::loads(double* out) const {
+  for (int k = 0; k < platforms(); ++k) {
+    const core::Vec6 f = sys_->platformMooringLoad(k, t_);
+    std::copy(f.data(), f.data() + 6, out + 6 * k);
+  }
+}
+
+}  // namespace moorfarm::app

@@ -1,0 +1,47 @@
+#pragma once
+// Coupling moorfarm to another code (an aero-elastic turbine model, a CFD solver): that code
+// owns the platforms' motion and asks for the mooring loads. Every platform of the farm is
+// driven by the coupler: its pose is given at the end of each coupling step and taken as linear
+// in time within it; moorfarm steps its lines with the farm's own solver settings.
+//   Coupling c("farm.yaml");
+//   c.init(poses);                       // 6 per platform: surge, sway, heave [m], roll, pitch, yaw [rad]
+//   for (...) { c.step(next_poses, 0.1); c.loads(f); }   // 6 per platform: force [N], moment [N m]
+// Poses are displacements from each platform's placement in the farm file. The C interface is
+// app/moorfarm_c.h.
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "solve/Integrator.hpp"
+#include "system/System.hpp"
+
+namespace moorfarm::app {
+
+class Coupling {
+ public:
+  explicit Coupling(const std::string& farm_file, const std::vector<std::string>& overrides = {});
+
+  int platforms() const { return static_cast<int>(spec_.platforms.size()); }
+  const std::string& platformName(int k) const { return spec_.platforms[k].name; }
+  /// Place every platform at its pose and solve the static equilibrium (if the farm asks for it).
+  void init(const double* poses);
+  /// Advance by dt (a whole number of the farm's solver.dt) while the platforms move linearly
+  /// to `poses`, reached at the end of the step.
+  void step(const double* poses, double dt);
+  /// Force and moment the lines exert on every platform about its reference point.
+  void loads(double* out) const;
+  double time() const { return t_; }
+  const system::System& system() const { return *sys_; }
+
+ private:
+  system::FarmSpec spec_;
+  std::unique_ptr<system::System> sys_;
+  std::unique_ptr<solve::Integrator> integrator_;
+  std::vector<std::array<double, 6>> pose_;
+  VecX x_;
+  double t_ = 0.0;
+  double dt_ = 0.0;
+};
+
+}  // namespace moorfarm::app

@@ -1,0 +1,59 @@
+// The C interface: thin wrappers that turn exceptions into return codes and a message.
+#include "app/moorfarm_c.h"
+
+#include <exception>
+#include <string>
+
+#include "app/Coupling.hpp"
+
+struct moorfarm_coupling {
+  moorfarm::app::Coupling impl;
+};
+
+namespace {
+thread_local std::string last_error;
+
+template <class F>
+int guarded(F&& f) {
+  try {
+    f();
+    return 0;
+  } catch (const std::exception& e) {
+    last_error = e.what();
+    return 1;
+  }
+}
+}  // namespace
+
+extern "C" {
+
+moorfarm_coupling* moorfarm_create(const char* farm_file) {
+  moorfarm_coupling* c = nullptr;
+  if (guarded([&] { c = new moorfarm_coupling{moorfarm::app::Coupling(farm_file)}; }) != 0) return nullptr;
+  return c;
+}
+
+void moorfarm_destroy(moorfarm_coupling* c) { delete c; }
+
+int moorfarm_platform_count(const moorfarm_coupling* c) { return c->impl.platforms(); }
+
+const char* moorfarm_platform_name(const moorfarm_coupling* c, int k) {
+  return c->impl.platformName(k).c_str();
+}
+
+int moorfarm_init(moorfarm_coupling* c, const double* poses) {
+  return guarded([&] { c->impl.init(poses); });
+}
+
+int moorfarm_step(moorfarm_coupling* c, const double* poses, double dt) {
+  return guarded([&] { c->impl.step(poses, dt); });
+}
+
+int moorfarm_loads(const moorfarm_coupling* c, double* loads) {
+  return guarded([&] { c->impl.loads(loads); });
+}
+
+double moorfarm_time(const moorfarm_coupling* c) { return c->impl.time(); }
+
+const char* moorfarm_last_error(void) { return last_error.c_str(); }
+}

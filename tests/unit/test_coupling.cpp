@@ -1,0 +1,78 @@
+// The coupling interface: a coupled code's platform poses drive the lines exactly as the same
+// motion prescribed in the farm file would.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "TestFarms.hpp"
+#include "app/Coupling.hpp"
+#include "app/moorfarm_c.h"
+#include "io/FarmReader.hpp"
+#include "solve/Simulation.hpp"
+
+using namespace moorfarm;
+
+namespace {
+// A steady drift: the pose is linear in time, so the coupled code's piecewise-linear poses and a
+// prescribed table are the same motion at every instant, knots included (a motion whose slope
+// changes at the knots would be evaluated on either side of them by the two runs).
+double surgeAt(double t) { return 0.08 * t; }
+
+struct LoadLog : solve::Observer {
+  std::vector<core::Vec6> loads;
+  void record(double t, const system::System& sys) override { loads.push_back(sys.platformMooringLoad(0, t)); }
+};
+}  // namespace
+
+TEST(Coupling, DrivesTheLinesAsTheSamePrescribedMotionWould) {
+  const std::string farm = testfarms::sourcePath("farm/oc4_semi.yaml");
+  const double dt = 0.1;
+  const int steps = 100;
+  app::Coupling c(farm);
+  ASSERT_EQ(c.platforms(), 1);
+  double pose[6] = {0, 0, 0, 0, 0, 0}, f[6];
+  c.init(pose);
+  std::vector<core::Vec6> coupled;
+  for (int i = 1; i <= steps; ++i) {
+    pose[0] = surgeAt(i * dt);
+    c.step(pose, dt);
+    c.loads(f);
+    coupled.push_back(Eigen::Map<core::Vec6>(f));
+  }
+  // The same motion as a table: piecewise linear between the coupling times.
+  auto spec = io::readFarm(farm);
+  auto& m = spec.platforms[0].motion;
+  m.kind = model::Motion::Kind::Table;
+  for (int i = 0; i <= steps + 1; ++i) {  // one row past the end: the table holds after its last
+    m.times.push_back(i * dt);
+    m.values.push_back({i == 0 ? 0.0 : surgeAt(i * dt), 0, 0, 0, 0, 0});
+  }
+  system::System sys(spec);
+  VecX x = sys.initialState();
+  ASSERT_TRUE(solve::solveStatics(sys, x, spec.statics, nullptr).converged);
+  auto integ = solve::makeIntegrator(spec.solver.scheme);
+  LoadLog log;
+  solve::runDynamics(sys, x, *integ, spec.solver.dt, steps * dt, std::lround(dt / spec.solver.dt), log);
+  ASSERT_EQ(log.loads.size(), coupled.size() + 1);
+  for (int i = 0; i < steps; ++i)
+    EXPECT_LT((coupled[i] - log.loads[i + 1]).norm(), 1e-8 * log.loads[i + 1].norm()) << "step " << i;
+  EXPECT_GT(std::abs(coupled[steps - 1][0] - coupled[0][0]), 3e4);  // the drift did load it
+}
+
+TEST(Coupling, CInterfaceReportsErrors) {
+  EXPECT_EQ(moorfarm_create("/nonexistent/farm.yaml"), nullptr);
+  EXPECT_NE(std::string(moorfarm_last_error()).find("cannot open"), std::string::npos) << moorfarm_last_error();
+  moorfarm_coupling* c = moorfarm_create(testfarms::sourcePath("farm/oc4_semi.yaml").c_str());
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(moorfarm_platform_count(c), 1);
+  EXPECT_STREQ(moorfarm_platform_name(c, 0), "T1");
+  double pose[6] = {0}, loads[6];
+  EXPECT_EQ(moorfarm_init(c, pose), 0);
+  EXPECT_NE(moorfarm_step(c, pose, 0.0031), 0);  // not a whole number of 2 ms steps
+  EXPECT_NE(std::string(moorfarm_last_error()).find("not a whole number"), std::string::npos);
+  EXPECT_EQ(moorfarm_step(c, pose, 0.1), 0);
+  EXPECT_EQ(moorfarm_loads(c, loads), 0);
+  EXPECT_NEAR(-loads[2], 3 * 631e3, 0.01 * 3 * 631e3);  // the vertical mooring load at rest
+  EXPECT_NEAR(moorfarm_time(c), 0.1, 1e-12);
+  moorfarm_destroy(c);
+}
