@@ -475,8 +475,8 @@ void System::splitLine(int k, int s, VecX& x) {
     state_size_ += lines_[j].stateSize();
   }
   const std::vector<int> prev_body_offset = body_offset_;
-  for (int& o : body_offset_) {
-    o = state_size_;
+  for (int& body_o : body_offset_) {
+    body_o = state_size_;
     state_size_ += model::Body::kStateSize;
   }
   for (int p : free_points_) {
