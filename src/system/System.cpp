@@ -130,16 +130,9 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
   }
   // 3. Forces bottom-up onto free points, summed in line order (fixed, partition-independent).
   for (int p : free_points_) {
-    const model::Point& pt = points_[p];
-    const Vec3 u = env_->current.active() ? env_->current.at(point_r_[p].z()) : Vec3::Zero();
-    Vec3 f = pt.ownForce(point_v_[p], u, *env_);
-    Mat3 m = Mat3::Identity() * pt.ownMass(*env_);
-    for (const Attachment& at : point_lines_[p]) {
-      const model::EndLoad& e = at.end_b ? lines_[at.line].endB() : lines_[at.line].endA();
-      f += e.force;
-      m.diagonal().array() += e.mass_iso;
-      m += e.mass_axial * e.tangent * e.tangent.transpose();
-    }
+    Vec3 f;
+    Mat3 m;
+    pointLoad(p, f, m);
     const Vec3 acc = m.ldlt().solve(f);
     point_a_[p] = acc;
     const int o = point_offset_[p];
@@ -156,16 +149,9 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
     core::Mat6 m;
     body.ownLoads(pose.position, pose.rotation, pose.velocity, pose.omega, u, *env_, f, m);
     for (int p : body_points_[b]) {
-      const model::Point& pt = points_[p];
-      const Vec3 up = env_->current.active() ? env_->current.at(point_r_[p].z()) : Vec3::Zero();
-      Vec3 fp = pt.ownForce(point_v_[p], up, *env_);
-      Mat3 mp = Mat3::Identity() * pt.ownMass(*env_);
-      for (const Attachment& at : point_lines_[p]) {
-        const model::EndLoad& e = at.end_b ? lines_[at.line].endB() : lines_[at.line].endA();
-        fp += e.force;
-        mp.diagonal().array() += e.mass_iso;
-        mp += e.mass_axial * e.tangent * e.tangent.transpose();
-      }
+      Vec3 fp;
+      Mat3 mp;
+      pointLoad(p, fp, mp);
       const Vec3 arm = point_r_[p] - pose.position;
       f += core::wrench(fp, arm);
       m += core::pointMassAbout(mp, arm);
@@ -187,6 +173,22 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
       const Vec3 arm = point_r_[p] - pose.position;
       point_a_[p] = pose.accel + pose.alpha.cross(arm) + pose.omega.cross(pose.omega.cross(arm));
     }
+  }
+}
+
+void System::pointLoad(int p, Vec3& f, Mat3& m) const {
+  // The point's own weight, buoyancy and drag, plus its lines' end loads in line order (a
+  // fixed order: the sum does not depend on how the farm is partitioned); its own mass plus
+  // the end nodes' masses.
+  const model::Point& pt = points_[p];
+  const Vec3 u = env_->current.active() ? env_->current.at(point_r_[p].z()) : Vec3::Zero();
+  f = pt.ownForce(point_v_[p], u, *env_);
+  m = Mat3::Identity() * pt.ownMass(*env_);
+  for (const Attachment& at : point_lines_[p]) {
+    const model::EndLoad& e = at.end_b ? lines_[at.line].endB() : lines_[at.line].endA();
+    f += e.force;
+    m.diagonal().array() += e.mass_iso;
+    m += e.mass_axial * e.tangent * e.tangent.transpose();
   }
 }
 

@@ -133,6 +133,7 @@ class System {
   std::vector<FailureSpec> failures_;
   std::vector<bool> failed_;
   int pending_failures_ = 0;
+  void pointLoad(int p, Vec3& f, Mat3& m) const;
   void detach(int line, int from, int to);
   int pieceAt(int reported, int point) const;
   void activatePoint(int p, const Vec3& r, const Vec3& v, VecX& x);
