@@ -86,3 +86,8 @@ set_tests_properties(mpi.two_ranks_refused_clearly PROPERTIES TIMEOUT 60
 add_test(NAME example.coupling_c
   COMMAND moorfarm_coupling_example ${PROJECT_SOURCE_DIR}/farm/oc4_semi.yaml)
 set_tests_properties(example.coupling_c PROPERTIES PASS_REGULAR_EXPRESSION " 120\\.0 ")
+
+# A missing farm file is a usage error with a message naming it.
+add_test(NAME cli.missing_farm COMMAND moorfarm run ${CMAKE_CURRENT_BINARY_DIR}/tmp/no_such_farm.yaml -o x.h5)
+set_tests_properties(cli.missing_farm PROPERTIES PASS_REGULAR_EXPRESSION "File does not exist: .*no_such_farm.yaml"
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")

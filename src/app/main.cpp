@@ -20,7 +20,8 @@ int main(int argc, char** argv) {
   bool quiet = false;
   auto addCommon = [&](CLI::App* sub) {
     sub->add_option("farm", opt.farm, "farm description (YAML)")->required()->check(CLI::ExistingFile);
-    sub->add_option("--set", opt.overrides, "override a key, e.g. --set solver.dt=0.002 (repeatable)");
+    sub->add_option("--set", opt.overrides, "override a key, e.g. --set solver.dt=0.002 (repeatable)")
+        ->allow_extra_args(false);  // one KEY=VALUE per --set
   };
   CLI::App* run = cli.add_subcommand("run", "static equilibrium, then the dynamic run");
   addCommon(run);
@@ -38,9 +39,10 @@ int main(int argc, char** argv) {
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    code = rank == 0 ? cli.exit(e) : 1;
+    // --help exits 0; a usage error is bad input like any other: exit code 2.
+    const int rc = rank == 0 ? cli.exit(e) : e.get_exit_code();
     MPI_Finalize();
-    return code;
+    return rc == 0 ? 0 : 2;
   }
   try {
     opt.progress = !quiet && rank == 0 && isatty(fileno(stderr));
