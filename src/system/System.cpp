@@ -536,34 +536,24 @@ System::StepEstimate System::stableTimeStep() const {
     const auto lim = line.stableTimeStep();
     if (lim.dt < best.dt) best = {lim.dt, "line " + line.name(), lim.mechanism};
   }
-  // A free point on springs: the attached segments' axial stiffness against the point's mass
-  // plus its share of the end nodes.
-  for (int p : free_points_) {
-    double k = 0.0, m = points_[p].ownMass(*env_);
-    for (const Attachment& at : point_lines_[p]) {
-      const model::Line& line = lines_[at.line];
-      k += line.type().maxAxialStiffness() / line.segmentLength();
-      m += 0.5 * line.type().mass_per_length * line.segmentLength();
-    }
-    if (k > 0.0 && m > 0.0) {
-      const double dt = 2.0 / std::sqrt(k / m);
-      if (dt < best.dt) best = {dt, "point " + points_[p].name, "point mass on line stiffness"};
-    }
-  }
-  // A body on its lines: their axial stiffness against the body's mass.
-  for (std::size_t b = 0; b < bodies_.size(); ++b) {
-    double k = 0.0, m = bodies_[b].mass;
-    for (int p : body_points_[b])
+  // A mass on springs: a free point or a body, against the axial stiffness of the segments
+  // attached to it (through its points), with its share of their end nodes.
+  auto massOnLines = [&](double mass, const std::vector<int>& points, const std::string& object,
+                         const char* mechanism) {
+    double k = 0.0, m = mass;
+    for (int p : points)
       for (const Attachment& at : point_lines_[p]) {
         const model::Line& line = lines_[at.line];
         k += line.type().maxAxialStiffness() / line.segmentLength();
         m += 0.5 * line.type().mass_per_length * line.segmentLength();
       }
-    if (k > 0.0 && m > 0.0) {
-      const double dt = 2.0 / std::sqrt(k / m);
-      if (dt < best.dt) best = {dt, "body " + bodies_[b].name, "body mass on line stiffness"};
-    }
-  }
+    if (k > 0.0 && m > 0.0 && 2.0 / std::sqrt(k / m) < best.dt)
+      best = {2.0 / std::sqrt(k / m), object, mechanism};
+  };
+  for (int p : free_points_)
+    massOnLines(points_[p].ownMass(*env_), {p}, "point " + points_[p].name, "point mass on line stiffness");
+  for (std::size_t b = 0; b < bodies_.size(); ++b)
+    massOnLines(bodies_[b].mass, body_points_[b], "body " + bodies_[b].name, "body mass on line stiffness");
   return best;
 }
 
