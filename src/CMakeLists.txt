@@ -8,6 +8,7 @@ add_library(moorfarm_core
   model/Platform.cpp
   model/Catenary.cpp
   model/Body.cpp
+  model/Rod.cpp
   system/System.cpp
   solve/Integrator.cpp
   solve/Simulation.cpp

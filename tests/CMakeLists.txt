@@ -21,6 +21,7 @@ add_executable(moorfarm_tests
   validation/test_chains.cpp
   validation/test_failures.cpp
   validation/test_bodies.cpp
+  validation/test_rods.cpp
 )
 target_link_libraries(moorfarm_tests PRIVATE moorfarm_core GTest::gtest)
 target_include_directories(moorfarm_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

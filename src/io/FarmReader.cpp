@@ -100,9 +100,56 @@ model::LineType readLineType(const Field& f, const std::string& name) {
   return t;
 }
 
+model::RodType readRodType(const Field& f, const std::string& name) {
+  f.expectMap({"diameter", "mass_per_length", "Cd", "Ca", "CdAx", "CdEnd", "CaEnd"});
+  model::RodType t;
+  t.name = name;
+  t.diameter = f.requiredNumber("diameter", positive("m"));
+  t.mass_per_length = f.requiredNumber("mass_per_length", positive("kg/m"));
+  t.Cd = f.number("Cd", 0.0, nonNegative("-"));
+  t.Ca = f.number("Ca", 0.0, nonNegative("-"));
+  t.CdAx = f.number("CdAx", 0.0, nonNegative("-"));
+  t.CdEnd = f.number("CdEnd", 0.0, nonNegative("-"));
+  t.CaEnd = f.number("CaEnd", 0.0, nonNegative("-"));
+  return t;
+}
+
+/// A time table given inline (`rows: [[t, v1, ...], ...]`) or as a text file (`file: PATH`,
+/// whitespace or comma separated, '#' comments): `columns` numbers a row, times strictly
+/// increasing, at least two rows. `what` names the table in messages.
+std::vector<std::vector<double>> readTimeTable(const Field& f, int columns, const std::string& base_dir,
+                                               const std::string& what, const std::string& header) {
+  std::vector<std::vector<double>> rows;
+  if (f.has("rows") == f.has("file")) f.fail("a " + what + " needs exactly one of 'rows' or 'file'");
+  if (f.has("rows")) return f["rows"].table(columns, 2);
+  const Field ff = f["file"];
+  const std::string path = (std::filesystem::path(base_dir) / ff.text()).string();
+  std::ifstream in(path);
+  if (!in) ff.fail("cannot open " + what + " '" + path + "'");
+  std::string line;
+  for (int lineno = 1; std::getline(in, line); ++lineno) {
+    if (const auto h = line.find('#'); h != std::string::npos) line.erase(h);
+    for (char& c : line)
+      if (c == ',') c = ' ';
+    std::istringstream ls(line);
+    std::vector<double> row;
+    for (double v; ls >> v;) row.push_back(v);
+    if (!ls.eof()) ff.fail(path + ":" + std::to_string(lineno) + ": not a number in the " + what);
+    if (row.empty()) continue;
+    if (static_cast<int>(row.size()) != columns)
+      ff.fail(path + ":" + std::to_string(lineno) + ": expected " + std::to_string(columns) + " columns (" +
+              header + "), found " + std::to_string(row.size()));
+    if (!rows.empty() && !(row[0] > rows.back()[0]))
+      ff.fail(path + ":" + std::to_string(lineno) + ": times must increase strictly");
+    rows.push_back(row);
+  }
+  if (rows.size() < 2) ff.fail("a " + what + " needs at least 2 rows");
+  return rows;
+}
+
 model::Motion readMotion(const Field& f, const std::string& base_dir) {
   model::Motion m;
-  const std::string type = f.choice("type", "", {"fixed", "harmonic", "table"});
+  const std::string type = f.choice("type", "", {"fixed", "harmonic", "table", "tow"});
   if (type == "fixed") {
     f.expectMap({"type"});
   } else if (type == "harmonic") {
@@ -117,37 +164,20 @@ model::Motion readMotion(const Field& f, const std::string& base_dir) {
       m.period[k] = per[k];
       m.phase[k] = deg2rad(ph[k]);
     }
+  } else if (type == "tow") {
+    f.expectMap({"type", "velocity", "acceleration"});
+    m.kind = model::Motion::Kind::Tow;
+    std::vector<double> v(6, 0.0), a(6, 0.0);
+    if (f.has("velocity")) v = f["velocity"].numbers(6, any("m/s, m/s, m/s, deg/s, deg/s, deg/s"));
+    if (f.has("acceleration")) a = f["acceleration"].numbers(6, any("m/s^2, m/s^2, m/s^2, deg/s^2, deg/s^2, deg/s^2"));
+    for (int k = 0; k < 6; ++k) {
+      m.velocity[k] = k < 3 ? v[k] : deg2rad(v[k]);
+      m.acceleration[k] = k < 3 ? a[k] : deg2rad(a[k]);
+    }
   } else {
     f.expectMap({"type", "rows", "file"});
     m.kind = model::Motion::Kind::Table;
-    std::vector<std::vector<double>> rows;
-    if (f.has("rows") == f.has("file")) f.fail("a motion table needs exactly one of 'rows' or 'file'");
-    if (f.has("rows")) {
-      rows = f["rows"].table(7, 2);
-    } else {
-      const Field ff = f["file"];
-      const std::string path = (std::filesystem::path(base_dir) / ff.text()).string();
-      std::ifstream in(path);
-      if (!in) ff.fail("cannot open motion table '" + path + "'");
-      std::string line;
-      for (int lineno = 1; std::getline(in, line); ++lineno) {
-        if (const auto h = line.find('#'); h != std::string::npos) line.erase(h);
-        for (char& c : line)
-          if (c == ',') c = ' ';
-        std::istringstream ls(line);
-        std::vector<double> row;
-        for (double v; ls >> v;) row.push_back(v);
-        if (!ls.eof())
-          ff.fail(path + ":" + std::to_string(lineno) + ": not a number in the motion table");
-        if (row.empty()) continue;
-        if (row.size() != 7)
-          ff.fail(path + ":" + std::to_string(lineno) + ": expected 7 columns (t, surge, sway, heave, roll, pitch, yaw), found " + std::to_string(row.size()));
-        if (!rows.empty() && !(row[0] > rows.back()[0]))
-          ff.fail(path + ":" + std::to_string(lineno) + ": times must increase strictly");
-        rows.push_back(row);
-      }
-      if (rows.size() < 2) ff.fail("a motion table needs at least 2 rows");
-    }
+    const auto rows = readTimeTable(f, 7, base_dir, "motion table", "t, surge, sway, heave, roll, pitch, yaw");
     for (const auto& r : rows) {
       m.times.push_back(r[0]);
       m.values.push_back({r[1], r[2], r[3], deg2rad(r[4]), deg2rad(r[5]), deg2rad(r[6])});
@@ -167,6 +197,39 @@ struct LineDef {
   int segments;
   Field where;
 };
+
+/// A rod as written: its type is resolved when it is added (types may come from includes).
+struct RodDef {
+  model::Rod rod;
+  std::string type;
+  std::string body;  // farm level: the body a body or pinned rod is held by ("" for none)
+  Field where;
+};
+
+RodDef readRod(const Field& f, const std::string& name, bool in_template) {
+  f.expectMap(in_template ? std::set<std::string>{"type", "attachment", "end_a", "end_b", "segments"}
+                          : std::set<std::string>{"type", "attachment", "body", "end_a", "end_b", "segments"});
+  RodDef d{{}, f["type"].text(), "", f};
+  d.rod.name = name;
+  const std::vector<std::string> kinds = in_template
+                                             ? std::vector<std::string>{"fixed", "coupled", "pinned", "free"}
+                                             : std::vector<std::string>{"fixed", "body", "pinned", "free"};
+  const std::string kind = f.choice("attachment", "", kinds);
+  using model::RodKind;
+  d.rod.kind = kind == "fixed" ? RodKind::Fixed : kind == "coupled" ? RodKind::Coupled
+             : kind == "body" ? RodKind::Body : kind == "pinned" ? RodKind::Pinned : RodKind::Free;
+  if (!in_template) {
+    if (kind == "body" && !f.has("body")) f.fail("a rod with attachment 'body' needs 'body: NAME'");
+    if (f.has("body") && kind != "body" && kind != "pinned")
+      f["body"].fail("'body' applies to rods with attachment 'body' or 'pinned' only");
+    d.body = f.text("body", "");
+  }
+  d.rod.end_a = f["end_a"].vec3("m");
+  d.rod.end_b = f["end_b"].vec3("m");
+  if (!((d.rod.end_b - d.rod.end_a).norm() > 0.0)) f["end_b"].fail("a rod needs end_b apart from end_a");
+  d.rod.segments = f.integer("segments", 1, 1, 10000);
+  return d;
+}
 
 PointDef readPoint(const Field& f, const std::string& name, bool in_template) {
   model::Point p;
@@ -209,6 +272,7 @@ struct TemplateDef {
   bool floating = false;  // motion type free: the platform is a Body
   model::Body body;
   std::vector<PointDef> points;
+  std::vector<RodDef> rods;
   std::vector<LineDef> lines;
   std::vector<Field> failures;  // read when placed: they name the placed objects
   Field where;
@@ -278,8 +342,8 @@ model::Body readBody(const Field& f, const std::string& name, bool placed) {
 }
 
 TemplateDef readTemplate(const Field& f, const std::string& name, const std::string& base_dir) {
-  f.expectMap({"motion", "body", "points", "lines", "failures"});
-  TemplateDef t{name, {}, false, false, {}, {}, {}, {}, f};
+  f.expectMap({"motion", "body", "points", "rods", "lines", "failures"});
+  TemplateDef t{name, {}, false, false, {}, {}, {}, {}, {}, f};
   if (f.has("failures")) t.failures = f["failures"].items();
   t.has_motion = f.has("motion");
   if (t.has_motion) {
@@ -301,6 +365,10 @@ TemplateDef readTemplate(const Field& f, const std::string& name, const std::str
     const Field pts = f["points"];
     for (const std::string& key : pts.mapKeys())
       t.points.push_back(readPoint(pts[key], objectName(pts[key], key), true));
+  }
+  if (f.has("rods")) {
+    const Field rs = f["rods"];
+    for (const std::string& key : rs.mapKeys()) t.rods.push_back(readRod(rs[key], objectName(rs[key], key), true));
   }
   // Line ends are resolved when the template is placed, since a mooring-pattern template may
   // name the fairleads of the platform template it is placed with.
@@ -330,6 +398,35 @@ class FarmBuilder {
     if (type_index_.count(name)) f.fail("line type '" + name + "' is defined twice");
     type_index_[name] = static_cast<int>(spec_.line_types.size());
     spec_.line_types.push_back(readLineType(f, name));
+  }
+
+  void addRodType(const Field& f, const std::string& name) {
+    if (rod_type_index_.count(name)) f.fail("rod type '" + name + "' is defined twice");
+    rod_type_index_[name] = static_cast<int>(rod_types_.size());
+    rod_types_.push_back(readRodType(f, name));
+  }
+
+  /// A rod and its two end points NAME.A and NAME.B, which lines attach to.
+  void addRod(RodDef d, const std::string& name) {
+    const auto t = rod_type_index_.find(d.type);
+    if (t == rod_type_index_.end()) {
+      std::string list;
+      for (const auto& [n, i] : rod_type_index_) list += (list.empty() ? "" : ", ") + n;
+      d.where["type"].fail("unknown rod type '" + d.type + "'; allowed: " +
+                           (list.empty() ? "(no rod_types defined)" : list));
+    }
+    d.rod.type = rod_types_[t->second];
+    d.rod.name = name;
+    const int r = static_cast<int>(spec_.rods.size());
+    spec_.rods.push_back(d.rod);
+    for (const bool end_b : {false, true}) {
+      model::Point p;
+      p.name = name + (end_b ? ".B" : ".A");
+      p.kind = PointKind::Rod;
+      p.rod = r;
+      p.rod_end_b = end_b;
+      addPoint(p, d.where);
+    }
   }
 
   void addBody(const Field& f, const std::string& name) {
@@ -432,6 +529,25 @@ class FarmBuilder {
         }
         addPoint(p, d.where);
       }
+      for (RodDef d : t->rods) {
+        local.insert(d.rod.name + ".A");
+        local.insert(d.rod.name + ".B");
+        using model::RodKind;
+        if (d.rod.kind == RodKind::Coupled || d.rod.kind == RodKind::Pinned) {
+          // Held by the platform: by its body if it floats (rigidly or pinned), else by it.
+          if (bidx >= 0) {
+            d.rod.body = bidx;
+            if (d.rod.kind == RodKind::Coupled) d.rod.kind = RodKind::Body;
+          } else {
+            d.rod.platform = pidx;
+          }
+        } else {
+          // Fixed and free rods: placed like anchors (x, y turned and moved, z absolute).
+          for (Vec3* e : {&d.rod.end_a, &d.rod.end_b})
+            *e = pl.origin + rz * Vec3(e->x(), e->y(), 0.0) + Vec3(0.0, 0.0, e->z());
+        }
+        addRod(d, pl.name + "." + d.rod.name);
+      }
     }
     for (const TemplateDef* t : pl.templates) {
       for (const LineDef& d : t->lines) {
@@ -508,7 +624,8 @@ class FarmBuilder {
  private:
   FarmSpec& spec_;
   std::map<std::string, int> type_index_, point_index_, body_index_;
-  std::map<std::string, int> line_index_;
+  std::map<std::string, int> line_index_, rod_type_index_;
+  std::vector<model::RodType> rod_types_;
 };
 
 void readSolver(const Field& f, system::SolverSpec& s) {
@@ -582,8 +699,8 @@ FarmSpec readFarm(const std::string& file, const std::vector<std::string>& overr
     if (!taken) own_overrides.push_back(ov);
   }
   const Field root = loadYaml(file, own_overrides);
-  root.expectMap({"include", "environment", "line_types", "templates", "layout", "bodies",
-                  "points", "lines", "failures", "breaking", "solver", "statics", "output"});
+  root.expectMap({"include", "environment", "line_types", "rod_types", "templates", "layout", "bodies",
+                  "rods", "points", "lines", "failures", "breaking", "solver", "statics", "output"});
   FarmSpec spec;
   spec.source = file;
   spec.environment = readEnvironment(root["environment"]);
@@ -598,7 +715,7 @@ FarmSpec readFarm(const std::string& file, const std::vector<std::string>& overr
       const std::string path = (std::filesystem::path(base_dir) / inc.text()).string();
       if (!std::filesystem::exists(path)) inc.fail("included file '" + path + "' does not exist");
       Field sub = loadYaml(path, i < include_overrides.size() ? include_overrides[i] : std::vector<std::string>{});
-      sub.expectMap({"line_types", "templates"});
+      sub.expectMap({"line_types", "rod_types", "templates"});
       sources.push_back(sub);
     }
   }
@@ -609,6 +726,10 @@ FarmSpec readFarm(const std::string& file, const std::vector<std::string>& overr
     if (src.has("line_types")) {
       const Field lt = src["line_types"];
       for (const std::string& key : lt.mapKeys()) b.addLineType(lt[key], objectName(lt[key], key));
+    }
+    if (src.has("rod_types")) {
+      const Field rt = src["rod_types"];
+      for (const std::string& key : rt.mapKeys()) b.addRodType(rt[key], objectName(rt[key], key));
     }
   }
   for (const Field& src : sources) {
@@ -687,6 +808,14 @@ FarmSpec readFarm(const std::string& file, const std::vector<std::string>& overr
   if (root.has("bodies")) {
     const Field bs = root["bodies"];
     for (const std::string& key : bs.mapKeys()) b.addBody(bs[key], objectName(bs[key], key));
+  }
+  if (root.has("rods")) {
+    const Field rs = root["rods"];
+    for (const std::string& key : rs.mapKeys()) {
+      RodDef d = readRod(rs[key], objectName(rs[key], key), false);
+      if (!d.body.empty()) d.rod.body = b.bodyIndex(rs[key]["body"]);
+      b.addRod(d, d.rod.name);
+    }
   }
   if (root.has("points")) {
     const Field pts = root["points"];

@@ -91,6 +91,18 @@ ResultWriter::ResultWriter(const std::string& path, MPI_Comm comm, const system:
     addChannel(body_force_, "/bodies/force", {nb, 6}, "N, N m",
                "net force and moment about the reference point that the lines exert on the body");
   }
+  if (!sys.rods().empty()) {
+    H5Gclose(checkId(H5Gcreate2(file_, "/rods", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "group create"));
+    names.clear();
+    for (const auto& r : sys.rods()) names.push_back(r.name);
+    writeNames("/rods/names", names);
+    const auto nr = static_cast<unsigned long long>(sys.rods().size());
+    addChannel(rod_ends_, "/rods/ends", {nr, 6}, "m", "positions of end A (x, y, z) and end B (x, y, z)");
+    addChannel(rod_velocity_, "/rods/velocity", {nr, 6}, "m/s, rad/s",
+               "velocity of end A and angular velocity, global axes");
+    addChannel(rod_load_, "/rods/load", {nr, 6}, "N, N m",
+               "force and moment about end A on the rod from gravity, the water and its lines");
+  }
   std::vector<long long> offsets{0}, seg_offsets{0};
   for (const auto& l : sys.lines()) {
     offsets.push_back(offsets.back() + l.segments() + 1);
@@ -225,6 +237,16 @@ void ResultWriter::record(double t, const system::System& sys) {
     const core::Vec6 f = sys.bodyMooringLoad(b);
     body_force_.buffer.insert(body_force_.buffer.end(), f.data(), f.data() + 6);
   }
+  for (int r = 0; r < static_cast<int>(sys.rods().size()); ++r) {
+    const model::Pose& pose = sys.rodPose(r);
+    const Vec3 a = sys.rodEnd(r, false), b = sys.rodEnd(r, true);
+    rod_ends_.buffer.insert(rod_ends_.buffer.end(), a.data(), a.data() + 3);
+    rod_ends_.buffer.insert(rod_ends_.buffer.end(), b.data(), b.data() + 3);
+    rod_velocity_.buffer.insert(rod_velocity_.buffer.end(), pose.velocity.data(), pose.velocity.data() + 3);
+    rod_velocity_.buffer.insert(rod_velocity_.buffer.end(), pose.omega.data(), pose.omega.data() + 3);
+    const core::Vec6& f = sys.rodLoad(r);
+    rod_load_.buffer.insert(rod_load_.buffer.end(), f.data(), f.data() + 6);
+  }
   // A line split by a break is still one reported line: its pieces' nodes and segments in
   // order (the split node's row shows piece A's end; piece B's is its break point).
   if (output_.node_positions) {
@@ -281,7 +303,8 @@ void ResultWriter::flush() {
   const auto n = static_cast<hsize_t>(time_.size());
   if (n == 0) return;
   for (Channel* ch : {&time_ch_, &tension_a_, &tension_b_, &point_pos_, &point_force_, &node_pos_,
-                      &seg_tension_, &body_pose_, &body_velocity_, &body_force_}) {
+                      &seg_tension_, &body_pose_, &body_velocity_, &body_force_, &rod_ends_,
+                      &rod_velocity_, &rod_load_}) {
     if (ch->dset < 0) continue;
     std::vector<hsize_t> dims{static_cast<hsize_t>(written_) + n}, start{static_cast<hsize_t>(written_)}, count{n};
     for (auto s : ch->shape) {
@@ -317,7 +340,8 @@ void ResultWriter::finish(const std::string& status) {
   stringAttribute(file_, "status", status);
   numberAttribute(file_, "records", static_cast<double>(written_));
   for (Channel* ch : {&time_ch_, &tension_a_, &tension_b_, &point_pos_, &point_force_, &node_pos_,
-                      &seg_tension_, &body_pose_, &body_velocity_, &body_force_})
+                      &seg_tension_, &body_pose_, &body_velocity_, &body_force_, &rod_ends_,
+                      &rod_velocity_, &rod_load_})
     if (ch->dset >= 0) H5Dclose(ch->dset);
   H5Dclose(events_dset_);
   H5Tclose(events_type_);

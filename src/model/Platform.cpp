@@ -19,6 +19,12 @@ void Motion::evaluate(double t, std::array<double, 6>& q, std::array<double, 6>&
       qd[k] = amplitude[k] * w * c;
       qdd[k] = -amplitude[k] * w * w * s;
     }
+  } else if (kind == Kind::Tow) {
+    for (int k = 0; k < 6; ++k) {
+      q[k] = velocity[k] * t + 0.5 * acceleration[k] * t * t;
+      qd[k] = velocity[k] + acceleration[k] * t;
+      qdd[k] = acceleration[k];
+    }
   } else if (kind == Kind::External) {
     const double h = t1 - t0, s = h > 0.0 ? std::clamp((t - t0) / h, 0.0, 1.0) : 1.0;
     for (int j = 0; j < 6; ++j) {

@@ -34,10 +34,14 @@ struct Pose {
 struct Motion {
   /// External: the pose comes from a coupled code, linear in time between the start and the
   /// end of its current coupling step (see app/Coupling).
-  enum class Kind { Fixed, Harmonic, Table, External };
+  /// Tow: constant velocity plus constant acceleration from rest at the placement,
+  /// dof(t) = velocity t + acceleration t^2 / 2.
+  enum class Kind { Fixed, Harmonic, Table, External, Tow };
   Kind kind = Kind::Fixed;
   // Harmonic: dof(t) = amplitude sin(2 pi t / period + phase); period 0 switches a DOF off.
   std::array<double, 6> amplitude{}, period{}, phase{};
+  // Tow.
+  std::array<double, 6> velocity{}, acceleration{};
   // Table: times strictly increasing, one row of six DOF values per time; piecewise linear,
   // held at the last row after the table ends.
   std::vector<double> times;

@@ -9,7 +9,8 @@
 
 namespace moorfarm::model {
 
-enum class PointKind { Fixed, Coupled, Free, Body };
+/// Rod: one end of a Rod (which carries the point's lines' loads).
+enum class PointKind { Fixed, Coupled, Free, Body, Rod };
 
 struct Point {
   std::string name;
@@ -19,6 +20,8 @@ struct Point {
   Vec3 position = Vec3::Zero();
   int platform = -1;     ///< index of the platform a coupled point moves with
   int body = -1;         ///< index of the body a body point is fixed to
+  int rod = -1;          ///< index of the rod whose end a rod point is
+  bool rod_end_b = false;  ///< a rod point at the rod's end B (else end A)
   double mass = 0.0;     ///< [kg]
   double volume = 0.0;   ///< displaced volume [m^3]
   double CdA = 0.0;      ///< drag coefficient times frontal area [m^2]

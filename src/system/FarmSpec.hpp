@@ -10,6 +10,7 @@
 #include "model/LineType.hpp"
 #include "model/Platform.hpp"
 #include "model/Point.hpp"
+#include "model/Rod.hpp"
 
 namespace moorfarm::system {
 
@@ -74,6 +75,7 @@ struct FarmSpec {
   std::vector<model::LineType> line_types;
   std::vector<model::Platform> platforms;
   std::vector<model::Body> bodies;
+  std::vector<model::Rod> rods;  ///< each with two points of kind Rod for its ends
   std::vector<model::Point> points;
   std::vector<LineSpec> lines;
   std::vector<FailureSpec> failures;  ///< in the order failures apply within one step

@@ -55,10 +55,34 @@ System::System(const FarmSpec& spec)
     body_pose_[b].rotation = rotationRPY(bodies_[b].orientation.x(), bodies_[b].orientation.y(),
                                          bodies_[b].orientation.z());
   }
-  for (int p = 0; p < np; ++p)
-    if (points_[p].kind == PointKind::Body) body_points_.at(points_[p].body).push_back(p);
-  point_offset_.assign(np, -1);
   std::vector<bool> platform_used(platforms_.size(), false);
+  rods_ = spec.rods;
+  const int nr = static_cast<int>(rods_.size());
+  rod_points_.assign(nr, {-1, -1});
+  body_rods_.resize(bodies_.size());
+  rod_load_.assign(nr, core::Vec6::Zero());
+  rod_rhs_.assign(nr, core::Vec6::Zero());
+  rod_mass_.assign(nr, core::Mat6::Zero());
+  for (int r = 0; r < nr; ++r) {
+    const model::Rod& rod = rods_[r];
+    const int size = rodStateSize(rod);
+    rod_offset_.push_back(size > 0 ? state_size_ : -1);
+    state_size_ += size;
+    // The rod's own frame: its axis (A to B) is the frame's z axis.
+    rod_frame_.push_back(
+        Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), rod.end_b - rod.end_a).toRotationMatrix());
+    if (rod.body >= 0) body_rods_.at(rod.body).push_back(r);
+    if (rod.platform >= 0) platform_used.at(rod.platform) = true;
+  }
+  for (int p = 0; p < np; ++p) {
+    if (points_[p].kind == PointKind::Body) body_points_.at(points_[p].body).push_back(p);
+    if (points_[p].kind != PointKind::Rod) continue;
+    const model::Rod& rod = rods_.at(points_[p].rod);
+    rod_points_[points_[p].rod][points_[p].rod_end_b ? 1 : 0] = p;
+    // The ends of a rod fixed to a body are points of the body: the body takes their loads.
+    if (rod.kind == model::RodKind::Body) body_points_.at(rod.body).push_back(p);
+  }
+  point_offset_.assign(np, -1);
   for (int p = 0; p < np; ++p) {
     if (points_[p].dormant) continue;  // gets its state when a failure creates it
     if (points_[p].kind == PointKind::Free) {
@@ -81,6 +105,120 @@ System::System(const FarmSpec& spec)
   point_a_.assign(np, Vec3::Zero());
   for (int p = 0; p < np; ++p)
     point_r_[p] = points_[p].dormant ? Vec3::Constant(std::nan("")) : points_[p].position;
+  // Rods at their initial poses: pinned and free rods take their orientation from the ends.
+  rod_pose_.resize(nr);
+  for (int r = 0; r < nr; ++r) {
+    const model::Pose parent = rodParentPose(r);
+    model::Pose& pose = rod_pose_[r];
+    pose.position = parent.position + parent.rotation * rods_[r].end_a;
+    pose.rotation = parent.rotation * rod_frame_[r];
+  }
+  for (int p = 0; p < np; ++p)
+    if (points_[p].kind == PointKind::Rod) point_r_[p] = rodEnd(points_[p].rod, points_[p].rod_end_b);
+}
+
+int System::rodStateSize(const model::Rod& r) {
+  switch (r.kind) {
+    case model::RodKind::Free: return 13;   // end A position, quaternion | velocity, angular velocity
+    case model::RodKind::Pinned: return 7;  // quaternion | angular velocity
+    default: return 0;
+  }
+}
+
+model::Pose System::rodParentPose(int r) const {
+  const model::Rod& rod = rods_[r];
+  if (rod.kind == model::RodKind::Free) return model::Pose{};
+  if (rod.platform >= 0) return poses_[rod.platform];
+  if (rod.body >= 0) return body_pose_[rod.body];
+  return model::Pose{};  // fixed, or pinned at a fixed place
+}
+
+namespace {
+
+/// dq/dt of the unit quaternion (w x y z) at q[0..3] turning at w (global axes): q' = (0, w) q / 2.
+void quaternionRate(const double* q, const Vec3& w, double* dq) {
+  const Eigen::Quaterniond qd = Eigen::Quaterniond(0.0, w.x(), w.y(), w.z()) * Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+  dq[0] = 0.5 * qd.w(), dq[1] = 0.5 * qd.x(), dq[2] = 0.5 * qd.y(), dq[3] = 0.5 * qd.z();
+}
+
+Mat3 rotationOf(const double* q) {
+  return Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
+}
+
+void storeQuaternion(const Mat3& R, double* q) {
+  const Eigen::Quaterniond e(R);
+  q[0] = e.w(), q[1] = e.x(), q[2] = e.y(), q[3] = e.z();
+}
+
+}  // namespace
+
+void System::rodKinematics(int r, const VecX& x) {
+  const model::Rod& rod = rods_[r];
+  model::Pose& pose = rod_pose_[r];
+  const int o = rod_offset_[r];
+  if (rod.kind == model::RodKind::Free) {
+    pose.position = x.segment<3>(o);
+    pose.rotation = rotationOf(x.data() + o + 3);
+    pose.velocity = x.segment<3>(o + 7);
+    pose.omega = x.segment<3>(o + 10);
+    return;
+  }
+  // End A rides on the parent; the accelerations of a body parent are known only after its
+  // solve, which updates them.
+  const model::Pose parent = rodParentPose(r);
+  const Vec3 arm = parent.rotation * rod.end_a;
+  const Vec3 w_arm = parent.omega.cross(arm);
+  pose.position = parent.position + arm;
+  pose.velocity = parent.velocity + w_arm;
+  pose.accel = parent.accel + parent.alpha.cross(arm) + parent.omega.cross(w_arm);
+  if (rod.kind == model::RodKind::Pinned) {
+    pose.rotation = rotationOf(x.data() + o);
+    pose.omega = x.segment<3>(o + 4);
+  } else {
+    pose.rotation = parent.rotation * rod_frame_[r];
+    pose.omega = parent.omega;
+    pose.alpha = parent.alpha;
+  }
+}
+
+void System::rodLoads(int r) {
+  // Own loads and mass about end A, then the lines at its ends (unless the rod is part of a
+  // body, whose points take them). rod_load_ gets the own loads here, the lines' at the end
+  // of rhs(). rod_rhs_ is the right-hand side of M a = f about end A,
+  // except for a rod fixed to a body: there it and rod_mass_ are about the body's reference.
+  const model::Rod& rod = rods_[r];
+  const model::Pose& pose = rod_pose_[r];
+  const Vec3 q = pose.rotation.col(2);
+  core::Vec6 f;
+  core::Mat6 m;
+  rod.loads(pose.position, q, pose.velocity, pose.omega, *env_, f, m);
+  if (rod.kind == model::RodKind::Body) {
+    const Vec3 arm = pose.position - body_pose_[rod.body].position;
+    core::Vec6 own = f;
+    own.tail<3>() += arm.cross(f.head<3>());
+    rod_rhs_[r] = own - rod.inertialTerms(q, pose.omega, arm);
+    rod_mass_[r] = core::translateMass(m, -arm);
+    rod_load_[r] = f;  // the lines' part is added once the ends' accelerations are known
+    return;
+  }
+  rod_load_[r] = f;
+  core::Vec6 rhs = f - rod.inertialTerms(q, pose.omega, Vec3::Zero());
+  for (int p : rod_points_[r])
+    if (p >= 0) pointLoadOnRigid(p, pose, rhs, m);
+  rod_rhs_[r] = rhs;
+  rod_mass_[r] = m;
+}
+
+void System::pointLoadOnRigid(int p, const model::Pose& pose, core::Vec6& f, core::Mat6& m) const {
+  // A point fixed to a rigid object (a body, or a rod's end): its loads and mass about the
+  // object's reference point, with the centripetal part of its mass's acceleration (the
+  // object turning) moved to the right-hand side.
+  Vec3 fp;
+  Mat3 mp;
+  pointLoad(p, fp, mp);
+  const Vec3 arm = point_r_[p] - pose.position;
+  f += core::wrench(fp - mp * pose.omega.cross(pose.omega.cross(arm)), arm);
+  m += core::pointMassAbout(mp, arm);
 }
 
 void System::rhs(double t, const VecX& x, VecX& dxdt) {
@@ -103,9 +241,15 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
     pose.velocity = x.segment<3>(o + 7);
     pose.omega = x.segment<3>(o + 10);
   }
+  for (int r = 0; r < static_cast<int>(rods_.size()); ++r) rodKinematics(r, x);
   for (int p = 0; p < static_cast<int>(points_.size()); ++p) {
     const model::Point& pt = points_[p];
-    if (pt.kind == PointKind::Body) {
+    if (pt.kind == PointKind::Rod) {
+      const model::Pose& pose = rod_pose_[pt.rod];
+      const Vec3 arm = (pt.rod_end_b ? rods_[pt.rod].length() : 0.0) * pose.rotation.col(2);
+      point_r_[p] = pose.position + arm;
+      point_v_[p] = pose.velocity + pose.omega.cross(arm);
+    } else if (pt.kind == PointKind::Body) {
       const model::Pose& pose = body_pose_[pt.body];
       const Vec3 arm = pose.rotation * pt.position;
       point_r_[p] = pose.position + arm;
@@ -139,41 +283,93 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
     dxdt.segment<3>(o) = point_v_[p];
     dxdt.segment<3>(o + 3) = acc;
   }
-  // 4. Bodies: their own loads plus, through every point fixed to them, the point's own loads
-  // and its lines' end loads, lumped to the reference point (paper eqs. 3-8); one 6x6 LU solve.
+  // 4. Rods: own loads and their lines', lumped to end A (paper eq. 4). A free rod solves its
+  // 6x6 system; a rod pinned to a platform or a fixed place its rotational rows, given end A's
+  // acceleration. Rods on a body wait for the body.
+  for (int r = 0; r < static_cast<int>(rods_.size()); ++r) {
+    const model::Rod& rod = rods_[r];
+    rodLoads(r);
+    model::Pose& pose = rod_pose_[r];
+    const int o = rod_offset_[r];
+    if (rod.kind == model::RodKind::Free) {
+      const core::Vec6 acc = rod_mass_[r].partialPivLu().solve(rod_rhs_[r]);
+      dxdt.segment<3>(o) = pose.velocity;
+      quaternionRate(x.data() + o + 3, pose.omega, dxdt.data() + o + 3);
+      dxdt.segment<6>(o + 7) = acc;
+      pose.accel = acc.head<3>();
+      pose.alpha = acc.tail<3>();
+    } else if (rod.kind == model::RodKind::Pinned && rod.body < 0) {
+      pinnedRodAcceleration(r, x, dxdt);
+    }
+  }
+  // 5. Bodies: their own loads plus, through every point fixed to them, the point's own loads
+  // and its lines' end loads, lumped to the reference point (paper eqs. 3-8); rods fixed to
+  // the body likewise; a rod pinned to it as the point mass its pin feels (the rod's own
+  // rotational equations eliminated). One 6x6 LU solve.
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
     const model::Body& body = bodies_[b];
-    const model::Pose& pose = body_pose_[b];
+    model::Pose& pose = body_pose_[b];
     const Vec3 u = env_->current.active() ? env_->current.at(pose.position.z()) : Vec3::Zero();
     core::Vec6 f;
     core::Mat6 m;
     body.ownLoads(pose.position, pose.rotation, pose.velocity, pose.omega, u, *env_, f, m);
-    for (int p : body_points_[b]) {
-      Vec3 fp;
-      Mat3 mp;
-      pointLoad(p, fp, mp);
-      const Vec3 arm = point_r_[p] - pose.position;
-      f += core::wrench(fp, arm);
-      m += core::pointMassAbout(mp, arm);
+    for (int p : body_points_[b]) pointLoadOnRigid(p, pose, f, m);
+    for (int r : body_rods_[b]) {
+      if (rods_[r].kind == model::RodKind::Body) {
+        f += rod_rhs_[r];
+        m += rod_mass_[r];
+        continue;
+      }
+      // Pinned: with M = [Mtt Mtr; Mrt Mrr] and right-hand side (F, tau) about the pin, the
+      // rod's rotational rows give alpha = Mrr^-1 (tau - Mrt a_pin), and the pin passes the
+      // force F - Mtr Mrr^-1 tau - (Mtt - Mtr Mrr^-1 Mrt) a_pin to the body.
+      const core::Mat6& M = rod_mass_[r];
+      const auto lu = M.bottomRightCorner<3, 3>().partialPivLu();
+      const Mat3 X = lu.solve(M.bottomLeftCorner<3, 3>());
+      const Vec3 y = lu.solve(rod_rhs_[r].tail<3>());
+      const Mat3 meff = M.topLeftCorner<3, 3>() - M.topRightCorner<3, 3>() * X;
+      const Vec3 arm = rod_pose_[r].position - pose.position;
+      const Vec3 fpin = rod_rhs_[r].head<3>() - M.topRightCorner<3, 3>() * y -
+                        meff * pose.omega.cross(pose.omega.cross(arm));
+      f += core::wrench(fpin, arm);
+      m += core::pointMassAbout(meff, arm);
     }
     const core::Vec6 acc = m.partialPivLu().solve(f);
     const int o = body_offset_[b];
-    const Eigen::Quaterniond q(x[o + 3], x[o + 4], x[o + 5], x[o + 6]);
-    const Eigen::Quaterniond w(0.0, pose.omega.x(), pose.omega.y(), pose.omega.z());
-    const Eigen::Quaterniond qdot = w * q;  // q' = (0, omega) q / 2, omega in global axes
     dxdt.segment<3>(o) = pose.velocity;
-    dxdt[o + 3] = 0.5 * qdot.w();
-    dxdt[o + 4] = 0.5 * qdot.x();
-    dxdt[o + 5] = 0.5 * qdot.y();
-    dxdt[o + 6] = 0.5 * qdot.z();
+    quaternionRate(x.data() + o + 3, pose.omega, dxdt.data() + o + 3);
     dxdt.segment<6>(o + 7) = acc;
-    body_pose_[b].accel = acc.head<3>();
-    body_pose_[b].alpha = acc.tail<3>();
+    pose.accel = acc.head<3>();
+    pose.alpha = acc.tail<3>();
     for (int p : body_points_[b]) {
       const Vec3 arm = point_r_[p] - pose.position;
       point_a_[p] = pose.accel + pose.alpha.cross(arm) + pose.omega.cross(pose.omega.cross(arm));
     }
+    for (int r : body_rods_[b]) {
+      rodKinematics(r, x);  // end A's acceleration, now that the body's is known
+      if (rods_[r].kind == model::RodKind::Pinned) pinnedRodAcceleration(r, x, dxdt);
+    }
   }
+  // 6. Accelerations of the rod ends (for the lines' end forces).
+  for (int p = 0; p < static_cast<int>(points_.size()); ++p) {
+    if (points_[p].kind != PointKind::Rod) continue;
+    const model::Pose& pose = rod_pose_[points_[p].rod];
+    const Vec3 arm = point_r_[p] - pose.position;
+    point_a_[p] = pose.accel + pose.alpha.cross(arm) + pose.omega.cross(pose.omega.cross(arm));
+    rod_load_[points_[p].rod] += core::wrench(pointForce(p), arm);
+  }
+}
+
+void System::pinnedRodAcceleration(int r, const VecX& x, VecX& dxdt) {
+  // The rotational rows of the rod's equations about its pin, end A, whose acceleration the
+  // parent sets: Mrr alpha = tau - Mrt a_A.
+  model::Pose& pose = rod_pose_[r];
+  const core::Mat6& M = rod_mass_[r];
+  const Vec3 tau = rod_rhs_[r].tail<3>() - M.bottomLeftCorner<3, 3>() * pose.accel;
+  pose.alpha = M.bottomRightCorner<3, 3>().partialPivLu().solve(tau);
+  const int o = rod_offset_[r];
+  quaternionRate(x.data() + o, pose.omega, dxdt.data() + o);
+  dxdt.segment<3>(o + 4) = pose.alpha;
 }
 
 void System::pointLoad(int p, Vec3& f, Mat3& m) const {
@@ -198,6 +394,12 @@ core::Vec6 System::platformMooringLoad(int k, double t) const {
   for (int p = 0; p < static_cast<int>(points_.size()); ++p)
     if (points_[p].kind == PointKind::Coupled && points_[p].platform == k)
       f += core::wrench(pointForce(p), point_r_[p] - ref);
+  for (int r = 0; r < static_cast<int>(rods_.size()); ++r) {
+    if (rods_[r].kind != model::RodKind::Coupled || rods_[r].platform != k) continue;
+    const Vec3 arm = rod_pose_[r].position - ref;
+    f.head<3>() += rod_load_[r].head<3>();
+    f.tail<3>() += rod_load_[r].tail<3>() + arm.cross(rod_load_[r].head<3>());
+  }
   return f;
 }
 
@@ -217,9 +419,20 @@ VecX System::initialState() const {
     x.segment<3>(o) = bodies_[b].position;
     x[o + 3] = q.w(), x[o + 4] = q.x(), x[o + 5] = q.y(), x[o + 6] = q.z();
   }
+  for (int k = 0; k < static_cast<int>(rods_.size()); ++k) {
+    const int o = rod_offset_[k];
+    if (rods_[k].kind == model::RodKind::Free) {
+      x.segment<3>(o) = rod_pose_[k].position;
+      storeQuaternion(rod_pose_[k].rotation, x.data() + o + 3);
+    } else if (rods_[k].kind == model::RodKind::Pinned) {
+      storeQuaternion(rod_pose_[k].rotation, x.data() + o);
+    }
+  }
   for (int p = 0; p < static_cast<int>(points_.size()); ++p) {
     const model::Point& pt = points_[p];
-    if (pt.kind == PointKind::Body) {
+    if (pt.kind == PointKind::Rod) {
+      r[p] = rodEnd(pt.rod, pt.rod_end_b);
+    } else if (pt.kind == PointKind::Body) {
       r[p] = body_pose_[pt.body].position + body_pose_[pt.body].rotation * pt.position;
     } else if (pt.kind == PointKind::Coupled) {
       Vec3 v, a;
@@ -272,17 +485,21 @@ void System::semiImplicitStep(VecX& x, const VecX& dxdt, double dt) const {
   for (int k = 0; k < static_cast<int>(lines_.size()); ++k)
     advance(line_offset_[k], lines_[k].stateSize() / 2);
   for (int p : free_points_) advance(point_offset_[p], 3);
-  for (std::size_t b = 0; b < bodies_.size(); ++b) {
-    const int o = body_offset_[b];
-    x.segment<6>(o + 7) += dt * dxdt.segment<6>(o + 7);
-    x.segment<3>(o) += dt * x.segment<3>(o + 7);
-    Eigen::Quaterniond q(x[o + 3], x[o + 4], x[o + 5], x[o + 6]);
-    const Vec3 w = x.segment<3>(o + 10);
-    const Eigen::Quaterniond qd = Eigen::Quaterniond(0.0, w.x(), w.y(), w.z()) * q;
-    q.coeffs() += 0.5 * dt * qd.coeffs();
+  // A rigid object: position (if it has one) and quaternion at o, velocities after them.
+  auto advanceRigid = [&](int o, bool translates) {
+    const int qo = translates ? o + 3 : o, vo = qo + 4;
+    x.segment(vo, translates ? 6 : 3) += dt * dxdt.segment(vo, translates ? 6 : 3);
+    if (translates) x.segment<3>(o) += dt * x.segment<3>(vo);
+    const Vec3 w = x.segment<3>(translates ? vo + 3 : vo);
+    double dq[4];
+    quaternionRate(x.data() + qo, w, dq);
+    Eigen::Quaterniond q(x[qo] + dt * dq[0], x[qo + 1] + dt * dq[1], x[qo + 2] + dt * dq[2], x[qo + 3] + dt * dq[3]);
     q.normalize();
-    x[o + 3] = q.w(), x[o + 4] = q.x(), x[o + 5] = q.y(), x[o + 6] = q.z();
-  }
+    x[qo] = q.w(), x[qo + 1] = q.x(), x[qo + 2] = q.y(), x[qo + 3] = q.z();
+  };
+  for (int o : body_offset_) advanceRigid(o, true);
+  for (std::size_t k = 0; k < rods_.size(); ++k)
+    if (rod_offset_[k] >= 0) advanceRigid(rod_offset_[k], rods_[k].kind == model::RodKind::Free);
 }
 
 void System::zeroVelocities(VecX& x) const {
@@ -292,6 +509,10 @@ void System::zeroVelocities(VecX& x) const {
   }
   for (int p : free_points_) x.segment<3>(point_offset_[p] + 3).setZero();
   for (int o : body_offset_) x.segment<6>(o + 7).setZero();
+  for (std::size_t k = 0; k < rods_.size(); ++k) {
+    if (rods_[k].kind == model::RodKind::Free) x.segment<6>(rod_offset_[k] + 7).setZero();
+    if (rods_[k].kind == model::RodKind::Pinned) x.segment<3>(rod_offset_[k] + 4).setZero();
+  }
 }
 
 double System::kineticEnergy(const VecX& x) const {
@@ -310,6 +531,16 @@ double System::kineticEnergy(const VecX& x) const {
     e += 0.5 * bodies_[b].mass * x.segment<3>(o + 7).squaredNorm() +
          0.5 * (bodies_[b].inertia.array() * w.array().square()).sum();  // principal axes, approx.
   }
+  for (std::size_t k = 0; k < rods_.size(); ++k) {
+    // End A's velocity and the turning of a rod about it (an estimate: kinetic damping in the
+    // static solve only needs to see the energy rise and fall).
+    const model::Rod& rod = rods_[k];
+    const int o = rod_offset_[k];
+    const double ml2 = rod.mass() * rod.length() * rod.length() / 3.0;
+    if (rod.kind == model::RodKind::Free)
+      e += 0.5 * rod.mass() * x.segment<3>(o + 7).squaredNorm() + 0.5 * ml2 * x.segment<3>(o + 10).squaredNorm();
+    if (rod.kind == model::RodKind::Pinned) e += 0.5 * ml2 * x.segment<3>(o + 4).squaredNorm();
+  }
   return e;
 }
 
@@ -327,6 +558,10 @@ double System::maxAcceleration(const VecX& dxdt) const {
   }
   for (int p : free_points_) scan(point_offset_[p] + 3, 1);
   for (int o : body_offset_) scan(o + 7, 2);  // linear [m/s^2] and angular [rad/s^2]
+  for (std::size_t k = 0; k < rods_.size(); ++k) {
+    if (rods_[k].kind == model::RodKind::Free) scan(rod_offset_[k] + 7, 2);
+    if (rods_[k].kind == model::RodKind::Pinned) scan(rod_offset_[k] + 4, 1);
+  }
   return m;
 }
 
@@ -469,7 +704,8 @@ void System::splitLine(int k, int s, VecX& x) {
   reported_of_.push_back(r);
   ++total_nodes_;
 
-  // New layout: lines in order, then free points in activation order, then the two new points.
+  // New layout: lines in order, bodies, rods, then free points in activation order, then the
+  // two new points.
   state_size_ = 0;
   line_offset_.assign(lines_.size(), 0);
   for (int j = 0; j < static_cast<int>(lines_.size()); ++j) {
@@ -481,6 +717,12 @@ void System::splitLine(int k, int s, VecX& x) {
     body_o = state_size_;
     state_size_ += model::Body::kStateSize;
   }
+  const std::vector<int> prev_rod_offset = rod_offset_;
+  for (std::size_t j = 0; j < rods_.size(); ++j) {
+    if (rod_offset_[j] < 0) continue;
+    rod_offset_[j] = state_size_;
+    state_size_ += rodStateSize(rods_[j]);
+  }
   for (int p : free_points_) {
     point_offset_[p] = state_size_;
     state_size_ += 6;
@@ -489,6 +731,9 @@ void System::splitLine(int k, int s, VecX& x) {
   for (std::size_t b = 0; b < bodies_.size(); ++b)
     x.segment<model::Body::kStateSize>(body_offset_[b]) =
         prev.segment<model::Body::kStateSize>(prev_body_offset[b]);
+  for (std::size_t j = 0; j < rods_.size(); ++j)
+    if (rod_offset_[j] >= 0)
+      x.segment(rod_offset_[j], rodStateSize(rods_[j])) = prev.segment(prev_rod_offset[j], rodStateSize(rods_[j]));
   auto copyNodes = [&](int dst_line, int src_first, int count) {  // internal nodes, pos and vel
     const int dst = line_offset_[dst_line], dhalf = lines_[dst_line].stateSize() / 2;
     x.segment(dst, 3 * count) = prev.segment(o + 3 * src_first, 3 * count);
@@ -518,6 +763,12 @@ std::string System::describeStateIndex(int i, int* node) const {
     if (i >= body_offset_[b] && i < body_offset_[b] + model::Body::kStateSize) {
       *node = 0;
       return "body " + bodies_[b].name;
+    }
+  }
+  for (std::size_t k = 0; k < rods_.size(); ++k) {
+    if (rod_offset_[k] >= 0 && i >= rod_offset_[k] && i < rod_offset_[k] + rodStateSize(rods_[k])) {
+      *node = 0;
+      return "rod " + rods_[k].name;
     }
   }
   for (int p : free_points_) {
@@ -554,6 +805,15 @@ System::StepEstimate System::stableTimeStep() const {
     massOnLines(points_[p].ownMass(*env_), {p}, "point " + points_[p].name, "point mass on line stiffness");
   for (std::size_t b = 0; b < bodies_.size(); ++b)
     massOnLines(bodies_[b].mass, body_points_[b], "body " + bodies_[b].name, "body mass on line stiffness");
+  // A free or pinned rod: the mass an end feels is a quarter of the rod's when it may also turn
+  // (a free uniform rod: 1 / (1/m + (L/2)^2 / (m L^2 / 12)) = m / 4).
+  for (std::size_t k = 0; k < rods_.size(); ++k) {
+    if (rod_offset_[k] < 0) continue;
+    std::vector<int> ends;
+    for (int p : rod_points_[k])
+      if (p >= 0) ends.push_back(p);
+    massOnLines(0.25 * rods_[k].mass(), ends, "rod " + rods_[k].name, "rod mass on line stiffness");
+  }
   return best;
 }
 

@@ -2,6 +2,7 @@
 // The object graph one rank integrates: platforms -> points -> lines, and the layout of the one
 // contiguous state vector the integrator owns. rhs() runs kinematics top-down (platforms move
 // coupled points, points move line ends) and forces bottom-up (line ends load points).
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -92,12 +93,22 @@ class System {
   const std::vector<model::Point>& points() const { return points_; }
   const std::vector<model::Platform>& platforms() const { return platforms_; }
   const std::vector<model::Body>& bodies() const { return bodies_; }
+  const std::vector<model::Rod>& rods() const { return rods_; }
+  /// Rod r's end A (position, velocity, ...) and orientation: its axis is rotation.col(2).
+  const model::Pose& rodPose(int r) const { return rod_pose_[r]; }
+  Vec3 rodEnd(int r, bool end_b) const {
+    return rod_pose_[r].position + (end_b ? rods_[r].length() : 0.0) * rod_pose_[r].rotation.col(2);
+  }
+  /// The load on rod r from gravity, the water and its lines: force and moment about end A
+  /// [N, N m] (valid after rhs()).
+  const core::Vec6& rodLoad(int r) const { return rod_load_[r]; }
   /// Body b's reference point, rotation, velocity and angular velocity after rhs().
   const model::Pose& bodyPose(int b) const { return body_pose_[b]; }
   /// Net force and moment (about the reference point) that the lines exert on body b [N, N m].
   core::Vec6 bodyMooringLoad(int b) const;
   /// Net force and moment that the lines exert on platform k about its reference point at
-  /// time t, through its coupled points [N, N m] (valid after rhs at t).
+  /// time t, through its coupled points, plus the loads on its coupled rods [N, N m] (valid
+  /// after rhs at t).
   core::Vec6 platformMooringLoad(int k, double t) const;
   /// Replace platform k's motion (a coupled code moving it); the kind must stay non-fixed if
   /// it was so at construction.
@@ -120,6 +131,25 @@ class System {
   std::vector<int> body_offset_;
   std::vector<std::vector<int>> body_points_;  // points fixed to each body, in index order
   std::vector<model::Pose> body_pose_;
+  std::vector<std::vector<int>> body_rods_;    // rods fixed or pinned to each body, in index order
+
+  // Rods: state offset (-1 for fixed, coupled and body rods), pose of end A, the rotation of
+  // the rod in its parent's frame (rigidly held rods), its end points, and per-evaluation
+  // scratch: loads, the right-hand side (loads less velocity terms) and mass about end A.
+  std::vector<model::Rod> rods_;
+  std::vector<int> rod_offset_;
+  std::vector<model::Pose> rod_pose_;
+  std::vector<Mat3> rod_frame_;
+  std::vector<std::array<int, 2>> rod_points_;
+  std::vector<core::Vec6> rod_load_, rod_rhs_;
+  std::vector<core::Mat6> rod_mass_;
+  static int rodStateSize(const model::Rod& r);
+  /// The pose of the parent a rod's end A rides on (platform, body, or the fixed world).
+  model::Pose rodParentPose(int r) const;
+  void rodKinematics(int r, const VecX& x);
+  void rodLoads(int r);
+  void pinnedRodAcceleration(int r, const VecX& x, VecX& dxdt);
+  void pointLoadOnRigid(int p, const model::Pose& pose, core::Vec6& f, core::Mat6& m) const;
   std::vector<int> line_end_a_, line_end_b_;
   std::vector<std::vector<Attachment>> point_lines_;  // ordered by line index, A before B
   std::vector<int> line_offset_, point_offset_;       // -1 for points with no state

@@ -1,0 +1,393 @@
+// Rods: rigid cylinders lumped to end A (paper eqs. 4-8), held fixed, by a platform, by a body
+// (rigidly or pinned) or free; checked against closed-form rigid-body and hydrostatics results.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "TestFarms.hpp"
+#include "io/FarmReader.hpp"
+#include "solve/Integrator.hpp"
+#include "solve/Simulation.hpp"
+#include "system/System.hpp"
+
+using namespace moorfarm;
+
+namespace {
+
+constexpr double kRho = 1025.0, kG = 9.80665;
+
+model::RodType cylinder(double d, double w, double Ca, double CaEnd) {
+  model::RodType t;
+  t.name = "cyl";
+  t.diameter = d;
+  t.mass_per_length = w;
+  t.Ca = Ca;
+  t.CaEnd = CaEnd;
+  return t;
+}
+
+/// A scene with one rod and nothing else.
+system::FarmSpec rodAlone(const model::Rod& rod, double rho) {
+  system::FarmSpec s;
+  s.environment.depth = 1000.0;
+  s.environment.water_density = rho;
+  s.environment.gravity = kG;
+  s.rods.push_back(rod);
+  for (const bool end_b : {false, true}) {
+    model::Point p;
+    p.name = rod.name + (end_b ? ".B" : ".A");
+    p.kind = model::PointKind::Rod;
+    p.rod = 0;
+    p.rod_end_b = end_b;
+    s.points.push_back(p);
+  }
+  return s;
+}
+
+model::Rod horizontalRod(int segments) {
+  model::Rod r;
+  r.name = "R";
+  r.type = cylinder(1.2, 500.0, 0.9, 0.6);
+  r.kind = model::RodKind::Free;
+  r.end_a = Vec3(-5.0, 2.0, -50.0);
+  r.end_b = Vec3(5.0, 2.0, -50.0);
+  r.segments = segments;
+  return r;
+}
+
+}  // namespace
+
+TEST(Rod, LumpedNodesGiveTheClosedFormCylinderMassAndAddedMass) {
+  // About its centre, a submerged uniform cylinder along x has the diagonal mass matrix
+  //   translation: m + 2 e along x (hemisphere end masses e = rho CaEnd pi d^3 / 12),
+  //                m + a L across (a = rho Ca pi d^2 / 4 per metre);
+  //   rotation:    m d^2 / 8 about x, m (L^2/12 + d^2/16) + a L^3 / 12 across;
+  // the slice lumping reproduces it for any number of segments (to round-off), also tilted.
+  const model::Rod base = horizontalRod(1);
+  const double L = 10.0, d = 1.2, m = 500.0 * L;
+  const double a = kRho * 0.9 * M_PI * d * d / 4.0, e = kRho * 0.6 * M_PI * d * d * d / 12.0;
+  core::Vec6 diag;
+  diag << m + 2.0 * e, m + a * L, m + a * L, m * d * d / 8.0, m * (L * L / 12.0 + d * d / 16.0) + a * L * L * L / 12.0,
+      m * (L * L / 12.0 + d * d / 16.0) + a * L * L * L / 12.0;
+  env::Environment env;
+  env.water_density = kRho;
+  for (int n : {1, 2, 7, 40}) {
+    model::Rod rod = base;
+    rod.segments = n;
+    for (const Vec3& axis : {Vec3(1.0, 0.0, 0.0), Vec3(0.6, 0.0, 0.8), Vec3(0.48, 0.6, -0.64)}) {
+      core::Vec6 f;
+      core::Mat6 mass;
+      const Vec3 rA(0.0, 0.0, -100.0);  // deep: fully submerged whatever the tilt
+      rod.loads(rA, axis, Vec3::Zero(), Vec3::Zero(), env, f, mass);
+      const Mat3 R = Eigen::Quaterniond::FromTwoVectors(Vec3::UnitX(), axis).toRotationMatrix();
+      const core::Mat6 expected = core::rotateMass(core::Mat6(diag.asDiagonal()), R);
+      const core::Mat6 about_centre = core::translateMass(mass, 0.5 * L * axis);
+      EXPECT_LT((about_centre - expected).norm(), 1e-12 * expected.norm()) << n << " segments, axis " << axis.transpose();
+      // Net buoyancy at the centre: (rho V - m) g upwards, no moment about the centre.
+      const double net = (kRho * M_PI * d * d / 4.0 * L - m) * kG;
+      EXPECT_NEAR(f[2], net, 1e-12 * std::abs(net));
+      const Vec3 moment_centre = f.tail<3>() - (0.5 * L * axis).cross(Vec3(f.head<3>()));
+      EXPECT_LT(moment_centre.norm(), 1e-9 * std::abs(net) * L);
+    }
+  }
+}
+
+TEST(Rod, PartlySubmergedCarriesTheBuoyancyOfItsWetLengthAtItsCentre) {
+  // A rod at 30 deg from vertical with end A 3 m deep: the axis crosses the surface after
+  // 3 / cos(30 deg) m; the buoyancy is rho g A times that, acting at half of it. Exact for a
+  // slice cut by the water plane, hence for any number of segments.
+  env::Environment env;
+  env.water_density = kRho;
+  model::Rod rod = horizontalRod(5);
+  const double c = std::cos(deg2rad(30.0)), s = std::sin(deg2rad(30.0));
+  const Vec3 q(s, 0.0, c), rA(0.0, 0.0, -3.0);
+  const double wet = 3.0 / c, area = M_PI * 1.2 * 1.2 / 4.0, m = 500.0 * 10.0;
+  for (int n : {1, 3, 8}) {
+    rod.segments = n;
+    core::Vec6 f;
+    core::Mat6 mass;
+    rod.loads(rA, q, Vec3::Zero(), Vec3::Zero(), env, f, mass);
+    const double buoyancy = kRho * kG * area * wet;
+    EXPECT_NEAR(f[2], buoyancy - m * kG, 1e-9 * buoyancy) << n;
+    // Moment about end A: buoyancy at wet/2 along the axis, weight at L/2.
+    const double my = -(0.5 * wet * s) * buoyancy + (5.0 * s) * m * kG;  // (r x F)_y = z Fx - x Fz
+    EXPECT_NEAR(f[4], my, 1e-9 * buoyancy * 10.0) << n;
+  }
+}
+
+TEST(Rod, FreeHorizontalRodReleasedUnderWaterAcceleratesAsNetBuoyancyOverMassPlusAddedMass) {
+  // (B - W) / (m + rho V Ca), without turning; the end added mass acts along the axis only.
+  for (int n : {1, 4}) {
+    system::System sys(rodAlone(horizontalRod(n), kRho));
+    VecX x = sys.initialState(), d(x.size());
+    sys.rhs(0.0, x, d);
+    const double V = M_PI * 1.2 * 1.2 / 4.0 * 10.0, m = 5000.0;
+    const double expected = (kRho * V - m) * kG / (m + kRho * V * 0.9);
+    EXPECT_NEAR(d[7 + 2], expected, 1e-6 * std::abs(expected));
+    EXPECT_LT(d.segment<2>(7).norm(), 1e-9 * std::abs(expected));
+    EXPECT_LT(d.segment<3>(10).norm(), 1e-9 * std::abs(expected));
+    // And along the way (no drag): after 2 s of RK4 its velocity is a t.
+    auto rk4 = solve::makeIntegrator("rk4");
+    const solve::RhsFn f = [&](double t, const VecX& s, VecX& ds) { sys.rhs(t, s, ds); };
+    double t = 0.0;
+    for (int i = 0; i < 200; ++i) rk4->step(f, t, x, 0.01);
+    EXPECT_NEAR(x[7 + 2], expected * t, 1e-6 * std::abs(expected * t));
+  }
+}
+
+TEST(Rod, PinnedRodHangsAtTheAngleOfAConstantAcceleration) {
+  // A rod pinned to a platform towed with constant acceleration a hangs, in the platform's
+  // frame, along g_eff = (-a, 0, -g): at atan(-a/g) from the vertical (air: no water loads).
+  const double a = 2.5, L = 6.0;
+  const double theta = std::atan(-a / kG);  // rotation about y from hanging straight down
+  auto scene = [&](double start_angle) {
+    model::Rod rod;
+    rod.name = "P";
+    rod.type = cylinder(0.3, 80.0, 0.0, 0.0);
+    rod.kind = model::RodKind::Pinned;
+    rod.platform = 0;
+    rod.end_a = Vec3(0.0, 0.0, 10.0);
+    // Hanging down is (0, 0, -1); turned about y by `start_angle` it is (-sin, 0, -cos).
+    rod.end_b = rod.end_a + L * Vec3(-std::sin(start_angle), 0.0, -std::cos(start_angle));
+    rod.segments = 4;
+    system::FarmSpec s = rodAlone(rod, 0.0);
+    model::Platform pf;
+    pf.name = "tug";
+    pf.motion.kind = model::Motion::Kind::Tow;
+    pf.motion.acceleration[0] = a;
+    s.platforms.push_back(pf);
+    return s;
+  };
+  auto angleOf = [](const system::System& sys) {
+    const Vec3 q = sys.rodPose(0).rotation.col(2);
+    return std::atan2(-q.x(), -q.z());
+  };
+  auto rk4 = solve::makeIntegrator("rk4");
+  {
+    // Started at the angle it stays there (a relative equilibrium).
+    system::System sys(scene(-theta));
+    VecX x = sys.initialState(), d(x.size());
+    const solve::RhsFn f = [&](double t, const VecX& s, VecX& ds) { sys.rhs(t, s, ds); };
+    double t = 0.0, worst = 0.0;
+    while (t < 20.0) {
+      rk4->step(f, t, x, 0.005);
+      sys.rhs(t, x, d);
+      worst = std::max(worst, std::abs(angleOf(sys) - (-theta)));
+    }
+    EXPECT_LT(worst, 1e-3);
+  }
+  {
+    // Started hanging straight down it swings about the angle: the mean of its extremes is it.
+    system::System sys(scene(0.0));
+    VecX x = sys.initialState(), d(x.size());
+    const solve::RhsFn f = [&](double t, const VecX& s, VecX& ds) { sys.rhs(t, s, ds); };
+    double t = 0.0, lo = 1e9, hi = -1e9;
+    while (t < 20.0) {
+      rk4->step(f, t, x, 0.005);
+      sys.rhs(t, x, d);
+      lo = std::min(lo, angleOf(sys));
+      hi = std::max(hi, angleOf(sys));
+    }
+    EXPECT_NEAR(0.5 * (lo + hi), -theta, 1e-3);
+    EXPECT_NEAR(hi - lo, 2.0 * std::abs(theta), 2e-3);  // it really swings, over twice the angle
+  }
+}
+
+TEST(Rod, PinnedToAFreeBodyPassesEqualAndOppositeForces) {
+  // A free body with a rod pinned to it, spinning and swinging in empty space: no external
+  // force, so the total momentum rate m_b a_b + m_r a_c(rod) is zero, whatever the pin does.
+  model::Rod rod;
+  rod.name = "P";
+  rod.type = cylinder(0.4, 120.0, 0.0, 0.0);
+  rod.kind = model::RodKind::Pinned;
+  rod.body = 0;
+  rod.end_a = Vec3(1.0, 0.5, -0.5);
+  rod.end_b = Vec3(4.0, 1.0, -3.0);
+  rod.segments = 3;
+  system::FarmSpec s = rodAlone(rod, 0.0);
+  s.environment.gravity = 0.0;
+  model::Body b;
+  b.name = "B";
+  b.mass = 900.0;
+  b.cg = Vec3(0.2, -0.1, 0.3);
+  b.inertia = Vec3(300.0, 500.0, 400.0);
+  s.bodies.push_back(b);
+  system::System sys(s);
+  VecX x = sys.initialState(), d(x.size());
+  x.segment<3>(7) = Vec3(0.1, -0.2, 0.3);
+  x.segment<3>(10) = Vec3(0.3, -0.5, 0.2);    // body spin
+  x.segment<3>(13 + 4) = Vec3(-0.8, 0.4, 1.1);  // rod spin about the pin
+  sys.rhs(0.0, x, d);
+  const model::Pose& pb = sys.bodyPose(0);
+  const model::Pose& pr = sys.rodPose(0);
+  const Vec3 cb = pb.rotation * b.cg;
+  const Vec3 ab = pb.accel + pb.alpha.cross(cb) + pb.omega.cross(pb.omega.cross(cb));
+  const Vec3 cr = 0.5 * rod.length() * pr.rotation.col(2);
+  const Vec3 ar = pr.accel + pr.alpha.cross(cr) + pr.omega.cross(pr.omega.cross(cr));
+  const Vec3 rate = b.mass * ab + rod.mass() * ar;
+  EXPECT_LT(rate.norm(), 1e-9 * rod.mass() * ar.norm());
+  EXPECT_GT(ar.norm(), 0.1);  // the rod does accelerate
+}
+
+TEST(Rod, FixedToABodyAddsItsBuoyancyWeightAndMass) {
+  // A vertical rod fixed to a body, released under water: the pair heaves as one rigid body,
+  // (rho V - m_b - m_r) g / (m_b + m_r + end added mass), the rod's transverse added mass not
+  // entering a vertical motion.
+  model::Rod rod;
+  rod.name = "C";
+  rod.type = cylinder(2.0, 1500.0, 1.0, 0.7);
+  rod.kind = model::RodKind::Body;
+  rod.body = 0;
+  rod.end_a = Vec3(0.0, 0.0, -2.0);
+  rod.end_b = Vec3(0.0, 0.0, 2.0);
+  rod.segments = 4;
+  system::FarmSpec s = rodAlone(rod, kRho);
+  model::Body b;
+  b.name = "W";
+  b.position = Vec3(0.0, 0.0, -60.0);
+  b.mass = 4000.0;
+  b.inertia = Vec3(1e3, 1e3, 1e3);
+  s.bodies.push_back(b);
+  system::System sys(s);
+  VecX x = sys.initialState(), d(x.size());
+  sys.rhs(0.0, x, d);
+  const double V = M_PI * 4.0 / 4.0 * 4.0, mr = 1500.0 * 4.0;
+  const double ends = 2.0 * kRho * 0.7 * M_PI * 8.0 / 12.0;
+  const double expected = (kRho * V - 4000.0 - mr) * kG / (4000.0 + mr + ends);
+  EXPECT_NEAR(d[7 + 2], expected, 1e-9 * std::abs(expected));
+  EXPECT_LT(d.segment<3>(10).norm(), 1e-9);
+  EXPECT_NEAR(sys.rodLoad(0)[2], (kRho * V - mr) * kG, 1e-6);  // what the rod itself carries
+}
+
+namespace {
+
+/// A buoyant horizontal rod held at 20 m depth by two vertical taut lines from its ends.
+const char* kTetheredRod = R"(environment: {depth: 60, water_density: 1025, seabed: {stiffness: 0, damping: 0}}
+rod_types:
+  buoy: {diameter: 1.0, mass_per_length: 300, Ca: 1.0}
+line_types:
+  tether: {diameter: 0.02, mass_per_length: 1.0, EA: 1.0e6}
+rods:
+  R: {type: buoy, attachment: free, end_a: [-5, 0, -20.0], end_b: [5, 0, -20.0], segments: 5}
+points:
+  AA: {type: fixed, position: [-5, 0, -60]}
+  AB: {type: fixed, position: [5, 0, -60]}
+lines:
+  LA: {type: tether, length: 39.5, segments: 10, end_a: AA, end_b: R.A}
+  LB: {type: tether, length: 39.5, segments: 10, end_a: AB, end_b: R.B}
+solver: {scheme: rk4, duration: 0}
+statics: {tolerance: 1.0e-7}
+)";
+
+/// Times of upward zero crossings of s(t) - mean, by linear interpolation.
+double meanPeriod(const std::vector<double>& t, const std::vector<double>& s) {
+  double mean = 0.0;
+  for (double v : s) mean += v / s.size();
+  std::vector<double> up;
+  for (std::size_t i = 1; i < s.size(); ++i)
+    if (s[i - 1] - mean < 0.0 && s[i] - mean >= 0.0)
+      up.push_back(t[i - 1] + (t[i] - t[i - 1]) * (mean - s[i - 1]) / (s[i] - s[i - 1]));
+  return up.size() < 2 ? NAN : (up.back() - up.front()) / (up.size() - 1);
+}
+
+}  // namespace
+
+TEST(Rod, TetheredBuoySettlesWhereBuoyancyWeightAndTensionBalanceAndOscillatesAtTheoreticalPeriods) {
+  const auto spec = io::readFarm(testfarms::writeTmp("tethered.yaml", kTetheredRod));
+  system::System sys(spec);
+  VecX x = sys.initialState();
+  solve::solveStatics(sys, x, spec.statics, nullptr);
+  VecX d(x.size());
+  sys.rhs(0.0, x, d);
+  const double L = 10.0, dia = 1.0, m = 300.0 * L, V = M_PI * dia * dia / 4.0 * L;
+  const double net = (kRho * V - m) * kG;  // what the two tethers hold
+  const int la = 0, lb = 1;
+  EXPECT_NEAR(sys.endTension(la, true) + sys.endTension(lb, true), net, 1e-5 * net);
+  // Each tether stretches by (T_top L0 - w_wet L0^2 / 2) / EA below the rod.
+  const double L0 = 39.5, EA = 1.0e6, w_wet = (1.0 - kRho * M_PI * 0.0001) * kG;
+  const double z = -60.0 + L0 + (0.5 * net * L0 - 0.5 * w_wet * L0 * L0) / EA;
+  EXPECT_NEAR(sys.rodPose(0).position.z(), z, 1e-4);  // lumped vs continuous stretch: ~3e-5 m
+  EXPECT_NEAR(sys.rodPose(0).rotation.col(2).z(), 0.0, 1e-6);  // level
+
+  // Free oscillations: heave (both ends up 5 cm) and pitch (ends +-5 cm), from rest.
+  const double k = EA / L0, ml = 1.0 * L0;  // each tether: stiffness and mass (a third moves)
+  const double heave = 2.0 * M_PI * std::sqrt((m + kRho * V * 1.0 + 2.0 * ml / 3.0) / (2.0 * k));
+  const double J = m * (L * L / 12.0 + dia * dia / 16.0) + kRho * V * L * L / 12.0 + 2.0 * ml / 3.0 * 0.25 * L * L;
+  const double pitch = 2.0 * M_PI * std::sqrt(J / (2.0 * k * 0.25 * L * L));
+  auto rk4 = solve::makeIntegrator("rk4");
+  for (const bool pitching : {false, true}) {
+    system::System s2(spec);
+    VecX y = x;
+    const int o = 2 * 3 * 9 * 2;  // after the two lines' internal nodes (9 each, pos + vel)
+    const Vec3 rA = y.segment<3>(o);
+    const Mat3 R = Eigen::Quaterniond(y[o + 3], y[o + 4], y[o + 5], y[o + 6]).toRotationMatrix();
+    const Vec3 centre = rA + 0.5 * L * R.col(2);
+    if (pitching) {
+      const Mat3 tilt = Eigen::AngleAxisd(0.01, Vec3::UnitY()).toRotationMatrix();  // 5 cm at the ends
+      const Mat3 R2 = tilt * R;
+      y.segment<3>(o) = centre - 0.5 * L * R2.col(2);
+      const Eigen::Quaterniond q(R2);
+      y[o + 3] = q.w(), y[o + 4] = q.x(), y[o + 5] = q.y(), y[o + 6] = q.z();
+    } else {
+      y[o + 2] += 0.05;
+    }
+    const solve::RhsFn f = [&](double t, const VecX& s, VecX& ds) { s2.rhs(t, s, ds); };
+    std::vector<double> ts, sig;
+    double t = 0.0;
+    while (t < 12.0) {
+      rk4->step(f, t, y, 0.002);
+      const Mat3 Rt = Eigen::Quaterniond(y[o + 3], y[o + 4], y[o + 5], y[o + 6]).normalized().toRotationMatrix();
+      ts.push_back(t);
+      sig.push_back(pitching ? Rt.col(2).z() : y[o + 2]);
+    }
+    const double measured = meanPeriod(ts, sig), theory = pitching ? pitch : heave;
+    EXPECT_NEAR(measured, theory, 0.02 * theory) << (pitching ? "pitch" : "heave");
+    std::printf("tethered rod %s period: %.4f s (theory %.4f s)\n", pitching ? "pitch" : "heave", measured, theory);
+  }
+}
+
+TEST(Rod, YamlRodsInTemplatesAndAtFarmLevelBuildAndRun) {
+  const char* text = R"(environment: {depth: 100}
+rod_types:
+  col: {diameter: 2.0, mass_per_length: 2000, Cd: 0.8, Ca: 1.0, CdEnd: 0.6, CaEnd: 0.6}
+line_types:
+  wire: {diameter: 0.05, mass_per_length: 10, EA: 1.0e8, BA: -0.5, Cd: 1.2, Ca: 1.0}
+templates:
+  spar:
+    motion: {type: harmonic, amplitude: [1, 0, 0, 0, 0, 0], period: [20, 0, 0, 0, 0, 0]}
+    rods:
+      C: {type: col, attachment: coupled, end_a: [0, 0, -10], end_b: [0, 0, 0], segments: 4}
+      P: {type: col, attachment: pinned, end_a: [0, 0, -10], end_b: [0, 5, -14], segments: 2}
+    points:
+      A: {type: fixed, position: [60, 0, -100]}
+    lines:
+      L: {type: wire, length: 110, segments: 10, end_a: A, end_b: C.A}
+layout:
+  - {name: S1, template: spar}
+rods:
+  F: {type: col, attachment: free, end_a: [20, 20, -30], end_b: [20, 24, -30], segments: 3}
+points:
+  A2: {type: fixed, position: [20, 20, -100]}
+lines:
+  L2: {type: wire, length: 71, segments: 8, end_a: A2, end_b: F.A}
+solver: {duration: 2}
+)";
+  const auto spec = io::readFarm(testfarms::writeTmp("rods.yaml", text));
+  ASSERT_EQ(spec.rods.size(), 3u);
+  EXPECT_EQ(spec.rods[0].name, "S1.C");
+  EXPECT_EQ(spec.rods[0].kind, model::RodKind::Coupled);
+  EXPECT_EQ(spec.rods[1].kind, model::RodKind::Pinned);
+  EXPECT_EQ(spec.rods[1].platform, 0);
+  EXPECT_EQ(spec.rods[2].kind, model::RodKind::Free);
+  system::System sys(spec);
+  VecX x = sys.initialState();
+  auto integ = solve::makeIntegrator("rk2");
+  const double dt = solve::chooseTimeStep(spec.solver, sys, false).dt;
+  struct : solve::Observer {
+    void record(double, const system::System&) override {}
+  } quiet;
+  solve::runDynamics(sys, x, *integ, dt, 2.0, 100, quiet);
+  EXPECT_TRUE(x.allFinite());
+  EXPECT_GT(sys.endTension(0, true), 0.0);
+}
