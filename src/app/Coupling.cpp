@@ -18,24 +18,29 @@ Coupling::Coupling(const std::string& farm_file, const std::vector<std::string>&
     : spec_(io::readFarm(farm_file, overrides)) {
   if (spec_.platforms.empty())
     throw InputError(farm_file + ": the farm has no platforms for a coupled code to move");
-  for (auto& p : spec_.platforms) {
-    p.motion = model::Motion{};
-    p.motion.kind = model::Motion::Kind::External;
+  // The platforms marked `motion: {type: coupled}` are the coupler's; with none marked, all are.
+  for (int k = 0; k < static_cast<int>(spec_.platforms.size()); ++k)
+    if (spec_.platforms[k].motion.kind == model::Motion::Kind::External) coupled_.push_back(k);
+  if (coupled_.empty())
+    for (int k = 0; k < static_cast<int>(spec_.platforms.size()); ++k) coupled_.push_back(k);
+  for (int k : coupled_) {
+    spec_.platforms[k].motion = model::Motion{};
+    spec_.platforms[k].motion.kind = model::Motion::Kind::External;
   }
   sys_ = std::make_unique<system::System>(spec_);
   integrator_ = solve::makeIntegrator(spec_.solver.scheme);
   dt_ = solve::chooseTimeStep(spec_.solver, *sys_, false).dt;
-  pose_.assign(spec_.platforms.size(), {});
+  pose_.assign(coupled_.size(), {});
 }
 
 void Coupling::init(const double* poses) {
   for (int k = 0; k < platforms(); ++k) {
     std::copy(poses + 6 * k, poses + 6 * k + 6, pose_[k].begin());
-    model::Motion m = spec_.platforms[k].motion;
+    model::Motion m = spec_.platforms[coupled_[k]].motion;
     m.t0 = 0.0;
     m.t1 = 1.0;
     m.q0 = m.q1 = pose_[k];
-    sys_->setPlatformMotion(k, m);
+    sys_->setPlatformMotion(coupled_[k], m);
   }
   t_ = 0.0;
   x_ = sys_->initialState();
@@ -59,13 +64,13 @@ void Coupling::step(const double* poses, double dt) {
     throw InputError(m.str());
   }
   for (int k = 0; k < platforms(); ++k) {
-    model::Motion m = spec_.platforms[k].motion;
+    model::Motion m = spec_.platforms[coupled_[k]].motion;
     m.t0 = t_;
     m.t1 = t_ + dt;
     m.q0 = pose_[k];
     std::copy(poses + 6 * k, poses + 6 * k + 6, m.q1.begin());
     pose_[k] = m.q1;
-    sys_->setPlatformMotion(k, m);
+    sys_->setPlatformMotion(coupled_[k], m);
   }
   Quiet quiet;
   solve::runDynamics(*sys_, x_, *integrator_, dt_, n * dt_, 1L << 40, quiet, t_);
@@ -74,7 +79,7 @@ void Coupling::step(const double* poses, double dt) {
 
 void Coupling::loads(double* out) const {
   for (int k = 0; k < platforms(); ++k) {
-    const core::Vec6 f = sys_->platformMooringLoad(k, t_);
+    const core::Vec6 f = sys_->platformMooringLoad(coupled_[k], t_);
     std::copy(f.data(), f.data() + 6, out + 6 * k);
   }
 }

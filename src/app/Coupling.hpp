@@ -1,8 +1,9 @@
 #pragma once
 // Coupling moorfarm to another code (an aero-elastic turbine model, a CFD solver): that code
-// owns the platforms' motion and asks for the mooring loads. Every platform of the farm is
-// driven by the coupler: its pose is given at the end of each coupling step and taken as linear
-// in time within it; moorfarm steps its lines with the farm's own solver settings.
+// owns the platforms' motion and asks for the mooring loads. The platforms with
+// `motion: {type: coupled}` (or, if none has it, every platform) are the coupler's: a pose is
+// given at the end of each coupling step and taken as linear in time within it; moorfarm steps
+// its lines with the farm's own solver settings.
 //   Coupling c("farm.yaml");
 //   c.init(poses);                       // 6 per platform: surge, sway, heave [m], roll, pitch, yaw [rad]
 //   for (...) { c.step(next_poses, 0.1); c.loads(f); }   // 6 per platform: force [N], moment [N m]
@@ -22,8 +23,9 @@ class Coupling {
  public:
   explicit Coupling(const std::string& farm_file, const std::vector<std::string>& overrides = {});
 
-  int platforms() const { return static_cast<int>(spec_.platforms.size()); }
-  const std::string& platformName(int k) const { return spec_.platforms[k].name; }
+  /// The coupled platforms, numbered 0 .. platforms()-1 in farm order.
+  int platforms() const { return static_cast<int>(coupled_.size()); }
+  const std::string& platformName(int k) const { return spec_.platforms[coupled_[k]].name; }
   /// Place every platform at its pose and solve the static equilibrium (if the farm asks for it).
   void init(const double* poses);
   /// Advance by dt (a whole number of the farm's solver.dt) while the platforms move linearly
@@ -38,6 +40,7 @@ class Coupling {
   system::FarmSpec spec_;
   std::unique_ptr<system::System> sys_;
   std::unique_ptr<solve::Integrator> integrator_;
+  std::vector<int> coupled_;  // platform indices the coupler drives
   std::vector<std::array<double, 6>> pose_;
   VecX x_;
   double t_ = 0.0;

@@ -149,9 +149,12 @@ std::vector<std::vector<double>> readTimeTable(const Field& f, int columns, cons
 
 model::Motion readMotion(const Field& f, const std::string& base_dir) {
   model::Motion m;
-  const std::string type = f.choice("type", "", {"fixed", "harmonic", "table", "tow"});
+  const std::string type = f.choice("type", "", {"fixed", "harmonic", "table", "tow", "coupled"});
   if (type == "fixed") {
     f.expectMap({"type"});
+  } else if (type == "coupled") {
+    f.expectMap({"type"});
+    m.kind = model::Motion::Kind::External;  // at its placement until a coupled code moves it
   } else if (type == "harmonic") {
     f.expectMap({"type", "amplitude", "period", "phase"});
     m.kind = model::Motion::Kind::Harmonic;
@@ -303,10 +306,11 @@ core::Vec6 readVec6(const Field& f, const Range& r) {
 }
 
 /// A body's properties; `placed` bodies (farm level) also give their position and orientation.
-model::Body readBody(const Field& f, const std::string& name, bool placed) {
-  std::set<std::string> keys{"mass", "cg", "volume", "inertia", "CdA", "Ca", "hydrostatic",
-                             "added_mass", "damping_linear", "damping_quadratic", "external"};
-  if (placed) keys.insert({"position", "orientation"});
+model::Body readBody(const Field& f, const std::string& name, bool placed, const std::string& base_dir) {
+  std::set<std::string> keys{"mass", "cg", "volume", "cb", "inertia", "CdA", "Ca", "rotational_drag",
+                             "added_inertia", "hydrostatic", "added_mass", "damping_linear",
+                             "damping_quadratic", "external", "external_loads"};
+  if (placed) keys.insert({"position", "orientation", "motion"});
   f.expectMap(keys);
   model::Body b;
   b.name = name;
@@ -324,13 +328,36 @@ model::Body readBody(const Field& f, const std::string& name, bool placed) {
   b.volume = f.number("volume", 0.0, nonNegative("m^3"));
   const auto inertia = f["inertia"].numbers(3, positive("kg m^2"));
   b.inertia = Vec3(inertia[0], inertia[1], inertia[2]);
-  if (f.has("CdA")) {
-    const auto v = f["CdA"].numbers(3, nonNegative("m^2"));
-    b.CdA = Vec3(v[0], v[1], v[2]);
-  }
-  if (f.has("Ca")) {
-    const auto v = f["Ca"].numbers(3, nonNegative("-"));
-    b.Ca = Vec3(v[0], v[1], v[2]);
+  auto vec3 = [&](const char* key, const char* unit) {
+    const auto v = f[key].numbers(3, nonNegative(unit));
+    return Vec3(v[0], v[1], v[2]);
+  };
+  if (f.has("cb")) b.cb = f["cb"].vec3("m");
+  if (f.has("CdA")) b.CdA = vec3("CdA", "m^2");
+  if (f.has("Ca")) b.Ca = vec3("Ca", "-");
+  if (f.has("rotational_drag")) b.rotational_drag = vec3("rotational_drag", "N m s^2/rad^2");
+  if (f.has("added_inertia")) b.added_inertia = vec3("added_inertia", "kg m^2");
+  if (f.has("external_loads")) {
+    for (const Field& e : f["external_loads"].items()) {
+      e.expectMap({"at", "force", "moment", "rows", "file"});
+      model::ExternalLoad load;
+      if (e.has("at")) load.at = e["at"].vec3("m");
+      if (e.has("rows") || e.has("file")) {
+        if (e.has("force") || e.has("moment"))
+          e.fail("an external load is either constant ('force', 'moment') or a table ('rows' or 'file'), not both");
+        for (const auto& row : readTimeTable(e, 7, base_dir, "load table", "t, Fx, Fy, Fz, Mx, My, Mz")) {
+          load.times.push_back(row[0]);
+          core::Vec6 v;
+          for (int i = 0; i < 6; ++i) v[i] = row[i + 1];
+          load.values.push_back(v);
+        }
+      } else {
+        if (!e.has("force") && !e.has("moment")) e.fail("an external load needs 'force', 'moment', 'rows' or 'file'");
+        if (e.has("force")) load.constant.head<3>() = e["force"].vec3("N");
+        if (e.has("moment")) load.constant.tail<3>() = e["moment"].vec3("N m");
+      }
+      b.external_loads.push_back(load);
+    }
   }
   if (f.has("hydrostatic")) b.hydrostatic = readMatrix6(f["hydrostatic"], "N/m, N/rad, N m/m, N m/rad");
   if (f.has("added_mass")) b.added_mass = readMatrix6(f["added_mass"], "kg, kg m, kg m^2");
@@ -359,7 +386,7 @@ TemplateDef readTemplate(const Field& f, const std::string& name, const std::str
   }
   if (f.has("body")) {
     if (!t.floating) f["body"].fail("'body' describes a floating platform: give it with motion {type: free}");
-    t.body = readBody(f["body"], name, false);
+    t.body = readBody(f["body"], name, false, base_dir);
   }
   if (f.has("points")) {
     const Field pts = f["points"];
@@ -429,9 +456,41 @@ class FarmBuilder {
     }
   }
 
-  void addBody(const Field& f, const std::string& name) {
-    if (body_index_.count(name)) f.fail("a body named '" + name + "' exists already");
-    addBody(readBody(f, name, true));
+  /// A farm-level body: free (its own 6 DOFs) unless its `motion` holds it fixed, moves it
+  /// on a path or leaves it to a coupled code; then it is a platform its points and rods ride.
+  void addBody(const Field& f, const std::string& name, const std::string& base_dir) {
+    if (body_index_.count(name) || prescribed_index_.count(name))
+      f.fail("a body named '" + name + "' exists already");
+    if (f.has("motion") && f["motion"].text("type", "") != "free") {
+      f.expectMap({"position", "orientation", "motion"});
+      model::Platform pf;
+      pf.name = name;
+      pf.origin = f["position"].vec3("m");
+      if (f.has("orientation")) {
+        const Vec3 rpy = f["orientation"].vec3("deg");
+        if (rpy.x() != 0.0 || rpy.y() != 0.0)
+          f["orientation"].fail("a body on a prescribed motion starts level: give its yaw only, [0, 0, yaw]");
+        pf.heading = deg2rad(rpy.z());
+      }
+      pf.motion = readMotion(f["motion"], base_dir);
+      prescribed_index_[name] = static_cast<int>(spec_.platforms.size());
+      spec_.platforms.push_back(pf);
+      return;
+    }
+    if (f.has("motion")) f["motion"].expectMap({"type"});
+    addBody(readBody(f, name, true, base_dir));
+  }
+
+  /// The body `where` names: a free body's index, or (in *platform) the platform a body on a
+  /// prescribed motion became.
+  int bodyOrPlatform(const Field& where, int* platform) const {
+    *platform = -1;
+    const auto it = prescribed_index_.find(where.text());
+    if (it != prescribed_index_.end()) {
+      *platform = it->second;
+      return -1;
+    }
+    return bodyIndex(where);
   }
   int addBody(const model::Body& b) {
     body_index_[b.name] = static_cast<int>(spec_.bodies.size());
@@ -625,6 +684,7 @@ class FarmBuilder {
   FarmSpec& spec_;
   std::map<std::string, int> type_index_, point_index_, body_index_;
   std::map<std::string, int> line_index_, rod_type_index_;
+  std::map<std::string, int> prescribed_index_;  // farm-level bodies on a prescribed motion -> platform
   std::vector<model::RodType> rod_types_;
 };
 
@@ -807,13 +867,16 @@ FarmSpec readFarm(const std::string& file, const std::vector<std::string>& overr
   }
   if (root.has("bodies")) {
     const Field bs = root["bodies"];
-    for (const std::string& key : bs.mapKeys()) b.addBody(bs[key], objectName(bs[key], key));
+    for (const std::string& key : bs.mapKeys()) b.addBody(bs[key], objectName(bs[key], key), base_dir);
   }
   if (root.has("rods")) {
     const Field rs = root["rods"];
     for (const std::string& key : rs.mapKeys()) {
       RodDef d = readRod(rs[key], objectName(rs[key], key), false);
-      if (!d.body.empty()) d.rod.body = b.bodyIndex(rs[key]["body"]);
+      if (!d.body.empty()) {
+        d.rod.body = b.bodyOrPlatform(rs[key]["body"], &d.rod.platform);
+        if (d.rod.platform >= 0 && d.rod.kind == model::RodKind::Body) d.rod.kind = model::RodKind::Coupled;
+      }
       b.addRod(d, d.rod.name);
     }
   }
@@ -821,7 +884,10 @@ FarmSpec readFarm(const std::string& file, const std::vector<std::string>& overr
     const Field pts = root["points"];
     for (const std::string& key : pts.mapKeys()) {
       PointDef d = readPoint(pts[key], objectName(pts[key], key), false);
-      if (d.point.kind == PointKind::Body) d.point.body = b.bodyIndex(pts[key]["body"]);
+      if (d.point.kind == PointKind::Body) {
+        d.point.body = b.bodyOrPlatform(pts[key]["body"], &d.point.platform);
+        if (d.point.platform >= 0) d.point.kind = PointKind::Coupled;
+      }
       b.addPoint(d.point, d.where);
     }
   }

@@ -1,21 +1,40 @@
 #include "model/Body.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace moorfarm::model {
 
-void Body::ownLoads(const Vec3& r, const Mat3& R, const Vec3& v, const Vec3& w, const Vec3& u,
+core::Vec6 ExternalLoad::value(double t) const {
+  if (times.empty()) return constant;
+  if (t <= times.front()) return values.front();
+  if (t >= times.back()) return values.back();
+  const auto k = static_cast<std::size_t>(std::upper_bound(times.begin(), times.end(), t) - times.begin() - 1);
+  const double s = (t - times[k]) / (times[k + 1] - times[k]);
+  return values[k] + s * (values[k + 1] - values[k]);
+}
+
+void Body::ownLoads(double t, const Vec3& r, const Mat3& R, const Vec3& v, const Vec3& w, const Vec3& u,
                     const env::Environment& env, core::Vec6& f, core::Mat6& m) const {
   const double rho = env.water_density, g = env.gravity;
   const Vec3 c = R * cg;  // centre of mass from the reference point, global axes
   f.setZero();
   f += core::wrench(Vec3(0.0, 0.0, -mass * g), c);
-  f.head<3>() += Vec3(0.0, 0.0, rho * volume * g);
+  f += core::wrench(Vec3(0.0, 0.0, rho * volume * g), R * cb);
   if (rho > 0.0 && CdA.any()) {
     // Quadratic drag per body axis on the relative water velocity at the reference point.
     const Vec3 rel = R.transpose() * (u - v);
     const Vec3 drag = (0.5 * rho * CdA.array() * rel.array().abs() * rel.array()).matrix();
     f.head<3>() += R * drag;
+  }
+  if (rotational_drag.any()) {
+    const Vec3 wb = R.transpose() * w;
+    f.tail<3>() -= R * (rotational_drag.array() * wb.array().abs() * wb.array()).matrix();
+  }
+  for (const ExternalLoad& e : external_loads) {
+    const core::Vec6 load = e.value(t);
+    f += core::wrench(load.head<3>(), R * e.at);
+    f.tail<3>() += load.tail<3>();
   }
   // Mass and inertia about the centre of mass, moved to the reference point (paper eqs. 6-11).
   const Mat3 inertia_c = R * inertia.asDiagonal() * R.transpose();
@@ -24,6 +43,7 @@ void Body::ownLoads(const Vec3& r, const Mat3& R, const Vec3& v, const Vec3& w, 
   own.bottomRightCorner<3, 3>() = inertia_c;
   m = core::translateMass(own, -c);
   if (rho > 0.0 && Ca.any()) m.topLeftCorner<3, 3>() += rho * volume * R * Ca.asDiagonal() * R.transpose();
+  if (added_inertia.any()) m.bottomRightCorner<3, 3>() += R * added_inertia.asDiagonal() * R.transpose();
   // With the reference point P accelerating at a and the body turning at w, alpha:
   //   m a_c = m (a + alpha x c + w x (w x c)),  tau_P = I_c alpha + w x I_c w + c x (m a_c).
   // The velocity-only terms move to the right-hand side.

@@ -6,6 +6,7 @@
 //   [ position (3), orientation quaternion w x y z (4) | velocity (3), angular velocity (3) ]
 // with the angular velocity in global axes.
 #include <string>
+#include <vector>
 
 #include "core/RigidBody.hpp"
 #include "core/Types.hpp"
@@ -13,16 +14,31 @@
 
 namespace moorfarm::model {
 
+/// A load on a body at a point fixed in it (a rotor's thrust at the hub, say): force and
+/// moment in global axes, constant or a time table (piecewise linear, held outside it).
+struct ExternalLoad {
+  Vec3 at = Vec3::Zero();  ///< where it acts, body frame from the reference point [m]
+  core::Vec6 constant = core::Vec6::Zero();  ///< force [N] and moment [N m] when there is no table
+  std::vector<double> times;                 ///< [s], strictly increasing
+  std::vector<core::Vec6> values;            ///< one force and moment per time
+  core::Vec6 value(double t) const;
+};
+
 struct Body {
   std::string name;
   Vec3 position = Vec3::Zero();     ///< initial reference-point position [m]
   Vec3 orientation = Vec3::Zero();  ///< initial roll, pitch, yaw [rad]
   double mass = 0.0;                ///< [kg]
   Vec3 cg = Vec3::Zero();           ///< centre of mass, body frame, from the reference point [m]
-  double volume = 0.0;              ///< displaced volume, centred on the reference point [m^3]
+  double volume = 0.0;              ///< displaced volume [m^3]
+  Vec3 cb = Vec3::Zero();           ///< centre of buoyancy, body frame, from the reference point [m]
   Vec3 inertia = Vec3::Zero();      ///< principal moments about the centre of mass, body axes [kg m^2]
   Vec3 CdA = Vec3::Zero();          ///< drag coefficient x area along each body axis [m^2]
   Vec3 Ca = Vec3::Zero();           ///< added-mass coefficient on the volume along each body axis [-]
+  /// Quadratic drag against turning about each body axis: moment -c |w| w [N m s^2/rad^2].
+  Vec3 rotational_drag = Vec3::Zero();
+  Vec3 added_inertia = Vec3::Zero();  ///< added moment of inertia about each body axis [kg m^2]
+  std::vector<ExternalLoad> external_loads;
 
   // A floating platform's simplified hydrodynamics, about the reference point, in global axes,
   // for motions from its rest pose (by default where it starts): all zero for a plain body.
@@ -37,14 +53,16 @@ struct Body {
   static constexpr int kStateSize = 13;
   static constexpr int kPositionPart = 7;  ///< position + quaternion; then 6 velocities
 
-  /// The body's own loads and mass about its reference point, at pose (r, R) and velocities
-  /// (v, w): weight at the centre of mass, buoyancy at the reference point, drag against the
-  /// current `u`, and the centripetal and gyroscopic terms of a rotating body (which go to the
-  /// right-hand side of M a = f). Mass: mass and inertia at the centre of mass plus added mass.
-  void ownLoads(const Vec3& r, const Mat3& R, const Vec3& v, const Vec3& w, const Vec3& u,
+  /// The body's own loads and mass about its reference point at time t, at pose (r, R) and
+  /// velocities (v, w): weight at the centre of mass, buoyancy at the centre of buoyancy, drag
+  /// against the current `u` and against turning, external loads, and the centripetal and
+  /// gyroscopic terms of a rotating body (which go to the right-hand side of M a = f). Mass:
+  /// mass and inertia at the centre of mass plus added mass and added inertia.
+  void ownLoads(double t, const Vec3& r, const Mat3& R, const Vec3& v, const Vec3& w, const Vec3& u,
                 const env::Environment& env, core::Vec6& f, core::Mat6& m) const;
   bool floating() const { return !hydrostatic.isZero() || !added_mass.isZero() ||
                                  !damping_linear.isZero() || !damping_quadratic.isZero() || !external.isZero(); }
+
 };
 
 }  // namespace moorfarm::model

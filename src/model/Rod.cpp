@@ -27,47 +27,47 @@ void submerged(double a, double b, double zA, double qz, double& lo, double& hi)
 
 void Rod::loads(const Vec3& rA, const Vec3& q, const Vec3& vA, const Vec3& w, const env::Environment& env,
                 core::Vec6& f, core::Mat6& m) const {
+  // Every node's load acts at an arm s q from end A and every slice's mass sits on the axis,
+  // so the sums over nodes reduce to a few scalars: with N = I - q q^T and P = q q^T, a mass
+  // M3 = mu I + alpha N + epsilon P at arm c q, turning about its own centre with J, adds
+  //   [ M3                 -c (mu + alpha) [q]x ]
+  //   [ c (mu + alpha) [q]x  c^2 (mu + alpha) N + J ]   (paper eqs. 5-8; [q]x N = [q]x, [q]x P = 0)
+  // about end A, and a force f at arm s q the moment s q x f.
   const double rho = env.water_density, g = env.gravity;
   const double L = length(), d = type.diameter, h = L / segments;
   const double area = 0.25 * M_PI * d * d;
-  const Mat3 axial = q * q.transpose();
-  const Mat3 normal = Mat3::Identity() - axial;
   const bool drag = rho > 0.0 && (type.Cd > 0.0 || type.CdAx > 0.0);
-  f.setZero();
-  m.setZero();
+  double mu0 = 0.0, mu1 = 0.0, mu2 = 0.0;  // structural mass: sum of m, m c, m c^2
+  double jn = 0.0, ja = 0.0;               // slices' own inertia across and about the axis
+  double al0 = 0.0, al1 = 0.0, al2 = 0.0;  // transverse added mass: sum of a, a c, a c^2 ...
+  double aj = 0.0;                         // ... and its slices' own rotational inertia
+  double end_mass = 0.0;                   // axial added mass of the wet ends
+  double lift = 0.0, lift_arm = 0.0;       // buoyancy and its first moment along the axis
+  Vec3 force = Vec3::Zero(), moment_arm = Vec3::Zero();  // sum of f and of s f
   for (int i = 0; i <= segments; ++i) {
     const double s = i * h;
     const double a = std::max(0.0, s - 0.5 * h), b = std::min(L, s + 0.5 * h);
     const double l = b - a, c = 0.5 * (a + b);
-    // Structure: the slice as a short solid cylinder about its own centre, moved to end A.
+    // Structure: the slice as a short solid cylinder.
     const double ms = type.mass_per_length * l;
-    core::Mat6 slice = core::Mat6::Zero();
-    slice.topLeftCorner<3, 3>() = ms * Mat3::Identity();
-    slice.bottomRightCorner<3, 3>() = ms * (l * l / 12.0 + d * d / 16.0) * normal + ms * d * d / 8.0 * axial;
-    m += core::translateMass(slice, -c * q);
-    f += core::wrench(Vec3(0.0, 0.0, -ms * g), c * q);
+    mu0 += ms, mu1 += ms * c, mu2 += ms * c * c;
+    jn += ms * (l * l / 12.0 + d * d / 16.0);
+    ja += ms * d * d / 8.0;
     if (!(rho > 0.0)) continue;
     double lo, hi;
     submerged(a, b, rA.z(), q.z(), lo, hi);
     const double ls = hi - lo, cs = 0.5 * (lo + hi);
     if (ls > 0.0) {
-      f += core::wrench(Vec3(0.0, 0.0, rho * g * area * ls), cs * q);
-      if (type.Ca > 0.0) {
-        // Transverse added mass of the submerged part, with its rotational inertia.
-        const double am = rho * type.Ca * area * ls;
-        core::Mat6 added = core::Mat6::Zero();
-        added.topLeftCorner<3, 3>() = am * normal;
-        added.bottomRightCorner<3, 3>() = am * ls * ls / 12.0 * normal;
-        m += core::translateMass(added, -cs * q);
-      }
+      lift += rho * g * area * ls, lift_arm += rho * g * area * ls * cs;
+      const double am = rho * type.Ca * area * ls;  // transverse added mass of the wet part
+      al0 += am, al1 += am * cs, al2 += am * cs * cs, aj += am * ls * ls / 12.0;
     }
-    const Vec3 arm = s * q;
-    const Vec3 node = rA + arm;
+    const Vec3 node = rA + s * q;
     const bool wet = node.z() < 0.0;
     const bool end = i == 0 || i == segments;
-    if (!(ls > 0.0) && !(end && wet)) continue;
+    if (!(ls > 0.0 && drag) && !(end && wet)) continue;
     const Vec3 u = env.current.active() ? env.current.at(std::min(node.z(), 0.0)) : Vec3::Zero();
-    const Vec3 rel = u - (vA + w.cross(arm));
+    const Vec3 rel = u - (vA + w.cross(s * q));
     const Vec3 rel_t = rel.dot(q) * q, rel_n = rel - rel_t;
     Vec3 fn = Vec3::Zero();
     if (drag && ls > 0.0)
@@ -75,10 +75,22 @@ void Rod::loads(const Vec3& rA, const Vec3& q, const Vec3& vA, const Vec3& w, co
     if (end && wet) {
       // End effects: drag on the end face, added mass of a hemisphere, both axial.
       fn += 0.5 * rho * type.CdEnd * area * rel_t.norm() * rel_t;
-      if (type.CaEnd > 0.0) m += core::pointMassAbout(rho * type.CaEnd * M_PI * d * d * d / 12.0 * axial, arm);
+      end_mass += rho * type.CaEnd * M_PI * d * d * d / 12.0;
     }
-    f += core::wrench(fn, arm);
+    force += fn;
+    moment_arm += s * fn;
   }
+  // Weight at the slices' centres, buoyancy at the wet parts' centres, vertical both.
+  const Vec3 up = Vec3::UnitZ();
+  force += (lift - mu0 * g) * up;
+  moment_arm += (lift_arm - mu1 * g) * up;
+  f << force, q.cross(moment_arm);
+  const Mat3 P = q * q.transpose(), N = Mat3::Identity() - P;
+  const Mat3 sq = core::skew(q);
+  m.topLeftCorner<3, 3>() = mu0 * Mat3::Identity() + al0 * N + end_mass * P;
+  m.topRightCorner<3, 3>() = -(mu1 + al1) * sq;
+  m.bottomLeftCorner<3, 3>() = (mu1 + al1) * sq;
+  m.bottomRightCorner<3, 3>() = (mu2 + al2 + jn + aj) * N + ja * P;
 }
 
 core::Vec6 Rod::inertialTerms(const Vec3& q, const Vec3& w, const Vec3& arm) const {

@@ -312,7 +312,7 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
     const Vec3 u = env_->current.active() ? env_->current.at(pose.position.z()) : Vec3::Zero();
     core::Vec6 f;
     core::Mat6 m;
-    body.ownLoads(pose.position, pose.rotation, pose.velocity, pose.omega, u, *env_, f, m);
+    body.ownLoads(static_ ? 0.0 : t, pose.position, pose.rotation, pose.velocity, pose.omega, u, *env_, f, m);
     for (int p : body_points_[b]) pointLoadOnRigid(p, pose, f, m);
     for (int r : body_rods_[b]) {
       if (rods_[r].kind == model::RodKind::Body) {

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include <Eigen/Eigenvalues>
+
 #include "TestFarms.hpp"
 #include "io/FarmReader.hpp"
 #include "solve/Integrator.hpp"
@@ -160,20 +162,25 @@ double decayPeriod(system::System& sys, VecX x, int dof, double dt, double durat
 
 }  // namespace
 
-TEST(FloatingPlatform, OC4FreeDecayPeriodsInSurgeAndHeave) {
-  // The OC4 platform of configs/oc4_floating.yaml on its three chains. Closed forms from its own
-  // matrices: surge 2 pi sqrt((M + A11) / K11) with the 20-segment mooring's K11 = 7.33e4 N/m
-  // (test_oc4.cpp measures it) gives 103.7 s; heave 2 pi sqrt((M + A33) / (rho g A_wp + K33))
-  // gives 17.2 s. REFERENCE.md's coupled periods: 107 s and 17.3 s, to be met within 10 %.
+TEST(FloatingPlatform, OC4FreeDecayPeriodsInSurgeHeaveAndPitch) {
+  // The OC4 system of configs/oc4_floating.yaml on its three chains, released from offsets.
+  // Closed forms from its own matrices: surge 2 pi sqrt((M + A11) / K11) with the 20-segment
+  // mooring's K11 = 7.33e4 N/m (test_oc4.cpp measures it): 105.3 s; heave
+  // 2 pi sqrt((M + A33) / (rho g A_wp + K33)): 17.4 s. Pitch is coupled to surge through the
+  // mass (the centre of mass 9.9 m and the surge added mass 13 m below the reference) and the
+  // fairleads 14 m down: the 2-DOF surge-pitch problem with I55 = I_cg + M z_g^2 + A55,
+  // C55 = rho g I_wp + rho g V z_b - M g z_g + K55 (REFERENCE.md's 8.73e7 N m/rad) and
+  // K15 ~ K11 z_fairlead gives 25.6 s (27.2 s for pitch alone). REFERENCE.md's coupled periods
+  // 107 s, 17.3 s and 26.8 s are to be met within 10 %, the closed forms within 3 % / 2 %.
   const auto base = io::readFarm(testfarms::sourcePath("farm/oc4_floating.yaml"));
-  const double dt = 0.004;
+  const double dt = 0.004, M = 1.40727e7, rho_g = 1025.0 * 9.80665;
   {
     auto spec = base;
     spec.bodies[0].position.x() += 3.0;  // released 3 m off in surge (no surge restoring but the lines)
     system::System sys(spec);
     const double period = decayPeriod(sys, sys.initialState(), 0, dt, 600.0, 3);
     RecordProperty("surge_period", std::to_string(period));
-    EXPECT_NEAR(period, 2.0 * kPi * std::sqrt((1.3473e7 + 6.49e6) / 7.33e4), 0.03 * 103.7);
+    EXPECT_NEAR(period, 2.0 * kPi * std::sqrt((M + 6.49e6) / 7.33e4), 0.03 * 105.3);
     EXPECT_NEAR(period, 107.0, 0.10 * 107.0);
   }
   {
@@ -182,7 +189,108 @@ TEST(FloatingPlatform, OC4FreeDecayPeriodsInSurgeAndHeave) {
     system::System sys(spec);
     const double period = decayPeriod(sys, sys.initialState(), 2, dt, 200.0, 4);
     RecordProperty("heave_period", std::to_string(period));
-    EXPECT_NEAR(period, 2.0 * kPi * std::sqrt((1.3473e7 + 1.47e7) / (3.744e6 + 2.02e4)), 0.02 * 17.2);
+    EXPECT_NEAR(period, 2.0 * kPi * std::sqrt((M + 1.47e7) / (3.744e6 + 2.02e4)), 0.02 * 17.4);
     EXPECT_NEAR(period, 17.3, 0.10 * 17.3);
   }
+  {
+    auto spec = base;
+    spec.bodies[0].orientation.y() += deg2rad(2.0);  // pitched 2 deg
+    system::System sys(spec);
+    const double period = decayPeriod(sys, sys.initialState(), 4, dt, 300.0, 4);
+    RecordProperty("pitch_period", std::to_string(period));
+    const double zg = -9.878, I55 = 1.1325e10 + M * zg * zg + 7.247e9;
+    const double C55 = 1.4527e9 - rho_g * 13917.0 * 13.15 - M * 9.80665 * zg + 8.73e7;
+    Eigen::Matrix2d mass, stiff;
+    mass << M + 6.49e6, M * zg - 8.534e7, M * zg - 8.534e7, I55;
+    stiff << 7.33e4, -7.33e4 * 14.0, -7.33e4 * 14.0, C55;
+    const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix2d> modes(stiff, mass);
+    const double coupled = 2.0 * kPi / std::sqrt(modes.eigenvalues()[1]);
+    EXPECT_NEAR(coupled, 25.65, 0.01);  // the 2-DOF closed form itself
+    EXPECT_NEAR(period, coupled, 0.02 * coupled);
+    EXPECT_NEAR(period, 26.8, 0.10 * 26.8);
+  }
+}
+
+namespace {
+
+/// Angular momentum R I R^T w of body state s (principal inertia `inertia`).
+Vec3 angularMomentum(const VecX& s, const Vec3& inertia) {
+  const Mat3 r = Eigen::Quaterniond(s[3], s[4], s[5], s[6]).normalized().toRotationMatrix();
+  return r * inertia.asDiagonal() * r.transpose() * Vec3(s.segment<3>(10));
+}
+
+}  // namespace
+
+TEST(Body, SpinAboutAPrincipalAxisKeepsItsAngularMomentumFor100s) {
+  // The largest and the smallest principal axes are the stable ones; the body starts turned
+  // (roll 20, pitch -35, yaw 60 deg) so its axes are not the global ones. RK4 at 10 ms.
+  const Vec3 orientation(deg2rad(20.0), deg2rad(-35.0), deg2rad(60.0));
+  for (int axis : {0, 2}) {
+    auto spec = bodyAlone(0.0, 0.0);
+    spec.bodies[0].orientation = orientation;
+    system::System sys(spec);
+    VecX x = sys.initialState();
+    const Mat3 r = rotationRPY(orientation.x(), orientation.y(), orientation.z());
+    x.segment<3>(10) = 0.8 * r.col(axis);  // 0.8 rad/s about the body's own axis
+    const Vec3 l0 = angularMomentum(x, spec.bodies[0].inertia);
+    auto rk4 = solve::makeIntegrator("rk4");
+    const solve::RhsFn f = [&](double t, const VecX& s, VecX& ds) { sys.rhs(t, s, ds); };
+    double t = 0.0;
+    while (t < 100.0 - 1e-9) rk4->step(f, t, x, 0.01);
+    const Vec3 l1 = angularMomentum(x, spec.bodies[0].inertia);
+    EXPECT_LT((l1 - l0).norm(), 1e-6 * l0.norm()) << "axis " << axis;
+  }
+}
+
+TEST(Body, TumblingThroughAFullTurnInPitchHasNoSingularity) {
+  // Pitching at 0.5 rad/s about its largest principal axis (body y) it passes pitch +-90 deg,
+  // where Euler angles are singular, and after 4 pi s is back where it started; the
+  // quaternion state does not notice: the rotation is R_y(0.5 t) throughout.
+  auto spec = bodyAlone(0.0, 0.0);
+  spec.bodies[0].inertia = Vec3(4.0e4, 8.0e4, 6.0e4);
+  system::System sys(spec);
+  VecX x = sys.initialState();
+  x.segment<3>(10) = Vec3(0.0, 0.5, 0.0);
+  auto rk4 = solve::makeIntegrator("rk4");
+  const solve::RhsFn f = [&](double t, const VecX& s, VecX& ds) { sys.rhs(t, s, ds); };
+  double t = 0.0, worst = 0.0;
+  const int steps = 2513;  // 4 pi / 0.5 rad/s = 25.13 s at 10 ms
+  for (int i = 0; i < steps; ++i) {
+    rk4->step(f, t, x, 0.01);
+    const Mat3 r = Eigen::Quaterniond(x[3], x[4], x[5], x[6]).normalized().toRotationMatrix();
+    const Mat3 expected = Eigen::AngleAxisd(0.5 * t, Vec3::UnitY()).toRotationMatrix();
+    worst = std::max(worst, (r - expected).norm());
+  }
+  EXPECT_LT(worst, 1e-8);
+  EXPECT_GT(0.5 * t, 2.0 * kPi);  // a full turn and more
+  EXPECT_LT((Vec3(x.segment<3>(10)) - Vec3(0.0, 0.5, 0.0)).norm(), 1e-10);
+}
+
+TEST(FloatingPlatform, OC4MooringStiffnessAsABodyMatchesTheFixedPlatformCheck) {
+  // The core check (test_oc4.cpp: 40 segments, K11 = 7.092e4 N/m with the platform held at
+  // +-1 m) repeated with the platform a free Body: a constant surge force +-F at the
+  // reference point, the static solve finds the offset (about 1.4 m), K11 = 2 F / (x+ - x-).
+  // The two differ by the central difference's O(delta^2) term, the statics tolerance and the
+  // small pitch the push brings (the fixed platform cannot pitch): 0.5 %.
+  std::vector<std::string> fine;
+  for (const char* l : {"L1", "L2", "L3"})
+    fine.push_back(std::string("templates.oc4_mooring.lines.") + l + ".segments=40");
+  const auto base = io::readFarm(testfarms::sourcePath("farm/oc4_floating.yaml"), fine);
+  const double F = 1.0e5;
+  auto offsetUnder = [&](double force) {
+    auto spec = base;
+    model::ExternalLoad push;
+    push.constant[0] = force;
+    spec.bodies[0].external_loads.push_back(push);
+    spec.statics.tolerance = 1e-6;
+    system::System sys(spec);
+    VecX x = sys.initialState();
+    const auto r = solve::solveStatics(sys, x, spec.statics, nullptr);
+    EXPECT_TRUE(r.converged);
+    return x[static_cast<int>(x.size()) - 13];  // the body's block is last (no free points)
+  };
+  const double k11 = 2.0 * F / (offsetUnder(F) - offsetUnder(-F));
+  RecordProperty("K11_body", std::to_string(k11));
+  EXPECT_NEAR(k11, 7.092e4, 0.005 * 7.092e4);
+  EXPECT_NEAR(k11, 7.08e4, 0.03 * 7.08e4);
 }
