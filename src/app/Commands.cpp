@@ -163,7 +163,7 @@ void checkFarm(const RunOptions& options, std::ostream& out) {
   const auto est = sys.stableTimeStep();
   const double scale = solve::makeIntegrator(spec.solver.scheme)->stabilityScale();
   out << options.farm << ": valid\n"
-      << "  platforms " << spec.platforms.size() << ", bodies " << spec.bodies.size()
+      << "  platforms " << spec.platforms.size() << ", bodies " << spec.bodies.size() << ", rods " << spec.rods.size()
       << ", points " << spec.points.size()
       << ", lines " << spec.lines.size() << ", nodes " << sys.totalNodes() << ", state size "
       << sys.stateSize() << "\n"

@@ -351,12 +351,14 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
     }
   }
   // 6. Accelerations of the rod ends (for the lines' end forces).
-  for (int p = 0; p < static_cast<int>(points_.size()); ++p) {
-    if (points_[p].kind != PointKind::Rod) continue;
-    const model::Pose& pose = rod_pose_[points_[p].rod];
-    const Vec3 arm = point_r_[p] - pose.position;
-    point_a_[p] = pose.accel + pose.alpha.cross(arm) + pose.omega.cross(pose.omega.cross(arm));
-    rod_load_[points_[p].rod] += core::wrench(pointForce(p), arm);
+  for (std::size_t r = 0; r < rods_.size(); ++r) {
+    const model::Pose& pose = rod_pose_[r];
+    for (int p : rod_points_[r]) {
+      if (p < 0) continue;
+      const Vec3 arm = point_r_[p] - pose.position;
+      point_a_[p] = pose.accel + pose.alpha.cross(arm) + pose.omega.cross(pose.omega.cross(arm));
+      rod_load_[r] += core::wrench(pointForce(p), arm);
+    }
   }
 }
 

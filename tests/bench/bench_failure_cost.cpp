@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "BenchCommon.hpp"
 #include "io/FarmReader.hpp"
 #include "solve/Integrator.hpp"
 #include "solve/Simulation.hpp"
@@ -19,25 +20,9 @@
 using namespace moorfarm;
 using Clock = std::chrono::steady_clock;
 
-namespace {
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-struct Quiet : solve::Observer {
-  void record(double, const system::System&) override {}
-};
-
-/// Seconds per step over `steps` steps from state x (copied), through the driver loop.
-double stepTime(system::System& sys, VecX x, double dt, int steps) {
-  auto integ = solve::makeIntegrator("rk2");
-  Quiet quiet;
-  const auto t0 = Clock::now();
-  solve::runDynamics(sys, x, *integ, dt, steps * dt, 1L << 40, quiet);
-  return std::chrono::duration<double>(Clock::now() - t0).count() / steps;
-}
-}  // namespace
+using bench::median;
+using bench::Quiet;
+using bench::stepTime;
 
 int main(int argc, char** argv) {
   MPI_Init(&argc, &argv);

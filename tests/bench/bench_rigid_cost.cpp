@@ -11,34 +11,17 @@
 #include <cstdlib>
 #include <vector>
 
+#include "BenchCommon.hpp"
 #include "io/FarmReader.hpp"
 #include "solve/Integrator.hpp"
 #include "solve/Simulation.hpp"
 #include "system/System.hpp"
 
 using namespace moorfarm;
-using Clock = std::chrono::steady_clock;
 
-namespace {
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-struct Quiet : solve::Observer {
-  void record(double, const system::System&) override {}
-};
-
-double stepTime(const system::FarmSpec& spec, const VecX& x0, double dt, int steps) {
-  system::System sys(spec);
-  VecX x = x0;
-  auto integ = solve::makeIntegrator(spec.solver.scheme);
-  Quiet quiet;
-  const auto t0 = Clock::now();
-  solve::runDynamics(sys, x, *integ, dt, steps * dt, 1L << 40, quiet);
-  return std::chrono::duration<double>(Clock::now() - t0).count() / steps;
-}
-}  // namespace
+using bench::median;
+using bench::Quiet;
+using bench::stepTime;
 
 int main(int argc, char** argv) {
   MPI_Init(&argc, &argv);
@@ -72,8 +55,9 @@ int main(int argc, char** argv) {
 
   std::vector<double> t_rigid, t_fixed;
   for (int r = 0; r < reps; ++r) {
-    t_fixed.push_back(stepTime(fixed, x_fixed, dt, steps));
-    t_rigid.push_back(stepTime(spec, x_rigid, dt, steps));
+    system::System a(fixed), b(spec);
+    t_fixed.push_back(stepTime(a, x_fixed, dt, steps, spec.solver.scheme));
+    t_rigid.push_back(stepTime(b, x_rigid, dt, steps, spec.solver.scheme));
   }
   std::printf("scene %s: %zu bodies, %zu rods, %zu lines, %d nodes, %s at dt %.3g s\n", argv[1], spec.bodies.size(),
               spec.rods.size(), spec.lines.size(), rigid.totalNodes(), spec.solver.scheme.c_str(), dt);

@@ -174,3 +174,44 @@ output: {interval: 0.5}
   const double net = (1025.0 * 8.0 - 5000.0) * 9.80665;
   EXPECT_NEAR(-force[2], net, 1e-3 * net);
 }
+
+TEST(Results, RodsHaveTheirEndsVelocityAndLoad) {
+  // A buoyant free rod on one vertical tether from its end A: at rest its load about end A
+  // is zero net force (the tether takes B - W) and its ends are where it floats.
+  const char* text = R"(environment: {depth: 100}
+line_types:
+  rope: {diameter: 0.05, mass_per_length: 2, EA: 1.0e7, BA: -1}
+rod_types:
+  spar: {diameter: 1.0, mass_per_length: 400, Cd: 1.0, Ca: 1.0}
+rods:
+  S: {type: spar, attachment: free, end_a: [0, 0, -40], end_b: [0, 0, -34], segments: 3}
+points:
+  anchor: {type: fixed, position: [0, 0, -100]}
+lines:
+  L: {type: rope, length: 59.9, segments: 10, end_a: anchor, end_b: S.A}
+solver: {scheme: rk2, cfl: 0.5, duration: 1}
+output: {interval: 0.5}
+)";
+  app::RunOptions o;
+  o.farm = testfarms::writeTmp("rods.yaml", text);
+  o.output = testfarms::tmpPath("results_rods.h5");
+  std::ostringstream log;
+  app::runFarm(o, MPI_COMM_SELF, log);
+  EXPECT_EQ(statusOf(o.output), "complete");
+  const hid_t f = H5Fopen(o.output.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  EXPECT_EQ(dimsOf(f, "/rods/names"), (std::vector<hsize_t>{1}));
+  EXPECT_EQ(dimsOf(f, "/rods/ends"), (std::vector<hsize_t>{3, 1, 6}));
+  EXPECT_EQ(dimsOf(f, "/rods/velocity"), (std::vector<hsize_t>{3, 1, 6}));
+  EXPECT_EQ(dimsOf(f, "/rods/load"), (std::vector<hsize_t>{3, 1, 6}));
+  double ends[18], load[18];
+  for (auto [name, buf] : {std::pair{"/rods/ends", ends}, std::pair{"/rods/load", load}}) {
+    const hid_t d = H5Dopen2(f, name, H5P_DEFAULT);
+    H5Dread(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf);
+    H5Dclose(d);
+  }
+  H5Fclose(f);
+  const double net = (1025.0 * M_PI / 4.0 * 6.0 - 400.0 * 6.0) * 9.80665;
+  EXPECT_LT(std::abs(load[2]), 1e-3 * net);             // balanced by the tether
+  EXPECT_NEAR(ends[5] - ends[2], 6.0, 1e-4);            // upright: end B 6 m above end A
+  EXPECT_NEAR(ends[2], -100.0 + 59.9 * (1.0 + net / 1.0e7), 2e-3);  // on the stretched tether
+}

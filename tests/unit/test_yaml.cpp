@@ -296,3 +296,64 @@ TEST(FarmYaml, OverridesIndexLists) {
   const std::string m2 = errorOf(text, {"failures.0.time=-5"});
   EXPECT_NE(m2.find("command line (--set failures.0.time=-5): failures[0].time: -5 is out of range"), std::string::npos) << m2;
 }
+
+namespace {
+const std::string kRods = std::string(kBase) + R"(rod_types:
+  tube: {diameter: 1.0, mass_per_length: 300}
+bodies:
+  W: {position: [0, 0, -50], mass: 1000, inertia: [1, 1, 1]}
+  H: {position: [100, 0, -20], orientation: [0, 0, 30], motion: {type: harmonic, amplitude: [1, 0, 0, 0, 0, 0], period: [10, 0, 0, 0, 0, 0]}}
+rods:
+  R1: {type: tube, attachment: body, body: W, end_a: [0, 0, 0], end_b: [0, 0, 5], segments: 2}
+  R2: {type: tube, attachment: body, body: H, end_a: [0, 0, 0], end_b: [3, 0, 0]}
+points:
+  P: {type: body, body: H, position: [1, 0, 0]}
+)";
+}  // namespace
+
+TEST(FarmYaml, RodsGetEndPointsAndBodiesOnAPathBecomePlatforms) {
+  const auto spec = io::readFarm(testfarms::writeTmp("yaml_case.yaml", kRods));
+  ASSERT_EQ(spec.rods.size(), 2u);
+  EXPECT_EQ(spec.rods[0].kind, model::RodKind::Body);
+  EXPECT_EQ(spec.rods[0].body, 0);
+  // H moves on a path: it is a platform, and what rides on it is coupled to it.
+  ASSERT_EQ(spec.bodies.size(), 1u);
+  EXPECT_EQ(spec.platforms.back().name, "H");
+  EXPECT_NEAR(spec.platforms.back().heading, deg2rad(30.0), 1e-15);
+  EXPECT_EQ(spec.rods[1].kind, model::RodKind::Coupled);
+  EXPECT_EQ(spec.rods[1].platform, static_cast<int>(spec.platforms.size()) - 1);
+  int ends = 0;
+  for (const auto& p : spec.points) {
+    if (p.name == "R1.A" || p.name == "R1.B") {
+      EXPECT_EQ(p.kind, model::PointKind::Rod);
+      EXPECT_EQ(p.rod, 0);
+      EXPECT_EQ(p.rod_end_b, p.name == "R1.B");
+      ++ends;
+    }
+    if (p.name == "P") EXPECT_EQ(p.kind, model::PointKind::Coupled);
+  }
+  EXPECT_EQ(ends, 2);
+}
+
+TEST(FarmYamlError, UnknownRodType) {
+  const std::string m = errorOf(replaced(kRods, "R2: {type: tube", "R2: {type: pipe"));
+  EXPECT_TRUE(std::regex_search(m, kLocated)) << m;
+  EXPECT_NE(m.find("rods.R2.type: unknown rod type 'pipe'; allowed: tube"), std::string::npos) << m;
+}
+
+TEST(FarmYamlError, RodAttachmentNotAllowed) {
+  const std::string m = errorOf(replaced(kRods, "attachment: body, body: W", "attachment: glued, body: W"));
+  EXPECT_TRUE(std::regex_search(m, kLocated)) << m;
+  EXPECT_NE(m.find("rods.R1.attachment"), std::string::npos) << m;
+  EXPECT_NE(m.find("fixed, body, pinned, free"), std::string::npos) << m;
+}
+
+TEST(FarmYamlError, RodOfZeroLength) {
+  const std::string m = errorOf(replaced(kRods, "end_b: [0, 0, 5]", "end_b: [0, 0, 0]"));
+  EXPECT_NE(m.find("rods.R1.end_b: a rod needs end_b apart from end_a"), std::string::npos) << m;
+}
+
+TEST(FarmYamlError, BodyOnAPathStartsLevel) {
+  const std::string m = errorOf(replaced(kRods, "orientation: [0, 0, 30]", "orientation: [5, 0, 30]"));
+  EXPECT_NE(m.find("bodies.H.orientation: a body on a prescribed motion starts level"), std::string::npos) << m;
+}
