@@ -15,7 +15,9 @@ add_library(moorfarm_core
   io/YamlField.cpp
   io/FarmReader.cpp
   io/ResultWriter.cpp
+  parallel/Partition.cpp
   app/Commands.cpp
+  app/Generate.cpp
   app/Coupling.cpp
   app/moorfarm_c.cpp
 )

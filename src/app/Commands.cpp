@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -10,6 +11,7 @@
 #include "core/Error.hpp"
 #include "io/FarmReader.hpp"
 #include "io/ResultWriter.hpp"
+#include "parallel/Partition.hpp"
 #include "system/System.hpp"
 
 namespace moorfarm::app {
@@ -175,6 +177,23 @@ void checkFarm(const RunOptions& options, std::ostream& out) {
       << " s, duration " << spec.solver.duration << " s"
       << (dt > spec.solver.dt_margin * limit ? "  (dt above the limit: the run would be refused without --force)" : "")
       << "\n";
+}
+
+void describePartition(const RunOptions& options, int ranks, std::ostream& out) {
+  const system::FarmSpec spec = io::readFarm(options.farm, options.overrides);
+  out << parallel::describe(parallel::partitionFarm(spec, ranks), spec);
+}
+
+void generateFarm(const ArrayOptions& options, const std::string& path) {
+  std::ostringstream text;
+  writeArrayFarm(options, text);
+  const std::string tmp = path + ".partial";
+  {
+    std::ofstream f(tmp);
+    f << text.str();
+    if (!f.good()) throw InputError("generate: cannot write '" + tmp + "'");
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw InputError("generate: cannot write '" + path + "'");
 }
 
 }  // namespace moorfarm::app

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "app/Generate.hpp"
 #include "solve/Simulation.hpp"
 
 namespace moorfarm::app {
@@ -35,5 +36,12 @@ RunSummary runFarm(const RunOptions& options, MPI_Comm comm, std::ostream& log);
 
 /// `moorfarm check`: validate and describe the farm (objects, nodes, stable time step).
 void checkFarm(const RunOptions& options, std::ostream& out);
+
+/// `moorfarm generate`: write the array to `path` (via a temporary file: a failed write leaves
+/// nothing that looks complete).
+void generateFarm(const ArrayOptions& options, const std::string& path);
+
+/// `moorfarm partition -n N`: the mooring clusters, their assignment to N ranks, balance and cut.
+void describePartition(const RunOptions& options, int ranks, std::ostream& out);
 
 }  // namespace moorfarm::app

@@ -34,6 +34,22 @@ int main(int argc, char** argv) {
   statics->add_flag("-q,--quiet", quiet, "no progress display");
   CLI::App* check = cli.add_subcommand("check", "validate a farm description and describe it");
   addCommon(check);
+  int ranks = 1;
+  CLI::App* part = cli.add_subcommand("partition", "how the farm splits into mooring clusters over N ranks");
+  addCommon(part);
+  part->add_option("-n,--ranks", ranks, "number of ranks")->required()->check(CLI::PositiveNumber);
+
+  moorfarm::app::ArrayOptions gen;
+  std::string gen_output;
+  bool gen_fixed = false;
+  CLI::App* generate = cli.add_subcommand("generate", "write a rows x columns OC4 array with shared mooring");
+  generate->add_option("--rows", gen.rows, "platform rows (y)")->required()->check(CLI::Range(1, 1000));
+  generate->add_option("--columns", gen.columns, "platform columns (x)")->required()->check(CLI::Range(1, 1000));
+  generate->add_option("--spacing", gen.spacing, "distance between neighbours [m] (default 1000)");
+  generate->add_option("--segments", gen.segments, "segments per anchor chain (default 20)");
+  generate->add_option("--duration", gen.duration, "solver.duration written to the file [s] (default 60)");
+  generate->add_flag("--fixed", gen_fixed, "platforms held fixed instead of floating");
+  generate->add_option("-o,--output", gen_output, "farm file to write (YAML)")->required();
 
   int code = 0;
   try {
@@ -48,6 +64,11 @@ int main(int argc, char** argv) {
     opt.progress = !quiet && rank == 0 && isatty(fileno(stderr));
     if (check->parsed()) {
       moorfarm::app::checkFarm(opt, std::cout);
+    } else if (generate->parsed()) {
+      gen.floating = !gen_fixed;
+      if (rank == 0) moorfarm::app::generateFarm(gen, gen_output);
+    } else if (part->parsed()) {
+      if (rank == 0) moorfarm::app::describePartition(opt, ranks, std::cout);
     } else {
       opt.statics_only = statics->parsed();
       moorfarm::app::runFarm(opt, MPI_COMM_WORLD, std::cerr);
