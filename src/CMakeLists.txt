@@ -10,6 +10,7 @@ add_library(moorfarm_core
   model/Body.cpp
   model/Rod.cpp
   system/System.cpp
+  system/Exchange.cpp
   solve/Integrator.cpp
   solve/Simulation.cpp
   io/YamlField.cpp

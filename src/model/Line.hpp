@@ -52,6 +52,8 @@ class Line {
 
   const EndLoad& endA() const { return end_a_; }
   const EndLoad& endB() const { return end_b_; }
+  /// The end load of a line another rank evaluates, as that rank sent it.
+  void setEndLoad(bool end_b, const EndLoad& e) { (end_b ? end_b_ : end_a_) = e; }
   /// Axial force (elastic + damping) in segment i after the last evaluate() [N].
   double segmentTension(int i) const { return ten_[i]; }
   /// Node i position after the last evaluate() [m].

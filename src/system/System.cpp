@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 
 #include "model/Catenary.hpp"
 
@@ -10,8 +11,14 @@ namespace moorfarm::system {
 
 using model::PointKind;
 
-System::System(const FarmSpec& spec)
-    : env_(std::make_unique<env::Environment>(spec.environment)),
+System::System(const FarmSpec& spec, const Ownership& own, Exchange* exchange)
+    : rank_(own.rank),
+      line_rank_(own.line_rank),
+      point_rank_(own.point_rank),
+      body_rank_(own.body_rank),
+      rod_rank_(own.rod_rank),
+      exchange_(exchange ? exchange : &serial_),
+      env_(std::make_unique<env::Environment>(spec.environment)),
       points_(spec.points),
       platforms_(spec.platforms),
       bodies_(spec.bodies),
@@ -40,17 +47,18 @@ System::System(const FarmSpec& spec)
       ++pending_failures_;
     }
   }
-  // State layout: every line's internal nodes (positions, then velocities), then bodies, then
-  // free points.
-  for (const model::Line& line : lines_) {
-    line_offset_.push_back(state_size_);
-    state_size_ += line.stateSize();
+  // State layout, of the objects this rank owns: every line's internal nodes (positions, then
+  // velocities), then bodies, rods and free points. Objects of other ranks get offset -1.
+  for (int k = 0; k < static_cast<int>(lines_.size()); ++k) {
+    line_offset_.push_back(ownsLine(k) ? state_size_ : -1);
+    if (ownsLine(k)) state_size_ += lines_[k].stateSize();
   }
   body_points_.resize(bodies_.size());
   body_pose_.resize(bodies_.size());
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
-    body_offset_.push_back(state_size_);
-    state_size_ += model::Body::kStateSize;
+    const bool mine = ownsBody(static_cast<int>(b));
+    body_offset_.push_back(mine ? state_size_ : -1);
+    if (mine) state_size_ += model::Body::kStateSize;
     body_pose_[b].position = bodies_[b].position;
     body_pose_[b].rotation = rotationRPY(bodies_[b].orientation.x(), bodies_[b].orientation.y(),
                                          bodies_[b].orientation.z());
@@ -65,7 +73,7 @@ System::System(const FarmSpec& spec)
   rod_mass_.assign(nr, core::Mat6::Zero());
   for (int r = 0; r < nr; ++r) {
     const model::Rod& rod = rods_[r];
-    const int size = rodStateSize(rod);
+    const int size = ownsRod(r) ? rodStateSize(rod) : 0;
     rod_offset_.push_back(size > 0 ? state_size_ : -1);
     state_size_ += size;
     // The rod's own frame: its axis (A to B) is the frame's z axis.
@@ -82,10 +90,16 @@ System::System(const FarmSpec& spec)
     // The ends of a rod fixed to a body are points of the body: the body takes their loads.
     if (rod.kind == model::RodKind::Body) body_points_.at(rod.body).push_back(p);
   }
+  for (int k = 0; k < static_cast<int>(lines_.size()); ++k)
+    if (ownsLine(k)) my_lines_.push_back(k);
+  for (int b = 0; b < static_cast<int>(bodies_.size()); ++b)
+    if (ownsBody(b)) my_bodies_.push_back(b);
+  for (int r = 0; r < nr; ++r)
+    if (ownsRod(r)) my_rods_.push_back(r);
   point_offset_.assign(np, -1);
   for (int p = 0; p < np; ++p) {
     if (points_[p].dormant) continue;  // gets its state when a failure creates it
-    if (points_[p].kind == PointKind::Free) {
+    if (points_[p].kind == PointKind::Free && ownsPoint(p)) {
       point_offset_[p] = state_size_;
       state_size_ += 6;
       free_points_.push_back(p);
@@ -233,7 +247,7 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
       poses_[k].alpha.setZero();
     }
   }
-  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+  for (int b : my_bodies_) {
     const int o = body_offset_[b];
     model::Pose& pose = body_pose_[b];
     pose.position = x.segment<3>(o);
@@ -241,15 +255,17 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
     pose.velocity = x.segment<3>(o + 7);
     pose.omega = x.segment<3>(o + 10);
   }
-  for (int r = 0; r < static_cast<int>(rods_.size()); ++r) rodKinematics(r, x);
+  for (int r : my_rods_) rodKinematics(r, x);
   for (int p = 0; p < static_cast<int>(points_.size()); ++p) {
     const model::Point& pt = points_[p];
     if (pt.kind == PointKind::Rod) {
+      if (!ownsRod(pt.rod)) continue;  // another rank's: arrives with the exchange
       const model::Pose& pose = rod_pose_[pt.rod];
       const Vec3 arm = (pt.rod_end_b ? rods_[pt.rod].length() : 0.0) * pose.rotation.col(2);
       point_r_[p] = pose.position + arm;
       point_v_[p] = pose.velocity + pose.omega.cross(arm);
     } else if (pt.kind == PointKind::Body) {
+      if (!ownsBody(pt.body)) continue;
       const model::Pose& pose = body_pose_[pt.body];
       const Vec3 arm = pose.rotation * pt.position;
       point_r_[p] = pose.position + arm;
@@ -262,8 +278,9 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
       point_v_[p] = x.segment<3>(o + 3);
     }
   }
+  exchange_->kinematics(*this);
   // 2. Lines: internal-node accelerations and end loads.
-  for (int k = 0; k < static_cast<int>(lines_.size()); ++k) {
+  for (int k : my_lines_) {
     model::Line& line = lines_[k];
     const int o = line_offset_[k];
     const int half = line.stateSize() / 2;
@@ -272,6 +289,7 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
                   x.data() + o + half, dxdt.data() + o + half);
     dxdt.segment(o, half) = x.segment(o + half, half);
   }
+  exchange_->endLoads(*this);
   // 3. Forces bottom-up onto free points, summed in line order (fixed, partition-independent).
   for (int p : free_points_) {
     Vec3 f;
@@ -286,7 +304,7 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
   // 4. Rods: own loads and their lines', lumped to end A (paper eq. 4). A free rod solves its
   // 6x6 system; a rod pinned to a platform or a fixed place its rotational rows, given end A's
   // acceleration. Rods on a body wait for the body.
-  for (int r = 0; r < static_cast<int>(rods_.size()); ++r) {
+  for (int r : my_rods_) {
     const model::Rod& rod = rods_[r];
     rodLoads(r);
     model::Pose& pose = rod_pose_[r];
@@ -306,7 +324,7 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
   // and its lines' end loads, lumped to the reference point (paper eqs. 3-8); rods fixed to
   // the body likewise; a rod pinned to it as the point mass its pin feels (the rod's own
   // rotational equations eliminated). One 6x6 LU solve.
-  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+  for (int b : my_bodies_) {
     const model::Body& body = bodies_[b];
     model::Pose& pose = body_pose_[b];
     const Vec3 u = env_->current.active() ? env_->current.at(pose.position.z()) : Vec3::Zero();
@@ -351,15 +369,19 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
     }
   }
   // 6. Accelerations of the rod ends (for the lines' end forces).
-  for (std::size_t r = 0; r < rods_.size(); ++r) {
+  for (int r : my_rods_) {
     const model::Pose& pose = rod_pose_[r];
     for (int p : rod_points_[r]) {
       if (p < 0) continue;
       const Vec3 arm = point_r_[p] - pose.position;
       point_a_[p] = pose.accel + pose.alpha.cross(arm) + pose.omega.cross(pose.omega.cross(arm));
-      rod_load_[r] += core::wrench(pointForce(p), arm);
     }
   }
+  exchange_->accelerations(*this);
+  // The rods' reported loads include their lines' end forces, which need the ends' accelerations.
+  for (int r : my_rods_)
+    for (int p : rod_points_[r])
+      if (p >= 0) rod_load_[r] += core::wrench(pointForce(p), point_r_[p] - rod_pose_[r].position);
 }
 
 void System::pinnedRodAcceleration(int r, const VecX& x, VecX& dxdt) {
@@ -415,13 +437,13 @@ core::Vec6 System::bodyMooringLoad(int b) const {
 VecX System::initialState() const {
   VecX x = VecX::Zero(state_size_);
   std::vector<Vec3> r(points_.size());
-  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+  for (int b : my_bodies_) {
     const int o = body_offset_[b];
     const Eigen::Quaterniond q(body_pose_[b].rotation);
     x.segment<3>(o) = bodies_[b].position;
     x[o + 3] = q.w(), x[o + 4] = q.x(), x[o + 5] = q.y(), x[o + 6] = q.z();
   }
-  for (int k = 0; k < static_cast<int>(rods_.size()); ++k) {
+  for (int k : my_rods_) {
     const int o = rod_offset_[k];
     if (rods_[k].kind == model::RodKind::Free) {
       x.segment<3>(o) = rod_pose_[k].position;
@@ -445,7 +467,7 @@ VecX System::initialState() const {
     if (point_offset_[p] >= 0) x.segment<3>(point_offset_[p]) = r[p];
   }
   const double bed_tol = 1e-2;  // an end within 1 cm of the seabed counts as resting on it
-  for (int k = 0; k < static_cast<int>(lines_.size()); ++k) {
+  for (int k : my_lines_) {
     const model::Line& line = lines_[k];
     const Vec3 ra = r[line_end_a_[k]], rb = r[line_end_b_[k]];
     const bool a_lower = ra.z() <= rb.z();
@@ -484,8 +506,7 @@ void System::semiImplicitStep(VecX& x, const VecX& dxdt, double dt) const {
     x.segment(o + half, half) += dt * dxdt.segment(o + half, half);
     x.segment(o, half) += dt * x.segment(o + half, half);
   };
-  for (int k = 0; k < static_cast<int>(lines_.size()); ++k)
-    advance(line_offset_[k], lines_[k].stateSize() / 2);
+  for (int k : my_lines_) advance(line_offset_[k], lines_[k].stateSize() / 2);
   for (int p : free_points_) advance(point_offset_[p], 3);
   // A rigid object: position (if it has one) and quaternion at o, velocities after them.
   auto advanceRigid = [&](int o, bool translates) {
@@ -499,54 +520,64 @@ void System::semiImplicitStep(VecX& x, const VecX& dxdt, double dt) const {
     q.normalize();
     x[qo] = q.w(), x[qo + 1] = q.x(), x[qo + 2] = q.y(), x[qo + 3] = q.z();
   };
-  for (int o : body_offset_) advanceRigid(o, true);
-  for (std::size_t k = 0; k < rods_.size(); ++k)
+  for (int b : my_bodies_) advanceRigid(body_offset_[b], true);
+  for (int k : my_rods_)
     if (rod_offset_[k] >= 0) advanceRigid(rod_offset_[k], rods_[k].kind == model::RodKind::Free);
 }
 
 void System::zeroVelocities(VecX& x) const {
-  for (int k = 0; k < static_cast<int>(lines_.size()); ++k) {
+  for (int k : my_lines_) {
     const int half = lines_[k].stateSize() / 2;
     x.segment(line_offset_[k] + half, half).setZero();
   }
   for (int p : free_points_) x.segment<3>(point_offset_[p] + 3).setZero();
-  for (int o : body_offset_) x.segment<6>(o + 7).setZero();
-  for (std::size_t k = 0; k < rods_.size(); ++k) {
+  for (int b : my_bodies_) x.segment<6>(body_offset_[b] + 7).setZero();
+  for (int k : my_rods_) {
     if (rods_[k].kind == model::RodKind::Free) x.segment<6>(rod_offset_[k] + 7).setZero();
     if (rods_[k].kind == model::RodKind::Pinned) x.segment<3>(rod_offset_[k] + 4).setZero();
   }
 }
 
-double System::kineticEnergy(const VecX& x) const {
-  double e = 0.0;
-  for (int k = 0; k < static_cast<int>(lines_.size()); ++k) {
+double System::kineticEnergy(const VecX& x) {
+  // One value per object, keyed by kind and index, summed in that order on every partition.
+  std::vector<long long> keys;
+  std::vector<double> values;
+  const long long kind = 1LL << 40;
+  for (int k : my_lines_) {
     const model::Line& line = lines_[k];
     const int half = line.stateSize() / 2;
     const double m = line.type().mass_per_length * line.segmentLength();
-    e += 0.5 * m * x.segment(line_offset_[k] + half, half).squaredNorm();
+    keys.push_back(k);
+    values.push_back(0.5 * m * x.segment(line_offset_[k] + half, half).squaredNorm());
   }
-  for (int p : free_points_)
-    e += 0.5 * points_[p].ownMass(*env_) * x.segment<3>(point_offset_[p] + 3).squaredNorm();
-  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+  for (int p : free_points_) {
+    keys.push_back(kind + p);
+    values.push_back(0.5 * points_[p].ownMass(*env_) * x.segment<3>(point_offset_[p] + 3).squaredNorm());
+  }
+  for (int b : my_bodies_) {
     const int o = body_offset_[b];
     const Vec3 w = x.segment<3>(o + 10);
-    e += 0.5 * bodies_[b].mass * x.segment<3>(o + 7).squaredNorm() +
-         0.5 * (bodies_[b].inertia.array() * w.array().square()).sum();  // principal axes, approx.
+    keys.push_back(2 * kind + b);
+    values.push_back(0.5 * bodies_[b].mass * x.segment<3>(o + 7).squaredNorm() +
+                     0.5 * (bodies_[b].inertia.array() * w.array().square()).sum());  // principal axes, approx.
   }
-  for (std::size_t k = 0; k < rods_.size(); ++k) {
+  for (int k : my_rods_) {
     // End A's velocity and the turning of a rod about it (an estimate: kinetic damping in the
     // static solve only needs to see the energy rise and fall).
     const model::Rod& rod = rods_[k];
     const int o = rod_offset_[k];
     const double ml2 = rod.mass() * rod.length() * rod.length() / 3.0;
+    double e = 0.0;
     if (rod.kind == model::RodKind::Free)
-      e += 0.5 * rod.mass() * x.segment<3>(o + 7).squaredNorm() + 0.5 * ml2 * x.segment<3>(o + 10).squaredNorm();
-    if (rod.kind == model::RodKind::Pinned) e += 0.5 * ml2 * x.segment<3>(o + 4).squaredNorm();
+      e = 0.5 * rod.mass() * x.segment<3>(o + 7).squaredNorm() + 0.5 * ml2 * x.segment<3>(o + 10).squaredNorm();
+    if (rod.kind == model::RodKind::Pinned) e = 0.5 * ml2 * x.segment<3>(o + 4).squaredNorm();
+    keys.push_back(3 * kind + k);
+    values.push_back(e);
   }
-  return e;
+  return exchange_->orderedSum(keys, values);
 }
 
-double System::maxAcceleration(const VecX& dxdt) const {
+double System::maxAcceleration(const VecX& dxdt) {
   double m = 0.0;
   auto scan = [&](int o, int nodes) {
     for (int i = 0; i < nodes; ++i) {
@@ -554,17 +585,17 @@ double System::maxAcceleration(const VecX& dxdt) const {
       m = a > m || !std::isfinite(a) ? a : m;  // a NaN must not hide behind max()
     }
   };
-  for (int k = 0; k < static_cast<int>(lines_.size()); ++k) {
+  for (int k : my_lines_) {
     const int half = lines_[k].stateSize() / 2;
     scan(line_offset_[k] + half, half / 3);
   }
   for (int p : free_points_) scan(point_offset_[p] + 3, 1);
-  for (int o : body_offset_) scan(o + 7, 2);  // linear [m/s^2] and angular [rad/s^2]
-  for (std::size_t k = 0; k < rods_.size(); ++k) {
+  for (int b : my_bodies_) scan(body_offset_[b] + 7, 2);  // linear [m/s^2] and angular [rad/s^2]
+  for (int k : my_rods_) {
     if (rods_[k].kind == model::RodKind::Free) scan(rod_offset_[k] + 7, 2);
     if (rods_[k].kind == model::RodKind::Pinned) scan(rod_offset_[k] + 4, 1);
   }
-  return m;
+  return exchange_->maxOf(std::isfinite(m) ? m : INFINITY);  // max over ranks is exact
 }
 
 int System::pieceAt(int reported, int point) const {
@@ -588,38 +619,61 @@ void System::detach(int line, int from, int to) {
 }
 
 std::vector<FailureEvent> System::applyFailures(double t, VecX& x, VecX& dxdt) {
-  // The scratch describes (t, x): rhs() has just run. Scan the pending failures in order; at
-  // the first that triggers, apply it, evaluate again (the topology changed) and scan again
-  // from the start, so a failure it causes at this same instant is caught too.
+  // The scratch describes (t, x): rhs() has just run. Find the first pending failure, in
+  // order, that triggers; apply it, evaluate again (the topology changed) and look again from
+  // the start, so a failure it causes at this same instant is caught too. Timed triggers every
+  // rank sees; a tension trigger the owners of the lines see: one logical OR over all ranks
+  // (plus a flag for breaking) decides, so every rank applies the same failures in the same
+  // order.
   std::vector<FailureEvent> events;
+  const int nf = static_cast<int>(failures_.size());
+  std::vector<char> hit(nf + 1);
   while (pending_failures_ > 0) {
-    const std::size_t before = events.size();
-    for (int f = 0; f < static_cast<int>(failures_.size()) && events.size() == before; ++f) {
+    std::fill(hit.begin(), hit.end(), 0);
+    auto timedAt = [&](const FailureSpec& fs) {
+      // The step's clock is step * dt: allow for its last-bit rounding against the given time.
+      return t >= fs.time - 1e-9 * std::max(1.0, std::abs(fs.time));
+    };
+    auto pieceEnd = [&](const FailureSpec& fs, int r, int* k) {
+      *k = pieceAt(r, fs.point);
+      return line_end_b_[*k] == fs.point;
+    };
+    for (int f = 0; f < nf; ++f) {
       if (failed_[f]) continue;
       const FailureSpec& fs = failures_[f];
-      // The step's clock is step * dt: allow for its last-bit rounding against the given time.
-      const bool timed = t >= fs.time - 1e-9 * std::max(1.0, std::abs(fs.time));
-      auto tensionOf = [&](int r) {
-        const int k = pieceAt(r, fs.point);
-        return endTension(k, line_end_b_[k] == fs.point);
-      };
-      bool over = false;
-      if (std::isfinite(fs.tension))
-        for (int r : fs.lines) over |= tensionOf(r) > fs.tension;
-      if (!timed && !over) continue;
-      std::vector<double> tensions;  // only for a failure that happens: no allocation per step
-      for (int r : fs.lines) tensions.push_back(tensionOf(r));
+      hit[f] = timedAt(fs);
+      if (!hit[f] && std::isfinite(fs.tension))
+        for (int r : fs.lines) {
+          int k;
+          const bool end_b = pieceEnd(fs, r, &k);
+          if (ownsLine(k) && endTension(k, end_b) > fs.tension) hit[f] = 1;
+        }
+    }
+    hit[nf] = !breakable_.empty() && firstBreak() >= 0;
+    exchange_->anyOf(hit);
+    const int f = static_cast<int>(std::find(hit.begin(), hit.begin() + nf, 1) - hit.begin());
+    if (f < nf) {
+      const FailureSpec& fs = failures_[f];
+      std::vector<double> tensions;  // from the lines' owners: the same on every rank
+      for (int r : fs.lines) {
+        int k;
+        const bool end_b = pieceEnd(fs, r, &k);
+        tensions.push_back(ownsLine(k) ? endTension(k, end_b) : 0.0);
+      }
+      exchange_->fromOwners(tensions);
+      const bool timed = timedAt(fs);
       failed_[f] = true;
       --pending_failures_;
       for (std::size_t j = 0; j < fs.lines.size(); ++j) {
         const int np = fs.joined ? fs.new_points.front() : fs.new_points[j];
-        if (point_offset_[np] < 0) activatePoint(np, point_r_[fs.point], point_v_[fs.point], x);
+        if (points_[np].dormant) activatePoint(np, point_r_[fs.point], point_v_[fs.point], x);
         detach(pieceAt(fs.lines[j], fs.point), fs.point, np);
         events.push_back({t, f, fs.point, fs.lines[j], -1, np, tensions[j], timed ? "time" : "tension"});
       }
+    } else if (!hit[nf] || !applyBreak(t, x, events)) {
+      break;
     }
-    if (events.size() == before && !breakable_.empty()) checkBreaking(t, x, events);
-    if (events.size() == before) break;
+    exchange_->rebuild(*this);
     dxdt.resize(x.size());
     rhs(t, x, dxdt);
   }
@@ -627,8 +681,10 @@ std::vector<FailureEvent> System::applyFailures(double t, VecX& x, VecX& dxdt) {
 }
 
 void System::activatePoint(int p, const Vec3& r, const Vec3& v, VecX& x) {
-  // Bring a dormant free point to life at r, moving at v; its state goes after all others.
+  // Bring a dormant free point to life at r, moving at v; on its owner, its state goes after
+  // all others (every other rank only learns that it exists).
   points_[p].dormant = false;
+  if (!ownsPoint(p)) return;
   point_offset_[p] = state_size_;
   state_size_ += 6;
   free_points_.push_back(p);
@@ -639,57 +695,87 @@ void System::activatePoint(int p, const Vec3& r, const Vec3& v, VecX& x) {
   point_v_[p] = v;
 }
 
-bool System::checkBreaking(double t, VecX& x, std::vector<FailureEvent>& events) {
+double System::nodePeak(int k, int* node) const {
   // Node tensions from the scratch of the last evaluation: the forces on the two attachments
-  // at the ends, the mean of the two adjacent segments' axial forces inside. The first line
-  // (in order) over its limit breaks; the caller evaluates again before looking further.
-  for (std::size_t b = 0; b < breakable_.size(); ++b) {
-    const int r = breakable_[b];
-    const int k = pieces_[r].front();  // still one piece: a line breaks once
-    const model::Line& line = lines_[k];
-    const int n = line.segments();
-    const double ta = endTension(k, false), tb = endTension(k, true);
-    int node = ta >= tb ? 0 : n;
-    double peak = std::max(ta, tb);
-    for (int i = 1; i < n; ++i) {
-      const double ti = 0.5 * (line.segmentTension(i - 1) + line.segmentTension(i));
-      if (ti > peak) peak = ti, node = i;
-    }
-    if (!(peak > breaking_.scale * line.type().breaking_strength)) continue;
-    breakable_.erase(breakable_.begin() + b);
-    --pending_failures_;
-    const int np = break_points_[r][0];
-    if (node == 0 || node == n) {
-      const int at = node == 0 ? line_end_a_[k] : line_end_b_[k];
-      activatePoint(np, point_r_[at], point_v_[at], x);
-      detach(k, at, np);
-      events.push_back({t, -1, at, r, -1, np, peak, "breaking"});
-    } else {
-      splitLine(k, node, x);
-      events.push_back({t, -1, -1, r, node, np, peak, "breaking"});
-    }
-    return true;
+  // at the ends, the mean of the two adjacent segments' axial forces inside.
+  const model::Line& line = lines_[k];
+  const int n = line.segments();
+  const double ta = endTension(k, false), tb = endTension(k, true);
+  *node = ta >= tb ? 0 : n;
+  double peak = std::max(ta, tb);
+  for (int i = 1; i < n; ++i) {
+    const double ti = 0.5 * (line.segmentTension(i - 1) + line.segmentTension(i));
+    if (ti > peak) peak = ti, *node = i;
   }
-  return false;
+  return peak;
+}
+
+int System::firstBreak() const {
+  // The first breakable line (in order) of this rank's over its limit, as a position in
+  // breakable_; -1 if none.
+  for (std::size_t b = 0; b < breakable_.size(); ++b) {
+    const int k = pieces_[breakable_[b]].front();  // still one piece: a line breaks once
+    if (!ownsLine(k)) continue;
+    int node;
+    if (nodePeak(k, &node) > breaking_.scale * lines_[k].type().breaking_strength) return static_cast<int>(b);
+  }
+  return -1;
+}
+
+bool System::applyBreak(double t, VecX& x, std::vector<FailureEvent>& events) {
+  // The first line over its limit on any rank breaks (where its node tension peaks); the
+  // caller evaluates again before looking further.
+  const int mine = firstBreak();
+  const int b = exchange_->minOf(mine < 0 ? std::numeric_limits<int>::max() : mine);
+  if (b == std::numeric_limits<int>::max()) return false;
+  const int r = breakable_[b];
+  const int k = pieces_[r].front();
+  std::vector<double> where{0.0, 0.0};  // peak tension and node, from the line's owner
+  if (ownsLine(k)) {
+    int node;
+    where[0] = nodePeak(k, &node);
+    where[1] = node;
+  }
+  exchange_->fromOwners(where);
+  const double peak = where[0];
+  const int node = static_cast<int>(where[1]), n = lines_[k].segments();
+  breakable_.erase(breakable_.begin() + b);
+  --pending_failures_;
+  const int np = break_points_[r][0];
+  if (node == 0 || node == n) {
+    const int at = node == 0 ? line_end_a_[k] : line_end_b_[k];
+    activatePoint(np, point_r_[at], point_v_[at], x);
+    detach(k, at, np);
+    events.push_back({t, -1, at, r, -1, np, peak, "breaking"});
+  } else {
+    splitLine(k, node, x);
+    events.push_back({t, -1, -1, r, node, np, peak, "breaking"});
+  }
+  return true;
 }
 
 void System::splitLine(int k, int s, VecX& x) {
   // Line k (N segments) becomes piece A (nodes 0..s) in its place and piece B (nodes s..N)
   // appended as a new line; the two new ends are the line's break points, both starting at
   // node s's position and velocity, each carrying half of node s's mass as its piece's end
-  // node. Every state value is kept: the vector is rebuilt object by object.
+  // node. Every rank changes the topology; the line's owner keeps every state value (the
+  // vector is rebuilt object by object) and gives the new points theirs.
   const model::Line old = lines_[k];
   const int n = old.segments();
   const int r = reported_of_[k];
   const int pa = break_points_[r][0], pb = break_points_[r][1];
+  const bool mine = ownsLine(k);
   const int o = line_offset_[k], half = old.stateSize() / 2;
-  const Vec3 rs = x.segment<3>(o + 3 * (s - 1)), vs = x.segment<3>(o + half + 3 * (s - 1));
+  Vec3 rs = Vec3::Constant(std::nan("")), vs = rs;
+  if (mine) rs = x.segment<3>(o + 3 * (s - 1)), vs = x.segment<3>(o + half + 3 * (s - 1));
 
   const VecX prev = x;
   const std::vector<int> prev_line_offset = line_offset_, prev_point_offset = point_offset_;
   lines_[k] = model::Line(old.name(), old.type(), s * old.segmentLength(), s, *env_);
   lines_.emplace_back(old.name() + "/b", old.type(), (n - s) * old.segmentLength(), n - s, *env_);
   const int kb = static_cast<int>(lines_.size()) - 1;
+  if (!line_rank_.empty()) line_rank_.push_back(line_rank_[k]);
+  if (mine) my_lines_.push_back(kb);  // still in index order: kb is the largest
   const int end_b = line_end_b_[k];
   line_end_a_.push_back(pb);
   line_end_b_.push_back(end_b);
@@ -706,21 +792,21 @@ void System::splitLine(int k, int s, VecX& x) {
   reported_of_.push_back(r);
   ++total_nodes_;
 
-  // New layout: lines in order, bodies, rods, then free points in activation order, then the
-  // two new points.
+  // New layout of this rank's objects: lines in order, bodies, rods, then free points in
+  // activation order, then the two new points.
   state_size_ = 0;
-  line_offset_.assign(lines_.size(), 0);
-  for (int j = 0; j < static_cast<int>(lines_.size()); ++j) {
+  line_offset_.assign(lines_.size(), -1);
+  for (int j : my_lines_) {
     line_offset_[j] = state_size_;
     state_size_ += lines_[j].stateSize();
   }
   const std::vector<int> prev_body_offset = body_offset_;
-  for (int& body_o : body_offset_) {
-    body_o = state_size_;
+  for (int b : my_bodies_) {
+    body_offset_[b] = state_size_;
     state_size_ += model::Body::kStateSize;
   }
   const std::vector<int> prev_rod_offset = rod_offset_;
-  for (std::size_t j = 0; j < rods_.size(); ++j) {
+  for (int j : my_rods_) {
     if (rod_offset_[j] < 0) continue;
     rod_offset_[j] = state_size_;
     state_size_ += rodStateSize(rods_[j]);
@@ -730,10 +816,9 @@ void System::splitLine(int k, int s, VecX& x) {
     state_size_ += 6;
   }
   x.setZero(state_size_);
-  for (std::size_t b = 0; b < bodies_.size(); ++b)
-    x.segment<model::Body::kStateSize>(body_offset_[b]) =
-        prev.segment<model::Body::kStateSize>(prev_body_offset[b]);
-  for (std::size_t j = 0; j < rods_.size(); ++j)
+  for (int b : my_bodies_)
+    x.segment<model::Body::kStateSize>(body_offset_[b]) = prev.segment<model::Body::kStateSize>(prev_body_offset[b]);
+  for (int j : my_rods_)
     if (rod_offset_[j] >= 0)
       x.segment(rod_offset_[j], rodStateSize(rods_[j])) = prev.segment(prev_rod_offset[j], rodStateSize(rods_[j]));
   auto copyNodes = [&](int dst_line, int src_first, int count) {  // internal nodes, pos and vel
@@ -741,16 +826,24 @@ void System::splitLine(int k, int s, VecX& x) {
     x.segment(dst, 3 * count) = prev.segment(o + 3 * src_first, 3 * count);
     x.segment(dst + dhalf, 3 * count) = prev.segment(o + half + 3 * src_first, 3 * count);
   };
-  for (int j = 0; j < static_cast<int>(lines_.size()); ++j) {
+  for (int j : my_lines_) {
     if (j == k || j == kb) continue;
     const int size = lines_[j].stateSize();
     x.segment(line_offset_[j], size) = prev.segment(prev_line_offset[j], size);
   }
-  copyNodes(k, 0, s - 1);           // old internal nodes 1 .. s-1
-  copyNodes(kb, s, n - s - 1);      // old internal nodes s+1 .. N-1
+  if (mine) {
+    copyNodes(k, 0, s - 1);       // old internal nodes 1 .. s-1
+    copyNodes(kb, s, n - s - 1);  // old internal nodes s+1 .. N-1
+  }
   for (int p : free_points_) x.segment<6>(point_offset_[p]) = prev.segment<6>(prev_point_offset[p]);
   activatePoint(pa, rs, vs, x);
   activatePoint(pb, rs, vs, x);
+}
+
+bool System::diverged(const VecX& x) {
+  std::vector<char> bad{static_cast<char>(!std::isfinite(x.squaredNorm()))};
+  exchange_->anyOf(bad);
+  return bad[0] != 0;
 }
 
 std::string System::describeStateIndex(int i, int* node) const {
@@ -803,14 +896,16 @@ System::StepEstimate System::stableTimeStep() const {
     if (k > 0.0 && m > 0.0 && 2.0 / std::sqrt(k / m) < best.dt)
       best = {2.0 / std::sqrt(k / m), object, mechanism};
   };
-  for (int p : free_points_)
-    massOnLines(points_[p].ownMass(*env_), {p}, "point " + points_[p].name, "point mass on line stiffness");
+  // Every rank estimates for the whole farm (the same number everywhere).
+  for (int p = 0; p < static_cast<int>(points_.size()); ++p)
+    if (points_[p].kind == PointKind::Free && !points_[p].dormant)
+      massOnLines(points_[p].ownMass(*env_), {p}, "point " + points_[p].name, "point mass on line stiffness");
   for (std::size_t b = 0; b < bodies_.size(); ++b)
     massOnLines(bodies_[b].mass, body_points_[b], "body " + bodies_[b].name, "body mass on line stiffness");
   // A free or pinned rod: the mass an end feels is a quarter of the rod's when it may also turn
   // (a free uniform rod: 1 / (1/m + (L/2)^2 / (m L^2 / 12)) = m / 4).
   for (std::size_t k = 0; k < rods_.size(); ++k) {
-    if (rod_offset_[k] < 0) continue;
+    if (rodStateSize(rods_[k]) == 0) continue;
     std::vector<int> ends;
     for (int p : rod_points_[k])
       if (p >= 0) ends.push_back(p);

@@ -10,6 +10,7 @@
 #include "core/RigidBody.hpp"
 #include "core/Types.hpp"
 #include "model/Line.hpp"
+#include "system/Exchange.hpp"
 #include "system/FarmSpec.hpp"
 
 namespace moorfarm::system {
@@ -33,7 +34,35 @@ struct FailureEvent {
 
 class System {
  public:
-  explicit System(const FarmSpec& spec);
+  /// The whole farm, or with `own` the part this rank integrates; `exchange` (kept by
+  /// reference, may be null for one rank) brings the rest from the other ranks.
+  explicit System(const FarmSpec& spec, const Ownership& own = {}, Exchange* exchange = nullptr);
+
+  // Ownership: which rank integrates (and reports) each object.
+  int rank() const { return rank_; }
+  int lineOwner(int k) const { return line_rank_.empty() ? rank_ : line_rank_[k]; }
+  int pointOwner(int p) const { return point_rank_.empty() ? rank_ : point_rank_[p]; }
+  int bodyOwner(int b) const { return body_rank_.empty() ? rank_ : body_rank_[b]; }
+  int rodOwner(int r) const { return rod_rank_.empty() ? rank_ : rod_rank_[r]; }
+  bool ownsLine(int k) const { return lineOwner(k) == rank_; }
+  bool ownsPoint(int p) const { return pointOwner(p) == rank_; }
+  bool ownsBody(int b) const { return bodyOwner(b) == rank_; }
+  bool ownsRod(int r) const { return rodOwner(r) == rank_; }
+  /// Is point p's motion computed by its owner only (free, on a body or a rod end), rather
+  /// than by every rank (fixed, or coupled to a prescribed platform)?
+  bool pointIsIntegrated(int p) const {
+    const auto k = points_[p].kind;
+    return k == model::PointKind::Free || k == model::PointKind::Body || k == model::PointKind::Rod;
+  }
+  int lineEndPoint(int k, bool end_b) const { return end_b ? line_end_b_[k] : line_end_a_[k]; }
+  // What the exchange reads and writes.
+  const Vec3& pointVelocity(int p) const { return point_v_[p]; }
+  const Vec3& pointAcceleration(int p) const { return point_a_[p]; }
+  void setGhostKinematics(int p, const Vec3& r, const Vec3& v) { point_r_[p] = r, point_v_[p] = v; }
+  void setGhostAcceleration(int p, const Vec3& a) { point_a_[p] = a; }
+  void setGhostEndLoad(int k, bool end_b, const model::EndLoad& e) { lines_[k].setEndLoad(end_b, e); }
+  /// Has any rank's state gone non-finite? (Collective.)
+  bool diverged(const VecX& x);
 
   int stateSize() const { return state_size_; }
   /// dx/dt at time t. Leaves every object's scratch (tensions, end loads) describing (t, x).
@@ -50,10 +79,11 @@ class System {
   void semiImplicitStep(VecX& x, const VecX& dxdt, double dt) const;
   /// Set every velocity in x to zero.
   void zeroVelocities(VecX& x) const;
-  /// Kinetic energy of the state's own DOFs with their isotropic masses [J].
-  double kineticEnergy(const VecX& x) const;
-  /// Largest acceleration of any DOF node in dxdt [m/s^2].
-  double maxAcceleration(const VecX& dxdt) const;
+  /// Kinetic energy of the state's own DOFs with their isotropic masses [J], over all ranks
+  /// (collective; summed in object order, so the same on any partition).
+  double kineticEnergy(const VecX& x);
+  /// Largest acceleration of any DOF node in dxdt [m/s^2], over all ranks (collective).
+  double maxAcceleration(const VecX& dxdt);
 
   /// Check every pending failure at time t against the evaluation rhs(t, x, dxdt) has just
   /// made, and apply those that trigger, in FarmSpec order (breaks from breaking strength
@@ -123,6 +153,11 @@ class System {
   const env::Environment& environment() const { return *env_; }
 
  private:
+  int rank_ = 0;
+  std::vector<int> line_rank_, point_rank_, body_rank_, rod_rank_;
+  std::vector<int> my_lines_, my_bodies_, my_rods_;  // what this rank integrates, in index order
+  Exchange serial_;           // one rank: nothing to exchange
+  Exchange* exchange_ = &serial_;
   std::unique_ptr<env::Environment> env_;  // stable address: lines keep a pointer to it
   std::vector<model::Line> lines_;
   std::vector<model::Point> points_;
@@ -168,7 +203,9 @@ class System {
   int pieceAt(int reported, int point) const;
   void activatePoint(int p, const Vec3& r, const Vec3& v, VecX& x);
   void splitLine(int line, int node, VecX& x);
-  bool checkBreaking(double t, VecX& x, std::vector<FailureEvent>& events);
+  double nodePeak(int k, int* node) const;
+  int firstBreak() const;
+  bool applyBreak(double t, VecX& x, std::vector<FailureEvent>& events);
 
   std::vector<std::string> reported_names_;
   std::vector<std::vector<int>> pieces_;  // reported line -> its line pieces
