@@ -17,6 +17,7 @@ add_library(moorfarm_core
   io/FarmReader.cpp
   io/ResultWriter.cpp
   parallel/Partition.cpp
+  parallel/MpiExchange.cpp
   app/Commands.cpp
   app/Generate.cpp
   app/Coupling.cpp

@@ -34,7 +34,7 @@ gtest_discover_tests(moorfarm_tests
   DISCOVERY_TIMEOUT 60)
 
 # The shipped examples must stay valid and runnable.
-foreach(farm oc4_semi oc4_array_2x2 oc4_array_4x4_failures oc4_floating oc4_floating_row buoy_assembly)
+foreach(farm oc4_semi oc4_array_2x2 oc4_array_4x4_failures oc4_floating oc4_floating_row buoy_assembly array_2x2_cascade array_8x8)
   add_test(NAME example.check.${farm} COMMAND moorfarm check ${PROJECT_SOURCE_DIR}/farm/${farm}.yaml)
   set_tests_properties(example.check.${farm} PROPERTIES
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
@@ -74,14 +74,50 @@ add_test(NAME cli.killed_run_leaves_readable_file
 set_tests_properties(cli.killed_run_leaves_readable_file PROPERTIES
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
-# Several ranks on one farm are refused with one clear message, never a hang (partitioning is
-# the next layer): mpirun with 2 ranks, bounded by a timeout.
-add_test(NAME mpi.two_ranks_refused_clearly
-  COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 $<TARGET_FILE:moorfarm> run
-          ${PROJECT_SOURCE_DIR}/farm/oc4_semi.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/tmp/mpi_refused.h5)
-set_tests_properties(mpi.two_ranks_refused_clearly PROPERTIES TIMEOUT 60
-  PASS_REGULAR_EXPRESSION "partitioning a farm across 2 ranks is not available yet"
-  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_pml=ob1;OMPI_MCA_btl=self,vader;OMPI_MCA_osc=^ucx")
+# The farm across ranks: every dataset of the result file (tensions, positions, bodies,
+# events) identical to the bit at 1, 2, 3 and 4 ranks (oversubscribed on this machine), on
+# farms with shared lines, floating bodies and cascading failures.
+set(MPI_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_pml=ob1;OMPI_MCA_btl=self,vader;OMPI_MCA_osc=^ucx")
+add_test(NAME mpi.identical_results_2x2_cascade
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/mpi_identical.sh $<TARGET_FILE:moorfarm>
+          ${PROJECT_SOURCE_DIR}/farm/array_2x2_cascade.yaml ${CMAKE_CURRENT_BINARY_DIR}/tmp/mpi_cascade 2 3 4)
+add_test(NAME mpi.identical_results_floating_row
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/mpi_identical.sh $<TARGET_FILE:moorfarm>
+          ${PROJECT_SOURCE_DIR}/farm/oc4_floating_row.yaml ${CMAKE_CURRENT_BINARY_DIR}/tmp/mpi_row 2 3
+          -- --set solver.duration=50)
+add_test(NAME mpi.identical_results_breaking
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/mpi_identical.sh $<TARGET_FILE:moorfarm>
+          ${PROJECT_SOURCE_DIR}/farm/array_2x2_cascade.yaml ${CMAKE_CURRENT_BINARY_DIR}/tmp/mpi_breaking 2 4
+          -- --set breaking.enabled=true --set line_types.oc4_chain.breaking_strength=1.2e6
+             --set output.node_positions=true --set output.segment_tensions=true --set solver.dt=0.002
+             --set solver.duration=20)
+set_tests_properties(mpi.identical_results_2x2_cascade mpi.identical_results_floating_row
+  mpi.identical_results_breaking PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE ENVIRONMENT "${MPI_ENV}")
+
+# More ranks than mooring clusters: one clear message from every rank, never a hang.
+add_test(NAME mpi.more_ranks_than_clusters_refused
+  COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 5 $<TARGET_FILE:moorfarm> run
+          ${PROJECT_SOURCE_DIR}/farm/array_2x2_cascade.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/tmp/mpi_refused.h5)
+set_tests_properties(mpi.more_ranks_than_clusters_refused PROPERTIES TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "has 4 mooring clusters .* cannot be split over 5 ranks: use at most 4"
+  ENVIRONMENT "${MPI_ENV}")
+
+# A two-rank run killed with SIGKILL leaves a readable file that does not claim to be complete.
+add_test(NAME mpi.killed_run_leaves_readable_file
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/killed_run.sh $<TARGET_FILE:moorfarm>
+          ${PROJECT_SOURCE_DIR}/farm/array_2x2_cascade.yaml ${CMAKE_CURRENT_BINARY_DIR}/tmp/killed_run_mpi.h5 2)
+set_tests_properties(mpi.killed_run_leaves_readable_file PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE ENVIRONMENT "${MPI_ENV}")
+
+# moorfarm partition describes the split; generate writes an array that checks out.
+add_test(NAME cli.partition_8x8
+  COMMAND moorfarm partition ${PROJECT_SOURCE_DIR}/farm/array_8x8.yaml -n 3)
+set_tests_properties(cli.partition_8x8 PROPERTIES
+  PASS_REGULAR_EXPRESSION "64 clusters, 144 lines \\(112 shared\\), 3 ranks.*balance: largest rank work / mean = 1\\.0"
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+add_test(NAME cli.generate_matches_farm_array_8x8
+  COMMAND bash -c "$<TARGET_FILE:moorfarm> generate --rows 8 --columns 8 -o ${CMAKE_CURRENT_BINARY_DIR}/tmp/gen_8x8.yaml && diff ${CMAKE_CURRENT_BINARY_DIR}/tmp/gen_8x8.yaml ${PROJECT_SOURCE_DIR}/farm/array_8x8.yaml && $<TARGET_FILE:moorfarm> check ${CMAKE_CURRENT_BINARY_DIR}/tmp/gen_8x8.yaml")
+set_tests_properties(cli.generate_matches_farm_array_8x8 PROPERTIES
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
 # The C coupling example drives the OC4 platform in surge and prints the mooring's surge force.
 add_test(NAME example.coupling_c

@@ -11,6 +11,7 @@
 #include "core/Error.hpp"
 #include "io/FarmReader.hpp"
 #include "io/ResultWriter.hpp"
+#include "parallel/MpiExchange.hpp"
 #include "parallel/Partition.hpp"
 #include "system/System.hpp"
 
@@ -73,21 +74,39 @@ class Reporter final : public solve::Observer {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
-void requireOneRank(MPI_Comm comm) {
-  int size = 1;
-  MPI_Comm_size(comm, &size);
-  if (size != 1)
-    throw InputError("this build runs a farm on one MPI rank; partitioning a farm across " +
-                     std::to_string(size) + " ranks is not available yet: run without mpirun "
-                     "or with -n 1");
-}
+/// A stream that drops everything: what ranks other than 0 log to.
+struct NullStream : std::ostream {
+  NullStream() : std::ostream(nullptr) {}
+};
 
 }  // namespace
 
-RunSummary runFarm(const RunOptions& options, MPI_Comm comm, std::ostream& log) {
-  requireOneRank(comm);
+RunSummary runFarm(const RunOptions& options, MPI_Comm comm, std::ostream& rank0_log) {
+  int rank = 0, size = 1;
+  MPI_Comm_rank(comm, &rank);
+  MPI_Comm_size(comm, &size);
+  NullStream quiet;
+  std::ostream& log = rank == 0 ? rank0_log : quiet;
   const system::FarmSpec spec = io::readFarm(options.farm, options.overrides);
-  system::System sys(spec);
+  // On several ranks: the partition by mooring cluster (the same on every rank, so a bad
+  // request fails everywhere alike), and the exchange that links the parts.
+  system::Ownership own;
+  own.rank = rank;
+  std::unique_ptr<parallel::MpiExchange> exchange;
+  if (size > 1) {
+    const parallel::Partition part = parallel::partitionFarm(spec, size);
+    own.line_rank = part.line_rank;
+    own.point_rank = part.point_rank;
+    own.body_rank = part.body_rank;
+    own.rod_rank = part.rod_rank;
+    exchange = std::make_unique<parallel::MpiExchange>(comm);
+    char m[160];
+    std::snprintf(m, sizeof m, "%d ranks, %zu clusters, work balance %.3f, %d of %d shared lines cut", size,
+                  part.clusters.size(), part.imbalance(), part.cut_lines, part.shared_lines);
+    log << "moorfarm: partition: " << m << "\n";
+  }
+  system::System sys(spec, own, exchange.get());
+  if (exchange) exchange->rebuild(sys);
   RunSummary summary;
   summary.nodes = sys.totalNodes();
   const bool dynamics = !options.statics_only && spec.solver.duration > 0.0;

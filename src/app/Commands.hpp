@@ -30,8 +30,10 @@ struct RunSummary {
   double wall_statics = 0.0;   ///< [s]
 };
 
-/// `moorfarm run` / `moorfarm statics`. Writes the result file and a short report to `log`.
-/// Throws InputError or NumericalError; the result file then says status "failed: ...".
+/// `moorfarm run` / `moorfarm statics` on the ranks of `comm` (collective): the farm is split
+/// by mooring cluster when there are several. Writes the result file and, on rank 0, a short
+/// report to `log`. Throws InputError or NumericalError (on every rank alike); the result file
+/// then says status "failed: ...".
 RunSummary runFarm(const RunOptions& options, MPI_Comm comm, std::ostream& log);
 
 /// `moorfarm check`: validate and describe the farm (objects, nodes, stable time step).

@@ -41,11 +41,26 @@ void numberAttribute(hid_t obj, const char* name, double value) {
   H5Sclose(space);
 }
 
+/// Consecutive indices among those `owned` says yes to, as (first, count) runs.
+template <class Owned>
+std::vector<std::pair<unsigned long long, unsigned long long>> runsOf(int n, Owned owned) {
+  std::vector<std::pair<unsigned long long, unsigned long long>> runs;
+  for (int i = 0; i < n; ++i) {
+    if (!owned(i)) continue;
+    if (!runs.empty() && runs.back().first + runs.back().second == static_cast<unsigned long long>(i))
+      ++runs.back().second;
+    else
+      runs.push_back({static_cast<unsigned long long>(i), 1});
+  }
+  return runs;
+}
+
 }  // namespace
 
 ResultWriter::ResultWriter(const std::string& path, MPI_Comm comm, const system::System& sys,
                            const system::OutputSpec& output, int records_per_block)
     : comm_(comm), output_(output), block_(records_per_block) {
+  MPI_Comm_rank(comm_, &rank_);
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by our checks instead
   const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
   H5Pset_fapl_mpio(fapl, comm, MPI_INFO_NULL);
@@ -63,11 +78,16 @@ ResultWriter::ResultWriter(const std::string& path, MPI_Comm comm, const system:
 
   const auto nl = static_cast<unsigned long long>(sys.reportedLines());
   const auto np = static_cast<unsigned long long>(sys.points().size());
-  addChannel(time_ch_, "/time", {}, "s", "simulated time of each record");
+  // Each rank writes the rows of the objects it owns (a reported line: its first piece's owner).
+  const Runs line_rows = runsOf(sys.reportedLines(), [&](int r) { return sys.ownsLine(sys.pieces(r).front()); });
+  const Runs point_rows = runsOf(static_cast<int>(sys.points().size()), [&](int p) { return sys.ownsPoint(p); });
+  const Runs body_rows = runsOf(static_cast<int>(sys.bodies().size()), [&](int b) { return sys.ownsBody(b); });
+  const Runs rod_rows = runsOf(static_cast<int>(sys.rods().size()), [&](int r) { return sys.ownsRod(r); });
+  addChannel(time_ch_, "/time", {}, "s", "simulated time of each record", rank_ == 0 ? Runs{{0, 1}} : Runs{});
   addChannel(tension_a_, "/lines/tension_a", {nl}, "N",
-             "magnitude of the force each line exerts on its end A attachment");
+             "magnitude of the force each line exerts on its end A attachment", line_rows);
   addChannel(tension_b_, "/lines/tension_b", {nl}, "N",
-             "magnitude of the force each line exerts on its end B attachment");
+             "magnitude of the force each line exerts on its end B attachment", line_rows);
   std::vector<std::string> names;
   for (int r = 0; r < sys.reportedLines(); ++r) names.push_back(sys.reportedName(r));
   writeNames("/lines/names", names);
@@ -75,8 +95,8 @@ ResultWriter::ResultWriter(const std::string& path, MPI_Comm comm, const system:
   for (const auto& p : sys.points()) names.push_back(p.name);
   writeNames("/points/names", names);
   if (output_.points) {
-    addChannel(point_pos_, "/points/position", {np, 3}, "m", "position of each point");
-    addChannel(point_force_, "/points/force", {np, 3}, "N", "net force all attached lines exert on each point");
+    addChannel(point_pos_, "/points/position", {np, 3}, "m", "position of each point", point_rows);
+    addChannel(point_force_, "/points/force", {np, 3}, "N", "net force all attached lines exert on each point", point_rows);
   }
   if (!sys.bodies().empty()) {
     H5Gclose(checkId(H5Gcreate2(file_, "/bodies", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "group create"));
@@ -85,11 +105,11 @@ ResultWriter::ResultWriter(const std::string& path, MPI_Comm comm, const system:
     writeNames("/bodies/names", names);
     const auto nb = static_cast<unsigned long long>(sys.bodies().size());
     addChannel(body_pose_, "/bodies/pose", {nb, 6}, "m, m, m, rad, rad, rad",
-               "reference-point position x, y, z and orientation roll, pitch, yaw (R = Rz Ry Rx)");
+               "reference-point position x, y, z and orientation roll, pitch, yaw (R = Rz Ry Rx)", body_rows);
     addChannel(body_velocity_, "/bodies/velocity", {nb, 6}, "m/s, rad/s",
-               "reference-point velocity and angular velocity, global axes");
+               "reference-point velocity and angular velocity, global axes", body_rows);
     addChannel(body_force_, "/bodies/force", {nb, 6}, "N, N m",
-               "net force and moment about the reference point that the lines exert on the body");
+               "net force and moment about the reference point that the lines exert on the body", body_rows);
   }
   if (!sys.rods().empty()) {
     H5Gclose(checkId(H5Gcreate2(file_, "/rods", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "group create"));
@@ -97,16 +117,21 @@ ResultWriter::ResultWriter(const std::string& path, MPI_Comm comm, const system:
     for (const auto& r : sys.rods()) names.push_back(r.name);
     writeNames("/rods/names", names);
     const auto nr = static_cast<unsigned long long>(sys.rods().size());
-    addChannel(rod_ends_, "/rods/ends", {nr, 6}, "m", "positions of end A (x, y, z) and end B (x, y, z)");
+    addChannel(rod_ends_, "/rods/ends", {nr, 6}, "m", "positions of end A (x, y, z) and end B (x, y, z)", rod_rows);
     addChannel(rod_velocity_, "/rods/velocity", {nr, 6}, "m/s, rad/s",
-               "velocity of end A and angular velocity, global axes");
+               "velocity of end A and angular velocity, global axes", rod_rows);
     addChannel(rod_load_, "/rods/load", {nr, 6}, "N, N m",
-               "force and moment about end A on the rod from gravity, the water and its lines");
+               "force and moment about end A on the rod from gravity, the water and its lines", rod_rows);
   }
   std::vector<long long> offsets{0}, seg_offsets{0};
-  for (const auto& l : sys.lines()) {
+  Runs node_rows, segment_rows;
+  for (int r = 0; r < sys.reportedLines(); ++r) {
+    const auto& l = sys.lines()[sys.pieces(r).front()];
     offsets.push_back(offsets.back() + l.segments() + 1);
     seg_offsets.push_back(seg_offsets.back() + l.segments());
+    if (!sys.ownsLine(sys.pieces(r).front())) continue;
+    node_rows.push_back({static_cast<unsigned long long>(offsets[r]), static_cast<unsigned long long>(l.segments() + 1)});
+    segment_rows.push_back({static_cast<unsigned long long>(seg_offsets[r]), static_cast<unsigned long long>(l.segments())});
   }
   {
     // /events: one row per failed line end, in the order applied.
@@ -143,12 +168,12 @@ ResultWriter::ResultWriter(const std::string& path, MPI_Comm comm, const system:
   }
   if (output_.node_positions) {
     addChannel(node_pos_, "/lines/node_position", {static_cast<unsigned long long>(offsets.back()), 3}, "m",
-               "node positions of all lines; line k owns rows node_offset[k] .. node_offset[k+1]-1, end A first");
+               "node positions of all lines; line k owns rows node_offset[k] .. node_offset[k+1]-1, end A first", node_rows);
     writeIndex("/lines/node_offset", offsets, "first node row of each line in node_position (and the total)");
   }
   if (output_.segment_tensions) {
     addChannel(seg_tension_, "/lines/segment_tension", {static_cast<unsigned long long>(seg_offsets.back())}, "N",
-               "axial force (elastic + damping) in every segment; line k owns columns segment_offset[k] ..");
+               "axial force (elastic + damping) in every segment; line k owns columns segment_offset[k] ..", segment_rows);
     writeIndex("/lines/segment_offset", seg_offsets, "first segment column of each line (and the total)");
   }
 }
@@ -163,10 +188,11 @@ ResultWriter::~ResultWriter() {
 
 void ResultWriter::addChannel(Channel& ch, const std::string& name,
                               std::vector<unsigned long long> shape, const char* units,
-                              const char* description) {
+                              const char* description, Runs runs) {
   ch.shape = shape;
-  ch.per_record = 1;
-  for (auto s : shape) ch.per_record *= s;
+  ch.runs = std::move(runs);
+  ch.per_row = 1;
+  for (std::size_t i = 1; i < shape.size(); ++i) ch.per_row *= shape[i];
   std::vector<hsize_t> dims{0}, maxdims{H5S_UNLIMITED}, chunk{static_cast<hsize_t>(block_)};
   for (auto s : shape) {
     dims.push_back(s);
@@ -212,19 +238,23 @@ void ResultWriter::writeIndex(const std::string& name, const std::vector<long lo
 
 void ResultWriter::record(double t, const system::System& sys) {
   time_.push_back(t);
-  time_ch_.buffer.push_back(t);
+  if (rank_ == 0) time_ch_.buffer.push_back(t);
+  // Only what this rank owns, in index order (the order of its rows in the file).
   for (int r = 0; r < sys.reportedLines(); ++r) {
+    if (!sys.ownsLine(sys.pieces(r).front())) continue;
     tension_a_.buffer.push_back(sys.reportedTension(r, false));
     tension_b_.buffer.push_back(sys.reportedTension(r, true));
   }
   if (output_.points) {
     for (int p = 0; p < static_cast<int>(sys.points().size()); ++p) {
+      if (!sys.ownsPoint(p)) continue;
       const Vec3 r = sys.pointPosition(p), f = sys.pointForce(p);
       point_pos_.buffer.insert(point_pos_.buffer.end(), r.data(), r.data() + 3);
       point_force_.buffer.insert(point_force_.buffer.end(), f.data(), f.data() + 3);
     }
   }
   for (int b = 0; b < static_cast<int>(sys.bodies().size()); ++b) {
+    if (!sys.ownsBody(b)) continue;
     const model::Pose& pose = sys.bodyPose(b);
     const Mat3& r = pose.rotation;
     // R = Rz(yaw) Ry(pitch) Rx(roll): pitch = -asin(R20), roll = atan2(R21, R22), yaw = atan2(R10, R00).
@@ -238,6 +268,7 @@ void ResultWriter::record(double t, const system::System& sys) {
     body_force_.buffer.insert(body_force_.buffer.end(), f.data(), f.data() + 6);
   }
   for (int r = 0; r < static_cast<int>(sys.rods().size()); ++r) {
+    if (!sys.ownsRod(r)) continue;
     const model::Pose& pose = sys.rodPose(r);
     const Vec3 a = sys.rodEnd(r, false), b = sys.rodEnd(r, true);
     rod_ends_.buffer.insert(rod_ends_.buffer.end(), a.data(), a.data() + 3);
@@ -251,6 +282,7 @@ void ResultWriter::record(double t, const system::System& sys) {
   // order (the split node's row shows piece A's end; piece B's is its break point).
   if (output_.node_positions) {
     for (int r = 0; r < sys.reportedLines(); ++r) {
+      if (!sys.ownsLine(sys.pieces(r).front())) continue;
       bool first = true;
       for (int k : sys.pieces(r)) {
         const auto& l = sys.lines()[k];
@@ -264,9 +296,10 @@ void ResultWriter::record(double t, const system::System& sys) {
   }
   if (output_.segment_tensions) {
     for (int r = 0; r < sys.reportedLines(); ++r)
-      for (int k : sys.pieces(r))
-        for (int i = 0; i < sys.lines()[k].segments(); ++i)
-          seg_tension_.buffer.push_back(sys.lines()[k].segmentTension(i));
+      if (sys.ownsLine(sys.pieces(r).front()))
+        for (int k : sys.pieces(r))
+          for (int i = 0; i < sys.lines()[k].segments(); ++i)
+            seg_tension_.buffer.push_back(sys.lines()[k].segmentTension(i));
   }
   if (static_cast<int>(time_.size()) >= block_) flush();
 }
@@ -287,13 +320,20 @@ void ResultWriter::event(const system::FailureEvent& e, const system::System& sy
 }
 
 void ResultWriter::flush() {
+  // Collective: every rank extends every dataset alike and writes its own selection (possibly
+  // none). Events are the same on every rank; rank 0 writes them.
   if (!events_.empty()) {
     const hsize_t start[1] = {static_cast<hsize_t>(events_written_)}, count[1] = {events_.size()};
     const hsize_t dims[1] = {start[0] + count[0]};
     check(H5Dset_extent(events_dset_, dims), "events extend");
     const hid_t fspace = H5Dget_space(events_dset_);
-    H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start, nullptr, count, nullptr);
     const hid_t mspace = H5Screate_simple(1, count, nullptr);
+    if (rank_ == 0) {
+      H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start, nullptr, count, nullptr);
+    } else {
+      H5Sselect_none(fspace);
+      H5Sselect_none(mspace);
+    }
     check(H5Dwrite(events_dset_, events_type_, mspace, fspace, xfer_, events_.data()), "events write");
     H5Sclose(mspace);
     H5Sclose(fspace);
@@ -314,8 +354,21 @@ void ResultWriter::flush() {
     }
     check(H5Dset_extent(ch->dset, dims.data()), "dataset extend");
     const hid_t fspace = H5Dget_space(ch->dset);
-    H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
-    const hid_t mspace = H5Screate_simple(static_cast<int>(count.size()), count.data(), nullptr);
+    H5Sselect_none(fspace);
+    hsize_t rows = 0;
+    for (const auto& [first, length] : ch->runs) {
+      if (!ch->shape.empty()) {
+        start[1] = first;
+        count[1] = length;
+      }
+      H5Sselect_hyperslab(fspace, H5S_SELECT_OR, start.data(), nullptr, count.data(), nullptr);
+      rows += ch->shape.empty() ? 1 : length;
+    }
+    const hsize_t values = n * rows * ch->per_row;
+    const hsize_t mdims[1] = {std::max<hsize_t>(values, 1)};
+    const hid_t mspace = H5Screate_simple(1, mdims, nullptr);
+    if (values == 0) H5Sselect_none(mspace);
+    if (ch->buffer.size() != values) throw std::logic_error("result writer: a channel's buffer does not match its rows");
     check(H5Dwrite(ch->dset, H5T_NATIVE_DOUBLE, mspace, fspace, xfer_, ch->buffer.data()), "dataset write");
     H5Sclose(mspace);
     H5Sclose(fspace);

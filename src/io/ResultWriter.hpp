@@ -33,19 +33,23 @@ class ResultWriter final : public solve::Observer {
   long recordsWritten() const { return written_ + static_cast<long>(time_.size()); }
 
  private:
+  /// Runs (first index, count) along a dataset's object axis that this rank writes.
+  using Runs = std::vector<std::pair<unsigned long long, unsigned long long>>;
   struct Channel {
     long long dset = -1;         // hid_t
     std::vector<unsigned long long> shape;  // per-record shape (without the time axis)
-    std::size_t per_record = 0;
+    std::size_t per_row = 1;     // values per object row
+    Runs runs;                   // this rank's rows; for /time (no object axis) one run = rank 0 writes
     std::vector<double> buffer;
   };
   void addChannel(Channel& ch, const std::string& name, std::vector<unsigned long long> shape,
-                  const char* units, const char* description);
+                  const char* units, const char* description, Runs runs);
   void flush();
   void writeNames(const std::string& name, const std::vector<std::string>& names);
   void writeIndex(const std::string& name, const std::vector<long long>& values, const char* description);
 
   MPI_Comm comm_;
+  int rank_ = 0;
   long long file_ = -1;  // hid_t
   long long xfer_ = -1;
   const system::OutputSpec output_;

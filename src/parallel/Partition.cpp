@@ -196,9 +196,11 @@ Partition partitionFarm(const system::FarmSpec& spec, int ranks) {
     lines_at[spec.lines[k].end_a].push_back(k);
     lines_at[spec.lines[k].end_b].push_back(k);
   }
+  for (int c = 0; c < nc; ++c)
+    for (int q : p.clusters[c].points) p.point_rank[q] = p.cluster_rank[c];
   for (int q = 0; q < static_cast<int>(spec.points.size()); ++q) {
     const model::Point& pt = spec.points[q];
-    int r = -1;
+    int r = p.point_rank[q];
     if (pt.kind == PointKind::Body) r = p.body_rank[pt.body];
     else if (pt.kind == PointKind::Rod) r = p.rod_rank[pt.rod];
     if (r < 0 && !lines_at[q].empty()) r = p.line_rank[lines_at[q].front()];

@@ -106,18 +106,24 @@ RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, doub
   for (long step = 1; step <= n_steps; ++step) {
     integrator.step(f, t, x, dt, &start);
     t = t_start + step * dt;  // no accumulated round-off in the clock
-    // One vectorised reduction per step: false for NaN, infinity or a runaway value.
-    if (!(x.squaredNorm() < blowup * blowup)) {
-      int bad = 0;
-      while (bad + 1 < x.size() && std::abs(x[bad]) < blowup) ++bad;
+    // One vectorised reduction per step (and one flag over the ranks): false for NaN,
+    // infinity or a runaway value. The lowest rank that has it names the object.
+    if (sys.diverged(x, blowup)) {
+      std::string message, object;
       int node = -1;
-      const std::string object = sys.describeStateIndex(bad, &node);
       const double suggested = std::min(0.5 * dt, 0.5 * sys.stableTimeStep().dt);
-      std::ostringstream m;
-      m << "the simulation diverged at t = " << t << " s in " << object << ", node " << node
-        << " (a state value became " << x[bad] << ") with dt = " << dt
-        << " s; try solver.dt = " << suggested << " s or a smaller solver.cfl";
-      throw NumericalError(m.str(), object, node, t, suggested);
+      if (!(x.squaredNorm() < blowup * blowup)) {
+        int bad = 0;
+        while (bad + 1 < x.size() && std::abs(x[bad]) < blowup) ++bad;
+        object = sys.describeStateIndex(bad, &node);
+        std::ostringstream m;
+        m << "the simulation diverged at t = " << t << " s in " << object << ", node " << node
+          << " (a state value became " << x[bad] << ") with dt = " << dt
+          << " s; try solver.dt = " << suggested << " s or a smaller solver.cfl";
+        message = m.str();
+      }
+      message = sys.agreeMessage(message);
+      throw NumericalError(message, object, node, t, suggested);
     }
     evaluate();
     if (step % output_every == 0 || step == n_steps) observer.record(t, sys);

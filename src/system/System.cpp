@@ -840,8 +840,8 @@ void System::splitLine(int k, int s, VecX& x) {
   activatePoint(pb, rs, vs, x);
 }
 
-bool System::diverged(const VecX& x) {
-  std::vector<char> bad{static_cast<char>(!std::isfinite(x.squaredNorm()))};
+bool System::diverged(const VecX& x, double limit) {
+  std::vector<char> bad{static_cast<char>(!(x.squaredNorm() < limit * limit))};
   exchange_->anyOf(bad);
   return bad[0] != 0;
 }

@@ -61,8 +61,10 @@ class System {
   void setGhostKinematics(int p, const Vec3& r, const Vec3& v) { point_r_[p] = r, point_v_[p] = v; }
   void setGhostAcceleration(int p, const Vec3& a) { point_a_[p] = a; }
   void setGhostEndLoad(int k, bool end_b, const model::EndLoad& e) { lines_[k].setEndLoad(end_b, e); }
-  /// Has any rank's state gone non-finite? (Collective.)
-  bool diverged(const VecX& x);
+  /// Has any rank's state gone non-finite or beyond `limit` in norm? (Collective.)
+  bool diverged(const VecX& x, double limit);
+  /// The message of the lowest rank that has one, on every rank (collective).
+  std::string agreeMessage(const std::string& mine) { return exchange_->firstMessage(mine); }
 
   int stateSize() const { return state_size_; }
   /// dx/dt at time t. Leaves every object's scratch (tensions, end loads) describing (t, x).

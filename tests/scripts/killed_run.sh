@@ -1,11 +1,16 @@
 #!/usr/bin/env bash
 # A run killed with SIGKILL part-way leaves a result file that opens, holds every record
 # written so far (blocks are flushed as they are written), and whose status is not "complete".
-#   tests/scripts/killed_run.sh MOORFARM FARM OUT.h5
+#   tests/scripts/killed_run.sh MOORFARM FARM OUT.h5 [RANKS]
+# With RANKS the run goes through mpirun and every rank is killed.
 set -euo pipefail
-exe=$1 farm=$2 out=$3
+exe=$1 farm=$2 out=$3 ranks=${4:-}
 rm -f "$out"
-"$exe" run "$farm" -o "$out" -q --set solver.duration=100000 --set output.interval=0.1 &
+if [ -n "$ranks" ]; then
+  mpirun -n "$ranks" --oversubscribe "$exe" run "$farm" -o "$out" -q --set solver.duration=100000 --set output.interval=0.1 &
+else
+  "$exe" run "$farm" -o "$out" -q --set solver.duration=100000 --set output.interval=0.1 &
+fi
 pid=$!
 # Wait until at least one block of records has reached the file, then kill without warning.
 for _ in $(seq 200); do
@@ -13,7 +18,8 @@ for _ in $(seq 200); do
   n=$(/usr/bin/python3 -c "import h5py,sys; print(h5py.File(sys.argv[1],'r')['/time'].shape[0])" "$out" 2>/dev/null || echo 0)
   [ "$n" -ge 64 ] && break
 done
-kill -9 "$pid"
+pkill -9 -f -- "-o $out" || true  # every process writing this file (all ranks)
+kill -9 "$pid" 2>/dev/null || true
 wait "$pid" 2>/dev/null || true
 /usr/bin/python3 - "$out" <<'PY'
 import sys

@@ -1,0 +1,193 @@
+#include "parallel/MpiExchange.hpp"
+
+#include <algorithm>
+#include <climits>
+#include <map>
+#include <numeric>
+#include <set>
+
+#include "system/System.hpp"
+
+namespace moorfarm::parallel {
+
+namespace {
+constexpr int kTagKinematics = 101, kTagEndLoads = 102, kTagAccelerations = 103;
+constexpr int kEndLoadSize = 8;  // force 3, mass_iso, mass_axial, tangent 3
+}  // namespace
+
+MpiExchange::MpiExchange(MPI_Comm comm) : comm_(comm) {
+  MPI_Comm_rank(comm_, &rank_);
+  MPI_Comm_size(comm_, &size_);
+}
+
+void MpiExchange::rebuild(const system::System& sys) {
+  // From the topology every rank holds: who needs which point's motion, who needs which end load.
+  std::map<int, Peer> peers;
+  auto peer = [&](int r) -> Peer& {
+    Peer& p = peers[r];
+    p.rank = r;
+    return p;
+  };
+  const int np = static_cast<int>(sys.points().size());
+  for (int p = 0; p < np; ++p) {
+    if (sys.points()[p].dormant) continue;
+    const int owner = sys.pointOwner(p);
+    // Consumers: owners of lines at p, other than p's owner, each once (in rank order).
+    std::set<int> consumers;
+    for (const auto& at : sys.attachments(p)) {
+      const int q = sys.lineOwner(at.line);
+      if (q != owner) consumers.insert(q);
+      // End loads travel from the line's owner to the point's, for every kind of point: the
+      // owner sums them (free, body and rod points) or reports them (anchors, fairleads).
+      if (q != owner) {
+        if (q == rank_) peer(owner).send_ends.push_back({at.line, at.end_b});
+        if (owner == rank_) peer(q).recv_ends.push_back({at.line, at.end_b});
+      }
+    }
+    if (!sys.pointIsIntegrated(p)) continue;  // fixed and coupled points: every rank computes them
+    for (int q : consumers) {
+      if (owner == rank_) peer(q).send_points.push_back(p);
+      if (q == rank_) peer(owner).recv_points.push_back(p);
+    }
+  }
+  peers_.clear();
+  for (auto& [r, p] : peers) {
+    // Items were collected point by point (index order); end loads sorted by line and end so
+    // both sides agree whatever the order of the attachment lists.
+    auto byLine = [](const EndRef& a, const EndRef& b) { return a.line != b.line ? a.line < b.line : (!a.end_b && b.end_b); };
+    std::sort(p.send_ends.begin(), p.send_ends.end(), byLine);
+    std::sort(p.recv_ends.begin(), p.recv_ends.end(), byLine);
+    peers_.push_back(std::move(p));
+  }
+  requests_.resize(2 * peers_.size());
+}
+
+void MpiExchange::transfer(int tag) {
+  const double t0 = MPI_Wtime();
+  std::size_t n = 0;
+  for (Peer& p : peers_)
+    if (!p.in.empty()) MPI_Irecv(p.in.data(), static_cast<int>(p.in.size()), MPI_DOUBLE, p.rank, tag, comm_, &requests_[n++]);
+  for (Peer& p : peers_)
+    if (!p.out.empty()) MPI_Isend(p.out.data(), static_cast<int>(p.out.size()), MPI_DOUBLE, p.rank, tag, comm_, &requests_[n++]);
+  MPI_Waitall(static_cast<int>(n), requests_.data(), MPI_STATUSES_IGNORE);
+  seconds_ += MPI_Wtime() - t0;
+}
+
+void MpiExchange::kinematics(system::System& sys) {
+  for (Peer& p : peers_) {
+    p.out.clear();
+    for (int q : p.send_points) {
+      const Vec3& r = sys.pointPosition(q);
+      const Vec3& v = sys.pointVelocity(q);
+      p.out.insert(p.out.end(), {r.x(), r.y(), r.z(), v.x(), v.y(), v.z()});
+    }
+    p.in.resize(6 * p.recv_points.size());
+  }
+  transfer(kTagKinematics);
+  for (Peer& p : peers_)
+    for (std::size_t i = 0; i < p.recv_points.size(); ++i) {
+      const double* d = p.in.data() + 6 * i;
+      sys.setGhostKinematics(p.recv_points[i], Vec3(d[0], d[1], d[2]), Vec3(d[3], d[4], d[5]));
+    }
+}
+
+void MpiExchange::endLoads(system::System& sys) {
+  for (Peer& p : peers_) {
+    p.out.clear();
+    for (const EndRef& e : p.send_ends) {
+      const model::EndLoad& l = e.end_b ? sys.lines()[e.line].endB() : sys.lines()[e.line].endA();
+      p.out.insert(p.out.end(), {l.force.x(), l.force.y(), l.force.z(), l.mass_iso, l.mass_axial, l.tangent.x(),
+                                 l.tangent.y(), l.tangent.z()});
+    }
+    p.in.resize(kEndLoadSize * p.recv_ends.size());
+  }
+  transfer(kTagEndLoads);
+  for (Peer& p : peers_)
+    for (std::size_t i = 0; i < p.recv_ends.size(); ++i) {
+      const double* d = p.in.data() + kEndLoadSize * i;
+      model::EndLoad l;
+      l.force = Vec3(d[0], d[1], d[2]);
+      l.mass_iso = d[3];
+      l.mass_axial = d[4];
+      l.tangent = Vec3(d[5], d[6], d[7]);
+      sys.setGhostEndLoad(p.recv_ends[i].line, p.recv_ends[i].end_b, l);
+    }
+}
+
+void MpiExchange::accelerations(system::System& sys) {
+  for (Peer& p : peers_) {
+    p.out.clear();
+    for (int q : p.send_points) {
+      const Vec3& a = sys.pointAcceleration(q);
+      p.out.insert(p.out.end(), {a.x(), a.y(), a.z()});
+    }
+    p.in.resize(3 * p.recv_points.size());
+  }
+  transfer(kTagAccelerations);
+  for (Peer& p : peers_)
+    for (std::size_t i = 0; i < p.recv_points.size(); ++i) {
+      const double* d = p.in.data() + 3 * i;
+      sys.setGhostAcceleration(p.recv_points[i], Vec3(d[0], d[1], d[2]));
+    }
+}
+
+void MpiExchange::anyOf(std::vector<char>& flags) {
+  std::vector<unsigned char> f(flags.begin(), flags.end());
+  MPI_Allreduce(MPI_IN_PLACE, f.data(), static_cast<int>(f.size()), MPI_UNSIGNED_CHAR, MPI_BOR, comm_);
+  for (std::size_t i = 0; i < f.size(); ++i) flags[i] = f[i] != 0;
+}
+
+void MpiExchange::fromOwners(std::vector<double>& values) {
+  // x + 0 + 0 ... is x exactly: the owner's value arrives unchanged on every rank.
+  MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE, MPI_SUM, comm_);
+}
+
+double MpiExchange::maxOf(double v) {
+  MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_DOUBLE, MPI_MAX, comm_);
+  return v;
+}
+
+int MpiExchange::minOf(int v) {
+  MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_INT, MPI_MIN, comm_);
+  return v;
+}
+
+double MpiExchange::orderedSum(const std::vector<long long>& keys, const std::vector<double>& values) {
+  // Gather every rank's (key, value) pairs and add them in key order: the same sum, to the
+  // bit, on every rank and for every partition.
+  int mine = static_cast<int>(keys.size());
+  std::vector<int> counts(size_), displs(size_, 0);
+  MPI_Allgather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, comm_);
+  for (int r = 1; r < size_; ++r) displs[r] = displs[r - 1] + counts[r - 1];
+  const int total = displs.back() + counts.back();
+  std::vector<long long> all_keys(total);
+  std::vector<double> all_values(total);
+  MPI_Allgatherv(keys.data(), mine, MPI_LONG_LONG, all_keys.data(), counts.data(), displs.data(), MPI_LONG_LONG, comm_);
+  MPI_Allgatherv(values.data(), mine, MPI_DOUBLE, all_values.data(), counts.data(), displs.data(), MPI_DOUBLE, comm_);
+  return Exchange::orderedSum(all_keys, all_values);
+}
+
+std::string MpiExchange::firstMessage(const std::string& mine) {
+  int who = mine.empty() ? INT_MAX : rank_;
+  MPI_Allreduce(MPI_IN_PLACE, &who, 1, MPI_INT, MPI_MIN, comm_);
+  if (who == INT_MAX) return "";
+  int length = static_cast<int>(mine.size());
+  MPI_Bcast(&length, 1, MPI_INT, who, comm_);
+  std::string out = rank_ == who ? mine : std::string(length, '\0');
+  MPI_Bcast(out.data(), length, MPI_CHAR, who, comm_);
+  return out;
+}
+
+long MpiExchange::messagesPerEvaluation() const {
+  long n = 0;
+  for (const Peer& p : peers_) n += 2 * !p.send_points.empty() + !p.send_ends.empty();
+  return n;
+}
+
+long MpiExchange::bytesPerEvaluation() const {
+  long n = 0;
+  for (const Peer& p : peers_) n += 8 * (9 * p.send_points.size() + kEndLoadSize * p.send_ends.size());
+  return n;
+}
+
+}  // namespace moorfarm::parallel
