@@ -69,7 +69,7 @@ lines:
   S2N: {type: oc4_chain, length: 942.751, segments: 11, end_a: T2.FN, end_b: T4.FS}
   S3E: {type: oc4_chain, length: 942.751, segments: 11, end_a: T3.FE, end_b: T4.FW}
 
-solver: {scheme: rk2, duration: 60}
+solver: {scheme: rk2, dt: 0.005, duration: 60}
 output: {interval: 1.0}
 failures:
   - {point: T1.FW, lines: [T1.LW], time: 5.0}

@@ -232,5 +232,5 @@ lines:
   S62E: {type: oc4_chain, length: 942.751, segments: 23, end_a: T62.FE, end_b: T63.FW}
   S63E: {type: oc4_chain, length: 942.751, segments: 23, end_a: T63.FE, end_b: T64.FW}
 
-solver: {scheme: rk2, duration: 60}
+solver: {scheme: rk2, dt: 0.005, duration: 60}
 output: {interval: 1.0}

@@ -108,6 +108,9 @@ add_test(NAME mpi.killed_run_leaves_readable_file
           ${PROJECT_SOURCE_DIR}/farm/array_2x2_cascade.yaml ${CMAKE_CURRENT_BINARY_DIR}/tmp/killed_run_mpi.h5 2)
 set_tests_properties(mpi.killed_run_leaves_readable_file PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE ENVIRONMENT "${MPI_ENV}")
 
+# The launch scripts in jobs/ at least parse.
+add_test(NAME jobs.scripts_parse COMMAND bash -c "bash -n ${PROJECT_SOURCE_DIR}/jobs/mpirun_array.sh && bash -n ${PROJECT_SOURCE_DIR}/jobs/slurm_array.sbatch")
+
 # moorfarm partition describes the split; generate writes an array that checks out.
 add_test(NAME cli.partition_8x8
   COMMAND moorfarm partition ${PROJECT_SOURCE_DIR}/farm/array_8x8.yaml -n 3)

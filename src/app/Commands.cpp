@@ -156,8 +156,31 @@ RunSummary runFarm(const RunOptions& options, MPI_Comm comm, std::ostream& rank0
             << " s is not a whole number of steps of " << step.dt << " s; recording every "
             << every * step.dt << " s\n";
       reporter.restartClock();
+      const double exchange_before = exchange ? exchange->secondsExchanging() : 0.0;
+      const double output_before = writer.secondsWriting();
       const auto r = solve::runDynamics(sys, x, *integrator, step.dt, spec.solver.duration, every, reporter);
       summary.wall_dynamics = reporter.seconds();
+      if (exchange) {
+        // Traffic and time in the exchange, over the ranks (statistics, not physics).
+        double local[2] = {exchange->secondsExchanging() - exchange_before, writer.secondsWriting() - output_before};
+        double worst[2];
+        long traffic[2] = {exchange->messagesPerEvaluation(), exchange->bytesPerEvaluation()}, total[2];
+        MPI_Reduce(local, worst, 2, MPI_DOUBLE, MPI_MAX, 0, comm);
+        MPI_Reduce(traffic, total, 2, MPI_LONG, MPI_SUM, 0, comm);
+        const int stages = integrator->evaluationsPerStep();
+        char m[320];
+        std::snprintf(m, sizeof m,
+                      "exchange: %ld messages, %ld bytes per evaluation over all ranks (%d evaluations a "
+                      "step); the busiest rank spent %.3g s (%.1f %% of the dynamics) exchanging and %.3g s "
+                      "writing results",
+                      total[0], total[1], stages, worst[0], 100.0 * worst[0] / std::max(summary.wall_dynamics, 1e-9),
+                      worst[1]);
+        log << "moorfarm: " << m << "\n";
+      } else {
+        char m[128];
+        std::snprintf(m, sizeof m, "writing results took %.3g s of the dynamics", writer.secondsWriting() - output_before);
+        log << "moorfarm: " << m << "\n";
+      }
       summary.steps = r.steps;
       reporter.endLine();
       log << "moorfarm: " << r.steps << " steps of " << step.dt << " s (" << spec.solver.scheme

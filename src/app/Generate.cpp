@@ -95,7 +95,7 @@ void writeArrayFarm(const ArrayOptions& o, std::ostream& out) {
             << ", end_a: T" << t << ".FN, end_b: T" << t + o.columns << ".FS}\n";
     }
   }
-  out << "\nsolver: {scheme: rk2, duration: " << o.duration << "}\n"
+  out << "\nsolver: {scheme: rk2, dt: 0.005, duration: " << o.duration << "}\n"
       << "output: {interval: 1.0}\n";
 }
 

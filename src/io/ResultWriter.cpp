@@ -237,6 +237,12 @@ void ResultWriter::writeIndex(const std::string& name, const std::vector<long lo
 }
 
 void ResultWriter::record(double t, const system::System& sys) {
+  const double t0 = MPI_Wtime();
+  struct Clock {
+    double t0;
+    double& total;
+    ~Clock() { total += MPI_Wtime() - t0; }
+  } clock{t0, seconds_};
   time_.push_back(t);
   if (rank_ == 0) time_ch_.buffer.push_back(t);
   // Only what this rank owns, in index order (the order of its rows in the file).

@@ -31,6 +31,8 @@ class ResultWriter final : public solve::Observer {
   /// Write what is buffered, set `status` (e.g. "complete", or "failed: reason") and close.
   void finish(const std::string& status);
   long recordsWritten() const { return written_ + static_cast<long>(time_.size()); }
+  /// Time spent recording and writing so far [s].
+  double secondsWriting() const { return seconds_; }
 
  private:
   /// Runs (first index, count) along a dataset's object axis that this rank writes.
@@ -55,6 +57,7 @@ class ResultWriter final : public solve::Observer {
   const system::OutputSpec output_;
   int block_;
   long written_ = 0;
+  double seconds_ = 0.0;
   bool open_ = false;
   std::vector<double> time_;
   struct EventRow {

@@ -154,17 +154,28 @@ int MpiExchange::minOf(int v) {
 
 double MpiExchange::orderedSum(const std::vector<long long>& keys, const std::vector<double>& values) {
   // Gather every rank's (key, value) pairs and add them in key order: the same sum, to the
-  // bit, on every rank and for every partition.
-  int mine = static_cast<int>(keys.size());
-  std::vector<int> counts(size_), displs(size_, 0);
-  MPI_Allgather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, comm_);
-  for (int r = 1; r < size_; ++r) displs[r] = displs[r - 1] + counts[r - 1];
-  const int total = displs.back() + counts.back();
-  std::vector<long long> all_keys(total);
-  std::vector<double> all_values(total);
-  MPI_Allgatherv(keys.data(), mine, MPI_LONG_LONG, all_keys.data(), counts.data(), displs.data(), MPI_LONG_LONG, comm_);
-  MPI_Allgatherv(values.data(), mine, MPI_DOUBLE, all_values.data(), counts.data(), displs.data(), MPI_DOUBLE, comm_);
-  return Exchange::orderedSum(all_keys, all_values);
+  // bit, on every rank and for every partition. Keys travel as doubles (exact below 2^53).
+  const int mine = static_cast<int>(2 * keys.size());
+  counts_.resize(size_);
+  displs_.assign(size_, 0);
+  MPI_Allgather(&mine, 1, MPI_INT, counts_.data(), 1, MPI_INT, comm_);
+  for (int r = 1; r < size_; ++r) displs_[r] = displs_[r - 1] + counts_[r - 1];
+  pairs_out_.resize(mine);
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    pairs_out_[2 * i] = static_cast<double>(keys[i]);
+    pairs_out_[2 * i + 1] = values[i];
+  }
+  pairs_in_.resize(displs_.back() + counts_.back());
+  MPI_Allgatherv(pairs_out_.data(), mine, MPI_DOUBLE, pairs_in_.data(), counts_.data(), displs_.data(), MPI_DOUBLE,
+                 comm_);
+  const std::size_t n = pairs_in_.size() / 2;
+  all_keys_.resize(n);
+  all_values_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    all_keys_[i] = static_cast<long long>(pairs_in_[2 * i]);
+    all_values_[i] = pairs_in_[2 * i + 1];
+  }
+  return Exchange::orderedSum(all_keys_, all_values_);
 }
 
 std::string MpiExchange::firstMessage(const std::string& mine) {

@@ -57,6 +57,9 @@ class MpiExchange final : public system::Exchange {
   int rank_ = 0, size_ = 1;
   std::vector<Peer> peers_;
   std::vector<MPI_Request> requests_;
+  std::vector<int> counts_, displs_;  // orderedSum's scratch
+  std::vector<double> pairs_out_, pairs_in_, all_values_;
+  std::vector<long long> all_keys_;
   double seconds_ = 0.0;
 };
 
