@@ -235,7 +235,8 @@ std::string describe(const Partition& p, const system::FarmSpec& spec) {
     << p.shared_lines << " shared), " << p.ranks << " ranks\n";
   double total = 0.0;
   for (double w : p.rank_work) total += w;
-  for (int r = 0; r < p.ranks; ++r) {
+  const int shown = p.ranks <= 16 ? p.ranks : 8;  // a long list: the first few, then the summary
+  for (int r = 0; r < shown; ++r) {
     std::string names;
     int count = 0;
     for (std::size_t c = 0; c < p.clusters.size(); ++c)
@@ -247,6 +248,12 @@ std::string describe(const Partition& p, const system::FarmSpec& spec) {
     char share[96];
     std::snprintf(share, sizeof share, "work %.0f (%.1f %%)", p.rank_work[r], 100.0 * p.rank_work[r] / total);
     o << "  rank " << r << ": " << count << (count == 1 ? " cluster, " : " clusters, ") << share << ": " << names << "\n";
+  }
+  if (shown < p.ranks) {
+    const auto [lo, hi] = std::minmax_element(p.rank_work.begin(), p.rank_work.end());
+    char more[128];
+    std::snprintf(more, sizeof more, "  ... %d more ranks; work per rank from %.0f to %.0f\n", p.ranks - shown, *lo, *hi);
+    o << more;
   }
   char balance[64];
   std::snprintf(balance, sizeof balance, "%.3f", p.imbalance());
