@@ -4,6 +4,7 @@ add_library(moorfarm_core
   core/Curve.cpp
   core/RigidBody.cpp
   env/Environment.cpp
+  env/Waves.cpp
   model/Line.cpp
   model/Platform.cpp
   model/Catenary.cpp

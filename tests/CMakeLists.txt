@@ -10,6 +10,7 @@ add_executable(moorfarm_tests
   unit/test_curve.cpp
   unit/test_rigidbody.cpp
   unit/test_catenary.cpp
+  unit/test_waves.cpp
   unit/test_integrators.cpp
   unit/test_platform.cpp
   unit/test_line.cpp

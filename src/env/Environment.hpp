@@ -1,9 +1,10 @@
 #pragma once
 // Water, seabed and current: what every object needs to know about its surroundings.
-// Waves arrive with a later issue; this layer answers "what is the water doing at (x, t)".
+// This layer answers "what is the water doing at (x, t)".
 #include <vector>
 
 #include "core/Types.hpp"
+#include "env/Waves.hpp"
 
 namespace moorfarm::env {
 
@@ -36,6 +37,7 @@ struct Environment {
   double gravity = 9.80665;       ///< g [m/s^2]
   Seabed seabed;
   CurrentProfile current;
+  WaveField waves;  ///< still water unless environment.waves says otherwise
 };
 
 }  // namespace moorfarm::env

@@ -26,8 +26,44 @@ std::string objectName(const Field& key_owner, const std::string& name) {
   return name;
 }
 
+env::WaveSpec readWaves(const Field& f) {
+  env::WaveSpec w;
+  using Kind = env::WaveSpec::Kind;
+  const std::string type = f.choice("type", "", {"still", "regular", "jonswap", "pierson-moskowitz"});
+  if (type == "still") {
+    f.expectMap({"type"});
+    return w;
+  }
+  if (type == "regular") {
+    f.expectMap({"type", "height", "period", "heading", "phase", "stretching"});
+    w.kind = Kind::Regular;
+    w.height = f.requiredNumber("height", positive("m"));
+    w.period = f.requiredNumber("period", positive("s"));
+    w.phase = deg2rad(f.number("phase", 0.0, any("deg")));
+  } else {
+    f.expectMap({"type", "hs", "tp", "gamma", "heading", "components", "seed", "spreading", "directions",
+                 "w_min", "w_max", "stretching"});
+    w.kind = type == "jonswap" ? Kind::Jonswap : Kind::PiersonMoskowitz;
+    w.hs = f.requiredNumber("hs", positive("m"));
+    w.tp = f.requiredNumber("tp", positive("s"));
+    if (type == "jonswap") w.gamma = f.number("gamma", w.gamma, Range{1.0, 20.0, false, false, "-"});
+    else if (f.has("gamma")) f["gamma"].fail("gamma applies to type jonswap only");
+    w.components = f.integer("components", w.components, 1, 100000);
+    w.seed = static_cast<std::uint64_t>(f.integer("seed", 1, 0, 2000000000));
+    w.spreading = f.number("spreading", 0.0, nonNegative("-"));
+    w.directions = f.integer("directions", w.spreading > 0.0 ? 9 : 1, 1, 1000);
+    w.w_min_factor = f.number("w_min", w.w_min_factor, positive("x 2 pi / Tp"));
+    w.w_max_factor = f.number("w_max", w.w_max_factor, positive("x 2 pi / Tp"));
+    if (!(w.w_max_factor > w.w_min_factor)) f["w_max"].fail("w_max must exceed w_min");
+  }
+  w.heading = deg2rad(f.number("heading", 0.0, any("deg")));
+  const std::string st = f.choice("stretching", "none", {"none", "wheeler"});
+  w.stretching = st == "wheeler" ? env::WaveSpec::Stretching::Wheeler : env::WaveSpec::Stretching::None;
+  return w;
+}
+
 env::Environment readEnvironment(const Field& f) {
-  f.expectMap({"depth", "water_density", "gravity", "seabed", "current"});
+  f.expectMap({"depth", "water_density", "gravity", "seabed", "current", "waves"});
   env::Environment e;
   e.depth = f.requiredNumber("depth", positive("m"));
   e.water_density = f.number("water_density", e.water_density, nonNegative("kg/m^3"));
@@ -56,6 +92,7 @@ env::Environment readEnvironment(const Field& f) {
     if (z.empty()) f["current"].fail("an empty current profile; give at least one {z, velocity}");
     e.current = env::CurrentProfile(z, u);
   }
+  if (f.has("waves")) e.waves = env::WaveField(readWaves(f["waves"]), e.depth, e.gravity);
   return e;
 }
 

@@ -15,7 +15,9 @@ struct NodeKernel {
   const double *sx, *sy, *sz, *ten;            // segments 0..N-1
   const double *vx, *vy, *vz, *pz;             // nodes 0..N
   const double *bx, *by, *bz;                  // bending forces on nodes 0..N, or null
-  const double *cx, *cy, *cz;                  // current at internal nodes, or null
+  const double *cx, *cy, *cz;                  // water velocity at internal nodes, or null
+  const double *wx, *wy, *wz;                  // water acceleration at internal nodes, or null
+  double inertia_n, inertia_t;                 // rho V (1 + Ca), rho V (1 + CaAx)
   double *ax, *ay, *az;                        // accelerations of internal nodes
   double weight_z, drag_n, drag_t, z_bed, bed_k, bed_c, mu, v_slip, axial_fraction, inv_mass;
 };
@@ -43,7 +45,11 @@ void runNodeKernel(const NodeKernel& k) {
   const double* __restrict bx = k.bx;
   const double* __restrict by = k.by;
   const double* __restrict bz = k.bz;
-  const bool current = cx != nullptr, bending = bx != nullptr;
+  const double* __restrict wax = k.wx;
+  const double* __restrict way = k.wy;
+  const double* __restrict waz = k.wz;
+  const double in_n = k.inertia_n, in_t = k.inertia_t;
+  const bool current = cx != nullptr, bending = bx != nullptr, inertia = wax != nullptr;
 #pragma omp simd
   for (int j = 0; j < m; ++j) {
     const int i = j + 1;  // node i sits between segments j and i
@@ -86,6 +92,14 @@ void runNodeKernel(const NodeKernel& k) {
       fx -= c * vx[i];
       fy -= c * vy[i];
     }
+    if (inertia) {
+      // Morison inertia of the accelerating water: Froude-Krylov plus added mass, across and
+      // along the tangent.
+      const double at = wax[j] * tx + way[j] * ty + waz[j] * tz;
+      fx += in_n * (wax[j] - at * tx) + in_t * at * tx;
+      fy += in_n * (way[j] - at * ty) + in_t * at * ty;
+      fz += in_n * (waz[j] - at * tz) + in_t * at * tz;
+    }
     if (bending) fx += bx[i], fy += by[i], fz += bz[i];
     // (a I + b t t^T)^-1 f = (f - b/(a+b) t (t.f)) / a   (paper eq. 5 added mass; frac = 0
     // when Ca = CaAx)
@@ -111,7 +125,8 @@ Line::Line(std::string name, const LineType& type, double unstretched_length, in
       vx_(segments + 1), vy_(segments + 1), vz_(segments + 1),
       sx_(segments), sy_(segments), sz_(segments), len_(segments), rate_(segments), ten_(segments),
       fx_(segments - 1), fy_(segments - 1), fz_(segments - 1),
-      ux_(segments - 1), uy_(segments - 1), uz_(segments - 1) {
+      ux_(segments - 1), uy_(segments - 1), uz_(segments - 1),
+      wx_(segments - 1), wy_(segments - 1), wz_(segments - 1) {
   assert(segments >= 1 && unstretched_length > 0.0);
   const double rho = env.water_density;
   const double d = type.diameter;
@@ -122,6 +137,8 @@ Line::Line(std::string name, const LineType& type, double unstretched_length, in
   drag_t_ = 0.5 * rho * type.CdAx * kPi * d * l0_;
   mass_iso_ = type.mass_per_length * l0_ + rho * volume * type.Ca;
   mass_axial_ = rho * volume * (type.CaAx - type.Ca);
+  inertia_n_ = rho * volume * (1.0 + type.Ca);
+  inertia_t_ = rho * volume * (1.0 + type.CaAx);
   bed_k_ = env.seabed.stiffness * d * l0_;
   bed_c_ = env.seabed.damping * d * l0_;
   // A negative BA is a damping ratio zeta of the segment's axial mode: BA = zeta l0 sqrt(EA w)
@@ -153,8 +170,14 @@ Vec3 Line::nodeLoad(const Vec3& r, const Vec3& v, const Vec3& q, double share) c
   // Everything acting on a node except the segments' axial forces and an attachment's reaction;
   // `share` is the node's fraction of a segment (1 inside, 1/2 at the ends).
   Vec3 f(0.0, 0.0, share * weight_z_);
+  Vec3 wave_u = Vec3::Zero(), wave_a = Vec3::Zero();
+  if (waves_on_ && env_->waves.active() && env_->water_density > 0.0) {
+    env_->waves.kinematics(r, time_, wave_u, wave_a);
+    const double at = wave_a.dot(q);
+    f += share * (inertia_n_ * (wave_a - at * q) + inertia_t_ * at * q);
+  }
   if (has_drag_) {
-    Vec3 u = -v;
+    Vec3 u = wave_u - v;
     if (has_current_) u += env_->current.at(r.z());
     const double ut = u.dot(q);
     const Vec3 un = u - ut * q;
@@ -274,14 +297,27 @@ void Line::evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& 
     bool grounded = false;
     if (has_seabed_)
       for (int i = 1; i < n; ++i) grounded |= pz[i] < z_bed;  // contact only where it happens
-    const bool drag = has_drag_, current = has_current_, added_axial = has_added_axial_;
+    const bool waves = waves_on_ && env_->waves.active() && env_->water_density > 0.0;
+    const bool drag = has_drag_, added_axial = has_added_axial_;
+    const bool current = has_current_ || (waves && drag);  // the water moves: fill its velocity
     const bool bending = has_bending_;
     const double mu = env_->seabed.friction, v_slip = env_->seabed.friction_velocity;
     const bool friction = grounded && mu > 0.0;
     if (current) {
       for (int j = 0; j < m; ++j) {
-        const Vec3 u = env_->current.at(pz[j + 1]);
+        const Vec3 u = has_current_ ? env_->current.at(pz[j + 1]) : Vec3::Zero();
         ux_[j] = u.x(), uy_[j] = u.y(), uz_[j] = u.z();
+      }
+    }
+    if (waves) {
+      // Wave kinematics at every internal node (nodes below the quiet depth get zero without
+      // summing: the field checks first).
+      const double quiet = env_->waves.quietBelow();
+      for (int j = 0; j < m; ++j) {
+        Vec3 u = Vec3::Zero(), a = Vec3::Zero();
+        if (pz[j + 1] >= quiet) env_->waves.kinematics(Vec3(px_[j + 1], py_[j + 1], pz[j + 1]), time_, u, a);
+        if (drag) ux_[j] += u.x(), uy_[j] += u.y(), uz_[j] += u.z();
+        wx_[j] = a.x(), wy_[j] = a.y(), wz_[j] = a.z();
       }
     }
     NodeKernel k;
@@ -292,6 +328,9 @@ void Line::evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& 
     k.bz = bending ? bend_z_.data() : nullptr;
     k.cx = current ? ux_.data() : nullptr, k.cy = current ? uy_.data() : nullptr;
     k.cz = current ? uz_.data() : nullptr;
+    k.wx = waves ? wx_.data() : nullptr, k.wy = waves ? wy_.data() : nullptr;
+    k.wz = waves ? wz_.data() : nullptr;
+    k.inertia_n = inertia_n_, k.inertia_t = inertia_t_;
     k.ax = fx_.data(), k.ay = fy_.data(), k.az = fz_.data();
     k.weight_z = weight_z_, k.drag_n = drag ? drag_n_ : 0.0, k.drag_t = drag ? drag_t_ : 0.0;
     k.z_bed = z_bed, k.bed_k = bed_k_, k.bed_c = bed_c_, k.mu = friction ? mu : 0.0;

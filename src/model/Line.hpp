@@ -50,6 +50,9 @@ class Line {
   void evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& vB,
                 const double* pos, const double* vel, double* acc);
 
+  /// The time of the next evaluate() and whether waves act (the static solve turns them off).
+  void setClock(double t, bool waves) { time_ = t, waves_on_ = waves; }
+
   const EndLoad& endA() const { return end_a_; }
   const EndLoad& endB() const { return end_b_; }
   /// The end load of a line another rank evaluates, as that rank sent it.
@@ -91,6 +94,9 @@ class Line {
   double mass_axial_;   // rho V (CaAx - Ca) [kg]
   double bed_k_, bed_c_;  // kbot d l0 [N/m], cbot d l0 [N s/m]
   double damping_ba_;   // effective BA [N s] when constant
+  double inertia_n_, inertia_t_;  // rho V (1 + Ca), rho V (1 + CaAx): Froude-Krylov + added mass [kg]
+  double time_ = 0.0;
+  bool waves_on_ = true;
   bool has_drag_, has_added_axial_, has_seabed_, has_current_, has_bending_;
 
   // Scratch, sized once: node positions and velocities (N+1); segment unit directions, strain,
@@ -98,6 +104,7 @@ class Line {
   Eigen::ArrayXd px_, py_, pz_, vx_, vy_, vz_;
   Eigen::ArrayXd sx_, sy_, sz_, len_, rate_, ten_;
   Eigen::ArrayXd fx_, fy_, fz_, ux_, uy_, uz_;
+  Eigen::ArrayXd wx_, wy_, wz_;  // wave (fluid) acceleration at internal nodes
   Eigen::ArrayXd bend_x_, bend_y_, bend_z_;  // bending forces per node, only when EI > 0
   EndLoad end_a_, end_b_;
 };

@@ -8,7 +8,8 @@ namespace moorfarm::model {
 namespace {
 
 /// The submerged part [lo, hi] of the axis interval [a, b] (arc length from end A) of a rod
-/// whose end A is at height zA and whose axis rises by qz per metre; still water at z = 0.
+/// whose end A is at height zA above the water surface (taken as a plane there) and whose axis
+/// rises by qz per metre.
 void submerged(double a, double b, double zA, double qz, double& lo, double& hi) {
   lo = a, hi = b;
   if (qz == 0.0) {
@@ -26,7 +27,7 @@ void submerged(double a, double b, double zA, double qz, double& lo, double& hi)
 }  // namespace
 
 void Rod::loads(const Vec3& rA, const Vec3& q, const Vec3& vA, const Vec3& w, const env::Environment& env,
-                core::Vec6& f, core::Mat6& m) const {
+                core::Vec6& f, core::Mat6& m, double t, bool waves_on) const {
   // Every node's load acts at an arm s q from end A and every slice's mass sits on the axis,
   // so the sums over nodes reduce to a few scalars: with N = I - q q^T and P = q q^T, a mass
   // M3 = mu I + alpha N + epsilon P at arm c q, turning about its own centre with J, adds
@@ -37,6 +38,7 @@ void Rod::loads(const Vec3& rA, const Vec3& q, const Vec3& vA, const Vec3& w, co
   const double L = length(), d = type.diameter, h = L / segments;
   const double area = 0.25 * M_PI * d * d;
   const bool drag = rho > 0.0 && (type.Cd > 0.0 || type.CdAx > 0.0);
+  const bool waves = waves_on && rho > 0.0 && env.waves.active();
   double mu0 = 0.0, mu1 = 0.0, mu2 = 0.0;  // structural mass: sum of m, m c, m c^2
   double jn = 0.0, ja = 0.0;               // slices' own inertia across and about the axis
   double al0 = 0.0, al1 = 0.0, al2 = 0.0;  // transverse added mass: sum of a, a c, a c^2 ...
@@ -54,22 +56,34 @@ void Rod::loads(const Vec3& rA, const Vec3& q, const Vec3& vA, const Vec3& w, co
     jn += ms * (l * l / 12.0 + d * d / 16.0);
     ja += ms * d * d / 8.0;
     if (!(rho > 0.0)) continue;
+    const Vec3 node = rA + s * q;
+    // The surface over this node: the wave's, or still water.
+    const double eta = waves ? env.waves.elevation(node.x(), node.y(), t) : 0.0;
     double lo, hi;
-    submerged(a, b, rA.z(), q.z(), lo, hi);
+    submerged(a, b, rA.z() - eta, q.z(), lo, hi);
     const double ls = hi - lo, cs = 0.5 * (lo + hi);
     if (ls > 0.0) {
       lift += rho * g * area * ls, lift_arm += rho * g * area * ls * cs;
       const double am = rho * type.Ca * area * ls;  // transverse added mass of the wet part
       al0 += am, al1 += am * cs, al2 += am * cs * cs, aj += am * ls * ls / 12.0;
     }
-    const Vec3 node = rA + s * q;
-    const bool wet = node.z() < 0.0;
+    const bool wet = node.z() < eta;
     const bool end = i == 0 || i == segments;
-    if (!(ls > 0.0 && drag) && !(end && wet)) continue;
-    const Vec3 u = env.current.active() ? env.current.at(std::min(node.z(), 0.0)) : Vec3::Zero();
+    if (!(ls > 0.0 && (drag || waves)) && !(end && wet)) continue;
+    Vec3 u = env.current.active() ? env.current.at(std::min(node.z(), 0.0)) : Vec3::Zero();
+    Vec3 fn = Vec3::Zero();
+    if (waves) {
+      // Morison inertia across the axis on the wet slice, along it on a wet end.
+      // At the wet part's centre (a midpoint rule over the slices), or at the node for an end.
+      Vec3 wu, wa;
+      env.waves.kinematics(ls > 0.0 ? Vec3(rA + cs * q) : node, t, wu, wa);
+      u += wu;
+      const Vec3 wa_t = wa.dot(q) * q;
+      fn += rho * (1.0 + type.Ca) * area * ls * (wa - wa_t);
+      if (end && wet) fn += rho * (1.0 + type.CaEnd) * M_PI * d * d * d / 12.0 * wa_t;
+    }
     const Vec3 rel = u - (vA + w.cross(s * q));
     const Vec3 rel_t = rel.dot(q) * q, rel_n = rel - rel_t;
-    Vec3 fn = Vec3::Zero();
     if (drag && ls > 0.0)
       fn += 0.5 * rho * (type.Cd * d * ls * rel_n.norm() * rel_n + type.CdAx * M_PI * d * ls * rel_t.norm() * rel_t);
     if (end && wet) {

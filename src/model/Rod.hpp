@@ -52,8 +52,12 @@ struct Rod {
   /// The rod's own loads and mass about end A, in global axes, with end A at rA moving at vA,
   /// the axis unit vector q (A to B) and angular velocity w: weight, buoyancy and drag against
   /// the current; the structural and added mass of every node.
+  /// At time t with `waves` on (the static solve turns them off), the water's wave motion
+  /// adds to the relative velocity of the drag, its acceleration acts through Morison inertia
+  /// (Froude-Krylov plus added mass: rho (1 + Ca) across the axis, rho (1 + CaEnd) on the end
+  /// hemispheres along it), and the wet length is measured to the wave surface.
   void loads(const Vec3& rA, const Vec3& q, const Vec3& vA, const Vec3& w, const env::Environment& env,
-             core::Vec6& f, core::Mat6& m) const;
+             core::Vec6& f, core::Mat6& m, double t = 0.0, bool waves = false) const;
   /// The velocity terms of the turning rod (centripetal force, gyroscopic moment), about a
   /// reference point from which end A lies at `arm`; they go to the right-hand side of M a = f.
   core::Vec6 inertialTerms(const Vec3& q, const Vec3& w, const Vec3& arm) const;

@@ -205,7 +205,7 @@ void System::rodLoads(int r) {
   const Vec3 q = pose.rotation.col(2);
   core::Vec6 f;
   core::Mat6 m;
-  rod.loads(pose.position, q, pose.velocity, pose.omega, *env_, f, m);
+  rod.loads(pose.position, q, pose.velocity, pose.omega, *env_, f, m, time_, !static_);
   if (rod.kind == model::RodKind::Body) {
     const Vec3 arm = pose.position - body_pose_[rod.body].position;
     core::Vec6 own = f;
@@ -223,6 +223,17 @@ void System::rodLoads(int r) {
   rod_mass_[r] = m;
 }
 
+Vec3 System::waterVelocity(const Vec3& r) const {
+  // Current plus (outside the static solve) the waves' orbital velocity at r.
+  Vec3 u = env_->current.active() ? env_->current.at(std::min(r.z(), 0.0)) : Vec3::Zero();
+  if (!static_ && env_->waves.active()) {
+    Vec3 wu, wa;
+    env_->waves.kinematics(r, time_, wu, wa);
+    u += wu;
+  }
+  return u;
+}
+
 void System::pointLoadOnRigid(int p, const model::Pose& pose, core::Vec6& f, core::Mat6& m) const {
   // A point fixed to a rigid object (a body, or a rod's end): its loads and mass about the
   // object's reference point, with the centripetal part of its mass's acceleration (the
@@ -237,6 +248,7 @@ void System::pointLoadOnRigid(int p, const model::Pose& pose, core::Vec6& f, cor
 
 void System::rhs(double t, const VecX& x, VecX& dxdt) {
   assert(x.size() == state_size_ && dxdt.size() == state_size_);
+  time_ = t;
   // 1. Kinematics top-down: platforms -> coupled points; free points from the state.
   for (int k : moving_platforms_) {
     poses_[k] = platforms_[k].pose(static_ ? 0.0 : t);
@@ -282,6 +294,7 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
   // 2. Lines: internal-node accelerations and end loads.
   for (int k : my_lines_) {
     model::Line& line = lines_[k];
+    line.setClock(t, !static_);  // the static solve is in still water
     const int o = line_offset_[k];
     const int half = line.stateSize() / 2;
     const int a = line_end_a_[k], b = line_end_b_[k];
@@ -327,7 +340,7 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
   for (int b : my_bodies_) {
     const model::Body& body = bodies_[b];
     model::Pose& pose = body_pose_[b];
-    const Vec3 u = env_->current.active() ? env_->current.at(pose.position.z()) : Vec3::Zero();
+    const Vec3 u = waterVelocity(pose.position);
     core::Vec6 f;
     core::Mat6 m;
     body.ownLoads(static_ ? 0.0 : t, pose.position, pose.rotation, pose.velocity, pose.omega, u, *env_, f, m);
@@ -401,7 +414,7 @@ void System::pointLoad(int p, Vec3& f, Mat3& m) const {
   // fixed order: the sum does not depend on how the farm is partitioned); its own mass plus
   // the end nodes' masses.
   const model::Point& pt = points_[p];
-  const Vec3 u = env_->current.active() ? env_->current.at(point_r_[p].z()) : Vec3::Zero();
+  const Vec3 u = waterVelocity(point_r_[p]);
   f = pt.ownForce(point_v_[p], u, *env_);
   m = Mat3::Identity() * pt.ownMass(*env_);
   for (const Attachment& at : point_lines_[p]) {

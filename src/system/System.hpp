@@ -195,6 +195,8 @@ class System {
   int state_size_ = 0;
   int total_nodes_ = 0;
   bool static_ = false;
+  double time_ = 0.0;  // of the evaluation under way
+  Vec3 waterVelocity(const Vec3& r) const;
 
   // Failures: definitions, which have happened, and the lines whose end tensions they watch.
   std::vector<FailureSpec> failures_;

@@ -1,0 +1,75 @@
+#pragma once
+// Linear (Airy) waves over the whole farm: a sum of components, each with its amplitude,
+// frequency, wave number from the finite-depth dispersion relation, heading and phase. One
+// field for the farm, so every node sees the wave at its own position: a crest reaches a
+// downstream platform later by distance over phase speed.
+//
+// A component a cos(k (x cos b + y sin b) - w t + phi) moves the water at depth z with
+//   horizontal velocity a w C(z) cos(theta) along b,   vertical a w S(z) sin(theta),
+//   horizontal acceleration a w^2 C(z) sin(theta),     vertical -a w^2 S(z) cos(theta),
+// C = cosh(k (z + h)) / sinh(k h), S = sinh(k (z + h)) / sinh(k h), evaluated in an overflow-free
+// form for any k h. Above the mean water level, `none` evaluates at z = 0 (and nothing above
+// the surface), `wheeler` stretches [-h, eta] onto [-h, 0].
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/Types.hpp"
+
+namespace moorfarm::env {
+
+/// k with w^2 = g k tanh(k h) (Newton, to round-off); h <= 0 or infinite means deep water.
+double waveNumber(double omega, double depth, double gravity);
+
+struct WaveSpec {
+  enum class Kind { None, Regular, Jonswap, PiersonMoskowitz };
+  Kind kind = Kind::None;
+  double height = 0.0;   ///< regular: wave height H [m]
+  double period = 0.0;   ///< regular: period T [s]
+  double phase = 0.0;    ///< regular: phase [rad]
+  double hs = 0.0;       ///< irregular: significant wave height [m]
+  double tp = 0.0;       ///< irregular: peak period [s]
+  double gamma = 3.3;    ///< JONSWAP peak enhancement [-]
+  double heading = 0.0;  ///< direction the waves travel to, from +x towards +y [rad]
+  int components = 200;  ///< irregular: frequencies, equally spaced over [w_min, w_max]
+  double w_min_factor = 0.5, w_max_factor = 3.0;  ///< the range, as multiples of 2 pi / Tp
+  std::uint64_t seed = 1;  ///< fixes the random phases
+  double spreading = 0.0;  ///< cos^(2s) directional spreading exponent s; 0: long-crested
+  int directions = 1;      ///< directions per frequency when spreading
+  enum class Stretching { None, Wheeler };
+  Stretching stretching = Stretching::None;
+};
+
+class WaveField {
+ public:
+  WaveField() = default;  ///< still water
+  WaveField(const WaveSpec& spec, double depth, double gravity);
+
+  bool active() const { return !amp_.empty(); }
+  int components() const { return static_cast<int>(amp_.size()); }
+  /// Free-surface elevation at (x, y) and time t [m].
+  double elevation(double x, double y, double t) const;
+  /// Water velocity and acceleration at r and time t (zero above the surface).
+  void kinematics(const Vec3& r, double t, Vec3& u, Vec3& a) const;
+  /// Below this depth every component's motion is below 1e-4 of its surface value (the
+  /// longest wave decays slowest); nodes deeper than this skip the wave sum. -depth when the
+  /// waves reach the seabed.
+  double quietBelow() const { return quiet_below_; }
+  /// The components, for checks and output: amplitude [m], w [rad/s], k [1/m], heading and phase [rad].
+  double amplitude(int i) const { return amp_[i]; }
+  double omega(int i) const { return omega_[i]; }
+  double waveNumberOf(int i) const { return k_[i]; }
+  double headingOf(int i) const { return heading_[i]; }
+  double phaseOf(int i) const { return phase_[i]; }
+  /// One-sided spectral density S(w) the irregular sea was built from [m^2 s]; 0 for regular.
+  double spectrum(double w) const;
+
+ private:
+  void add(double a, double w, double heading, double phase);
+  WaveSpec spec_;
+  double depth_ = 0.0, gravity_ = 9.80665, quiet_below_ = 0.0, norm_ = 1.0, amp_sum_ = 0.0;
+  // Structure of arrays over components; cosines of headings folded into kx, ky.
+  std::vector<double> amp_, omega_, k_, kx_, ky_, heading_, cos_h_, sin_h_, phase_, aw_, aw2_, inv_1m_e2kh_;
+};
+
+}  // namespace moorfarm::env

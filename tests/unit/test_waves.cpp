@@ -1,0 +1,135 @@
+// Linear waves: the dispersion relation, regular-wave kinematics against the closed form,
+// irregular seas against their spectrum, and one field for the whole farm.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+
+#include "env/Waves.hpp"
+
+using namespace moorfarm;
+
+namespace {
+constexpr double kG = 9.80665;
+
+env::WaveField regular(double H, double T, double depth, double heading = 0.0, double phase = 0.0) {
+  env::WaveSpec s;
+  s.kind = env::WaveSpec::Kind::Regular;
+  s.height = H, s.period = T, s.heading = heading, s.phase = phase;
+  return env::WaveField(s, depth, kG);
+}
+
+env::WaveField jonswap(std::uint64_t seed, int n = 200) {
+  env::WaveSpec s;
+  s.kind = env::WaveSpec::Kind::Jonswap;
+  s.hs = 6.0, s.tp = 10.0, s.gamma = 3.3, s.components = n, s.seed = seed;
+  return env::WaveField(s, 200.0, kG);
+}
+}  // namespace
+
+TEST(Waves, DispersionRelationSolvedInDeepIntermediateAndShallowWater) {
+  // (depth, period): k h from about 0.1 (shallow) through 1 to far beyond pi (deep).
+  for (const auto [h, T] : {std::pair{1000.0, 5.0}, {200.0, 12.0}, {50.0, 10.0}, {20.0, 15.0}, {5.0, 20.0}, {1.0, 60.0}}) {
+    const double w = 2.0 * M_PI / T;
+    const double k = env::waveNumber(w, h, kG);
+    EXPECT_LT(std::abs(kG * k * std::tanh(k * h) - w * w), 1e-10 * w * w) << "h " << h << " T " << T;
+  }
+  // The limits: deep water k = w^2 / g; shallow water k -> w / sqrt(g h) (k h = 0.033 here).
+  EXPECT_NEAR(env::waveNumber(2.0 * M_PI / 5.0, 1000.0, kG), std::pow(2.0 * M_PI / 5.0, 2) / kG, 1e-15);
+  const double w = 2.0 * M_PI / 60.0;
+  EXPECT_NEAR(env::waveNumber(w, 1.0, kG), w / std::sqrt(kG * 1.0), 2e-4 * w / std::sqrt(kG));
+}
+
+TEST(Waves, RegularWaveKinematicsEqualTheClosedForm) {
+  // Airy: eta = a cos(theta), u = a w cosh(k(z+h))/sinh(kh) cos(theta) along the heading,
+  // w = a w sinh(k(z+h))/sinh(kh) sin(theta), accelerations their time derivatives; written
+  // here with cosh and sinh directly (h = 50 m: no overflow) against the field's overflow-free
+  // form, at points through the water column and times through a period.
+  const double H = 4.0, T = 9.0, h = 50.0, b = 0.4, phi = 1.1;
+  const auto f = regular(H, T, h, b, phi);
+  const double a = H / 2, w = 2 * M_PI / T, k = env::waveNumber(w, h, kG);
+  for (const Vec3 r : {Vec3(0, 0, -1), Vec3(37, -12, -10), Vec3(-250, 80, -30), Vec3(5, 5, -49.9)}) {
+    for (double t : {0.0, 1.3, 4.4, 8.7, 100.2}) {
+      const double theta = k * (r.x() * std::cos(b) + r.y() * std::sin(b)) - w * t + phi;
+      const double C = std::cosh(k * (r.z() + h)) / std::sinh(k * h), S = std::sinh(k * (r.z() + h)) / std::sinh(k * h);
+      const Vec3 dir(std::cos(b), std::sin(b), 0.0);
+      const Vec3 u = a * w * C * std::cos(theta) * dir + Vec3(0, 0, a * w * S * std::sin(theta));
+      const Vec3 acc = a * w * w * C * std::sin(theta) * dir + Vec3(0, 0, -a * w * w * S * std::cos(theta));
+      Vec3 fu, fa;
+      f.kinematics(r, t, fu, fa);
+      EXPECT_LT((fu - u).norm(), 1e-12 * a * w) << r.transpose() << " t " << t;
+      EXPECT_LT((fa - acc).norm(), 1e-12 * a * w * w) << r.transpose() << " t " << t;
+      EXPECT_NEAR(f.elevation(r.x(), r.y(), t), a * std::cos(theta), 1e-12 * a);
+    }
+  }
+  // Above the surface there is no water; below the quiet depth nothing is summed.
+  Vec3 u, acc;
+  f.kinematics(Vec3(0, 0, 2.5), 0.0, u, acc);  // crest at t = 0 is a cos(phi) = 0.9 m
+  EXPECT_EQ(u.norm() + acc.norm(), 0.0);
+}
+
+TEST(Waves, IrregularSeaHasTheRequestedHsAndPeakAndTheSeedFixesIt) {
+  // JONSWAP Hs 6 m, Tp 10 s, gamma 3.3, 200 components. A 3-hour record of the elevation at
+  // one point: 4 std(eta) within 3 % of Hs, and its periodogram (at the component
+  // frequencies) peaks within one frequency bin of 2 pi / Tp.
+  const auto sea = jonswap(42);
+  const double dt = 0.5;
+  const int n = static_cast<int>(3 * 3600 / dt);
+  std::vector<double> eta(n);
+  double mean = 0.0;
+  for (int i = 0; i < n; ++i) mean += (eta[i] = sea.elevation(0.0, 0.0, i * dt)) / n;
+  double var = 0.0;
+  for (double e : eta) var += (e - mean) * (e - mean) / n;
+  EXPECT_NEAR(4.0 * std::sqrt(var), 6.0, 0.03 * 6.0);
+  // The periodogram at the component frequencies, band-averaged over 5 neighbours (a raw
+  // periodogram scatters: the record is not a whole number of the sea's repeat period).
+  std::vector<double> power(sea.components());
+  for (int c = 0; c < sea.components(); ++c) {
+    std::complex<double> sum = 0.0;
+    for (int i = 0; i < n; ++i) sum += eta[i] * std::polar(1.0, sea.omega(c) * i * dt);
+    power[c] = std::norm(sum);
+  }
+  int peak = 0;
+  double best = 0.0;
+  for (int c = 2; c + 2 < sea.components(); ++c) {
+    const double band = power[c - 2] + power[c - 1] + power[c] + power[c + 1] + power[c + 2];
+    if (band > best) best = band, peak = c;
+  }
+  const double bin = sea.omega(1) - sea.omega(0), wp = 2 * M_PI / 10.0;
+  EXPECT_LE(std::abs(sea.omega(peak) - wp), bin);
+  // The same seed gives the same sea to the bit; another seed another sea.
+  const auto again = jonswap(42), other = jonswap(43);
+  for (double t : {0.0, 17.3, 1234.5}) {
+    EXPECT_EQ(again.elevation(100.0, -40.0, t), sea.elevation(100.0, -40.0, t));
+    EXPECT_NE(other.elevation(100.0, -40.0, t), sea.elevation(100.0, -40.0, t));
+  }
+}
+
+TEST(Waves, PlatformsDownstreamSeeTheSameWaveLaterByDistanceOverPhaseSpeed) {
+  // One field for the farm: 600 m along the heading the regular wave arrives 600 / c later.
+  const auto f = regular(3.0, 10.0, 200.0);
+  const double w = 2 * M_PI / 10.0, k = env::waveNumber(w, 200.0, kG), c = w / k;
+  for (double t : {100.0, 133.3, 250.0})
+    EXPECT_NEAR(f.elevation(600.0, 0.0, t), f.elevation(0.0, 0.0, t - 600.0 / c), 1e-10);
+  // And across the heading nothing changes.
+  EXPECT_NEAR(f.elevation(0.0, 600.0, 77.0), f.elevation(0.0, 0.0, 77.0), 1e-12);
+}
+
+TEST(Waves, DeepNodesSkipTheSumAndDirectionalSpreadingKeepsTheEnergy) {
+  const auto sea = jonswap(7);
+  EXPECT_LT(sea.quietBelow(), -50.0);  // the longest component (20 s) decays slowest
+  Vec3 u, a;
+  sea.kinematics(Vec3(0, 0, sea.quietBelow() - 1.0), 10.0, u, a);
+  EXPECT_EQ(u.norm(), 0.0);
+  sea.kinematics(Vec3(0, 0, -5.0), 10.0, u, a);
+  EXPECT_GT(u.norm(), 0.0);
+  // Spread over 9 directions (cos^2s, s = 2): nine times the components, the same m0.
+  env::WaveSpec s;
+  s.kind = env::WaveSpec::Kind::Jonswap;
+  s.hs = 6.0, s.tp = 10.0, s.components = 100, s.spreading = 2.0, s.directions = 9;
+  const env::WaveField spread(s, 200.0, kG);
+  EXPECT_EQ(spread.components(), 900);
+  double m0 = 0.0;
+  for (int i = 0; i < spread.components(); ++i) m0 += 0.5 * spread.amplitude(i) * spread.amplitude(i);
+  EXPECT_NEAR(4.0 * std::sqrt(m0), 6.0, 1e-12);
+}
