@@ -11,7 +11,7 @@ namespace moorfarm::env {
 
 double waveNumber(double omega, double depth, double g) {
   const double k0 = omega * omega / g;  // deep water
-  if (!(depth > 0.0) || !std::isfinite(depth) || k0 * depth > 40.0) return k0;  // tanh(40) = 1 to 1e-34
+  if (!(depth > 0.0) || k0 * depth > 40.0) return k0;  // tanh(40) = 1 to 1e-34
   // Newton on f(k) = g k tanh(k h) - w^2 from Eckart's approximation k0 / sqrt(tanh(k0 h)).
   double k = k0 / std::sqrt(std::tanh(k0 * depth));
   for (int it = 0; it < 100; ++it) {
@@ -61,10 +61,11 @@ WaveField::WaveField(const WaveSpec& spec, double depth, double gravity)
       }
     }
   }
+  pack();
   double k_min = std::numeric_limits<double>::infinity();
   for (double k : k_) k_min = std::min(k_min, k);
   for (double a : amp_) amp_sum_ += a;  // no crest rises above this
-  quiet_below_ = std::max(-depth_, std::log(1e-4) / k_min);
+  quiet_below_ = spec.cutoff > 0.0 ? std::max(-depth_, std::log(spec.cutoff) / k_min) : -depth_;
 }
 
 double WaveField::spectrum(double w) const {
@@ -81,25 +82,52 @@ double WaveField::spectrum(double w) const {
 }
 
 void WaveField::add(double a, double w, double heading, double phase) {
-  const double k = waveNumber(w, depth_, gravity_);
   amp_.push_back(a);
   omega_.push_back(w);
-  k_.push_back(k);
+  k_.push_back(waveNumber(w, depth_, gravity_));
   heading_.push_back(heading);
-  cos_h_.push_back(std::cos(heading));
-  sin_h_.push_back(std::sin(heading));
-  kx_.push_back(k * std::cos(heading));
-  ky_.push_back(k * std::sin(heading));
   phase_.push_back(phase);
-  aw_.push_back(a * w);
-  aw2_.push_back(a * w * w);
-  // 1 / (1 - exp(-2 k h)): with it, C and S stay finite for any k h.
-  inv_1m_e2kh_.push_back(1.0 / -std::expm1(-2.0 * k * depth_));
 }
+
+void WaveField::pack() {
+  // Sorted by wave number, so a deep node can stop at the first component that has decayed
+  // below the cutoff (every later one has decayed more).
+  std::vector<std::size_t> order(amp_.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t p, std::size_t q) { return k_[p] < k_[q]; });
+  auto sorted = [&](std::vector<double>& v) {
+    std::vector<double> out(v.size());
+    for (std::size_t i = 0; i < v.size(); ++i) out[i] = v[order[i]];
+    v = out;
+  };
+  sorted(amp_), sorted(omega_), sorted(k_), sorted(heading_), sorted(phase_);
+  // Padded to whole blocks of kBlock with zero-amplitude components (they add exact zeros).
+  const auto n = static_cast<Eigen::Index>(amp_.size());
+  const Eigen::Index padded = (n + kBlock - 1) / kBlock * kBlock;
+  auto arr = [&](const std::vector<double>& v, double fill) {
+    Eigen::ArrayXd out = Eigen::ArrayXd::Constant(padded, fill);
+    out.head(n) = Eigen::Map<const Eigen::ArrayXd>(v.data(), n);
+    return out;
+  };
+  a_ = arr(amp_, 0.0), w_ = arr(omega_, omega_.back()), kk_ = arr(k_, k_.back()), ph_ = arr(phase_, 0.0);
+  const Eigen::ArrayXd hd = arr(heading_, 0.0);
+  cos_h_ = hd.cos(), sin_h_ = hd.sin();
+  kx_ = kk_ * cos_h_, ky_ = kk_ * sin_h_;
+  aw_ = a_ * w_, aw2_ = a_ * w_ * w_;
+  // 1 / (1 - exp(-2 k h)): with it, C and S stay finite for any k h.
+  inv_1m_e2kh_.resize(padded);
+  for (Eigen::Index i = 0; i < padded; ++i) inv_1m_e2kh_[i] = 1.0 / -std::expm1(-2.0 * kk_[i] * depth_);
+}
+
+namespace {
+using Block = Eigen::Array<double, WaveField::kBlock, 1>;  // on the stack: no allocation per call
+Eigen::Map<const Block> block(const Eigen::ArrayXd& a, Eigen::Index i) { return Eigen::Map<const Block>(a.data() + i); }
+}  // namespace
 
 double WaveField::elevation(double x, double y, double t) const {
   double eta = 0.0;
-  for (std::size_t i = 0; i < amp_.size(); ++i) eta += amp_[i] * std::cos(kx_[i] * x + ky_[i] * y - omega_[i] * t + phase_[i]);
+  for (Eigen::Index i = 0; i < a_.size(); i += kBlock)
+    eta += (block(a_, i) * (block(kx_, i) * x + block(ky_, i) * y + (block(ph_, i) - block(w_, i) * t)).cos()).sum();
   return eta;
 }
 
@@ -114,19 +142,21 @@ void WaveField::kinematics(const Vec3& r, double t, Vec3& u, Vec3& a) const {
     if (r.z() > eta) return;
     if (spec_.stretching == WaveSpec::Stretching::Wheeler) z = (r.z() - eta) * depth_ / (depth_ + eta);
   }
-  const double h = depth_;
+  // C = (e^{kz} + e^{-k(z+2h)}) / (1 - e^{-2kh}), S likewise with a minus: both exponents
+  // are <= 0, so nothing overflows at any depth.
   double uh_x = 0.0, uh_y = 0.0, w = 0.0, ah_x = 0.0, ah_y = 0.0, aw = 0.0;
-  for (std::size_t i = 0; i < amp_.size(); ++i) {
-    const double theta = kx_[i] * r.x() + ky_[i] * r.y() - omega_[i] * t + phase_[i];
-    const double c = std::cos(theta), s = std::sin(theta);
-    // C = e^{kz} (1 + e^{-2k(z+h)}) / (1 - e^{-2kh}), S likewise with a minus.
-    const double e = std::exp(k_[i] * z), e2 = std::exp(-2.0 * k_[i] * (z + h));
-    const double C = e * (1.0 + e2) * inv_1m_e2kh_[i], S = e * (1.0 - e2) * inv_1m_e2kh_[i];
-    const double horiz = aw_[i] * C * c, hacc = aw2_[i] * C * s;
-    uh_x += horiz * cos_h_[i], uh_y += horiz * sin_h_[i];
-    ah_x += hacc * cos_h_[i], ah_y += hacc * sin_h_[i];
-    w += aw_[i] * S * s;
-    aw += -aw2_[i] * S * c;
+  const double log_cutoff = spec_.cutoff > 0.0 ? std::log(spec_.cutoff) : -1e300;
+  for (Eigen::Index i = 0; i < a_.size(); i += kBlock) {
+    if (kk_[i] * z < log_cutoff) break;  // this block and all after it have decayed below the cutoff
+    const Block theta = block(kx_, i) * r.x() + block(ky_, i) * r.y() + (block(ph_, i) - block(w_, i) * t);
+    const Block c = theta.cos(), s = theta.sin();
+    const Block up = (block(kk_, i) * z).exp(), down = (-block(kk_, i) * (z + 2.0 * depth_)).exp();
+    const Block C = (up + down) * block(inv_1m_e2kh_, i), S = (up - down) * block(inv_1m_e2kh_, i);
+    const Block horiz = block(aw_, i) * C * c, hacc = block(aw2_, i) * C * s;
+    uh_x += (horiz * block(cos_h_, i)).sum(), uh_y += (horiz * block(sin_h_, i)).sum();
+    w += (block(aw_, i) * S * s).sum();
+    ah_x += (hacc * block(cos_h_, i)).sum(), ah_y += (hacc * block(sin_h_, i)).sum();
+    aw -= (block(aw2_, i) * S * c).sum();
   }
   u = Vec3(uh_x, uh_y, w);
   a = Vec3(ah_x, ah_y, aw);

@@ -16,6 +16,8 @@
 
 #include "core/Types.hpp"
 
+#include <Eigen/Core>
+
 namespace moorfarm::env {
 
 /// k with w^2 = g k tanh(k h) (Newton, to round-off); h <= 0 or infinite means deep water.
@@ -38,10 +40,14 @@ struct WaveSpec {
   int directions = 1;      ///< directions per frequency when spreading
   enum class Stretching { None, Wheeler };
   Stretching stretching = Stretching::None;
+  /// A component whose motion at a node's depth has decayed below this fraction of its surface
+  /// value, e^{k z} < cutoff, is left out of that node's sum (0: sum every component).
+  double cutoff = 1e-6;
 };
 
 class WaveField {
  public:
+  static constexpr int kBlock = 8;  ///< components summed per vector block
   WaveField() = default;  ///< still water
   WaveField(const WaveSpec& spec, double depth, double gravity);
 
@@ -51,7 +57,7 @@ class WaveField {
   double elevation(double x, double y, double t) const;
   /// Water velocity and acceleration at r and time t (zero above the surface).
   void kinematics(const Vec3& r, double t, Vec3& u, Vec3& a) const;
-  /// Below this depth every component's motion is below 1e-4 of its surface value (the
+  /// Below this depth every component's motion is below `cutoff` of its surface value (the
   /// longest wave decays slowest); nodes deeper than this skip the wave sum. -depth when the
   /// waves reach the seabed.
   double quietBelow() const { return quiet_below_; }
@@ -66,10 +72,14 @@ class WaveField {
 
  private:
   void add(double a, double w, double heading, double phase);
+  void pack();  // the component lists into the arrays
   WaveSpec spec_;
   double depth_ = 0.0, gravity_ = 9.80665, quiet_below_ = 0.0, norm_ = 1.0, amp_sum_ = 0.0;
-  // Structure of arrays over components; cosines of headings folded into kx, ky.
-  std::vector<double> amp_, omega_, k_, kx_, ky_, heading_, cos_h_, sin_h_, phase_, aw_, aw2_, inv_1m_e2kh_;
+  // Structure of arrays over components (headings folded into kx, ky): the sums over
+  // components run as whole-array operations, which vectorise (Waves.cpp is built with
+  // -ffast-math for that: vector sin, cos and exp).
+  std::vector<double> amp_, omega_, k_, heading_, phase_;
+  Eigen::ArrayXd a_, w_, kk_, kx_, ky_, cos_h_, sin_h_, ph_, aw_, aw2_, inv_1m_e2kh_;
 };
 
 }  // namespace moorfarm::env

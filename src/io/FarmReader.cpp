@@ -35,14 +35,14 @@ env::WaveSpec readWaves(const Field& f) {
     return w;
   }
   if (type == "regular") {
-    f.expectMap({"type", "height", "period", "heading", "phase", "stretching"});
+    f.expectMap({"type", "height", "period", "heading", "phase", "stretching", "cutoff"});
     w.kind = Kind::Regular;
     w.height = f.requiredNumber("height", positive("m"));
     w.period = f.requiredNumber("period", positive("s"));
     w.phase = deg2rad(f.number("phase", 0.0, any("deg")));
   } else {
     f.expectMap({"type", "hs", "tp", "gamma", "heading", "components", "seed", "spreading", "directions",
-                 "w_min", "w_max", "stretching"});
+                 "w_min", "w_max", "stretching", "cutoff"});
     w.kind = type == "jonswap" ? Kind::Jonswap : Kind::PiersonMoskowitz;
     w.hs = f.requiredNumber("hs", positive("m"));
     w.tp = f.requiredNumber("tp", positive("s"));
@@ -57,6 +57,7 @@ env::WaveSpec readWaves(const Field& f) {
     if (!(w.w_max_factor > w.w_min_factor)) f["w_max"].fail("w_max must exceed w_min");
   }
   w.heading = deg2rad(f.number("heading", 0.0, any("deg")));
+  w.cutoff = f.number("cutoff", w.cutoff, Range{0.0, 1.0, false, true, "fraction of a component's surface motion"});
   const std::string st = f.choice("stretching", "none", {"none", "wheeler"});
   w.stretching = st == "wheeler" ? env::WaveSpec::Stretching::Wheeler : env::WaveSpec::Stretching::None;
   return w;

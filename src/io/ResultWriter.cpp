@@ -123,6 +123,19 @@ ResultWriter::ResultWriter(const std::string& path, MPI_Comm comm, const system:
     addChannel(rod_load_, "/rods/load", {nr, 6}, "N, N m",
                "force and moment about end A on the rod from gravity, the water and its lines", rod_rows);
   }
+  if (sys.environment().waves.active()) {
+    // The sea at every platform: prescribed platforms first (rank 0 writes them), then bodies.
+    H5Gclose(checkId(H5Gcreate2(file_, "/waves", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "group create"));
+    names.clear();
+    for (const auto& p : sys.platforms()) names.push_back(p.name);
+    for (const auto& b : sys.bodies()) names.push_back(b.name);
+    writeNames("/waves/names", names);
+    const int np_ = static_cast<int>(sys.platforms().size());
+    const Runs rows = runsOf(static_cast<int>(names.size()),
+                             [&](int i) { return i < np_ ? rank_ == 0 : sys.ownsBody(i - np_); });
+    addChannel(wave_elevation_, "/waves/elevation", {static_cast<unsigned long long>(names.size())}, "m",
+               "free-surface elevation at each platform's and body's reference point (x, y)", rows);
+  }
   std::vector<long long> offsets{0}, seg_offsets{0};
   Runs node_rows, segment_rows;
   for (int r = 0; r < sys.reportedLines(); ++r) {
@@ -284,6 +297,19 @@ void ResultWriter::record(double t, const system::System& sys) {
     const core::Vec6& f = sys.rodLoad(r);
     rod_load_.buffer.insert(rod_load_.buffer.end(), f.data(), f.data() + 6);
   }
+  if (wave_elevation_.dset >= 0) {
+    const auto& waves = sys.environment().waves;
+    if (rank_ == 0)
+      for (const auto& p : sys.platforms()) {
+        const Vec3 r = p.pose(t).position;
+        wave_elevation_.buffer.push_back(waves.elevation(r.x(), r.y(), t));
+      }
+    for (int b = 0; b < static_cast<int>(sys.bodies().size()); ++b)
+      if (sys.ownsBody(b)) {
+        const Vec3& r = sys.bodyPose(b).position;
+        wave_elevation_.buffer.push_back(waves.elevation(r.x(), r.y(), t));
+      }
+  }
   // A line split by a break is still one reported line: its pieces' nodes and segments in
   // order (the split node's row shows piece A's end; piece B's is its break point).
   if (output_.node_positions) {
@@ -350,7 +376,7 @@ void ResultWriter::flush() {
   if (n == 0) return;
   for (Channel* ch : {&time_ch_, &tension_a_, &tension_b_, &point_pos_, &point_force_, &node_pos_,
                       &seg_tension_, &body_pose_, &body_velocity_, &body_force_, &rod_ends_,
-                      &rod_velocity_, &rod_load_}) {
+                      &rod_velocity_, &rod_load_, &wave_elevation_}) {
     if (ch->dset < 0) continue;
     std::vector<hsize_t> dims{static_cast<hsize_t>(written_) + n}, start{static_cast<hsize_t>(written_)}, count{n};
     for (auto s : ch->shape) {
@@ -400,7 +426,7 @@ void ResultWriter::finish(const std::string& status) {
   numberAttribute(file_, "records", static_cast<double>(written_));
   for (Channel* ch : {&time_ch_, &tension_a_, &tension_b_, &point_pos_, &point_force_, &node_pos_,
                       &seg_tension_, &body_pose_, &body_velocity_, &body_force_, &rod_ends_,
-                      &rod_velocity_, &rod_load_})
+                      &rod_velocity_, &rod_load_, &wave_elevation_})
     if (ch->dset >= 0) H5Dclose(ch->dset);
   H5Dclose(events_dset_);
   H5Tclose(events_type_);

@@ -133,3 +133,84 @@ TEST(Waves, DeepNodesSkipTheSumAndDirectionalSpreadingKeepsTheEnergy) {
   for (int i = 0; i < spread.components(); ++i) m0 += 0.5 * spread.amplitude(i) * spread.amplitude(i);
   EXPECT_NEAR(4.0 * std::sqrt(m0), 6.0, 1e-12);
 }
+
+#include "TestFarms.hpp"
+#include "model/Rod.hpp"
+#include "solve/Integrator.hpp"
+#include "solve/Simulation.hpp"
+#include "system/System.hpp"
+
+TEST(Waves, FixedVerticalCylinderFeelsTheMorisonInertiaForce) {
+  // A fixed vertical cylinder (d 1 m, z from -20 to -2 m, no drag) in a regular wave: the
+  // horizontal force is rho (1 + Ca) A times the integral of the water's horizontal
+  // acceleration, a w^2 sin(theta) (sinh(k (z2 + h)) - sinh(k (z1 + h))) / (k sinh(k h)).
+  // The slices take the acceleration at their centres (a midpoint rule), whose error is
+  // (k dz)^2 / 24 relative for this exponential profile: 4.2e-5 with 36 segments (dz 0.5 m),
+  // a quarter of that with 72. Both are checked, and so is the ratio (second order).
+  env::Environment env;
+  env.depth = 50.0;
+  const double H = 3.0, T = 8.0;
+  env::WaveSpec ws;
+  ws.kind = env::WaveSpec::Kind::Regular;
+  ws.height = H, ws.period = T;
+  env.waves = env::WaveField(ws, env.depth, kG);
+  model::Rod rod;
+  rod.type.diameter = 1.0, rod.type.mass_per_length = 100.0, rod.type.Ca = 1.0;
+  rod.end_a = Vec3(0, 0, -20), rod.end_b = Vec3(0, 0, -2);
+  const double a = H / 2, w = 2 * M_PI / T, k = env::waveNumber(w, env.depth, kG), h = env.depth;
+  const double area = M_PI / 4.0, rho = env.water_density;
+  const double integral = (std::sinh(k * (-2.0 + h)) - std::sinh(k * (-20.0 + h))) / (k * std::sinh(k * h));
+  const double scale = rho * 2.0 * area * a * w * w * integral;  // the force amplitude
+  double err[2] = {0.0, 0.0};
+  for (int pass = 0; pass < 2; ++pass) {
+    rod.segments = pass == 0 ? 36 : 72;
+    const double dz = 18.0 / rod.segments, bound = 1.2 * (k * dz) * (k * dz) / 24.0;
+    for (double t : {0.0, 1.0, 2.5, 5.9}) {
+      core::Vec6 f;
+      core::Mat6 m;
+      rod.loads(rod.end_a, Vec3::UnitZ(), Vec3::Zero(), Vec3::Zero(), env, f, m, t, true);
+      const double expected = scale * std::sin(-w * t);
+      EXPECT_NEAR(f[0], expected, bound * scale) << rod.segments << " segments, t " << t;
+      err[pass] = std::max(err[pass], std::abs(f[0] - expected));
+      // Waves off (as in the static solve): no horizontal force.
+      rod.loads(rod.end_a, Vec3::UnitZ(), Vec3::Zero(), Vec3::Zero(), env, f, m, t, false);
+      EXPECT_EQ(f[0], 0.0);
+    }
+  }
+  EXPECT_NEAR(err[0] / err[1], 4.0, 0.4);
+}
+
+TEST(Waves, ChainUnderARegularWaveConvergesWithTheTimeStep) {
+  // REFERENCE.md's Lowe & Langley wave cases need digitised inputs we do not have; instead the
+  // OC4 chains (fairleads held) under a 6 m, 10 s regular wave: the fairlead tension swings by
+  // a few kN (the wave reaches the upper chain: drag and inertia on the nodes), and RK2 at 2 ms
+  // follows RK4 at 0.5 ms over 30 s to within 1 % of that swing.
+  auto spec = testfarms::oc4Spec(20);
+  env::WaveSpec ws;
+  ws.kind = env::WaveSpec::Kind::Regular;
+  ws.height = 6.0, ws.period = 10.0;
+  spec.environment.waves = env::WaveField(ws, spec.environment.depth, spec.environment.gravity);
+  auto tensions = [&](const char* scheme, double dt) {
+    system::System sys(spec);
+    VecX x = sys.initialState();
+    solve::solveStatics(sys, x, spec.statics, nullptr);
+    auto integ = solve::makeIntegrator(scheme);
+    struct Log : solve::Observer {
+      std::vector<double> t;
+      void record(double, const system::System& s) override { t.push_back(s.reportedTension(0, true)); }
+    } log;
+    solve::runDynamics(sys, x, *integ, dt, 30.0, std::lround(0.5 / dt), log);
+    return log.t;
+  };
+  const auto coarse = tensions("rk2", 0.002), fine = tensions("rk4", 0.0005);
+  ASSERT_EQ(coarse.size(), fine.size());
+  double worst = 0.0, lo = 1e300, hi = 0.0;
+  for (std::size_t i = 0; i < fine.size(); ++i) {
+    worst = std::max(worst, std::abs(coarse[i] - fine[i]));
+    lo = std::min(lo, fine[i]), hi = std::max(hi, fine[i]);
+  }
+  EXPECT_GT(hi - lo, 1e3);  // the wave does load the chain
+  EXPECT_LT(worst, 0.01 * (hi - lo));
+  RecordProperty("tension_range", std::to_string(hi - lo));
+  RecordProperty("rk2_2ms_error_of_swing", std::to_string(worst / (hi - lo)));
+}

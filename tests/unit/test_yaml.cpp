@@ -357,3 +357,30 @@ TEST(FarmYamlError, BodyOnAPathStartsLevel) {
   const std::string m = errorOf(replaced(kRods, "orientation: [0, 0, 30]", "orientation: [5, 0, 30]"));
   EXPECT_NE(m.find("bodies.H.orientation: a body on a prescribed motion starts level"), std::string::npos) << m;
 }
+
+TEST(FarmYaml, WavesAreReadIntoOneFieldForTheFarm) {
+  const std::string text = replaced(kBase, "environment:\n  depth: 200\n",
+                                    "environment:\n  depth: 200\n  waves: {type: jonswap, hs: 6, tp: 10, gamma: 2.0, "
+                                    "heading: 30, components: 50, seed: 9, spreading: 2, directions: 3}\n");
+  const auto spec = io::readFarm(testfarms::writeTmp("yaml_case.yaml", text));
+  const auto& w = spec.environment.waves;
+  ASSERT_TRUE(w.active());
+  EXPECT_EQ(w.components(), 150);  // 50 frequencies x 3 directions
+  double m0 = 0.0;
+  for (int i = 0; i < w.components(); ++i) m0 += 0.5 * w.amplitude(i) * w.amplitude(i);
+  EXPECT_NEAR(4.0 * std::sqrt(m0), 6.0, 1e-12);
+}
+
+TEST(FarmYamlError, WaveTypeNotAllowed) {
+  const std::string m = errorOf(replaced(kBase, "environment:\n  depth: 200\n",
+                                         "environment:\n  depth: 200\n  waves: {type: stokes5, height: 3, period: 9}\n"));
+  EXPECT_TRUE(std::regex_search(m, kLocated)) << m;
+  EXPECT_NE(m.find("environment.waves.type"), std::string::npos) << m;
+  EXPECT_NE(m.find("still, regular, jonswap, pierson-moskowitz"), std::string::npos) << m;
+}
+
+TEST(FarmYamlError, RegularWaveWithoutPeriod) {
+  const std::string m = errorOf(replaced(kBase, "environment:\n  depth: 200\n",
+                                         "environment:\n  depth: 200\n  waves: {type: regular, height: 3}\n"));
+  EXPECT_NE(m.find("environment.waves: missing required key 'period'"), std::string::npos) << m;
+}
