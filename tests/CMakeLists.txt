@@ -35,7 +35,7 @@ gtest_discover_tests(moorfarm_tests
   DISCOVERY_TIMEOUT 60)
 
 # The shipped examples must stay valid and runnable.
-foreach(farm oc4_semi oc4_array_2x2 oc4_array_4x4_failures oc4_floating oc4_floating_row buoy_assembly array_2x2_cascade array_8x8)
+foreach(farm oc4_semi oc4_semi_jonswap oc4_array_2x2 oc4_array_4x4_failures oc4_floating oc4_floating_row buoy_assembly array_2x2_cascade array_8x8)
   add_test(NAME example.check.${farm} COMMAND moorfarm check ${PROJECT_SOURCE_DIR}/farm/${farm}.yaml)
   set_tests_properties(example.check.${farm} PROPERTIES
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")

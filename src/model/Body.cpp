@@ -15,7 +15,7 @@ core::Vec6 ExternalLoad::value(double t) const {
 }
 
 void Body::ownLoads(double t, const Vec3& r, const Mat3& R, const Vec3& v, const Vec3& w, const Vec3& u,
-                    const env::Environment& env, core::Vec6& f, core::Mat6& m) const {
+                    const env::Environment& env, core::Vec6& f, core::Mat6& m, const Vec3& wave_accel) const {
   const double rho = env.water_density, g = env.gravity;
   const Vec3 c = R * cg;  // centre of mass from the reference point, global axes
   f.setZero();
@@ -44,6 +44,12 @@ void Body::ownLoads(double t, const Vec3& r, const Mat3& R, const Vec3& v, const
   m = core::translateMass(own, -c);
   if (rho > 0.0 && Ca.any()) m.topLeftCorner<3, 3>() += rho * volume * R * Ca.asDiagonal() * R.transpose();
   if (added_inertia.any()) m.bottomRightCorner<3, 3>() += R * added_inertia.asDiagonal() * R.transpose();
+  if (!wave_accel.isZero() && rho > 0.0) {
+    // Long-wave excitation: Froude-Krylov at the centre of buoyancy plus the added mass's share.
+    f += core::wrench(rho * volume * wave_accel, R * cb);
+    if (Ca.any()) f.head<3>() += rho * volume * R * Ca.asDiagonal() * R.transpose() * wave_accel;
+    f += added_mass.leftCols<3>() * wave_accel;
+  }
   // With the reference point P accelerating at a and the body turning at w, alpha:
   //   m a_c = m (a + alpha x c + w x (w x c)),  tau_P = I_c alpha + w x I_c w + c x (m a_c).
   // The velocity-only terms move to the right-hand side.

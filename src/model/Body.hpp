@@ -58,8 +58,12 @@ struct Body {
   /// against the current `u` and against turning, external loads, and the centripetal and
   /// gyroscopic terms of a rotating body (which go to the right-hand side of M a = f). Mass:
   /// mass and inertia at the centre of mass plus added mass and added inertia.
+  /// `wave_accel` is the waves' water acceleration at the centre of buoyancy: in the long-wave
+  /// limit (a body small against the wave length) it excites the body through Froude-Krylov,
+  /// rho V a, and through its added mass, A [a; 0] (added_mass and the body-axis Ca alike).
   void ownLoads(double t, const Vec3& r, const Mat3& R, const Vec3& v, const Vec3& w, const Vec3& u,
-                const env::Environment& env, core::Vec6& f, core::Mat6& m) const;
+                const env::Environment& env, core::Vec6& f, core::Mat6& m,
+                const Vec3& wave_accel = Vec3::Zero()) const;
   bool floating() const { return !hydrostatic.isZero() || !added_mass.isZero() ||
                                  !damping_linear.isZero() || !damping_quadratic.isZero() || !external.isZero(); }
 

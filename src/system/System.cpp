@@ -343,7 +343,12 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
     const Vec3 u = waterVelocity(pose.position);
     core::Vec6 f;
     core::Mat6 m;
-    body.ownLoads(static_ ? 0.0 : t, pose.position, pose.rotation, pose.velocity, pose.omega, u, *env_, f, m);
+    Vec3 wave_a = Vec3::Zero();
+    if (!static_ && env_->waves.active() && body.volume > 0.0) {
+      Vec3 wave_u;
+      env_->waves.kinematics(pose.position + pose.rotation * body.cb, t, wave_u, wave_a);
+    }
+    body.ownLoads(static_ ? 0.0 : t, pose.position, pose.rotation, pose.velocity, pose.omega, u, *env_, f, m, wave_a);
     for (int p : body_points_[b]) pointLoadOnRigid(p, pose, f, m);
     for (int r : body_rods_[b]) {
       if (rods_[r].kind == model::RodKind::Body) {

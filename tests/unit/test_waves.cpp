@@ -214,3 +214,31 @@ TEST(Waves, ChainUnderARegularWaveConvergesWithTheTimeStep) {
   RecordProperty("tension_range", std::to_string(hi - lo));
   RecordProperty("rk2_2ms_error_of_swing", std::to_string(worst / (hi - lo)));
 }
+
+#include "io/FarmReader.hpp"
+
+TEST(Waves, FloatingPlatformIsExcitedAsTheLongWaveModelSays) {
+  // The OC4 system (configs/oc4_floating.yaml) at rest on its chains in a 4 m, 12 s regular
+  // wave: at t = 0 the crest is over it, the water at the centre of buoyancy accelerates
+  // downwards, and the platform's heave acceleration is (rho V + A33) a_z / (M + A33): the
+  // Froude-Krylov and added-mass excitation of the long-wave model. Its fairleads' end-node
+  // masses and the chains' own wave loads change it by less than 0.5 %.
+  auto spec = io::readFarm(testfarms::sourcePath("farm/oc4_floating.yaml"));
+  system::System still(spec);
+  VecX x = still.initialState();
+  solve::solveStatics(still, x, spec.statics, nullptr);
+  env::WaveSpec ws;
+  ws.kind = env::WaveSpec::Kind::Regular;
+  ws.height = 4.0, ws.period = 12.0;
+  spec.environment.waves = env::WaveField(ws, spec.environment.depth, spec.environment.gravity);
+  system::System sys(spec);
+  VecX d(x.size());
+  sys.rhs(0.0, x, d);
+  const int o = static_cast<int>(x.size()) - 13;  // the body's block
+  Vec3 u, a;
+  spec.environment.waves.kinematics(Vec3(x[o], x[o + 1], x[o + 2] - 13.15), 0.0, u, a);
+  const double rho = 1025.0, V = 13917.0, M = 1.40727e7, A33 = 1.47e7;
+  const double expected = (rho * V + A33) * a.z() / (M + A33);
+  EXPECT_LT(a.z(), -0.05);  // a real excitation
+  EXPECT_NEAR(d[o + 9], expected, 0.005 * std::abs(expected));
+}
