@@ -92,8 +92,12 @@ add_test(NAME mpi.identical_results_breaking
           -- --set breaking.enabled=true --set line_types.oc4_chain.breaking_strength=1.2e6
              --set output.node_positions=true --set output.segment_tensions=true --set solver.dt=0.002
              --set solver.duration=20)
+add_test(NAME mpi.identical_results_in_waves
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/mpi_identical.sh $<TARGET_FILE:moorfarm>
+          ${PROJECT_SOURCE_DIR}/farm/array_2x2_cascade.yaml ${CMAKE_CURRENT_BINARY_DIR}/tmp/mpi_waves 2 3
+          -- "--set=environment.waves={type: jonswap, hs: 4, tp: 9, components: 40, seed: 3}" --set solver.duration=20)
 set_tests_properties(mpi.identical_results_2x2_cascade mpi.identical_results_floating_row
-  mpi.identical_results_breaking PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE ENVIRONMENT "${MPI_ENV}")
+  mpi.identical_results_breaking mpi.identical_results_in_waves PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE ENVIRONMENT "${MPI_ENV}")
 
 # More ranks than mooring clusters: one clear message from every rank, never a hang.
 add_test(NAME mpi.more_ranks_than_clusters_refused

@@ -242,3 +242,31 @@ TEST(Waves, FloatingPlatformIsExcitedAsTheLongWaveModelSays) {
   EXPECT_LT(a.z(), -0.05);  // a real excitation
   EXPECT_NEAR(d[o + 9], expected, 0.005 * std::abs(expected));
 }
+
+TEST(Waves, WheelerStretchingMapsTheSurfaceToTheMeanWaterLevel) {
+  // At the instantaneous surface Wheeler gives the linear kinematics of z = 0, under a crest
+  // and under a trough alike; without stretching a trough's surface point keeps its own depth.
+  env::WaveSpec s;
+  s.kind = env::WaveSpec::Kind::Regular;
+  s.height = 4.0, s.period = 9.0;
+  const env::WaveField plain(s, 60.0, kG);
+  s.stretching = env::WaveSpec::Stretching::Wheeler;
+  const env::WaveField wheeler(s, 60.0, kG);
+  const double T = 9.0;
+  for (double t : {0.0, 0.5 * T}) {  // crest (eta = +2 m), then trough (eta = -2 m) at x = 0
+    const double eta = plain.elevation(0.0, 0.0, t);
+    Vec3 u_top, a_top, u_plain, a_plain;
+    wheeler.kinematics(Vec3(0, 0, eta - 1e-12), t, u_top, a_top);
+    // The linear values at z = 0 (closed form; the field itself has no water there in a trough).
+    const double a = 2.0, w = 2 * M_PI / T, k = env::waveNumber(w, 60.0, kG), theta = -w * t;
+    const Vec3 u0(a * w * std::cosh(k * 60.0) / std::sinh(k * 60.0) * std::cos(theta), 0.0, a * w * std::sin(theta));
+    EXPECT_LT((u_top - u0).norm(), 1e-9 * u0.norm()) << "t " << t;
+    plain.kinematics(Vec3(0, 0, eta - 1e-12), t, u_plain, a_plain);
+    // Without stretching: the z = 0 values up to a crest; at a trough the values of its own depth.
+    const double zt = std::min(eta, 0.0);
+    const Vec3 expected(a * w * std::cosh(k * (zt + 60.0)) / std::sinh(k * 60.0) * std::cos(theta), 0.0,
+                        a * w * std::sinh(k * (zt + 60.0)) / std::sinh(k * 60.0) * std::sin(theta));
+    EXPECT_LT((u_plain - expected).norm(), 1e-9 * u0.norm()) << "t " << t;
+    if (eta < 0.0) EXPECT_GT((u_plain - u0).norm(), 0.05 * u0.norm());  // and the two differ there
+  }
+}
