@@ -1,5 +1,7 @@
 #include "env/Environment.hpp"
 
+#include <algorithm>
+
 #include <cassert>
 
 namespace moorfarm::env {
@@ -16,6 +18,18 @@ Vec3 CurrentProfile::at(double z) const {
   while (z < z_[k + 1]) ++k;  // profiles have a handful of entries: a linear scan is fastest
   const double s = (z - z_[k]) / (z_[k + 1] - z_[k]);
   return u_[k] + s * (u_[k + 1] - u_[k]);
+}
+
+Vec3 Environment::currentAt(double z, double t) const {
+  if (!current.active()) return Vec3::Zero();
+  const Vec3 u = current.at(z);
+  if (current_times.empty()) return u;
+  if (t <= current_times.front()) return current_factors.front() * u;
+  if (t >= current_times.back()) return current_factors.back() * u;
+  const auto k = static_cast<std::size_t>(std::upper_bound(current_times.begin(), current_times.end(), t) -
+                                          current_times.begin() - 1);
+  const double s = (t - current_times[k]) / (current_times[k + 1] - current_times[k]);
+  return (current_factors[k] + s * (current_factors[k + 1] - current_factors[k])) * u;
 }
 
 }  // namespace moorfarm::env

@@ -37,7 +37,13 @@ struct Environment {
   double gravity = 9.80665;       ///< g [m/s^2]
   Seabed seabed;
   CurrentProfile current;
+  /// The current's profile scaled in time: factor against time [s], piecewise linear, held
+  /// beyond the ends; empty: steady.
+  std::vector<double> current_times, current_factors;
   WaveField waves;  ///< still water unless environment.waves says otherwise
+
+  /// Current velocity at depth z and time t [m/s].
+  Vec3 currentAt(double z, double t) const;
 };
 
 }  // namespace moorfarm::env

@@ -26,6 +26,9 @@ std::string objectName(const Field& key_owner, const std::string& name) {
   return name;
 }
 
+std::vector<std::vector<double>> readTimeTable(const Field& f, int columns, const std::string& base_dir,
+                                               const std::string& what, const std::string& header);
+
 env::WaveSpec readWaves(const Field& f) {
   env::WaveSpec w;
   using Kind = env::WaveSpec::Kind;
@@ -63,8 +66,8 @@ env::WaveSpec readWaves(const Field& f) {
   return w;
 }
 
-env::Environment readEnvironment(const Field& f) {
-  f.expectMap({"depth", "water_density", "gravity", "seabed", "current", "waves"});
+env::Environment readEnvironment(const Field& f, const std::string& base_dir) {
+  f.expectMap({"depth", "water_density", "gravity", "seabed", "current", "current_scale", "waves"});
   env::Environment e;
   e.depth = f.requiredNumber("depth", positive("m"));
   e.water_density = f.number("water_density", e.water_density, nonNegative("kg/m^3"));
@@ -92,6 +95,15 @@ env::Environment readEnvironment(const Field& f) {
     }
     if (z.empty()) f["current"].fail("an empty current profile; give at least one {z, velocity}");
     e.current = env::CurrentProfile(z, u);
+  }
+  if (f.has("current_scale")) {
+    const Field cs = f["current_scale"];
+    if (!f.has("current")) cs.fail("current_scale scales environment.current, which is not given");
+    cs.expectMap({"rows", "file"});
+    for (const auto& row : readTimeTable(cs, 2, base_dir, "current scale table", "t, factor")) {
+      e.current_times.push_back(row[0]);
+      e.current_factors.push_back(row[1]);
+    }
   }
   if (f.has("waves")) e.waves = env::WaveField(readWaves(f["waves"]), e.depth, e.gravity);
   return e;
@@ -801,7 +813,7 @@ FarmSpec readFarm(const std::string& file, const std::vector<std::string>& overr
                   "rods", "points", "lines", "failures", "breaking", "solver", "statics", "output"});
   FarmSpec spec;
   spec.source = file;
-  spec.environment = readEnvironment(root["environment"]);
+  spec.environment = readEnvironment(root["environment"], base_dir);
   FarmBuilder b(spec);
 
   // Included files contribute line types and templates (the reusable pieces in configs/).

@@ -178,7 +178,7 @@ Vec3 Line::nodeLoad(const Vec3& r, const Vec3& v, const Vec3& q, double share) c
   }
   if (has_drag_) {
     Vec3 u = wave_u - v;
-    if (has_current_) u += env_->current.at(r.z());
+    if (has_current_) u += env_->currentAt(r.z(), time_);
     const double ut = u.dot(q);
     const Vec3 un = u - ut * q;
     f += (share * drag_n_ * un.norm()) * un + (share * drag_t_ * std::abs(ut) * ut) * q;
@@ -305,7 +305,7 @@ void Line::evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& 
     const bool friction = grounded && mu > 0.0;
     if (current) {
       for (int j = 0; j < m; ++j) {
-        const Vec3 u = has_current_ ? env_->current.at(pz[j + 1]) : Vec3::Zero();
+        const Vec3 u = has_current_ ? env_->currentAt(pz[j + 1], time_) : Vec3::Zero();
         ux_[j] = u.x(), uy_[j] = u.y(), uz_[j] = u.z();
       }
     }

@@ -384,3 +384,22 @@ TEST(FarmYamlError, RegularWaveWithoutPeriod) {
                                          "environment:\n  depth: 200\n  waves: {type: regular, height: 3}\n"));
   EXPECT_NE(m.find("environment.waves: missing required key 'period'"), std::string::npos) << m;
 }
+
+TEST(FarmYaml, CurrentScaledInTimeByATable) {
+  const std::string text = replaced(kBase, "environment:\n  depth: 200\n",
+                                    "environment:\n  depth: 200\n  current: [{z: 0, velocity: [1.5, 0, 0]}, {z: -200, velocity: [0.5, 0, 0]}]\n"
+                                    "  current_scale: {rows: [[0, 0.0], [100, 1.0], [200, 0.5]]}\n");
+  const auto spec = io::readFarm(testfarms::writeTmp("yaml_case.yaml", text));
+  const auto& e = spec.environment;
+  EXPECT_DOUBLE_EQ(e.currentAt(0.0, -5.0).x(), 0.0);            // held before the table
+  EXPECT_DOUBLE_EQ(e.currentAt(0.0, 50.0).x(), 0.75);           // half way up the ramp
+  EXPECT_DOUBLE_EQ(e.currentAt(-100.0, 150.0).x(), 0.75 * 1.0);  // profile 1.0 at -100 m, factor 0.75
+  EXPECT_DOUBLE_EQ(e.currentAt(0.0, 1e6).x(), 0.75);            // held after it
+}
+
+TEST(FarmYamlError, CurrentScaleWithoutACurrent) {
+  const std::string m = errorOf(replaced(kBase, "environment:\n  depth: 200\n",
+                                         "environment:\n  depth: 200\n  current_scale: {rows: [[0, 1], [10, 2]]}\n"));
+  EXPECT_NE(m.find("environment.current_scale: current_scale scales environment.current, which is not given"),
+            std::string::npos) << m;
+}
