@@ -81,6 +81,7 @@ TEST(Waves, IrregularSeaHasTheRequestedHsAndPeakAndTheSeedFixesIt) {
   double var = 0.0;
   for (double e : eta) var += (e - mean) * (e - mean) / n;
   EXPECT_NEAR(4.0 * std::sqrt(var), 6.0, 0.03 * 6.0);
+  RecordProperty("hs_measured", std::to_string(4.0 * std::sqrt(var)));
   // The periodogram at the component frequencies, band-averaged over 5 neighbours (a raw
   // periodogram scatters: the record is not a whole number of the sea's repeat period).
   std::vector<double> power(sea.components());
@@ -97,6 +98,7 @@ TEST(Waves, IrregularSeaHasTheRequestedHsAndPeakAndTheSeedFixesIt) {
   }
   const double bin = sea.omega(1) - sea.omega(0), wp = 2 * M_PI / 10.0;
   EXPECT_LE(std::abs(sea.omega(peak) - wp), bin);
+  RecordProperty("peak_period", std::to_string(2 * M_PI / sea.omega(peak)));
   // The same seed gives the same sea to the bit; another seed another sea.
   const auto again = jonswap(42), other = jonswap(43);
   for (double t : {0.0, 17.3, 1234.5}) {
