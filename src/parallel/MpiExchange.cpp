@@ -11,7 +11,8 @@
 namespace moorfarm::parallel {
 
 namespace {
-constexpr int kTagKinematics = 101, kTagEndLoads = 102, kTagAccelerations = 103;
+constexpr int kTags[3] = {101, 102, 103};  // kinematics, end loads, accelerations
+constexpr int kKinematics = 0, kEndLoads = 1, kAccelerations = 2;
 constexpr int kEndLoadSize = 8;  // force 3, mass_iso, mass_axial, tangent 3
 }  // namespace
 
@@ -59,17 +60,43 @@ void MpiExchange::rebuild(const system::System& sys) {
     std::sort(p.recv_ends.begin(), p.recv_ends.end(), byLine);
     peers_.push_back(std::move(p));
   }
-  requests_.resize(2 * peers_.size());
+  for (Peer& p : peers_) {
+    p.in[kKinematics].resize(6 * p.recv_points.size());
+    p.in[kEndLoads].resize(kEndLoadSize * p.recv_ends.size());
+    p.in[kAccelerations].resize(3 * p.recv_points.size());
+  }
 }
 
-void MpiExchange::transfer(int tag) {
+void MpiExchange::post(system::System&) {
+  // At the start of an evaluation: every receive of its three phases is waiting before any
+  // neighbour sends.
+  for (int ph = 0; ph < 3; ++ph) postReceives(ph);
+}
+
+void MpiExchange::postReceives(int phase) {
+  if (posted_[phase]) return;
+  recv_requests_[phase].clear();
+  for (Peer& p : peers_) {
+    std::vector<double>& in = p.in[phase];
+    if (in.empty()) continue;
+    recv_requests_[phase].emplace_back();
+    MPI_Irecv(in.data(), static_cast<int>(in.size()), MPI_DOUBLE, p.rank, kTags[phase], comm_, &recv_requests_[phase].back());
+  }
+  posted_[phase] = true;
+}
+
+void MpiExchange::transfer(int phase) {
   const double t0 = MPI_Wtime();
-  std::size_t n = 0;
-  for (Peer& p : peers_)
-    if (!p.in.empty()) MPI_Irecv(p.in.data(), static_cast<int>(p.in.size()), MPI_DOUBLE, p.rank, tag, comm_, &requests_[n++]);
-  for (Peer& p : peers_)
-    if (!p.out.empty()) MPI_Isend(p.out.data(), static_cast<int>(p.out.size()), MPI_DOUBLE, p.rank, tag, comm_, &requests_[n++]);
-  MPI_Waitall(static_cast<int>(n), requests_.data(), MPI_STATUSES_IGNORE);
+  postReceives(phase);
+  send_requests_.clear();
+  for (Peer& p : peers_) {
+    if (p.out.empty()) continue;
+    send_requests_.emplace_back();
+    MPI_Isend(p.out.data(), static_cast<int>(p.out.size()), MPI_DOUBLE, p.rank, kTags[phase], comm_, &send_requests_.back());
+  }
+  MPI_Waitall(static_cast<int>(recv_requests_[phase].size()), recv_requests_[phase].data(), MPI_STATUSES_IGNORE);
+  MPI_Waitall(static_cast<int>(send_requests_.size()), send_requests_.data(), MPI_STATUSES_IGNORE);
+  posted_[phase] = false;
   seconds_ += MPI_Wtime() - t0;
 }
 
@@ -81,12 +108,11 @@ void MpiExchange::kinematics(system::System& sys) {
       const Vec3& v = sys.pointVelocity(q);
       p.out.insert(p.out.end(), {r.x(), r.y(), r.z(), v.x(), v.y(), v.z()});
     }
-    p.in.resize(6 * p.recv_points.size());
   }
-  transfer(kTagKinematics);
+  transfer(kKinematics);
   for (Peer& p : peers_)
     for (std::size_t i = 0; i < p.recv_points.size(); ++i) {
-      const double* d = p.in.data() + 6 * i;
+      const double* d = p.in[kKinematics].data() + 6 * i;
       sys.setGhostKinematics(p.recv_points[i], Vec3(d[0], d[1], d[2]), Vec3(d[3], d[4], d[5]));
     }
 }
@@ -99,12 +125,11 @@ void MpiExchange::endLoads(system::System& sys) {
       p.out.insert(p.out.end(), {l.force.x(), l.force.y(), l.force.z(), l.mass_iso, l.mass_axial, l.tangent.x(),
                                  l.tangent.y(), l.tangent.z()});
     }
-    p.in.resize(kEndLoadSize * p.recv_ends.size());
   }
-  transfer(kTagEndLoads);
+  transfer(kEndLoads);
   for (Peer& p : peers_)
     for (std::size_t i = 0; i < p.recv_ends.size(); ++i) {
-      const double* d = p.in.data() + kEndLoadSize * i;
+      const double* d = p.in[kEndLoads].data() + kEndLoadSize * i;
       model::EndLoad l;
       l.force = Vec3(d[0], d[1], d[2]);
       l.mass_iso = d[3];
@@ -121,12 +146,11 @@ void MpiExchange::accelerations(system::System& sys) {
       const Vec3& a = sys.pointAcceleration(q);
       p.out.insert(p.out.end(), {a.x(), a.y(), a.z()});
     }
-    p.in.resize(3 * p.recv_points.size());
   }
-  transfer(kTagAccelerations);
+  transfer(kAccelerations);
   for (Peer& p : peers_)
     for (std::size_t i = 0; i < p.recv_points.size(); ++i) {
-      const double* d = p.in.data() + 3 * i;
+      const double* d = p.in[kAccelerations].data() + 3 * i;
       sys.setGhostAcceleration(p.recv_points[i], Vec3(d[0], d[1], d[2]));
     }
 }

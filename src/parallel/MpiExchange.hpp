@@ -17,6 +17,7 @@ class MpiExchange final : public system::Exchange {
   explicit MpiExchange(MPI_Comm comm);
 
   void rebuild(const system::System& sys) override;
+  void post(system::System& sys) override;
   void kinematics(system::System& sys) override;
   void endLoads(system::System& sys) override;
   void accelerations(system::System& sys) override;
@@ -47,16 +48,20 @@ class MpiExchange final : public system::Exchange {
     // same items in the same (index) order.
     std::vector<int> send_points, recv_points;
     std::vector<EndRef> send_ends, recv_ends;
-    std::vector<double> out, in;
+    std::vector<double> out;
+    std::vector<double> in[3];  // per phase: kinematics, end loads, accelerations
   };
-  /// Send every peer's `out`, receive every peer's `in` (sized by the caller): receives posted
-  /// first, then the sends, then one wait for all.
-  void transfer(int tag);
+  /// Post every peer's receive of `phase` (if not posted already at the start of the
+  /// evaluation).
+  void postReceives(int phase);
+  /// Send every peer's `out` for `phase` and wait for its receives and sends.
+  void transfer(int phase);
 
   MPI_Comm comm_;
   int rank_ = 0, size_ = 1;
   std::vector<Peer> peers_;
-  std::vector<MPI_Request> requests_;
+  std::vector<MPI_Request> recv_requests_[3], send_requests_;
+  bool posted_[3] = {false, false, false};
   std::vector<int> counts_, displs_;  // orderedSum's scratch
   std::vector<double> pairs_out_, pairs_in_, all_values_;
   std::vector<long long> all_keys_;

@@ -26,6 +26,8 @@ struct Ownership {
 class Exchange {
  public:
   virtual ~Exchange() = default;
+  /// Called first in every evaluation: post the receives of the phases to come.
+  virtual void post(System&) {}
   virtual void kinematics(System&) {}
   virtual void endLoads(System&) {}
   virtual void accelerations(System&) {}

@@ -249,6 +249,7 @@ void System::pointLoadOnRigid(int p, const model::Pose& pose, core::Vec6& f, cor
 void System::rhs(double t, const VecX& x, VecX& dxdt) {
   assert(x.size() == state_size_ && dxdt.size() == state_size_);
   time_ = t;
+  exchange_->post(*this);  // the other ranks' messages for this evaluation can arrive from now on
   // 1. Kinematics top-down: platforms -> coupled points; free points from the state.
   for (int k : moving_platforms_) {
     poses_[k] = platforms_[k].pose(static_ ? 0.0 : t);
