@@ -19,6 +19,7 @@ add_library(moorfarm_core
   io/ResultWriter.cpp
   parallel/Partition.cpp
   parallel/MpiExchange.cpp
+  batch/Job.cpp
   app/Commands.cpp
   app/Generate.cpp
   app/Coupling.cpp

@@ -11,6 +11,7 @@ add_executable(moorfarm_tests
   unit/test_rigidbody.cpp
   unit/test_catenary.cpp
   unit/test_waves.cpp
+  unit/test_batch.cpp
   unit/test_integrators.cpp
   unit/test_platform.cpp
   unit/test_line.cpp
@@ -112,6 +113,11 @@ add_test(NAME mpi.killed_run_leaves_readable_file
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/killed_run.sh $<TARGET_FILE:moorfarm>
           ${PROJECT_SOURCE_DIR}/farm/array_2x2_cascade.yaml ${CMAKE_CURRENT_BINARY_DIR}/tmp/killed_run_mpi.h5 2)
 set_tests_properties(mpi.killed_run_leaves_readable_file PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE ENVIRONMENT "${MPI_ENV}")
+
+# The batch jobs in jobs/ expand and every case's input checks out.
+add_test(NAME jobs.batch_dry_run COMMAND bash -c "$<TARGET_FILE:moorfarm> batch ${PROJECT_SOURCE_DIR}/jobs/sea_states.yaml --dry-run && $<TARGET_FILE:moorfarm> batch ${PROJECT_SOURCE_DIR}/jobs/monte_carlo.yaml --dry-run")
+set_tests_properties(jobs.batch_dry_run PROPERTIES PASS_REGULAR_EXPRESSION "32 cases on .*50 cases on"
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
 # The launch scripts in jobs/ at least parse.
 add_test(NAME jobs.scripts_parse COMMAND bash -c "bash -n ${PROJECT_SOURCE_DIR}/jobs/mpirun_array.sh && bash -n ${PROJECT_SOURCE_DIR}/jobs/slurm_array.sbatch")

@@ -11,6 +11,7 @@
 #include "core/Error.hpp"
 #include "io/FarmReader.hpp"
 #include "io/ResultWriter.hpp"
+#include "batch/Job.hpp"
 #include "parallel/MpiExchange.hpp"
 #include "parallel/Partition.hpp"
 #include "system/System.hpp"
@@ -236,6 +237,24 @@ void generateFarm(const ArrayOptions& options, const std::string& path) {
     if (!f.good()) throw InputError("generate: cannot write '" + tmp + "'");
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) throw InputError("generate: cannot write '" + path + "'");
+}
+
+int describeBatch(const std::string& path, std::ostream& out) {
+  const batch::Job job = batch::readJob(path);
+  out << path << ": " << job.cases.size() << " cases on " << job.farm << "\n";
+  int bad = 0;
+  for (const batch::Case& c : job.cases) {
+    std::string status = "ok";
+    try {
+      io::readFarm(job.farm, c.overrides);
+    } catch (const InputError& e) {
+      status = std::string("bad input: ") + e.what();
+      ++bad;
+    }
+    out << "  case " << c.index << ": " << c.label << "  [" << status << "]\n";
+  }
+  if (bad) out << bad << " of " << job.cases.size() << " cases have bad input\n";
+  return bad;
 }
 
 }  // namespace moorfarm::app

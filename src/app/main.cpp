@@ -51,6 +51,12 @@ int main(int argc, char** argv) {
   generate->add_flag("--fixed", gen_fixed, "platforms held fixed instead of floating");
   generate->add_option("-o,--output", gen_output, "farm file to write (YAML)")->required();
 
+  std::string job_file;
+  bool dry_run = false;
+  CLI::App* batch = cli.add_subcommand("batch", "a batch of load cases (this version: list and check them)");
+  batch->add_option("job", job_file, "job description (YAML)")->required()->check(CLI::ExistingFile);
+  batch->add_flag("--dry-run", dry_run, "list the cases and check each one's input");
+
   int code = 0;
   try {
     cli.parse(argc, argv);
@@ -64,6 +70,13 @@ int main(int argc, char** argv) {
     opt.progress = !quiet && rank == 0 && isatty(fileno(stderr));
     if (check->parsed()) {
       moorfarm::app::checkFarm(opt, std::cout);
+    } else if (batch->parsed()) {
+      if (!dry_run)
+        throw moorfarm::InputError("moorfarm batch: running the cases is not in this version yet; "
+                                   "use --dry-run to list and check them");
+      int bad = 0;
+      if (rank == 0) bad = moorfarm::app::describeBatch(job_file, std::cout);
+      code = bad > 0 ? 2 : 0;
     } else if (generate->parsed()) {
       gen.floating = !gen_fixed;
       if (rank == 0) moorfarm::app::generateFarm(gen, gen_output);

@@ -1,0 +1,145 @@
+#include "batch/Job.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "core/Error.hpp"
+#include "io/YamlField.hpp"
+
+namespace moorfarm::batch {
+
+namespace {
+
+std::uint64_t splitmix64(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ULL;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+  return x ^ (x >> 31);
+}
+
+/// A YAML value as the text --set takes (flow style: numbers, strings, lists, maps).
+std::string flowText(const YAML::Node& n) {
+  YAML::Emitter e;
+  e << YAML::Flow << n;
+  return e.c_str();
+}
+
+std::string number(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+
+}  // namespace
+
+double uniformDraw(std::uint64_t seed, int c, int k) {
+  const std::uint64_t key = splitmix64(splitmix64(seed) ^ (static_cast<std::uint64_t>(c) << 20) ^ static_cast<std::uint64_t>(k));
+  return static_cast<double>(key >> 11) * 0x1.0p-53;
+}
+
+Job readJob(const std::string& path) {
+  const io::Field root = io::loadYaml(path, {});
+  root.expectMap({"farm", "set", "matrix", "monte_carlo"});
+  Job job;
+  job.source = path;
+  const auto dir = std::filesystem::path(path).parent_path();
+  job.farm = (dir / root["farm"].text()).lexically_normal().string();
+  if (!std::filesystem::exists(job.farm)) root["farm"].fail("the farm file '" + job.farm + "' does not exist");
+  std::vector<std::string> common;
+  if (root.has("set")) {
+    const io::Field s = root["set"];
+    for (const std::string& key : s.mapKeys()) common.push_back(key + "=" + flowText(s[key].node()));
+  }
+  // The matrix: keys in file order, each a list of values; the product, first key slowest.
+  std::vector<std::string> keys;
+  std::vector<std::vector<std::string>> values;
+  if (root.has("matrix")) {
+    const io::Field m = root["matrix"];
+    for (const std::string& key : m.mapKeys()) {
+      const auto items = m[key].items();
+      if (items.empty()) m[key].fail("a matrix entry needs at least one value");
+      keys.push_back(key);
+      values.emplace_back();
+      for (const io::Field& v : items) values.back().push_back(flowText(v.node()));
+    }
+  }
+  // Monte Carlo: `samples` draws per matrix entry of every `vary` key.
+  int samples = 1;
+  std::uint64_t seed = 1;
+  struct Vary {
+    std::string key, kind;
+    std::vector<double> args;
+    std::vector<std::string> choices;
+  };
+  std::vector<Vary> vary;
+  if (root.has("monte_carlo")) {
+    const io::Field mc = root["monte_carlo"];
+    mc.expectMap({"samples", "seed", "vary"});
+    samples = mc.integer("samples", 1, 1, 10000000);
+    seed = static_cast<std::uint64_t>(mc.integer("seed", 1, 0, 2000000000));
+    const io::Field vs = mc["vary"];
+    for (const std::string& key : vs.mapKeys()) {
+      const io::Field d = vs[key];
+      const auto kinds = d.mapKeys();
+      if (kinds.size() != 1) d.fail("give one distribution: uniform: [lo, hi], normal: [mean, std], integer: [lo, hi] or choice: [...]");
+      Vary v{key, kinds[0], {}, {}};
+      if (v.kind == "uniform" || v.kind == "normal" || v.kind == "integer") {
+        v.args = d[v.kind].numbers(2, io::any("-"));
+        if (v.kind != "normal" && !(v.args[1] >= v.args[0])) d[v.kind].fail("the upper end must not be below the lower");
+        if (v.kind == "normal" && !(v.args[1] >= 0.0)) d[v.kind].fail("the standard deviation must be >= 0");
+      } else if (v.kind == "choice") {
+        for (const io::Field& c : d["choice"].items()) v.choices.push_back(flowText(c.node()));
+        if (v.choices.empty()) d["choice"].fail("a choice needs at least one value");
+      } else {
+        d.fail("unknown distribution '" + v.kind + "'; allowed: uniform, normal, integer, choice");
+      }
+      vary.push_back(v);
+    }
+  }
+  std::size_t entries = 1;
+  for (const auto& v : values) entries *= v.size();
+  if (entries * samples > 10000000) root.fail("the job expands to more than 10 million cases");
+  for (std::size_t e = 0; e < entries; ++e) {
+    for (int s = 0; s < samples; ++s) {
+      Case c;
+      c.index = static_cast<int>(job.cases.size());
+      c.overrides = common;
+      std::size_t rest = e;
+      std::vector<std::string> picked(keys.size());
+      for (std::size_t j = keys.size(); j-- > 0;) {  // last key fastest
+        picked[j] = values[j][rest % values[j].size()];
+        rest /= values[j].size();
+      }
+      for (std::size_t j = 0; j < keys.size(); ++j) {
+        c.overrides.push_back(keys[j] + "=" + picked[j]);
+        c.label += (c.label.empty() ? "" : " ") + keys[j] + "=" + picked[j];
+      }
+      for (std::size_t k = 0; k < vary.size(); ++k) {
+        const Vary& v = vary[k];
+        const double u = uniformDraw(seed, c.index, static_cast<int>(2 * k));
+        std::string text;
+        if (v.kind == "uniform") {
+          text = number(v.args[0] + (v.args[1] - v.args[0]) * u);
+        } else if (v.kind == "integer") {
+          const double span = std::floor(v.args[1]) - std::ceil(v.args[0]) + 1.0;
+          text = number(std::ceil(v.args[0]) + std::min(span - 1.0, std::floor(u * span)));
+        } else if (v.kind == "normal") {  // Box-Muller on two draws
+          const double u2 = uniformDraw(seed, c.index, static_cast<int>(2 * k + 1));
+          text = number(v.args[0] + v.args[1] * std::sqrt(-2.0 * std::log(1.0 - u)) * std::cos(2.0 * M_PI * u2));
+        } else {
+          text = v.choices[std::min(v.choices.size() - 1, static_cast<std::size_t>(u * v.choices.size()))];
+        }
+        c.overrides.push_back(v.key + "=" + text);
+        c.label += (c.label.empty() ? "" : " ") + v.key + "=" + text;
+      }
+      if (c.label.empty()) c.label = "(the base farm)";
+      job.cases.push_back(c);
+    }
+  }
+  return job;
+}
+
+}  // namespace moorfarm::batch
