@@ -61,6 +61,8 @@ class WaveField {
   /// longest wave decays slowest); nodes deeper than this skip the wave sum. -depth when the
   /// waves reach the seabed.
   double quietBelow() const { return quiet_below_; }
+  /// No crest rises above this, nor any trough sinks below minus it: the sum of amplitudes [m].
+  double maxCrest() const { return amp_sum_; }
   /// The components, for checks and output: amplitude [m], w [rad/s], k [1/m], heading and phase [rad].
   double amplitude(int i) const { return amp_[i]; }
   double omega(int i) const { return omega_[i]; }

@@ -57,8 +57,10 @@ void Rod::loads(const Vec3& rA, const Vec3& q, const Vec3& vA, const Vec3& w, co
     ja += ms * d * d / 8.0;
     if (!(rho > 0.0)) continue;
     const Vec3 node = rA + s * q;
-    // The surface over this node: the wave's, or still water.
-    const double eta = waves ? env.waves.elevation(node.x(), node.y(), t) : 0.0;
+    // The surface over this node: the wave's, or still water. A slice that no wave can reach
+    // is wet whatever the surface does: it skips the elevation sum.
+    const double top = std::max(rA.z() + a * q.z(), rA.z() + b * q.z());
+    const double eta = waves && top > -env.waves.maxCrest() ? env.waves.elevation(node.x(), node.y(), t) : 0.0;
     double lo, hi;
     submerged(a, b, rA.z() - eta, q.z(), lo, hi);
     const double ls = hi - lo, cs = 0.5 * (lo + hi);

@@ -34,7 +34,6 @@ class MpiExchange final : public system::Exchange {
   long bytesPerEvaluation() const;
   /// Time spent in the exchange's point-to-point phases so far [s].
   double secondsExchanging() const { return seconds_; }
-  int neighbours() const { return static_cast<int>(peers_.size()); }
 
  private:
   struct EndRef {

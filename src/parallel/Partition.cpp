@@ -188,9 +188,9 @@ Partition partitionFarm(const system::FarmSpec& spec, int ranks) {
     for (int b : p.clusters[c].bodies) p.body_rank[b] = r;
     for (int k : p.clusters[c].rods) p.rod_rank[k] = r;
   }
-  // Points: with what carries them; a free point with its assembly's cluster (the owner of
-  // its first line); an anchor or a coupled fairlead with the owner of its first line (it
-  // reports their loads). Points of failures and breaks: with the failing point, or the line.
+  // Points: a free point with its cluster; a body or rod point with its body or rod; an anchor
+  // or a coupled fairlead with the owner of its first line (it reports their loads). Points
+  // of failures and breaks: with the failing point, or the line.
   std::vector<std::vector<int>> lines_at(spec.points.size());
   for (int k = 0; k < static_cast<int>(spec.lines.size()); ++k) {
     lines_at[spec.lines[k].end_a].push_back(k);

@@ -646,9 +646,9 @@ std::vector<FailureEvent> System::applyFailures(double t, VecX& x, VecX& dxdt) {
   // order.
   std::vector<FailureEvent> events;
   const int nf = static_cast<int>(failures_.size());
-  std::vector<char> hit(nf + 1);
+  std::vector<char>& hit = flags_;  // reused: this runs after every step while failures pend
   while (pending_failures_ > 0) {
-    std::fill(hit.begin(), hit.end(), 0);
+    hit.assign(nf + 1, 0);
     auto timedAt = [&](const FailureSpec& fs) {
       // The step's clock is step * dt: allow for its last-bit rounding against the given time.
       return t >= fs.time - 1e-9 * std::max(1.0, std::abs(fs.time));
@@ -860,9 +860,9 @@ void System::splitLine(int k, int s, VecX& x) {
 }
 
 bool System::diverged(const VecX& x, double limit) {
-  std::vector<char> bad{static_cast<char>(!(x.squaredNorm() < limit * limit))};
-  exchange_->anyOf(bad);
-  return bad[0] != 0;
+  flags_.assign(1, static_cast<char>(!(x.squaredNorm() < limit * limit)));
+  exchange_->anyOf(flags_);
+  return flags_[0] != 0;
 }
 
 std::string System::describeStateIndex(int i, int* node) const {

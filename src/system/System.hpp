@@ -196,6 +196,7 @@ class System {
   int total_nodes_ = 0;
   bool static_ = false;
   double time_ = 0.0;  // of the evaluation under way
+  std::vector<char> flags_;  // scratch for the flags agreed over ranks (no allocation per step)
   Vec3 waterVelocity(const Vec3& r) const;
 
   // Failures: definitions, which have happened, and the lines whose end tensions they watch.
