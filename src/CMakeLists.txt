@@ -20,6 +20,11 @@ add_library(moorfarm_core
   parallel/Partition.cpp
   parallel/MpiExchange.cpp
   batch/Job.cpp
+  batch/CaseSummary.cpp
+  batch/Statistics.cpp
+  batch/BatchFile.cpp
+  app/FarmRun.cpp
+  app/Batch.cpp
   app/Commands.cpp
   app/Generate.cpp
   app/Coupling.cpp

@@ -64,10 +64,10 @@ set_tests_properties(cli.bad_override PROPERTIES WILL_FAIL TRUE
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
 # Post-processing runs on the example's result file and produces its PNG.
-add_test(NAME postproc.plot_tensions
-  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/postproc/plot_tensions.py
-          ${CMAKE_CURRENT_BINARY_DIR}/tmp/example_oc4.h5 -o ${CMAKE_CURRENT_BINARY_DIR}/tmp/example_oc4_tensions.png --end both)
-set_tests_properties(postproc.plot_tensions PROPERTIES FIXTURES_REQUIRED oc4_result)
+add_test(NAME postproc.plot_series_run
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/postproc/plot_series.py
+          ${CMAKE_CURRENT_BINARY_DIR}/tmp/example_oc4.h5 -o ${CMAKE_CURRENT_BINARY_DIR}/tmp/example_oc4_series.png --end both)
+set_tests_properties(postproc.plot_series_run PROPERTIES FIXTURES_REQUIRED oc4_result)
 
 # A run killed with SIGKILL leaves a readable file that does not claim to be complete.
 add_test(NAME cli.killed_run_leaves_readable_file
@@ -142,3 +142,51 @@ set_tests_properties(example.coupling_c PROPERTIES PASS_REGULAR_EXPRESSION " 120
 add_test(NAME cli.missing_farm COMMAND moorfarm run ${CMAKE_CURRENT_BINARY_DIR}/tmp/no_such_farm.yaml -o x.h5)
 set_tests_properties(cli.missing_farm PROPERTIES PASS_REGULAR_EXPRESSION "File does not exist: .*no_such_farm.yaml"
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
+# Batches (jobs/sea_states.yaml: 32 cases with failures, shortened here to 6 s and 20 wave
+# components). The per-case numbers and statistics are identical to the bit at 1 rank and at
+# 2 and 3 ranks with groups of 1 and 2 (uneven: 2 + 1) ranks per case. The 3:3 layout passes
+# too but takes 85 s on two cores (three ranks of one case oversubscribed), so CI leaves it to
+# the mpi.identical_results tests, which run one farm on 3 ranks through the same FarmRun.
+set(BATCH_SHORT --set solver.duration=6 --set environment.waves.components=20)
+add_test(NAME batch.identical_results_sea_states
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/batch_identical.sh $<TARGET_FILE:moorfarm>
+          ${PROJECT_SOURCE_DIR}/jobs/sea_states.yaml ${CMAKE_CURRENT_BINARY_DIR}/tmp/batch_identical 2:1 3:1 2:2 3:2
+          -- ${BATCH_SHORT})
+# Killed with SIGKILL on 2 ranks, resumed on 3: every case exactly once, the numbers of an
+# uninterrupted run.
+add_test(NAME batch.killed_and_resumed
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/killed_batch.sh $<TARGET_FILE:moorfarm>
+          ${PROJECT_SOURCE_DIR}/jobs/sea_states.yaml ${CMAKE_CURRENT_BINARY_DIR}/tmp/batch_killed 2 3 -- ${BATCH_SHORT})
+# Cases that diverge or have bad input are recorded as failed and the batch goes on; the file
+# is protected from overwriting and from a resume by another job.
+add_test(NAME batch.failed_cases_recorded
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/batch_failures.sh $<TARGET_FILE:moorfarm>
+          ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/batch_failures)
+set_tests_properties(batch.identical_results_sea_states batch.killed_and_resumed batch.failed_cases_recorded
+  PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE ENVIRONMENT "${MPI_ENV}")
+# The batch's post-processing: time series of a case, exceedance (per line and by sea state),
+# the cascade of a case and of the whole batch, each a PNG.
+set(BATCH_FILE ${CMAKE_CURRENT_BINARY_DIR}/tmp/batch_identical/sea_states.1x1.h5)
+set_tests_properties(batch.identical_results_sea_states PROPERTIES FIXTURES_SETUP batch_file)
+add_test(NAME postproc.batch_plots
+  COMMAND bash -c "set -e; cd ${CMAKE_CURRENT_BINARY_DIR}/tmp && \
+    /usr/bin/python3 ${PROJECT_SOURCE_DIR}/postproc/plot_series.py ${BATCH_FILE} --case 28 -o batch_series.png && \
+    /usr/bin/python3 ${PROJECT_SOURCE_DIR}/postproc/plot_exceedance.py ${BATCH_FILE} -o batch_exceedance.png && \
+    /usr/bin/python3 ${PROJECT_SOURCE_DIR}/postproc/plot_exceedance.py ${BATCH_FILE} --by environment.waves.hs -o batch_exceedance_hs.png && \
+    /usr/bin/python3 ${PROJECT_SOURCE_DIR}/postproc/plot_cascade.py ${BATCH_FILE} --case 28 -o batch_cascade_28.png && \
+    /usr/bin/python3 ${PROJECT_SOURCE_DIR}/postproc/plot_cascade.py ${BATCH_FILE} -o batch_cascade.png && \
+    test -s batch_series.png && test -s batch_exceedance.png && test -s batch_exceedance_hs.png && \
+    test -s batch_cascade_28.png && test -s batch_cascade.png")
+set_tests_properties(postproc.batch_plots PROPERTIES FIXTURES_REQUIRED batch_file)
+# A cascade map from a run file (the 4 x 4 example's timed failure).
+add_test(NAME postproc.plot_cascade_run
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/postproc/plot_cascade.py
+          ${CMAKE_CURRENT_BINARY_DIR}/tmp/example_4x4_failures.h5 -o ${CMAKE_CURRENT_BINARY_DIR}/tmp/example_4x4_cascade.png)
+set_tests_properties(example.run.oc4_array_4x4_failures PROPERTIES FIXTURES_SETUP failures_result)
+set_tests_properties(postproc.plot_cascade_run PROPERTIES FIXTURES_REQUIRED failures_result)
+# Asking for a case of a run, or for a case a batch does not have, is a clear error.
+add_test(NAME postproc.bad_case_refused
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/postproc/plot_series.py ${BATCH_FILE} --case 99 -o x.png)
+set_tests_properties(postproc.bad_case_refused PROPERTIES FIXTURES_REQUIRED batch_file
+  PASS_REGULAR_EXPRESSION "no case 99; the batch has cases 0 to 31")

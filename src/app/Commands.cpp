@@ -11,6 +11,7 @@
 #include "core/Error.hpp"
 #include "io/FarmReader.hpp"
 #include "io/ResultWriter.hpp"
+#include "app/FarmRun.hpp"
 #include "batch/Job.hpp"
 #include "parallel/MpiExchange.hpp"
 #include "parallel/Partition.hpp"
@@ -88,32 +89,21 @@ RunSummary runFarm(const RunOptions& options, MPI_Comm comm, std::ostream& rank0
   MPI_Comm_size(comm, &size);
   NullStream quiet;
   std::ostream& log = rank == 0 ? rank0_log : quiet;
-  const system::FarmSpec spec = io::readFarm(options.farm, options.overrides);
-  // On several ranks: the partition by mooring cluster (the same on every rank, so a bad
-  // request fails everywhere alike), and the exchange that links the parts.
-  system::Ownership own;
-  own.rank = rank;
-  std::unique_ptr<parallel::MpiExchange> exchange;
+  system::FarmSpec spec = io::readFarm(options.farm, options.overrides);
+  if (options.statics_only) spec.solver.duration = 0.0;
+  FarmRun run(spec, comm, options.force);  // refuses an unstable dt before anything is written
+  system::System& sys = run.system();
+  parallel::MpiExchange* exchange = run.exchange();
   if (size > 1) {
-    const parallel::Partition part = parallel::partitionFarm(spec, size);
-    own.line_rank = part.line_rank;
-    own.point_rank = part.point_rank;
-    own.body_rank = part.body_rank;
-    own.rod_rank = part.rod_rank;
-    exchange = std::make_unique<parallel::MpiExchange>(comm);
+    const parallel::Partition& part = run.partition();
     char m[160];
     std::snprintf(m, sizeof m, "%d ranks, %zu clusters, work balance %.3f, %d of %d shared lines cut", size,
                   part.clusters.size(), part.imbalance(), part.cut_lines, part.shared_lines);
     log << "moorfarm: partition: " << m << "\n";
   }
-  system::System sys(spec, own, exchange.get());
-  if (exchange) exchange->rebuild(sys);
   RunSummary summary;
   summary.nodes = sys.totalNodes();
-  const bool dynamics = !options.statics_only && spec.solver.duration > 0.0;
-  // Refuse an unstable dt before anything is written.
-  solve::TimeStepChoice step{0.0, sys.stableTimeStep()};
-  if (dynamics) step = solve::chooseTimeStep(spec.solver, sys, options.force);
+  const solve::TimeStepChoice step = run.step();
   summary.dt = step.dt;
   summary.dt_estimate = step.estimate.dt;
 
@@ -127,31 +117,26 @@ RunSummary runFarm(const RunOptions& options, MPI_Comm comm, std::ostream& rank0
     VecX x = sys.initialState();
     if (spec.statics.enabled) {
       reporter.restartClock();
-      summary.statics = solve::solveStatics(sys, x, spec.statics, &reporter);
+      try {
+        summary.statics = run.statics(x, &reporter);
+      } catch (const NumericalError&) {
+        reporter.endLine();
+        throw;
+      }
       summary.wall_statics = reporter.seconds();
       reporter.endLine();
       std::ostringstream m;
       m << "statics: residual " << summary.statics.residual << " m/s^2 after "
         << summary.statics.iterations << " iterations";
-      log << "moorfarm: " << m.str() << (summary.statics.converged ? " (converged)" : "") << "\n";
+      log << "moorfarm: " << m.str() << " (converged)\n";
       writer.setAttribute("statics", m.str());
-      if (!summary.statics.converged) {
-        std::ostringstream e;
-        e << "static equilibrium not reached: the largest residual node acceleration is "
-          << summary.statics.residual << " m/s^2 after " << summary.statics.iterations
-          << " iterations, above statics.tolerance = " << spec.statics.tolerance
-          << " m/s^2; raise statics.max_iterations or statics.tolerance, or check that every "
-             "line can hang in equilibrium (lengths, anchors, free points)";
-        throw NumericalError(e.str(), "statics", -1, 0.0, 0.0);
-      }
     }
-    if (!dynamics) {
+    if (!run.hasDynamics()) {
       VecX dxdt(x.size());
       sys.rhs(0.0, x, dxdt);
       reporter.record(0.0, sys);
     } else {
-      auto integrator = solve::makeIntegrator(spec.solver.scheme);
-      const long every = std::max(1L, std::lround(spec.output.interval / step.dt));
+      const long every = run.recordEvery();
       if (std::abs(every * step.dt - spec.output.interval) > 1e-9 * spec.output.interval)
         log << "moorfarm: warning: output.interval = " << spec.output.interval
             << " s is not a whole number of steps of " << step.dt << " s; recording every "
@@ -159,7 +144,7 @@ RunSummary runFarm(const RunOptions& options, MPI_Comm comm, std::ostream& rank0
       reporter.restartClock();
       const double exchange_before = exchange ? exchange->secondsExchanging() : 0.0;
       const double output_before = writer.secondsWriting();
-      const auto r = solve::runDynamics(sys, x, *integrator, step.dt, spec.solver.duration, every, reporter);
+      const auto r = run.dynamics(x, reporter);
       summary.wall_dynamics = reporter.seconds();
       if (exchange) {
         // Traffic and time in the exchange, over the ranks (statistics, not physics).
@@ -168,7 +153,7 @@ RunSummary runFarm(const RunOptions& options, MPI_Comm comm, std::ostream& rank0
         long traffic[2] = {exchange->messagesPerEvaluation(), exchange->bytesPerEvaluation()}, total[2];
         MPI_Reduce(local, worst, 2, MPI_DOUBLE, MPI_MAX, 0, comm);
         MPI_Reduce(traffic, total, 2, MPI_LONG, MPI_SUM, 0, comm);
-        const int stages = integrator->evaluationsPerStep();
+        const int stages = solve::makeIntegrator(spec.solver.scheme)->evaluationsPerStep();
         char m[320];
         std::snprintf(m, sizeof m,
                       "exchange: %ld messages, %ld bytes per evaluation over all ranks (%d evaluations a "
@@ -239,14 +224,14 @@ void generateFarm(const ArrayOptions& options, const std::string& path) {
   if (std::rename(tmp.c_str(), path.c_str()) != 0) throw InputError("generate: cannot write '" + path + "'");
 }
 
-int describeBatch(const std::string& path, std::ostream& out) {
-  const batch::Job job = batch::readJob(path);
+int describeBatch(const std::string& path, const std::vector<std::string>& overrides, std::ostream& out) {
+  const batch::Job job = batch::readJob(path, overrides);
   out << path << ": " << job.cases.size() << " cases on " << job.farm << "\n";
   int bad = 0;
   for (const batch::Case& c : job.cases) {
     std::string status = "ok";
     try {
-      io::readFarm(job.farm, c.overrides);
+      io::readFarm(job.farm, c.overrides, job.caseOrigin(c.index));
     } catch (const InputError& e) {
       status = std::string("bad input: ") + e.what();
       ++bad;

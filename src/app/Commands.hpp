@@ -45,7 +45,7 @@ void generateFarm(const ArrayOptions& options, const std::string& path);
 
 /// `moorfarm batch JOB.yaml --dry-run`: the cases the job expands to, each checked against the
 /// farm reader (a case whose input is bad says why). Returns the number of bad cases.
-int describeBatch(const std::string& job, std::ostream& out);
+int describeBatch(const std::string& job, const std::vector<std::string>& overrides, std::ostream& out);
 
 /// `moorfarm partition -n N`: the mooring clusters, their assignment to N ranks, balance and cut.
 void describePartition(const RunOptions& options, int ranks, std::ostream& out);

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "app/Batch.hpp"
 #include "app/Commands.hpp"
 #include "core/Error.hpp"
 
@@ -51,11 +52,19 @@ int main(int argc, char** argv) {
   generate->add_flag("--fixed", gen_fixed, "platforms held fixed instead of floating");
   generate->add_option("-o,--output", gen_output, "farm file to write (YAML)")->required();
 
-  std::string job_file;
+  moorfarm::app::BatchOptions bopt;
   bool dry_run = false;
-  CLI::App* batch = cli.add_subcommand("batch", "a batch of load cases (this version: list and check them)");
-  batch->add_option("job", job_file, "job description (YAML)")->required()->check(CLI::ExistingFile);
-  batch->add_flag("--dry-run", dry_run, "list the cases and check each one's input");
+  CLI::App* batch = cli.add_subcommand("batch", "a batch of load cases on groups of ranks, into one HDF5 file");
+  batch->add_option("job", bopt.job, "job description (YAML)")->required()->check(CLI::ExistingFile);
+  batch->add_flag("--dry-run", dry_run, "list the cases and check each one's input; run nothing");
+  batch->add_option("-o,--output", bopt.output, "batch file (HDF5)");
+  batch->add_option("--set", bopt.overrides, "override a key in every case, e.g. --set solver.duration=10 (repeatable)")
+      ->allow_extra_args(false);
+  batch->add_option("--ranks-per-case", bopt.ranks_per_case, "ranks that run one case (default: the job's, or chosen)")
+      ->check(CLI::PositiveNumber);
+  batch->add_flag("--resume", bopt.resume, "finish the cases an interrupted batch left in the output file");
+  batch->add_flag("--force", bopt.force, "run cases whose dt exceeds the stable-step estimate");
+  batch->add_flag("-q,--quiet", bopt.quiet, "no line per finished case, no live status line");
 
   int code = 0;
   try {
@@ -71,12 +80,15 @@ int main(int argc, char** argv) {
     if (check->parsed()) {
       moorfarm::app::checkFarm(opt, std::cout);
     } else if (batch->parsed()) {
-      if (!dry_run)
-        throw moorfarm::InputError("moorfarm batch: running the cases is not in this version yet; "
-                                   "use --dry-run to list and check them");
-      int bad = 0;
-      if (rank == 0) bad = moorfarm::app::describeBatch(job_file, std::cout);
-      code = bad > 0 ? 2 : 0;
+      if (dry_run) {
+        int bad = 0;
+        if (rank == 0) bad = moorfarm::app::describeBatch(bopt.job, bopt.overrides, std::cout);
+        code = bad > 0 ? 2 : 0;
+      } else {
+        if (bopt.output.empty()) throw moorfarm::InputError("moorfarm batch: give the batch file with -o OUT.h5 (or --dry-run)");
+        bopt.progress = !bopt.quiet && rank == 0 && isatty(fileno(stderr));
+        moorfarm::app::runBatch(bopt, MPI_COMM_WORLD, std::cerr);
+      }
     } else if (generate->parsed()) {
       gen.floating = !gen_fixed;
       if (rank == 0) moorfarm::app::generateFarm(gen, gen_output);

@@ -5,6 +5,9 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
 
 #include "core/Error.hpp"
 #include "io/YamlField.hpp"
@@ -40,9 +43,9 @@ double uniformDraw(std::uint64_t seed, int c, int k) {
   return static_cast<double>(key >> 11) * 0x1.0p-53;
 }
 
-Job readJob(const std::string& path) {
+Job readJob(const std::string& path, const std::vector<std::string>& extra) {
   const io::Field root = io::loadYaml(path, {});
-  root.expectMap({"farm", "set", "matrix", "monte_carlo"});
+  root.expectMap({"farm", "set", "matrix", "monte_carlo", "series", "ranks_per_case"});
   Job job;
   job.source = path;
   const auto dir = std::filesystem::path(path).parent_path();
@@ -53,17 +56,51 @@ Job readJob(const std::string& path) {
     const io::Field s = root["set"];
     for (const std::string& key : s.mapKeys()) common.push_back(key + "=" + flowText(s[key].node()));
   }
-  // The matrix: keys in file order, each a list of values; the product, first key slowest.
-  std::vector<std::string> keys;
-  std::vector<std::vector<std::string>> values;
+  common.insert(common.end(), extra.begin(), extra.end());
+  if (root.has("series")) {
+    for (const io::Field& item : root["series"].items()) {
+      const std::string name = item.text();
+      if (name == "line_tension") job.series.line_tension = true;
+      else if (name == "body_pose") job.series.body_pose = true;
+      else if (name == "wave_elevation") job.series.wave_elevation = true;
+      else item.fail("unknown series '" + name + "'; allowed: line_tension, body_pose, wave_elevation");
+    }
+  }
+  if (root.has("ranks_per_case")) job.ranks_per_case = root.integer("ranks_per_case", 0, 1, 1000000);
+  // The matrix: entries in file order, each a list of values; the product, first entry
+  // slowest. An entry whose key lists several keys ("a, b") varies them together: each of
+  // its values is a list with one value per key.
+  struct Axis {
+    std::vector<std::string> keys;
+    std::vector<std::vector<std::string>> values;  // [value][key]
+  };
+  std::vector<Axis> axes;
   if (root.has("matrix")) {
     const io::Field m = root["matrix"];
-    for (const std::string& key : m.mapKeys()) {
-      const auto items = m[key].items();
-      if (items.empty()) m[key].fail("a matrix entry needs at least one value");
-      keys.push_back(key);
-      values.emplace_back();
-      for (const io::Field& v : items) values.back().push_back(flowText(v.node()));
+    for (const std::string& entry : m.mapKeys()) {
+      const auto items = m[entry].items();
+      if (items.empty()) m[entry].fail("a matrix entry needs at least one value");
+      Axis axis;
+      std::stringstream split(entry);
+      for (std::string k; std::getline(split, k, ',');) {
+        k.erase(0, k.find_first_not_of(' '));
+        k.erase(k.find_last_not_of(' ') + 1);
+        if (k.empty()) m[entry].fail("an empty key in '" + entry + "'");
+        axis.keys.push_back(k);
+      }
+      for (const io::Field& v : items) {
+        if (axis.keys.size() == 1) {
+          axis.values.push_back({flowText(v.node())});
+          continue;
+        }
+        const auto tuple = v.items();
+        if (tuple.size() != axis.keys.size())
+          v.fail("'" + entry + "' varies " + std::to_string(axis.keys.size()) + " keys together: each value must be a list of " +
+                 std::to_string(axis.keys.size()) + " values, one per key");
+        axis.values.emplace_back();
+        for (const io::Field& t : tuple) axis.values.back().push_back(flowText(t.node()));
+      }
+      axes.push_back(axis);
     }
   }
   // Monte Carlo: `samples` draws per matrix entry of every `vary` key.
@@ -100,7 +137,7 @@ Job readJob(const std::string& path) {
     }
   }
   std::size_t entries = 1;
-  for (const auto& v : values) entries *= v.size();
+  for (const auto& a : axes) entries *= a.values.size();
   if (entries * samples > 10000000) root.fail("the job expands to more than 10 million cases");
   for (std::size_t e = 0; e < entries; ++e) {
     for (int s = 0; s < samples; ++s) {
@@ -108,14 +145,19 @@ Job readJob(const std::string& path) {
       c.index = static_cast<int>(job.cases.size());
       c.overrides = common;
       std::size_t rest = e;
-      std::vector<std::string> picked(keys.size());
-      for (std::size_t j = keys.size(); j-- > 0;) {  // last key fastest
-        picked[j] = values[j][rest % values[j].size()];
-        rest /= values[j].size();
+      std::vector<std::size_t> picked(axes.size());
+      for (std::size_t j = axes.size(); j-- > 0;) {  // last entry fastest
+        picked[j] = rest % axes[j].values.size();
+        rest /= axes[j].values.size();
       }
-      for (std::size_t j = 0; j < keys.size(); ++j) {
-        c.overrides.push_back(keys[j] + "=" + picked[j]);
-        c.label += (c.label.empty() ? "" : " ") + keys[j] + "=" + picked[j];
+      for (std::size_t j = 0; j < axes.size(); ++j) {
+        for (std::size_t k = 0; k < axes[j].keys.size(); ++k) {
+          const std::string& key = axes[j].keys[k];
+          const std::string& value = axes[j].values[picked[j]][k];
+          c.overrides.push_back(key + "=" + value);
+          c.varied.emplace_back(key, value);
+          c.label += (c.label.empty() ? "" : " ") + key + "=" + value;
+        }
       }
       for (std::size_t k = 0; k < vary.size(); ++k) {
         const Vary& v = vary[k];
@@ -133,12 +175,30 @@ Job readJob(const std::string& path) {
           text = v.choices[std::min(v.choices.size() - 1, static_cast<std::size_t>(u * v.choices.size()))];
         }
         c.overrides.push_back(v.key + "=" + text);
+        c.varied.emplace_back(v.key, text);
         c.label += (c.label.empty() ? "" : " ") + v.key + "=" + text;
       }
       if (c.label.empty()) c.label = "(the base farm)";
       job.cases.push_back(c);
     }
   }
+  // FNV-1a over the job's text, the farm's text and every case's overrides.
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  auto mix = [&h](const std::string& bytes) {
+    for (unsigned char ch : bytes) h = (h ^ ch) * 0x100000001b3ULL;
+    h = (h ^ 0xff) * 0x100000001b3ULL;  // a separator, so ("ab", "c") differs from ("a", "bc")
+  };
+  auto fileText = [](const std::string& file) {
+    std::ifstream in(file, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  mix(fileText(path));
+  mix(fileText(job.farm));
+  for (const Case& c : job.cases)
+    for (const std::string& o : c.overrides) mix(o);
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  job.digest = hex;
   return job;
 }
 

@@ -786,7 +786,7 @@ bool definesOverride(const std::string& path, const std::string& ov) {
 
 }  // namespace
 
-FarmSpec readFarm(const std::string& file, const std::vector<std::string>& overrides) {
+FarmSpec readFarm(const std::string& file, const std::vector<std::string>& overrides, const std::string& origin) {
   // An override such as templates.oc4.lines.L1.segments=40 goes to the file that defines
   // templates.oc4, which may be an included one; every other override goes to the farm file.
   const std::string base_dir = std::filesystem::path(file).parent_path().string();
@@ -808,7 +808,7 @@ FarmSpec readFarm(const std::string& file, const std::vector<std::string>& overr
       }
     if (!taken) own_overrides.push_back(ov);
   }
-  const Field root = loadYaml(file, own_overrides);
+  const Field root = loadYaml(file, own_overrides, origin);
   root.expectMap({"include", "environment", "line_types", "rod_types", "templates", "layout", "bodies",
                   "rods", "points", "lines", "failures", "breaking", "solver", "statics", "output"});
   FarmSpec spec;
@@ -824,7 +824,7 @@ FarmSpec readFarm(const std::string& file, const std::vector<std::string>& overr
       const Field& inc = includes[i];
       const std::string path = (std::filesystem::path(base_dir) / inc.text()).string();
       if (!std::filesystem::exists(path)) inc.fail("included file '" + path + "' does not exist");
-      Field sub = loadYaml(path, i < include_overrides.size() ? include_overrides[i] : std::vector<std::string>{});
+      Field sub = loadYaml(path, i < include_overrides.size() ? include_overrides[i] : std::vector<std::string>{}, origin);
       sub.expectMap({"line_types", "rod_types", "templates"});
       sources.push_back(sub);
     }

@@ -9,7 +9,9 @@
 namespace moorfarm::io {
 
 /// Throws InputError naming file:line:column, the dotted key, the bad value and what is allowed.
-/// `overrides` are "dotted.key=value" strings from --set, applied before validation.
-system::FarmSpec readFarm(const std::string& file, const std::vector<std::string>& overrides = {});
+/// `overrides` are "dotted.key=value" strings from --set, applied before validation; messages
+/// about them name `origin` (the command line, or a batch job's case).
+system::FarmSpec readFarm(const std::string& file, const std::vector<std::string>& overrides = {},
+                          const std::string& origin = "command line");
 
 }  // namespace moorfarm::io

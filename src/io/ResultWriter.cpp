@@ -7,39 +7,15 @@
 #include <stdexcept>
 
 #include "core/Error.hpp"
+#include "io/Hdf5.hpp"
 
 namespace moorfarm::io {
 namespace {
 
-void check(herr_t status, const char* what) {
-  if (status < 0) throw std::runtime_error(std::string("HDF5: ") + what + " failed");
-}
-hid_t checkId(hid_t id, const char* what) {
-  if (id < 0) throw std::runtime_error(std::string("HDF5: ") + what + " failed");
-  return id;
-}
-
-void stringAttribute(hid_t obj, const char* name, const std::string& value) {
-  const hid_t type = H5Tcopy(H5T_C_S1);
-  H5Tset_size(type, std::max<std::size_t>(value.size(), 1));
-  H5Tset_strpad(type, H5T_STR_NULLPAD);
-  const hid_t space = H5Screate(H5S_SCALAR);
-  if (H5Aexists(obj, name) > 0) H5Adelete(obj, name);
-  const hid_t attr = checkId(H5Acreate2(obj, name, type, space, H5P_DEFAULT, H5P_DEFAULT), "attribute create");
-  check(H5Awrite(attr, type, value.empty() ? "" : value.c_str()), "attribute write");
-  H5Aclose(attr);
-  H5Sclose(space);
-  H5Tclose(type);
-}
-
-void numberAttribute(hid_t obj, const char* name, double value) {
-  const hid_t space = H5Screate(H5S_SCALAR);
-  if (H5Aexists(obj, name) > 0) H5Adelete(obj, name);
-  const hid_t attr = checkId(H5Acreate2(obj, name, H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT), "attribute create");
-  check(H5Awrite(attr, H5T_NATIVE_DOUBLE, &value), "attribute write");
-  H5Aclose(attr);
-  H5Sclose(space);
-}
+using h5::check;
+using h5::checkId;
+using h5::numberAttribute;
+using h5::stringAttribute;
 
 /// Consecutive indices among those `owned` says yes to, as (first, count) runs.
 template <class Owned>
@@ -179,6 +155,17 @@ ResultWriter::ResultWriter(const std::string& path, MPI_Comm comm, const system:
                     "line, the new free point its end hangs from (for a split, the first of two), "
                     "and the tension there just before [N]");
   }
+  {
+    // Which points each line hangs between when the run starts (a failure moves an end to a
+    // new free point; /events says which and when).
+    std::vector<long long> end_a, end_b;
+    for (int r = 0; r < sys.reportedLines(); ++r) {
+      end_a.push_back(sys.lineEndPoint(sys.pieces(r).front(), false));
+      end_b.push_back(sys.lineEndPoint(sys.pieces(r).back(), true));
+    }
+    writeIndex("/lines/end_a_point", end_a, "the point (index into /points/names) end A is attached to at the start");
+    writeIndex("/lines/end_b_point", end_b, "the point (index into /points/names) end B is attached to at the start");
+  }
   if (output_.node_positions) {
     addChannel(node_pos_, "/lines/node_position", {static_cast<unsigned long long>(offsets.back()), 3}, "m",
                "node positions of all lines; line k owns rows node_offset[k] .. node_offset[k+1]-1, end A first", node_rows);
@@ -224,12 +211,8 @@ void ResultWriter::addChannel(Channel& ch, const std::string& name,
 
 void ResultWriter::writeNames(const std::string& name, const std::vector<std::string>& names) {
   std::size_t width = 1;
-  for (const auto& n : names) width = std::max(width, n.size());
-  std::vector<char> data(names.size() * width, '\0');
-  for (std::size_t i = 0; i < names.size(); ++i) std::copy(names[i].begin(), names[i].end(), data.begin() + i * width);
-  const hid_t type = H5Tcopy(H5T_C_S1);
-  H5Tset_size(type, width);
-  H5Tset_strpad(type, H5T_STR_NULLPAD);
+  const std::vector<char> data = h5::packStrings(names, width);
+  const hid_t type = h5::stringType(width);
   const hsize_t dims[1] = {names.size()};
   const hid_t space = H5Screate_simple(1, dims, nullptr);
   const hid_t d = checkId(H5Dcreate2(file_, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "names create");
@@ -275,11 +258,8 @@ void ResultWriter::record(double t, const system::System& sys) {
   for (int b = 0; b < static_cast<int>(sys.bodies().size()); ++b) {
     if (!sys.ownsBody(b)) continue;
     const model::Pose& pose = sys.bodyPose(b);
-    const Mat3& r = pose.rotation;
-    // R = Rz(yaw) Ry(pitch) Rx(roll): pitch = -asin(R20), roll = atan2(R21, R22), yaw = atan2(R10, R00).
-    const double pose6[6] = {pose.position.x(), pose.position.y(), pose.position.z(),
-                             std::atan2(r(2, 1), r(2, 2)), -std::asin(std::clamp(r(2, 0), -1.0, 1.0)),
-                             std::atan2(r(1, 0), r(0, 0))};
+    const Vec3 angles = pose.rollPitchYaw();
+    const double pose6[6] = {pose.position.x(), pose.position.y(), pose.position.z(), angles.x(), angles.y(), angles.z()};
     body_pose_.buffer.insert(body_pose_.buffer.end(), pose6, pose6 + 6);
     body_velocity_.buffer.insert(body_velocity_.buffer.end(), pose.velocity.data(), pose.velocity.data() + 3);
     body_velocity_.buffer.insert(body_velocity_.buffer.end(), pose.omega.data(), pose.omega.data() + 3);

@@ -72,7 +72,7 @@ std::string Field::location() const {
   }
   for (const auto& [key, text] : ctx_->overrides) {
     if (dotted == key || dotted.rfind(key + ".", 0) == 0)
-      return "command line (--set " + key + "=" + text + ")";
+      return ctx_->origin + " (--set " + key + "=" + text + ")";
   }
   const YAML::Mark m = node_.Mark();
   if (m.is_null()) return ctx_->file;
@@ -221,9 +221,10 @@ std::vector<std::vector<double>> Field::table(std::size_t columns, std::size_t m
   return out;
 }
 
-Field loadYaml(const std::string& file, const std::vector<std::string>& overrides) {
+Field loadYaml(const std::string& file, const std::vector<std::string>& overrides, const std::string& origin) {
   auto ctx = std::make_shared<YamlContext>();
   ctx->file = file;
+  ctx->origin = origin;
   YAML::Node root;
   try {
     root = YAML::LoadFile(file);
@@ -237,18 +238,18 @@ Field loadYaml(const std::string& file, const std::vector<std::string>& override
   for (const std::string& ov : overrides) {
     const auto eq = ov.find('=');
     if (eq == std::string::npos || eq == 0)
-      throw InputError("command line: --set '" + ov + "': expected KEY.PATH=VALUE");
+      throw InputError(origin + ": --set '" + ov + "': expected KEY.PATH=VALUE");
     const std::string path = ov.substr(0, eq), text = ov.substr(eq + 1);
     YAML::Node value;
     try {
       value = YAML::Load(text);
     } catch (const YAML::ParserException& e) {
-      throw InputError("command line: --set '" + ov + "': the value is not valid YAML: " + e.msg);
+      throw InputError(origin + ": --set '" + ov + "': the value is not valid YAML: " + e.msg);
     }
     std::vector<std::string> keys;
     std::stringstream ss(path);
     for (std::string k; std::getline(ss, k, '.');) {
-      if (k.empty()) throw InputError("command line: --set '" + ov + "': empty key in the path");
+      if (k.empty()) throw InputError(origin + ": --set '" + ov + "': empty key in the path");
       keys.push_back(k);
     }
     // Walk down, creating mappings where the path does not exist yet; a number indexes a list
@@ -259,12 +260,12 @@ Field loadYaml(const std::string& file, const std::vector<std::string>& override
     auto child = [&](YAML::Node& node, const std::string& k, bool last) -> YAML::Node {
       if (node.IsSequence()) {
         if (!isIndex(k) || std::stoul(k) >= node.size())
-          throw InputError("command line: --set '" + ov + "': '" + k + "' is not an index of the list (0 to " +
+          throw InputError(origin + ": --set '" + ov + "': '" + k + "' is not an index of the list (0 to " +
                            std::to_string(node.size() - 1) + ")");
         return node[std::stoul(k)];
       }
       if (!node.IsMap())
-        throw InputError("command line: --set '" + ov + "': '" + k + "' is not inside a mapping or list");
+        throw InputError(origin + ": --set '" + ov + "': '" + k + "' is not inside a mapping or list");
       if (!last && (!node[k].IsDefined() || node[k].IsNull())) node[k] = YAML::Node(YAML::NodeType::Map);
       return node[k];
     };
@@ -278,7 +279,7 @@ Field loadYaml(const std::string& file, const std::vector<std::string>& override
       slot = value;
     } else {
       if (!cur.IsMap())
-        throw InputError("command line: --set '" + ov + "': the parent of '" + keys.back() + "' is not a mapping");
+        throw InputError(origin + ": --set '" + ov + "': the parent of '" + keys.back() + "' is not a mapping");
       cur[keys.back()] = value;
     }
     ctx->overrides[path] = text;

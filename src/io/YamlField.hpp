@@ -32,6 +32,7 @@ Range any(const char* unit);
 struct YamlContext {
   std::string file;
   std::map<std::string, std::string> overrides;  ///< dotted path -> text given with --set
+  std::string origin = "command line";            ///< where the overrides came from, for messages
 };
 
 class Field {
@@ -81,6 +82,7 @@ class Field {
 
 /// Load a YAML file, apply "dotted.key=value" overrides, and return the root Field.
 /// Throws InputError naming the position of a syntax error or a malformed override.
-Field loadYaml(const std::string& file, const std::vector<std::string>& overrides);
+Field loadYaml(const std::string& file, const std::vector<std::string>& overrides,
+               const std::string& origin = "command line");
 
 }  // namespace moorfarm::io

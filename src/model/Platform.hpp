@@ -1,8 +1,9 @@
 #pragma once
 // A platform whose 6-DOF motion is given: held fixed, harmonic per degree of freedom, or a
-// time-series table. Its coupled points follow it rigidly. (Floating platforms as Bodies come
-// with the Rods/Bodies work.)
+// time-series table. Its coupled points follow it rigidly. (A floating platform is a Body.)
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,12 @@ struct Pose {
   Vec3 omega = Vec3::Zero();  ///< angular velocity, global frame [rad/s]
   Vec3 accel = Vec3::Zero();
   Vec3 alpha = Vec3::Zero();  ///< angular acceleration, global frame [rad/s^2]
+
+  /// Roll, pitch and yaw of the rotation, R = Rz(yaw) Ry(pitch) Rx(roll) [rad].
+  Vec3 rollPitchYaw() const {
+    const Mat3& r = rotation;
+    return Vec3(std::atan2(r(2, 1), r(2, 2)), -std::asin(std::clamp(r(2, 0), -1.0, 1.0)), std::atan2(r(1, 0), r(0, 0)));
+  }
 
   /// Kinematics of a point fixed in the body at body-frame offset `body_offset`.
   void pointKinematics(const Vec3& body_offset, Vec3& r, Vec3& v, Vec3& a) const {

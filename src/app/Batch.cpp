@@ -1,0 +1,318 @@
+#include "app/Batch.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <sstream>
+
+#include "app/FarmRun.hpp"
+#include "batch/BatchFile.hpp"
+#include "batch/CaseSummary.hpp"
+#include "batch/Job.hpp"
+#include "core/Error.hpp"
+#include "io/FarmReader.hpp"
+#include "parallel/Partition.hpp"
+
+namespace moorfarm::app {
+namespace {
+
+/// A value as a number, or NaN when it is not one (a wave spectrum, a scheme name).
+double numberOrNan(const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  return end != text.c_str() && *end == '\0' ? v : std::numeric_limits<double>::quiet_NaN();
+}
+
+/// The record times runDynamics produces for a farm: t = 0, every `every` steps, and the end.
+std::vector<double> recordTimes(FarmRun& run) {
+  if (!run.hasDynamics()) return {0.0};
+  const double dt = run.step().dt;
+  const long n = std::lround(run.spec().solver.duration / dt), every = run.recordEvery();
+  std::vector<double> t{0.0};
+  for (long s = 1; s <= n; ++s)
+    if (s % every == 0 || s == n) t.push_back(s * dt);
+  return t;
+}
+
+/// The layout of the batch file, from the job and the first case whose input reads.
+batch::BatchLayout makeLayout(const batch::Job& job, int* clusters) {
+  batch::BatchLayout layout;
+  layout.job = job.source;
+  layout.farm = job.farm;
+  layout.digest = job.digest;
+  layout.series = job.series;
+  for (const auto& [key, value] : job.cases.front().varied) layout.parameter_names.push_back(key);
+  for (const batch::Case& c : job.cases) {
+    layout.labels.push_back(c.label);
+    std::string joined;
+    for (const auto& o : c.overrides) joined += (joined.empty() ? "" : "; ") + o;
+    layout.overrides.push_back(joined);
+    for (const auto& [key, value] : c.varied) layout.parameters.push_back(numberOrNan(value));
+  }
+  std::string first_error;
+  for (const batch::Case& c : job.cases) {
+    system::FarmSpec spec;
+    try {
+      spec = io::readFarm(job.farm, c.overrides, job.caseOrigin(c.index));
+    } catch (const InputError& e) {
+      if (first_error.empty()) first_error = e.what();
+      continue;
+    }
+    *clusters = static_cast<int>(parallel::findClusters(spec).size());
+    FarmRun run(spec, MPI_COMM_SELF, true);
+    system::System& sys = run.system();
+    VecX x = sys.initialState(), dxdt(x.size());
+    sys.rhs(0.0, x, dxdt);
+    for (int r = 0; r < sys.reportedLines(); ++r) {
+      layout.line_names.push_back(sys.reportedName(r));
+      for (bool end_b : {false, true}) {
+        const Vec3 p = sys.pointPosition(sys.lineEndPoint(end_b ? sys.pieces(r).back() : sys.pieces(r).front(), end_b));
+        layout.line_ends.insert(layout.line_ends.end(), p.data(), p.data() + 3);
+      }
+    }
+    for (const auto& b : sys.bodies()) layout.body_names.push_back(b.name);
+    if (job.series.any()) layout.record_times = recordTimes(run);
+    return layout;
+  }
+  throw InputError(job.source + ": no case of the job has valid input; the first says: " + first_error);
+}
+
+/// The batch's shared counters on rank 0 of the world: the next case to hand out, and the
+/// cases finished and failed so far. Fetch-and-add through MPI one-sided atomics, so a group
+/// takes its next case without waiting for rank 0 to be free.
+class Counters {
+ public:
+  enum { kNext = 0, kDone = 1, kFailed = 2 };
+  explicit Counters(MPI_Comm world) {
+    int rank = 0;
+    MPI_Comm_rank(world, &rank);
+    MPI_Win_allocate(rank == 0 ? 3 * sizeof(long) : 0, sizeof(long), MPI_INFO_NULL, world, &base_, &win_);
+    if (rank == 0) std::fill(base_, base_ + 3, 0L);
+    MPI_Barrier(world);
+    MPI_Win_lock_all(0, win_);
+  }
+  ~Counters() {
+    MPI_Win_unlock_all(win_);
+    MPI_Win_free(&win_);
+  }
+  long add(int which, long v) {
+    long old = 0;
+    MPI_Fetch_and_op(&v, &old, MPI_LONG, 0, which, MPI_SUM, win_);
+    MPI_Win_flush(0, win_);
+    return old;
+  }
+  long read(int which) {
+    long v = 0, dummy = 0;
+    MPI_Fetch_and_op(&dummy, &v, MPI_LONG, 0, which, MPI_NO_OP, win_);
+    MPI_Win_flush(0, win_);
+    return v;
+  }
+
+ private:
+  long* base_ = nullptr;
+  MPI_Win win_;
+};
+
+/// One case on the ranks of `group`: its outcome on every rank, its summary on group rank 0.
+struct CaseResult {
+  batch::CaseOutcome outcome;
+  std::unique_ptr<batch::CaseSummary> summary;
+};
+
+CaseResult runCase(const batch::Job& job, const batch::Case& c, const batch::BatchFile& file,
+                   const std::vector<std::string>& line_names, MPI_Comm group, bool force,
+                   const std::function<void()>& on_progress) {
+  CaseResult res;
+  MPI_Comm_size(group, &res.outcome.ranks);
+  const double t0 = MPI_Wtime();
+  try {
+    const system::FarmSpec spec = io::readFarm(job.farm, c.overrides, job.caseOrigin(c.index));
+    FarmRun run(spec, group, force);
+    system::System& sys = run.system();
+    std::vector<std::string> names;
+    for (int r = 0; r < sys.reportedLines(); ++r) names.push_back(sys.reportedName(r));
+    if (names != line_names)
+      throw InputError("its lines differ from the batch's first case (" + std::to_string(names.size()) + " against " +
+                       std::to_string(line_names.size()) + "): every case of a batch needs the same lines");
+    res.summary = std::make_unique<batch::CaseSummary>(sys, file.series());
+    res.summary->on_progress = on_progress;
+    VecX x = sys.initialState();
+    const solve::StaticsResult st = run.statics(x, nullptr);
+    res.outcome.statics_iterations = st.iterations;
+    res.outcome.statics_residual = st.residual;
+    if (run.hasDynamics()) {
+      const solve::RunResult r = run.dynamics(x, *res.summary);
+      res.outcome.steps = r.steps;
+      res.outcome.t_end = r.t_end;
+    } else {
+      VecX dxdt(x.size());
+      sys.rhs(0.0, x, dxdt);
+      res.summary->record(0.0, sys);
+    }
+    if (file.series().any() && res.summary->records != file.records())
+      throw InputError("it records " + std::to_string(res.summary->records) + " times, the batch's series " +
+                       std::to_string(file.records()) +
+                       ": with `series`, every case needs the same solver.duration, dt and output.interval");
+    res.summary->gather(group);
+    res.outcome.status = batch::BatchFile::kDone;
+  } catch (const NumericalError& e) {
+    res.outcome.status = batch::BatchFile::kFailed;
+    res.outcome.error = std::string("numerical error: ") + e.what();
+    res.outcome.t_end = e.time();
+    res.summary.reset();
+  } catch (const InputError& e) {
+    res.outcome.status = batch::BatchFile::kFailed;
+    res.outcome.error = std::string("bad input: ") + e.what();
+    res.summary.reset();
+  }
+  res.outcome.wall_time = MPI_Wtime() - t0;
+  return res;
+}
+
+std::string duration(double s) {
+  char b[32];
+  if (s < 120) std::snprintf(b, sizeof b, "%.0f s", s);
+  else if (s < 7200) std::snprintf(b, sizeof b, "%.0f min %02.0f s", std::floor(s / 60), std::fmod(s, 60));
+  else std::snprintf(b, sizeof b, "%.0f h %02.0f min", std::floor(s / 3600), std::fmod(s / 60, 60));
+  return b;
+}
+
+}  // namespace
+
+int chooseRanksPerCase(int world, int pending, int clusters) {
+  if (pending >= world || pending <= 0) return 1;
+  return std::max(1, std::min(clusters, world / pending));
+}
+
+BatchSummary runBatch(const BatchOptions& options, MPI_Comm world, std::ostream& log) {
+  int rank = 0, size = 1;
+  MPI_Comm_rank(world, &rank);
+  MPI_Comm_size(world, &size);
+  const batch::Job job = batch::readJob(options.job, options.overrides);
+  int clusters = 1;
+  const batch::BatchLayout layout = makeLayout(job, &clusters);
+  const int n = static_cast<int>(job.cases.size());
+
+  // The batch file: new, or the interrupted one to finish.
+  int exists = 0;
+  if (rank == 0) exists = std::filesystem::exists(options.output);
+  MPI_Bcast(&exists, 1, MPI_INT, 0, world);
+  if (exists && !options.resume)
+    throw InputError(options.output + " already exists: pass --resume to finish the batch it holds, or remove it "
+                                      "(or choose another -o) to start again");
+  std::unique_ptr<batch::BatchFile> file;
+  if (exists) file = std::make_unique<batch::BatchFile>(options.output, world, job.digest, n);
+  else file = std::make_unique<batch::BatchFile>(options.output, world, layout);
+  std::vector<int> pending;
+  for (int c = 0; c < n; ++c)
+    if (file->statusAtOpen()[c] == batch::BatchFile::kPending) pending.push_back(c);
+  const int finished_before = n - static_cast<int>(pending.size());
+
+  // Groups: consecutive ranks; the last one smaller when the size does not divide.
+  int g = options.ranks_per_case > 0 ? options.ranks_per_case : job.ranks_per_case;
+  const char* origin = g > 0 ? "asked for" : "chosen";
+  if (g <= 0) g = chooseRanksPerCase(size, static_cast<int>(pending.size()), clusters);
+  if (g > size)
+    throw InputError(options.job + ": ranks_per_case = " + std::to_string(g) + " but the batch runs on " +
+                     std::to_string(size) + " ranks; allowed: 1 to " + std::to_string(std::min(size, clusters)));
+  if (g > clusters)
+    throw InputError(options.job + ": ranks_per_case = " + std::to_string(g) + " but the farm has " +
+                     std::to_string(clusters) + " mooring clusters; allowed: 1 to " + std::to_string(std::min(size, clusters)));
+  const int groups = (size + g - 1) / g;
+  MPI_Comm group;
+  MPI_Comm_split(world, rank / g, rank, &group);
+  int group_rank = 0;
+  MPI_Comm_rank(group, &group_rank);
+  const bool leader = group_rank == 0;
+  if (rank == 0) {
+    log << "moorfarm: batch: " << n << " cases of " << job.farm << "; " << pending.size() << " to run"
+        << (finished_before ? " (" + std::to_string(finished_before) + " already in " + options.output + ")" : "")
+        << " on " << groups << " group" << (groups > 1 ? "s" : "") << " of " << g << " rank" << (g > 1 ? "s" : "")
+        << (size % g ? " (the last of " + std::to_string(size % g) + ")" : "") << ", ranks per case " << origin << "\n";
+  }
+
+  // Who shows what: a live line on rank 0's terminal, or one line per case from its leader.
+  int live = options.progress && rank == 0;
+  MPI_Bcast(&live, 1, MPI_INT, 0, world);
+  BatchSummary summary;
+  summary.cases = n;
+  summary.groups = groups;
+  summary.ranks_per_case = g;
+  const double start = MPI_Wtime();
+  {
+    Counters counters(world);
+    auto show = [&] {
+      const long done = counters.read(Counters::kDone), failed = counters.read(Counters::kFailed);
+      const long finished = done + failed, total = static_cast<long>(pending.size());
+      const double elapsed = MPI_Wtime() - start;
+      std::fprintf(stderr, "\rbatch: %ld of %ld cases done, %ld failed", finished, total, failed);
+      if (finished > 0 && finished < total)
+        std::fprintf(stderr, "; ETA %s   ", duration(elapsed * double(total - finished) / double(finished)).c_str());
+      std::fflush(stderr);
+    };
+    std::function<void()> on_progress;
+    if (live && rank == 0) {
+      // At most a few updates a second; reading the counters also drives MPI's progress here.
+      on_progress = [&, last = 0.0]() mutable {
+        if (MPI_Wtime() - last < 0.25) return;
+        last = MPI_Wtime();
+        show();
+      };
+    }
+    for (;;) {
+      long k = 0;
+      if (leader) k = counters.add(Counters::kNext, 1);
+      MPI_Bcast(&k, 1, MPI_LONG, 0, group);
+      if (k >= static_cast<long>(pending.size())) break;
+      const int c = pending[k];
+      CaseResult r = runCase(job, job.cases[c], *file, layout.line_names, group, options.force, on_progress);
+      if (leader) {
+        file->write(c, r.outcome, r.summary.get());
+        counters.add(r.outcome.status == batch::BatchFile::kDone ? Counters::kDone : Counters::kFailed, 1);
+        ++summary.ran;
+        std::ostringstream m;
+        if (r.outcome.status == batch::BatchFile::kFailed)
+          m << "moorfarm: case " << c << " (" << job.cases[c].label << ") failed: " << r.outcome.error << "\n";
+        else if (!live && !options.quiet)
+          m << "moorfarm: case " << c << " (" << job.cases[c].label << ") done in " << std::setprecision(3)
+            << r.outcome.wall_time << " s, " << r.summary->events.size() << " failure events\n";
+        if (!m.str().empty()) {
+          if (live) std::fprintf(stderr, "\n");
+          std::cerr << m.str() << std::flush;
+        }
+      }
+      if (on_progress) show();
+    }
+    if (live) std::fprintf(stderr, "\n");
+    MPI_Barrier(world);  // every group done before the window goes
+  }
+  summary.wall = MPI_Wtime() - start;
+  int ran = leader ? summary.ran : 0, total_ran = 0;
+  MPI_Allreduce(&ran, &total_ran, 1, MPI_INT, MPI_SUM, world);
+  summary.ran = total_ran;
+  double writing = file->secondsWriting();
+  MPI_Allreduce(MPI_IN_PLACE, &writing, 1, MPI_DOUBLE, MPI_MAX, world);
+  summary.seconds_writing = writing;
+  const auto [done, failed] = file->finish();
+  summary.done = done;
+  summary.failed = failed;
+  MPI_Comm_free(&group);
+  if (rank == 0) {
+    char m[256];
+    std::snprintf(m, sizeof m, "%d cases ran in %.3g s (%.3g cases/min), %.3g s of it writing case rows", summary.ran,
+                  summary.wall, summary.wall > 0 ? 60.0 * summary.ran / summary.wall : 0.0, summary.seconds_writing);
+    log << "moorfarm: batch: " << m << "\n"
+        << "moorfarm: batch: " << done << " of " << n << " cases finished, " << failed << " failed"
+        << (failed ? " (see /cases/error)" : "") << "; wrote " << options.output << "\n";
+  }
+  return summary;
+}
+
+}  // namespace moorfarm::app

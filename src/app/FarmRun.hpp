@@ -1,0 +1,49 @@
+#pragma once
+// One farm on the ranks of a communicator: what `moorfarm run` and every case of a batch do.
+// The farm is split by mooring cluster when there are several ranks, the system built, and the
+// time step chosen (an unstable dt refused) before anything runs.
+#include <mpi.h>
+
+#include <iosfwd>
+#include <memory>
+
+#include "parallel/MpiExchange.hpp"
+#include "parallel/Partition.hpp"
+#include "solve/Simulation.hpp"
+#include "system/FarmSpec.hpp"
+#include "system/System.hpp"
+
+namespace moorfarm::app {
+
+class FarmRun {
+ public:
+  /// Collective over comm. Throws InputError (the same on every rank) for a partition that
+  /// cannot be made or a dt above the stable estimate without `force`.
+  FarmRun(const system::FarmSpec& spec, MPI_Comm comm, bool force);
+
+  system::System& system() { return *sys_; }
+  const system::FarmSpec& spec() const { return spec_; }
+  const solve::TimeStepChoice& step() const { return step_; }
+  /// The partition (empty on one rank).
+  const parallel::Partition& partition() const { return part_; }
+  /// The exchange between ranks (null on one rank).
+  parallel::MpiExchange* exchange() { return exchange_.get(); }
+  bool hasDynamics() const { return spec_.solver.duration > 0.0; }
+  /// Steps between records: output.interval / dt, rounded (at least 1).
+  long recordEvery() const;
+
+  /// The static equilibrium from x (when statics are enabled). Throws NumericalError, with
+  /// what to change, when it is not reached.
+  solve::StaticsResult statics(VecX& x, solve::Observer* observer);
+  /// The dynamic run from x over solver.duration, recording every recordEvery() steps.
+  solve::RunResult dynamics(VecX& x, solve::Observer& observer);
+
+ private:
+  system::FarmSpec spec_;
+  parallel::Partition part_;
+  std::unique_ptr<parallel::MpiExchange> exchange_;
+  std::unique_ptr<system::System> sys_;
+  solve::TimeStepChoice step_{0.0, {}};
+};
+
+}  // namespace moorfarm::app

@@ -1,0 +1,75 @@
+#pragma once
+// Small helpers over the HDF5 C API shared by the result file and the batch file: failures
+// become exceptions, and string and number attributes are written in one call.
+#include <hdf5.h>
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace moorfarm::io::h5 {
+
+inline void check(herr_t status, const char* what) {
+  if (status < 0) throw std::runtime_error(std::string("HDF5: ") + what + " failed");
+}
+inline hid_t checkId(hid_t id, const char* what) {
+  if (id < 0) throw std::runtime_error(std::string("HDF5: ") + what + " failed");
+  return id;
+}
+
+/// A fixed-length, null-padded string type of `width` bytes (at least 1). Caller closes it.
+inline hid_t stringType(std::size_t width) {
+  const hid_t type = H5Tcopy(H5T_C_S1);
+  H5Tset_size(type, std::max<std::size_t>(width, 1));
+  H5Tset_strpad(type, H5T_STR_NULLPAD);
+  return type;
+}
+
+/// Set (or replace) a scalar string attribute.
+inline void stringAttribute(hid_t obj, const char* name, const std::string& value) {
+  const hid_t type = stringType(value.size());
+  const hid_t space = H5Screate(H5S_SCALAR);
+  if (H5Aexists(obj, name) > 0) H5Adelete(obj, name);
+  const hid_t attr = checkId(H5Acreate2(obj, name, type, space, H5P_DEFAULT, H5P_DEFAULT), "attribute create");
+  check(H5Awrite(attr, type, value.empty() ? "" : value.c_str()), "attribute write");
+  H5Aclose(attr);
+  H5Sclose(space);
+  H5Tclose(type);
+}
+
+/// Set (or replace) a scalar number attribute.
+inline void numberAttribute(hid_t obj, const char* name, double value) {
+  const hid_t space = H5Screate(H5S_SCALAR);
+  if (H5Aexists(obj, name) > 0) H5Adelete(obj, name);
+  const hid_t attr = checkId(H5Acreate2(obj, name, H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT), "attribute create");
+  check(H5Awrite(attr, H5T_NATIVE_DOUBLE, &value), "attribute write");
+  H5Aclose(attr);
+  H5Sclose(space);
+}
+
+/// Read a scalar string attribute ("" when it does not exist).
+inline std::string readStringAttribute(hid_t obj, const char* name) {
+  if (H5Aexists(obj, name) <= 0) return "";
+  const hid_t attr = H5Aopen(obj, name, H5P_DEFAULT);
+  const hid_t type = H5Aget_type(attr);
+  std::string value(H5Tget_size(type), '\0');
+  const hid_t mem = stringType(value.size());
+  H5Aread(attr, mem, value.data());
+  H5Tclose(mem);
+  H5Tclose(type);
+  H5Aclose(attr);
+  value.resize(value.find_first_of('\0') == std::string::npos ? value.size() : value.find_first_of('\0'));
+  return value;
+}
+
+/// Names packed into fixed-width, null-padded rows of the widest name's width.
+inline std::vector<char> packStrings(const std::vector<std::string>& names, std::size_t& width) {
+  width = 1;
+  for (const auto& n : names) width = std::max(width, n.size());
+  std::vector<char> data(std::max<std::size_t>(names.size(), 1) * width, '\0');
+  for (std::size_t i = 0; i < names.size(); ++i) std::copy(names[i].begin(), names[i].end(), data.begin() + i * width);
+  return data;
+}
+
+}  // namespace moorfarm::io::h5
