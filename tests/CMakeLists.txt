@@ -165,6 +165,14 @@ add_test(NAME batch.failed_cases_recorded
           ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tmp/batch_failures)
 set_tests_properties(batch.identical_results_sea_states batch.killed_and_resumed batch.failed_cases_recorded
   PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE ENVIRONMENT "${MPI_ENV}")
+# The live status line of a batch on a terminal: under mpirun only stdout is one, so the line
+# must reach it there (`script` gives the run a pseudo-terminal). The failing-cases job ends
+# with 1 case done and 3 failed.
+add_test(NAME batch.progress_on_a_terminal
+  COMMAND script -qec "rm -f ${CMAKE_CURRENT_BINARY_DIR}/tmp/batch_progress.h5 && mpirun -n 2 --oversubscribe $<TARGET_FILE:moorfarm> batch ${CMAKE_CURRENT_SOURCE_DIR}/jobs/failing_cases.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/tmp/batch_progress.h5 --force" /dev/null)
+set_tests_properties(batch.progress_on_a_terminal PROPERTIES ENVIRONMENT "${MPI_ENV}"
+  PASS_REGULAR_EXPRESSION "batch: 4 of 4 cases done, 3 failed")
+
 # The batch's post-processing: time series of a case, exceedance (per line and by sea state),
 # the cascade of a case and of the whole batch, each a PNG.
 set(BATCH_FILE ${CMAKE_CURRENT_BINARY_DIR}/tmp/batch_identical/sea_states.1x1.h5)

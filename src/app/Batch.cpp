@@ -239,7 +239,8 @@ BatchSummary runBatch(const BatchOptions& options, MPI_Comm world, std::ostream&
   }
 
   // Who shows what: a live line on rank 0's terminal, or one line per case from its leader.
-  int live = options.progress && rank == 0;
+  std::FILE* const live_stream = rank == 0 ? options.progress : nullptr;
+  int live = live_stream != nullptr;
   MPI_Bcast(&live, 1, MPI_INT, 0, world);
   BatchSummary summary;
   summary.cases = n;
@@ -252,10 +253,10 @@ BatchSummary runBatch(const BatchOptions& options, MPI_Comm world, std::ostream&
       const long done = counters.read(Counters::kDone), failed = counters.read(Counters::kFailed);
       const long finished = done + failed, total = static_cast<long>(pending.size());
       const double elapsed = MPI_Wtime() - start;
-      std::fprintf(stderr, "\rbatch: %ld of %ld cases done, %ld failed", finished, total, failed);
+      std::fprintf(live_stream, "\rbatch: %ld of %ld cases done, %ld failed", finished, total, failed);
       if (finished > 0 && finished < total)
-        std::fprintf(stderr, "; ETA %s   ", duration(elapsed * double(total - finished) / double(finished)).c_str());
-      std::fflush(stderr);
+        std::fprintf(live_stream, "; ETA %s   ", duration(elapsed * double(total - finished) / double(finished)).c_str());
+      std::fflush(live_stream);
     };
     std::function<void()> on_progress;
     if (live && rank == 0) {
@@ -284,13 +285,13 @@ BatchSummary runBatch(const BatchOptions& options, MPI_Comm world, std::ostream&
           m << "moorfarm: case " << c << " (" << job.cases[c].label << ") done in " << std::setprecision(3)
             << r.outcome.wall_time << " s, " << r.summary->events.size() << " failure events\n";
         if (!m.str().empty()) {
-          if (live) std::fprintf(stderr, "\n");
+          if (live_stream) std::fprintf(live_stream, "\n");
           std::cerr << m.str() << std::flush;
         }
       }
       if (on_progress) show();
     }
-    if (live) std::fprintf(stderr, "\n");
+    if (live_stream) std::fprintf(live_stream, "\n");
     MPI_Barrier(world);  // every group done before the window goes
   }
   summary.wall = MPI_Wtime() - start;

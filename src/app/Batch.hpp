@@ -3,6 +3,7 @@
 // at a time as groups become free, every result in one batch file (batch/BatchFile.hpp).
 #include <mpi.h>
 
+#include <cstdio>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -16,7 +17,10 @@ struct BatchOptions {
   int ranks_per_case = 0;              ///< 0: the job's ranks_per_case, else chosen
   bool resume = false;                 ///< finish the cases an interrupted batch left
   bool force = false;                  ///< run cases whose dt exceeds the stable estimate
-  bool progress = false;               ///< a live status line (rank 0 on a terminal)
+  /// Where rank 0 keeps a live status line, or null for a line per finished case. Under
+  /// mpirun only stdout reaches a terminal (stderr is a pipe), so main picks the stream that
+  /// is one.
+  std::FILE* progress = nullptr;
   bool quiet = false;                  ///< no line per finished case
 };
 

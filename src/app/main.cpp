@@ -86,7 +86,7 @@ int main(int argc, char** argv) {
         code = bad > 0 ? 2 : 0;
       } else {
         if (bopt.output.empty()) throw moorfarm::InputError("moorfarm batch: give the batch file with -o OUT.h5 (or --dry-run)");
-        bopt.progress = !bopt.quiet && rank == 0 && isatty(fileno(stderr));
+        if (!bopt.quiet && rank == 0) bopt.progress = isatty(fileno(stderr)) ? stderr : isatty(fileno(stdout)) ? stdout : nullptr;
         moorfarm::app::runBatch(bopt, MPI_COMM_WORLD, std::cerr);
       }
     } else if (generate->parsed()) {
