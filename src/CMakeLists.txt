@@ -17,6 +17,7 @@ add_library(moorfarm_core
   io/YamlField.cpp
   io/FarmReader.cpp
   io/ResultWriter.cpp
+  io/MoorDynDeck.cpp
   parallel/Partition.cpp
   parallel/MpiExchange.cpp
   batch/Job.cpp

@@ -18,6 +18,7 @@ add_executable(moorfarm_tests
   unit/test_yaml.cpp
   unit/test_results.cpp
   unit/test_coupling.cpp
+  unit/test_moordyn_deck.cpp
   validation/test_oc4.cpp
   validation/test_dynamics.cpp
   validation/test_chains.cpp
@@ -198,3 +199,13 @@ add_test(NAME postproc.bad_case_refused
   COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/postproc/plot_series.py ${BATCH_FILE} --case 99 -o x.png)
 set_tests_properties(postproc.bad_case_refused PROPERTIES FIXTURES_REQUIRED batch_file
   PASS_REGULAR_EXPRESSION "no case 99; the batch has cases 0 to 31")
+
+# MoorDyn decks: imported to a farm file that reads back, and run directly (the OC3 chains,
+# a few seconds with the fairleads held).
+add_test(NAME import.oc3_chains
+  COMMAND bash -c "set -e; cd ${CMAKE_CURRENT_BINARY_DIR}/tmp && \
+    $<TARGET_FILE:moorfarm> import-moordyn ${CMAKE_CURRENT_SOURCE_DIR}/decks/oc3_chains.dat -o oc3_chains.yaml && \
+    $<TARGET_FILE:moorfarm> check oc3_chains.yaml && \
+    $<TARGET_FILE:moorfarm> run ${CMAKE_CURRENT_SOURCE_DIR}/decks/oc3_chains.dat -o oc3_chains.h5 -q --set solver.duration=2")
+set_tests_properties(import.oc3_chains PROPERTIES ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+  PASS_REGULAR_EXPRESSION "option fileIC skipped.*valid.*wrote .*oc3_chains.h5")

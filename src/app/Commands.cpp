@@ -10,6 +10,7 @@
 
 #include "core/Error.hpp"
 #include "io/FarmReader.hpp"
+#include "io/MoorDynDeck.hpp"
 #include "io/ResultWriter.hpp"
 #include "app/FarmRun.hpp"
 #include "batch/Job.hpp"
@@ -90,6 +91,7 @@ RunSummary runFarm(const RunOptions& options, MPI_Comm comm, std::ostream& rank0
   NullStream quiet;
   std::ostream& log = rank == 0 ? rank0_log : quiet;
   system::FarmSpec spec = io::readFarm(options.farm, options.overrides);
+  for (const std::string& w : spec.warnings) log << "moorfarm: warning: " << w << "\n";
   if (options.statics_only) spec.solver.duration = 0.0;
   FarmRun run(spec, comm, options.force);  // refuses an unstable dt before anything is written
   system::System& sys = run.system();
@@ -189,6 +191,7 @@ RunSummary runFarm(const RunOptions& options, MPI_Comm comm, std::ostream& rank0
 
 void checkFarm(const RunOptions& options, std::ostream& out) {
   const system::FarmSpec spec = io::readFarm(options.farm, options.overrides);
+  for (const std::string& w : spec.warnings) out << "moorfarm: warning: " << w << "\n";
   system::System sys(spec);
   const auto est = sys.stableTimeStep();
   const double scale = solve::makeIntegrator(spec.solver.scheme)->stabilityScale();
@@ -212,16 +215,34 @@ void describePartition(const RunOptions& options, int ranks, std::ostream& out) 
   out << parallel::describe(parallel::partitionFarm(spec, ranks), spec);
 }
 
-void generateFarm(const ArrayOptions& options, const std::string& path) {
-  std::ostringstream text;
-  writeArrayFarm(options, text);
+namespace {
+
+/// Writes `text` to `path` through PATH.partial and a rename: a failed write leaves nothing
+/// that looks complete.
+void writeAtomically(const std::string& path, const std::string& text, const char* command) {
   const std::string tmp = path + ".partial";
   {
     std::ofstream f(tmp);
-    f << text.str();
-    if (!f.good()) throw InputError("generate: cannot write '" + tmp + "'");
+    f << text;
+    if (!f.good()) throw InputError(std::string(command) + ": cannot write '" + tmp + "'");
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw InputError("generate: cannot write '" + path + "'");
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw InputError(std::string(command) + ": cannot write '" + path + "'");
+}
+
+}  // namespace
+
+void importMoorDyn(const std::string& deck, const std::string& path, std::ostream& log) {
+  const io::DeckImport imported = io::importMoorDyn(deck);
+  io::readFarm(deck);  // what the deck became must read as a farm before anything is written
+  writeAtomically(path, imported.yaml, "import-moordyn");
+  for (const std::string& w : imported.warnings) log << "moorfarm: warning: " << w << "\n";
+  log << "moorfarm: wrote " << path << " from the MoorDyn deck " << deck << "\n";
+}
+
+void generateFarm(const ArrayOptions& options, const std::string& path) {
+  std::ostringstream text;
+  writeArrayFarm(options, text);
+  writeAtomically(path, text.str(), "generate");
 }
 
 int describeBatch(const std::string& path, const std::vector<std::string>& overrides, std::ostream& out) {

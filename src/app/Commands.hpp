@@ -43,6 +43,10 @@ void checkFarm(const RunOptions& options, std::ostream& out);
 /// nothing that looks complete).
 void generateFarm(const ArrayOptions& options, const std::string& path);
 
+/// `moorfarm import-moordyn DECK -o FARM.yaml`: the deck as a farm description, checked by the
+/// farm reader before it is written (through a temporary file); skipped options go to `log`.
+void importMoorDyn(const std::string& deck, const std::string& path, std::ostream& log);
+
 /// `moorfarm batch JOB.yaml --dry-run`: the cases the job expands to, each checked against the
 /// farm reader (a case whose input is bad says why). Returns the number of bad cases.
 int describeBatch(const std::string& job, const std::vector<std::string>& overrides, std::ostream& out);

@@ -20,7 +20,9 @@ int main(int argc, char** argv) {
   moorfarm::app::RunOptions opt;
   bool quiet = false;
   auto addCommon = [&](CLI::App* sub) {
-    sub->add_option("farm", opt.farm, "farm description (YAML)")->required()->check(CLI::ExistingFile);
+    sub->add_option("farm", opt.farm, "farm description (YAML), or a MoorDyn v2 deck (any other extension)")
+        ->required()
+        ->check(CLI::ExistingFile);
     sub->add_option("--set", opt.overrides, "override a key, e.g. --set solver.dt=0.002 (repeatable)")
         ->allow_extra_args(false);  // one KEY=VALUE per --set
   };
@@ -51,6 +53,11 @@ int main(int argc, char** argv) {
   generate->add_option("--duration", gen.duration, "solver.duration written to the file [s] (default 60)");
   generate->add_flag("--fixed", gen_fixed, "platforms held fixed instead of floating");
   generate->add_option("-o,--output", gen_output, "farm file to write (YAML)")->required();
+
+  std::string deck, deck_output;
+  CLI::App* import = cli.add_subcommand("import-moordyn", "write the farm description a MoorDyn v2 deck describes");
+  import->add_option("deck", deck, "MoorDyn v2 input deck")->required()->check(CLI::ExistingFile);
+  import->add_option("-o,--output", deck_output, "farm file to write (YAML)")->required();
 
   moorfarm::app::BatchOptions bopt;
   bool dry_run = false;
@@ -89,6 +96,8 @@ int main(int argc, char** argv) {
         if (!bopt.quiet && rank == 0) bopt.progress = isatty(fileno(stderr)) ? stderr : isatty(fileno(stdout)) ? stdout : nullptr;
         moorfarm::app::runBatch(bopt, MPI_COMM_WORLD, std::cerr);
       }
+    } else if (import->parsed()) {
+      if (rank == 0) moorfarm::app::importMoorDyn(deck, deck_output, std::cerr);
     } else if (generate->parsed()) {
       gen.floating = !gen_fixed;
       if (rank == 0) moorfarm::app::generateFarm(gen, gen_output);

@@ -4,9 +4,11 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "core/Error.hpp"
+#include "io/MoorDynDeck.hpp"
 #include "io/YamlField.hpp"
 #include "solve/Integrator.hpp"
 
@@ -790,8 +792,11 @@ FarmSpec readFarm(const std::string& file, const std::vector<std::string>& overr
   // An override such as templates.oc4.lines.L1.segments=40 goes to the file that defines
   // templates.oc4, which may be an included one; every other override goes to the farm file.
   const std::string base_dir = std::filesystem::path(file).parent_path().string();
+  // A MoorDyn deck is read as the farm description it imports to (io/MoorDynDeck.hpp).
+  std::optional<DeckImport> deck;
+  if (isMoorDynDeck(file)) deck = importMoorDyn(file);
   std::vector<std::string> include_paths;
-  {
+  if (!deck) {
     const Field plain = loadYaml(file, {});
     if (plain.has("include"))
       for (const Field& inc : plain["include"].items())
@@ -808,11 +813,13 @@ FarmSpec readFarm(const std::string& file, const std::vector<std::string>& overr
       }
     if (!taken) own_overrides.push_back(ov);
   }
-  const Field root = loadYaml(file, own_overrides, origin);
+  const Field root = deck ? loadYamlText(deck->yaml, file + " (imported from MoorDyn)", own_overrides, origin)
+                          : loadYaml(file, own_overrides, origin);
   root.expectMap({"include", "environment", "line_types", "rod_types", "templates", "layout", "bodies",
                   "rods", "points", "lines", "failures", "breaking", "solver", "statics", "output"});
   FarmSpec spec;
   spec.source = file;
+  if (deck) spec.warnings = deck->warnings;
   spec.environment = readEnvironment(root["environment"], base_dir);
   FarmBuilder b(spec);
 
@@ -892,8 +899,8 @@ FarmSpec readFarm(const std::string& file, const std::vector<std::string>& overr
         const int rows = g.integer("rows", 1, 1, 100000);
         const int cols = g.integer("columns", 1, 1, 100000);
         const auto spacing = g["spacing"].numbers(2, positive("m"));
-        std::vector<double> origin{0.0, 0.0};
-        if (g.has("origin")) origin = g["origin"].numbers(2, any("m"));
+        std::vector<double> grid_origin{0.0, 0.0};
+        if (g.has("origin")) grid_origin = g["origin"].numbers(2, any("m"));
         const double heading = deg2rad(g.number("heading", 0.0, any("deg")));
         const std::string prefix = objectName(g, g.text("prefix", "T"));
         const model::Motion motion = motionOf(g, ts);
@@ -901,7 +908,7 @@ FarmSpec readFarm(const std::string& file, const std::vector<std::string>& overr
         for (int r = 0; r < rows; ++r)
           for (int c = 0; c < cols; ++c)
             b.place({prefix + std::to_string(++n), ts,
-                     Vec3(origin[0] + c * spacing[0], origin[1] + r * spacing[1], 0.0), heading,
+                     Vec3(grid_origin[0] + c * spacing[0], grid_origin[1] + r * spacing[1], 0.0), heading,
                      motion, g.has("motion")});
       } else {
         entry.expectMap({"name", "template", "position", "heading", "motion"});

@@ -221,20 +221,12 @@ std::vector<std::vector<double>> Field::table(std::size_t columns, std::size_t m
   return out;
 }
 
-Field loadYaml(const std::string& file, const std::vector<std::string>& overrides, const std::string& origin) {
-  auto ctx = std::make_shared<YamlContext>();
-  ctx->file = file;
-  ctx->origin = origin;
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file);
-  } catch (const YAML::BadFile&) {
-    throw InputError(file + ": cannot open the file");
-  } catch (const YAML::ParserException& e) {
-    throw InputError(file + ":" + std::to_string(e.mark.line + 1) + ":" +
-                     std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg);
-  }
-  if (!root.IsMap()) throw InputError(file + ": the farm description must be a YAML mapping");
+namespace {
+
+/// The document with the --set overrides applied; `ctx` remembers them for messages.
+Field withOverrides(YAML::Node root, const std::shared_ptr<YamlContext>& ctx, const std::vector<std::string>& overrides,
+                    const std::string& origin) {
+  if (!root.IsMap()) throw InputError(ctx->file + ": the farm description must be a YAML mapping");
   for (const std::string& ov : overrides) {
     const auto eq = ov.find('=');
     if (eq == std::string::npos || eq == 0)
@@ -285,6 +277,40 @@ Field loadYaml(const std::string& file, const std::vector<std::string>& override
     ctx->overrides[path] = text;
   }
   return Field(root, "", ctx);
+}
+
+std::shared_ptr<YamlContext> context(const std::string& file, const std::string& origin) {
+  auto ctx = std::make_shared<YamlContext>();
+  ctx->file = file;
+  ctx->origin = origin;
+  return ctx;
+}
+
+}  // namespace
+
+Field loadYaml(const std::string& file, const std::vector<std::string>& overrides, const std::string& origin) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file);
+  } catch (const YAML::BadFile&) {
+    throw InputError(file + ": cannot open the file");
+  } catch (const YAML::ParserException& e) {
+    throw InputError(file + ":" + std::to_string(e.mark.line + 1) + ":" +
+                     std::to_string(e.mark.column + 1) + ": YAML syntax error: " + e.msg);
+  }
+  return withOverrides(root, context(file, origin), overrides, origin);
+}
+
+Field loadYamlText(const std::string& text, const std::string& name, const std::vector<std::string>& overrides,
+                   const std::string& origin) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& e) {
+    throw InputError(name + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
+                     ": YAML syntax error: " + e.msg);
+  }
+  return withOverrides(root, context(name, origin), overrides, origin);
 }
 
 }  // namespace moorfarm::io

@@ -85,4 +85,8 @@ class Field {
 Field loadYaml(const std::string& file, const std::vector<std::string>& overrides,
                const std::string& origin = "command line");
 
+/// The same for a document held in memory (an imported MoorDyn deck); messages call it `name`.
+Field loadYamlText(const std::string& text, const std::string& name, const std::vector<std::string>& overrides,
+                   const std::string& origin = "command line");
+
 }  // namespace moorfarm::io

@@ -1,0 +1,242 @@
+// MoorDyn v2 decks read into farm descriptions (io/MoorDynDeck): what a good deck becomes, and
+// one test per class of malformed deck, each asserting the message names the deck's line and
+// column. The decks are written here and in tests/decks/ (none is MoorDyn's own).
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "TestFarms.hpp"
+#include "app/FarmRun.hpp"
+#include "core/Error.hpp"
+#include "io/FarmReader.hpp"
+#include "io/MoorDynDeck.hpp"
+#include "solve/Simulation.hpp"
+#include "system/System.hpp"
+
+namespace moorfarm {
+namespace {
+
+// Line numbers matter: the error tests below name them. Fields are separated by single spaces
+// so that columns are easy to count.
+const std::string kDeck =
+    "small deck for the import tests\n"                                       // 1
+    "---------------- LINE TYPES ----------------\n"                         // 2
+    "Name Diam MassDen EA BA EI Cd Ca CdAx CaAx\n"                            // 3
+    "(-) (m) (kg/m) (N) (Ns) (-) (-) (-) (-) (-)\n"                           // 4
+    "chain 0.1 100.0 1e9 -1 0 1.2 1.0 0.2 0.0\n"                              // 5
+    "rope 0.2 20.0 rope_ea.txt 0 0 1.2 1.0 0.2 0.0\n"                         // 6
+    "---------------- POINTS ----------------\n"                             // 7
+    "ID Type X Y Z M V CdA Ca\n"                                              // 8
+    "() () () () () () () () ()\n"                                            // 9
+    "1 Fixed 400 0 -100 0 0 0 0\n"                                            // 10
+    "2 Vessel 10 0 -10 0 0 0 0\n"                                             // 11
+    "3 Free 200 0 -60 50 0.1 0.5 1.0\n"                                       // 12
+    "---------------- LINES ----------------\n"                              // 13
+    "ID Type A B L N Out\n"                                                   // 14
+    "() () () () () () ()\n"                                                  // 15
+    "1 chain 1 3 250 10 -\n"                                                  // 16
+    "2 rope 3 2 200 10 -\n"                                                   // 17
+    "---------------- OPTIONS ----------------\n"                            // 18
+    "0.001 dtM\n"                                                             // 19
+    "RK4 tScheme\n"                                                           // 20
+    "100 WtrDpth\n"                                                           // 21
+    "deck.ic fileIC\n"                                                        // 22
+    "---------------- need this line -----\n";                               // 23
+
+// The rope's tabulated stiffness, as MoorDyn reads it: three header lines, then strain, tension.
+const std::string kRopeTable = "rope stiffness\nStrain Tension\n(-) (N)\n0.0 0.0\n0.01 1.0e6\n0.02 3.0e6\n";
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+/// Writes the deck (and the rope table beside it) and imports it.
+io::DeckImport importDeck(const std::string& text) {
+  const std::string deck = testfarms::writeTmp("deck.dat", text);
+  std::ofstream(std::filesystem::path(deck).parent_path() / "rope_ea.txt") << kRopeTable;
+  return io::importMoorDyn(deck);
+}
+
+/// The message the import of `text` fails with ("" if it does not fail).
+std::string errorOf(const std::string& text) {
+  try {
+    importDeck(text);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+/// Expects "deck.dat:LINE:COL: " followed somewhere by `what`.
+void expectAt(const std::string& message, int line, int col, const std::string& what) {
+  const std::string at = "deck.dat:" + std::to_string(line) + ":" + std::to_string(col) + ": ";
+  EXPECT_NE(message.find(at), std::string::npos) << "expected " << at << " in: " << message;
+  EXPECT_NE(message.find(what), std::string::npos) << "expected '" << what << "' in: " << message;
+}
+
+TEST(MoorDynDeck, BecomesTheEquivalentFarm) {
+  const io::DeckImport imported = importDeck(kDeck);
+  const YAML::Node farm = YAML::Load(imported.yaml);
+  EXPECT_DOUBLE_EQ(farm["environment"]["depth"].as<double>(), 100.0);
+  EXPECT_DOUBLE_EQ(farm["environment"]["gravity"].as<double>(), 9.80665);  // MoorDyn-C v2.7.1's default
+  EXPECT_DOUBLE_EQ(farm["line_types"]["chain"]["BA"].as<double>(), -1.0);
+  // The table file is inlined: the farm stands on its own.
+  const YAML::Node ea = farm["line_types"]["rope"]["EA"];
+  ASSERT_TRUE(ea.IsSequence());
+  ASSERT_EQ(ea.size(), 3u);
+  EXPECT_DOUBLE_EQ(ea[2][0].as<double>(), 0.02);
+  EXPECT_DOUBLE_EQ(ea[2][1].as<double>(), 3.0e6);
+  // The coupled fairlead rides on the held 'vessel'; the free point keeps its mass and drag.
+  EXPECT_EQ(farm["points"]["P2"]["type"].as<std::string>(), "body");
+  EXPECT_EQ(farm["points"]["P2"]["body"].as<std::string>(), "vessel");
+  EXPECT_EQ(farm["bodies"]["vessel"]["motion"]["type"].as<std::string>(), "fixed");
+  EXPECT_EQ(farm["points"]["P3"]["type"].as<std::string>(), "free");
+  EXPECT_DOUBLE_EQ(farm["points"]["P3"]["mass"].as<double>(), 50.0);
+  EXPECT_EQ(farm["lines"]["L2"]["end_a"].as<std::string>(), "P3");
+  EXPECT_EQ(farm["lines"]["L2"]["end_b"].as<std::string>(), "P2");
+  EXPECT_EQ(farm["solver"]["scheme"].as<std::string>(), "rk4");
+  EXPECT_DOUBLE_EQ(farm["solver"]["dt"].as<double>(), 0.001);
+  // fileIC is skipped with a warning naming the deck line.
+  ASSERT_EQ(imported.warnings.size(), 1u);
+  EXPECT_NE(imported.warnings[0].find("deck.dat:22: option fileIC skipped"), std::string::npos) << imported.warnings[0];
+
+  // The farm reader takes the deck directly, as `moorfarm run deck.dat` does.
+  const system::FarmSpec spec = io::readFarm(testfarms::tmpPath("deck.dat"));
+  EXPECT_EQ(spec.lines.size(), 2u);
+  EXPECT_EQ(spec.platforms.size(), 1u);  // the held vessel
+  EXPECT_EQ(spec.bodies.size(), 0u);
+  EXPECT_EQ(spec.warnings.size(), 1u);
+  EXPECT_EQ(spec.solver.scheme, "rk4");
+}
+
+TEST(MoorDynDeck, TabsAndSpacesBothSeparateFields) {
+  const std::string tabbed = replaced(replaced(kDeck, "1 chain 1 3 250 10 -", "1\tchain \t1\t3  250\t10\t-"),
+                                      "3 Free 200 0 -60 50 0.1 0.5 1.0", "3\tFree\t200\t0\t-60\t50\t0.1\t0.5\t1.0");
+  EXPECT_EQ(importDeck(tabbed).yaml, importDeck(kDeck).yaml);
+}
+
+TEST(MoorDynDeck, CflAloneSetsTheStepAsMoorDynWould) {
+  // MoorDyn: dt = CFL x the natural period 2 pi l sqrt(w / EA) of the stiffest segment (here
+  // the chain's: l = 25 m, w = 100 kg/m, EA = 1e9 N; the rope's table gives a longer period).
+  const YAML::Node farm = YAML::Load(importDeck(replaced(kDeck, "0.001 dtM", "0.2 CFL")).yaml);
+  EXPECT_NEAR(farm["solver"]["dt"].as<double>(), 0.2 * 2.0 * M_PI * 25.0 * std::sqrt(100.0 / 1e9), 1e-15);
+}
+
+TEST(MoorDynDeckError, MissingLineTypesSection) {
+  std::string deck = kDeck;
+  deck.erase(deck.find("---------------- LINE TYPES"), deck.find("---------------- POINTS") - deck.find("---------------- LINE TYPES"));
+  expectAt(errorOf(deck), 11, 3, "LineType 'chain': there is no LINE TYPES section before LINES");
+}
+
+TEST(MoorDynDeckError, MissingLinesSection) {
+  std::string deck = kDeck;
+  deck.erase(deck.find("---------------- LINES"), deck.find("---------------- OPTIONS") - deck.find("---------------- LINES"));
+  expectAt(errorOf(deck), 19, 1, "no LINES section: a deck needs at least one line");  // after the last line
+}
+
+TEST(MoorDynDeckError, WrongColumnCountNamesTheColumns) {
+  const std::string m = errorOf(replaced(kDeck, "1 chain 1 3 250 10 -", "1 chain 1 3 250 10"));
+  expectAt(m, 16, 20, "LINES: this row has 6 fields, the section needs 7");
+  EXPECT_NE(m.find("ID LineType AttachA AttachB UnstrLen NumSegs LineOutputs"), std::string::npos) << m;
+  expectAt(errorOf(replaced(kDeck, "3 Free 200 0 -60 50 0.1 0.5 1.0", "3 Free 200 0 -60 50 0.1 0.5 1.0 7")), 12, 33,
+           "POINTS: this row has 10 fields, the section needs 9 or 12");
+}
+
+TEST(MoorDynDeckError, BadPointReference) {
+  expectAt(errorOf(replaced(kDeck, "1 chain 1 3 250", "1 chain 1 9 250")), 16, 11,
+           "AttachB '9': there is no point 9 (points are 1 to 3)");
+  expectAt(errorOf(replaced(kDeck, "1 chain 1 3 250", "1 chain R1A 3 250")), 16, 9,
+           "AttachA 'R1A': there is no rod 1 (rods are none)");
+}
+
+TEST(MoorDynDeckError, BadLineTypeReferenceListsTheTypes) {
+  expectAt(errorOf(replaced(kDeck, "1 chain 1 3", "1 chains 1 3")), 16, 3,
+           "LineType 'chains' is not in LINE TYPES (chain, rope)");
+}
+
+TEST(MoorDynDeckError, BadBodyReference) {
+  expectAt(errorOf(replaced(kDeck, "2 Vessel 10", "2 Body2 10")), 11, 3,
+           "point Attachment 'Body2': there is no body 2 (bodies are none)");
+}
+
+TEST(MoorDynDeckError, UnknownAttachmentListsTheAllowedOnes) {
+  // MoorDyn itself would turn an unknown body type into a free body; here it is an error.
+  expectAt(errorOf(replaced(kDeck, "2 Vessel 10", "2 Turbine1 10")), 11, 3,
+           "point Attachment 'Turbine1' is not one moorfarm knows; allowed: Fixed (Anchor), Free (Connect)");
+}
+
+TEST(MoorDynDeckError, NotANumber) {
+  expectAt(errorOf(replaced(kDeck, "1 chain 1 3 250 10", "1 chain 1 3 25O 10")), 16, 13, "UnstrLen '25O' is not a number");
+}
+
+TEST(MoorDynDeckError, IdsOutOfOrder) {
+  expectAt(errorOf(replaced(kDeck, "2 rope 3 2", "3 rope 3 2")), 17, 1,
+           "line ID '3': IDs must run 1, 2, 3, ... in order; this row should be 2");
+}
+
+TEST(MoorDynDeckError, UnsupportedFeaturesAreNamedNotDropped) {
+  expectAt(errorOf(replaced(kDeck, "chain 0.1 100.0 1e9 -1 0 1.2 1.0 0.2 0.0", "chain 0.1 100.0 1e9 -1 0 1.2 1.0 0.2 0.0 0.8")),
+           5, 42, "Cl 0.8: vortex-induced vibration");
+  expectAt(errorOf(replaced(kDeck, "chain 0.1 100.0 1e9", "chain 0.1 100.0 1e9|2e9")), 5, 17,
+           "EA '1e9|2e9': viscoelastic ('|'-separated) and Syrope line models are not supported by moorfarm");
+  expectAt(errorOf(replaced(kDeck, "RK4 tScheme", "BEuler5 tScheme")), 20, 1,
+           "tScheme 'BEuler5' is not one moorfarm has; allowed: Euler, Heun, RK2, RK4, AB2, AB3");
+  expectAt(errorOf(replaced(kDeck, "RK4 tScheme", "7 WaveKin")), 20, 1, "WaveKin 7: MoorDyn's water-kinematics inputs");
+  expectAt(errorOf(replaced(kDeck, "---------------- need this line", "------ EXTERNAL LOADS ------\n-----")), 23, 1,
+           "the EXTERNAL LOADS section is not supported by moorfarm");
+}
+
+TEST(MoorDynDeckError, UnknownOptionListsTheKnownOnes) {
+  expectAt(errorOf(replaced(kDeck, "100 WtrDpth", "100 WaterDepth")), 21, 5,
+           "option 'WaterDepth' is not one moorfarm reads; known: dtM, CFL, tScheme");
+}
+
+TEST(MoorDynDeckError, MissingTableFile) {
+  expectAt(errorOf(replaced(kDeck, "rope_ea.txt", "no_such_table.txt")), 6, 15,
+           "EA 'no_such_table.txt' is neither a number nor a readable table file");
+}
+
+TEST(MoorDynDeckError, RowsUnderAnUnknownHeading) {
+  expectAt(errorOf(replaced(kDeck, "---------------- need this line -----\n", "------ MY NOTES ------\nsome text\n")), 24, 1,
+           "'some' is under the heading 'MY NOTES' (line 23), which is not a section moorfarm reads");
+}
+
+/// Every line's end tensions at every record of a run (statics, then the farm's duration),
+/// and the final state.
+struct Recorder : solve::Observer {
+  std::vector<double> values;
+  void record(double, const system::System& sys) override {
+    for (int r = 0; r < sys.reportedLines(); ++r)
+      for (bool end_b : {false, true}) values.push_back(sys.reportedTension(r, end_b));
+  }
+};
+std::vector<double> shortRun(const system::FarmSpec& spec) {
+  app::FarmRun run(spec, MPI_COMM_SELF, false);
+  VecX x = run.system().initialState();
+  run.statics(x, nullptr);
+  Recorder rec;
+  run.dynamics(x, rec);
+  rec.values.insert(rec.values.end(), x.data(), x.data() + x.size());
+  return rec.values;
+}
+
+// tests/decks/buoy_assembly.dat is farm/buoy_assembly.yaml written as a MoorDyn deck (a free
+// body with four rods, body points, rod-end lines): imported, it is the same scene, to the
+// bit, through statics and a second of motion.
+TEST(MoorDynDeck, BuoyAssemblyDeckRunsAsItsYamlFarm) {
+  const std::vector<std::string> ov = {"solver.duration=1"};
+  const system::FarmSpec deck = io::readFarm(testfarms::sourcePath("tests/decks/buoy_assembly.dat"), ov);
+  const system::FarmSpec yaml = io::readFarm(testfarms::sourcePath("farm/buoy_assembly.yaml"), ov);
+  const auto a = shortRun(deck), b = shortRun(yaml);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i], b[i]) << "entry " << i;
+}
+
+}  // namespace
+}  // namespace moorfarm
