@@ -209,3 +209,18 @@ add_test(NAME import.oc3_chains
     $<TARGET_FILE:moorfarm> run ${CMAKE_CURRENT_SOURCE_DIR}/decks/oc3_chains.dat -o oc3_chains.h5 -q --set solver.duration=2")
 set_tests_properties(import.oc3_chains PROPERTIES ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
   PASS_REGULAR_EXPRESSION "option fileIC skipped.*valid.*wrote .*oc3_chains.h5")
+
+# The side-by-side comparison with MoorDyn needs MoorDyn, which is not part of this repository:
+# configure with -DMOORFARM_MOORDYN_ROOT=<a MoorDyn v2 install prefix> to build the driver
+# (README, "MoorDyn side by side").
+set(MOORFARM_MOORDYN_ROOT "" CACHE PATH "MoorDyn v2 install prefix, for tests/moordyn/moordyn_driver")
+if(MOORFARM_MOORDYN_ROOT)
+  find_library(MOORDYN_LIBRARY NAMES moordyn PATHS ${MOORFARM_MOORDYN_ROOT}/lib ${MOORFARM_MOORDYN_ROOT}/lib64
+               NO_DEFAULT_PATH REQUIRED)
+  find_path(MOORDYN_INCLUDE MoorDyn2.h PATHS ${MOORFARM_MOORDYN_ROOT}/include/moordyn ${MOORFARM_MOORDYN_ROOT}/include
+            NO_DEFAULT_PATH REQUIRED)
+  add_executable(moordyn_driver moordyn/moordyn_driver.cpp)
+  target_include_directories(moordyn_driver PRIVATE ${MOORDYN_INCLUDE})
+  target_link_libraries(moordyn_driver PRIVATE ${MOORDYN_LIBRARY})
+  set_target_properties(moordyn_driver PROPERTIES BUILD_RPATH ${MOORFARM_MOORDYN_ROOT}/lib)
+endif()

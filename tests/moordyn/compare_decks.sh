@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# moorfarm against MoorDyn v2 on MoorDyn's own test decks, side by side: each deck run by
+# moordyn_driver (MoorDyn's C API) and by moorfarm (the deck imported), then compared by
+# compare_moordyn.py. MoorDyn is not part of this repository: build it from its public source,
+# configure moorfarm with -DMOORFARM_MOORDYN_ROOT=<its install prefix>, and point this script
+# at MoorDyn's tests/Mooring folder.
+#
+#   tests/moordyn/compare_decks.sh MOORDYN_SOURCE/tests/Mooring [build]
+#
+# The decks are copied to a scratch folder, never changed in place. One change is made to each
+# copy: MoorDyn's initial-condition solve is run to convergence (threshIC 1e-9, TmaxIC 3000 s,
+# no fileIC), because its defaults stop it short of equilibrium (up to 0.8 % in the OC3 chains'
+# fairlead tension) and the comparison is of the equilibrium, not of when a solver stops.
+set -euo pipefail
+decks=$(cd "$1" && pwd)
+build=$(cd "${2:-$(dirname "$0")/../../build}" && pwd)
+here=$(cd "$(dirname "$0")" && pwd)
+driver=$build/tests/moordyn_driver
+[ -x "$driver" ] || { echo "no $driver: configure with -DMOORFARM_MOORDYN_ROOT=<MoorDyn install prefix>" >&2; exit 2; }
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+
+# A converged initial solve in MoorDyn: the IC options replaced, fileIC dropped.
+tighten() {
+  grep -viE '^[^ ]+[[:space:]]+(threshIC|ICthresh|TmaxIC|ICTmax|fileIC|ICfile)([[:space:]]|$)' "$decks/$1" |
+    awk '{print} /-+ *(SOLVER )?OPTIONS *-+/ {print "1.0e-9 threshIC"; print "3000 TmaxIC"}' > "$work/$1"
+}
+
+# name deck duration every "driver arguments" "comparison arguments" (the motion goes to both)
+run_case() {
+  local name=$1 deck=$2 duration=$3 every=$4 driver_args=$5 compare_args=$6
+  tighten "$deck"
+  # shellcheck disable=SC2086  # the argument strings are word lists
+  (cd "$work" && "$driver" "$deck" "$duration" "$name.md.txt" --every "$every" $driver_args > "$name.md.log" 2>&1) ||
+    { echo "$name: MoorDyn failed (see $work/$name.md.log)"; return 1; }
+  echo "=== $name: $deck, $duration s; MoorDyn: ${driver_args:-as given}; moorfarm: ${compare_args:-as given}"
+  # shellcheck disable=SC2086
+  /usr/bin/python3 "$here/compare_moordyn.py" "$work/$deck" "$work/$name.md.txt" --moorfarm "$build/src/moorfarm" $compare_args |
+    grep -vE '^POINT[0-9]+P[XYZ] .* 0 +0%$'  # anchors and other points that do not move
+}
+
+# The pendulum's free mass starts 10 m off the vertical: MoorDyn's initial solve leaves it at
+# 8.9 m (it does not converge for this deck), so both codes start from the deck's positions
+# and swing it.
+run_case pendulum pendulum.txt 20 0.5 "--no-ic" "--set statics.enabled=false"
+# The quasi-static chains, fairlead held. They lie on a seabed with friction 0.5: moorfarm's
+# regularised friction is stiff enough to destabilise its explicit step at the deck's dt
+# (3.0 ms from CFL 0.1), which its stable-step estimate does not yet catch, so moorfarm runs
+# them at 1 ms.
+run_case chain_50m WD0050_Chain.txt 60 0.5 "" "--set solver.dt=0.001"
+run_case chain_200m WD0200_Chain.txt 60 0.5 "" "--set solver.dt=0.001"
+run_case chain_600m WD0600_Chain.txt 60 0.5 "" "--set solver.dt=0.001"
+# The OC3-Hywind chains, fairleads held and surging 5 m over 20 s (from rest: phase -90 deg).
+run_case oc3_fixed lines.txt 60 0.5 "" ""
+run_case oc3_surge lines.txt 60 0.5 "--surge 5 20 -90" "--surge 5 20 -90"

@@ -1,0 +1,149 @@
+#!/usr/bin/python3
+"""Side by side with MoorDyn: run a MoorDyn v2 deck through moorfarm and compare every channel of
+MoorDyn's own text output for the same deck (DECK's basename + .out, written by MoorDyn from the
+deck's OUTPUTS; tests/moordyn/moordyn_driver runs MoorDyn on a deck). Prints a table of
+differences: after the initial solve (t = 0) and over the dynamic run.
+
+  tests/moordyn/compare_moordyn.py DECK MOORDYN.out [--moorfarm build/src/moorfarm]
+      [--surge A T P] [--sway A T P] [--heave A T P] [--set KEY=VALUE ...] [--check STATIC DYNAMIC]
+
+Channels compared (MoorDyn's names, any case):
+  FAIRTEN<n>, ANCHTEN<n>   the tension of line n's last / first segment (MoorDyn's definition: the
+                           end segment's axial force; moorfarm's /lines/segment_tension)
+  POINT<n>P{X,Y,Z}, CON<n>P{X,Y,Z}
+                           point n's position
+  BODY<n>P{X,Y,Z}, BODY<n>R{X,Y,Z}
+                           a free body's reference-point position and roll, pitch, yaw (deg)
+  L<n>N<k>P{X,Y,Z}, LINE<n>N<k>P{X,Y,Z}
+                           node k of line n
+Other channels are listed as not compared. Differences are relative to the largest magnitude
+of the channel over the run (positions: to the channel's range plus 1 m, so a coordinate near 0
+does not inflate them). With --check, the exit status is 1 when a statics difference exceeds
+STATIC or a dynamic one DYNAMIC (fractions, e.g. 0.005 0.01).
+"""
+import argparse
+import math
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+import h5py
+import numpy as np
+
+
+def read_moordyn_out(path):
+    """MoorDyn's text output: a header row of channel names, an optional row of units in
+    brackets, then one row of numbers per output time."""
+    with open(path) as f:
+        rows = [line.split() for line in f if line.strip()]
+    names = [n.upper() for n in rows[0]]
+    body = rows[1:]
+    if body and body[0][0].startswith("("):
+        body = body[1:]
+    data = np.array([[float(v) for v in r] for r in body])
+    if names[0] != "TIME":
+        sys.exit(f"{path}: the first column is {rows[0][0]}, expected Time")
+    return names[1:], data[:, 0], data[:, 1:]
+
+
+def run_moorfarm(args, duration, interval, node_outputs):
+    out = os.path.join(tempfile.mkdtemp(prefix="moorfarm_compare_"), "run.h5")
+    cmd = [args.moorfarm, "run", args.deck, "-o", out, "-q",
+           "--set", f"solver.duration={duration}", "--set", f"output.interval={interval}",
+           "--set", "output.segment_tensions=true"]
+    if node_outputs:
+        cmd += ["--set", "output.node_positions=true"]
+    if any(m[0] for m in args.motion.values()):
+        amp, per, pha = ([args.motion[k][i] for k in ("surge", "sway", "heave")] + [0, 0, 0] for i in range(3))
+        cmd += ["--set", f"bodies.vessel.motion={{type: harmonic, amplitude: {amp}, period: {per}, phase: {pha}}}"]
+    for s in args.set:
+        cmd += ["--set", s]
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit(f"moorfarm failed ({' '.join(cmd)}):\n{r.stderr}")
+    return out
+
+
+def channel_series(name, f):
+    """moorfarm's series for a MoorDyn channel, or None when it is not one compared here."""
+    lines = [n.decode() if isinstance(n, bytes) else n for n in f["/lines/names"][()]]
+    points = [n.decode() if isinstance(n, bytes) else n for n in f["/points/names"][()]]
+    bodies = [n.decode() if isinstance(n, bytes) else n for n in f["/bodies/names"][()]] if "bodies" in f else []
+    axis = {"X": 0, "Y": 1, "Z": 2}
+    m = re.fullmatch(r"(FAIRTEN|ANCHTEN)(\d+)", name)
+    if m and f"L{m.group(2)}" in lines:
+        k = lines.index(f"L{m.group(2)}")
+        off = f["/lines/segment_offset"][()]
+        col = off[k + 1] - 1 if m.group(1) == "FAIRTEN" else off[k]
+        return f["/lines/segment_tension"][:, col], "N"
+    m = re.fullmatch(r"(?:POINT|CON)(\d+)P([XYZ])", name)
+    if m and f"P{m.group(1)}" in points:
+        return f["/points/position"][:, points.index(f"P{m.group(1)}"), axis[m.group(2)]], "m"
+    m = re.fullmatch(r"BODY(\d+)([PR])([XYZ])", name)
+    if m and f"B{m.group(1)}" in bodies:
+        b, j = bodies.index(f"B{m.group(1)}"), axis[m.group(3)]
+        pose = f["/bodies/pose"][:, b, :]
+        return (pose[:, j], "m") if m.group(2) == "P" else (np.degrees(pose[:, 3 + j]), "deg")
+    m = re.fullmatch(r"L(?:INE)?(\d+)N(\d+)P([XYZ])", name)
+    if m and f"L{m.group(1)}" in lines and "node_position" in f["/lines"]:
+        k = lines.index(f"L{m.group(1)}")
+        node = f["/lines/node_offset"][k] + int(m.group(2))
+        return f["/lines/node_position"][:, node, axis[m.group(3)]], "m"
+    return None
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("deck")
+    p.add_argument("moordyn_out")
+    p.add_argument("--moorfarm", default=os.path.join(os.path.dirname(__file__), "../../build/src/moorfarm"))
+    for dof in ("surge", "sway", "heave"):
+        p.add_argument(f"--{dof}", nargs=3, type=float, default=[0.0, 0.0, 0.0], metavar=("A", "T", "P"),
+                       help=f"harmonic {dof} of the deck's coupled objects: A sin(2 pi t / T + P), P in deg")
+    p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
+    p.add_argument("--check", nargs=2, type=float, metavar=("STATIC", "DYNAMIC"))
+    args = p.parse_args()
+    args.motion = {k: getattr(args, k) for k in ("surge", "sway", "heave")}
+
+    names, t_md, md = read_moordyn_out(args.moordyn_out)
+    duration = float(t_md[-1])
+    interval = float(np.median(np.diff(t_md))) if len(t_md) > 1 else 1.0
+    node_outputs = any(re.fullmatch(r"L(?:INE)?\d+N\d+P[XYZ]", n) for n in names)
+    out = run_moorfarm(args, duration, interval, node_outputs)
+
+    worst_static = worst_dynamic = 0.0
+    print(f"{args.deck}: {len(t_md)} MoorDyn records to t = {duration:g} s, moorfarm on the same times")
+    print(f"{'channel':<14} {'unit':<4} {'MoorDyn t=0':>14} {'moorfarm t=0':>14} {'statics':>9} "
+          f"{'max |diff|':>12} {'dynamic':>9}")
+    with h5py.File(out, "r") as f:
+        t_mf = f["/time"][()]
+        skipped = []
+        for c, name in enumerate(names):
+            s = channel_series(name, f)
+            if s is None:
+                skipped.append(name)
+                continue
+            series, unit = s
+            ours = np.interp(t_md, t_mf, series)
+            theirs = md[:, c]
+            scale = np.max(np.abs(theirs)) if unit == "N" else np.ptp(theirs) + 1.0
+            scale = scale if scale > 0 else 1.0
+            d0 = abs(ours[0] - theirs[0]) / scale
+            dmax = np.max(np.abs(ours - theirs))
+            dyn = dmax / scale
+            worst_static, worst_dynamic = max(worst_static, d0), max(worst_dynamic, dyn)
+            print(f"{name:<14} {unit:<4} {theirs[0]:>14.7g} {ours[0]:>14.7g} {100 * d0:>8.2g}% "
+                  f"{dmax:>12.4g} {100 * dyn:>8.2g}%")
+        if skipped:
+            print(f"not compared: {' '.join(skipped)}")
+    print(f"largest difference: statics {100 * worst_static:.2g} %, dynamic run {100 * worst_dynamic:.2g} %")
+    if args.check and (worst_static > args.check[0] or worst_dynamic > args.check[1]):
+        print(f"exceeds --check {args.check[0]} {args.check[1]}")
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
