@@ -291,8 +291,11 @@ BatchSummary runBatch(const BatchOptions& options, MPI_Comm world, std::ostream&
       }
       if (on_progress) show();
     }
-    if (live_stream) std::fprintf(live_stream, "\n");
     MPI_Barrier(world);  // every group done before the window goes
+    if (live_stream) {   // the final counts: other groups may have finished after this one
+      show();
+      std::fprintf(live_stream, "\n");
+    }
   }
   summary.wall = MPI_Wtime() - start;
   int ran = leader ? summary.ran : 0, total_ran = 0;

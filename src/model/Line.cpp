@@ -377,9 +377,15 @@ Line::StepLimit Line::stableTimeStep() const {
     const double omega = 2.0 * std::sqrt(ea / m_axial) * inv_l0_;
     // zeta = c / sqrt(k m) for the antiphase mode, with c = BA / l0, k = EA / l0, m = w l0.
     const double ba = type_.BA_table.empty() ? damping_ba_ : std::abs(type_.BA_table.maxSlope());
-    const double zeta = ba * inv_l0_ / std::sqrt(ea * type_.mass_per_length);
+    double zeta = ba * inv_l0_ / std::sqrt(ea * type_.mass_per_length);
+    // On the seabed, friction below friction_velocity is a damper on every node, c_f = mu N /
+    // v_slip, and it adds to the same mode's damping: zeta_f = c_f / (2 m omega). Left out, a
+    // critically damped chain on a rough seabed is unstable at 60 % of the estimate.
+    const double c_f = frictionDamping();
+    const double zeta_f = c_f / (2.0 * m_axial * l0_ * omega);
+    zeta += zeta_f;
     const double lambda = zeta > 1.0 ? omega * (zeta + std::sqrt(zeta * zeta - 1.0)) : omega;
-    best = {2.0 / lambda, "axial stiffness"};
+    best = {2.0 / lambda, zeta_f > 0.0 && zeta > 1.0 ? "axial stiffness with seabed friction" : "axial stiffness"};
   }
   if (has_bending_) {
     // Zig-zag mode of the bending springs: each node turns by 4u / l0, and three node angles
@@ -396,7 +402,18 @@ Line::StepLimit Line::stableTimeStep() const {
     const double rate = bed_c_ / mass_iso_;
     if (2.0 / rate < best.dt) best = {2.0 / rate, "seabed damping"};
   }
+  if (const double c_f = frictionDamping(); c_f > 0.0 && 2.0 * mass_iso_ / c_f < best.dt)
+    best = {2.0 * mass_iso_ / c_f, "seabed friction"};  // sliding across the line
   return best;
+}
+
+double Line::frictionDamping() const {
+  // The regularised Coulomb friction of a node resting on the seabed with its wet weight:
+  // mu N / friction_velocity for sliding slower than friction_velocity.
+  if (!has_seabed_ || env_->seabed.friction <= 0.0) return 0.0;
+  const double area = 0.25 * kPi * type_.diameter * type_.diameter;
+  const double wet = (type_.mass_per_length - env_->water_density * area) * env_->gravity * l0_;
+  return wet > 0.0 ? env_->seabed.friction * wet / env_->seabed.friction_velocity : 0.0;
 }
 
 }  // namespace moorfarm::model

@@ -68,6 +68,9 @@ class Line {
     const char* mechanism;
   };
   StepLimit stableTimeStep() const;
+  /// The damping [N s/m] seabed friction puts on a node resting on the seabed while it slides
+  /// slower than friction_velocity (0 without friction or for a line that floats).
+  double frictionDamping() const;
 
   /// Wet weight per unit length (weight minus buoyancy) [N/m].
   double wetWeightPerLength() const;

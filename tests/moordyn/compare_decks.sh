@@ -45,9 +45,8 @@ run_case() {
 # and swing it.
 run_case pendulum pendulum.txt 20 0.5 "--no-ic" "--set statics.enabled=false"
 # The quasi-static chains, fairlead held. They lie on a seabed with friction 0.5: moorfarm's
-# regularised friction is stiff enough to destabilise its explicit step at the deck's dt
-# (3.0 ms from CFL 0.1), which its stable-step estimate does not yet catch, so moorfarm runs
-# them at 1 ms.
+# regularised friction limits its explicit step to 1.8 ms here, below the decks' dt (3.0 ms
+# from CFL 0.1), so moorfarm runs them at 1 ms.
 run_case chain_50m WD0050_Chain.txt 60 0.5 "" "--set solver.dt=0.001"
 run_case chain_200m WD0200_Chain.txt 60 0.5 "" "--set solver.dt=0.001"
 run_case chain_600m WD0600_Chain.txt 60 0.5 "" "--set solver.dt=0.001"

@@ -2,6 +2,7 @@
 // 200 and 600 m of water: static fairlead and anchor tensions.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "model/Catenary.hpp"
@@ -85,3 +86,52 @@ INSTANTIATE_TEST_SUITE_P(
                       ChainCase{"WD0200", 200.0, 700.0, 760.0, 76, 2065.4, 1402.2},
                       ChainCase{"WD0600", 600.0, 1500.0, 1700.0, 170, 5232.6, 3244.2}),
     [](const auto& info) { return std::string(info.param.name); });
+
+namespace {
+
+/// The largest change of the anchor tension from its static value over a 2 s RK2 run at `dt`,
+/// relative to the static value. The chain is in equilibrium, so a stable step keeps it still.
+double anchorDrift(double dt) {
+  const auto spec = chainSpec(ChainCase{"WD0050", 50.0, 400.0, 410.0, 41, 0.0, 0.0});
+  system::System sys(spec);
+  VecX x = sys.initialState();
+  system::StaticsSpec st;
+  st.tolerance = 1e-6;
+  EXPECT_TRUE(solve::solveStatics(sys, x, st, nullptr).converged);
+  struct Drift : solve::Observer {
+    double start = -1.0, worst = 0.0;
+    void record(double, const system::System& s) override {
+      const double t = s.endTension(0, false);
+      if (start < 0.0) start = t;
+      worst = std::max(worst, std::abs(t - start) / start);
+    }
+  } drift;
+  auto rk2 = solve::makeIntegrator("rk2");
+  solve::runDynamics(sys, x, *rk2, dt, 2.0, std::max(1L, std::lround(0.05 / dt)), drift);
+  return drift.worst;
+}
+
+}  // namespace
+
+// The 50 m chain rests on a seabed with friction 0.5 and is critically damped (BA = -1).
+// Regularised friction is a damper mu N / friction_velocity on every resting node, and it adds
+// to the axial mode's damping: the stable-step estimate must count it. Run just below the
+// estimate the chain stays still; just above it the fast mode grows until friction saturates
+// and locks the chain in a shifted state (first found side by side with MoorDyn, whose
+// softer friction lets it run this deck at 3 ms).
+TEST(QuasiStaticChain, SeabedFrictionEntersTheStableStep) {
+  const auto spec = chainSpec(ChainCase{"WD0050", 50.0, 400.0, 410.0, 41, 0.0, 0.0});
+  system::System sys(spec);
+  const auto est = sys.stableTimeStep();
+  RecordProperty("estimate_s", std::to_string(est.dt));
+  EXPECT_EQ(est.mechanism, "axial stiffness with seabed friction");
+  // Without friction the same chain's limit is the critically damped axial mode, 2 / omega.
+  auto frictionless = spec;
+  frictionless.environment.seabed.friction = 0.0;
+  EXPECT_LT(est.dt, 0.5 * system::System(frictionless).stableTimeStep().dt);
+  // Stable: the chain creeps by about 1e-5 in 2 s (the statics tolerance's residual), so 1e-4
+  // leaves room; unstable: at 1.04 x the estimate the chain locks in 0.23 % off (measured), so
+  // 1e-3 (0.1 %) separates the two.
+  EXPECT_LT(anchorDrift(0.9 * est.dt), 1e-4);
+  EXPECT_GT(anchorDrift(1.05 * est.dt), 1e-3);
+}
