@@ -40,8 +40,9 @@ solve::StaticsResult FarmRun::statics(VecX& x, solve::Observer* observer) {
   r = solve::solveStatics(*sys_, x, spec_.statics, observer);
   if (!r.converged) {
     std::ostringstream e;
-    e << "static equilibrium not reached: the largest residual node acceleration is " << r.residual
-      << " m/s^2 after " << r.iterations << " iterations, above statics.tolerance = " << spec_.statics.tolerance
+    e << "static equilibrium not reached: the largest residual node acceleration is " << r.residual << " m/s^2"
+      << (r.where.empty() ? "" : " (" + r.where + ")") << " after " << r.iterations
+      << " iterations, above statics.tolerance = " << spec_.statics.tolerance
       << " m/s^2; raise statics.max_iterations or statics.tolerance, or check that every "
          "line can hang in equilibrium (lengths, anchors, free points)";
     throw NumericalError(e.str(), "statics", -1, 0.0, 0.0);

@@ -58,7 +58,17 @@ StaticsResult solveStatics(system::System& sys, VecX& x, const system::StaticsSp
         x = probe;
         return res;
       }
-      if (it >= spec.max_iterations) return res;
+      if (it >= spec.max_iterations) {
+        // Where it fails to settle: the rank that holds the largest residual names it.
+        int index = -1, node = -1;
+        std::string mine;
+        if (sys.maxAccelerationHere(dxdt, &index) == res.residual && index >= 0) {
+          mine = sys.describeStateIndex(index, &node);
+          if (node > 0) mine += ", node " + std::to_string(node);
+        }
+        res.where = sys.agreeMessage(mine);
+        return res;
+      }
       if (observer && it % (check_every * 500) == 0) {
         std::ostringstream d;
         d << "residual " << res.residual << " m/s^2 (tolerance " << spec.tolerance << ")";

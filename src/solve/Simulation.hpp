@@ -34,6 +34,7 @@ struct StaticsResult {
   bool converged = false;
   int iterations = 0;
   double residual = 0.0;  ///< largest node acceleration at the end [m/s^2]
+  std::string where;      ///< when not converged: the object and node with that residual
 };
 /// Relax x to static equilibrium at t = 0 by pseudo-time stepping with kinetic damping (every
 /// velocity is zeroed when the kinetic energy passes a peak). Converged when the largest

@@ -597,11 +597,21 @@ double System::kineticEnergy(const VecX& x) {
 }
 
 double System::maxAcceleration(const VecX& dxdt) {
+  int where = -1;
+  const double m = maxAccelerationHere(dxdt, &where);
+  return exchange_->maxOf(std::isfinite(m) ? m : INFINITY);  // max over ranks is exact
+}
+
+double System::maxAccelerationHere(const VecX& dxdt, int* index) const {
   double m = 0.0;
+  *index = -1;
   auto scan = [&](int o, int nodes) {
     for (int i = 0; i < nodes; ++i) {
       const double a = dxdt.segment<3>(o + 3 * i).norm();
-      m = a > m || !std::isfinite(a) ? a : m;  // a NaN must not hide behind max()
+      if (a > m || !std::isfinite(a)) {  // a NaN must not hide behind max()
+        m = a;
+        *index = o + 3 * i;
+      }
     }
   };
   for (int k : my_lines_) {
@@ -614,7 +624,7 @@ double System::maxAcceleration(const VecX& dxdt) {
     if (rods_[k].kind == model::RodKind::Free) scan(rod_offset_[k] + 7, 2);
     if (rods_[k].kind == model::RodKind::Pinned) scan(rod_offset_[k] + 4, 1);
   }
-  return exchange_->maxOf(std::isfinite(m) ? m : INFINITY);  // max over ranks is exact
+  return m;
 }
 
 int System::pieceAt(int reported, int point) const {

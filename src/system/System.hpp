@@ -86,6 +86,9 @@ class System {
   double kineticEnergy(const VecX& x);
   /// Largest acceleration of any DOF node in dxdt [m/s^2], over all ranks (collective).
   double maxAcceleration(const VecX& dxdt);
+  /// The same over this rank's objects only, and where: the state index of the largest one
+  /// (-1 when this rank has none), for messages (describeStateIndex).
+  double maxAccelerationHere(const VecX& dxdt, int* index) const;
 
   /// Check every pending failure at time t against the evaluation rhs(t, x, dxdt) has just
   /// made, and apply those that trigger, in FarmSpec order (breaks from breaking strength

@@ -4,6 +4,7 @@
 #include <hdf5.h>
 
 #include <filesystem>
+#include <regex>
 #include <sstream>
 
 #include "TestFarms.hpp"
@@ -102,6 +103,25 @@ TEST(Results, DivergedRunSaysFailedAndNamesWhere) {
   }
   const std::string status = statusOf(o.output);
   EXPECT_EQ(status.rfind("failed: ", 0), 0u) << status;
+}
+
+// A static solve cut short names where the residual is largest, so a user knows which line
+// or point does not settle.
+TEST(Results, StaticsThatDoNotConvergeNameWhere) {
+  app::RunOptions o;
+  o.farm = farmFile();
+  o.output = testfarms::tmpPath("results_statics.h5");
+  o.overrides = {"statics.max_iterations=10"};
+  std::ostringstream log;
+  try {
+    app::runFarm(o, MPI_COMM_SELF, log);
+    FAIL() << "expected the static solve to stop short";
+  } catch (const NumericalError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("static equilibrium not reached"), std::string::npos) << m;
+    // The residual is checked every 20 iterations, so 10 allowed means the check at 20.
+    EXPECT_TRUE(std::regex_search(m, std::regex(R"(m/s\^2 \(line T1\.L[0-9]+, node [0-9]+\) after 20 iterations)"))) << m;
+  }
 }
 
 TEST(Results, UnstableStepIsRefusedBeforeAnyFileIsWritten) {
