@@ -73,7 +73,9 @@ void CaseSummary::event(const system::FailureEvent& e, const system::System& sys
   r.tension = e.tension;
   // The failed end now hangs from the new free point.
   if (e.point >= 0) r.end = sys.lineEndPoint(sys.pieces(e.line).back(), true) == e.new_point ? 1 : 0;
-  r.cause = std::strcmp(e.cause, "time") == 0 ? 0 : std::strcmp(e.cause, "tension") == 0 ? 1 : 2;
+  r.cause = 2;  // breaking, unless named otherwise
+  for (int k = 0; k < 3; ++k)
+    if (std::strcmp(e.cause, kCauseNames[k]) == 0) r.cause = k;
   events.push_back(r);
 }
 

@@ -156,7 +156,6 @@ Job readJob(const std::string& path, const std::vector<std::string>& extra) {
           const std::string& value = axes[j].values[picked[j]][k];
           c.overrides.push_back(key + "=" + value);
           c.varied.emplace_back(key, value);
-          c.label += (c.label.empty() ? "" : " ") + key + "=" + value;
         }
       }
       for (std::size_t k = 0; k < vary.size(); ++k) {
@@ -176,8 +175,8 @@ Job readJob(const std::string& path, const std::vector<std::string>& extra) {
         }
         c.overrides.push_back(v.key + "=" + text);
         c.varied.emplace_back(v.key, text);
-        c.label += (c.label.empty() ? "" : " ") + v.key + "=" + text;
       }
+      for (const auto& [key, value] : c.varied) c.label += (c.label.empty() ? "" : " ") + key + "=" + value;
       if (c.label.empty()) c.label = "(the base farm)";
       job.cases.push_back(c);
     }

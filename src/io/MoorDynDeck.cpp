@@ -162,6 +162,14 @@ struct FailureDef {
   std::string time, tension;  ///< empty when the deck gives 0 (not used)
 };
 
+/// The names of line or rod types, ", "-joined, for messages.
+template <class Types>
+std::string typeNames(const Types& types) {
+  std::string names;
+  for (const auto& t : types) names += (names.empty() ? "" : ", ") + t.name;
+  return names;
+}
+
 /// "1 to N", or "none": the IDs a reference may name.
 std::string idRange(std::size_t n) { return n == 0 ? "none" : "1 to " + std::to_string(n); }
 
@@ -223,7 +231,7 @@ class DeckReader {
   Curve curve(const Row& r, std::size_t i, const char* column) const;
   std::vector<std::string> barList(const Row& r, std::size_t i, const char* column,
                                    std::initializer_list<std::size_t> counts) const;
-  std::string pointRef(const Row& r, std::size_t i, const char* column) const;
+  std::string pointRef(const Row& r, std::size_t i, const char* column, bool point_prefix) const;
 
   void readLineTypes();
   void readRodTypes();
@@ -533,8 +541,7 @@ void DeckReader::readRods() {
     RodDef d;
     d.type = r.fields[1].text;
     if (std::none_of(rod_types_.begin(), rod_types_.end(), [&](const RodTypeDef& t) { return t.name == d.type; })) {
-      std::string names;
-      for (const auto& t : rod_types_) names += (names.empty() ? "" : ", ") + t.name;
+      const std::string names = typeNames(rod_types_);
       fail(r, 1, "RodType '" + d.type + "' is not in ROD TYPES" + (names.empty() ? " (there is none)" : " (" + names + ")"));
     }
     const Word w = decompose(r.fields[2].text);
@@ -602,13 +609,16 @@ void DeckReader::readPoints() {
   }
 }
 
-/// A line end: a point number, or a rod end R<N>A / R<N>B.
-std::string DeckReader::pointRef(const Row& r, std::size_t i, const char* column) const {
+/// A point number or a rod end R<N>A / R<N>B, as LINES and FAILURE give them; FAILURE may
+/// also write a point as P<N>, Point<N>, C<N> or Con<N> (`point_prefix`).
+std::string DeckReader::pointRef(const Row& r, std::size_t i, const char* column, bool point_prefix) const {
   const std::string& t = r.fields[i].text;
   const Word w = decompose(t);
-  if (w.letters.empty() && w.number >= 0 && w.rest.empty()) {
+  const bool point = w.letters.empty() || (point_prefix && (w.letters == "P" || w.letters == "POINT" ||
+                                                             w.letters == "C" || w.letters == "CON"));
+  if (point && w.number >= 0 && w.rest.empty()) {
     if (w.number < 1 || w.number > static_cast<long>(points_.size()))
-      fail(r, i, std::string(column) + " '" + t + "': there is no point " + t + " (points are " +
+      fail(r, i, std::string(column) + " '" + t + "': there is no point " + std::to_string(w.number) + " (points are " +
                      idRange(points_.size()) + ")");
     return "P" + std::to_string(w.number);
   }
@@ -632,13 +642,12 @@ void DeckReader::readLines() {
     LineDef l;
     l.type = r.fields[1].text;
     if (std::none_of(line_types_.begin(), line_types_.end(), [&](const LineTypeDef& t) { return t.name == l.type; })) {
-      std::string names;
-      for (const auto& t : line_types_) names += (names.empty() ? "" : ", ") + t.name;
+      const std::string names = typeNames(line_types_);
       fail(r, 1, "LineType '" + l.type + "' is not in LINE TYPES" +
                      (names.empty() ? " (there is no LINE TYPES section)" : " (" + names + ")"));
     }
-    l.end[0] = pointRef(r, 2, "AttachA");
-    l.end[1] = pointRef(r, 3, "AttachB");
+    l.end[0] = pointRef(r, 2, "AttachA", false);
+    l.end[1] = pointRef(r, 3, "AttachB", false);
     l.length = number(r, 4, "UnstrLen");
     if (std::strtod(l.length.c_str(), nullptr) <= 0.0) fail(r, 4, "UnstrLen " + l.length + " must be > 0");
     l.segments = count(r, 5, "NumSegs");
@@ -652,20 +661,7 @@ void DeckReader::readFailures() {
     expectId(r, failures_.size(), "failure");
     FailureDef f;
     const std::string& at = r.fields[1].text;
-    const Word w = decompose(at);
-    if ((w.letters.empty() || w.letters == "P" || w.letters == "POINT" || w.letters == "C" || w.letters == "CON") &&
-        w.number >= 1 && w.rest.empty()) {
-      if (w.number > static_cast<long>(points_.size()))
-        fail(r, 1, "Point '" + at + "': there is no point " + std::to_string(w.number) + " (points are 1 to " +
-                       std::to_string(points_.size()) + ")");
-      f.point = "P" + std::to_string(w.number);
-    } else if ((w.letters == "R" || w.letters == "ROD") && w.number >= 1 && (w.rest == "A" || w.rest == "B")) {
-      if (w.number > static_cast<long>(rods_.size()))
-        fail(r, 1, "Point '" + at + "': there is no rod " + std::to_string(w.number));
-      f.point = "R" + std::to_string(w.number) + "." + w.rest;
-    } else {
-      fail(r, 1, "Point '" + at + "' is neither a point number nor a rod end (R<N>A or R<N>B)");
-    }
+    f.point = pointRef(r, 1, "Point", true);
     std::stringstream ss(r.fields[2].text);
     for (std::string id; std::getline(ss, id, ',');) {
       const Word lw = decompose(id);
@@ -937,7 +933,7 @@ std::string DeckReader::emit() const {
         if (std::isfinite(ea) && ea > 0.0 && w > 0.0) dt = std::min(dt, *cfl_ * 2.0 * kPi * seg * std::sqrt(w / ea));
       }
     }
-    if (std::isfinite(dt)) y << ", dt: " << (dt_.empty() || shortest(dt) != shortest(std::strtod(dt_.c_str(), nullptr)) ? shortest(dt) : dt_);
+    if (std::isfinite(dt)) y << ", dt: " << (dt_.empty() || dt < std::strtod(dt_.c_str(), nullptr) ? shortest(dt) : dt_);
   }
   y << "}\n";
   y << "output: {";

@@ -372,6 +372,7 @@ Line::StepLimit Line::stableTimeStep() const {
   // dt <= 2 / |lambda|.
   const double ea = type_.maxAxialStiffness();
   const double m_axial = (mass_iso_ + mass_axial_) / l0_;
+  const double c_f = frictionDamping();
   StepLimit best{1e300, "none"};
   if (ea > 0.0) {
     const double omega = 2.0 * std::sqrt(ea / m_axial) * inv_l0_;
@@ -381,7 +382,6 @@ Line::StepLimit Line::stableTimeStep() const {
     // On the seabed, friction below friction_velocity is a damper on every node, c_f = mu N /
     // v_slip, and it adds to the same mode's damping: zeta_f = c_f / (2 m omega). Left out, a
     // critically damped chain on a rough seabed is unstable at 60 % of the estimate.
-    const double c_f = frictionDamping();
     const double zeta_f = c_f / (2.0 * m_axial * l0_ * omega);
     zeta += zeta_f;
     const double lambda = zeta > 1.0 ? omega * (zeta + std::sqrt(zeta * zeta - 1.0)) : omega;
@@ -402,7 +402,7 @@ Line::StepLimit Line::stableTimeStep() const {
     const double rate = bed_c_ / mass_iso_;
     if (2.0 / rate < best.dt) best = {2.0 / rate, "seabed damping"};
   }
-  if (const double c_f = frictionDamping(); c_f > 0.0 && 2.0 * mass_iso_ / c_f < best.dt)
+  if (c_f > 0.0 && 2.0 * mass_iso_ / c_f < best.dt)
     best = {2.0 * mass_iso_ / c_f, "seabed friction"};  // sliding across the line
   return best;
 }
