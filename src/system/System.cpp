@@ -489,16 +489,22 @@ VecX System::initialState() const {
   for (int k : my_lines_) {
     const model::Line& line = lines_[k];
     const Vec3 ra = r[line_end_a_[k]], rb = r[line_end_b_[k]];
-    const bool a_lower = ra.z() <= rb.z();
-    const Vec3 lower = a_lower ? ra : rb, upper = a_lower ? rb : ra;
-    Vec3 horiz(upper.x() - lower.x(), upper.y() - lower.y(), 0.0);
+    // A buoyant line (negative wet weight) hangs upward: its shape is the mirror image, in z, of
+    // a line of weight |w|, so the catenary is solved in the mirrored frame (up = -1), where the
+    // reference end is the one the line hangs away from: the lower end for a sinking line, the
+    // upper end for a buoyant one. Only a sinking line can rest on the seabed.
+    const double w = line.wetWeightPerLength();
+    const double up = w < 0.0 ? -1.0 : 1.0;
+    const bool a_first = up * ra.z() <= up * rb.z();
+    const Vec3 first = a_first ? ra : rb, second = a_first ? rb : ra;
+    Vec3 horiz(second.x() - first.x(), second.y() - first.y(), 0.0);
     model::CatenaryProblem cp;
     cp.span_x = horiz.norm();
-    cp.span_z = upper.z() - lower.z();
+    cp.span_z = up * (second.z() - first.z());
     cp.length = line.unstretchedLength();
-    cp.weight = line.wetWeightPerLength();
+    cp.weight = std::abs(w);
     cp.EA = std::max(line.type().maxAxialStiffness(), 1.0);
-    cp.seabed = std::abs(lower.z() + env_->depth) < bed_tol;
+    cp.seabed = w > 0.0 && std::abs(first.z() + env_->depth) < bed_tol;
     model::CatenarySolution sol;
     if (cp.span_x > 1e-6 * cp.length) sol = model::solveCatenary(cp);
     if (sol.converged) horiz /= cp.span_x;
@@ -507,10 +513,10 @@ VecX System::initialState() const {
     for (int i = 1; i < n; ++i) {
       Vec3 pos;
       if (sol.converged) {
-        const double s = line.segmentLength() * (a_lower ? i : n - i);
+        const double s = line.segmentLength() * (a_first ? i : n - i);
         double hx, hz;
         sol.shapeAt(cp, s, hx, hz);
-        pos = lower + hx * horiz + hz * Vec3::UnitZ();
+        pos = first + hx * horiz + up * hz * Vec3::UnitZ();
       } else {
         pos = ra + (rb - ra) * (static_cast<double>(i) / n);  // straight between the ends
       }

@@ -9,7 +9,8 @@ differences: after the initial solve (t = 0) and over the dynamic run.
 
 Channels compared (MoorDyn's names, any case):
   FAIRTEN<n>, ANCHTEN<n>   the tension of line n's last / first segment (MoorDyn's definition: the
-                           end segment's axial force; moorfarm's /lines/segment_tension)
+                           magnitude of the end segment's axial force, damping included; moorfarm's
+                           |/lines/segment_tension|)
   POINT<n>P{X,Y,Z}, CON<n>P{X,Y,Z}
                            point n's position
   BODY<n>P{X,Y,Z}, BODY<n>R{X,Y,Z}
@@ -77,7 +78,9 @@ def channel_series(name, f):
         k = lines.index(f"L{m.group(2)}")
         off = f["/lines/segment_offset"][()]
         col = off[k + 1] - 1 if m.group(1) == "FAIRTEN" else off[k]
-        return f["/lines/segment_tension"][:, col], "N"
+        # MoorDyn reports the magnitude of the end segment's tension-plus-damping vector; moorfarm
+        # the signed axial force (negative when damping outweighs a slack segment's elasticity).
+        return np.abs(f["/lines/segment_tension"][:, col]), "N"
     m = re.fullmatch(r"(?:POINT|CON)(\d+)P([XYZ])", name)
     if m and f"P{m.group(1)}" in points:
         return f["/points/position"][:, points.index(f"P{m.group(1)}"), axis[m.group(2)]], "m"

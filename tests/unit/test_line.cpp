@@ -177,3 +177,45 @@ TEST(Line, DampingTableGivesItsForceAtTheStrainRate) {
   const double stretch = 10.1 + 0.25;  // end B has moved 0.25 m by t = 0.5 s
   EXPECT_NEAR(sys.lines()[0].segmentTension(0), 1.0e6 * (stretch / 10.0 - 1.0) + 4250.0, 1e-6);
 }
+
+TEST(Line, BuoyantLineStartsFromItsUpsideDownCatenary) {
+  // A slack line lighter than the water it displaces floats up between its anchors: its
+  // starting shape is the catenary of a line of the same |wet weight| turned upside down.
+  // Same ends, same |w|, same EA: the buoyant line's node heights are the sinking one's
+  // mirrored about the ends' depth.
+  auto scene = [](double mass_per_length, double drop_b) {
+    auto spec = testfarms::tautLineSpec(50.0, 40.0, 20, 1.0e8, mass_per_length);
+    spec.environment.water_density = 1025.0;
+    spec.environment.gravity = 9.81;
+    spec.line_types[0].diameter = 0.26;
+    spec.points[1].position.z() -= drop_b;
+    return spec;
+  };
+  const double displaced = 1025.0 * 0.25 * kPi * 0.26 * 0.26;  // kg/m, 54.4
+  const double excess = 14.0;                                  // |wet mass| per metre, kg/m
+  system::System buoyant(scene(displaced - excess, 0.0)), sinking(scene(displaced + excess, 0.0));
+  ASSERT_LT(buoyant.lines()[0].wetWeightPerLength(), 0.0);
+  const VecX up = buoyant.initialState(), down = sinking.initialState();
+  const double z_ends = -500.0;
+  for (int i = 0; i < 19; ++i) {
+    EXPECT_NEAR(up[3 * i], down[3 * i], 1e-9) << "node " << i + 1;
+    EXPECT_NEAR(up[3 * i + 2] - z_ends, -(down[3 * i + 2] - z_ends), 1e-9) << "node " << i + 1;
+  }
+  EXPECT_GT(up[3 * 9 + 2] - z_ends, 10.0);  // the middle well above the ends (a 50 m line on a 40 m span)
+
+  // With the ends at the same or at different depths the starting shape is within 1 % of the
+  // sag of the static solution (the lumped line's rest shape differs from the continuous
+  // catenary by that little at 20 segments; the straight start it replaces is off by the
+  // whole sag).
+  for (double drop_b : {0.0, 12.0}) {
+    const auto spec = scene(displaced - excess, drop_b);
+    const VecX start = system::System(spec).initialState();
+    VecX rest;
+    relaxed(spec, rest, 1e-6);  // m/s^2: positions settled to well under a millimetre
+    const double sag = rest[3 * 9 + 2] - z_ends;
+    double worst = 0.0;
+    for (int i = 0; i < 19; ++i) worst = std::max(worst, (start.segment<3>(3 * i) - rest.segment<3>(3 * i)).norm());
+    EXPECT_GT(sag, 5.0) << "end B " << drop_b << " m lower";
+    EXPECT_LT(worst, 0.01 * sag) << "end B " << drop_b << " m lower";
+  }
+}
