@@ -27,7 +27,7 @@ void submerged(double a, double b, double zA, double qz, double& lo, double& hi)
 }  // namespace
 
 void Rod::loads(const Vec3& rA, const Vec3& q, const Vec3& vA, const Vec3& w, const env::Environment& env,
-                core::Vec6& f, core::Mat6& m, double t, bool waves_on) const {
+                core::Vec6& f, core::Mat6& m, double t, bool waves_on, AddedMass* added) const {
   // Every node's load acts at an arm s q from end A and every slice's mass sits on the axis,
   // so the sums over nodes reduce to a few scalars: with N = I - q q^T and P = q q^T, a mass
   // M3 = mu I + alpha N + epsilon P at arm c q, turning about its own centre with J, adds
@@ -43,9 +43,10 @@ void Rod::loads(const Vec3& rA, const Vec3& q, const Vec3& vA, const Vec3& w, co
   double jn = 0.0, ja = 0.0;               // slices' own inertia across and about the axis
   double al0 = 0.0, al1 = 0.0, al2 = 0.0;  // transverse added mass: sum of a, a c, a c^2 ...
   double aj = 0.0;                         // ... and its slices' own rotational inertia
-  double end_mass = 0.0;                   // axial added mass of the wet ends
+  double end_mass = 0.0, end_mass_b = 0.0;  // axial added mass of the wet ends, and of end B
   double lift = 0.0, lift_arm = 0.0;       // buoyancy and its first moment along the axis
   Vec3 force = Vec3::Zero(), moment_arm = Vec3::Zero();  // sum of f and of s f
+  Vec3 couple = Vec3::Zero();                            // pure moments (end-face pressure)
   for (int i = 0; i <= segments; ++i) {
     const double s = i * h;
     const double a = std::max(0.0, s - 0.5 * h), b = std::min(L, s + 0.5 * h);
@@ -71,6 +72,14 @@ void Rod::loads(const Vec3& rA, const Vec3& q, const Vec3& vA, const Vec3& w, co
     }
     const bool wet = node.z() < eta;
     const bool end = i == 0 || i == segments;
+    if (end && wet) {
+      // Hydrostatic pressure varies across a tilted end face: about the face's centre it
+      // gives the moment rho g I0 (e_z x n), I0 = pi d^4 / 64, n the face's outward normal.
+      // The two faces of a submerged rod cancel; a rod that pierces the surface keeps its wet
+      // face's, the waterplane restoring moment of a finite diameter (see README, rods).
+      const Vec3 n = i == 0 ? Vec3(-q) : q;
+      couple += rho * g * M_PI * d * d * d * d / 64.0 * Vec3::UnitZ().cross(n);
+    }
     if (!(ls > 0.0 && (drag || waves)) && !(end && wet)) continue;
     Vec3 u = env.currentAt(std::min(node.z(), 0.0), t);
     Vec3 fn = Vec3::Zero();
@@ -92,6 +101,7 @@ void Rod::loads(const Vec3& rA, const Vec3& q, const Vec3& vA, const Vec3& w, co
       // End effects: drag on the end face, added mass of a hemisphere, both axial.
       fn += 0.5 * rho * type.CdEnd * area * rel_t.norm() * rel_t;
       end_mass += rho * type.CaEnd * M_PI * d * d * d / 12.0;
+      if (i == segments) end_mass_b = rho * type.CaEnd * M_PI * d * d * d / 12.0;
     }
     force += fn;
     moment_arm += s * fn;
@@ -100,16 +110,17 @@ void Rod::loads(const Vec3& rA, const Vec3& q, const Vec3& vA, const Vec3& w, co
   const Vec3 up = Vec3::UnitZ();
   force += (lift - mu0 * g) * up;
   moment_arm += (lift_arm - mu1 * g) * up;
-  f << force, q.cross(moment_arm);
+  f << force, q.cross(moment_arm) + couple;
   const Mat3 P = q * q.transpose(), N = Mat3::Identity() - P;
   const Mat3 sq = core::skew(q);
   m.topLeftCorner<3, 3>() = mu0 * Mat3::Identity() + al0 * N + end_mass * P;
   m.topRightCorner<3, 3>() = -(mu1 + al1) * sq;
   m.bottomLeftCorner<3, 3>() = (mu1 + al1) * sq;
   m.bottomRightCorner<3, 3>() = (mu2 + al2 + jn + aj) * N + ja * P;
+  if (added) *added = AddedMass{al0, al1, al2, aj, end_mass - end_mass_b, end_mass_b};
 }
 
-core::Vec6 Rod::inertialTerms(const Vec3& q, const Vec3& w, const Vec3& arm) const {
+core::Vec6 Rod::inertialTerms(const Vec3& q, const Vec3& w, const Vec3& arm, const AddedMass& added) const {
   // A uniform solid cylinder: mass centre at mid-length, inertia about it m (L^2/12 + d^2/16)
   // across the axis and m d^2 / 8 about it. With c the centre's arm from the reference point:
   //   m (a + alpha x c + w x (w x c)),  I_c alpha + w x I_c w + c x m (...).
@@ -120,6 +131,16 @@ core::Vec6 Rod::inertialTerms(const Vec3& q, const Vec3& w, const Vec3& arm) con
   const Vec3 centripetal = mass * w.cross(w.cross(c));
   core::Vec6 t;
   t << centripetal, w.cross(Ic * w) + c.cross(centripetal);
+  // The added mass reacts to a node's whole acceleration, its centripetal part included (as a
+  // line node's does): a slice at arm + s q has w x (w x arm) + s w x (w x q) of it, taken
+  // across the axis (N); an end hemisphere along it (P). Summed with the moments of loads().
+  const Mat3 N = Mat3::Identity() - axial;
+  const Vec3 u = w.cross(w.cross(arm)), v = w.cross(w.cross(q));
+  const Vec3 f_side = N * (added.a0 * u + added.a1 * v), s_side = N * (added.a1 * u + added.a2 * v);
+  const Vec3 f_ends = axial * ((added.end_a + added.end_b) * u + added.end_b * L * v);
+  const Vec3 f_added = f_side + f_ends;
+  t.head<3>() += f_added;
+  t.tail<3>() += arm.cross(f_added) + q.cross(s_side) + w.cross(added.spin * (N * w));
   return t;
 }
 

@@ -49,6 +49,13 @@ struct Rod {
   double length() const { return (end_b - end_a).norm(); }
   double mass() const { return type.mass_per_length * length(); }
 
+  /// The wet part's added mass as loads() found it, for the velocity terms: transverse slices
+  /// (sums of a, a s, a s^2 over them, s the arm from end A, and their own rotational inertia)
+  /// and the end hemispheres at A and B (axial).
+  struct AddedMass {
+    double a0 = 0.0, a1 = 0.0, a2 = 0.0, spin = 0.0, end_a = 0.0, end_b = 0.0;
+  };
+
   /// The rod's own loads and mass about end A, in global axes, with end A at rA moving at vA,
   /// the axis unit vector q (A to B) and angular velocity w: weight, buoyancy and drag against
   /// the current; the structural and added mass of every node.
@@ -56,11 +63,13 @@ struct Rod {
   /// adds to the relative velocity of the drag, its acceleration acts through Morison inertia
   /// (Froude-Krylov plus added mass: rho (1 + Ca) across the axis, rho (1 + CaEnd) on the end
   /// hemispheres along it), and the wet length is measured to the wave surface.
+  /// `added`, if given, receives the wet part's added mass for inertialTerms().
   void loads(const Vec3& rA, const Vec3& q, const Vec3& vA, const Vec3& w, const env::Environment& env,
-             core::Vec6& f, core::Mat6& m, double t = 0.0, bool waves = false) const;
-  /// The velocity terms of the turning rod (centripetal force, gyroscopic moment), about a
-  /// reference point from which end A lies at `arm`; they go to the right-hand side of M a = f.
-  core::Vec6 inertialTerms(const Vec3& q, const Vec3& w, const Vec3& arm) const;
+             core::Vec6& f, core::Mat6& m, double t = 0.0, bool waves = false, AddedMass* added = nullptr) const;
+  /// The velocity terms of the turning rod (centripetal force, gyroscopic moment) of its
+  /// structure and of its added mass, about a reference point from which end A lies at `arm`;
+  /// they go to the right-hand side of M a = f.
+  core::Vec6 inertialTerms(const Vec3& q, const Vec3& w, const Vec3& arm, const AddedMass& added) const;
 };
 
 }  // namespace moorfarm::model

@@ -205,18 +205,19 @@ void System::rodLoads(int r) {
   const Vec3 q = pose.rotation.col(2);
   core::Vec6 f;
   core::Mat6 m;
-  rod.loads(pose.position, q, pose.velocity, pose.omega, *env_, f, m, time_, !static_);
+  model::Rod::AddedMass added;
+  rod.loads(pose.position, q, pose.velocity, pose.omega, *env_, f, m, time_, !static_, &added);
   if (rod.kind == model::RodKind::Body) {
     const Vec3 arm = pose.position - body_pose_[rod.body].position;
     core::Vec6 own = f;
     own.tail<3>() += arm.cross(f.head<3>());
-    rod_rhs_[r] = own - rod.inertialTerms(q, pose.omega, arm);
+    rod_rhs_[r] = own - rod.inertialTerms(q, pose.omega, arm, added);
     rod_mass_[r] = core::translateMass(m, -arm);
     rod_load_[r] = f;  // the lines' part is added once the ends' accelerations are known
     return;
   }
   rod_load_[r] = f;
-  core::Vec6 rhs = f - rod.inertialTerms(q, pose.omega, Vec3::Zero());
+  core::Vec6 rhs = f - rod.inertialTerms(q, pose.omega, Vec3::Zero(), added);
   for (int p : rod_points_[r])
     if (p >= 0) pointLoadOnRigid(p, pose, rhs, m);
   rod_rhs_[r] = rhs;
@@ -492,8 +493,12 @@ VecX System::initialState() const {
     // A buoyant line (negative wet weight) hangs upward: its shape is the mirror image, in z, of
     // a line of weight |w|, so the catenary is solved in the mirrored frame (up = -1), where the
     // reference end is the one the line hangs away from: the lower end for a sinking line, the
-    // upper end for a buoyant one. Only a sinking line can rest on the seabed.
-    const double w = line.wetWeightPerLength();
+    // upper end for a buoyant one. Only a sinking line can rest on the seabed. A line whose wet
+    // weight is below a millionth of its weight in air is neutrally buoyant up to the rounding
+    // of its input (a deck's 7.85398 kg/m for a 0.1 m line in fresh water): it starts straight,
+    // as a weightless line has no side to hang to.
+    double w = line.wetWeightPerLength();
+    if (std::abs(w) <= 1e-6 * line.type().mass_per_length * env_->gravity) w = 0.0;
     const double up = w < 0.0 ? -1.0 : 1.0;
     const bool a_first = up * ra.z() <= up * rb.z();
     const Vec3 first = a_first ? ra : rb, second = a_first ? rb : ra;

@@ -19,7 +19,16 @@ driver=$build/tests/moordyn_driver
 [ -x "$driver" ] || { echo "no $driver: configure with -DMOORFARM_MOORDYN_ROOT=<MoorDyn install prefix>" >&2; exit 2; }
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+decks_work=$work/variants  # variants are made here, then copied like any deck
+mkdir -p "$decks_work"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+
+# A variant of a deck for a comparison that isolates one effect: variant NEW.dat DECK SED-SCRIPT.
+variant() {
+  local from=$decks/$2
+  [ -f "$decks_work/$2" ] && from=$decks_work/$2  # a variant of a variant
+  sed -E "$3" "$from" > "$decks_work/$1"
+}
 
 # A converged initial solve in MoorDyn: the IC options replaced, fileIC dropped.
 tighten() {
@@ -30,20 +39,20 @@ tighten() {
 # name deck duration every "driver arguments" "comparison arguments" (the motion goes to both)
 run_case() {
   local name=$1 deck=$2 duration=$3 every=$4 driver_args=$5 compare_args=$6
-  tighten "$deck"
+  if [ -f "$decks_work/$deck" ]; then cp "$decks_work/$deck" "$work/$deck"; else tighten "$deck"; fi
   # shellcheck disable=SC2086  # the argument strings are word lists
   (cd "$work" && "$driver" "$deck" "$duration" "$name.md.txt" --every "$every" $driver_args > "$name.md.log" 2>&1) ||
     { echo "$name: MoorDyn failed (see $work/$name.md.log)"; return 1; }
   echo "=== $name: $deck, $duration s; MoorDyn: ${driver_args:-as given}; moorfarm: ${compare_args:-as given}"
   # shellcheck disable=SC2086
   /usr/bin/python3 "$here/compare_moordyn.py" "$work/$deck" "$work/$name.md.txt" --moorfarm "$build/src/moorfarm" $compare_args |
-    grep -vE '^POINT[0-9]+P[XYZ] .* 0 +0%$'  # anchors and other points that do not move
+    grep -vE '^POINT[0-9]+P[XYZ] .* 0 +[-0-9.e+]+ +0%$'  # anchors and other points that do not move
 }
 
 # The pendulum's free mass starts 10 m off the vertical: MoorDyn's initial solve leaves it at
 # 8.9 m (it does not converge for this deck), so both codes start from the deck's positions
 # and swing it.
-run_case pendulum pendulum.txt 20 0.5 "--no-ic" "--set statics.enabled=false"
+run_case pendulum pendulum.txt 20 0.5 "--no-ic" "--no-ic"
 # The quasi-static chains, fairlead held. They lie on a seabed with friction 0.5: moorfarm's
 # regularised friction limits its explicit step to 1.8 ms here, below the decks' dt (3.0 ms
 # from CFL 0.1), so moorfarm runs them at 1 ms.
@@ -53,3 +62,29 @@ run_case chain_600m WD0600_Chain.txt 60 0.5 "" "--set solver.dt=0.001"
 # The OC3-Hywind chains, fairleads held and surging 5 m over 20 s (from rest: phase -90 deg).
 run_case oc3_fixed lines.txt 60 0.5 "" ""
 run_case oc3_surge lines.txt 60 0.5 "--surge 5 20 -90" "--surge 5 20 -90"
+
+# A free body carrying two 10 m cans (one fixed to it, one pinned), moored by three nylon lines
+# and a cable-buoyancy-cable chain. Neither code's initial solve converges on it (the 200 m
+# cable has 54 m of slack on a frictionless seabed: no rest without friction), so both start
+# from the deck's positions, the body 2 m above its cans' entry into the water: it drops in and
+# bobs. The differences are the codes' different rod models (README, MoorDyn side by side);
+# the three variants below take them apart one by one.
+run_case bodies_rods BodiesAndRods.dat 20 0.1 "--no-ic" "--no-ic"
+# 1. Everything submerged, the pinned can fixed to the body: the rods' hydrodynamics, the
+#    body's 6x6 equations and the lines, without surface piercing or a pin. The body (at
+#    -30 m, 2.06e6 kg) rises slowly and reaches the surface after 17 s: compared to 16 s.
+variant BR_submerged_rigid.dat BodiesAndRods.dat \
+  's/^(1 +free +0 +0 +)0( .*)1e6 /\1-30\2 2.06e6 /; s/Body1Pinned/Body1      /'
+run_case bodies_rods_submerged_rigid BR_submerged_rigid.dat 20 0.1 "--no-ic" "--no-ic --until 16"
+#    Once more without seabed damping (cBot 0): MoorDyn's seabed damper also pulls a line
+#    node that lifts off, moorfarm's seabed never pulls; the anchor tensions then agree.
+variant BR_submerged_rigid_cb0.dat BR_submerged_rigid.dat 's/^3.0e5( +cb )/0.0  \1/'
+run_case bodies_rods_submerged_rigid_cb0 BR_submerged_rigid_cb0.dat 20 0.1 "--no-ic" "--no-ic --until 16"
+# 2. The same with the can pinned: how the pin couples can and body.
+variant BR_submerged.dat BodiesAndRods.dat 's/^(1 +free +0 +0 +)0( .*)1e6 /\1-30\2 2.06e6 /'
+run_case bodies_rods_submerged BR_submerged.dat 20 0.1 "--no-ic" "--no-ic --until 16"
+# 3. The deck's drop through the surface, the pinned can fixed to the body, both cans in 30
+#    segments (MoorDyn scales a wet end's loads by the wet fraction of its half segment, which
+#    the finer segments make small): how the codes treat a can piercing the surface.
+variant BR_piercing30.dat BodiesAndRods.dat 's/Body1Pinned/Body1      /; s/^([12] +Can .*) 3 +p(\r?)$/\1 30 p\2/'
+run_case bodies_rods_piercing30 BR_piercing30.dat 20 0.1 "--no-ic" "--no-ic"

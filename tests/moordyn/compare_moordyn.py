@@ -6,6 +6,7 @@ differences: after the initial solve (t = 0) and over the dynamic run.
 
   tests/moordyn/compare_moordyn.py DECK MOORDYN.out [--moorfarm build/src/moorfarm]
       [--surge A T P] [--sway A T P] [--heave A T P] [--set KEY=VALUE ...] [--check STATIC DYNAMIC]
+      [--from T] [--until T] [--no-ic]
 
 Channels compared (MoorDyn's names, any case):
   FAIRTEN<n>, ANCHTEN<n>   the tension of line n's last / first segment (MoorDyn's definition: the
@@ -19,8 +20,12 @@ Channels compared (MoorDyn's names, any case):
                            node k of line n
 Other channels are listed as not compared. Differences are relative to the largest magnitude
 of the channel over the run (positions: to the channel's range plus 1 m, so a coordinate near 0
-does not inflate them). With --check, the exit status is 1 when a statics difference exceeds
-STATIC or a dynamic one DYNAMIC (fractions, e.g. 0.005 0.01).
+does not inflate them); "at" is the time of the largest. --until T compares the records up to
+T only, --from T from T on (both codes still run the whole deck). --no-ic runs moorfarm without its static solve,
+for MoorDyn runs without their initial solve (moordyn_driver --no-ic): there is then no statics
+column (MoorDyn's first row has not evaluated the tensions yet), the run is compared from the
+second record on. With --check, the exit status is 1 when a statics difference exceeds STATIC
+or a dynamic one DYNAMIC (fractions, e.g. 0.005 0.01).
 """
 import argparse
 import math
@@ -107,8 +112,13 @@ def main():
                        help=f"harmonic {dof} of the deck's coupled objects: A sin(2 pi t / T + P), P in deg")
     p.add_argument("--set", action="append", default=[], metavar="KEY=VALUE")
     p.add_argument("--check", nargs=2, type=float, metavar=("STATIC", "DYNAMIC"))
+    p.add_argument("--until", type=float, metavar="T", help="compare the records up to T s only")
+    p.add_argument("--from", dest="start", type=float, metavar="T", help="compare the records from T s on")
+    p.add_argument("--no-ic", action="store_true", help="no static solve in moorfarm; nor statics column")
     args = p.parse_args()
     args.motion = {k: getattr(args, k) for k in ("surge", "sway", "heave")}
+    if args.no_ic:
+        args.set = ["statics.enabled=false"] + args.set
 
     names, t_md, md = read_moordyn_out(args.moordyn_out)
     duration = float(t_md[-1])
@@ -116,10 +126,16 @@ def main():
     node_outputs = any(re.fullmatch(r"L(?:INE)?\d+N\d+P[XYZ]", n) for n in names)
     out = run_moorfarm(args, duration, interval, node_outputs)
 
+    first = 1 if args.no_ic else 0  # MoorDyn's unsolved t = 0 row has no tensions yet
+    if args.start is not None:
+        first = max(first, int(np.searchsorted(t_md, args.start, side="left")))
+    last = len(t_md) if args.until is None else int(np.searchsorted(t_md, args.until, side="right"))
+    window = slice(first, last)
     worst_static = worst_dynamic = 0.0
-    print(f"{args.deck}: {len(t_md)} MoorDyn records to t = {duration:g} s, moorfarm on the same times")
+    print(f"{args.deck}: {len(t_md)} MoorDyn records to t = {duration:g} s, moorfarm on the same times; "
+          f"compared from {t_md[first]:g} to {t_md[last - 1]:g} s")
     print(f"{'channel':<14} {'unit':<4} {'MoorDyn t=0':>14} {'moorfarm t=0':>14} {'statics':>9} "
-          f"{'max |diff|':>12} {'dynamic':>9}")
+          f"{'max |diff|':>12} {'at':>7} {'dynamic':>9}")
     with h5py.File(out, "r") as f:
         t_mf = f["/time"][()]
         skipped = []
@@ -129,19 +145,27 @@ def main():
                 skipped.append(name)
                 continue
             series, unit = s
-            ours = np.interp(t_md, t_mf, series)
-            theirs = md[:, c]
+            ours = np.interp(t_md, t_mf, series)[window]
+            theirs = md[window, c]
+            t = t_md[window]
             scale = np.max(np.abs(theirs)) if unit == "N" else np.ptp(theirs) + 1.0
             scale = scale if scale > 0 else 1.0
-            d0 = abs(ours[0] - theirs[0]) / scale
-            dmax = np.max(np.abs(ours - theirs))
-            dyn = dmax / scale
-            worst_static, worst_dynamic = max(worst_static, d0), max(worst_dynamic, dyn)
-            print(f"{name:<14} {unit:<4} {theirs[0]:>14.7g} {ours[0]:>14.7g} {100 * d0:>8.2g}% "
-                  f"{dmax:>12.4g} {100 * dyn:>8.2g}%")
+            diff = np.abs(ours - theirs)
+            k = int(np.argmax(diff))
+            dyn = diff[k] / scale
+            worst_dynamic = max(worst_dynamic, dyn)
+            if args.no_ic:
+                statics = f"{'-':>9}"
+            else:
+                d0 = diff[0] / scale
+                worst_static = max(worst_static, d0)
+                statics = f"{100 * d0:>8.2g}%"
+            print(f"{name:<14} {unit:<4} {md[0, c]:>14.7g} {np.interp(0.0, t_mf, series):>14.7g} {statics} "
+                  f"{diff[k]:>12.4g} {t[k]:>7.4g} {100 * dyn:>8.2g}%")
         if skipped:
             print(f"not compared: {' '.join(skipped)}")
-    print(f"largest difference: statics {100 * worst_static:.2g} %, dynamic run {100 * worst_dynamic:.2g} %")
+    print(f"largest difference: statics {'-' if args.no_ic else f'{100 * worst_static:.2g} %'}, "
+          f"dynamic run {100 * worst_dynamic:.2g} %")
     if args.check and (worst_static > args.check[0] or worst_dynamic > args.check[1]):
         print(f"exceeds --check {args.check[0]} {args.check[1]}")
         return 1

@@ -202,6 +202,12 @@ TEST(Line, BuoyantLineStartsFromItsUpsideDownCatenary) {
     EXPECT_NEAR(up[3 * i + 2] - z_ends, -(down[3 * i + 2] - z_ends), 1e-9) << "node " << i + 1;
   }
   EXPECT_GT(up[3 * 9 + 2] - z_ends, 10.0);  // the middle well above the ends (a 50 m line on a 40 m span)
+  // Neutrally buoyant up to rounding (wet weight 1e-7 of the weight in air, either sign): no
+  // side to hang to, it starts straight between its ends.
+  for (double sign : {-1.0, 1.0}) {
+    const VecX flat = system::System(scene(displaced * (1.0 + sign * 1e-7), 0.0)).initialState();
+    for (int i = 0; i < 19; ++i) EXPECT_EQ(flat[3 * i + 2], z_ends) << "node " << i + 1;
+  }
 
   // With the ends at the same or at different depths the starting shape is within 1 % of the
   // sag of the static solution (the lumped line's rest shape differs from the continuous

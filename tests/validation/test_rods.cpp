@@ -56,6 +56,27 @@ model::Rod horizontalRod(int segments) {
   return r;
 }
 
+/// A 4 m vertical rod (2 m wide, 1500 kg/m, Ca 1, CaEnd 0.7, 4 segments) fixed to a 4000 kg
+/// body at 60 m depth, from end_a to end_a + 4 m up in the body's frame.
+system::FarmSpec rodOnBody(const Vec3& end_a) {
+  model::Rod rod;
+  rod.name = "C";
+  rod.type = cylinder(2.0, 1500.0, 1.0, 0.7);
+  rod.kind = model::RodKind::Body;
+  rod.body = 0;
+  rod.end_a = end_a;
+  rod.end_b = end_a + Vec3(0.0, 0.0, 4.0);
+  rod.segments = 4;
+  system::FarmSpec s = rodAlone(rod, kRho);
+  model::Body b;
+  b.name = "W";
+  b.position = Vec3(0.0, 0.0, -60.0);
+  b.mass = 4000.0;
+  b.inertia = Vec3(1e3, 1e3, 1e3);
+  s.bodies.push_back(b);
+  return s;
+}
+
 }  // namespace
 
 TEST(Rod, LumpedNodesGiveTheClosedFormCylinderMassAndAddedMass) {
@@ -95,25 +116,49 @@ TEST(Rod, LumpedNodesGiveTheClosedFormCylinderMassAndAddedMass) {
 
 TEST(Rod, PartlySubmergedCarriesTheBuoyancyOfItsWetLengthAtItsCentre) {
   // A rod at 30 deg from vertical with end A 3 m deep: the axis crosses the surface after
-  // 3 / cos(30 deg) m; the buoyancy is rho g A times that, acting at half of it. Exact for a
-  // slice cut by the water plane, hence for any number of segments.
+  // h = 3 / cos(30 deg) m; the buoyancy is rho g A h, acting at h/2 along the axis, plus the
+  // pressure moment of the wet end face, rho g (pi d^4 / 64) sin(30 deg), restoring. Exact for
+  // a slice cut by the water plane, hence for any number of segments.
   env::Environment env;
   env.water_density = kRho;
   model::Rod rod = horizontalRod(5);
-  const double c = std::cos(deg2rad(30.0)), s = std::sin(deg2rad(30.0));
+  const double c = std::cos(deg2rad(30.0)), s = std::sin(deg2rad(30.0)), d = 1.2;
   const Vec3 q(s, 0.0, c), rA(0.0, 0.0, -3.0);
-  const double wet = 3.0 / c, area = M_PI * 1.2 * 1.2 / 4.0, m = 500.0 * 10.0;
+  const double wet = 3.0 / c, area = M_PI * d * d / 4.0, m = 500.0 * 10.0, I0 = M_PI * std::pow(d, 4) / 64.0;
+  const double buoyancy = kRho * kG * area * wet;
+  const double my = -(0.5 * wet * s) * buoyancy + (5.0 * s) * m * kG - kRho * kG * I0 * s;  // (r x F)_y = z Fx - x Fz
   for (int n : {1, 3, 8}) {
     rod.segments = n;
     core::Vec6 f;
     core::Mat6 mass;
     rod.loads(rA, q, Vec3::Zero(), Vec3::Zero(), env, f, mass);
-    const double buoyancy = kRho * kG * area * wet;
     EXPECT_NEAR(f[2], buoyancy - m * kG, 1e-9 * buoyancy) << n;
-    // Moment about end A: buoyancy at wet/2 along the axis, weight at L/2.
-    const double my = -(0.5 * wet * s) * buoyancy + (5.0 * s) * m * kG;  // (r x F)_y = z Fx - x Fz
     EXPECT_NEAR(f[4], my, 1e-9 * buoyancy * 10.0) << n;
   }
+
+  // Against Archimedes for the finite cylinder: the water pressure on the wet part adds up to
+  // rho g times the volume below the plane, acting at its centroid. Integrated here over the
+  // cross-section (generator at offset x = R sin(phi) in the tilt plane, chord 2 R cos(phi):
+  // wet length h + x tan(30 deg)), a smooth integrand in phi, midpoint rule.
+  const double R = 0.5 * d, t = s / c;
+  double vol = 0.0, m_axial = 0.0, m_lateral = 0.0;  // volume, first moments along q and across
+  const int k = 4000;
+  for (int i = 0; i < k; ++i) {
+    const double phi = -0.5 * M_PI + (i + 0.5) * M_PI / k;
+    const double x = R * std::sin(phi), l = wet + x * t;
+    const double dA = 2.0 * R * R * std::cos(phi) * std::cos(phi) * M_PI / k;  // chord x dx
+    vol += l * dA, m_axial += 0.5 * l * l * dA, m_lateral += x * l * dA;
+  }
+  // Centroid a q + b e with e = (c, 0, -s): moment of the vertical force about end A.
+  const double lift = kRho * kG * vol;
+  const double my_exact = -lift * (m_axial / vol * s + m_lateral / vol * c) + (5.0 * s) * m * kG;
+  core::Vec6 f;
+  core::Mat6 mass;
+  rod.loads(rA, q, Vec3::Zero(), Vec3::Zero(), env, f, mass);
+  const double left_out = -kRho * kG * I0 * s * t * t / 2.0;
+  // The quadrature converges spectrally: round-off level at 4000 points.
+  EXPECT_NEAR(my_exact - f[4], left_out, 1e-9 * std::abs(my_exact));
+  EXPECT_NEAR(lift, buoyancy, 1e-12 * buoyancy);
 }
 
 TEST(Rod, FreeHorizontalRodReleasedUnderWaterAcceleratesAsNetBuoyancyOverMassPlusAddedMass) {
@@ -234,21 +279,7 @@ TEST(Rod, FixedToABodyAddsItsBuoyancyWeightAndMass) {
   // A vertical rod fixed to a body, released under water: the pair heaves as one rigid body,
   // (rho V - m_b - m_r) g / (m_b + m_r + end added mass), the rod's transverse added mass not
   // entering a vertical motion.
-  model::Rod rod;
-  rod.name = "C";
-  rod.type = cylinder(2.0, 1500.0, 1.0, 0.7);
-  rod.kind = model::RodKind::Body;
-  rod.body = 0;
-  rod.end_a = Vec3(0.0, 0.0, -2.0);
-  rod.end_b = Vec3(0.0, 0.0, 2.0);
-  rod.segments = 4;
-  system::FarmSpec s = rodAlone(rod, kRho);
-  model::Body b;
-  b.name = "W";
-  b.position = Vec3(0.0, 0.0, -60.0);
-  b.mass = 4000.0;
-  b.inertia = Vec3(1e3, 1e3, 1e3);
-  s.bodies.push_back(b);
+  const system::FarmSpec s = rodOnBody(Vec3(0.0, 0.0, -2.0));
   system::System sys(s);
   VecX x = sys.initialState(), d(x.size());
   sys.rhs(0.0, x, d);
@@ -258,6 +289,29 @@ TEST(Rod, FixedToABodyAddsItsBuoyancyWeightAndMass) {
   EXPECT_NEAR(d[7 + 2], expected, 1e-9 * std::abs(expected));
   EXPECT_LT(d.segment<3>(10).norm(), 1e-9);
   EXPECT_NEAR(sys.rodLoad(0)[2], (kRho * V - mr) * kG, 1e-6);  // what the rod itself carries
+}
+
+TEST(Rod, TurningWithItsBodyCarriesItsAddedMassRoundTheCircle) {
+  // A vertical rod fixed to a body at 3 m from its reference, the pair spinning about the
+  // vertical at w, under water without gravity or drag. The water reacts to every slice's whole
+  // acceleration, its centripetal part included, so the rod swings round with its mass plus its
+  // transverse added mass a L = rho Ca V; with nothing outside, the pair turns about its
+  // centre of that mass and the reference accelerates towards it:
+  //   a_x = w^2 R (m_r + a L) / (m_b + m_r + a L).
+  // Counting only the structural mass would give m_r in the numerator: a third of it here.
+  // The rod stands centred on the reference's level: no moment arm in z.
+  system::FarmSpec s = rodOnBody(Vec3(3.0, 0.0, -2.0));
+  s.environment.gravity = 0.0;
+  system::System sys(s);
+  VecX x = sys.initialState(), d(x.size());
+  const double w = 0.4, R = 3.0;
+  x[10 + 2] = w;  // body angular velocity about z
+  sys.rhs(0.0, x, d);
+  const double mr = 1500.0 * 4.0, aL = kRho * 1.0 * M_PI * 4.0 / 4.0 * 4.0;
+  const double expected = w * w * R * (mr + aL) / (4000.0 + mr + aL);
+  EXPECT_NEAR(d[7], expected, 1e-12 * expected);
+  EXPECT_LT(d.segment<2>(8).norm(), 1e-12 * expected);   // no y or z acceleration
+  EXPECT_LT(d.segment<3>(10).norm(), 1e-12 * expected);  // nor angular
 }
 
 namespace {
