@@ -14,6 +14,7 @@ add_library(moorfarm_core
   system/Exchange.cpp
   solve/Integrator.cpp
   solve/Simulation.cpp
+  io/InputLog.cpp
   io/YamlField.cpp
   io/FarmReader.cpp
   io/ResultWriter.cpp

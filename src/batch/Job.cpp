@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "core/Error.hpp"
+#include "io/FarmReader.hpp"
 #include "io/YamlField.hpp"
 
 namespace moorfarm::batch {
@@ -181,7 +182,15 @@ Job readJob(const std::string& path, const std::vector<std::string>& extra) {
       job.cases.push_back(c);
     }
   }
-  // FNV-1a over the job's text, the farm's text and every case's overrides.
+  // FNV-1a over the job's text, the text of every file the farm is read from (itself, its
+  // includes, its tables: a changed include must not be resumed into results made without
+  // the change) and every case's overrides. A farm that does not read hashes as its own text;
+  // its cases then fail with the reason.
+  std::vector<std::string> inputs = {job.farm};
+  try {
+    inputs = io::readFarm(job.farm, common).inputs;
+  } catch (const InputError&) {
+  }
   std::uint64_t h = 0xcbf29ce484222325ULL;
   auto mix = [&h](const std::string& bytes) {
     for (unsigned char ch : bytes) h = (h ^ ch) * 0x100000001b3ULL;
@@ -192,7 +201,7 @@ Job readJob(const std::string& path, const std::vector<std::string>& extra) {
     return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   };
   mix(fileText(path));
-  mix(fileText(job.farm));
+  for (const std::string& file : inputs) mix(fileText(file));
   for (const Case& c : job.cases)
     for (const std::string& o : c.overrides) mix(o);
   char hex[17];

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/Error.hpp"
+#include "io/InputLog.hpp"
 #include "io/MoorDynDeck.hpp"
 #include "io/YamlField.hpp"
 #include "solve/Integrator.hpp"
@@ -178,6 +179,7 @@ std::vector<std::vector<double>> readTimeTable(const Field& f, int columns, cons
   const std::string path = (std::filesystem::path(base_dir) / ff.text()).string();
   std::ifstream in(path);
   if (!in) ff.fail("cannot open " + what + " '" + path + "'");
+  InputLog::record(path);
   std::string line;
   for (int lineno = 1; std::getline(in, line); ++lineno) {
     if (const auto h = line.find('#'); h != std::string::npos) line.erase(h);
@@ -792,6 +794,7 @@ FarmSpec readFarm(const std::string& file, const std::vector<std::string>& overr
   // An override such as templates.oc4.lines.L1.segments=40 goes to the file that defines
   // templates.oc4, which may be an included one; every other override goes to the farm file.
   const std::string base_dir = std::filesystem::path(file).parent_path().string();
+  InputLog inputs;  // every file read from here on goes to spec.inputs
   // A MoorDyn deck is read as the farm description it imports to (io/MoorDynDeck.hpp).
   std::optional<DeckImport> deck;
   if (isMoorDynDeck(file)) deck = importMoorDyn(file);
@@ -966,6 +969,7 @@ FarmSpec readFarm(const std::string& file, const std::vector<std::string>& overr
   if (root.has("solver")) readSolver(root["solver"], spec.solver);
   if (root.has("statics")) readStatics(root["statics"], spec.statics);
   if (root.has("output")) readOutput(root["output"], spec.output);
+  spec.inputs = inputs.files();
   return spec;
 }
 

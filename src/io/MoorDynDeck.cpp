@@ -14,6 +14,7 @@
 
 #include "core/Error.hpp"
 #include "core/Types.hpp"
+#include "io/InputLog.hpp"
 
 namespace moorfarm::io {
 namespace {
@@ -425,6 +426,7 @@ Curve DeckReader::curve(const Row& r, std::size_t i, const char* column) const {
   const std::string path = (std::filesystem::path(base_dir_) / t).string();
   std::ifstream in(path);
   if (!in) fail(r, i, std::string(column) + " '" + t + "' is neither a number nor a readable table file (" + path + ")");
+  InputLog::record(path);
   std::string line;
   int n = 0;
   while (std::getline(in, line)) {
@@ -969,6 +971,7 @@ DeckImport importMoorDynText(const std::string& text, const std::string& name, c
 DeckImport importMoorDyn(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open the MoorDyn deck");
+  InputLog::record(path);
   std::ostringstream text;
   text << in.rdbuf();
   return importMoorDynText(text.str(), path, std::filesystem::path(path).parent_path().string());

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/Error.hpp"
+#include "io/InputLog.hpp"
 
 namespace moorfarm::io {
 namespace {
@@ -292,6 +293,7 @@ Field loadYaml(const std::string& file, const std::vector<std::string>& override
   YAML::Node root;
   try {
     root = YAML::LoadFile(file);
+    InputLog::record(file);
   } catch (const YAML::BadFile&) {
     throw InputError(file + ": cannot open the file");
   } catch (const YAML::ParserException& e) {

@@ -72,6 +72,7 @@ struct OutputSpec {
 struct FarmSpec {
   std::string source;  ///< the file it came from, for messages
   std::vector<std::string> warnings;  ///< what reading it skipped (an imported deck's MoorDyn-only options)
+  std::vector<std::string> inputs;    ///< every file it was read from: itself, includes, tables
   env::Environment environment;
   std::vector<model::LineType> line_types;
   std::vector<model::Platform> platforms;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include "TestFarms.hpp"
 #include "app/Batch.hpp"
@@ -74,6 +75,38 @@ monte_carlo:
   // choice splits near half (binomial sd 10).
   EXPECT_LT(std::abs(mean_heading), 3.0);
   EXPECT_NEAR(rk4, 200, 40);
+}
+
+TEST(BatchJob, DigestCoversTheFilesTheFarmIsReadFrom) {
+  // --resume refuses a batch file whose digest differs from the job's: a change to a file the
+  // farm includes, or to a table it reads, must change the digest as one to the farm does.
+  const std::string types = testfarms::writeTmp("digest_types.yaml", "line_types:\n  wire: {diameter: 0.05, mass_per_length: 2.0, EA: 1.0e6}\n");
+  const std::string table = testfarms::writeTmp("digest_motion.txt", "0 0 0 0 0 0 0\n10 1 0 0 0 0 0\n");
+  auto name = [](const std::string& path) { return std::filesystem::path(path).filename().string(); };
+  std::string farm = R"(include: [TYPES]
+environment: {depth: 100}
+bodies:
+  V: {position: [0, 0, 0], motion: {type: table, file: TABLE}}
+points:
+  A: {type: fixed, position: [0, 0, -100]}
+  F: {type: body, body: V, position: [20, 0, -10]}
+lines:
+  L: {type: wire, length: 100, segments: 10, end_a: A, end_b: F}
+)";
+  farm.replace(farm.find("TYPES"), 5, name(types));
+  farm.replace(farm.find("TABLE"), 5, name(table));
+  const std::string farm_path = testfarms::writeTmp("digest_farm.yaml", farm);
+  const std::string job = testfarms::writeTmp("digest_job.yaml", "farm: " + name(farm_path) + "\n");
+  const auto spec = io::readFarm(farm_path);
+  EXPECT_EQ(spec.inputs.size(), 3u);  // the farm, its include, its motion table
+  const std::string base = batch::readJob(job).digest;
+  EXPECT_EQ(batch::readJob(job).digest, base);  // the same files, the same digest
+  testfarms::writeTmp("digest_types.yaml", "line_types:\n  wire: {diameter: 0.05, mass_per_length: 2.0, EA: 2.0e6}\n");
+  EXPECT_NE(batch::readJob(job).digest, base) << "changed include";
+  testfarms::writeTmp("digest_types.yaml", "line_types:\n  wire: {diameter: 0.05, mass_per_length: 2.0, EA: 1.0e6}\n");
+  EXPECT_EQ(batch::readJob(job).digest, base);
+  testfarms::writeTmp("digest_motion.txt", "0 0 0 0 0 0 0\n10 2 0 0 0 0 0\n");
+  EXPECT_NE(batch::readJob(job).digest, base) << "changed table";
 }
 
 TEST(BatchJobError, UnknownDistributionNamesFileLineAndKey) {
