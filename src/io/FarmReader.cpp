@@ -964,7 +964,8 @@ FarmSpec readFarm(const std::string& file, const std::vector<std::string>& overr
     spec.breaking.scale = br.number("scale", 1.0, positive("-"));
   }
   if (spec.breaking.enabled) b.addBreakPoints();
-  if (spec.lines.empty()) root.fail("the farm has no lines; add 'lines' at the top level or in a placed template");
+  if (spec.lines.empty() && spec.rods.empty() && spec.bodies.empty())
+    root.fail("the farm has no lines, rods or bodies: nothing moves; add 'lines' at the top level or in a placed template");
 
   if (root.has("solver")) readSolver(root["solver"], spec.solver);
   if (root.has("statics")) readStatics(root["statics"], spec.statics);

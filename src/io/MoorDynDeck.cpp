@@ -634,10 +634,11 @@ std::string DeckReader::pointRef(const Row& r, std::size_t i, const char* column
 }
 
 void DeckReader::readLines() {
-  if (rows(Sec::Lines).empty())
+  // Rods and bodies may move alone (MoorDyn's rod tests have no lines); points alone may not.
+  if (rows(Sec::Lines).empty() && rods_.empty() && bodies_.empty())
     fail(heading_line_.count(Sec::Lines) ? heading_line_.at(Sec::Lines) : last_line_ + 1, 1,
-         heading_line_.count(Sec::Lines) ? "the LINES section lists no line; a deck needs at least one"
-                                         : "no LINES section: a deck needs at least one line");
+         heading_line_.count(Sec::Lines) ? "the LINES section lists no line; a deck without rods or bodies needs one"
+                                         : "no LINES section: a deck without rods or bodies needs at least one line");
   for (const Row& r : rows(Sec::Lines)) {
     expectFields(r, Sec::Lines, {7});
     expectId(r, lines_.size(), "line");
@@ -900,7 +901,7 @@ std::string DeckReader::emit() const {
     y << "}\n";
   }
 
-  y << "\nlines:\n";
+  if (!lines_.empty()) y << "\nlines:\n";
   for (std::size_t i = 0; i < lines_.size(); ++i) {
     const LineDef& l = lines_[i];
     y << "  L" << i + 1 << ": {type: " << l.type << ", length: " << l.length << ", segments: " << l.segments

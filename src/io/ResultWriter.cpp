@@ -226,7 +226,7 @@ void ResultWriter::writeIndex(const std::string& name, const std::vector<long lo
   const hsize_t dims[1] = {values.size()};
   const hid_t space = H5Screate_simple(1, dims, nullptr);
   const hid_t d = checkId(H5Dcreate2(file_, name.c_str(), H5T_NATIVE_LLONG, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "index create");
-  check(H5Dwrite(d, H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, xfer_, values.data()), "index write");
+  if (!values.empty()) check(H5Dwrite(d, H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, xfer_, values.data()), "index write");
   stringAttribute(d, "description", description);
   H5Dclose(d);
   H5Sclose(space);

@@ -7,21 +7,74 @@ namespace moorfarm::model {
 
 namespace {
 
-/// The submerged part [lo, hi] of the axis interval [a, b] (arc length from end A) of a rod
-/// whose end A is at height zA above the water surface (taken as a plane there) and whose axis
-/// rises by qz per metre.
-void submerged(double a, double b, double zA, double qz, double& lo, double& hi) {
-  lo = a, hi = b;
-  if (qz == 0.0) {
-    if (zA >= 0.0) hi = lo;
-    return;
+/// The wet part of the slice [a, b] (arc length from end A) of a cylinder of radius R under a
+/// horizontal water plane: its volume and first moments about end A, along the axis and along
+/// u, the unit vector across the axis that points most upwards. The slice is cut into the disks
+/// across its axis; each is wet below a chord, so the integrals are closed-form (exact for any
+/// tilt, a level rod half under water included). Archimedes: the water's pressure on the wet
+/// surface is rho g volume upwards through the wet volume's centroid.
+struct WetPart {
+  double volume = 0.0, axial = 0.0, lateral = 0.0;  // m^3, m^4, m^4
+};
+
+/// Antiderivatives in x = (depth of a disk's centre below the chord) / R, for x from -1 (dry) to
+/// 1 (wet) and continued outside: of the wet area / R^2, of x times it, and of the first moment
+/// of the wet area along u, over -(2/3) R^3.
+double areaPrimitive(double x) {
+  if (x <= -1.0) return 0.0;
+  if (x >= 1.0) return M_PI * x;
+  const double r = std::sqrt(1.0 - x * x);
+  return x * std::acos(-x) + r - r * r * r / 3.0;
+}
+double areaMomentPrimitive(double x) {
+  if (x <= -1.0) return M_PI / 16.0;
+  if (x >= 1.0) return M_PI * x * x / 2.0 - M_PI / 16.0;
+  const double r = std::sqrt(1.0 - x * x), as = std::asin(x);
+  return 0.5 * x * x * std::acos(-x) - 0.25 * (as - x * r) + 0.125 * (x * (2.0 * x * x - 1.0) * r + as);
+}
+double lateralPrimitive(double x) {
+  x = std::clamp(x, -1.0, 1.0);
+  return 0.125 * (x * (5.0 - 2.0 * x * x) * std::sqrt(1.0 - x * x) + 3.0 * std::asin(x));
+}
+
+/// zA: end A's height above the water plane; q: the axis (A to B), unit.
+WetPart wetPart(double a, double b, double zA, const Vec3& q, double R) {
+  WetPart w;
+  const double area = M_PI * R * R, qz = q.z();
+  const double sin_tilt = std::sqrt(std::max(0.0, 1.0 - qz * qz));  // of the axis from vertical
+  if (sin_tilt * R < 1e-12 * std::max(R, 1.0)) {
+    // Vertical: each disk is wet or dry; the axis crosses the plane at s0.
+    double lo = a, hi = b;
+    if (qz == 0.0) {
+      if (zA >= 0.0) hi = lo;
+    } else {
+      const double s0 = -zA / qz;
+      if (qz > 0.0) hi = std::min(b, s0);
+      else lo = std::max(a, s0);
+    }
+    if (hi > lo) w.volume = area * (hi - lo), w.axial = 0.5 * area * (hi * hi - lo * lo);
+    return w;
   }
-  const double s0 = -zA / qz;  // where the axis crosses the water plane
-  if (qz > 0.0)
-    hi = std::min(b, s0);
-  else
-    lo = std::max(a, s0);
-  if (hi < lo) hi = lo;
+  // The disk at s has its centre at depth -(zA + s qz); across the disk that is h(s) = h0 + k s
+  // of chord distance, x = h / R.
+  const double h0 = -zA / sin_tilt, k = -qz / sin_tilt;
+  const double xa = (h0 + k * a) / R, xb = (h0 + k * b) / R;
+  if (std::abs(xb - xa) < 1e-6) {
+    // (Nearly) level: the same disk along the slice, taken at its middle (error ~ (xb-xa)^2).
+    const double x = std::clamp(0.5 * (xa + xb), -1.0, 1.0), r = std::sqrt(1.0 - x * x);
+    const double wet_area = R * R * (std::acos(-x) + x * r);
+    w.volume = wet_area * (b - a);
+    w.axial = 0.5 * wet_area * (b * b - a * a);
+    w.lateral = -(2.0 / 3.0) * R * R * R * r * r * r * (b - a);
+    return w;
+  }
+  // ds = (R / k) dx; s = (R x - h0) / k.
+  const double dG = areaPrimitive(xb) - areaPrimitive(xa);
+  const double dH = areaMomentPrimitive(xb) - areaMomentPrimitive(xa);
+  w.volume = R * R * R / k * dG;
+  w.axial = R * R * R / (k * k) * (R * dH - h0 * dG);
+  w.lateral = -(2.0 / 3.0) * std::pow(R, 4) / k * (lateralPrimitive(xb) - lateralPrimitive(xa));
+  return w;
 }
 
 }  // namespace
@@ -46,7 +99,8 @@ void Rod::loads(const Vec3& rA, const Vec3& q, const Vec3& vA, const Vec3& w, co
   double end_mass = 0.0, end_mass_b = 0.0;  // axial added mass of the wet ends, and of end B
   double lift = 0.0, lift_arm = 0.0;       // buoyancy and its first moment along the axis
   Vec3 force = Vec3::Zero(), moment_arm = Vec3::Zero();  // sum of f and of s f
-  Vec3 couple = Vec3::Zero();                            // pure moments (end-face pressure)
+  double lift_lateral = 0.0;                             // buoyancy's moment across the axis
+  const double sin_tilt = std::sqrt(std::max(0.0, 1.0 - q.z() * q.z()));
   for (int i = 0; i <= segments; ++i) {
     const double s = i * h;
     const double a = std::max(0.0, s - 0.5 * h), b = std::min(L, s + 0.5 * h);
@@ -60,26 +114,18 @@ void Rod::loads(const Vec3& rA, const Vec3& q, const Vec3& vA, const Vec3& w, co
     const Vec3 node = rA + s * q;
     // The surface over this node: the wave's, or still water. A slice that no wave can reach
     // is wet whatever the surface does: it skips the elevation sum.
-    const double top = std::max(rA.z() + a * q.z(), rA.z() + b * q.z());
+    const double top = std::max(rA.z() + a * q.z(), rA.z() + b * q.z()) + 0.5 * d * sin_tilt;
     const double eta = waves && top > -env.waves.maxCrest() ? env.waves.elevation(node.x(), node.y(), t) : 0.0;
-    double lo, hi;
-    submerged(a, b, rA.z() - eta, q.z(), lo, hi);
-    const double ls = hi - lo, cs = 0.5 * (lo + hi);
+    const WetPart wp = wetPart(a, b, rA.z() - eta, q, 0.5 * d);
+    // Drag and added mass on the wet volume's equivalent length, at its centroid.
+    const double ls = wp.volume / area, cs = wp.volume > 0.0 ? wp.axial / wp.volume : s;
     if (ls > 0.0) {
-      lift += rho * g * area * ls, lift_arm += rho * g * area * ls * cs;
+      lift += rho * g * wp.volume, lift_arm += rho * g * wp.axial, lift_lateral += rho * g * wp.lateral;
       const double am = rho * type.Ca * area * ls;  // transverse added mass of the wet part
       al0 += am, al1 += am * cs, al2 += am * cs * cs, aj += am * ls * ls / 12.0;
     }
     const bool wet = node.z() < eta;
     const bool end = i == 0 || i == segments;
-    if (end && wet) {
-      // Hydrostatic pressure varies across a tilted end face: about the face's centre it
-      // gives the moment rho g I0 (e_z x n), I0 = pi d^4 / 64, n the face's outward normal.
-      // The two faces of a submerged rod cancel; a rod that pierces the surface keeps its wet
-      // face's, the waterplane restoring moment of a finite diameter (see README, rods).
-      const Vec3 n = i == 0 ? Vec3(-q) : q;
-      couple += rho * g * M_PI * d * d * d * d / 64.0 * Vec3::UnitZ().cross(n);
-    }
     if (!(ls > 0.0 && (drag || waves)) && !(end && wet)) continue;
     Vec3 u = env.currentAt(std::min(node.z(), 0.0), t);
     Vec3 fn = Vec3::Zero();
@@ -110,6 +156,10 @@ void Rod::loads(const Vec3& rA, const Vec3& q, const Vec3& vA, const Vec3& w, co
   const Vec3 up = Vec3::UnitZ();
   force += (lift - mu0 * g) * up;
   moment_arm += (lift_arm - mu1 * g) * up;
+  // The wet centroid's offset across the axis, along u = (e_z - q_z q) / sin_tilt: its moment
+  // is lift_lateral u x e_z = -lift_lateral q_z / sin_tilt (q x e_z).
+  Vec3 couple = Vec3::Zero();
+  if (sin_tilt > 0.0) couple = -lift_lateral * q.z() / sin_tilt * q.cross(up);
   f << force, q.cross(moment_arm) + couple;
   const Mat3 P = q * q.transpose(), N = Mat3::Identity() - P;
   const Mat3 sq = core::skew(q);

@@ -33,20 +33,23 @@ variant() {
 # A converged initial solve in MoorDyn: the IC options replaced, fileIC dropped.
 tighten() {
   grep -viE '^[^ ]+[[:space:]]+(threshIC|ICthresh|TmaxIC|ICTmax|fileIC|ICfile)([[:space:]]|$)' "$decks/$1" |
-    awk '{print} /-+ *(SOLVER )?OPTIONS *-+/ {print "1.0e-9 threshIC"; print "3000 TmaxIC"}' > "$work/$1"
+    awk '{print} /-+ *(SOLVER )?OPTIONS *-+/ {print "1.0e-9 threshIC"; print "3000 TmaxIC"}' > "$work/$(basename "$1")"
 }
 
-# name deck duration every "driver arguments" "comparison arguments" (the motion goes to both)
+# name deck duration every "driver arguments" "comparison arguments" (the motion goes to both).
+# DECK is relative to MoorDyn's folder (or a variant's name); its copy goes to the scratch folder.
 run_case() {
   local name=$1 deck=$2 duration=$3 every=$4 driver_args=$5 compare_args=$6
-  if [ -f "$decks_work/$deck" ]; then cp "$decks_work/$deck" "$work/$deck"; else tighten "$deck"; fi
+  local copy
+  copy=$(basename "$deck")
+  if [ -f "$decks_work/$deck" ]; then cp "$decks_work/$deck" "$work/$copy"; else tighten "$deck"; fi
   # shellcheck disable=SC2086  # the argument strings are word lists
-  (cd "$work" && "$driver" "$deck" "$duration" "$name.md.txt" --every "$every" $driver_args > "$name.md.log" 2>&1) ||
+  (cd "$work" && "$driver" "$copy" "$duration" "$name.md.txt" --every "$every" $driver_args > "$name.md.log" 2>&1) ||
     { echo "$name: MoorDyn failed (see $work/$name.md.log)"; return 1; }
   echo "=== $name: $deck, $duration s; MoorDyn: ${driver_args:-as given}; moorfarm: ${compare_args:-as given}"
   # shellcheck disable=SC2086
-  /usr/bin/python3 "$here/compare_moordyn.py" "$work/$deck" "$work/$name.md.txt" --moorfarm "$build/src/moorfarm" $compare_args |
-    grep -vE '^POINT[0-9]+P[XYZ] .* 0 +[-0-9.e+]+ +0%$'  # anchors and other points that do not move
+  /usr/bin/python3 "$here/compare_moordyn.py" "$work/$copy" "$work/$name.md.txt" --moorfarm "$build/src/moorfarm" $compare_args |
+    grep -vE '^(POINT[0-9]+P[XYZ]|ROD[0-9]+N[AB]PY) .* 0 +[-0-9.e+]+ +0%$'  # what does not move
 }
 
 # The pendulum's free mass starts 10 m off the vertical: MoorDyn's initial solve leaves it at
@@ -62,6 +65,12 @@ run_case chain_600m WD0600_Chain.txt 60 0.5 "" "--set solver.dt=0.001"
 # The OC3-Hywind chains, fairleads held and surging 5 m over 20 s (from rest: phase -90 deg).
 run_case oc3_fixed lines.txt 60 0.5 "" ""
 run_case oc3_surge lines.txt 60 0.5 "--surge 5 20 -90" "--surge 5 20 -90"
+# Rods. A free rod hanging level from two 450 m ropes: the initial solve and 60 s at rest.
+run_case rod_hanging RodHanging.txt 60 0.5 "" ""
+# A buoyant rod released 10 m down, with added mass and no drag, rising: compared until its
+# top reaches the surface (2.3 s; a rod lying level across the surface is where the codes'
+# waterline rules differ, README).
+run_case rod_added_mass rod_tests/AddedMass.txt 4 0.05 "--no-ic" "--no-ic --until 2.3"
 
 # A free body carrying two 10 m cans (one fixed to it, one pinned), moored by three nylon lines
 # and a cable-buoyancy-cable chain. Neither code's initial solve converges on it (the 200 m

@@ -18,6 +18,8 @@ Channels compared (MoorDyn's names, any case):
                            a free body's reference-point position and roll, pitch, yaw (deg)
   L<n>N<k>P{X,Y,Z}, LINE<n>N<k>P{X,Y,Z}
                            node k of line n
+  ROD<n>N{A,B}P{X,Y,Z}, R<n>N{A,B}P{X,Y,Z}
+                           end A or B of rod n
 Other channels are listed as not compared. Differences are relative to the largest magnitude
 of the channel over the run (positions: to the channel's range plus 1 m, so a coordinate near 0
 does not inflate them); "at" is the time of the largest. --until T compares the records up to
@@ -94,6 +96,11 @@ def channel_series(name, f):
         b, j = bodies.index(f"B{m.group(1)}"), axis[m.group(3)]
         pose = f["/bodies/pose"][:, b, :]
         return (pose[:, j], "m") if m.group(2) == "P" else (np.degrees(pose[:, 3 + j]), "deg")
+    rods = [n.decode() if isinstance(n, bytes) else n for n in f["/rods/names"][()]] if "rods" in f else []
+    m = re.fullmatch(r"R(?:OD)?(\d+)N([AB])P([XYZ])", name)
+    if m and f"R{m.group(1)}" in rods:
+        k, j = rods.index(f"R{m.group(1)}"), axis[m.group(3)] + (3 if m.group(2) == "B" else 0)
+        return f["/rods/ends"][:, k, j], "m"
     m = re.fullmatch(r"L(?:INE)?(\d+)N(\d+)P([XYZ])", name)
     if m and f"L{m.group(1)}" in lines and "node_position" in f["/lines"]:
         k = lines.index(f"L{m.group(1)}")

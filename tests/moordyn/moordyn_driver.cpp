@@ -14,7 +14,8 @@
 // 0.5 s) from t = 0 (after MoorDyn's initial solve), a row in the layout of MoorDyn's own .out
 // files: Time, then FAIRTEN<n> and ANCHTEN<n> of every line (its end segments' tension), the
 // position of every point (POINT<n>PX ...) and of every body (BODY<n>PX ... and BODY<n>RX ...
-// in degrees), so decks without an OUTPUTS section can be compared too. --no-ic starts from the
+// in degrees), and of both ends of every rod (ROD<n>NAPX ... ROD<n>NBPZ), so decks without an
+// OUTPUTS section can be compared too. --no-ic starts from the
 // deck's positions without MoorDyn's initial solve (moorfarm: --set statics.enabled=false).
 #include <MoorDyn2.h>
 
@@ -163,8 +164,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "moordyn_driver: cannot write %s\n", out_path);
     return 1;
   }
-  unsigned int n_lines = 0, n_points = 0, n_bodies = 0;
+  unsigned int n_lines = 0, n_points = 0, n_bodies = 0, n_rods = 0;
   MoorDyn_GetNumberLines(md, &n_lines);
+  MoorDyn_GetNumberRods(md, &n_rods);
   MoorDyn_GetNumberPoints(md, &n_points);
   MoorDyn_GetNumberBodies(md, &n_bodies);
   std::fprintf(out, "Time");
@@ -172,6 +174,8 @@ int main(int argc, char** argv) {
   for (unsigned int i = 1; i <= n_points; ++i) std::fprintf(out, " POINT%uPX POINT%uPY POINT%uPZ", i, i, i);
   for (unsigned int i = 1; i <= n_bodies; ++i)
     std::fprintf(out, " BODY%uPX BODY%uPY BODY%uPZ BODY%uRX BODY%uRY BODY%uRZ", i, i, i, i, i, i);
+  for (unsigned int i = 1; i <= n_rods; ++i)
+    for (const char* end : {"A", "B"}) std::fprintf(out, " ROD%uN%sPX ROD%uN%sPY ROD%uN%sPZ", i, end, i, end, i, end);
   std::fprintf(out, "\n");
   auto row = [&](double t) {
     std::fprintf(out, "%.10g", t);
@@ -195,6 +199,16 @@ int main(int argc, char** argv) {
       MoorDyn_GetBodyState(MoorDyn_GetBody(md, i), r, rd);
       std::fprintf(out, " %.12g %.12g %.12g %.12g %.12g %.12g", r[0], r[1], r[2], r[3] * 180.0 / M_PI,
                    r[4] * 180.0 / M_PI, r[5] * 180.0 / M_PI);
+    }
+    for (unsigned int i = 1; i <= n_rods; ++i) {
+      MoorDynRod rod = MoorDyn_GetRod(md, i);
+      unsigned int segs = 0;
+      MoorDyn_GetRodN(rod, &segs);
+      for (unsigned int node : {0u, segs}) {
+        double r[3];
+        MoorDyn_GetRodNodePos(rod, node, r);
+        std::fprintf(out, " %.12g %.12g %.12g", r[0], r[1], r[2]);
+      }
     }
     std::fprintf(out, "\n");
   };

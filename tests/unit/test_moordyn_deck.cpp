@@ -128,6 +128,38 @@ TEST(MoorDynDeck, CflAloneSetsTheStepAsMoorDynWould) {
   EXPECT_NEAR(farm["solver"]["dt"].as<double>(), 0.2 * 2.0 * M_PI * 25.0 * std::sqrt(100.0 / 1e9), 1e-15);
 }
 
+TEST(MoorDynDeck, ARodAloneNeedsNoLines) {
+  // MoorDyn runs decks of rods without lines (its rod tests); so does moorfarm. A buoyant rod
+  // released under water rises as (B - W) / (m + added mass) across its axis.
+  const char* deck = R"(a free rod and nothing else
+---------------------- ROD TYPES ----------------------
+TypeName Diam Mass/m Cd Ca CdEnd CaEnd
+(name) (m) (kg/m) (-) (-) (-) (-)
+float 0.5 100.0 0.0 1.0 0.0 0.0
+---------------------- RODS ----------------------
+ID RodType Attachment Xa Ya Za Xb Yb Zb NumSegs RodOutputs
+(#) (name) (#/key) (m) (m) (m) (m) (m) (m) (-) (-)
+1 float free 0 -1 -10 0 1 -10 4 -
+---------------------- OPTIONS ----------------------
+0.001 dtM
+16 WtrDpth
+------------------------- need this line --------------
+)";
+  importDeck(deck);  // writes deck.dat
+  const system::FarmSpec spec = io::readFarm(testfarms::tmpPath("deck.dat"));
+  ASSERT_EQ(spec.rods.size(), 1u);
+  EXPECT_TRUE(spec.lines.empty());
+  system::System sys(spec);
+  VecX x = sys.initialState(), d(x.size());
+  sys.rhs(0.0, x, d);
+  const double V = M_PI * 0.25 * 0.25 * 2.0, m = 200.0, rho = 1025.0;
+  const double expected = (rho * V - m) * 9.80665 / (m + rho * V);
+  EXPECT_NEAR(d[7 + 2], expected, 1e-9 * expected);
+  // Points alone are not a scene: with no rods or bodies a deck needs a line.
+  expectAt(errorOf(replaced(replaced(deck, "1 float free 0 -1 -10 0 1 -10 4 -\n", ""), "float 0.5 100.0 0.0 1.0 0.0 0.0\n", "")),
+           12, 1, "a deck without rods or bodies needs at least one line");  // after the last line
+}
+
 TEST(MoorDynDeckError, MissingLineTypesSection) {
   std::string deck = kDeck;
   deck.erase(deck.find("---------------- LINE TYPES"), deck.find("---------------- POINTS") - deck.find("---------------- LINE TYPES"));
@@ -137,7 +169,7 @@ TEST(MoorDynDeckError, MissingLineTypesSection) {
 TEST(MoorDynDeckError, MissingLinesSection) {
   std::string deck = kDeck;
   deck.erase(deck.find("---------------- LINES"), deck.find("---------------- OPTIONS") - deck.find("---------------- LINES"));
-  expectAt(errorOf(deck), 19, 1, "no LINES section: a deck needs at least one line");  // after the last line
+  expectAt(errorOf(deck), 19, 1, "no LINES section: a deck without rods or bodies needs at least one line");  // after the last line
 }
 
 TEST(MoorDynDeckError, WrongColumnCountNamesTheColumns) {

@@ -114,19 +114,23 @@ TEST(Rod, LumpedNodesGiveTheClosedFormCylinderMassAndAddedMass) {
   }
 }
 
-TEST(Rod, PartlySubmergedCarriesTheBuoyancyOfItsWetLengthAtItsCentre) {
+TEST(Rod, PartlySubmergedCarriesTheBuoyancyOfItsWetVolumeAtItsCentroid) {
   // A rod at 30 deg from vertical with end A 3 m deep: the axis crosses the surface after
-  // h = 3 / cos(30 deg) m; the buoyancy is rho g A h, acting at h/2 along the axis, plus the
-  // pressure moment of the wet end face, rho g (pi d^4 / 64) sin(30 deg), restoring. Exact for
-  // a slice cut by the water plane, hence for any number of segments.
+  // h = 3 / cos(30 deg) m. The water plane cuts the cylinder obliquely: the wet volume is still
+  // A h (as much longer on the deep side as shorter on the other), but its centroid lies off
+  // the axis, towards the deep side, by I0 tan / (A h), and along it at h/2 + I0 tan^2 / (2 A h),
+  // I0 = pi d^4 / 64. About end A the buoyancy's moment is then
+  //   -rho g [A h^2 sin / 2 + I0 sin (1 + tan^2 / 2)]   (y; the rod leans towards +x),
+  // the waterplane's restoring moment included. Exact for slices cut by the plane, hence for
+  // any number of segments.
   env::Environment env;
   env.water_density = kRho;
   model::Rod rod = horizontalRod(5);
-  const double c = std::cos(deg2rad(30.0)), s = std::sin(deg2rad(30.0)), d = 1.2;
+  const double c = std::cos(deg2rad(30.0)), s = std::sin(deg2rad(30.0)), t = s / c, d = 1.2;
   const Vec3 q(s, 0.0, c), rA(0.0, 0.0, -3.0);
   const double wet = 3.0 / c, area = M_PI * d * d / 4.0, m = 500.0 * 10.0, I0 = M_PI * std::pow(d, 4) / 64.0;
   const double buoyancy = kRho * kG * area * wet;
-  const double my = -(0.5 * wet * s) * buoyancy + (5.0 * s) * m * kG - kRho * kG * I0 * s;  // (r x F)_y = z Fx - x Fz
+  const double my = -(0.5 * wet * s) * buoyancy - kRho * kG * I0 * s * (1.0 + 0.5 * t * t) + (5.0 * s) * m * kG;
   for (int n : {1, 3, 8}) {
     rod.segments = n;
     core::Vec6 f;
@@ -136,11 +140,10 @@ TEST(Rod, PartlySubmergedCarriesTheBuoyancyOfItsWetLengthAtItsCentre) {
     EXPECT_NEAR(f[4], my, 1e-9 * buoyancy * 10.0) << n;
   }
 
-  // Against Archimedes for the finite cylinder: the water pressure on the wet part adds up to
-  // rho g times the volume below the plane, acting at its centroid. Integrated here over the
-  // cross-section (generator at offset x = R sin(phi) in the tilt plane, chord 2 R cos(phi):
-  // wet length h + x tan(30 deg)), a smooth integrand in phi, midpoint rule.
-  const double R = 0.5 * d, t = s / c;
+  // The same from Archimedes directly: the volume below the plane and its centroid, integrated
+  // over the cross-section along generators (generator at offset x = R sin(phi) in the tilt
+  // plane, chord 2 R cos(phi): wet length h + x tan), a smooth integrand in phi, midpoint rule.
+  const double R = 0.5 * d;
   double vol = 0.0, m_axial = 0.0, m_lateral = 0.0;  // volume, first moments along q and across
   const int k = 4000;
   for (int i = 0; i < k; ++i) {
@@ -152,13 +155,32 @@ TEST(Rod, PartlySubmergedCarriesTheBuoyancyOfItsWetLengthAtItsCentre) {
   // Centroid a q + b e with e = (c, 0, -s): moment of the vertical force about end A.
   const double lift = kRho * kG * vol;
   const double my_exact = -lift * (m_axial / vol * s + m_lateral / vol * c) + (5.0 * s) * m * kG;
-  core::Vec6 f;
-  core::Mat6 mass;
-  rod.loads(rA, q, Vec3::Zero(), Vec3::Zero(), env, f, mass);
-  const double left_out = -kRho * kG * I0 * s * t * t / 2.0;
   // The quadrature converges spectrally: round-off level at 4000 points.
-  EXPECT_NEAR(my_exact - f[4], left_out, 1e-9 * std::abs(my_exact));
+  EXPECT_NEAR(my_exact, my, 1e-9 * std::abs(my_exact));
   EXPECT_NEAR(lift, buoyancy, 1e-12 * buoyancy);
+}
+
+TEST(Rod, LevelRodHalfUnderWaterCarriesHalfItsVolume) {
+  // A level rod whose axis lies in the surface: half of each disk is wet, the buoyancy is
+  // rho g V / 2, at mid-length, 4 R / (3 pi) below the axis (no moment from that: it is
+  // vertical under the axis). Lowered by R / 2 the wet part of each disk is the segment
+  // below a chord R / 2 above its centre: (2 pi / 3 + sqrt(3) / 4) R^2 of pi R^2.
+  env::Environment env;
+  env.water_density = kRho;
+  model::Rod rod = horizontalRod(4);
+  const double R = 0.6, L = 10.0, m = 500.0 * L, V = M_PI * R * R * L;
+  const Vec3 q(1.0, 0.0, 0.0);
+  for (const double depth : {0.0, 0.5 * R}) {
+    core::Vec6 f;
+    core::Mat6 mass;
+    rod.loads(Vec3(-5.0, 0.0, -depth), q, Vec3::Zero(), Vec3::Zero(), env, f, mass);
+    const double fraction = depth == 0.0 ? 0.5 : (2.0 * M_PI / 3.0 + std::sqrt(3.0) / 4.0) / M_PI;
+    const double lift = kRho * kG * V * fraction;
+    EXPECT_NEAR(f[2], lift - m * kG, 1e-9 * lift) << depth;
+    // About end A only the moment of a vertical force at mid-length: nothing about the centre.
+    const Vec3 moment_centre = f.tail<3>() - (0.5 * L * q).cross(Vec3(f.head<3>()));
+    EXPECT_LT(moment_centre.norm(), 1e-9 * lift * L) << depth;
+  }
 }
 
 TEST(Rod, FreeHorizontalRodReleasedUnderWaterAcceleratesAsNetBuoyancyOverMassPlusAddedMass) {
