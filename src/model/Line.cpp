@@ -411,8 +411,7 @@ double Line::frictionDamping() const {
   // The regularised Coulomb friction of a node resting on the seabed with its wet weight:
   // mu N / friction_velocity for sliding slower than friction_velocity.
   if (!has_seabed_ || env_->seabed.friction <= 0.0) return 0.0;
-  const double area = 0.25 * kPi * type_.diameter * type_.diameter;
-  const double wet = (type_.mass_per_length - env_->water_density * area) * env_->gravity * l0_;
+  const double wet = -weight_z_;  // of a node's length l0
   return wet > 0.0 ? env_->seabed.friction * wet / env_->seabed.friction_velocity : 0.0;
 }
 

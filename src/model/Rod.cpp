@@ -37,11 +37,11 @@ double lateralPrimitive(double x) {
   return 0.125 * (x * (5.0 - 2.0 * x * x) * std::sqrt(1.0 - x * x) + 3.0 * std::asin(x));
 }
 
-/// zA: end A's height above the water plane; q: the axis (A to B), unit.
-WetPart wetPart(double a, double b, double zA, const Vec3& q, double R) {
+/// zA: end A's height above the water plane; qz: the axis' (A to B) vertical component,
+/// sin_tilt = sqrt(1 - qz^2) its tilt from vertical.
+WetPart wetPart(double a, double b, double zA, double qz, double sin_tilt, double R) {
   WetPart w;
-  const double area = M_PI * R * R, qz = q.z();
-  const double sin_tilt = std::sqrt(std::max(0.0, 1.0 - qz * qz));  // of the axis from vertical
+  const double area = M_PI * R * R;
   if (sin_tilt * R < 1e-12 * std::max(R, 1.0)) {
     // Vertical: each disk is wet or dry; the axis crosses the plane at s0.
     double lo = a, hi = b;
@@ -96,11 +96,12 @@ void Rod::loads(const Vec3& rA, const Vec3& q, const Vec3& vA, const Vec3& w, co
   double jn = 0.0, ja = 0.0;               // slices' own inertia across and about the axis
   double al0 = 0.0, al1 = 0.0, al2 = 0.0;  // transverse added mass: sum of a, a c, a c^2 ...
   double aj = 0.0;                         // ... and its slices' own rotational inertia
-  double end_mass = 0.0, end_mass_b = 0.0;  // axial added mass of the wet ends, and of end B
+  const double hemisphere = M_PI * d * d * d / 12.0;  // the end's added-mass volume
+  double end_mass_a = 0.0, end_mass_b = 0.0;         // axial added mass of the wet ends
   double lift = 0.0, lift_arm = 0.0;       // buoyancy and its first moment along the axis
   Vec3 force = Vec3::Zero(), moment_arm = Vec3::Zero();  // sum of f and of s f
   double lift_lateral = 0.0;                             // buoyancy's moment across the axis
-  const double sin_tilt = std::sqrt(std::max(0.0, 1.0 - q.z() * q.z()));
+  const double sin_tilt = std::sqrt(std::max(0.0, 1.0 - q.z() * q.z()));  // of the axis from vertical
   for (int i = 0; i <= segments; ++i) {
     const double s = i * h;
     const double a = std::max(0.0, s - 0.5 * h), b = std::min(L, s + 0.5 * h);
@@ -116,7 +117,7 @@ void Rod::loads(const Vec3& rA, const Vec3& q, const Vec3& vA, const Vec3& w, co
     // is wet whatever the surface does: it skips the elevation sum.
     const double top = std::max(rA.z() + a * q.z(), rA.z() + b * q.z()) + 0.5 * d * sin_tilt;
     const double eta = waves && top > -env.waves.maxCrest() ? env.waves.elevation(node.x(), node.y(), t) : 0.0;
-    const WetPart wp = wetPart(a, b, rA.z() - eta, q, 0.5 * d);
+    const WetPart wp = wetPart(a, b, rA.z() - eta, q.z(), sin_tilt, 0.5 * d);
     // Drag and added mass on the wet volume's equivalent length, at its centroid.
     const double ls = wp.volume / area, cs = wp.volume > 0.0 ? wp.axial / wp.volume : s;
     if (ls > 0.0) {
@@ -137,7 +138,7 @@ void Rod::loads(const Vec3& rA, const Vec3& q, const Vec3& vA, const Vec3& w, co
       u += wu;
       const Vec3 wa_t = wa.dot(q) * q;
       fn += rho * (1.0 + type.Ca) * area * ls * (wa - wa_t);
-      if (end && wet) fn += rho * (1.0 + type.CaEnd) * M_PI * d * d * d / 12.0 * wa_t;
+      if (end && wet) fn += rho * (1.0 + type.CaEnd) * hemisphere * wa_t;
     }
     const Vec3 rel = u - (vA + w.cross(s * q));
     const Vec3 rel_t = rel.dot(q) * q, rel_n = rel - rel_t;
@@ -146,8 +147,7 @@ void Rod::loads(const Vec3& rA, const Vec3& q, const Vec3& vA, const Vec3& w, co
     if (end && wet) {
       // End effects: drag on the end face, added mass of a hemisphere, both axial.
       fn += 0.5 * rho * type.CdEnd * area * rel_t.norm() * rel_t;
-      end_mass += rho * type.CaEnd * M_PI * d * d * d / 12.0;
-      if (i == segments) end_mass_b = rho * type.CaEnd * M_PI * d * d * d / 12.0;
+      (i == 0 ? end_mass_a : end_mass_b) = rho * type.CaEnd * hemisphere;
     }
     force += fn;
     moment_arm += s * fn;
@@ -163,11 +163,11 @@ void Rod::loads(const Vec3& rA, const Vec3& q, const Vec3& vA, const Vec3& w, co
   f << force, q.cross(moment_arm) + couple;
   const Mat3 P = q * q.transpose(), N = Mat3::Identity() - P;
   const Mat3 sq = core::skew(q);
-  m.topLeftCorner<3, 3>() = mu0 * Mat3::Identity() + al0 * N + end_mass * P;
+  m.topLeftCorner<3, 3>() = mu0 * Mat3::Identity() + al0 * N + (end_mass_a + end_mass_b) * P;
   m.topRightCorner<3, 3>() = -(mu1 + al1) * sq;
   m.bottomLeftCorner<3, 3>() = (mu1 + al1) * sq;
   m.bottomRightCorner<3, 3>() = (mu2 + al2 + jn + aj) * N + ja * P;
-  if (added) *added = AddedMass{al0, al1, al2, aj, end_mass - end_mass_b, end_mass_b};
+  if (added) *added = AddedMass{al0, al1, al2, aj, end_mass_a, end_mass_b};
 }
 
 core::Vec6 Rod::inertialTerms(const Vec3& q, const Vec3& w, const Vec3& arm, const AddedMass& added) const {
