@@ -10,10 +10,13 @@ add_library(moorfarm_core
   model/Catenary.cpp
   model/Body.cpp
   model/Rod.cpp
+  model/Cylinder.cpp
   system/System.cpp
   system/Exchange.cpp
   solve/Integrator.cpp
   solve/Simulation.cpp
+  solve/Stability.cpp
+  solve/Monitor.cpp
   io/InputLog.cpp
   io/YamlField.cpp
   io/FarmReader.cpp

@@ -13,6 +13,7 @@ add_executable(moorfarm_tests
   unit/test_waves.cpp
   unit/test_batch.cpp
   unit/test_integrators.cpp
+  unit/test_stability.cpp
   unit/test_platform.cpp
   unit/test_line.cpp
   unit/test_yaml.cpp
@@ -25,6 +26,8 @@ add_executable(moorfarm_tests
   validation/test_failures.cpp
   validation/test_bodies.cpp
   validation/test_rods.cpp
+  validation/test_guard.cpp
+  validation/test_surface.cpp
 )
 target_link_libraries(moorfarm_tests PRIVATE moorfarm_core GTest::gtest)
 target_include_directories(moorfarm_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

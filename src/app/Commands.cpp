@@ -105,15 +105,11 @@ RunSummary runFarm(const RunOptions& options, MPI_Comm comm, std::ostream& rank0
   }
   RunSummary summary;
   summary.nodes = sys.totalNodes();
-  const solve::TimeStepChoice step = run.step();
-  summary.dt = step.dt;
-  summary.dt_estimate = step.estimate.dt;
+  solve::TimeStepChoice step = run.step();  // the guard looks again after statics
 
   io::ResultWriter writer(options.output, comm, sys, spec.output);
   writer.setAttribute("farm", options.farm);
   writer.setAttribute("scheme", spec.solver.scheme);
-  writer.setAttribute("dt", step.dt);
-  writer.setAttribute("dt_estimate", step.estimate.dt);
   Reporter reporter(&writer, options.progress, log);
   try {
     VecX x = sys.initialState();
@@ -133,6 +129,12 @@ RunSummary runFarm(const RunOptions& options, MPI_Comm comm, std::ostream& rank0
       log << "moorfarm: " << m.str() << " (converged)\n";
       writer.setAttribute("statics", m.str());
     }
+    step = run.step();
+    summary.dt = step.dt;
+    summary.dt_estimate = step.estimate.dt;
+    writer.setAttribute("dt", step.dt);
+    writer.setAttribute("dt_estimate", step.estimate.dt);
+    writer.setAttribute("dt_limited_by", step.estimate.what);
     if (!run.hasDynamics()) {
       VecX dxdt(x.size());
       sys.rhs(0.0, x, dxdt);
@@ -193,21 +195,20 @@ void checkFarm(const RunOptions& options, std::ostream& out) {
   const system::FarmSpec spec = io::readFarm(options.farm, options.overrides);
   for (const std::string& w : spec.warnings) out << "moorfarm: warning: " << w << "\n";
   system::System sys(spec);
-  const auto est = sys.stableTimeStep();
-  const double scale = solve::makeIntegrator(spec.solver.scheme)->stabilityScale();
+  // The guard on the initial shapes, as `run` first sees them (run checks again after statics).
+  const VecX x0 = sys.initialState();
+  const auto step = solve::chooseTimeStep(spec.solver, sys, true, &x0);
   out << options.farm << ": valid\n"
       << "  platforms " << spec.platforms.size() << ", bodies " << spec.bodies.size() << ", rods " << spec.rods.size()
       << ", points " << spec.points.size()
       << ", lines " << spec.lines.size() << ", nodes " << sys.totalNodes() << ", state size "
       << sys.stateSize() << "\n"
-      << "  stable time step estimate " << est.dt << " s (" << est.object << ", "
-      << est.mechanism << ")\n";
-  const double limit = scale * est.dt;
-  const double dt = spec.solver.dt > 0.0 ? spec.solver.dt : spec.solver.cfl * limit;
-  out << "  solver: " << spec.solver.scheme << " (stable to " << limit << " s here), dt " << dt
-      << " s, duration " << spec.solver.duration << " s"
-      << (dt > spec.solver.dt_margin * limit ? "  (dt above the limit: the run would be refused without --force)" : "")
-      << "\n";
+      << "  stable time step with " << spec.solver.scheme << " over " << spec.solver.duration << " s: "
+      << step.estimate.dt << " s (" << step.estimate.what << ")\n";
+  if (step.estimate.undamped) out << "  that mode has no damping: " << step.estimate.advice << "\n";
+  const bool above = step.dt > spec.solver.dt_margin * step.estimate.dt;
+  out << "  solver: " << spec.solver.scheme << ", dt " << step.dt << " s, duration " << spec.solver.duration << " s"
+      << (above ? "  (dt above the limit: run refuses it; --force starts it anyway)" : "") << "\n";
 }
 
 void describePartition(const RunOptions& options, int ranks, std::ostream& out) {

@@ -29,7 +29,8 @@ Coupling::Coupling(const std::string& farm_file, const std::vector<std::string>&
   }
   sys_ = std::make_unique<system::System>(spec_);
   integrator_ = solve::makeIntegrator(spec_.solver.scheme);
-  dt_ = solve::chooseTimeStep(spec_.solver, *sys_, false).dt;
+  const VecX x0 = sys_->initialState();
+  dt_ = solve::chooseTimeStep(spec_.solver, *sys_, false, &x0).dt;
   pose_.assign(coupled_.size(), {});
 }
 
@@ -73,7 +74,11 @@ void Coupling::step(const double* poses, double dt) {
     sys_->setPlatformMotion(coupled_[k], m);
   }
   Quiet quiet;
-  solve::runDynamics(*sys_, x_, *integrator_, dt_, n * dt_, 1L << 40, quiet, t_);
+  solve::GuardOptions guard;
+  guard.refuse = true;
+  guard.dt_margin = spec_.solver.dt_margin;
+  guard.run_duration = spec_.solver.duration;
+  solve::runDynamics(*sys_, x_, *integrator_, dt_, n * dt_, 1L << 40, quiet, t_, guard);
   t_ += n * dt_;
 }
 

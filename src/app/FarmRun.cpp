@@ -8,7 +8,7 @@
 
 namespace moorfarm::app {
 
-FarmRun::FarmRun(const system::FarmSpec& spec, MPI_Comm comm, bool force) : spec_(spec) {
+FarmRun::FarmRun(const system::FarmSpec& spec, MPI_Comm comm, bool force) : spec_(spec), force_(force) {
   int rank = 0, size = 1;
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &size);
@@ -26,8 +26,19 @@ FarmRun::FarmRun(const system::FarmSpec& spec, MPI_Comm comm, bool force) : spec
   }
   sys_ = std::make_unique<system::System>(spec_, own, exchange_.get());
   if (exchange_) exchange_->rebuild(*sys_);
-  step_ = solve::TimeStepChoice{0.0, sys_->stableTimeStep()};
-  if (hasDynamics()) step_ = solve::chooseTimeStep(spec_.solver, *sys_, force);
+  // The guard on the initial shapes (catenaries), before anything is written; statics()
+  // checks again on the equilibrium.
+  const VecX x0 = sys_->initialState();
+  step_ = solve::chooseTimeStep(spec_.solver, *sys_, force || !hasDynamics(), &x0);
+  roundToRecords();
+}
+
+void FarmRun::roundToRecords() {
+  // A step of solver.cfl x the limit is shortened to a whole fraction of output.interval, so
+  // that records fall on the interval exactly.
+  if (spec_.solver.dt > 0.0 || !(step_.dt > 0.0)) return;
+  const double n = std::ceil(spec_.output.interval / step_.dt * (1.0 - 1e-12));
+  step_.dt = spec_.output.interval / n;
 }
 
 long FarmRun::recordEvery() const {
@@ -47,12 +58,32 @@ solve::StaticsResult FarmRun::statics(VecX& x, solve::Observer* observer) {
          "line can hang in equilibrium (lengths, anchors, free points)";
     throw NumericalError(e.str(), "statics", -1, 0.0, 0.0);
   }
+  if (hasDynamics()) {
+    // The guard once more on the equilibrium (its tensions and which lines reach the seabed):
+    // a step chosen by solver.cfl follows it; a given solver.dt it no longer allows is refused.
+    // The step stays as chosen while it is still stable, so that record times (and a batch's
+    // series layout) do not move.
+    const auto again = solve::chooseTimeStep(spec_.solver, *sys_, true, &x);
+    if (step_.dt > spec_.solver.dt_margin * again.estimate.dt) {
+      if (spec_.solver.dt > 0.0 && !force_)
+        solve::chooseTimeStep(spec_.solver, *sys_, false);  // throws the guard's refusal
+      if (spec_.solver.dt <= 0.0) {
+        step_.dt = again.dt;
+        roundToRecords();
+      }
+    }
+    step_.estimate = again.estimate;
+  }
   return r;
 }
 
 solve::RunResult FarmRun::dynamics(VecX& x, solve::Observer& observer) {
   auto integrator = solve::makeIntegrator(spec_.solver.scheme);
-  return solve::runDynamics(*sys_, x, *integrator, step_.dt, spec_.solver.duration, recordEvery(), observer);
+  solve::GuardOptions guard;
+  guard.refuse = !force_;
+  guard.dt_margin = spec_.solver.dt_margin;
+  return solve::runDynamics(*sys_, x, *integrator, step_.dt, spec_.solver.duration, recordEvery(), observer, 0.0,
+                            guard);
 }
 
 }  // namespace moorfarm::app

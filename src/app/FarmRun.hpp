@@ -33,7 +33,9 @@ class FarmRun {
   long recordEvery() const;
 
   /// The static equilibrium from x (when statics are enabled). Throws NumericalError, with
-  /// what to change, when it is not reached.
+  /// what to change, when it is not reached. Then the guard looks again at the equilibrium:
+  /// a step chosen by solver.cfl follows it, a given solver.dt it no longer allows is refused
+  /// (InputError) unless forced.
   solve::StaticsResult statics(VecX& x, solve::Observer* observer);
   /// The dynamic run from x over solver.duration, recording every recordEvery() steps.
   solve::RunResult dynamics(VecX& x, solve::Observer& observer);
@@ -44,6 +46,8 @@ class FarmRun {
   std::unique_ptr<parallel::MpiExchange> exchange_;
   std::unique_ptr<system::System> sys_;
   solve::TimeStepChoice step_{0.0, {}};
+  bool force_ = false;
+  void roundToRecords();
 };
 
 }  // namespace moorfarm::app

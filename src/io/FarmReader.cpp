@@ -253,6 +253,7 @@ struct LineDef {
   double length;
   int segments;
   Field where;
+  bool rod_ends_pinned = false;
 };
 
 /// A rod as written: its type is resolved when it is added (types may come from includes).
@@ -312,14 +313,15 @@ PointDef readPoint(const Field& f, const std::string& name, bool in_template) {
 }
 
 LineDef readLine(const Field& f, const std::string& name) {
-  f.expectMap({"type", "length", "segments", "end_a", "end_b"});
+  f.expectMap({"type", "length", "segments", "end_a", "end_b", "rod_ends"});
   return {name,
           f["type"].text(),
           f["end_a"].text(),
           f["end_b"].text(),
           f.requiredNumber("length", positive("m")),
           f.integer("segments", 20, 1, 100000),
-          f};
+          f,
+          f.choice("rod_ends", "clamped", {"clamped", "pinned"}) == "pinned"};
 }
 
 struct TemplateDef {
@@ -588,6 +590,7 @@ class FarmBuilder {
     ls.end_a = resolve(d.where["end_a"], prefix + d.end_a);
     ls.end_b = resolve(d.where["end_b"], prefix + d.end_b);
     if (ls.end_a == ls.end_b) d.where["end_b"].fail("end_a and end_b are the same point");
+    ls.rod_ends_pinned = d.rod_ends_pinned;
     spec_.lines.push_back(ls);
   }
 

@@ -1,5 +1,7 @@
 #include "model/Line.hpp"
 
+#include "model/Cylinder.hpp"
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
@@ -20,9 +22,14 @@ struct NodeKernel {
   double inertia_n, inertia_t;                 // rho V (1 + Ca), rho V (1 + CaAx)
   double *ax, *ay, *az;                        // accelerations of internal nodes
   double weight_z, drag_n, drag_t, z_bed, bed_k, bed_c, mu, v_slip, axial_fraction, inv_mass;
+  // Nodes at the free surface: each node's wet fraction (nodes 0..N) scales its buoyancy,
+  // added mass, drag and the water's inertia force; the node's own weight and mass stay.
+  const double* wet = nullptr;
+  double buoyancy_z = 0.0, dry_weight_z = 0.0;  // rho A g l0, w g l0 [N]
+  double dry_mass = 0.0, added_iso = 0.0, added_axial = 0.0;  // w l0, rho V Ca, rho V (CaAx - Ca) [kg]
 };
 
-template <bool Drag, bool Grounded>
+template <bool Drag, bool Grounded, bool Surface>
 void runNodeKernel(const NodeKernel& k) {
   const int m = k.m;
   const double* __restrict sx = k.sx;
@@ -49,10 +56,15 @@ void runNodeKernel(const NodeKernel& k) {
   const double* __restrict way = k.wy;
   const double* __restrict waz = k.wz;
   const double in_n = k.inertia_n, in_t = k.inertia_t;
+  const double* __restrict wet = k.wet;
+  const double buoy = k.buoyancy_z, dry_w = k.dry_weight_z;
+  const double m_dry = k.dry_mass, m_add = k.added_iso, m_ax = k.added_axial;
   const bool current = cx != nullptr, bending = bx != nullptr, inertia = wax != nullptr;
 #pragma omp simd
   for (int j = 0; j < m; ++j) {
     const int i = j + 1;  // node i sits between segments j and i
+    double f = 1.0;       // the node's wet fraction
+    if constexpr (Surface) f = wet[i];
     // Tangent: normalised sum of the two segment directions (the next segment's where the
     // line folds back on itself).
     double tx = sx[j] + sx[i], ty = sy[j] + sy[i], tz = sz[j] + sz[i];
@@ -65,7 +77,7 @@ void runNodeKernel(const NodeKernel& k) {
     // Axial forces of the two segments, weight and buoyancy.
     double fx = ten[i] * sx[i] - ten[j] * sx[j];
     double fy = ten[i] * sy[i] - ten[j] * sy[j];
-    double fz = ten[i] * sz[i] - ten[j] * sz[j] + wz;
+    double fz = ten[i] * sz[i] - ten[j] * sz[j] + (Surface ? f * buoy - dry_w : wz);
     if constexpr (Drag) {
       // Morison drag on the water velocity relative to the node, split along and across t.
       double ux = -vx[i], uy = -vy[i], uz = -vz[i];
@@ -74,8 +86,8 @@ void runNodeKernel(const NodeKernel& k) {
       ux -= ut * tx;
       uy -= ut * ty;
       uz -= ut * tz;
-      const double cn = dn * std::sqrt(ux * ux + uy * uy + uz * uz);
-      const double ct = dt * std::abs(ut) * ut;
+      const double cn = f * dn * std::sqrt(ux * ux + uy * uy + uz * uz);
+      const double ct = f * dt * std::abs(ut) * ut;
       fx += cn * ux + ct * tx;
       fy += cn * uy + ct * ty;
       fz += cn * uz + ct * tz;
@@ -96,17 +108,24 @@ void runNodeKernel(const NodeKernel& k) {
       // Morison inertia of the accelerating water: Froude-Krylov plus added mass, across and
       // along the tangent.
       const double at = wax[j] * tx + way[j] * ty + waz[j] * tz;
-      fx += in_n * (wax[j] - at * tx) + in_t * at * tx;
-      fy += in_n * (way[j] - at * ty) + in_t * at * ty;
-      fz += in_n * (waz[j] - at * tz) + in_t * at * tz;
+      const double fn = f * in_n, ft = f * in_t;
+      fx += fn * (wax[j] - at * tx) + ft * at * tx;
+      fy += fn * (way[j] - at * ty) + ft * at * ty;
+      fz += fn * (waz[j] - at * tz) + ft * at * tz;
     }
     if (bending) fx += bx[i], fy += by[i], fz += bz[i];
     // (a I + b t t^T)^-1 f = (f - b/(a+b) t (t.f)) / a   (paper eq. 5 added mass; frac = 0
     // when Ca = CaAx)
-    const double tf = frac * (tx * fx + ty * fy + tz * fz);
-    ax[j] = (fx - tf * tx) * inv_mass;
-    ay[j] = (fy - tf * ty) * inv_mass;
-    az[j] = (fz - tf * tz) * inv_mass;
+    double node_frac = frac, node_inv_mass = inv_mass;
+    if constexpr (Surface) {
+      const double mi = m_dry + f * m_add, ma = f * m_ax;
+      node_inv_mass = 1.0 / mi;
+      node_frac = ma / (mi + ma);
+    }
+    const double tf = node_frac * (tx * fx + ty * fy + tz * fz);
+    ax[j] = (fx - tf * tx) * node_inv_mass;
+    ay[j] = (fy - tf * ty) * node_inv_mass;
+    az[j] = (fz - tf * tz) * node_inv_mass;
   }
 }
 
@@ -127,12 +146,17 @@ Line::Line(std::string name, const LineType& type, double unstretched_length, in
       fx_(segments - 1), fy_(segments - 1), fz_(segments - 1),
       ux_(segments - 1), uy_(segments - 1), uz_(segments - 1),
       wx_(segments - 1), wy_(segments - 1), wz_(segments - 1) {
+  ten_.setZero();
+  len_.setZero();
+  wet_.setOnes(segments + 1);
   assert(segments >= 1 && unstretched_length > 0.0);
   const double rho = env.water_density;
   const double d = type.diameter;
   const double area = 0.25 * kPi * d * d;
   const double volume = area * l0_;
   weight_z_ = (rho * area - type.mass_per_length) * env.gravity * l0_;
+  buoyancy_z_ = rho * area * env.gravity * l0_;
+  dry_mass_ = type.mass_per_length * l0_;
   drag_n_ = 0.5 * rho * type.Cd * d * l0_;
   drag_t_ = 0.5 * rho * type.CdAx * kPi * d * l0_;
   mass_iso_ = type.mass_per_length * l0_ + rho * volume * type.Ca;
@@ -165,23 +189,24 @@ double Line::axialTension(double strain) const {
 
 double Line::wetWeightPerLength() const { return -weight_z_ / l0_; }
 
-Vec3 Line::nodeLoad(const Vec3& r, const Vec3& v, const Vec3& q, double share) const {
+Vec3 Line::nodeLoad(const Vec3& r, const Vec3& v, const Vec3& q, double share, double wet) const {
   // Weight and buoyancy, Morison drag split along and across the tangent q, seabed contact.
   // Everything acting on a node except the segments' axial forces and an attachment's reaction;
-  // `share` is the node's fraction of a segment (1 inside, 1/2 at the ends).
-  Vec3 f(0.0, 0.0, share * weight_z_);
+  // `share` is the node's fraction of a segment (1 inside, 1/2 at the ends), `wet` the wet
+  // fraction of its length, which carries buoyancy, drag and the water's inertia.
+  Vec3 f(0.0, 0.0, share * (wet == 1.0 ? weight_z_ : wet * buoyancy_z_ - dry_mass_ * env_->gravity));
   Vec3 wave_u = Vec3::Zero(), wave_a = Vec3::Zero();
-  if (waves_on_ && env_->waves.active() && env_->water_density > 0.0) {
+  if (waves_on_ && env_->waves.active() && env_->water_density > 0.0 && wet > 0.0) {
     env_->waves.kinematics(r, time_, wave_u, wave_a);
     const double at = wave_a.dot(q);
-    f += share * (inertia_n_ * (wave_a - at * q) + inertia_t_ * at * q);
+    f += (share * wet) * (inertia_n_ * (wave_a - at * q) + inertia_t_ * at * q);
   }
-  if (has_drag_) {
+  if (has_drag_ && wet > 0.0) {
     Vec3 u = wave_u - v;
     if (has_current_) u += env_->currentAt(r.z(), time_);
     const double ut = u.dot(q);
     const Vec3 un = u - ut * q;
-    f += (share * drag_n_ * un.norm()) * un + (share * drag_t_ * std::abs(ut) * ut) * q;
+    f += (share * wet * drag_n_ * un.norm()) * un + (share * wet * drag_t_ * std::abs(ut) * ut) * q;
   }
   const double z_bed = -env_->depth;
   if (has_seabed_ && r.z() < z_bed) {
@@ -197,11 +222,40 @@ Vec3 Line::nodeLoad(const Vec3& r, const Vec3& v, const Vec3& q, double share) c
   return f;
 }
 
+void Line::updateWetFractions() {
+  // Only a line that can reach the surface pays for this: with every node below the lowest
+  // trough (or the still surface) every node is wholly wet.
+  surfaced_ = false;
+  min_wet_ = 1.0;
+  if (!(env_->water_density > 0.0)) return;
+  const bool waves = waves_on_ && env_->waves.active();
+  const double radius = 0.5 * type_.diameter;
+  const double lowest_surface = (waves ? -env_->waves.maxCrest() : 0.0) - radius;
+  if (!(pz_.maxCoeff() > lowest_surface)) return;
+  surfaced_ = true;
+  // Each node is wet over its share of the two half segments beside it: the wet volume of
+  // each half segment, a cylinder cut by the surface at the node (the still water level, or
+  // the wave elevation there), in closed form (model/Cylinder.hpp).
+  const int n = n_;
+  for (int i = 0; i <= n; ++i) {
+    const double eta = waves && pz_[i] > lowest_surface ? env_->waves.elevation(px_[i], py_[i], time_) : 0.0;
+    const double z = pz_[i] - eta;
+    // Segment directions (sx_ points from node i to i + 1) and the half lengths.
+    const double before = i > 0 ? wetFraction(0.5 * (len_[i - 1] + 1.0) * l0_, z, -sz_[i - 1], radius) : 0.0;
+    const double after = i < n ? wetFraction(0.5 * (len_[i] + 1.0) * l0_, z, sz_[i], radius) : 0.0;
+    wet_[i] = i == 0 ? after : i == n ? before : 0.5 * (before + after);
+  }
+  min_wet_ = wet_.minCoeff();
+}
+
 void Line::addBendingForces() {
   // Discrete bending energy E_i = (EI / l0) (1 - q_a . q_b) at every internal node i, with q_a,
   // q_b the unit directions of the segments before and after it: for small angles this is
   // EI kappa^2 / 2 over the node's length l0 with kappa = angle / l0. The forces are -dE/dr,
-  // using dq/dr_end = (I - q q^T) / l; the ends are pinned (no end moments).
+  // using dq/dr_end = (I - q q^T) / l. An end is pinned (no end moment) unless clamped
+  // (setClamps): then the end's half node holds the energy (2 EI / l0)(1 - d . q) of the angle
+  // between the end segment q and the clamp direction d (twice the stiffness: the same angle
+  // over half the length), whose moment on the attachment is (2 EI / l0) d x q.
   const double k = type_.EI * inv_l0_;
   bend_x_.setZero();
   bend_y_.setZero();
@@ -217,6 +271,21 @@ void Line::addBendingForces() {
     bend_x_[i + 1] += f_next.x(), bend_y_[i + 1] += f_next.y(), bend_z_[i + 1] += f_next.z();
     bend_x_[i] += f_mid.x(), bend_y_[i] += f_mid.y(), bend_z_[i] += f_mid.z();
   }
+  end_a_.moment.setZero();
+  end_b_.moment.setZero();
+  auto clamp = [&](int end, int inner, const Vec3& d, Vec3& moment) {
+    // q from node `end` to `inner` at end A, from `inner` to `end` at end B.
+    const Vec3 da = end == 0 ? Vec3(nodePosition(inner) - nodePosition(end)) : Vec3(nodePosition(end) - nodePosition(inner));
+    const double l = da.norm();
+    const Vec3 q = da / l;
+    const Vec3 f = 2.0 * k * (d - q * q.dot(d)) / l;  // -dE/dr on the segment's far node
+    const Vec3 f_far = end == 0 ? f : Vec3(-f), f_end = -f_far;  // on `inner` and on `end`
+    bend_x_[inner] += f_far.x(), bend_y_[inner] += f_far.y(), bend_z_[inner] += f_far.z();
+    bend_x_[end] += f_end.x(), bend_y_[end] += f_end.y(), bend_z_[end] += f_end.z();
+    moment = 2.0 * k * d.cross(q);
+  };
+  if (clamp_a_) clamp(0, 1, clamp_dir_a_, end_a_.moment);
+  if (clamp_b_) clamp(n_, n_ - 1, clamp_dir_b_, end_b_.moment);
 }
 
 void Line::evaluateSegments(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& vB,
@@ -281,6 +350,7 @@ void Line::evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& 
                     const double* pos, const double* vel, double* acc) {
   using StridedOut = Eigen::Map<Eigen::ArrayXd, 0, Eigen::InnerStride<3>>;
   evaluateSegments(rA, vA, rB, vB, pos, vel);
+  updateWetFractions();
   if (has_bending_) addBendingForces();
   const int n = n_, m = n_ - 1;  // segments, internal nodes
   const double* __restrict pz = pz_.data();
@@ -297,6 +367,7 @@ void Line::evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& 
     bool grounded = false;
     if (has_seabed_)
       for (int i = 1; i < n; ++i) grounded |= pz[i] < z_bed;  // contact only where it happens
+    grounded_ = grounded;
     const bool waves = waves_on_ && env_->waves.active() && env_->water_density > 0.0;
     const bool drag = has_drag_, added_axial = has_added_axial_;
     const bool current = has_current_ || (waves && drag);  // the water moves: fill its velocity
@@ -320,8 +391,12 @@ void Line::evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& 
         wx_[j] = a.x(), wy_[j] = a.y(), wz_[j] = a.z();
       }
     }
+    const bool surface = surfaced_;
     NodeKernel k;
     k.m = m;
+    k.wet = surface ? wet_.data() : nullptr;
+    k.buoyancy_z = buoyancy_z_, k.dry_weight_z = dry_mass_ * env_->gravity;
+    k.dry_mass = dry_mass_, k.added_iso = mass_iso_ - dry_mass_, k.added_axial = mass_axial_;
     k.sx = sx, k.sy = sy, k.sz = sz, k.ten = ten;
     k.vx = vx, k.vy = vy, k.vz = vz, k.pz = pz;
     k.bx = bending ? bend_x_.data() : nullptr, k.by = bending ? bend_y_.data() : nullptr;
@@ -338,31 +413,42 @@ void Line::evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& 
     k.axial_fraction = added_axial ? mass_axial_ / (mass_iso_ + mass_axial_) : 0.0;
     k.inv_mass = 1.0 / mass_iso_;
     // Only the terms the scene needs: each switch picks a kernel compiled without the others.
-    if (drag && grounded)
-      runNodeKernel<true, true>(k);
+    if (surface) {
+      if (drag && grounded)
+        runNodeKernel<true, true, true>(k);
+      else if (drag)
+        runNodeKernel<true, false, true>(k);
+      else if (grounded)
+        runNodeKernel<false, true, true>(k);
+      else
+        runNodeKernel<false, false, true>(k);
+    } else if (drag && grounded)
+      runNodeKernel<true, true, false>(k);
     else if (drag)
-      runNodeKernel<true, false>(k);
+      runNodeKernel<true, false, false>(k);
     else if (grounded)
-      runNodeKernel<false, true>(k);
+      runNodeKernel<false, true, false>(k);
     else
-      runNodeKernel<false, false>(k);
+      runNodeKernel<false, false, false>(k);
     StridedOut(acc, m) = fx_;
     StridedOut(acc + 1, m) = fy_;
     StridedOut(acc + 2, m) = fz_;
   }
 
+  evaluated_ = true;
   // End nodes: their loads go to the attachments.
   const Vec3 q0(sx_[0], sy_[0], sz_[0]), qn(sx_[n - 1], sy_[n - 1], sz_[n - 1]);
   end_a_.tangent = q0;
-  end_a_.force = nodeLoad(rA, vA, q0, 0.5) + ten_[0] * q0;
+  const double wet_a = surfaced_ ? wet_[0] : 1.0, wet_b = surfaced_ ? wet_[n] : 1.0;
+  end_a_.force = nodeLoad(rA, vA, q0, 0.5, wet_a) + ten_[0] * q0;
   if (has_bending_) end_a_.force += Vec3(bend_x_[0], bend_y_[0], bend_z_[0]);
-  end_a_.mass_iso = 0.5 * mass_iso_;
-  end_a_.mass_axial = 0.5 * mass_axial_;
+  end_a_.mass_iso = 0.5 * (wet_a == 1.0 ? mass_iso_ : dry_mass_ + wet_a * (mass_iso_ - dry_mass_));
+  end_a_.mass_axial = 0.5 * wet_a * mass_axial_;
   end_b_.tangent = qn;
-  end_b_.force = nodeLoad(rB, vB, qn, 0.5) - ten_[n - 1] * qn;
+  end_b_.force = nodeLoad(rB, vB, qn, 0.5, wet_b) - ten_[n - 1] * qn;
   if (has_bending_) end_b_.force += Vec3(bend_x_[n], bend_y_[n], bend_z_[n]);
-  end_b_.mass_iso = 0.5 * mass_iso_;
-  end_b_.mass_axial = 0.5 * mass_axial_;
+  end_b_.mass_iso = 0.5 * (wet_b == 1.0 ? mass_iso_ : dry_mass_ + wet_b * (mass_iso_ - dry_mass_));
+  end_b_.mass_axial = 0.5 * wet_b * mass_axial_;
 }
 
 Line::StepLimit Line::stableTimeStep() const {
@@ -405,6 +491,120 @@ Line::StepLimit Line::stableTimeStep() const {
   if (c_f > 0.0 && 2.0 * mass_iso_ / c_f < best.dt)
     best = {2.0 * mass_iso_ / c_f, "seabed friction"};  // sliding across the line
   return best;
+}
+
+void Line::appendModes(std::vector<Mode>& out, bool seabed) const {
+  const double rho = env_->water_density;
+  const double c_f = seabed ? frictionDamping() : 0.0;
+  // The lightest node: a node above the water carries no added mass (lines at the surface).
+  const double m_iso = dry_mass_ + min_wet_ * (mass_iso_ - dry_mass_), m_ax = min_wet_ * mass_axial_;
+  // Axial: the lumped chain of node masses m (with axial added mass), springs k = EA / l0 and
+  // dashpots c = BA / l0 has the modes m lambda^2 + 4 c s^2 lambda + 4 k s^2 = 0, s = sin(j pi /
+  // 2N): omega_j = 2 sqrt(k / m) s, zeta_j = c s / sqrt(k m). The damping ratio falls with the
+  // frequency, so the low modes hug the imaginary axis and the whole branch is sampled (24
+  // modes spread to the top, s = 1). Seabed friction's regularised damper c_f on a resting
+  // node adds to every mode's damping.
+  // A slack segment keeps its dashpot but loses its spring: where segments can go slack (one
+  // carries less than a tenth of the line's largest tension, as the lying part of a slack chain
+  // does; a line released by a failure; no evaluation yet) the branch lambda = -(4 c s^2 +
+  // c_f) / m counts too, twice as fast as the taut branch's for a critically damped line
+  // (measured on a chain half on the seabed, BA = -1: unstable above 0.51 x the taut branch's
+  // rk2 limit).
+  const double ea = type_.maxAxialStiffness();
+  if (ea > 0.0 && n_ >= 2) {
+    const double m = m_iso + m_ax, k = ea * inv_l0_;
+    const double ba = type_.BA_table.empty() ? damping_ba_ : std::abs(type_.BA_table.maxSlope());
+    const double c = ba * inv_l0_;
+    bool slack = recoil_speed_ > 0.0 || !evaluated_;
+    if (!slack) {
+      const double most = ten_.maxCoeff();
+      for (int i = 0; i < n_ && !slack; ++i) slack = len_[i] <= 0.0 || ten_[i] < 0.1 * most;
+    }
+    const int samples = std::min(n_, 24);
+    for (int j = 1; j <= samples; ++j) {
+      const double s = j == samples ? 1.0 : std::sin(0.5 * kPi * j / samples);
+      const double omega = 2.0 * std::sqrt(k / m) * s;
+      const double zeta = c * s / std::sqrt(k * m) + c_f / (2.0 * m * omega);
+      out.push_back({oscillatorEigenvalue(omega, zeta), c_f > 0.0 ? "axial stiffness with seabed friction" : "axial stiffness"});
+    }
+    if (slack && c + c_f > 0.0) out.push_back({{-(4.0 * c + c_f) / m, 0.0}, "axial damping of slack segments"});
+  }
+  // Across the line: with the nodes' transverse mass (added mass included), tension T and
+  // spacing l0, the zig-zag string mode omega = 2 sqrt(T / (m l0)) and, with EI, the bending
+  // zig-zag 16 sqrt(EI / m') / l0^2. Neither has linear damping; quadratic drag bounds what
+  // numerical growth can do to them: at an amplitude of 1 % of the diameter its equivalent
+  // linear damping rate is (8 / 3 pi) c_q u / (2 m) with u = amplitude x omega.
+  if (n_ >= 2) {
+    double t_max = 0.0;
+    if (evaluated_)
+      for (int i = 0; i < n_; ++i) t_max = std::max(t_max, ten_[i]);
+    const double bound_amplitude = 0.01 * type_.diameter;
+    auto bounded = [&](double omega) {
+      return rho > 0.0 ? (8.0 / (3.0 * kPi)) * min_wet_ * drag_n_ * bound_amplitude * omega / (2.0 * m_iso) : 0.0;
+    };
+    if (t_max > 0.0) {
+      const double omega = 2.0 * std::sqrt(t_max * inv_l0_ / m_iso);
+      out.push_back({{0.0, omega}, "transverse (string) stiffness", bounded(omega)});
+    }
+    if (has_bending_) {
+      const double omega = 16.0 * std::sqrt(type_.EI / (m_iso * inv_l0_)) * inv_l0_ * inv_l0_;
+      out.push_back({{0.0, omega}, "bending stiffness", bounded(omega)});
+    }
+  }
+  if (has_drag_ && rho > 0.0) {
+    // Quadratic drag c |u| u damps a node moving at u with the linear rate 2 c |u| / m: at the
+    // fastest node's speed relative to the water (and the recoil speed of a released line),
+    // for a light line in water a fast, real mode.
+    double speed = 0.0;
+    if (evaluated_)
+      for (int i = 0; i <= n_; ++i) speed = std::max(speed, std::sqrt(vx_[i] * vx_[i] + vy_[i] * vy_[i] + vz_[i] * vz_[i]));
+    if (has_current_ && evaluated_) {
+      double current = 0.0;  // the current at the line's nodes, bounding the relative speed
+      for (int i = 0; i <= n_; ++i) current = std::max(current, env_->currentAt(pz_[i], time_).norm());
+      speed += current;
+    }
+    const bool recoil = recoil_speed_ > speed;
+    speed = std::max(speed, recoil_speed_);
+    const double rate = 2.0 * speed * std::max(drag_n_ / mass_iso_, drag_t_ / (mass_iso_ + mass_axial_));
+    if (rate > 0.0) out.push_back({{-rate, 0.0}, recoil ? "quadratic drag at the recoil speed" : "quadratic drag at the nodes' speed"});
+  }
+  if (seabed && has_seabed_) {
+    // A node resting on the seabed: the vertical spring kbot d l0 and damper cbot d l0 on its
+    // transverse mass; sliding along the seabed, friction's regularised damping c_f.
+    const double k = bed_k_, c = bed_c_, m = mass_iso_;
+    if (k > 0.0)
+      out.push_back({oscillatorEigenvalue(std::sqrt(k / m), c / (2.0 * std::sqrt(k * m))), "seabed contact"});
+    else if (c > 0.0)
+      out.push_back({{-c / m, 0.0}, "seabed damping"});
+    if (c_f > 0.0) out.push_back({{-c_f / m, 0.0}, "seabed friction"});
+  }
+}
+
+void Line::noteRelease(double tension) {
+  const double ea = type_.maxAxialStiffness(), m = (mass_iso_ + mass_axial_) * inv_l0_;
+  if (ea > 0.0 && m > 0.0) recoil_speed_ = std::max(recoil_speed_, tension / std::sqrt(ea * m));
+}
+
+bool Line::canReachSeabed() const {
+  if (!has_seabed_) return false;
+  if (!evaluated_) return true;
+  const double z_bed = -env_->depth;
+  double strain = 0.0;
+  for (int i = 0; i <= n_; ++i)
+    if (pz_[i] <= z_bed) return true;
+  for (int i = 0; i < n_; ++i) strain = std::max(strain, len_[i]);
+  // Every point P of a line of length L' between its ends A and B has |PA| + |PB| <= L': the
+  // line lies in the ellipsoid of revolution with foci A, B and semi-major axis L' / 2. Its
+  // lowest point is the centre's depth less sqrt(a^2 u_z^2 + b^2 (1 - u_z^2)), u = (B - A) / |B - A|.
+  const Vec3 a_end = nodePosition(0), b_end = nodePosition(n_);
+  const double l_max = length_ * (1.0 + std::max(0.01, 2.0 * strain));
+  const double d = (b_end - a_end).norm();
+  const double a = 0.5 * l_max;
+  if (d >= l_max) return std::min(a_end.z(), b_end.z()) <= z_bed;
+  const double b2 = a * a - 0.25 * d * d;
+  const double uz = d > 0.0 ? (b_end.z() - a_end.z()) / d : 0.0;
+  const double lowest = 0.5 * (a_end.z() + b_end.z()) - std::sqrt(a * a * uz * uz + b2 * (1.0 - uz * uz));
+  return lowest <= z_bed;
 }
 
 double Line::frictionDamping() const {

@@ -11,6 +11,7 @@
 #include "core/Types.hpp"
 #include "env/Environment.hpp"
 #include "model/LineType.hpp"
+#include "model/Mode.hpp"
 
 namespace moorfarm::model {
 
@@ -23,6 +24,8 @@ struct EndLoad {
   double mass_iso = 0.0;
   double mass_axial = 0.0;
   Vec3 tangent = Vec3::UnitZ();
+  /// Moment on the attachment from a clamped end (a line with EI held at a rod end) [N m].
+  Vec3 moment = Vec3::Zero();
 
   /// Force the line exerts on its attachment when that point accelerates at `accel` [N].
   Vec3 forceOnAttachment(const Vec3& accel) const {
@@ -50,6 +53,16 @@ class Line {
   void evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& vB,
                 const double* pos, const double* vel, double* acc);
 
+  /// How the ends are held for bending (lines with EI): null pinned (no end moment), else
+  /// clamped to the unit direction the end segment should leave the attachment in (end A: the
+  /// direction of segment 0, from node 0 to 1; end B: of the last segment, towards node N).
+  /// The clamp is the discrete bending energy (2 EI / l0)(1 - cos angle) of the end's half
+  /// node; its moment on the attachment is EndLoad::moment. Set before every evaluate().
+  void setClamps(const Vec3* dir_a, const Vec3* dir_b) {
+    clamp_a_ = dir_a != nullptr, clamp_b_ = dir_b != nullptr;
+    if (dir_a) clamp_dir_a_ = *dir_a;
+    if (dir_b) clamp_dir_b_ = *dir_b;
+  }
   /// The time of the next evaluate() and whether waves act (the static solve turns them off).
   void setClock(double t, bool waves) { time_ = t, waves_on_ = waves; }
 
@@ -68,16 +81,39 @@ class Line {
     const char* mechanism;
   };
   StepLimit stableTimeStep() const;
+  /// The line's fastest modes for the stable-step guard (model/Mode.hpp), from the last
+  /// evaluate() (its tensions and shape): axial waves with their internal damping (the whole
+  /// branch of the lumped chain's spectrum, whose low modes are the least damped), the
+  /// transverse string mode under the largest tension, bending, and, with `seabed`, contact
+  /// (spring, damper and friction of a node resting on the seabed).
+  void appendModes(std::vector<Mode>& out, bool seabed) const;
+  /// Whether the line can reach the seabed from where the last evaluate() left it: a node is on
+  /// or below it, or the ellipsoid that holds every shape of the line between its two ends
+  /// (stretched 1 % or twice its largest strain, whichever is more) dips below it. Without an
+  /// evaluation yet, true.
+  bool canReachSeabed() const;
+  /// The line let go of an attachment under `tension` [N]: the unloading wave sets its nodes
+  /// moving at up to T / sqrt(EA m') (strain times the axial wave speed), and the guard counts
+  /// quadratic drag at that speed from now on.
+  void noteRelease(double tension);
+  /// Did an internal node touch the seabed in the last evaluate()?
+  bool touchedSeabed() const { return grounded_; }
   /// The damping [N s/m] seabed friction puts on a node resting on the seabed while it slides
   /// slower than friction_velocity (0 without friction or for a line that floats).
   double frictionDamping() const;
 
+  /// The damping coefficient of one segment's dashpot, BA / l0 (a table's steepest slope) [N s/m].
+  double segmentDamping() const {
+    return (type_.BA_table.empty() ? damping_ba_ : std::abs(type_.BA_table.maxSlope())) * inv_l0_;
+  }
   /// Wet weight per unit length (weight minus buoyancy) [N/m].
   double wetWeightPerLength() const;
 
  private:
   double axialTension(double strain) const;
-  Vec3 nodeLoad(const Vec3& r, const Vec3& v, const Vec3& q, double share) const;
+  Vec3 nodeLoad(const Vec3& r, const Vec3& v, const Vec3& q, double share, double wet) const;
+  /// The wet fraction of every node (wet_) when the line reaches the surface (surfaced_).
+  void updateWetFractions();
   /// The segments alone (axial force and direction, node positions); evaluate() starts here.
   void evaluateSegments(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& vB,
                         const double* pos, const double* vel);
@@ -91,6 +127,7 @@ class Line {
 
   // Per-internal-node constants (end nodes carry half of each).
   double weight_z_;     // net vertical force from weight and buoyancy [N]
+  double buoyancy_z_, dry_mass_;  // rho A g l0 [N], w l0 [kg]
   double drag_n_;       // 0.5 rho Cd d l0 [kg/m]
   double drag_t_;       // 0.5 rho CdAx pi d l0 [kg/m]
   double mass_iso_;     // w l0 + rho V Ca [kg]
@@ -101,6 +138,12 @@ class Line {
   double time_ = 0.0;
   bool waves_on_ = true;
   bool has_drag_, has_added_axial_, has_seabed_, has_current_, has_bending_;
+  bool evaluated_ = false, grounded_ = false;
+  bool surfaced_ = false;  // some node was not wholly wet in the last evaluation
+  double min_wet_ = 1.0;   // the smallest node wet fraction then
+  double recoil_speed_ = 0.0;
+  bool clamp_a_ = false, clamp_b_ = false;
+  Vec3 clamp_dir_a_ = Vec3::Zero(), clamp_dir_b_ = Vec3::Zero();  // the speed a release can give the nodes (noteRelease) [m/s]
 
   // Scratch, sized once: node positions and velocities (N+1); segment unit directions, strain,
   // strain rate and axial force (N); internal-node accelerations and current velocity (N-1).
@@ -109,6 +152,7 @@ class Line {
   Eigen::ArrayXd fx_, fy_, fz_, ux_, uy_, uz_;
   Eigen::ArrayXd wx_, wy_, wz_;  // wave (fluid) acceleration at internal nodes
   Eigen::ArrayXd bend_x_, bend_y_, bend_z_;  // bending forces per node, only when EI > 0
+  Eigen::ArrayXd wet_;  // wet fraction per node (0..N), valid while surfaced_
   EndLoad end_a_, end_b_;
 };
 

@@ -13,7 +13,8 @@ namespace moorfarm::parallel {
 namespace {
 constexpr int kTags[3] = {101, 102, 103};  // kinematics, end loads, accelerations
 constexpr int kKinematics = 0, kEndLoads = 1, kAccelerations = 2;
-constexpr int kEndLoadSize = 8;  // force 3, mass_iso, mass_axial, tangent 3
+constexpr int kEndLoadSize = 11;  // force 3, mass_iso, mass_axial, tangent 3, moment 3
+constexpr int kKinematicsSize = 9;  // position 3, velocity 3, a rod end's axis 3 (else zero)
 }  // namespace
 
 MpiExchange::MpiExchange(MPI_Comm comm) : comm_(comm) {
@@ -61,7 +62,7 @@ void MpiExchange::rebuild(const system::System& sys) {
     peers_.push_back(std::move(p));
   }
   for (Peer& p : peers_) {
-    p.in[kKinematics].resize(6 * p.recv_points.size());
+    p.in[kKinematics].resize(kKinematicsSize * p.recv_points.size());
     p.in[kEndLoads].resize(kEndLoadSize * p.recv_ends.size());
     p.in[kAccelerations].resize(3 * p.recv_points.size());
   }
@@ -106,14 +107,16 @@ void MpiExchange::kinematics(system::System& sys) {
     for (int q : p.send_points) {
       const Vec3& r = sys.pointPosition(q);
       const Vec3& v = sys.pointVelocity(q);
-      p.out.insert(p.out.end(), {r.x(), r.y(), r.z(), v.x(), v.y(), v.z()});
+      const Vec3& u = sys.pointAxis(q);
+      p.out.insert(p.out.end(), {r.x(), r.y(), r.z(), v.x(), v.y(), v.z(), u.x(), u.y(), u.z()});
     }
   }
   transfer(kKinematics);
   for (Peer& p : peers_)
     for (std::size_t i = 0; i < p.recv_points.size(); ++i) {
-      const double* d = p.in[kKinematics].data() + 6 * i;
+      const double* d = p.in[kKinematics].data() + kKinematicsSize * i;
       sys.setGhostKinematics(p.recv_points[i], Vec3(d[0], d[1], d[2]), Vec3(d[3], d[4], d[5]));
+      sys.setGhostAxis(p.recv_points[i], Vec3(d[6], d[7], d[8]));
     }
 }
 
@@ -123,7 +126,7 @@ void MpiExchange::endLoads(system::System& sys) {
     for (const EndRef& e : p.send_ends) {
       const model::EndLoad& l = e.end_b ? sys.lines()[e.line].endB() : sys.lines()[e.line].endA();
       p.out.insert(p.out.end(), {l.force.x(), l.force.y(), l.force.z(), l.mass_iso, l.mass_axial, l.tangent.x(),
-                                 l.tangent.y(), l.tangent.z()});
+                                 l.tangent.y(), l.tangent.z(), l.moment.x(), l.moment.y(), l.moment.z()});
     }
   }
   transfer(kEndLoads);
@@ -135,6 +138,7 @@ void MpiExchange::endLoads(system::System& sys) {
       l.mass_iso = d[3];
       l.mass_axial = d[4];
       l.tangent = Vec3(d[5], d[6], d[7]);
+      l.moment = Vec3(d[8], d[9], d[10]);
       sys.setGhostEndLoad(p.recv_ends[i].line, p.recv_ends[i].end_b, l);
     }
 }

@@ -1,11 +1,27 @@
 #include "solve/Integrator.hpp"
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <deque>
 #include <map>
 #include <stdexcept>
 
 namespace moorfarm::solve {
 namespace {
+
+using Complex = std::complex<double>;
+
+/// |1 + z + z^2/2! + ... + z^s/s!|: the stability function of every s-stage explicit
+/// Runge-Kutta scheme of order s (s <= 4).
+double taylorModulus(Complex z, int s) {
+  Complex term = 1.0, sum = 1.0;
+  for (int k = 1; k <= s; ++k) {
+    term *= z / double(k);
+    sum += term;
+  }
+  return std::abs(sum);
+}
 
 /// Forward Euler: x += dt f(t, x). First order.
 class Euler final : public Integrator {
@@ -22,6 +38,7 @@ class Euler final : public Integrator {
   int evaluationsPerStep() const override { return 1; }
   int order() const override { return 1; }
   double stabilityScale() const override { return 1.0; }  // |1 + z| <= 1: z in [-2, 0]
+  double amplification(Complex z) const override { return taylorModulus(z, 1); }
 
  private:
   VecX k1_;
@@ -47,6 +64,7 @@ class Midpoint final : public Integrator {
   int evaluationsPerStep() const override { return 2; }
   int order() const override { return 2; }
   double stabilityScale() const override { return 1.0; }  // |1 + z + z^2/2| <= 1: z in [-2, 0]
+  double amplification(Complex z) const override { return taylorModulus(z, 2); }
 
  private:
   VecX k_, xm_;
@@ -71,6 +89,7 @@ class Heun final : public Integrator {
   int evaluationsPerStep() const override { return 2; }
   int order() const override { return 2; }
   double stabilityScale() const override { return 1.0; }  // same polynomial as the midpoint
+  double amplification(Complex z) const override { return taylorModulus(z, 2); }
 
  private:
   VecX k1_, k2_, xp_;
@@ -104,6 +123,7 @@ class RK4 final : public Integrator {
   int evaluationsPerStep() const override { return 4; }
   int order() const override { return 4; }
   double stabilityScale() const override { return 2.7853 / 2.0; }  // real-axis limit -2.7853
+  double amplification(Complex z) const override { return taylorModulus(z, 4); }
 
  private:
   VecX k_, acc_, xs_;
@@ -146,6 +166,34 @@ class AdamsBashforth final : public Integrator {
   int order() const override { return order_; }
   // Real-axis stability intervals of AB2 and AB3: [-1, 0] and [-6/11, 0].
   double stabilityScale() const override { return order_ == 2 ? 0.5 : 3.0 / 11.0; }
+  double amplification(Complex z) const override {
+    // y_{n+1} = y_n + z sum_j b_j y_{n-j}: the roots of its characteristic polynomial.
+    if (order_ == 2) {
+      // r^2 - (1 + 3z/2) r + z/2 = 0.
+      const Complex b = -(1.0 + 1.5 * z), c = 0.5 * z;
+      const Complex d = std::sqrt(b * b - 4.0 * c);
+      return std::max(std::abs(0.5 * (-b + d)), std::abs(0.5 * (-b - d)));
+    }
+    // r^3 - (1 + 23z/12) r^2 + (16z/12) r - 5z/12 = 0: Durand-Kerner from fixed complex seeds,
+    // which converges for these well-separated cubics in a few dozen sweeps.
+    const std::array<Complex, 4> a = {1.0, -(1.0 + 23.0 / 12.0 * z), 16.0 / 12.0 * z, -5.0 / 12.0 * z};
+    auto poly = [&](Complex r) { return ((a[0] * r + a[1]) * r + a[2]) * r + a[3]; };
+    std::array<Complex, 3> r = {Complex(0.4, 0.9), Complex(0.4, 0.9) * Complex(0.4, 0.9),
+                                Complex(0.4, 0.9) * Complex(0.4, 0.9) * Complex(0.4, 0.9)};
+    for (int it = 0; it < 200; ++it) {
+      double change = 0.0;
+      for (int i = 0; i < 3; ++i) {
+        Complex den = 1.0;
+        for (int j = 0; j < 3; ++j)
+          if (j != i) den *= r[i] - r[j];
+        const Complex step = poly(r[i]) / den;
+        r[i] -= step;
+        change = std::max(change, std::abs(step));
+      }
+      if (change < 1e-15) break;
+    }
+    return std::max({std::abs(r[0]), std::abs(r[1]), std::abs(r[2])});
+  }
 
  private:
   int order_;

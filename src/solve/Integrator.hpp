@@ -1,6 +1,7 @@
 #pragma once
 // Explicit time integrators over one contiguous state vector (DESIGN.md rule 2). The integrator
 // owns the state's history (Adams-Bashforth derivatives); the model only evaluates f(t, x).
+#include <complex>
 #include <functional>
 #include <memory>
 #include <string>
@@ -29,6 +30,11 @@ class Integrator {
   /// unstable, relative to forward Euler's 2: the scene's stable-step estimate (2 / |lambda|)
   /// times this is the scheme's own limit.
   virtual double stabilityScale() const = 0;
+  /// Spectral radius of one step applied to y' = lambda y, as a function of z = lambda dt:
+  /// |R(z)| for a Runge-Kutta scheme, the largest root modulus of the characteristic
+  /// polynomial for a multistep one. A mode grows by this factor every step; the stability
+  /// region is where it is at most 1 (solve/Stability.hpp holds modes against it).
+  virtual double amplification(std::complex<double> z) const = 0;
 };
 
 /// Build an integrator by name. Throws std::invalid_argument for an unknown name.

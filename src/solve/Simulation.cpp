@@ -5,24 +5,30 @@
 #include <sstream>
 
 #include "core/Error.hpp"
+#include "solve/Monitor.hpp"
 
 namespace moorfarm::solve {
 
-TimeStepChoice chooseTimeStep(const system::SolverSpec& solver, const system::System& sys,
-                              bool force) {
-  TimeStepChoice c{0.0, sys.stableTimeStep()};
-  // The scheme's own limit: the estimate assumes forward Euler's stability interval.
-  const double scale = makeIntegrator(solver.scheme)->stabilityScale();
-  c.estimate.dt *= scale;
+TimeStepChoice chooseTimeStep(const system::SolverSpec& solver, system::System& sys, bool force,
+                              const VecX* state) {
+  if (state) {
+    VecX dxdt(state->size());
+    sys.rhs(0.0, *state, dxdt);
+  }
+  const auto scheme = makeIntegrator(solver.scheme);
+  TimeStepChoice c{0.0, guardLimit(sys, *scheme, solver.duration)};
   c.dt = solver.dt > 0.0 ? solver.dt : solver.cfl * c.estimate.dt;
   if (c.dt > solver.dt_margin * c.estimate.dt && !force) {
     std::ostringstream m;
-    m << "solver.dt: " << c.dt << " s exceeds the stable time step estimated for this scene with "
-      << "scheme " << solver.scheme << ", " << c.estimate.dt << " s (" << c.estimate.object << ", "
-      << c.estimate.mechanism << (scale != 1.0 ? ", x " + std::to_string(scale) + " for the scheme" : "")
-      << "), times solver.dt_margin = " << solver.dt_margin << "; allowed: dt <= "
-      << solver.dt_margin * c.estimate.dt
-      << " s. Use a smaller solver.dt, set solver.cfl instead, or pass --force to run anyway.";
+    m << "solver.dt: " << c.dt << " s exceeds the stable step of this scene with scheme " << solver.scheme
+      << ", " << c.estimate.dt << " s (" << c.estimate.what << "), times solver.dt_margin = " << solver.dt_margin
+      << "; allowed: dt <= " << solver.dt_margin * c.estimate.dt << " s. ";
+    if (c.estimate.undamped)
+      m << "That mode has no damping and " << solver.scheme << " amplifies such a mode at every step (the limit "
+        << "keeps its growth under " << kAllowedGrowth << "x over the " << solver.duration << " s run): "
+        << c.estimate.advice << ". ";
+    m << "Use a smaller solver.dt or set solver.cfl instead (--force starts it anyway; the instability "
+         "monitor still stops it if it goes unstable).";
     throw InputError(m.str());
   }
   return c;
@@ -92,10 +98,23 @@ StaticsResult solveStatics(system::System& sys, VecX& x, const system::StaticsSp
 }
 
 RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, double dt,
-                      double duration, long output_every, Observer& observer, double t_start) {
+                      double duration, long output_every, Observer& observer, double t_start,
+                      const GuardOptions& guard) {
   RunResult r;
   const long n_steps = std::lround(duration / dt);
+  const double run_duration = guard.run_duration > 0.0 ? guard.run_duration : duration;
   const RhsFn f = [&sys](double t, const VecX& s, VecX& ds) { sys.rhs(t, s, ds); };
+  // The guard again, on the scene as it is now (after a failure, or a line reaching the
+  // seabed): stop here if dt is no longer stable, unless the run was forced.
+  auto recheck = [&](double t, const std::string& why) {
+    const StepLimit lim = guardLimit(sys, integrator, std::max(1.0, t_start + run_duration - t));
+    if (!guard.refuse || dt <= guard.dt_margin * lim.dt) return;
+    std::ostringstream m;
+    m << why << " at t = " << t << " s: the stable step is now " << lim.dt << " s (" << lim.what
+      << "), below dt = " << dt << " s; rerun with solver.dt <= " << guard.dt_margin * lim.dt << " s";
+    if (lim.undamped) m << ", or " << lim.advice;
+    throw NumericalError(m.str(), lim.what, -1, t, lim.dt);
+  };
   // f(t, x) at the start of every step, evaluated here once and used three times: by the
   // failure triggers, by the recorder, and as the integrator's first stage.
   VecX start(x.size());
@@ -107,21 +126,24 @@ RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, doub
     if (events.empty()) return;
     integrator.reset();  // its history belongs to the old topology
     for (const auto& e : events) observer.event(e, sys);
+    recheck(t, "after the failure");
   };
   evaluate();
   observer.record(t, sys);
   const long progress_every = std::max(1L, n_steps / 200);
   // Anything beyond 1e7 m or m/s is a run that has blown up, even before it turns into NaN.
   const double blowup = 1e7;
+  InstabilityMonitor monitor;
   for (long step = 1; step <= n_steps; ++step) {
     integrator.step(f, t, x, dt, &start);
     t = t_start + step * dt;  // no accumulated round-off in the clock
     // One vectorised reduction per step (and one flag over the ranks): false for NaN,
     // infinity or a runaway value. The lowest rank that has it names the object.
-    if (sys.diverged(x, blowup)) {
+    const std::string unstable = monitor.afterStep(sys, x, step, t);
+    if (sys.diverged(x, blowup, !unstable.empty())) {
       std::string message, object;
       int node = -1;
-      const double suggested = std::min(0.5 * dt, 0.5 * sys.stableTimeStep().dt);
+      const double suggested = 0.5 * dt;
       if (!(x.squaredNorm() < blowup * blowup)) {
         int bad = 0;
         while (bad + 1 < x.size() && std::abs(x[bad]) < blowup) ++bad;
@@ -135,6 +157,14 @@ RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, doub
       message = sys.agreeMessage(message);
       throw NumericalError(message, object, node, t, suggested);
     }
+    if (sys.unstableSomewhere()) {
+      std::ostringstream m;
+      if (!unstable.empty())
+        m << unstable << " with dt = " << dt << " s; try solver.dt = " << 0.5 * dt << " s";
+      const std::string message = sys.agreeMessage(m.str());
+      throw NumericalError(message, message.substr(0, message.find(" went")), -1, t, 0.5 * dt);
+    }
+    if (sys.contactOutsideGuard()) recheck(t, "a line the guard found clear of the seabed touched it");
     evaluate();
     if (step % output_every == 0 || step == n_steps) observer.record(t, sys);
     if (step % progress_every == 0) {

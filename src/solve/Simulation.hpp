@@ -5,6 +5,7 @@
 
 #include "core/Types.hpp"
 #include "solve/Integrator.hpp"
+#include "solve/Stability.hpp"
 #include "system/System.hpp"
 
 namespace moorfarm::solve {
@@ -21,14 +22,29 @@ class Observer {
   virtual void event(const system::FailureEvent& e, const system::System& sys) {}
 };
 
-/// Chooses dt from the solver settings and the scene's stable-step estimate. Throws InputError
-/// (giving the estimate) if the requested dt exceeds dt_margin x estimate and `force` is false.
+/// Chooses dt from the solver settings and the stable-step guard (solve/Stability.hpp) for the
+/// scheme over solver.duration: the step solver.dt, or solver.cfl x the limit. Throws
+/// InputError, naming the mode that sets the limit and what to change, when dt exceeds
+/// dt_margin x the limit and `force` is false. With `state`, the system is evaluated there
+/// first, so the guard sees its tensions and shape (collective); otherwise the guard uses the
+/// last evaluation (none: no transverse modes, every line able to reach the seabed).
 struct TimeStepChoice {
   double dt;
-  system::System::StepEstimate estimate;
+  StepLimit estimate;  ///< the scheme's limit for this scene
 };
-TimeStepChoice chooseTimeStep(const system::SolverSpec& solver, const system::System& sys,
-                              bool force);
+TimeStepChoice chooseTimeStep(const system::SolverSpec& solver, system::System& sys, bool force,
+                              const VecX* state = nullptr);
+
+/// How runDynamics re-checks the step when the scene changes under it (a failure, a line
+/// reaching the seabed the guard had not counted on): with `refuse` (what `run`, a batch case
+/// and the coupling API ask for unless forced), a dt above dt_margin x the new limit stops the
+/// run there with a NumericalError giving the step that works; without, the run goes on and
+/// the instability monitor, always on, still watches.
+struct GuardOptions {
+  bool refuse = false;
+  double dt_margin = 1.0;
+  double run_duration = 0.0;  ///< the whole run's length for the growth allowance; 0: this call's
+};
 
 struct StaticsResult {
   bool converged = false;
@@ -48,9 +64,12 @@ struct RunResult {
 };
 /// Step from t = 0 to duration with a fixed dt, calling observer.record every output_every
 /// steps (and at t = 0). After every step pending failures are checked and applied (the
-/// integrator then restarts: its history belongs to the old topology). Throws NumericalError
-/// naming object, node and time on divergence.
+/// integrator then restarts: its history belongs to the old topology), and the guard re-checks
+/// the step (GuardOptions). The instability monitor (solve/Monitor.hpp) watches every step.
+/// Throws NumericalError naming object, node, time and a step to try on divergence or
+/// instability.
 RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, double dt,
-                      double duration, long output_every, Observer& observer, double t_start = 0.0);
+                      double duration, long output_every, Observer& observer, double t_start = 0.0,
+                      const GuardOptions& guard = {});
 
 }  // namespace moorfarm::solve

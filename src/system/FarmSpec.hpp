@@ -24,6 +24,9 @@ struct LineSpec {
   /// With breaking on and a breaking strength for the type: the two dormant free points a
   /// break creates (the first alone for a break at an end; both for a mid-line split).
   std::vector<int> break_points;
+  /// With EI, an end on a rod end is clamped to the rod's axis (the bending moment passes into
+  /// the rod) unless this is set: then it is pinned like every other end.
+  bool rod_ends_pinned = false;
 };
 
 /// Failures from the line types' breaking strengths: a line breaks where its tension first

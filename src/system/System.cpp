@@ -40,6 +40,7 @@ System::System(const FarmSpec& spec, const Ownership& own, Exchange* exchange)
     reported_names_.push_back(ls.name);
     pieces_.push_back({k});
     reported_of_.push_back(k);
+    rod_ends_pinned_.push_back(ls.rod_ends_pinned);
     break_points_.push_back(ls.break_points);
     if (breaking_.enabled && spec.line_types.at(ls.type).breaking_strength > 0.0 &&
         ls.break_points.size() == 2) {
@@ -117,6 +118,7 @@ System::System(const FarmSpec& spec, const Ownership& own, Exchange* exchange)
   point_r_.resize(np);
   point_v_.assign(np, Vec3::Zero());
   point_a_.assign(np, Vec3::Zero());
+  point_axis_.assign(np, Vec3::Zero());
   for (int p = 0; p < np; ++p)
     point_r_[p] = points_[p].dormant ? Vec3::Constant(std::nan("")) : points_[p].position;
   // Rods at their initial poses: pinned and free rods take their orientation from the ends.
@@ -245,6 +247,16 @@ void System::pointLoadOnRigid(int p, const model::Pose& pose, core::Vec6& f, cor
   const Vec3 arm = point_r_[p] - pose.position;
   f += core::wrench(fp - mp * pose.omega.cross(pose.omega.cross(arm)), arm);
   m += core::pointMassAbout(mp, arm);
+  f.tail<3>() += pointMoment(p);
+}
+
+Vec3 System::pointMoment(int p) const {
+  Vec3 m = Vec3::Zero();
+  for (const Attachment& at : point_lines_[p]) {
+    const model::Line& l = lines_[at.line];
+    m += (at.end_b ? l.endB() : l.endA()).moment;
+  }
+  return m;
 }
 
 void System::rhs(double t, const VecX& x, VecX& dxdt) {
@@ -278,6 +290,7 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
       const Vec3 arm = (pt.rod_end_b ? rods_[pt.rod].length() : 0.0) * pose.rotation.col(2);
       point_r_[p] = pose.position + arm;
       point_v_[p] = pose.velocity + pose.omega.cross(arm);
+      point_axis_[p] = (pt.rod_end_b ? 1.0 : -1.0) * pose.rotation.col(2);
     } else if (pt.kind == PointKind::Body) {
       if (!ownsBody(pt.body)) continue;
       const model::Pose& pose = body_pose_[pt.body];
@@ -300,6 +313,14 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
     const int o = line_offset_[k];
     const int half = line.stateSize() / 2;
     const int a = line_end_a_[k], b = line_end_b_[k];
+    if (line.type().EI > 0.0) {
+      // Ends on rod ends are clamped along the rod's axis, leaving it outwards (end A) or
+      // arriving into it (end B), unless the line asks for pinned ends.
+      const bool held = !rod_ends_pinned_[reported_of_[k]];
+      const Vec3 dir_b = -point_axis_[b];
+      line.setClamps(held && points_[a].kind == PointKind::Rod ? &point_axis_[a] : nullptr,
+                     held && points_[b].kind == PointKind::Rod ? &dir_b : nullptr);
+    }
     line.evaluate(point_r_[a], point_v_[a], point_r_[b], point_v_[b], x.data() + o,
                   x.data() + o + half, dxdt.data() + o + half);
     dxdt.segment(o, half) = x.segment(o + half, half);
@@ -401,7 +422,10 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
   // The rods' reported loads include their lines' end forces, which need the ends' accelerations.
   for (int r : my_rods_)
     for (int p : rod_points_[r])
-      if (p >= 0) rod_load_[r] += core::wrench(pointForce(p), point_r_[p] - rod_pose_[r].position);
+      if (p >= 0) {
+        rod_load_[r] += core::wrench(pointForce(p), point_r_[p] - rod_pose_[r].position);
+        rod_load_[r].tail<3>() += pointMoment(p);
+      }
 }
 
 void System::pinnedRodAcceleration(int r, const VecX& x, VecX& dxdt) {
@@ -641,7 +665,7 @@ double System::maxAccelerationHere(const VecX& dxdt, int* index) const {
 int System::pieceAt(int reported, int point) const {
   for (int k : pieces_[reported])
     if (line_end_a_[k] == point || line_end_b_[k] == point) return k;
-  return pieces_[reported].front();
+  return -1;  // it let go of the point already (a break got there first)
 }
 
 void System::detach(int line, int from, int to) {
@@ -676,7 +700,7 @@ std::vector<FailureEvent> System::applyFailures(double t, VecX& x, VecX& dxdt) {
     };
     auto pieceEnd = [&](const FailureSpec& fs, int r, int* k) {
       *k = pieceAt(r, fs.point);
-      return line_end_b_[*k] == fs.point;
+      return *k >= 0 && line_end_b_[*k] == fs.point;
     };
     for (int f = 0; f < nf; ++f) {
       if (failed_[f]) continue;
@@ -686,7 +710,7 @@ std::vector<FailureEvent> System::applyFailures(double t, VecX& x, VecX& dxdt) {
         for (int r : fs.lines) {
           int k;
           const bool end_b = pieceEnd(fs, r, &k);
-          if (ownsLine(k) && endTension(k, end_b) > fs.tension) hit[f] = 1;
+          if (k >= 0 && ownsLine(k) && endTension(k, end_b) > fs.tension) hit[f] = 1;
         }
     }
     hit[nf] = !breakable_.empty() && firstBreak() >= 0;
@@ -698,13 +722,15 @@ std::vector<FailureEvent> System::applyFailures(double t, VecX& x, VecX& dxdt) {
       for (int r : fs.lines) {
         int k;
         const bool end_b = pieceEnd(fs, r, &k);
-        tensions.push_back(ownsLine(k) ? endTension(k, end_b) : 0.0);
+        tensions.push_back(k >= 0 && ownsLine(k) ? endTension(k, end_b) : 0.0);
       }
       exchange_->fromOwners(tensions);
       const bool timed = timedAt(fs);
       failed_[f] = true;
       --pending_failures_;
       for (std::size_t j = 0; j < fs.lines.size(); ++j) {
+        // A line that let go of the point already (it broke there) fails no second time.
+        if (pieceAt(fs.lines[j], fs.point) < 0) continue;
         const int np = fs.joined ? fs.new_points.front() : fs.new_points[j];
         if (points_[np].dormant) activatePoint(np, point_r_[fs.point], point_v_[fs.point], x);
         detach(pieceAt(fs.lines[j], fs.point), fs.point, np);
@@ -717,6 +743,9 @@ std::vector<FailureEvent> System::applyFailures(double t, VecX& x, VecX& dxdt) {
     dxdt.resize(x.size());
     rhs(t, x, dxdt);
   }
+  // A released line recoils: the guard counts its drag at the recoil speed from now on.
+  for (const FailureEvent& e : events)
+    for (int k : pieces_[e.line]) lines_[k].noteRelease(e.tension);
   return events;
 }
 
@@ -880,9 +909,38 @@ void System::splitLine(int k, int s, VecX& x) {
   activatePoint(pb, rs, vs, x);
 }
 
-bool System::diverged(const VecX& x, double limit) {
-  flags_.assign(1, static_cast<char>(!(x.squaredNorm() < limit * limit)));
+void System::lineRoughness(const VecX& x, std::vector<double>& high, std::vector<double>& motion) const {
+  high.assign(lines_.size(), 0.0);
+  motion.assign(lines_.size(), -1.0);
+  for (int k : my_lines_) {
+    const int m = lines_[k].internalNodes();
+    if (m < 3) continue;
+    const double* v = x.data() + line_offset_[k] + 3 * m;  // velocities follow positions
+    double h = 0.0, e = 0.0;
+    for (int i = 0; i < 3 * m; ++i) e += v[i] * v[i];
+    for (int i = 1; i + 1 < m; ++i)
+      for (int c = 0; c < 3; ++c) {
+        const double d = v[3 * (i + 1) + c] - 2.0 * v[3 * i + c] + v[3 * (i - 1) + c];
+        h += d * d;
+      }
+    high[k] = h;
+    motion[k] = 16.0 * e + m * 1e-12;
+  }
+}
+
+bool System::diverged(const VecX& x, double limit, bool unstable_here) {
+  // One reduction for two flags: divergence, and a line touching the seabed that the guard
+  // did not count on (the state is the one the last evaluation described, at the step start).
+  char touched = 0;
+  for (int k : my_lines_)
+    if (lines_[k].touchedSeabed() && !(k < static_cast<int>(seabed_in_guard_.size()) && seabed_in_guard_[k])) touched = 1;
+  flags_.assign(3, 0);
+  flags_[0] = static_cast<char>(!(x.squaredNorm() < limit * limit));
+  flags_[1] = touched;
+  flags_[2] = static_cast<char>(unstable_here);
   exchange_->anyOf(flags_);
+  contact_outside_guard_ = flags_[1] != 0;
+  unstable_somewhere_ = flags_[2] != 0;
   return flags_[0] != 0;
 }
 
@@ -916,32 +974,27 @@ std::string System::describeStateIndex(int i, int* node) const {
   return "state";
 }
 
-System::StepEstimate System::stableTimeStep() const {
-  StepEstimate best{1e300, "scene", "nothing limits the step"};
-  for (const model::Line& line : lines_) {
-    const auto lim = line.stableTimeStep();
-    if (lim.dt < best.dt) best = {lim.dt, "line " + line.name(), lim.mechanism};
-  }
-  // A mass on springs: a free point or a body, against the axial stiffness of the segments
-  // attached to it (through its points), with its share of their end nodes.
-  auto massOnLines = [&](double mass, const std::vector<int>& points, const std::string& object,
-                         const char* mechanism) {
-    double k = 0.0, m = mass;
-    for (int p : points)
-      for (const Attachment& at : point_lines_[p]) {
-        const model::Line& line = lines_[at.line];
-        k += line.type().maxAxialStiffness() / line.segmentLength();
-        m += 0.5 * line.type().mass_per_length * line.segmentLength();
-      }
-    if (k > 0.0 && m > 0.0 && 2.0 / std::sqrt(k / m) < best.dt)
-      best = {2.0 / std::sqrt(k / m), object, mechanism};
-  };
-  // Every rank estimates for the whole farm (the same number everywhere).
+System::LineSprings System::lineSprings(double mass, const std::vector<int>& points) const {
+  // The axial stiffness and dashpot of every segment attached at the points, and the object's
+  // mass with its share (half) of their end nodes.
+  LineSprings sp{0.0, 0.0, mass};
+  for (int p : points)
+    for (const Attachment& at : point_lines_[p]) {
+      const model::Line& line = lines_[at.line];
+      sp.k += line.type().maxAxialStiffness() / line.segmentLength();
+      sp.c += line.segmentDamping();
+      sp.m += 0.5 * line.type().mass_per_length * line.segmentLength();
+    }
+  return sp;
+}
+
+void System::forEachMassOnLines(
+    const std::function<void(double, const std::vector<int>&, const std::string&, const char*)>& f) const {
   for (int p = 0; p < static_cast<int>(points_.size()); ++p)
     if (points_[p].kind == PointKind::Free && !points_[p].dormant)
-      massOnLines(points_[p].ownMass(*env_), {p}, "point " + points_[p].name, "point mass on line stiffness");
+      f(points_[p].ownMass(*env_), {p}, "point " + points_[p].name, "point mass on line stiffness");
   for (std::size_t b = 0; b < bodies_.size(); ++b)
-    massOnLines(bodies_[b].mass, body_points_[b], "body " + bodies_[b].name, "body mass on line stiffness");
+    f(bodies_[b].mass, body_points_[b], "body " + bodies_[b].name, "body mass on line stiffness");
   // A free or pinned rod: the mass an end feels is a quarter of the rod's when it may also turn
   // (a free uniform rod: 1 / (1/m + (L/2)^2 / (m L^2 / 12)) = m / 4).
   for (std::size_t k = 0; k < rods_.size(); ++k) {
@@ -949,10 +1002,48 @@ System::StepEstimate System::stableTimeStep() const {
     std::vector<int> ends;
     for (int p : rod_points_[k])
       if (p >= 0) ends.push_back(p);
-    massOnLines(0.25 * rods_[k].mass(), ends, "rod " + rods_[k].name, "rod mass on line stiffness");
+    f(0.25 * rods_[k].mass(), ends, "rod " + rods_[k].name, "rod mass on line stiffness");
   }
+}
+
+System::StepEstimate System::stableTimeStep() const {
+  StepEstimate best{1e300, "scene", "nothing limits the step"};
+  for (const model::Line& line : lines_) {
+    const auto lim = line.stableTimeStep();
+    if (lim.dt < best.dt) best = {lim.dt, "line " + line.name(), lim.mechanism};
+  }
+  // A free point, body or rod as a mass on the axial springs of its lines.
+  forEachMassOnLines([&](double mass, const std::vector<int>& points, const std::string& object, const char* mechanism) {
+    const LineSprings sp = lineSprings(mass, points);
+    if (sp.k > 0.0 && sp.m > 0.0 && 2.0 / std::sqrt(sp.k / sp.m) < best.dt)
+      best = {2.0 / std::sqrt(sp.k / sp.m), object, mechanism};
+  });
   return best;
 }
+
+std::vector<model::SceneMode> System::guardModes() {
+  std::vector<model::SceneMode> out;
+  std::vector<model::Mode> modes;
+  seabed_in_guard_.assign(lines_.size(), 0);
+  for (int k : my_lines_) {
+    const model::Line& line = lines_[k];
+    seabed_in_guard_[k] = line.canReachSeabed();
+    modes.clear();
+    line.appendModes(modes, seabed_in_guard_[k] != 0);
+    for (const model::Mode& m : modes) out.push_back({m, "line " + line.name()});
+  }
+  // A mass on springs and dashpots: a free point, a body or a rod against the axial stiffness
+  // and damping of the segments attached to it. Every rank adds these (parameters only).
+  forEachMassOnLines([&](double mass, const std::vector<int>& points, const std::string& object, const char* mechanism) {
+    const LineSprings sp = lineSprings(mass, points);
+    if (sp.k > 0.0 && sp.m > 0.0) {
+      const double omega = std::sqrt(sp.k / sp.m);
+      out.push_back({{model::oscillatorEigenvalue(omega, sp.c / (2.0 * std::sqrt(sp.k * sp.m))), mechanism}, object});
+    }
+  });
+  return out;
+}
+
 
 Vec3 System::endForce(int line, bool end_b) const {
   const model::Line& l = lines_[line];

@@ -3,6 +3,7 @@
 // contiguous state vector the integrator owns. rhs() runs kinematics top-down (platforms move
 // coupled points, points move line ends) and forces bottom-up (line ends load points).
 #include <array>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -10,6 +11,7 @@
 #include "core/RigidBody.hpp"
 #include "core/Types.hpp"
 #include "model/Line.hpp"
+#include "model/Mode.hpp"
 #include "system/Exchange.hpp"
 #include "system/FarmSpec.hpp"
 
@@ -59,10 +61,20 @@ class System {
   const Vec3& pointVelocity(int p) const { return point_v_[p]; }
   const Vec3& pointAcceleration(int p) const { return point_a_[p]; }
   void setGhostKinematics(int p, const Vec3& r, const Vec3& v) { point_r_[p] = r, point_v_[p] = v; }
+  /// A rod end point's outward axis direction (+ the rod's axis at end B, - at end A): what a
+  /// clamped line end there is held to. Zero for other points.
+  const Vec3& pointAxis(int p) const { return point_axis_[p]; }
+  void setGhostAxis(int p, const Vec3& axis) { point_axis_[p] = axis; }
   void setGhostAcceleration(int p, const Vec3& a) { point_a_[p] = a; }
   void setGhostEndLoad(int k, bool end_b, const model::EndLoad& e) { lines_[k].setEndLoad(end_b, e); }
-  /// Has any rank's state gone non-finite or beyond `limit` in norm? (Collective.)
-  bool diverged(const VecX& x, double limit);
+  /// Has any rank's state gone non-finite or beyond `limit` in norm? (Collective; also agrees
+  /// contactOutsideGuard.)
+  /// `unstable_here`: this rank's instability monitor found a line unstable, agreed as
+  /// unstableSomewhere().
+  bool diverged(const VecX& x, double limit, bool unstable_here = false);
+  bool unstableSomewhere() const { return unstable_somewhere_; }
+  /// The reductions over ranks (one rank: the identity).
+  Exchange& exchange() { return *exchange_; }
   /// The message of the lowest rank that has one, on every rank (collective).
   std::string agreeMessage(const std::string& mine) { return exchange_->firstMessage(mine); }
 
@@ -121,7 +133,21 @@ class System {
     std::string mechanism;
   };
   /// The scene's characteristic explicit time step: the smallest over lines and free points.
+  /// (The static solve's pseudo-time step; the dynamics' guard uses guardModes.)
   StepEstimate stableTimeStep() const;
+  /// Per line (all of them; -1 in `motion` for lines this rank does not integrate or with
+  /// fewer than 3 internal nodes): the high-wavenumber content of its internal nodes' velocities
+  /// in x, sum |v_{i+1} - 2 v_i + v_{i-1}|^2, and its scale 16 sum |v|^2 + n (1e-6 m/s)^2
+  /// [m^2/s^2] (solve/Monitor.hpp).
+  void lineRoughness(const VecX& x, std::vector<double>& high, std::vector<double>& motion) const;
+  /// The modes the stable-step guard holds against the scheme (solve/Stability.hpp): those of
+  /// the lines this rank integrates (from their last evaluation: tensions, shape, whether they
+  /// can reach the seabed, which is remembered for contactOutsideGuard), and of every free
+  /// point, body and rod as a mass on the axial springs and dampers of its lines.
+  std::vector<model::SceneMode> guardModes();
+  /// Had a line the last guardModes() found unable to reach the seabed touched it in the
+  /// evaluation before the last diverged() call, on any rank? Then the guard must look again.
+  bool contactOutsideGuard() const { return contact_outside_guard_; }
 
   // Read-outs valid after rhs().
   const std::vector<model::Line>& lines() const { return lines_; }
@@ -154,6 +180,8 @@ class System {
   const Vec3& pointPosition(int p) const { return point_r_[p]; }
   /// Net force all attached lines exert on point p [N].
   Vec3 pointForce(int p) const;
+  /// Net moment the lines clamped at point p (a rod end) exert on its rod [N m], in line order.
+  Vec3 pointMoment(int p) const;
   int totalNodes() const { return total_nodes_; }
   const env::Environment& environment() const { return *env_; }
 
@@ -199,8 +227,18 @@ class System {
   int total_nodes_ = 0;
   bool static_ = false;
   double time_ = 0.0;  // of the evaluation under way
+  bool contact_outside_guard_ = false, unstable_somewhere_ = false;
+  std::vector<char> seabed_in_guard_;  // per line: its seabed modes were in the last guard
   std::vector<char> flags_;  // scratch for the flags agreed over ranks (no allocation per step)
   Vec3 waterVelocity(const Vec3& r) const;
+  // A free point, body or rod as a mass on its lines' axial springs (the step estimates).
+  struct LineSprings {
+    double k, c, m;  // [N/m], [N s/m], [kg]
+  };
+  LineSprings lineSprings(double mass, const std::vector<int>& points) const;
+  void forEachMassOnLines(
+      const std::function<void(double mass, const std::vector<int>& points, const std::string& object,
+                               const char* mechanism)>& f) const;
 
   // Failures: definitions, which have happened, and the lines whose end tensions they watch.
   std::vector<FailureSpec> failures_;
@@ -223,7 +261,8 @@ class System {
   std::vector<std::vector<int>> break_points_;  // reported line -> its dormant break points
 
   // Scratch per point.
-  std::vector<Vec3> point_r_, point_v_, point_a_;
+  std::vector<Vec3> point_r_, point_v_, point_a_, point_axis_;
+  std::vector<char> rod_ends_pinned_;  // per reported line
   std::vector<model::Pose> poses_;
 };
 

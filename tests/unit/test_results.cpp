@@ -136,7 +136,7 @@ TEST(Results, UnstableStepIsRefusedBeforeAnyFileIsWritten) {
     FAIL() << "expected refusal";
   } catch (const InputError& e) {
     const std::string m = e.what();
-    EXPECT_NE(m.find("exceeds the stable time step estimated for this scene"), std::string::npos) << m;
+    EXPECT_NE(m.find("exceeds the stable step of this scene with scheme rk2"), std::string::npos) << m;
     EXPECT_NE(m.find("--force"), std::string::npos) << m;
   }
   EXPECT_FALSE(std::filesystem::exists(o.output));

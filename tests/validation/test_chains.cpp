@@ -4,9 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
+#include "core/Error.hpp"
 #include "model/Catenary.hpp"
 #include "solve/Simulation.hpp"
+#include "solve/Stability.hpp"
 #include "system/System.hpp"
 
 using namespace moorfarm;
@@ -107,7 +110,11 @@ double anchorDrift(double dt) {
     }
   } drift;
   auto rk2 = solve::makeIntegrator("rk2");
-  solve::runDynamics(sys, x, *rk2, dt, 2.0, std::max(1L, std::lround(0.05 / dt)), drift);
+  try {
+    solve::runDynamics(sys, x, *rk2, dt, 2.0, std::max(1L, std::lround(0.05 / dt)), drift);
+  } catch (const NumericalError&) {
+    return std::numeric_limits<double>::infinity();  // the instability monitor stopped it
+  }
   return drift.worst;
 }
 
@@ -121,16 +128,24 @@ double anchorDrift(double dt) {
 // softer friction lets it run this deck at 3 ms).
 TEST(QuasiStaticChain, SeabedFrictionEntersTheStableStep) {
   const auto spec = chainSpec(ChainCase{"WD0050", 50.0, 400.0, 410.0, 41, 0.0, 0.0});
-  system::System sys(spec);
-  const auto est = sys.stableTimeStep();
+  // The guard on the chain at rest: friction's damping sets rk2's limit (solve/Stability.hpp).
+  auto limitFor = [](const system::FarmSpec& s) {
+    system::System sys(s);
+    VecX x = sys.initialState(), d(x.size());
+    EXPECT_TRUE(solve::solveStatics(sys, x, s.statics, nullptr).converged);
+    sys.rhs(0.0, x, d);
+    return solve::guardLimit(sys, *solve::makeIntegrator("rk2"), 2.0);
+  };
+  const auto est = limitFor(spec);
   RecordProperty("estimate_s", std::to_string(est.dt));
-  EXPECT_EQ(est.mechanism, "axial stiffness with seabed friction");
-  // Without friction the same chain's limit is the critically damped axial mode, 2 / omega.
+  EXPECT_NE(est.what.find("seabed friction"), std::string::npos) << est.what;
+  // Without friction the same chain's limit is the critically damped axial mode.
   auto frictionless = spec;
   frictionless.environment.seabed.friction = 0.0;
-  EXPECT_LT(est.dt, 0.5 * system::System(frictionless).stableTimeStep().dt);
+  EXPECT_LT(est.dt, 0.5 * limitFor(frictionless).dt);
   // Stable: the chain creeps by about 1e-5 in 2 s (the statics tolerance's residual), so 1e-4
-  // leaves room; unstable: at 1.04 x the estimate the chain locks in 0.23 % off (measured), so
+  // leaves room; unstable: at 1.05 x the limit the fast mode grows until friction saturates
+  // and locks the chain 0.23 % off (measured before the monitor), or the monitor stops it:
   // 1e-3 (0.1 %) separates the two.
   EXPECT_LT(anchorDrift(0.9 * est.dt), 1e-4);
   EXPECT_GT(anchorDrift(1.05 * est.dt), 1e-3);

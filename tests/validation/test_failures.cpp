@@ -382,6 +382,34 @@ TEST(Breaking, AtAnEndTheLineLetsGoOfItsAttachment) {
   EXPECT_FALSE(sys.failuresPending());
 }
 
+TEST(Breaking, ATimedFailureAfterABreakAtThePointLeavesTheLineAlone) {
+  // The line breaks at its top attachment (point 1) at once; a timed failure of the same line
+  // at the same point, due at 1 s, then has nothing to detach. It once detached the line's
+  // other end, the anchor (the stable-step guard found it: a segment strained 7.9x).
+  auto spec = breakableLine(1.05e4);
+  spec.environment.gravity = 9.81;
+  spec.points[1].position = Vec3(0.0, 0.0, -500.0 + 101.0);
+  system::FailureSpec f;
+  f.point = 1;
+  f.lines = {0};
+  f.time = 1.0;
+  model::Point p;
+  p.name = "fail1@B";
+  p.kind = model::PointKind::Free;
+  p.dormant = true;
+  spec.points.push_back(p);
+  f.new_points = {static_cast<int>(spec.points.size()) - 1};
+  spec.failures.push_back(f);
+  system::System sys(spec);
+  VecX x = sys.initialState();
+  system::StaticsSpec st;
+  ASSERT_TRUE(solve::solveStatics(sys, x, st, nullptr).converged);
+  ASSERT_EQ(checkAt(sys, 0.0, x).size(), 1u);  // the break at point 1
+  EXPECT_TRUE(checkAt(sys, 1.0, x).empty());    // the timed failure: nothing left to detach
+  EXPECT_EQ(sys.lineEndPoint(0, false), 0);     // end A still on its anchor
+  EXPECT_FALSE(sys.failuresPending());
+}
+
 TEST(Breaking, OffWhenNotEnabled) {
   auto spec = breakableLine(1.0);
   spec.breaking.enabled = false;

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
 #include "TestFarms.hpp"
 #include "io/FarmReader.hpp"
@@ -466,4 +467,60 @@ solver: {duration: 2}
   solve::runDynamics(sys, x, *integ, dt, 2.0, 100, quiet);
   EXPECT_TRUE(x.allFinite());
   EXPECT_GT(sys.endTension(0, true), 0.0);
+}
+
+namespace {
+
+// A cantilever (finding 6 of "Trust at the extremes"): a 10 m line with EI = 1e7 N m^2 and
+// 100 kg/m, in air, clamped to the end of a fixed horizontal rod and free at its tip (a
+// massless free point). Small-deflection closed form of the tip: w L^4 / (8 EI) = 122.58 mm.
+const char* kCantilever = R"(
+environment: {depth: 50.0, water_density: 0}
+rod_types: {stub: {diameter: 0.2, mass_per_length: 10.0}}
+line_types: {beam: {diameter: 0.05, mass_per_length: 100.0, EA: 1.0e10, EI: 1.0e7, BA: -1.0}}
+rods: {R: {type: stub, attachment: fixed, end_a: [-1, 0, 0], end_b: [0, 0, 0], segments: 1}}
+points: {tip: {type: free, position: [10, 0, 0]}}
+lines: {L: {type: beam, length: 10.0, segments: 20, end_a: R.B, end_b: tip}}
+solver: {duration: 0}
+statics: {tolerance: 1.0e-6, max_iterations: 4000000}
+)";
+
+/// The cantilever at rest (statics, then one evaluation for the read-outs).
+struct Cantilever {
+  system::FarmSpec spec;
+  std::unique_ptr<system::System> sys;
+  explicit Cantilever(const std::vector<std::string>& overrides = {}) {
+    spec = io::readFarm(testfarms::writeTmp("cantilever.yaml", kCantilever), overrides);
+    sys = std::make_unique<system::System>(spec);
+    VecX x = sys->initialState();
+    EXPECT_TRUE(solve::solveStatics(*sys, x, spec.statics, nullptr).converged);
+    VecX d(x.size());
+    sys->rhs(0.0, x, d);
+  }
+  double tipDrop() const { return -sys->pointPosition(static_cast<int>(spec.points.size()) - 1).z(); }
+};
+
+}  // namespace
+
+TEST(Rod, LineWithBendingStiffnessIsClampedToARodEnd) {
+  // The clamp holds the end segment along the rod's axis: the tip sags as the closed form, to
+  // the lumped beam's discretisation (20 segments: 0.3 % measured against 40 and 80) and the
+  // geometric nonlinearity of a 1.2 % deflection (1e-4): 1 % is the test.
+  const double closed = 100.0 * 9.80665 * std::pow(10.0, 4) / (8.0 * 1.0e7);
+  EXPECT_NEAR(Cantilever().tipDrop(), closed, 0.01 * closed);
+  // Pinned instead, the line hangs from the rod end (the finding: tip 9.9 m down, not 0.12 m).
+  EXPECT_GT(Cantilever({"lines.L.rod_ends=pinned"}).tipDrop(), 9.0);
+}
+
+TEST(Rod, ClampedBeamPutsItsWeightAndMomentOnTheRod) {
+  // At rest the beam's whole weight W = w g L hangs on the rod end B, with the moment W L / 2
+  // (its centre of weight half a length out, less the tip's 1 % sag): about the rod's end A,
+  // 1 m behind B, the lines' moment is W (1 + L / 2 - ...) about -y. The rod's own weight adds
+  // w_rod g (1 m)(0.5 m). Checked to 1 % (the sag shortens the lever by ~0.1 %).
+  const Cantilever c;
+  const double g = 9.80665, W = 100.0 * g * 10.0, own = 10.0 * g * 1.0;
+  const core::Vec6 load = c.sys->rodLoad(0);
+  EXPECT_NEAR(load[2], -(W + own), 1e-3 * W);
+  const double expected_my = W * (1.0 + 5.0) + own * 0.5;  // -z force at +x arms: +y moment
+  EXPECT_NEAR(load[4], expected_my, 0.01 * expected_my);
 }
