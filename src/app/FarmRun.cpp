@@ -59,18 +59,15 @@ solve::StaticsResult FarmRun::statics(VecX& x, solve::Observer* observer) {
     throw NumericalError(e.str(), "statics", -1, 0.0, 0.0);
   }
   if (hasDynamics()) {
-    // The guard once more on the equilibrium (its tensions and which lines reach the seabed):
-    // a step chosen by solver.cfl follows it; a given solver.dt it no longer allows is refused.
-    // The step stays as chosen while it is still stable, so that record times (and a batch's
-    // series layout) do not move.
+    // The guard once more on the equilibrium (its tensions and which lines reach the seabed).
+    // A step chosen by solver.cfl follows the guard on the equilibrium (records stay on the
+    // output interval: the step divides it); a given solver.dt it no longer allows is refused.
     const auto again = solve::chooseTimeStep(spec_.solver, *sys_, true, &x);
-    if (step_.dt > spec_.solver.dt_margin * again.estimate.dt) {
-      if (spec_.solver.dt > 0.0 && !force_)
-        solve::chooseTimeStep(spec_.solver, *sys_, false);  // throws the guard's refusal
-      if (spec_.solver.dt <= 0.0) {
-        step_.dt = again.dt;
-        roundToRecords();
-      }
+    if (spec_.solver.dt > 0.0 && !force_ && step_.dt > spec_.solver.dt_margin * again.estimate.dt)
+      solve::chooseTimeStep(spec_.solver, *sys_, false);  // throws the guard's refusal
+    if (spec_.solver.dt <= 0.0) {
+      step_.dt = again.dt;
+      roundToRecords();
     }
     step_.estimate = again.estimate;
   }

@@ -241,8 +241,8 @@ void Line::updateWetFractions() {
     const double eta = waves && pz_[i] > lowest_surface ? env_->waves.elevation(px_[i], py_[i], time_) : 0.0;
     const double z = pz_[i] - eta;
     // Segment directions (sx_ points from node i to i + 1) and the half lengths.
-    const double before = i > 0 ? wetFraction(0.5 * (len_[i - 1] + 1.0) * l0_, z, -sz_[i - 1], radius) : 0.0;
-    const double after = i < n ? wetFraction(0.5 * (len_[i] + 1.0) * l0_, z, sz_[i], radius) : 0.0;
+    const double before = i > 0 ? model::wetFraction(0.5 * (len_[i - 1] + 1.0) * l0_, z, -sz_[i - 1], radius) : 0.0;
+    const double after = i < n ? model::wetFraction(0.5 * (len_[i] + 1.0) * l0_, z, sz_[i], radius) : 0.0;
     wet_[i] = i == 0 ? after : i == n ? before : 0.5 * (before + after);
   }
   min_wet_ = wet_.minCoeff();
@@ -531,7 +531,9 @@ void Line::appendModes(std::vector<Mode>& out, bool seabed) const {
   }
   // Across the line: with the nodes' transverse mass (added mass included), tension T and
   // spacing l0, the zig-zag string mode omega = 2 sqrt(T / (m l0)) and, with EI, the bending
-  // zig-zag 16 sqrt(EI / m') / l0^2. Neither has linear damping; quadratic drag bounds what
+  // zig-zag 4 sqrt(EI / m') / l0^2 (the bending energy EI (D2 w)^2 / 2 l0^3 per node has
+  // stiffness at most 16 EI / l0^3 by Gershgorin, a clamped end's 2 EI / l0 included).
+  // Neither has linear damping; quadratic drag bounds what
   // numerical growth can do to them: at an amplitude of 1 % of the diameter its equivalent
   // linear damping rate is (8 / 3 pi) c_q u / (2 m) with u = amplitude x omega.
   if (n_ >= 2) {
@@ -547,7 +549,7 @@ void Line::appendModes(std::vector<Mode>& out, bool seabed) const {
       out.push_back({{0.0, omega}, "transverse (string) stiffness", bounded(omega)});
     }
     if (has_bending_) {
-      const double omega = 16.0 * std::sqrt(type_.EI / (m_iso * inv_l0_)) * inv_l0_ * inv_l0_;
+      const double omega = 4.0 * std::sqrt(type_.EI / (m_iso * inv_l0_)) * inv_l0_ * inv_l0_;
       out.push_back({{0.0, omega}, "bending stiffness", bounded(omega)});
     }
   }
@@ -580,6 +582,41 @@ void Line::appendModes(std::vector<Mode>& out, bool seabed) const {
   }
 }
 
+double Line::energy() const {
+  double e = 0.0;
+  const double z_bed = -env_->depth;
+  for (int i = 0; i <= n_; ++i) {
+    const double share = (i == 0 || i == n_) ? 0.5 : 1.0;
+    const double v2 = vx_[i] * vx_[i] + vy_[i] * vy_[i] + vz_[i] * vz_[i];
+    e += 0.5 * share * mass_iso_ * v2 - share * weight_z_ * pz_[i];
+    if (has_seabed_ && pz_[i] < z_bed) e += 0.5 * share * bed_k_ * (z_bed - pz_[i]) * (z_bed - pz_[i]);
+  }
+  for (int i = 0; i < n_; ++i) {
+    // The axial added mass's share of the kinetic energy: along each segment, half to each node.
+    if (has_added_axial_) {
+      const double dv = sx_[i] * (vx_[i] + vx_[i + 1]) + sy_[i] * (vy_[i] + vy_[i + 1]) + sz_[i] * (vz_[i] + vz_[i + 1]);
+      e += 0.25 * mass_axial_ * 0.5 * dv * dv;
+    }
+    const double strain = len_[i];
+    if (strain > 0.0) {
+      if (type_.EA_table.empty()) {
+        e += 0.5 * type_.EA * strain * strain * l0_;
+      } else {
+        // The tension table's integral to the strain, by Simpson's rule on 16 intervals.
+        double sum = 0.0;
+        for (int k = 0; k <= 16; ++k) sum += (k == 0 || k == 16 ? 1.0 : (k % 2 ? 4.0 : 2.0)) * axialTension(strain * k / 16.0);
+        e += sum * strain / 48.0 * l0_;
+      }
+    }
+  }
+  if (has_bending_)
+    for (int i = 1; i < n_; ++i)
+      e += type_.EI * inv_l0_ * (1.0 - (sx_[i - 1] * sx_[i] + sy_[i - 1] * sy_[i] + sz_[i - 1] * sz_[i]));
+  if (clamp_a_) e += 2.0 * type_.EI * inv_l0_ * (1.0 - clamp_dir_a_.dot(Vec3(sx_[0], sy_[0], sz_[0])));
+  if (clamp_b_) e += 2.0 * type_.EI * inv_l0_ * (1.0 - clamp_dir_b_.dot(Vec3(sx_[n_ - 1], sy_[n_ - 1], sz_[n_ - 1])));
+  return e;
+}
+
 void Line::noteRelease(double tension) {
   const double ea = type_.maxAxialStiffness(), m = (mass_iso_ + mass_axial_) * inv_l0_;
   if (ea > 0.0 && m > 0.0) recoil_speed_ = std::max(recoil_speed_, tension / std::sqrt(ea * m));
@@ -590,8 +627,11 @@ bool Line::canReachSeabed() const {
   if (!evaluated_) return true;
   const double z_bed = -env_->depth;
   double strain = 0.0;
-  for (int i = 0; i <= n_; ++i)
+  for (int i = 1; i < n_; ++i)  // the ends move with their attachments, never on their own
     if (pz_[i] <= z_bed) return true;
+  // A line lighter than the water it displaces floats up from its ends: it reaches the
+  // seabed only where a node is there already (and the run re-checks if one gets there).
+  if (wetWeightPerLength() <= 0.0) return false;
   for (int i = 0; i < n_; ++i) strain = std::max(strain, len_[i]);
   // Every point P of a line of length L' between its ends A and B has |PA| + |PB| <= L': the
   // line lies in the ellipsoid of revolution with foci A, B and semi-major axis L' / 2. Its

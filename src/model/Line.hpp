@@ -87,11 +87,18 @@ class Line {
   /// transverse string mode under the largest tension, bending, and, with `seabed`, contact
   /// (spring, damper and friction of a node resting on the seabed).
   void appendModes(std::vector<Mode>& out, bool seabed) const;
-  /// Whether the line can reach the seabed from where the last evaluate() left it: a node is on
-  /// or below it, or the ellipsoid that holds every shape of the line between its two ends
-  /// (stretched 1 % or twice its largest strain, whichever is more) dips below it. Without an
-  /// evaluation yet, true.
+  /// Whether the line can reach the seabed from where the last evaluate() left it: an internal
+  /// node is on or below it, or, for a line heavier than water, the ellipsoid that holds every
+  /// shape of the line between its two ends (stretched 1 % or twice its largest strain,
+  /// whichever is more) dips below it. Without an evaluation yet, true.
   bool canReachSeabed() const;
+  /// Mechanical energy of the line as the last evaluate() left it [J]: its nodes' kinetic
+  /// energy (the end nodes' halves too, which move with their attachments), the potential of
+  /// their wet weight, the elastic energy of its segments, bending and the seabed springs.
+  /// Only a potential while every moving node is wholly wet or wholly dry (wetFraction).
+  double energy() const;
+  /// The wet fraction of node i (0..N) in the last evaluate().
+  double wetFraction(int i) const { return surfaced_ ? wet_[i] : 1.0; }
   /// The line let go of an attachment under `tension` [N]: the unloading wave sets its nodes
   /// moving at up to T / sqrt(EA m') (strain times the axial wave speed), and the guard counts
   /// quadratic drag at that speed from now on.

@@ -130,6 +130,13 @@ RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, doub
   };
   evaluate();
   observer.record(t, sys);
+  // With nothing driving the scene its mechanical energy can only fall (drag, damping and the
+  // seabed dissipate; a failure turns elastic energy into motion): every 8 steps it is held to
+  // its start plus 1 % of the scale (the lines' elastic energy and the work of lifting every
+  // wet weight by 1 m). Only a numerical instability adds energy.
+  const bool unforced = sys.unforced();
+  double energy0 = std::nan(""), energy_scale = 0.0;
+  if (unforced) energy0 = sys.mechanicalEnergy(&energy_scale);
   const long progress_every = std::max(1L, n_steps / 200);
   // Anything beyond 1e7 m or m/s is a run that has blown up, even before it turns into NaN.
   const double blowup = 1e7;
@@ -166,6 +173,20 @@ RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, doub
     }
     if (sys.contactOutsideGuard()) recheck(t, "a line the guard found clear of the seabed touched it");
     evaluate();
+    if (unforced && step % 8 == 0) {
+      double scale = 0.0;
+      const double e = sys.mechanicalEnergy(&scale);
+      if (std::isnan(energy0)) {
+        energy0 = e, energy_scale = scale;
+      } else if (e > energy0 + 0.01 * energy_scale) {
+        std::ostringstream m;
+        m << "the run went numerically unstable: with nothing driving the scene its mechanical energy grew by "
+          << e - energy0 << " J (" << 100.0 * (e - energy0) / energy_scale
+          << " % of its elastic energy and weight x 1 m) by t = " << t << " s with dt = " << dt
+          << " s; try solver.dt = " << 0.5 * dt << " s";
+        throw NumericalError(m.str(), "scene", -1, t, 0.5 * dt);
+      }
+    }
     if (step % output_every == 0 || step == n_steps) observer.record(t, sys);
     if (step % progress_every == 0) {
       std::ostringstream d;

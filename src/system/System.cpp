@@ -909,6 +909,50 @@ void System::splitLine(int k, int s, VecX& x) {
   activatePoint(pb, rs, vs, x);
 }
 
+bool System::unforced() const {
+  if (env_->waves.active() || env_->current.active() || !moving_platforms_.empty() || !bodies_.empty()) return false;
+  for (const model::Rod& r : rods_)
+    if (rodStateSize(r) > 0 || r.kind != model::RodKind::Fixed) return false;
+  return true;
+}
+
+double System::mechanicalEnergy(double* scale) {
+  std::vector<long long> keys;
+  std::vector<double> values, scales;
+  bool surfaced = false;
+  for (int k : my_lines_) {
+    const model::Line& l = lines_[k];
+    // A node partly wet has a buoyancy that is no potential of its height alone; a fixed end
+    // does no work whatever it carries.
+    for (int i = 0; i <= l.segments(); ++i) {
+      const int end = i == 0 ? line_end_a_[k] : i == l.segments() ? line_end_b_[k] : -1;
+      const double w = l.wetFraction(i);
+      if (w > 0.0 && w < 1.0 && !(end >= 0 && points_[end].kind == PointKind::Fixed)) surfaced = true;
+    }
+    keys.push_back(k);
+    values.push_back(l.energy());
+    double elastic = 0.0;
+    for (int i = 0; i < l.segments(); ++i)
+      elastic += 0.5 * std::max(0.0, l.segmentTension(i)) * std::max(0.0, l.segmentTension(i)) * l.segmentLength() /
+                 std::max(l.type().maxAxialStiffness(), 1e-300);
+    scales.push_back(elastic + std::abs(l.wetWeightPerLength()) * l.unstretchedLength() * 1.0);
+  }
+  const long long base = static_cast<long long>(lines_.size());
+  for (int p : free_points_) {
+    if (point_offset_[p] < 0) continue;
+    const model::Point& pt = points_[p];
+    const double m = pt.ownMass(*env_), w = (pt.mass - env_->water_density * pt.volume) * env_->gravity;
+    keys.push_back(base + p);
+    values.push_back(0.5 * m * point_v_[p].squaredNorm() + w * point_r_[p].z());
+    scales.push_back(std::abs(w) * 1.0);
+  }
+  flags_.assign(1, static_cast<char>(surfaced));
+  exchange_->anyOf(flags_);
+  const double e = exchange_->orderedSum(keys, values);
+  *scale = exchange_->orderedSum(keys, scales);
+  return flags_[0] ? std::nan("") : e;
+}
+
 void System::lineRoughness(const VecX& x, std::vector<double>& high, std::vector<double>& motion) const {
   high.assign(lines_.size(), 0.0);
   motion.assign(lines_.size(), -1.0);

@@ -140,6 +140,15 @@ class System {
   /// in x, sum |v_{i+1} - 2 v_i + v_{i-1}|^2, and its scale 16 sum |v|^2 + n (1e-6 m/s)^2
   /// [m^2/s^2] (solve/Monitor.hpp).
   void lineRoughness(const VecX& x, std::vector<double>& high, std::vector<double>& motion) const;
+  /// Is nothing driving the scene (no waves, no current, every platform fixed, no bodies, no
+  /// rod with motion of its own)? Then its mechanical energy can only fall, and the monitor
+  /// holds it to that (solve/Monitor.hpp).
+  bool unforced() const;
+  /// The scene's mechanical energy [J] from the last evaluation (collective, summed in object
+  /// order: the same on every partition), and through `scale` what a real increase is measured
+  /// against: the lines' elastic energy plus the work of lifting every wet weight by 1 m.
+  /// NaN when a line pierces the surface (its buoyancy is then not a potential of z alone).
+  double mechanicalEnergy(double* scale);
   /// The modes the stable-step guard holds against the scheme (solve/Stability.hpp): those of
   /// the lines this rank integrates (from their last evaluation: tensions, shape, whether they
   /// can reach the seabed, which is remembered for contactOutsideGuard), and of every free

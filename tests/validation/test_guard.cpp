@@ -134,3 +134,123 @@ solver: {duration: 20}
   const auto lim = s.limit("rk2", 20.0);
   EXPECT_LT(s.run("rk2", lim.dt, 20.0), 0.01);
 }
+
+namespace {
+
+// Finding 3, after MoorDyn's time_schemes.txt with RK4 at 4.9e-4 s: a 1e5 kg mass swinging from
+// rest 10 m off the vertical on a 100.5 m line as heavy as the water it displaces (EA 1e9,
+// critically damped), hung from a point at the surface. The first guard allowed the step and
+// the mass flew to z = +111 m in a run marked `complete`.
+const char* kPendulum = R"(
+environment: {depth: 500.0, water_density: 1000.0}
+line_types: {main: {diameter: 0.1, mass_per_length: 7.85398, EA: 1.0e9, BA: -1.0}}
+points: {P1: {type: fixed, position: [0, 0, 0]}, P2: {type: free, position: [10, 0, -100], mass: 1.0e5}}
+lines: {L1: {type: main, length: 100.5, segments: 20, end_a: P1, end_b: P2}}
+solver: {scheme: rk4, dt: 4.9e-4, duration: 30}
+statics: {enabled: false}
+)";
+
+/// The lowest and highest the mass gets [m].
+struct MassHeight : solve::Observer {
+  double lo = 1e9, hi = -1e9;
+  void record(double, const system::System& sys) override {
+    lo = std::min(lo, sys.pointPosition(1).z());
+    hi = std::max(hi, sys.pointPosition(1).z());
+  }
+};
+
+}  // namespace
+
+TEST(Guard, PendulumOnASlackStartingLineIsRefusedAtTheStepThatFlungIt) {
+  const auto spec = io::readFarm(testfarms::writeTmp("pendulum.yaml", kPendulum));
+  system::System sys(spec);
+  VecX x = sys.initialState();
+  // Refused: the line starts slack (exactly its length), whose dashpots alone give the fast
+  // real mode -4 c / m; rk4's real-axis reach 2.785 puts the limit at 3.1e-4 s.
+  EXPECT_THROW(solve::chooseTimeStep(spec.solver, sys, false, &x), InputError);
+  const double limit = solve::chooseTimeStep(spec.solver, sys, true, &x).estimate.dt;
+  EXPECT_LT(limit, 4.9e-4);
+  // Forced to 4.9e-4 s, the energy check stops it (nothing drives this scene, yet energy grew).
+  {
+    system::System forced(spec);
+    VecX y = forced.initialState();
+    MassHeight h;
+    auto rk4 = solve::makeIntegrator("rk4");
+    EXPECT_THROW(solve::runDynamics(forced, y, *rk4, 4.9e-4, 30.0, 100, h), NumericalError);
+    EXPECT_LT(h.hi, -99.0) << "the mass rose before the stop";
+  }
+  // At the guard's limit the mass swings between its start and the bottom: never above where
+  // it started (energy; the line's dashpots only take it away), never below the line's length
+  // plus twice the stretch under its weight (m g L / EA = 0.099 m; a suddenly taken-up load
+  // stretches an elastic line up to twice its static stretch).
+  MassHeight h;
+  auto rk4 = solve::makeIntegrator("rk4");
+  solve::runDynamics(sys, x, *rk4, limit, 30.0, std::lround(0.05 / limit), h);
+  EXPECT_LE(h.hi, -100.0 + 1e-3);
+  EXPECT_GE(h.lo, -100.5 - 2.0 * 1.0e5 * 9.80665 * 100.5 / 1.0e9 - 0.01);
+}
+
+namespace {
+
+// Finding 4: a light buoyant rope (0.59 kg/m, d 96 mm, EA 1e7) pulled 1.35 % taut between an
+// anchor on the seabed and a point 150 m up, let go of at the top at 5 s. Its recoil is a
+// burst of drag at up to T / sqrt(EA m') = 26 m/s.
+const char* kRecoil = R"(
+environment: {depth: 300.0}
+line_types: {rope: {diameter: 0.096, mass_per_length: 0.59, EA: 1.0e7, BA: -1.0, Cd: 1.2, Ca: 1.0, CdAx: 0.2, CaAx: 0.3}}
+points: {A: {type: fixed, position: [0, 0, -300]}, F: {type: fixed, position: [0, 0, -150]}}
+lines: {L1: {type: rope, length: 148.0, segments: 20, end_a: A, end_b: F}}
+failures: [{point: F, lines: [L1], time: 5.0}]
+solver: {duration: 15.0}
+)";
+
+/// The anchor tension at every step.
+struct AnchorTension : solve::Observer {
+  std::vector<double> t;
+  void record(double, const system::System& sys) override { t.push_back(sys.reportedTension(0, false)); }
+};
+
+}  // namespace
+
+TEST(Guard, RecoilAfterAFailureIsCheckedAgainAndRunsRightAtTheStepItAllows) {
+  const auto spec = io::readFarm(testfarms::writeTmp("recoil.yaml", kRecoil));
+  auto run = [&](double dt, bool refuse, AnchorTension& log) {
+    system::System sys(spec);
+    VecX x = sys.initialState();
+    EXPECT_TRUE(solve::solveStatics(sys, x, spec.statics, nullptr).converged);
+    solve::GuardOptions g;
+    g.refuse = refuse;
+    auto rk2 = solve::makeIntegrator("rk2");
+    // Records every 0.01 s: both runs below have steps that divide it.
+    solve::runDynamics(sys, x, *rk2, dt, 15.0, std::lround(0.01 / dt), log, 0.0, g);
+  };
+  // The buoyant rope cannot sink to the seabed: the guard leaves the seabed out (finding 2).
+  system::System probe(spec);
+  VecX x = probe.initialState();
+  ASSERT_TRUE(solve::solveStatics(probe, x, spec.statics, nullptr).converged);
+  const auto before = solve::chooseTimeStep(spec.solver, probe, false, &x).estimate;
+  EXPECT_EQ(before.what.find("seabed"), std::string::npos) << before.what;
+  // Just under the limit before the break, the check after it stops the run: the released end
+  // (a massless point carrying half an end node on one segment's spring) and the recoil's
+  // drag need a shorter step, and the message says which.
+  const double dt_high = 0.99 * before.dt;
+  try {
+    AnchorTension log;
+    run(dt_high, true, log);
+    FAIL() << "the re-check after the failure let " << dt_high << " s go on";
+  } catch (const NumericalError& e) {
+    EXPECT_NE(std::string(e.what()).find("after the failure"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("fail1@F"), std::string::npos) << e.what();
+    EXPECT_NEAR(e.time(), 5.0, dt_high);  // the first step at or after 5 s
+    EXPECT_LT(e.suggestedDt(), dt_high);
+    // At the step it gives, the recoil follows a run at a tenth of it: the anchor tension
+    // within 1 % of its peak throughout (measured: 0.15 % at 2 ms against 0.25 ms).
+    const double dt = 0.01 / std::ceil(0.01 / e.suggestedDt());
+    AnchorTension coarse, fine;
+    run(dt, true, coarse);
+    run(dt / 10.0, true, fine);
+    ASSERT_EQ(coarse.t.size(), fine.t.size());
+    const double peak = *std::max_element(fine.t.begin(), fine.t.end());
+    for (std::size_t i = 0; i < fine.t.size(); ++i) ASSERT_NEAR(coarse.t[i], fine.t[i], 0.01 * peak) << "record " << i;
+  }
+}
