@@ -8,12 +8,16 @@ namespace moorfarm::solve {
 namespace {
 
 /// Has h grown by `factor` over its last k windows, with at least `fraction` of the window
-/// to window changes upwards?
+/// to window changes upwards, and exponentially: the later half of the span growing at least
+/// half as much (in log) as the earlier half. Motion starting from rest (the statics'
+/// residual, a load switched on) grows like a power of time, fast at first and then slower:
+/// that is not an instability.
 bool grewSteadily(const std::vector<double>& h, int k, double factor, double fraction) {
   const int n = static_cast<int>(h.size());
   if (n < k) return false;
-  const double first = h[n - k], last = h[n - 1];
-  if (!(last > factor * first)) return false;
+  const double first = h[n - k], mid = h[n - k / 2 - 1], last = h[n - 1];
+  if (!(last > factor * first) || !(first > 0.0) || !(mid > 0.0)) return false;
+  if (std::log(last / mid) < 0.5 * std::log(mid / first)) return false;
   int up = 0;
   for (int i = n - k + 1; i < n; ++i) up += h[i] > h[i - 1];
   return up >= fraction * (k - 1);

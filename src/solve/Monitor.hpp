@@ -12,8 +12,10 @@
 // motion, H / (16 sum |v|^2 + n v_floor^2). A line is unstable when, with that share at least
 // kMinShare, H has grown steadily: by kFastGrowth over the last 4 windows with every window
 // above the one before, or by kSlowGrowth over the last 16, 64 or 128 windows with at least
-// 80 % of them above the one before. A window is 16 steps (H sampled every other step, its
-// largest value kept), so growth is judged over 64 to 2048 steps. A saturating instability
+// 80 % of them above the one before, and in both cases exponentially (the later half of the
+// span growing at least half as fast as the earlier: motion from rest grows like a power of
+// time, quickly and then ever slower). A window is 32 steps (H sampled every 4th step, its
+// largest value kept), so growth is judged over 128 to 4096 steps. A saturating instability
 // (segments going slack and taut in turn) is caught while it grows, before it saturates.
 #include <string>
 #include <vector>
@@ -25,7 +27,7 @@ namespace moorfarm::solve {
 
 class InstabilityMonitor {
  public:
-  static constexpr int kSampleEvery = 2;   ///< steps between samples
+  static constexpr int kSampleEvery = 4;   ///< steps between samples
   static constexpr int kWindow = 8;        ///< samples per window
   static constexpr double kMinShare = 0.05;
   static constexpr double kFastGrowth = 1e4;

@@ -131,7 +131,7 @@ RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, doub
   evaluate();
   observer.record(t, sys);
   // With nothing driving the scene its mechanical energy can only fall (drag, damping and the
-  // seabed dissipate; a failure turns elastic energy into motion): every 8 steps it is held to
+  // seabed dissipate; a failure turns elastic energy into motion): every 32 steps it is held to
   // its start plus 1 % of the scale (the lines' elastic energy and the work of lifting every
   // wet weight by 1 m). Only a numerical instability adds energy.
   const bool unforced = sys.unforced();
@@ -173,7 +173,7 @@ RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, doub
     }
     if (sys.contactOutsideGuard()) recheck(t, "a line the guard found clear of the seabed touched it");
     evaluate();
-    if (unforced && step % 8 == 0) {
+    if (unforced && step % 32 == 0) {
       double scale = 0.0;
       const double e = sys.mechanicalEnergy(&scale);
       if (std::isnan(energy0)) {
