@@ -197,6 +197,7 @@ void checkFarm(const RunOptions& options, std::ostream& out) {
   system::System sys(spec);
   // The guard on the initial shapes, as `run` first sees them (run checks again after statics).
   const VecX x0 = sys.initialState();
+  sys.setGuardProvisional(spec.statics.enabled);
   const auto step = solve::chooseTimeStep(spec.solver, sys, true, &x0);
   out << options.farm << ": valid\n"
       << "  platforms " << spec.platforms.size() << ", bodies " << spec.bodies.size() << ", rods " << spec.rods.size()

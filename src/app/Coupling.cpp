@@ -30,7 +30,9 @@ Coupling::Coupling(const std::string& farm_file, const std::vector<std::string>&
   sys_ = std::make_unique<system::System>(spec_);
   integrator_ = solve::makeIntegrator(spec_.solver.scheme);
   const VecX x0 = sys_->initialState();
+  sys_->setGuardProvisional(spec_.statics.enabled);
   dt_ = solve::chooseTimeStep(spec_.solver, *sys_, false, &x0).dt;
+  sys_->setGuardProvisional(false);
   pose_.assign(coupled_.size(), {});
 }
 

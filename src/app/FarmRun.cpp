@@ -29,7 +29,9 @@ FarmRun::FarmRun(const system::FarmSpec& spec, MPI_Comm comm, bool force) : spec
   // The guard on the initial shapes (catenaries), before anything is written; statics()
   // checks again on the equilibrium.
   const VecX x0 = sys_->initialState();
+  sys_->setGuardProvisional(spec_.statics.enabled);
   step_ = solve::chooseTimeStep(spec_.solver, *sys_, force || !hasDynamics(), &x0);
+  sys_->setGuardProvisional(false);
   roundToRecords();
 }
 

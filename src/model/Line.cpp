@@ -493,7 +493,7 @@ Line::StepLimit Line::stableTimeStep() const {
   return best;
 }
 
-void Line::appendModes(std::vector<Mode>& out, bool seabed) const {
+void Line::appendModes(std::vector<Mode>& out, bool seabed, bool provisional) const {
   const double rho = env_->water_density;
   const double c_f = seabed ? frictionDamping() : 0.0;
   // The lightest node: a node above the water carries no added mass (lines at the surface).
@@ -518,7 +518,8 @@ void Line::appendModes(std::vector<Mode>& out, bool seabed) const {
     bool slack = recoil_speed_ > 0.0 || !evaluated_;
     if (!slack) {
       const double most = ten_.maxCoeff();
-      for (int i = 0; i < n_ && !slack; ++i) slack = len_[i] <= 0.0 || ten_[i] < 0.1 * most;
+      for (int i = 0; i < n_ && !slack; ++i)
+        slack = (provisional ? len_[i] < 0.0 : len_[i] <= 0.0) || (most > 0.0 && ten_[i] < 0.1 * most);
     }
     const int samples = std::min(n_, 24);
     for (int j = 1; j <= samples; ++j) {

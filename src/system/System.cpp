@@ -1073,7 +1073,7 @@ std::vector<model::SceneMode> System::guardModes() {
     const model::Line& line = lines_[k];
     seabed_in_guard_[k] = line.canReachSeabed();
     modes.clear();
-    line.appendModes(modes, seabed_in_guard_[k] != 0);
+    line.appendModes(modes, seabed_in_guard_[k] != 0, guard_provisional_);
     for (const model::Mode& m : modes) out.push_back({m, "line " + line.name()});
   }
   // A mass on springs and dashpots: a free point, a body or a rod against the axial stiffness

@@ -154,6 +154,9 @@ class System {
   /// can reach the seabed, which is remembered for contactOutsideGuard), and of every free
   /// point, body and rod as a mass on the axial springs and dampers of its lines.
   std::vector<model::SceneMode> guardModes();
+  /// The state the guard sees next is a first guess the static solve will settle (lines
+  /// straight at their length are not taken for slack).
+  void setGuardProvisional(bool on) { guard_provisional_ = on; }
   /// Had a line the last guardModes() found unable to reach the seabed touched it in the
   /// evaluation before the last diverged() call, on any rank? Then the guard must look again.
   bool contactOutsideGuard() const { return contact_outside_guard_; }
@@ -236,7 +239,7 @@ class System {
   int total_nodes_ = 0;
   bool static_ = false;
   double time_ = 0.0;  // of the evaluation under way
-  bool contact_outside_guard_ = false, unstable_somewhere_ = false;
+  bool contact_outside_guard_ = false, unstable_somewhere_ = false, guard_provisional_ = false;
   std::vector<char> seabed_in_guard_;  // per line: its seabed modes were in the last guard
   std::vector<char> flags_;  // scratch for the flags agreed over ranks (no allocation per step)
   Vec3 waterVelocity(const Vec3& r) const;

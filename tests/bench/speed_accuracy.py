@@ -29,10 +29,9 @@ MOTION = "{type: harmonic, amplitude: [5, 0, 1, 0, 2, 0], period: [20, 0, 10, 0,
 
 def run(exe, out, scheme, dt, duration):
     """dt = None: the guard's own limit (solver.cfl = 1), not forced."""
-    step = ["--set", "solver.cfl=1.0"] if dt is None else ["--force", "--set", f"solver.dt={dt}"]
-    cmd = ["taskset", "-c", "1", exe, "run", FARM, "-o", out, "-q", *step,
-           "--set", f"solver.scheme={scheme}",
-           "--set", f"solver.duration={duration}", "--set", "output.interval=1.0",
+    solver = f"{{scheme: {scheme}, duration: {duration}, " + ("cfl: 1.0}" if dt is None else f"dt: {dt}}}")
+    cmd = ["taskset", "-c", "1", exe, "run", FARM, "-o", out, "-q", *([] if dt is None else ["--force"]),
+           "--set", f"solver={solver}", "--set", "output.interval=1.0",
            "--set", f"templates.oc4.motion={MOTION}"]
     p = subprocess.run(cmd, capture_output=True, text=True)
     m = re.search(r" in ([0-9.e+-]+) s,", p.stderr)
