@@ -519,7 +519,7 @@ void Line::appendModes(std::vector<Mode>& out, bool seabed, bool provisional) co
     if (!slack) {
       const double most = ten_.maxCoeff();
       for (int i = 0; i < n_ && !slack; ++i)
-        slack = (provisional ? len_[i] < 0.0 : len_[i] <= 0.0) || (most > 0.0 && ten_[i] < 0.1 * most);
+        slack = (!provisional && len_[i] <= 0.0) || (most > 0.0 && ten_[i] < 0.1 * most);
     }
     const int samples = std::min(n_, 24);
     for (int j = 1; j <= samples; ++j) {

@@ -86,8 +86,9 @@ class Line {
   /// branch of the lumped chain's spectrum, whose low modes are the least damped), the
   /// transverse string mode under the largest tension, bending, and, with `seabed`, contact
   /// (spring, damper and friction of a node resting on the seabed).
-  /// `provisional`: the shape is a first guess the static solve will settle, so a segment at
-  /// exactly zero strain (a straight line at its length) is no sign that it can go slack.
+  /// `provisional`: the shape is a first guess the static solve will settle (a catenary drawn
+  /// at zero strain, its chords a little short), so a segment's strain is no sign that it can
+  /// go slack; only its tension against the line's largest is.
   void appendModes(std::vector<Mode>& out, bool seabed, bool provisional = false) const;
   /// Whether the line can reach the seabed from where the last evaluate() left it: an internal
   /// node is on or below it, or, for a line heavier than water, the ellipsoid that holds every
