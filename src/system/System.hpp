@@ -137,8 +137,8 @@ class System {
   StepEstimate stableTimeStep() const;
   /// Per line (all of them; -1 in `motion` for lines this rank does not integrate or with
   /// fewer than 3 internal nodes): the high-wavenumber content of its internal nodes' velocities
-  /// in x, sum |v_{i+1} - 2 v_i + v_{i-1}|^2, and its scale 16 sum |v|^2 + n (1e-6 m/s)^2
-  /// [m^2/s^2] (solve/Monitor.hpp).
+  /// in x, sum |v_{i+1} - 2 v_i + v_{i-1}|^2 (0 below n (1e-6 m/s)^2: round-off), and its
+  /// scale 16 sum |v|^2 + n (1e-6 m/s)^2 [m^2/s^2] (solve/Monitor.hpp).
   void lineRoughness(const VecX& x, std::vector<double>& high, std::vector<double>& motion) const;
   /// Is nothing driving the scene (no waves, no current, every platform fixed, no bodies, no
   /// rod with motion of its own)? Then its mechanical energy can only fall, and the monitor
