@@ -512,9 +512,7 @@ void Line::appendModes(std::vector<Mode>& out, bool seabed, bool provisional) co
   // rk2 limit).
   const double ea = type_.maxAxialStiffness();
   if (ea > 0.0 && n_ >= 2) {
-    const double m = m_iso + m_ax, k = ea * inv_l0_;
-    const double ba = type_.BA_table.empty() ? damping_ba_ : std::abs(type_.BA_table.maxSlope());
-    const double c = ba * inv_l0_;
+    const double m = m_iso + m_ax, k = ea * inv_l0_, c = segmentDamping();
     bool slack = recoil_speed_ > 0.0 || !evaluated_;
     if (!slack) {
       const double most = ten_.maxCoeff();

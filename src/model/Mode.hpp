@@ -17,7 +17,6 @@ struct Mode {
   /// drag's equivalent linear damping rate at the amplitude the mode may reach (lines: 1 % of
   /// the diameter). 0 where nothing bounds it.
   double bounded_growth = 0.0;
-  int node = -1;  ///< the node it lives at, where it has one (-1: the whole object)
 };
 
 /// A mode of the scene: an object's mode with the object's name ("line L1", "point P").

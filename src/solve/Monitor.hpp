@@ -32,14 +32,10 @@ class InstabilityMonitor {
   static constexpr double kMinShare = 0.05;
   static constexpr double kFastGrowth = 1e4;
   static constexpr double kSlowGrowth = 1e3;
-  /// Velocity below which motion is round-off, not motion [m/s].
-  static constexpr double kVelocityFloor = 1e-6;
 
   /// Called after every step with the new state. Returns a description of this rank's first
   /// unstable line ("line L1: ..."), or "" when none is.
   std::string afterStep(const system::System& sys, const VecX& x, long step, double t);
-  /// Forget the history (a topology change, where H jumps for physical reasons).
-  void reset() { lines_.clear(); }
 
  private:
   struct History {

@@ -107,8 +107,9 @@ RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, doub
   // The guard again, on the scene as it is now (after a failure, or a line reaching the
   // seabed): stop here if dt is no longer stable, unless the run was forced.
   auto recheck = [&](double t, const std::string& why) {
+    if (!guard.refuse) return;  // the same on every rank: guardLimit is collective
     const StepLimit lim = guardLimit(sys, integrator, std::max(1.0, t_start + run_duration - t));
-    if (!guard.refuse || dt <= guard.dt_margin * lim.dt) return;
+    if (dt <= guard.dt_margin * lim.dt) return;
     std::ostringstream m;
     m << why << " at t = " << t << " s: the stable step is now " << lim.dt << " s (" << lim.what
       << "), below dt = " << dt << " s; rerun with solver.dt <= " << guard.dt_margin * lim.dt << " s";

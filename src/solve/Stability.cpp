@@ -55,12 +55,10 @@ StepLimit stepLimit(const std::vector<SceneMode>& modes, const Integrator& schem
     best.object = limiting->object;
     best.mechanism = limiting->mode.mechanism;
     best.lambda = limiting->mode.lambda;
-    best.node = limiting->mode.node;
     // Undamped for this scheme: without the growth allowance the step would be (nearly) zero.
     best.undamped = stableStep(scheme, best.lambda, 0.0) < 0.5 * best.dt;
     std::ostringstream m;
     m << best.object << ", " << best.mechanism;
-    if (best.node >= 0) m << " at node " << best.node;
     if (best.undamped) m << ", undamped";
     best.what = m.str();
   }

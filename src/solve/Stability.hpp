@@ -34,7 +34,6 @@ struct StepLimit {
   std::string object;  ///< the object of the mode that sets it
   std::string mechanism;
   std::complex<double> lambda;  ///< that mode's eigenvalue [1/s]
-  int node = -1;
   /// That mode has no damping of its own and the scheme no reach along the imaginary axis:
   /// dt only keeps its growth under kAllowedGrowth over the run.
   bool undamped = false;

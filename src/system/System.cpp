@@ -967,9 +967,11 @@ void System::lineRoughness(const VecX& x, std::vector<double>& high, std::vector
         const double d = v[3 * (i + 1) + c] - 2.0 * v[3 * i + c] + v[3 * (i - 1) + c];
         h += d * d;
       }
-    // A zig-zag slower than 1e-6 m/s (rms over the nodes) is round-off, not motion: none.
-    high[k] = h > m * 1e-12 ? h : 0.0;
-    motion[k] = 16.0 * e + m * 1e-12;
+    // Velocities below 1e-6 m/s (rms over the nodes) are round-off, not motion: a zig-zag that
+    // slow counts as none, and the scale never falls below it.
+    const double floor = m * 1e-6 * 1e-6;
+    high[k] = h > floor ? h : 0.0;
+    motion[k] = 16.0 * e + floor;
   }
 }
 
