@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 
 namespace moorfarm::core {
 
@@ -24,6 +25,17 @@ double Curve::maxSlope() const {
   for (std::size_t k = 0; k + 1 < x_.size(); ++k)
     m = std::max(m, (y_[k + 1] - y_[k]) / (x_[k + 1] - x_[k]));
   return m;
+}
+
+std::vector<double> Curve::slopesOver(double a, double b) const {
+  std::vector<double> out;
+  const std::size_t pieces = x_.size() - 1;
+  for (std::size_t k = 0; k < pieces; ++k) {
+    const double lo = k == 0 ? -std::numeric_limits<double>::infinity() : x_[k];
+    const double hi = k + 1 == pieces ? std::numeric_limits<double>::infinity() : x_[k + 1];
+    if (b >= lo && a <= hi) out.push_back((y_[k + 1] - y_[k]) / (x_[k + 1] - x_[k]));
+  }
+  return out;
 }
 
 }  // namespace moorfarm::core

@@ -14,6 +14,9 @@ class Curve {
   double operator()(double x) const;
   /// Largest slope dy/dx over the table: the stiffest the curve gets (for the stable time step).
   double maxSlope() const;
+  /// The slopes of the table's pieces that [a, b] overlaps (the end pieces also beyond the
+  /// table, where they extrapolate), in table order.
+  std::vector<double> slopesOver(double a, double b) const;
   bool empty() const { return x_.empty(); }
   const std::vector<double>& x() const { return x_; }
   const std::vector<double>& y() const { return y_; }

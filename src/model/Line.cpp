@@ -510,9 +510,18 @@ void Line::appendModes(std::vector<Mode>& out, bool seabed, bool provisional) co
   // c_f) / m counts too, twice as fast as the taut branch's for a critically damped line
   // (measured on a chain half on the seabed, BA = -1: unstable above 0.51 x the taut branch's
   // rk2 limit).
+  // A tabulated EA is sampled at its steepest slope and at the slope of every piece of the
+  // table the segments' strains are on now: with a damping set for the steepest slope, a
+  // softer piece leaves the highest mode overdamped, and its fast real root, -omega (zeta +
+  // sqrt(zeta^2 - 1)), is the faster the softer the spring (a taut polyester table at 5 %
+  // strain, slope 0.74 of the steepest: unstable at 0.83 of the steepest slope's rk2 limit).
   const double ea = type_.maxAxialStiffness();
+  std::vector<double> slopes{ea};
+  if (!type_.EA_table.empty() && evaluated_ && n_ >= 2)
+    for (const double slope : type_.EA_table.slopesOver(std::max(0.0, len_.minCoeff()), std::max(0.0, len_.maxCoeff())))
+      if (slope > 0.0 && slope < ea) slopes.push_back(slope);
   if (ea > 0.0 && n_ >= 2) {
-    const double m = m_iso + m_ax, k = ea * inv_l0_, c = segmentDamping();
+    const double m = m_iso + m_ax, c = segmentDamping();
     bool slack = recoil_speed_ > 0.0 || !evaluated_;
     if (!slack) {
       const double most = ten_.maxCoeff();
@@ -520,11 +529,14 @@ void Line::appendModes(std::vector<Mode>& out, bool seabed, bool provisional) co
         slack = (!provisional && len_[i] <= 0.0) || (most > 0.0 && ten_[i] < 0.1 * most);
     }
     const int samples = std::min(n_, 24);
-    for (int j = 1; j <= samples; ++j) {
-      const double s = j == samples ? 1.0 : std::sin(0.5 * kPi * j / samples);
-      const double omega = 2.0 * std::sqrt(k / m) * s;
-      const double zeta = c * s / std::sqrt(k * m) + c_f / (2.0 * m * omega);
-      out.push_back({oscillatorEigenvalue(omega, zeta), c_f > 0.0 ? "axial stiffness with seabed friction" : "axial stiffness"});
+    for (const double slope : slopes) {
+      const double k = slope * inv_l0_;
+      for (int j = 1; j <= samples; ++j) {
+        const double s = j == samples ? 1.0 : std::sin(0.5 * kPi * j / samples);
+        const double omega = 2.0 * std::sqrt(k / m) * s;
+        const double zeta = c * s / std::sqrt(k * m) + c_f / (2.0 * m * omega);
+        out.push_back({oscillatorEigenvalue(omega, zeta), c_f > 0.0 ? "axial stiffness with seabed friction" : "axial stiffness"});
+      }
     }
     if (slack && c + c_f > 0.0) out.push_back({{-(4.0 * c + c_f) / m, 0.0}, "axial damping of slack segments"});
   }
@@ -631,6 +643,21 @@ bool Line::canReachSeabed() const {
   // A line lighter than the water it displaces floats up from its ends: it reaches the
   // seabed only where a node is there already (and the run re-checks if one gets there).
   if (wetWeightPerLength() <= 0.0) return false;
+  // A line anchored on the seabed that leaves it upwards, with an upward pull at the anchor
+  // larger than the whole line's wet weight (a taut or semi-taut line): its nodes come down to
+  // the seabed only if the pull at the other end drops by more than that weight, a slack
+  // event the run sees and re-checks (System::contactOutsideGuard). The ellipsoid below
+  // always reaches the seabed from a focus on it, so it cannot tell such a line apart.
+  const double bed_tol = 1e-3 * l0_, weight = wetWeightPerLength() * length_;
+  bool anchored = false, pulled_up = true;
+  for (const int end : {0, n_}) {
+    if (pz_[end] > z_bed + bed_tol) continue;
+    anchored = true;
+    const int seg = end == 0 ? 0 : n_ - 1;
+    const double up = end == 0 ? sz_[seg] : -sz_[seg];  // the end segment's rise, away from the end
+    pulled_up = pulled_up && ten_[seg] * up > weight;
+  }
+  if (anchored && pulled_up) return false;
   for (int i = 0; i < n_; ++i) strain = std::max(strain, len_[i]);
   // Every point P of a line of length L' between its ends A and B has |PA| + |PB| <= L': the
   // line lies in the ellipsoid of revolution with foci A, B and semi-major axis L' / 2. Its

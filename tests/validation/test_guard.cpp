@@ -119,6 +119,48 @@ solver: {duration: 20}
   EXPECT_LT(s.run("rk2", lim.dt, 20.0), 0.01);
 }
 
+// A deep taut polyester line with a tabulated EA, anchored on the seabed (the stability
+// matrix's polyester_taut scene, 15 s).
+const char* kTautPolyester = R"(
+environment: {depth: 1000.0}
+line_types:
+  polyester:
+    diameter: 0.15
+    mass_per_length: 22.0
+    EA: [[0.0, 0.0], [0.01, 5.0e5], [0.02, 1.3e6], [0.04, 3.4e6], [0.06, 6.0e6], [0.08, 9.0e6], [0.12, 1.6e7]]
+    BA: -1.0
+    Cd: 1.2
+    Ca: 1.0
+    CdAx: 0.2
+    CaAx: 0.3
+points: {A: {type: fixed, position: [-950.0, 0.0, -1000.0]}, F: {type: fixed, position: [0.0, 0.0, -20.0]}}
+lines: {L1: {type: polyester, length: 1300.0, segments: 40, end_a: A, end_b: F}}
+solver: {duration: 15}
+)";
+
+TEST(Guard, TautLineAnchoredOnTheSeabedDoesNotCountIt) {
+  // Its anchor is on the seabed, so every ellipsoid of its shapes reaches below it; but the
+  // line leaves the anchor upwards with a pull far above its wet weight. Counted, the seabed
+  // set 1.8 ms against a measured limit of 11.3 ms.
+  Scene s(kTautPolyester);
+  EXPECT_FALSE(s.sys->lines()[0].canReachSeabed());
+  const auto lim = s.limit("rk2", 15.0);
+  EXPECT_EQ(lim.what.find("seabed"), std::string::npos) << lim.what;
+  EXPECT_GT(lim.dt, 0.008) << lim.what;
+  EXPECT_LT(s.run("rk2", lim.dt, 15.0), 0.01);
+}
+
+TEST(Guard, TabulatedStiffnessIsSampledWhereTheStrainIs) {
+  // At 5 % strain the table's slope is 0.74 of its steepest; BA = -1 damps the steepest
+  // critically, so here the highest axial mode is overdamped and its fast root is faster:
+  // the steepest slope alone gave 13.9 ms, where rk2 diverges (12.5 ms: the monitor stops it).
+  Scene s(kTautPolyester);
+  const auto lim = s.limit("rk2", 15.0);
+  EXPECT_LT(lim.dt, 0.0120) << lim.what;
+  Scene forced(kTautPolyester);
+  EXPECT_THROW(forced.run("rk2", 0.0125, 15.0), NumericalError);
+}
+
 TEST(Guard, ChainOnTheSeabedCountsItsContact) {
   // The same guard on a chain half lying on the seabed: contact counts, and what it allows
   // stays at rest.
