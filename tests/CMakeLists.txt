@@ -40,9 +40,16 @@ gtest_discover_tests(moorfarm_tests
   DISCOVERY_TIMEOUT 60)
 
 # The shipped examples must stay valid and runnable.
+# check reaches each one's static equilibrium and holds its dt to the guard there; array_8x8's
+# statics takes a minute, so it is checked on its first-guess shapes (--quick).
 foreach(farm oc4_semi oc4_semi_jonswap oc4_array_2x2 oc4_array_4x4_failures oc4_floating oc4_floating_row buoy_assembly array_2x2_cascade array_8x8)
-  add_test(NAME example.check.${farm} COMMAND moorfarm check ${PROJECT_SOURCE_DIR}/farm/${farm}.yaml)
+  set(quick)
+  if(farm STREQUAL "array_8x8")
+    set(quick --quick)
+  endif()
+  add_test(NAME example.check.${farm} COMMAND moorfarm check ${PROJECT_SOURCE_DIR}/farm/${farm}.yaml ${quick})
   set_tests_properties(example.check.${farm} PROPERTIES
+    FAIL_REGULAR_EXPRESSION "dt above the limit"
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endforeach()
 add_test(NAME example.run.oc4_semi

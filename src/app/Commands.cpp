@@ -194,20 +194,34 @@ RunSummary runFarm(const RunOptions& options, MPI_Comm comm, std::ostream& rank0
 void checkFarm(const RunOptions& options, std::ostream& out) {
   const system::FarmSpec spec = io::readFarm(options.farm, options.overrides);
   for (const std::string& w : spec.warnings) out << "moorfarm: warning: " << w << "\n";
-  system::System sys(spec);
-  // The guard on the initial shapes, as `run` first sees them (run checks again after statics).
-  const VecX x0 = sys.initialState();
-  sys.setGuardProvisional(spec.statics.enabled);
-  const auto step = solve::chooseTimeStep(spec.solver, sys, true, &x0);
+  // As `run` does it on one rank: the guard on the first-guess shapes, then (unless --quick)
+  // the static equilibrium and the guard on it, which is the step a run uses and holds to.
+  FarmRun run(spec, MPI_COMM_SELF, true);
+  const system::System& sys = run.system();
+  const solve::TimeStepChoice first = run.step();
   out << options.farm << ": valid\n"
       << "  platforms " << spec.platforms.size() << ", bodies " << spec.bodies.size() << ", rods " << spec.rods.size()
       << ", points " << spec.points.size()
       << ", lines " << spec.lines.size() << ", nodes " << sys.totalNodes() << ", state size "
-      << sys.stateSize() << "\n"
-      << "  stable time step with " << spec.solver.scheme << " over " << spec.solver.duration << " s: "
-      << step.estimate.dt << " s (" << step.estimate.what << ")\n";
+      << sys.stateSize() << "\n";
+  const bool equilibrium = !options.quick && spec.statics.enabled && run.hasDynamics();
+  if (equilibrium) {
+    VecX x = run.system().initialState();
+    const auto r = run.statics(x, nullptr);  // throws, with what to change, when not reached
+    out << "  static equilibrium: reached in " << r.iterations << " iterations (residual " << r.residual << " m/s^2)\n";
+  }
+  const solve::TimeStepChoice& step = run.step();
+  out << "  stable time step with " << spec.solver.scheme << " over " << spec.solver.duration << " s: "
+      << step.estimate.dt << " s (" << step.estimate.what << ")"
+      << (equilibrium ? " at the static equilibrium" : spec.statics.enabled ? " on the first-guess shapes (--quick)" : "")
+      << "\n";
+  if (equilibrium && first.estimate.dt != step.estimate.dt)
+    out << "    on the first-guess shapes: " << first.estimate.dt << " s (" << first.estimate.what << ")"
+        << (first.estimate.dt < step.estimate.dt ? "; a given solver.dt above it is refused before statics" : "")
+        << "\n";
   if (step.estimate.undamped) out << "  that mode has no damping: " << step.estimate.advice << "\n";
-  const bool above = step.dt > spec.solver.dt_margin * step.estimate.dt;
+  const double limit = spec.solver.dt_margin * std::min(step.estimate.dt, first.estimate.dt);
+  const bool above = step.dt > limit;
   out << "  solver: " << spec.solver.scheme << ", dt " << step.dt << " s, duration " << spec.solver.duration << " s"
       << (above ? "  (dt above the limit: run refuses it; --force starts it anyway)" : "") << "\n";
 }

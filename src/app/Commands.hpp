@@ -18,6 +18,7 @@ struct RunOptions {
   bool force = false;                  ///< run even if dt exceeds the stable-step estimate
   bool statics_only = false;           ///< stop after the static equilibrium
   bool progress = false;               ///< show progress (on a terminal)
+  bool quick = false;                  ///< check: the guard on the first-guess shapes only, no statics
 };
 
 struct RunSummary {

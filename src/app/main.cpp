@@ -37,6 +37,9 @@ int main(int argc, char** argv) {
   statics->add_flag("-q,--quiet", quiet, "no progress display");
   CLI::App* check = cli.add_subcommand("check", "validate a farm description and describe it");
   addCommon(check);
+  check->add_flag("--quick", opt.quick,
+                  "the stable step on the first-guess shapes only (no static equilibrium: faster, and the run may "
+                  "find a smaller step at the equilibrium)");
   int ranks = 1;
   CLI::App* part = cli.add_subcommand("partition", "how the farm splits into mooring clusters over N ranks");
   addCommon(part);

@@ -628,6 +628,13 @@ double Line::energy() const {
   return e;
 }
 
+double Line::kineticEnergy() const {
+  double e = 0.0;
+  for (int i = 0; i <= n_; ++i)
+    e += ((i == 0 || i == n_) ? 0.25 : 0.5) * mass_iso_ * (vx_[i] * vx_[i] + vy_[i] * vy_[i] + vz_[i] * vz_[i]);
+  return e;
+}
+
 void Line::noteRelease(double tension) {
   const double ea = type_.maxAxialStiffness(), m = (mass_iso_ + mass_axial_) * inv_l0_;
   if (ea > 0.0 && m > 0.0) recoil_speed_ = std::max(recoil_speed_, tension / std::sqrt(ea * m));

@@ -100,6 +100,8 @@ class Line {
   /// their wet weight, the elastic energy of its segments, bending and the seabed springs.
   /// Only a potential while every moving node is wholly wet or wholly dry (wetFraction).
   double energy() const;
+  /// The kinetic part of energy() [J].
+  double kineticEnergy() const;
   /// The wet fraction of node i (0..N) in the last evaluate().
   double wetFraction(int i) const { return surfaced_ ? wet_[i] : 1.0; }
   /// The line let go of an attachment under `tension` [N]: the unloading wave sets its nodes

@@ -7,57 +7,104 @@
 namespace moorfarm::solve {
 namespace {
 
-/// Has h grown by `factor` over its last k windows, with at least `fraction` of the window
-/// to window changes upwards, and exponentially: the later half of the span growing at least
-/// half as much (in log) as the earlier half. Motion starting from rest (the statics'
-/// residual, a load switched on) grows like a power of time, fast at first and then slower:
-/// that is not an instability.
-bool grewSteadily(const std::vector<double>& h, int k, double factor, double fraction) {
+/// Has h grown by `factor` over its last k values, with at least `fraction` of the value to
+/// value changes upwards, and exponentially: the later half of the span growing at least half
+/// as much (in log) as the earlier half. Motion starting from rest (the statics' residual, a
+/// load switched on) grows like a power of time, fast at first and then slower: that is not an
+/// instability. The span must start above twice the round-off floor: a jump from rest to a
+/// snap's level (a line taking up a failed neighbour's load) is no growth seen.
+template <class V>
+bool grewSteadily(const std::vector<V>& h, int k, double factor, double fraction, double floor) {
   const int n = static_cast<int>(h.size());
   if (n < k) return false;
-  const double first = h[n - k], mid = h[n - k / 2 - 1], last = h[n - 1];
-  if (!(last > factor * first) || !(first > 0.0) || !(mid > 0.0)) return false;
+  const double first = h[n - k].h, mid = h[n - k / 2 - 1].h, last = h[n - 1].h;
+  if (!(last > factor * first) || !(first > 2.0 * floor) || !(mid > 0.0)) return false;
   if (std::log(last / mid) < 0.5 * std::log(mid / first)) return false;
   int up = 0;
-  for (int i = n - k + 1; i < n; ++i) up += h[i] > h[i - 1];
+  for (int i = n - k + 1; i < n; ++i) up += h[i].h > h[i - 1].h;
   return up >= fraction * (k - 1);
 }
 
 }  // namespace
 
-std::string InstabilityMonitor::afterStep(const system::System& sys, const VecX& x, long step, double t) {
-  if (step % kSampleEvery != 0) return "";
-  sys.lineRoughness(x, high_, motion_);
-  if (lines_.size() < high_.size()) lines_.resize(high_.size());
-  for (std::size_t k = 0; k < high_.size(); ++k) {
-    if (motion_[k] < 0.0) continue;  // not integrated here, or too few nodes
-    History& h = lines_[k];
-    const double share = high_[k] / motion_[k];
-    if (high_[k] >= h.window_max) h.window_max = high_[k], h.share_at_max = share;
-    if (++h.samples < kWindow) continue;
-    h.windows.push_back(h.window_max);
-    if (h.windows.size() > 128) h.windows.erase(h.windows.begin());
-    h.last_share = h.share_at_max;
-    h.window_max = 0.0;
-    h.samples = 0;
-    if (h.last_share < kMinShare) continue;
+std::string InstabilityMonitor::judge(const system::System& sys, int k, const History& hist, int level, bool zigzag,
+                                      double floor, double t) const {
+  const std::vector<Value>& h = hist.level[level];
+  const long steps_per_value = long(kWindow) * kSampleEvery << (3 * level);
+  const int n = static_cast<int>(h.size());
+  std::ostringstream m;
+  m << sys.monitoredName(k) << " went numerically unstable: ";
+  if (!zigzag || h.back().share >= kMinShare) {
     int span = 0;
-    if (grewSteadily(h.windows, 4, kFastGrowth, 1.0))
+    // A point's velocity or a short line's is no zig-zag: a wave front arriving along a line
+    // raises it as steeply as an instability for a few windows, so only steady growth counts.
+    if (level == 0 && zigzag && grewSteadily(h, 4, kFastGrowth, 1.0, floor))
       span = 4;
     else
-      for (int k2 : {16, 64, 128})
-        if (grewSteadily(h.windows, k2, kSlowGrowth, 0.8)) {
-          span = k2;
+      for (int s : {16, 32, 64, 128})
+        if (grewSteadily(h, s, kSlowGrowth, 0.8, floor)) {
+          span = s;
           break;
         }
-    if (span == 0) continue;
-    const auto n = h.windows.size();
-    std::ostringstream m;
-    m << "line " << sys.lines()[k].name() << " went numerically unstable: its zig-zag (highest-wavenumber) "
-      << "motion grew " << h.windows[n - 1] / h.windows[n - span] << "-fold in energy over the last "
-      << span * kWindow * kSampleEvery << " steps, to " << 100.0 * h.last_share
-      << " % of the line's motion, by t = " << t << " s";
-    return m.str();
+    if (span > 0) {
+      if (zigzag)
+        m << "its zig-zag (highest-wavenumber) motion grew " << h[n - 1].h / h[n - span].h
+          << "-fold in energy over the last " << span * steps_per_value << " steps, to " << 100.0 * h.back().share
+          << " % of the line's motion, by t = " << t << " s";
+      else
+        m << "its velocity grew " << std::sqrt(h[n - 1].h / h[n - span].h) << "-fold, steadily and exponentially, over the last "
+          << span * steps_per_value << " steps, by t = " << t << " s";
+      return m.str();
+    }
+  }
+  if (level == 0 && zigzag && n >= kPlateauWindows && sys.lineDamped(k)) {
+    double lo = h[n - 1].h, hi = lo, share = 1.0;
+    for (int i = n - kPlateauWindows; i < n; ++i) {
+      lo = std::min(lo, h[i].h), hi = std::max(hi, h[i].h);
+      share = std::min(share, h[i].share);
+    }
+    if (share >= kPlateauShare && lo >= kPlateauLevel * floor && hi <= 2.0 * lo) {
+      m << "its zig-zag (highest-wavenumber) motion has held at least " << 100.0 * std::min(share, 1.0)
+        << " % of the line's motion, at a steady level, for the last " << kPlateauWindows * steps_per_value
+        << " steps, by t = " << t << " s (the line's internal damping removes a zig-zag within a few steps: "
+        << "only the scheme keeps one going)";
+      return m.str();
+    }
+  }
+  return "";
+}
+
+std::string InstabilityMonitor::afterStep(const system::System& sys, const VecX& x, long step, double t) {
+  if (step % kSampleEvery != 0) return "";
+  sys.monitorSignals(x, high_, scale_);
+  if (objects_.size() < high_.size()) objects_.resize(high_.size());
+  const int n_lines = static_cast<int>(sys.lines().size());
+  for (std::size_t k = 0; k < high_.size(); ++k) {
+    if (scale_[k] < 0.0) continue;  // not integrated here, or not free
+    const bool zigzag = scale_[k] > 0.0;
+    const double floor = 1e-12 * (static_cast<int>(k) < n_lines ? sys.lines()[k].internalNodes() : 1);
+    History& h = objects_[k];
+    const double value = std::max(high_[k], floor);  // round-off counts as the floor
+    if (value >= h.window.h) h.window = {value, zigzag ? value / scale_[k] : 1.0};
+    if (++h.samples < kWindow) continue;
+    Value v = h.window;
+    h.window = Value{};
+    h.samples = 0;
+    // The window enters the finest resolution; every 8 values of one make a value of the next.
+    for (int level = 0; level < kLevels; ++level) {
+      std::vector<Value>& series = h.level[level];
+      series.push_back(v);
+      if (static_cast<int>(series.size()) > kKeep) series.erase(series.begin());
+      const std::string verdict = judge(sys, static_cast<int>(k), h, level, zigzag, floor, t);
+      if (!verdict.empty()) return verdict;
+      if (level + 1 == kLevels) break;
+      Value& b = h.block[level + 1];
+      if (v.h >= b.h) b = v;
+      if (++h.filled[level + 1] < 8) break;
+      v = b;
+      b = Value{};
+      h.filled[level + 1] = 0;
+    }
   }
   return "";
 }

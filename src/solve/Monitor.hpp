@@ -1,22 +1,36 @@
 #pragma once
-// The instability monitor: always on, it watches every line for the signature of a numerical
-// instability, which the stable-step guard should have prevented but must never be trusted
-// blindly to have (a wrong verdict would mark a wrong run `complete`).
+// The instability monitor: always on, it watches every line and free point for the signature
+// of a numerical instability, which the stable-step guard should have prevented but must never
+// be trusted blindly to have (a wrong verdict would mark a wrong run `complete`).
 //
 // An explicit scheme goes unstable at the top of a line's spectrum: the zig-zag modes, where
 // neighbouring nodes move against each other. Physical motion (waves, platform motion, a
 // slowly drifting line) is smooth along the line; a snap excites the zig-zag for a moment and
-// then decays. So per line the monitor follows
+// then it decays. So per line (with at least 3 internal nodes) the monitor follows
 //   H = sum_i |v_{i+1} - 2 v_i + v_{i-1}|^2   over the internal nodes' velocities,
-// the high-wavenumber content (16 |v|^2 for the pure zig-zag), and its share of the line's
-// motion, H / (16 sum |v|^2 + n v_floor^2). A line is unstable when, with that share at least
-// kMinShare, H has grown steadily: by kFastGrowth over the last 4 windows with every window
-// above the one before, or by kSlowGrowth over the last 16, 64 or 128 windows with at least
-// 80 % of them above the one before, and in both cases exponentially (the later half of the
-// span growing at least half as fast as the earlier: motion from rest grows like a power of
-// time, quickly and then ever slower). A window is 32 steps (H sampled every 4th step, its
-// largest value kept), so growth is judged over 128 to 4096 steps. A saturating instability
-// (segments going slack and taut in turn) is caught while it grows, before it saturates.
+// the high-wavenumber content, and its share of the line's motion, H / (16 (m - 2) / m sum |v|^2
+// + m v_floor^2), 1 for a pure zig-zag of m internal nodes. A line with fewer internal nodes,
+// and a free point, have no zig-zag: there H is the velocity content sum |v|^2, and its growth
+// alone is watched. Velocities below v_floor = 1e-6 m/s rms are round-off: H never falls
+// below m v_floor^2.
+//
+// H is sampled every 4th step; a window of 32 steps keeps its largest sample. The windows are
+// kept at four resolutions, each the maxima of 8 of the one before (32, 256, 2048 and 16384
+// steps), the last 128 of each. An object is unstable when
+//  - growth: with the share at least kMinShare (lines), H has grown steadily at some
+//    resolution: by kFastGrowth over the last 4 windows with every one above the one before
+//    (zig-zags only: a wave front arriving along a line raises a point's velocity as steeply),
+//    or by kSlowGrowth over the last 16, 32, 64 or 128 with at least 80 % of them above the one
+//    before, and in both cases exponentially (the later half of the span growing at least half
+//    as fast as the earlier: motion from rest grows like a power of time, quickly and then
+//    ever slower), and from above twice the round-off floor (a jump from rest is no growth
+//    seen). Judged over 128 steps to two million, this catches an instability that takes
+//    the whole run to show as well as one that explodes;
+//  - or a plateau: in a line with internal damping (BA), which damps its axial zig-zag within a
+//    few steps, the zig-zag has held a share of at least kPlateauShare, at least kPlateauLevel
+//    times the round-off floor, within a factor 2, for the last 64 windows (2048 steps). That
+//    is an instability that saturated before the growth could be seen (a node chattering on a
+//    rough seabed, a stiff pennant): only the scheme keeps such a zig-zag going.
 #include <string>
 #include <vector>
 
@@ -29,23 +43,34 @@ class InstabilityMonitor {
  public:
   static constexpr int kSampleEvery = 4;   ///< steps between samples
   static constexpr int kWindow = 8;        ///< samples per window
-  static constexpr double kMinShare = 0.05;
+  static constexpr int kLevels = 4;        ///< resolutions: 1, 8, 64, 512 windows per value
+  static constexpr int kKeep = 128;        ///< values kept per resolution
+  static constexpr double kMinShare = 0.2;
   static constexpr double kFastGrowth = 1e4;
   static constexpr double kSlowGrowth = 1e3;
+  static constexpr int kPlateauWindows = 64;
+  static constexpr double kPlateauShare = 0.2;
+  static constexpr double kPlateauLevel = 1e4;  ///< a zig-zag of 1e-4 m/s rms against 1e-6
 
   /// Called after every step with the new state. Returns a description of this rank's first
-  /// unstable line ("line L1: ..."), or "" when none is.
+  /// unstable object ("line L1 went numerically unstable: ..."), or "" when none is.
   std::string afterStep(const system::System& sys, const VecX& x, long step, double t);
 
  private:
-  struct History {
-    double window_max = 0.0, share_at_max = 0.0;
-    int samples = 0;
-    std::vector<double> windows;  // the last 128 window maxima, oldest first
-    double last_share = 0.0;
+  struct Value {
+    double h = 0.0, share = 0.0;  // the largest H over its span, and the share at it
   };
-  std::vector<History> lines_;
-  std::vector<double> high_, motion_;
+  struct History {
+    Value window;                       // the window being filled
+    int samples = 0;
+    std::vector<Value> level[kLevels];  // oldest first
+    Value block[kLevels];               // the next value of each coarser level, being filled
+    int filled[kLevels] = {0, 0, 0, 0};
+  };
+  std::vector<History> objects_;
+  std::vector<double> high_, scale_;
+  std::string judge(const system::System& sys, int k, const History& h, int level, bool zigzag, double floor,
+                    double t) const;
 };
 
 }  // namespace moorfarm::solve

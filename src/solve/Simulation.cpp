@@ -133,11 +133,18 @@ RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, doub
   observer.record(t, sys);
   // With nothing driving the scene its mechanical energy can only fall (drag, damping and the
   // seabed dissipate; a failure turns elastic energy into motion): every 32 steps it is held to
-  // its start plus 1 % of the scale (the lines' elastic energy and the work of lifting every
-  // wet weight by 1 m). Only a numerical instability adds energy.
+  // its start plus 1 % of the scale: the lines' elastic energy at the start, the largest
+  // kinetic energy seen (a stable scheme's error on motion that is there is a small part of
+  // it) and the work of lifting every wet weight by 1 mm. Only a numerical instability adds
+  // energy; held to that, one that grows a point's swing on a single stiff segment is seen once
+  // the swing holds a few per cent of the elastic energy.
   const bool unforced = sys.unforced();
-  double energy0 = std::nan(""), energy_scale = 0.0;
-  if (unforced) energy0 = sys.mechanicalEnergy(&energy_scale);
+  double energy0 = std::nan(""), energy_scale = 0.0, kinetic_max = 0.0;
+  if (unforced) {
+    double kinetic = 0.0;
+    energy0 = sys.mechanicalEnergy(&energy_scale, &kinetic);
+    kinetic_max = kinetic;
+  }
   const long progress_every = std::max(1L, n_steps / 200);
   // Anything beyond 1e7 m or m/s is a run that has blown up, even before it turns into NaN.
   const double blowup = 1e7;
@@ -175,15 +182,17 @@ RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, doub
     if (sys.contactOutsideGuard()) recheck(t, "a line the guard found clear of the seabed touched it");
     evaluate();
     if (unforced && step % 32 == 0) {
-      double scale = 0.0;
-      const double e = sys.mechanicalEnergy(&scale);
+      double scale = 0.0, kinetic = 0.0;
+      const double e = sys.mechanicalEnergy(&scale, &kinetic);
+      kinetic_max = std::max(kinetic_max, kinetic);
+      const double allowed = 0.01 * (energy_scale + kinetic_max);
       if (std::isnan(energy0)) {
         energy0 = e, energy_scale = scale;
-      } else if (e > energy0 + 0.01 * energy_scale) {
+      } else if (e > energy0 + allowed) {
         std::ostringstream m;
         m << "the run went numerically unstable: with nothing driving the scene its mechanical energy grew by "
-          << e - energy0 << " J (" << 100.0 * (e - energy0) / energy_scale
-          << " % of its elastic energy and weight x 1 m) by t = " << t << " s with dt = " << dt
+          << e - energy0 << " J (" << 100.0 * (e - energy0) / (energy_scale + kinetic_max)
+          << " % of its elastic energy, largest kinetic energy and weight x 1 mm) by t = " << t << " s with dt = " << dt
           << " s; try solver.dt = " << 0.5 * dt << " s";
         throw NumericalError(m.str(), "scene", -1, t, 0.5 * dt);
       }

@@ -916,9 +916,9 @@ bool System::unforced() const {
   return true;
 }
 
-double System::mechanicalEnergy(double* scale) {
+double System::mechanicalEnergy(double* scale, double* kinetic) {
   std::vector<long long> keys;
-  std::vector<double> values, scales;
+  std::vector<double> values, scales, kinetics;
   bool surfaced = false;
   for (int k : my_lines_) {
     const model::Line& l = lines_[k];
@@ -931,11 +931,12 @@ double System::mechanicalEnergy(double* scale) {
     }
     keys.push_back(k);
     values.push_back(l.energy());
+    kinetics.push_back(l.kineticEnergy());
     double elastic = 0.0;
     for (int i = 0; i < l.segments(); ++i)
       elastic += 0.5 * std::max(0.0, l.segmentTension(i)) * std::max(0.0, l.segmentTension(i)) * l.segmentLength() /
                  std::max(l.type().maxAxialStiffness(), 1e-300);
-    scales.push_back(elastic + std::abs(l.wetWeightPerLength()) * l.unstretchedLength() * 1.0);
+    scales.push_back(elastic + std::abs(l.wetWeightPerLength()) * l.unstretchedLength() * 1e-3);
   }
   const long long base = static_cast<long long>(lines_.size());
   for (int p : free_points_) {
@@ -944,35 +945,55 @@ double System::mechanicalEnergy(double* scale) {
     const double m = pt.ownMass(*env_), w = (pt.mass - env_->water_density * pt.volume) * env_->gravity;
     keys.push_back(base + p);
     values.push_back(0.5 * m * point_v_[p].squaredNorm() + w * point_r_[p].z());
-    scales.push_back(std::abs(w) * 1.0);
+    kinetics.push_back(0.5 * m * point_v_[p].squaredNorm());
+    scales.push_back(std::abs(w) * 1e-3);
   }
   flags_.assign(1, static_cast<char>(surfaced));
   exchange_->anyOf(flags_);
   const double e = exchange_->orderedSum(keys, values);
   *scale = exchange_->orderedSum(keys, scales);
+  *kinetic = exchange_->orderedSum(keys, kinetics);
   return flags_[0] ? std::nan("") : e;
 }
 
-void System::lineRoughness(const VecX& x, std::vector<double>& high, std::vector<double>& motion) const {
-  high.assign(lines_.size(), 0.0);
-  motion.assign(lines_.size(), -1.0);
+void System::monitorSignals(const VecX& x, std::vector<double>& high, std::vector<double>& scale) const {
+  const std::size_t nl = lines_.size();
+  high.assign(nl + points_.size(), 0.0);
+  scale.assign(nl + points_.size(), -1.0);
+  // Velocities below 1e-6 m/s (rms over the nodes) are round-off, not motion: the scale never
+  // falls below that (the monitor takes a smaller signal as that floor).
+  constexpr double kRoundOff = 1e-6 * 1e-6;
   for (int k : my_lines_) {
     const int m = lines_[k].internalNodes();
-    if (m < 3) continue;
+    if (m < 1) continue;
     const double* v = x.data() + line_offset_[k] + 3 * m;  // velocities follow positions
     double h = 0.0, e = 0.0;
     for (int i = 0; i < 3 * m; ++i) e += v[i] * v[i];
+    const double floor = m * kRoundOff;
+    if (m < 3) {
+      high[k] = e;
+      scale[k] = 0.0;
+      continue;
+    }
     for (int i = 1; i + 1 < m; ++i)
       for (int c = 0; c < 3; ++c) {
         const double d = v[3 * (i + 1) + c] - 2.0 * v[3 * i + c] + v[3 * (i - 1) + c];
         h += d * d;
       }
-    // Velocities below 1e-6 m/s (rms over the nodes) are round-off, not motion: a zig-zag that
-    // slow counts as none, and the scale never falls below it.
-    const double floor = m * 1e-6 * 1e-6;
-    high[k] = h > floor ? h : 0.0;
-    motion[k] = 16.0 * e + floor;
+    high[k] = h;
+    scale[k] = 16.0 * (m - 2.0) / m * e + floor;
   }
+  for (int p : free_points_) {
+    if (point_offset_[p] < 0) continue;
+    const double e = x.segment<3>(point_offset_[p] + 3).squaredNorm();
+    high[nl + p] = e;
+    scale[nl + p] = 0.0;
+  }
+}
+
+std::string System::monitoredName(int k) const {
+  const int nl = static_cast<int>(lines_.size());
+  return k < nl ? "line " + lines_[k].name() : "point " + points_[k - nl].name;
 }
 
 bool System::diverged(const VecX& x, double limit, bool unstable_here) {

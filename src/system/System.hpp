@@ -135,20 +135,28 @@ class System {
   /// The scene's characteristic explicit time step: the smallest over lines and free points.
   /// (The static solve's pseudo-time step; the dynamics' guard uses guardModes.)
   StepEstimate stableTimeStep() const;
-  /// Per line (all of them; -1 in `motion` for lines this rank does not integrate or with
-  /// fewer than 3 internal nodes): the high-wavenumber content of its internal nodes' velocities
-  /// in x, sum |v_{i+1} - 2 v_i + v_{i-1}|^2 (0 below n (1e-6 m/s)^2: round-off), and its
-  /// scale 16 sum |v|^2 + n (1e-6 m/s)^2 [m^2/s^2] (solve/Monitor.hpp).
-  void lineRoughness(const VecX& x, std::vector<double>& high, std::vector<double>& motion) const;
+  /// What the instability monitor watches (solve/Monitor.hpp), one entry per line (index k)
+  /// then per point (index lines + p); `scale` is -1 for what this rank does not integrate and
+  /// for fixed or attached points. A line with at least 3 internal nodes: `high` the
+  /// high-wavenumber content of its internal nodes' velocities in x, sum |v_{i+1} - 2 v_i +
+  /// v_{i-1}|^2, `scale` 16 (m - 2) / m sum |v|^2 + n (1e-6
+  /// m/s)^2 (a pure zig-zag is all of it). A shorter line or a free point: `high` its velocity
+  /// content sum |v|^2, `scale` 0: its growth alone is watched. [m^2/s^2]
+  void monitorSignals(const VecX& x, std::vector<double>& high, std::vector<double>& scale) const;
+  /// The monitored object of index k: "line L1", "point M".
+  std::string monitoredName(int k) const;
+  /// Has line k internal (BA) damping, so that its zig-zag dies out unless a scheme feeds it?
+  bool lineDamped(int k) const { return lines_[k].segmentDamping() > 0.0; }
   /// Is nothing driving the scene (no waves, no current, every platform fixed, no bodies, no
   /// rod with motion of its own)? Then its mechanical energy can only fall, and the monitor
   /// holds it to that (solve/Monitor.hpp).
   bool unforced() const;
   /// The scene's mechanical energy [J] from the last evaluation (collective, summed in object
   /// order: the same on every partition), and through `scale` what a real increase is measured
-  /// against: the lines' elastic energy plus the work of lifting every wet weight by 1 m.
+  /// against: the lines' elastic energy plus the work of lifting every wet weight by 1 mm, and
+  /// through `kinetic` the kinetic energy of the lines' nodes and the free points.
   /// NaN when a line pierces the surface (its buoyancy is then not a potential of z alone).
-  double mechanicalEnergy(double* scale);
+  double mechanicalEnergy(double* scale, double* kinetic);
   /// The modes the stable-step guard holds against the scheme (solve/Stability.hpp): those of
   /// the lines this rank integrates (from their last evaluation: tensions, shape, whether they
   /// can reach the seabed, which is remembered for contactOutsideGuard), and of every free

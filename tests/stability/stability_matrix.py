@@ -71,7 +71,8 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
 SCHEMES = ["euler", "rk2", "heun", "rk4", "ab2", "ab3"]
 REUSE = {}  # (scene, scheme, dt) -> trial from an earlier trials.json (--reuse)
-CHECK_RE = re.compile(r"stable time step with (\w+) over ([0-9.e+-]+) s: ([0-9.e+-]+) s \((.*)\)")
+CHECK_RE = re.compile(r"stable time step with (\w+) over ([0-9.e+-]+) s: ([0-9.e+-]+) s \((.*)\)"
+                      r"(?: at the static equilibrium| on the first-guess shapes \(--quick\))?$", re.M)
 
 
 def log(*a):
@@ -548,8 +549,8 @@ def write_outputs(cells, args, meta):
              "record; split by a heuristic into noise-level and growing, the latter most likely a real instability caught early); "
              "NON-MONOTONIC = another bad run below a good dt; TIMEOUT; in bold: problems at dt <= the estimate "
              "(the larger of check's and the run's), i.e. at steps the guard allows. Raw trials: `trials.json`.", "",
-             "Estimate: `moorfarm check` (before statics), and where it differs, the run's own `dt_estimate` "
-             "(after statics, what a run refuses to exceed without --force) with its ratio.", "",
+             "Estimate: `moorfarm check` (at the static equilibrium, as a run sees it), and where it differs, the "
+             "run's own `dt_estimate` (what a run refuses to exceed without --force) with its ratio.", "",
              "| scene | scheme | estimate [s] | measured limit [s] | ratio est/meas | estimate limited by | problems |",
              "| --- | --- | --- | --- | --- | --- | --- |"]
     for s in summaries:

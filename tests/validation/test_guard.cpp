@@ -296,3 +296,55 @@ TEST(Guard, RecoilAfterAFailureIsCheckedAgainAndRunsRightAtTheStepItAllows) {
     for (std::size_t i = 0; i < fine.t.size(); ++i) ASSERT_NEAR(coarse.t[i], fine.t[i], 0.01 * peak) << "record " << i;
   }
 }
+
+namespace {
+
+/// A stability-matrix scene (tests/stability/NAME.yaml) forced to `dt` with `scheme` from its
+/// equilibrium: what the monitor said, "" when the run came out complete.
+std::string forcedVerdict(const std::string& name, const std::string& scheme, double dt) {
+  const auto spec = io::readFarm(std::string(MOORFARM_SOURCE_DIR) + "/tests/stability/" + name + ".yaml");
+  system::System sys(spec);
+  VecX x = sys.initialState();
+  EXPECT_TRUE(solve::solveStatics(sys, x, spec.statics, nullptr).converged);
+  RestWatch w;
+  auto integ = solve::makeIntegrator(scheme);
+  try {
+    solve::runDynamics(sys, x, *integ, dt, spec.solver.duration, std::max(1L, std::lround(0.1 / dt)), w);
+  } catch (const NumericalError& e) {
+    return e.what();
+  }
+  return "complete, tensions moved by " + std::to_string(100.0 * w.worst) + " %";
+}
+
+}  // namespace
+
+// Runs forced a little above the guard's step that the first monitor let through as
+// `complete` although their tensions had left rest (the stability matrix's MISSED cells).
+TEST(Monitor, APointMassOnOneSegmentIsWatched) {
+  // No internal node, so no zig-zag: the free point's velocity grows steadily instead
+  // (rk2 at 1.02x the limit; the tension had swung by 87 %).
+  const std::string v = forcedVerdict("one_segment", "rk2", 0.0316);
+  EXPECT_NE(v.find("point M went numerically unstable"), std::string::npos) << v;
+}
+
+TEST(Monitor, AnInstabilityThatSaturatesAtOnceIsSeenByItsPlateau) {
+  // A chain resting on a rough seabed at twice its step: nodes chatter against the friction
+  // from the first window on, at a steady level (the tension drifted by 11 %).
+  const std::string v = forcedVerdict("chain_on_seabed", "rk2", 0.00578194);
+  EXPECT_NE(v.find("line L1 went numerically unstable"), std::string::npos) << v;
+  EXPECT_NE(v.find("steady level"), std::string::npos) << v;
+}
+
+TEST(Monitor, AnInstabilityTooSlowForTheFinestWindowsIsSeenAtACoarserOne) {
+  // An undamped chain at 2x its rk2 step: the zig-zag grows 1e9-fold in energy over 20 s,
+  // under 1e3 over any 4096 steps; the 256-step resolution sees it.
+  const std::string v = forcedVerdict("chain_undamped", "rk2", 0.00133);
+  EXPECT_NE(v.find("line L1 went numerically unstable"), std::string::npos) << v;
+  EXPECT_NE(v.find("grew"), std::string::npos) << v;
+}
+
+TEST(Monitor, AStiffShortLineIsStopped) {
+  // Four segments, three internal nodes, rk4 at 1.2x its limit (the tension was off by 45 %).
+  const std::string v = forcedVerdict("stiff_short", "rk4", 0.00062);
+  EXPECT_NE(v.find("numerically unstable"), std::string::npos) << v;
+}
