@@ -114,6 +114,9 @@ class Line {
   /// slower than friction_velocity (0 without friction or for a line that floats).
   double frictionDamping() const;
 
+  /// The mass a node of this line moves with along the line: its segment's mass with the axial
+  /// added mass, for the driest node (a node above the water carries no added mass) [kg].
+  double axialNodeMass() const { return dry_mass_ + min_wet_ * (mass_iso_ + mass_axial_ - dry_mass_); }
   /// The damping coefficient of one segment's dashpot, BA / l0 (a table's steepest slope) [N s/m].
   double segmentDamping() const {
     return (type_.BA_table.empty() ? damping_ba_ : std::abs(type_.BA_table.maxSlope())) * inv_l0_;

@@ -1044,14 +1044,16 @@ std::string System::describeStateIndex(int i, int* node) const {
 
 System::LineSprings System::lineSprings(double mass, const std::vector<int>& points) const {
   // The axial stiffness and dashpot of every segment attached at the points, and the object's
-  // mass with its share (half) of their end nodes.
+  // mass with its share (half) of their end nodes, as those move along the line (axial added
+  // mass included: the light rope of a recoil is mostly water, and without it the point's
+  // mode came out 1.4x too fast).
   LineSprings sp{0.0, 0.0, mass};
   for (int p : points)
     for (const Attachment& at : point_lines_[p]) {
       const model::Line& line = lines_[at.line];
       sp.k += line.type().maxAxialStiffness() / line.segmentLength();
       sp.c += line.segmentDamping();
-      sp.m += 0.5 * line.type().mass_per_length * line.segmentLength();
+      sp.m += 0.5 * line.axialNodeMass();
     }
   return sp;
 }

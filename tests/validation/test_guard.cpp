@@ -272,9 +272,10 @@ TEST(Guard, RecoilAfterAFailureIsCheckedAgainAndRunsRightAtTheStepItAllows) {
   ASSERT_TRUE(solve::solveStatics(probe, x, spec.statics, nullptr).converged);
   const auto before = solve::chooseTimeStep(spec.solver, probe, false, &x).estimate;
   EXPECT_EQ(before.what.find("seabed"), std::string::npos) << before.what;
-  // Just under the limit before the break, the check after it stops the run: the released end
-  // (a massless point carrying half an end node on one segment's spring) and the recoil's
-  // drag need a shorter step, and the message says which.
+  // Just under the limit before the break, the check after it stops the run: the recoil's
+  // drag (the released rope moving at T / sqrt(EA m')) needs a shorter step, and the message
+  // says so. (The released end, a massless point carrying half an end node with its axial
+  // added mass, is a little slower.)
   const double dt_high = 0.99 * before.dt;
   try {
     AnchorTension log;
@@ -282,7 +283,7 @@ TEST(Guard, RecoilAfterAFailureIsCheckedAgainAndRunsRightAtTheStepItAllows) {
     FAIL() << "the re-check after the failure let " << dt_high << " s go on";
   } catch (const NumericalError& e) {
     EXPECT_NE(std::string(e.what()).find("after the failure"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("fail1@F"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("recoil"), std::string::npos) << e.what();
     EXPECT_NEAR(e.time(), 5.0, dt_high);  // the first step at or after 5 s
     EXPECT_LT(e.suggestedDt(), dt_high);
     // At the step it gives, the recoil follows a run at a tenth of it: the anchor tension
