@@ -207,8 +207,16 @@ void checkFarm(const RunOptions& options, std::ostream& out) {
   const bool equilibrium = !options.quick && spec.statics.enabled && run.hasDynamics();
   if (equilibrium) {
     VecX x = run.system().initialState();
-    const auto r = run.statics(x, nullptr);  // throws, with what to change, when not reached
-    out << "  static equilibrium: reached in " << r.iterations << " iterations (residual " << r.residual << " m/s^2)\n";
+    try {
+      const auto r = run.statics(x, nullptr);
+      out << "  static equilibrium: reached in " << r.iterations << " iterations (residual " << r.residual << " m/s^2)\n";
+    } catch (const NumericalError&) {
+      // What is known without it, then the reason (exit 3, as the run would).
+      out << "  stable time step with " << spec.solver.scheme << " over " << spec.solver.duration << " s: "
+          << first.estimate.dt << " s (" << first.estimate.what << ") on the first-guess shapes\n"
+          << "  static equilibrium: not reached\n";
+      throw;
+    }
   }
   const solve::TimeStepChoice& step = run.step();
   out << "  stable time step with " << spec.solver.scheme << " over " << spec.solver.duration << " s: "
