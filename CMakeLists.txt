@@ -11,9 +11,11 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(MOORFARM_BUILD_TESTS "Build the GoogleTest suite" ON)
-# Tuned for the machine that builds it (measured: ~15 % faster OC4 stepping on this machine's
-# AVX-512 Xeon). Turn off to build a binary for another machine.
-option(MOORFARM_NATIVE "Compile with -march=native" ON)
+# Off by default: the generic x86-64 build is the fast one on the AMD EPYC (AVX-512) machines
+# this project runs on (OC4 stepping 3.1x faster than -march=native, which GCC 12 turns into
+# slow AVX-512 code there; -mprefer-vector-width=256 is slower still), and costs 24-46 % on the
+# AVX-512 Xeon measured earlier. README, "Performance".
+option(MOORFARM_NATIVE "Compile with -march=native" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(MPI REQUIRED COMPONENTS C CXX)
