@@ -493,7 +493,8 @@ Line::StepLimit Line::stableTimeStep() const {
   return best;
 }
 
-void Line::appendModes(std::vector<Mode>& out, bool seabed, bool provisional) const {
+void Line::appendModes(std::vector<Mode>& out, bool seabed, bool provisional, double release_tension) const {
+  const double recoil_speed = std::max(recoil_speed_, release_tension > 0.0 ? recoilSpeed(release_tension) : 0.0);
   const double rho = env_->water_density;
   const double c_f = seabed ? frictionDamping() : 0.0;
   // The lightest node: a node above the water carries no added mass (lines at the surface).
@@ -522,7 +523,7 @@ void Line::appendModes(std::vector<Mode>& out, bool seabed, bool provisional) co
       if (slope > 0.0 && slope < ea) slopes.push_back(slope);
   if (ea > 0.0 && n_ >= 2) {
     const double m = m_iso + m_ax, c = segmentDamping();
-    bool slack = recoil_speed_ > 0.0 || !evaluated_;
+    bool slack = recoil_speed > 0.0 || !evaluated_;
     if (!slack) {
       const double most = ten_.maxCoeff();
       for (int i = 0; i < n_ && !slack; ++i)
@@ -576,8 +577,8 @@ void Line::appendModes(std::vector<Mode>& out, bool seabed, bool provisional) co
       for (int i = 0; i <= n_; ++i) current = std::max(current, env_->currentAt(pz_[i], time_).norm());
       speed += current;
     }
-    const bool recoil = recoil_speed_ > speed;
-    speed = std::max(speed, recoil_speed_);
+    const bool recoil = recoil_speed > speed;
+    speed = std::max(speed, recoil_speed);
     const double rate = 2.0 * speed * std::max(drag_n_ / mass_iso_, drag_t_ / (mass_iso_ + mass_axial_));
     if (rate > 0.0) out.push_back({{-rate, 0.0}, recoil ? "quadratic drag at the recoil speed" : "quadratic drag at the nodes' speed"});
   }
@@ -635,10 +636,12 @@ double Line::kineticEnergy() const {
   return e;
 }
 
-void Line::noteRelease(double tension) {
+double Line::recoilSpeed(double tension) const {
   const double ea = type_.maxAxialStiffness(), m = (mass_iso_ + mass_axial_) * inv_l0_;
-  if (ea > 0.0 && m > 0.0) recoil_speed_ = std::max(recoil_speed_, tension / std::sqrt(ea * m));
+  return ea > 0.0 && m > 0.0 ? tension / std::sqrt(ea * m) : 0.0;
 }
+
+void Line::noteRelease(double tension) { recoil_speed_ = std::max(recoil_speed_, recoilSpeed(tension)); }
 
 bool Line::canReachSeabed() const {
   if (!has_seabed_) return false;

@@ -89,7 +89,13 @@ class Line {
   /// `provisional`: the shape is a first guess the static solve will settle (a catenary drawn
   /// at zero strain, its chords a little short), so a segment's strain is no sign that it can
   /// go slack; only its tension against the line's largest is.
-  void appendModes(std::vector<Mode>& out, bool seabed, bool provisional = false) const;
+  /// `release_tension` > 0: the modes as they will be once the line lets go of an end under
+  /// that tension (a failure still to come): its slack dashpots, and drag at the recoil speed.
+  void appendModes(std::vector<Mode>& out, bool seabed, bool provisional = false, double release_tension = 0.0) const;
+  /// The recoil speed T / sqrt(EA m') of the line released under tension T [m/s].
+  double recoilSpeed(double tension) const;
+  /// The largest segment tension of the last evaluation [N].
+  double maxTension() const { return n_ > 0 ? ten_.maxCoeff() : 0.0; }
   /// Whether the line can reach the seabed from where the last evaluate() left it: an internal
   /// node is on or below it, or, for a line heavier than water, the ellipsoid that holds every
   /// shape of the line between its two ends (stretched 1 % or twice its largest strain,
@@ -114,9 +120,6 @@ class Line {
   /// slower than friction_velocity (0 without friction or for a line that floats).
   double frictionDamping() const;
 
-  /// The mass a node of this line moves with along the line: its segment's mass with the axial
-  /// added mass, for the driest node (a node above the water carries no added mass) [kg].
-  double axialNodeMass() const { return dry_mass_ + min_wet_ * (mass_iso_ + mass_axial_ - dry_mass_); }
   /// The damping coefficient of one segment's dashpot, BA / l0 (a table's steepest slope) [N s/m].
   double segmentDamping() const {
     return (type_.BA_table.empty() ? damping_ba_ : std::abs(type_.BA_table.maxSlope())) * inv_l0_;

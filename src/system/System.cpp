@@ -1042,19 +1042,22 @@ std::string System::describeStateIndex(int i, int* node) const {
   return "state";
 }
 
+System::LineSprings System::addEndSpring(LineSprings sp, const model::Line& line) {
+  sp.k += line.type().maxAxialStiffness() / line.segmentLength();
+  sp.c += line.segmentDamping();
+  sp.m += 0.5 * line.type().mass_per_length * line.segmentLength();
+  return sp;
+}
+
 System::LineSprings System::lineSprings(double mass, const std::vector<int>& points) const {
   // The axial stiffness and dashpot of every segment attached at the points, and the object's
-  // mass with its share (half) of their end nodes, as those move along the line (axial added
-  // mass included: the light rope of a recoil is mostly water, and without it the point's
-  // mode came out 1.4x too fast).
+  // mass with its share (half) of their end nodes' structural mass. Parameters only, the same
+  // on every rank whichever owns the lines (their added mass depends on how wet they are,
+  // which only a line's owner knows): the limit, and so a cfl step, is the same at any rank
+  // count. For a light rope, mostly water, that makes the point's mode up to 1.4x too fast.
   LineSprings sp{0.0, 0.0, mass};
   for (int p : points)
-    for (const Attachment& at : point_lines_[p]) {
-      const model::Line& line = lines_[at.line];
-      sp.k += line.type().maxAxialStiffness() / line.segmentLength();
-      sp.c += line.segmentDamping();
-      sp.m += 0.5 * line.axialNodeMass();
-    }
+    for (const Attachment& at : point_lines_[p]) sp = addEndSpring(sp, lines_[at.line]);
   return sp;
 }
 
@@ -1101,6 +1104,40 @@ std::vector<model::SceneMode> System::guardModes() {
     modes.clear();
     line.appendModes(modes, seabed_in_guard_[k] != 0, guard_provisional_);
     for (const model::Mode& m : modes) out.push_back({m, "line " + line.name()});
+  }
+  // Failures still to come (timed or by a tension threshold): their lines' modes as they will
+  // be once released (slack dashpots, drag at the recoil speed of the line's largest tension
+  // now) and the released end's (a massless point with half the end node on the end segment's
+  // spring and dashpot), so that a step chosen by solver.cfl holds through a failure of the
+  // scene as it stands and the re-check after it need not stop the run. A failure at a higher
+  // tension (a threshold reached in a storm), and breaking by strength (every line could), are
+  // left to that re-check: it stops the run there with the step that works.
+  auto springMode = [](const LineSprings& sp) {
+    return model::oscillatorEigenvalue(std::sqrt(sp.k / sp.m), sp.c / (2.0 * std::sqrt(sp.k * sp.m)));
+  };
+  for (std::size_t f = 0; f < failures_.size(); ++f) {
+    if (failed_[f]) continue;
+    const FailureSpec& fs = failures_[f];
+    LineSprings joined{0.0, 0.0, 0.0};
+    for (int r : fs.lines) {
+      const int k = pieceAt(r, fs.point);
+      if (k < 0) continue;
+      const model::Line& line = lines_[k];
+      const std::string object = "line " + line.name() + " after its failure at " + points_[fs.point].name;
+      if (ownsLine(k)) {
+        modes.clear();
+        line.appendModes(modes, seabed_in_guard_[k] != 0, guard_provisional_, line.maxTension());
+        for (const model::Mode& m : modes) out.push_back({m, object});
+      }
+      // The released end, from parameters (every rank alike, as the masses below).
+      const LineSprings end = addEndSpring({0.0, 0.0, 0.0}, line);
+      if (!fs.joined && end.k > 0.0 && end.m > 0.0)
+        out.push_back({{springMode(end), "released end on line stiffness"}, object});
+      joined = addEndSpring(joined, line);
+    }
+    if (fs.joined && joined.k > 0.0 && joined.m > 0.0)
+      out.push_back({{springMode(joined), "released end on line stiffness"},
+                     "the point the failure at " + points_[fs.point].name + " releases"});
   }
   // A mass on springs and dashpots: a free point, a body or a rod against the axial stiffness
   // and damping of the segments attached to it. Every rank adds these (parameters only).

@@ -256,6 +256,8 @@ class System {
     double k, c, m;  // [N/m], [N s/m], [kg]
   };
   LineSprings lineSprings(double mass, const std::vector<int>& points) const;
+  /// sp with one more segment attached: its axial spring, dashpot and half its structural mass.
+  static LineSprings addEndSpring(LineSprings sp, const model::Line& line);
   void forEachMassOnLines(
       const std::function<void(double mass, const std::vector<int>& points, const std::string& object,
                                const char* mechanism)>& f) const;

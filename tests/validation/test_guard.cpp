@@ -254,7 +254,7 @@ struct AnchorTension : solve::Observer {
 
 }  // namespace
 
-TEST(Guard, RecoilAfterAFailureIsCheckedAgainAndRunsRightAtTheStepItAllows) {
+TEST(Guard, RecoilAfterAFailureIsAnticipatedAndRunsRightAtTheStepItAllows) {
   const auto spec = io::readFarm(testfarms::writeTmp("recoil.yaml", kRecoil));
   auto run = [&](double dt, bool refuse, AnchorTension& log) {
     system::System sys(spec);
@@ -267,35 +267,36 @@ TEST(Guard, RecoilAfterAFailureIsCheckedAgainAndRunsRightAtTheStepItAllows) {
     solve::runDynamics(sys, x, *rk2, dt, 15.0, std::lround(0.01 / dt), log, 0.0, g);
   };
   // The buoyant rope cannot sink to the seabed: the guard leaves the seabed out (finding 2).
+  // The failure still to come counts from the start: the step is the one the released rope
+  // needs (its recoil's drag, its released end), named as such.
   system::System probe(spec);
   VecX x = probe.initialState();
   ASSERT_TRUE(solve::solveStatics(probe, x, spec.statics, nullptr).converged);
   const auto before = solve::chooseTimeStep(spec.solver, probe, false, &x).estimate;
   EXPECT_EQ(before.what.find("seabed"), std::string::npos) << before.what;
-  // Just under the limit before the break, the check after it stops the run: the recoil's
-  // drag (the released rope moving at T / sqrt(EA m')) needs a shorter step, and the message
-  // says so. (The released end, a massless point carrying half an end node with its axial
-  // added mass, is a little slower.)
-  const double dt_high = 0.99 * before.dt;
+  EXPECT_NE(before.what.find("failure at F"), std::string::npos) << before.what;
+  // At that step (a whole fraction of the record interval just under it) the run goes through
+  // the failure, the re-check after it allowing the step, and the recoil follows a run at a
+  // tenth of the step: the anchor tension within 1 % of its peak throughout (measured: 0.15 %
+  // at 2 ms against 0.25 ms).
+  const double dt = 0.01 / std::ceil(0.01 / before.dt);
+  // And the re-check itself: run (not through the initial guard) at 1.2x that step, the scene
+  // as the failure leaves it is checked again and the run stops there, with the step to use.
   try {
     AnchorTension log;
-    run(dt_high, true, log);
-    FAIL() << "the re-check after the failure let " << dt_high << " s go on";
+    run(1.2 * before.dt, true, log);
+    FAIL() << "the re-check after the failure let " << 1.2 * before.dt << " s go on";
   } catch (const NumericalError& e) {
     EXPECT_NE(std::string(e.what()).find("after the failure"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("recoil"), std::string::npos) << e.what();
-    EXPECT_NEAR(e.time(), 5.0, dt_high);  // the first step at or after 5 s
-    EXPECT_LT(e.suggestedDt(), dt_high);
-    // At the step it gives, the recoil follows a run at a tenth of it: the anchor tension
-    // within 1 % of its peak throughout (measured: 0.15 % at 2 ms against 0.25 ms).
-    const double dt = 0.01 / std::ceil(0.01 / e.suggestedDt());
-    AnchorTension coarse, fine;
-    run(dt, true, coarse);
-    run(dt / 10.0, true, fine);
-    ASSERT_EQ(coarse.t.size(), fine.t.size());
-    const double peak = *std::max_element(fine.t.begin(), fine.t.end());
-    for (std::size_t i = 0; i < fine.t.size(); ++i) ASSERT_NEAR(coarse.t[i], fine.t[i], 0.01 * peak) << "record " << i;
+    EXPECT_NEAR(e.time(), 5.0, 1.2 * before.dt);  // the first step at or after 5 s
+    EXPECT_LT(e.suggestedDt(), 1.2 * before.dt);
   }
+  AnchorTension coarse, fine;
+  run(dt, true, coarse);
+  run(dt / 10.0, true, fine);
+  ASSERT_EQ(coarse.t.size(), fine.t.size());
+  const double peak = *std::max_element(fine.t.begin(), fine.t.end());
+  for (std::size_t i = 0; i < fine.t.size(); ++i) ASSERT_NEAR(coarse.t[i], fine.t[i], 0.01 * peak) << "record " << i;
 }
 
 namespace {
