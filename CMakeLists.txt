@@ -11,11 +11,12 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(MOORFARM_BUILD_TESTS "Build the GoogleTest suite" ON)
-# Off by default: the generic x86-64 build is the fast one on the AMD EPYC (AVX-512) machines
-# this project runs on (OC4 stepping 3.1x faster than -march=native, which GCC 12 turns into
-# slow AVX-512 code there; -mprefer-vector-width=256 is slower still), and costs 24-46 % on the
-# AVX-512 Xeon measured earlier. README, "Performance".
-option(MOORFARM_NATIVE "Compile with -march=native" OFF)
+# Tuned for the machine that builds it, without AVX-512 unless asked: on the AMD EPYC
+# (AVX-512) machines this project runs on, OC4 stepping takes 1.10 s with -march=native
+# -mno-avx512f, 1.33 s generic and 4.12 s with AVX-512 (GCC 12 turns the line kernel into slow
+# masked 512-bit code there); README, "Performance". MOORFARM_NATIVE=OFF builds for any x86-64.
+option(MOORFARM_NATIVE "Compile with -march=native" ON)
+option(MOORFARM_AVX512 "With MOORFARM_NATIVE, let the compiler use AVX-512" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(MPI REQUIRED COMPONENTS C CXX)
@@ -42,6 +43,9 @@ if(MOORFARM_NATIVE)
   # For every target alike: Eigen's alignment and vector width must agree across the library,
   # the CLI and the tests.
   add_compile_options(-march=native)
+  if(NOT MOORFARM_AVX512)
+    add_compile_options(-mno-avx512f)
+  endif()
 endif()
 # -Wno-maybe-uninitialized: GCC 12 false positives inside its AVX-512 headers (via Eigen).
 set(MOORFARM_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter -Wno-maybe-uninitialized)
