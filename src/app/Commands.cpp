@@ -204,6 +204,10 @@ void checkFarm(const RunOptions& options, std::ostream& out) {
       << ", points " << spec.points.size()
       << ", lines " << spec.lines.size() << ", nodes " << sys.totalNodes() << ", state size "
       << sys.stateSize() << "\n";
+  auto stableStep = [&](const solve::StepLimit& limit, const char* where) {
+    out << "  stable time step with " << spec.solver.scheme << " over " << spec.solver.duration << " s: " << limit.dt
+        << " s (" << limit.what << ")" << where << "\n";
+  };
   const bool equilibrium = !options.quick && spec.statics.enabled && run.hasDynamics();
   if (equilibrium) {
     VecX x = run.system().initialState();
@@ -212,17 +216,15 @@ void checkFarm(const RunOptions& options, std::ostream& out) {
       out << "  static equilibrium: reached in " << r.iterations << " iterations (residual " << r.residual << " m/s^2)\n";
     } catch (const NumericalError&) {
       // What is known without it, then the reason (exit 3, as the run would).
-      out << "  stable time step with " << spec.solver.scheme << " over " << spec.solver.duration << " s: "
-          << first.estimate.dt << " s (" << first.estimate.what << ") on the first-guess shapes\n"
-          << "  static equilibrium: not reached\n";
+      stableStep(first.estimate, " on the first-guess shapes");
+      out << "  static equilibrium: not reached\n";
       throw;
     }
   }
   const solve::TimeStepChoice& step = run.step();
-  out << "  stable time step with " << spec.solver.scheme << " over " << spec.solver.duration << " s: "
-      << step.estimate.dt << " s (" << step.estimate.what << ")"
-      << (equilibrium ? " at the static equilibrium" : spec.statics.enabled ? " on the first-guess shapes (--quick)" : "")
-      << "\n";
+  stableStep(step.estimate, equilibrium            ? " at the static equilibrium"
+                            : spec.statics.enabled ? " on the first-guess shapes (--quick)"
+                                                   : "");
   if (equilibrium && first.estimate.dt != step.estimate.dt)
     out << "    on the first-guess shapes: " << first.estimate.dt << " s (" << first.estimate.what << ")"
         << (first.estimate.dt < step.estimate.dt ? "; a given solver.dt above it is refused before statics" : "")

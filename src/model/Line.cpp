@@ -595,12 +595,11 @@ void Line::appendModes(std::vector<Mode>& out, bool seabed, bool provisional, do
 }
 
 double Line::energy() const {
-  double e = 0.0;
+  double e = kineticEnergy();
   const double z_bed = -env_->depth;
   for (int i = 0; i <= n_; ++i) {
     const double share = (i == 0 || i == n_) ? 0.5 : 1.0;
-    const double v2 = vx_[i] * vx_[i] + vy_[i] * vy_[i] + vz_[i] * vz_[i];
-    e += 0.5 * share * mass_iso_ * v2 - share * weight_z_ * pz_[i];
+    e -= share * weight_z_ * pz_[i];
     if (has_seabed_ && pz_[i] < z_bed) e += 0.5 * share * bed_k_ * (z_bed - pz_[i]) * (z_bed - pz_[i]);
   }
   for (int i = 0; i < n_; ++i) {

@@ -106,7 +106,8 @@ class Line {
   /// their wet weight, the elastic energy of its segments, bending and the seabed springs.
   /// Only a potential while every moving node is wholly wet or wholly dry (wetFraction).
   double energy() const;
-  /// The kinetic part of energy() [J].
+  /// The nodes' kinetic energy with their isotropic mass (energy() adds the axial added
+  /// mass's share) [J].
   double kineticEnergy() const;
   /// The wet fraction of node i (0..N) in the last evaluate().
   double wetFraction(int i) const { return surfaced_ ? wet_[i] : 1.0; }

@@ -32,8 +32,12 @@ std::string InstabilityMonitor::judge(const system::System& sys, int k, const Hi
   const std::vector<Value>& h = hist.level[level];
   const long steps_per_value = long(kWindow) * kSampleEvery << (3 * level);
   const int n = static_cast<int>(h.size());
-  std::ostringstream m;
-  m << sys.monitoredName(k) << " went numerically unstable: ";
+  // The verdict's text, written only when there is one.
+  auto unstable = [&](const std::string& what) {
+    std::ostringstream m;
+    m << sys.monitoredName(k) << " went numerically unstable: " << what << ", by t = " << t << " s";
+    return m.str();
+  };
   if (!zigzag || h.back().share >= kMinShare) {
     int span = 0;
     // A point's velocity or a short line's is no zig-zag: a wave front arriving along a line
@@ -47,14 +51,15 @@ std::string InstabilityMonitor::judge(const system::System& sys, int k, const Hi
           break;
         }
     if (span > 0) {
+      std::ostringstream m;
       if (zigzag)
         m << "its zig-zag (highest-wavenumber) motion grew " << h[n - 1].h / h[n - span].h
           << "-fold in energy over the last " << span * steps_per_value << " steps, to " << 100.0 * h.back().share
-          << " % of the line's motion, by t = " << t << " s";
+          << " % of the line's motion";
       else
-        m << "its velocity grew " << std::sqrt(h[n - 1].h / h[n - span].h) << "-fold, steadily and exponentially, over the last "
-          << span * steps_per_value << " steps, by t = " << t << " s";
-      return m.str();
+        m << "its velocity grew " << std::sqrt(h[n - 1].h / h[n - span].h)
+          << "-fold, steadily and exponentially, over the last " << span * steps_per_value << " steps";
+      return unstable(m.str());
     }
   }
   if (level == 0 && zigzag && n >= kPlateauWindows && sys.lineDamped(k)) {
@@ -64,11 +69,12 @@ std::string InstabilityMonitor::judge(const system::System& sys, int k, const Hi
       share = std::min(share, h[i].share);
     }
     if (share >= kPlateauShare && lo >= kPlateauLevel * floor && hi <= 2.0 * lo) {
+      std::ostringstream m;
       m << "its zig-zag (highest-wavenumber) motion has held at least " << 100.0 * std::min(share, 1.0)
         << " % of the line's motion, at a steady level, for the last " << kPlateauWindows * steps_per_value
-        << " steps, by t = " << t << " s (the line's internal damping removes a zig-zag within a few steps: "
-        << "only the scheme keeps one going)";
-      return m.str();
+        << " steps";
+      return unstable(m.str()) +
+             " (the line's internal damping removes a zig-zag within a few steps: only the scheme keeps one going)";
     }
   }
   return "";
@@ -76,13 +82,12 @@ std::string InstabilityMonitor::judge(const system::System& sys, int k, const Hi
 
 std::string InstabilityMonitor::afterStep(const system::System& sys, const VecX& x, long step, double t) {
   if (step % kSampleEvery != 0) return "";
-  sys.monitorSignals(x, high_, scale_);
+  sys.monitorSignals(x, high_, scale_, floor_);
   if (objects_.size() < high_.size()) objects_.resize(high_.size());
-  const int n_lines = static_cast<int>(sys.lines().size());
   for (std::size_t k = 0; k < high_.size(); ++k) {
     if (scale_[k] < 0.0) continue;  // not integrated here, or not free
     const bool zigzag = scale_[k] > 0.0;
-    const double floor = 1e-12 * (static_cast<int>(k) < n_lines ? sys.lines()[k].internalNodes() : 1);
+    const double floor = floor_[k];
     History& h = objects_[k];
     const double value = std::max(high_[k], floor);  // round-off counts as the floor
     if (value >= h.window.h) h.window = {value, zigzag ? value / scale_[k] : 1.0};

@@ -68,7 +68,7 @@ class InstabilityMonitor {
     int filled[kLevels] = {0, 0, 0, 0};
   };
   std::vector<History> objects_;
-  std::vector<double> high_, scale_;
+  std::vector<double> high_, scale_, floor_;
   std::string judge(const system::System& sys, int k, const History& h, int level, bool zigzag, double floor,
                     double t) const;
 };

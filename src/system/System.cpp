@@ -944,8 +944,9 @@ double System::mechanicalEnergy(double* scale, double* kinetic) {
     const model::Point& pt = points_[p];
     const double m = pt.ownMass(*env_), w = (pt.mass - env_->water_density * pt.volume) * env_->gravity;
     keys.push_back(base + p);
-    values.push_back(0.5 * m * point_v_[p].squaredNorm() + w * point_r_[p].z());
-    kinetics.push_back(0.5 * m * point_v_[p].squaredNorm());
+    const double kinetic_p = 0.5 * m * point_v_[p].squaredNorm();
+    values.push_back(kinetic_p + w * point_r_[p].z());
+    kinetics.push_back(kinetic_p);
     scales.push_back(std::abs(w) * 1e-3);
   }
   flags_.assign(1, static_cast<char>(surfaced));
@@ -956,12 +957,13 @@ double System::mechanicalEnergy(double* scale, double* kinetic) {
   return flags_[0] ? std::nan("") : e;
 }
 
-void System::monitorSignals(const VecX& x, std::vector<double>& high, std::vector<double>& scale) const {
+void System::monitorSignals(const VecX& x, std::vector<double>& high, std::vector<double>& scale,
+                            std::vector<double>& floor) const {
   const std::size_t nl = lines_.size();
   high.assign(nl + points_.size(), 0.0);
   scale.assign(nl + points_.size(), -1.0);
-  // Velocities below 1e-6 m/s (rms over the nodes) are round-off, not motion: the scale never
-  // falls below that (the monitor takes a smaller signal as that floor).
+  floor.assign(nl + points_.size(), 0.0);
+  // Velocities below 1e-6 m/s (rms over the nodes) are round-off, not motion.
   constexpr double kRoundOff = 1e-6 * 1e-6;
   for (int k : my_lines_) {
     const int m = lines_[k].internalNodes();
@@ -969,7 +971,7 @@ void System::monitorSignals(const VecX& x, std::vector<double>& high, std::vecto
     const double* v = x.data() + line_offset_[k] + 3 * m;  // velocities follow positions
     double h = 0.0, e = 0.0;
     for (int i = 0; i < 3 * m; ++i) e += v[i] * v[i];
-    const double floor = m * kRoundOff;
+    floor[k] = m * kRoundOff;
     if (m < 3) {
       high[k] = e;
       scale[k] = 0.0;
@@ -981,13 +983,13 @@ void System::monitorSignals(const VecX& x, std::vector<double>& high, std::vecto
         h += d * d;
       }
     high[k] = h;
-    scale[k] = 16.0 * (m - 2.0) / m * e + floor;
+    scale[k] = 16.0 * (m - 2.0) / m * e + floor[k];
   }
   for (int p : free_points_) {
     if (point_offset_[p] < 0) continue;
-    const double e = x.segment<3>(point_offset_[p] + 3).squaredNorm();
-    high[nl + p] = e;
+    high[nl + p] = x.segment<3>(point_offset_[p] + 3).squaredNorm();
     scale[nl + p] = 0.0;
+    floor[nl + p] = kRoundOff;
   }
 }
 
@@ -1047,6 +1049,10 @@ System::LineSprings System::addEndSpring(LineSprings sp, const model::Line& line
   sp.c += line.segmentDamping();
   sp.m += 0.5 * line.type().mass_per_length * line.segmentLength();
   return sp;
+}
+
+std::complex<double> System::springMode(const LineSprings& sp) {
+  return model::oscillatorEigenvalue(std::sqrt(sp.k / sp.m), sp.c / (2.0 * std::sqrt(sp.k * sp.m)));
 }
 
 System::LineSprings System::lineSprings(double mass, const std::vector<int>& points) const {
@@ -1112,9 +1118,6 @@ std::vector<model::SceneMode> System::guardModes() {
   // scene as it stands and the re-check after it need not stop the run. A failure at a higher
   // tension (a threshold reached in a storm), and breaking by strength (every line could), are
   // left to that re-check: it stops the run there with the step that works.
-  auto springMode = [](const LineSprings& sp) {
-    return model::oscillatorEigenvalue(std::sqrt(sp.k / sp.m), sp.c / (2.0 * std::sqrt(sp.k * sp.m)));
-  };
   for (std::size_t f = 0; f < failures_.size(); ++f) {
     if (failed_[f]) continue;
     const FailureSpec& fs = failures_[f];
@@ -1143,10 +1146,7 @@ std::vector<model::SceneMode> System::guardModes() {
   // and damping of the segments attached to it. Every rank adds these (parameters only).
   forEachMassOnLines([&](double mass, const std::vector<int>& points, const std::string& object, const char* mechanism) {
     const LineSprings sp = lineSprings(mass, points);
-    if (sp.k > 0.0 && sp.m > 0.0) {
-      const double omega = std::sqrt(sp.k / sp.m);
-      out.push_back({{model::oscillatorEigenvalue(omega, sp.c / (2.0 * std::sqrt(sp.k * sp.m))), mechanism}, object});
-    }
+    if (sp.k > 0.0 && sp.m > 0.0) out.push_back({{springMode(sp), mechanism}, object});
   });
   return out;
 }

@@ -3,6 +3,7 @@
 // contiguous state vector the integrator owns. rhs() runs kinematics top-down (platforms move
 // coupled points, points move line ends) and forces bottom-up (line ends load points).
 #include <array>
+#include <complex>
 #include <functional>
 #include <memory>
 #include <string>
@@ -137,12 +138,13 @@ class System {
   StepEstimate stableTimeStep() const;
   /// What the instability monitor watches (solve/Monitor.hpp), one entry per line (index k)
   /// then per point (index lines + p); `scale` is -1 for what this rank does not integrate and
-  /// for fixed or attached points. A line with at least 3 internal nodes: `high` the
-  /// high-wavenumber content of its internal nodes' velocities in x, sum |v_{i+1} - 2 v_i +
-  /// v_{i-1}|^2, `scale` 16 (m - 2) / m sum |v|^2 + n (1e-6
-  /// m/s)^2 (a pure zig-zag is all of it). A shorter line or a free point: `high` its velocity
-  /// content sum |v|^2, `scale` 0: its growth alone is watched. [m^2/s^2]
-  void monitorSignals(const VecX& x, std::vector<double>& high, std::vector<double>& scale) const;
+  /// for fixed or attached points. A line with m >= 3 internal nodes: `high` the high-wavenumber
+  /// content of its internal nodes' velocities in x, sum |v_{i+1} - 2 v_i + v_{i-1}|^2, `scale`
+  /// 16 (m - 2) / m sum |v|^2 + floor (a pure zig-zag is all of it). A shorter line or a free
+  /// point: `high` its velocity content sum |v|^2, `scale` 0 (its growth alone is watched).
+  /// `floor`: round-off, m (1e-6 m/s)^2 (1 node for a point). [m^2/s^2]
+  void monitorSignals(const VecX& x, std::vector<double>& high, std::vector<double>& scale,
+                      std::vector<double>& floor) const;
   /// The monitored object of index k: "line L1", "point M".
   std::string monitoredName(int k) const;
   /// Has line k internal (BA) damping, so that its zig-zag dies out unless a scheme feeds it?
@@ -258,6 +260,8 @@ class System {
   LineSprings lineSprings(double mass, const std::vector<int>& points) const;
   /// sp with one more segment attached: its axial spring, dashpot and half its structural mass.
   static LineSprings addEndSpring(LineSprings sp, const model::Line& line);
+  /// The fastest eigenvalue of the mass on those springs and dashpots.
+  static std::complex<double> springMode(const LineSprings& sp);
   void forEachMassOnLines(
       const std::function<void(double mass, const std::vector<int>& points, const std::string& object,
                                const char* mechanism)>& f) const;
