@@ -37,8 +37,12 @@ if(NOT CLI11_FOUND AND NOT EXISTS /usr/include/CLI/CLI.hpp)
 endif()
 
 # -fno-math-errno: sqrt inline, no errno path (nothing reads errno after math);
+# -fno-trapping-math: nothing traps on floating-point exceptions, so GCC may compute both sides
+# of a select (`ok ? a * b : c`) and the node loops become SIMD code; with the default it keeps
+# them scalar branches (AVX-512 builds escaped this with masked instructions). Results are the
+# same IEEE operations either way.
 # -fopenmp-simd: honour `#pragma omp simd` on the node loops (no OpenMP runtime involved).
-set(MOORFARM_OPT -fno-math-errno -fopenmp-simd)
+set(MOORFARM_OPT -fno-math-errno -fno-trapping-math -fopenmp-simd)
 if(MOORFARM_NATIVE)
   # For every target alike: Eigen's alignment and vector width must agree across the library,
   # the CLI and the tests.
