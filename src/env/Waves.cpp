@@ -66,6 +66,16 @@ WaveField::WaveField(const WaveSpec& spec, double depth, double gravity)
   for (double k : k_) k_min = std::min(k_min, k);
   for (double a : amp_) amp_sum_ += a;  // no crest rises above this
   quiet_below_ = spec.cutoff > 0.0 ? std::max(-depth_, std::log(spec.cutoff) / k_min) : -depth_;
+  // The cache: steps short against the fastest component and a distance short against the
+  // shortest wave, so the interpolation errors stay far below the field's own size (Waves
+  // tests measure them).
+  const double w_max = *std::max_element(omega_.begin(), omega_.end());
+  const double k_max = *std::max_element(k_.begin(), k_.end());
+  cached_ = spec.kinematics == WaveSpec::Kinematics::Cached && spec.stretching == WaveSpec::Stretching::None;
+  cache_step_ = spec.cache_step > 0.0 ? spec.cache_step : 0.5 / w_max;
+  inv_cache_step_ = 1.0 / cache_step_;
+  cache_distance_ = spec.cache_distance > 0.0 ? spec.cache_distance : 0.05 / k_max;
+  cos_wT_ = (w_ * cache_step_).cos(), sin_wT_ = (w_ * cache_step_).sin();
 }
 
 double WaveField::spectrum(double w) const {
@@ -160,6 +170,163 @@ void WaveField::kinematics(const Vec3& r, double t, Vec3& u, Vec3& a) const {
   }
   u = Vec3(uh_x, uh_y, w);
   a = Vec3(ah_x, ah_y, aw);
+}
+
+const WaveProbe& WaveField::fresh(const Vec3& r, double t, WaveProbe& probe) const {
+  const auto step = static_cast<std::int64_t>(std::floor(t * inv_cache_step_));
+  const double reach = probe.reach > 0.0 ? probe.reach : cache_distance_;
+  if (step != probe.step || (r - probe.origin).squaredNorm() > reach * reach)
+    sample(r, step, probe);
+  return probe;
+}
+
+void WaveField::sample(const Vec3& r, std::int64_t step, WaveProbe& probe) const {
+  // Each component's phase at the step's start from its sine and cosine, at the end by turning
+  // them through w T; the field, its time derivatives and its gradient at both times from the
+  // same terms. With P, Q the velocity-scale terms a w C (cos, sin) and a w S (cos, sin):
+  //   u_h = P_c, u_z = Q_s, a_h = w P_s, a_z = -w Q_c, da_h/dt = -w^2 P_c, da_z/dt = -w^2 Q_s,
+  //   d/dx of cos(theta) = -k_x sin(theta), d/dz of C = k S and of S = k C.
+  struct End {
+    double eta = 0.0, eta_t = 0.0, eta_x = 0.0, eta_y = 0.0;
+    Vec3 u = Vec3::Zero(), a = Vec3::Zero(), a_t = Vec3::Zero();
+    Mat3 grad_u = Mat3::Zero(), grad_a = Mat3::Zero();
+  } end[2];
+  const double t0 = static_cast<double>(step) * cache_step_;
+  const double x = r.x(), y = r.y(), z = std::min(r.z(), 0.0);
+  // The components above the cutoff at this depth: a leading run (they are sorted by k).
+  const double log_cutoff = spec_.cutoff > 0.0 ? std::log(spec_.cutoff) : -1e300;
+  Eigen::Index m = 0;
+  const auto n = static_cast<Eigen::Index>(amp_.size());
+  while (m < n && !(kk_[m] * z < log_cutoff)) ++m;
+  // The elevation is a surface quantity: every component, for a site that may meet the surface
+  // (elevation() sums exactly for deeper ones).
+  const Eigen::Index me = r.z() > -amp_sum_ - cache_distance_ ? n : m, mp = std::max(m, me);
+  // Phases and depth factors in one vector loop (vector sin, cos and exp), then each output as
+  // a vector dot product over the components.
+  thread_local Eigen::ArrayXd cs[2], sn[2], C, S;
+  for (auto* v : {&cs[0], &sn[0], &cs[1], &sn[1], &C, &S}) v->resize(mp);
+  const double *kx = kx_.data(), *ky = ky_.data(), *ph = ph_.data(), *w = w_.data(), *kk = kk_.data(),
+               *inv = inv_1m_e2kh_.data(), *cT = cos_wT_.data(), *sT = sin_wT_.data();
+  double *__restrict c0 = cs[0].data(), *__restrict s0 = sn[0].data(), *__restrict c1 = cs[1].data(),
+                    *__restrict s1 = sn[1].data(), *__restrict Cp = C.data(), *__restrict Sp = S.data();
+  const double h = depth_;
+  // cos and sin in loops of their own: together GCC fuses them into a scalar sincos call.
+  for (Eigen::Index i = 0; i < mp; ++i) c1[i] = kx[i] * x + ky[i] * y + (ph[i] - w[i] * t0);  // the phase
+  for (Eigen::Index i = 0; i < mp; ++i) c0[i] = std::cos(c1[i]);
+  for (Eigen::Index i = 0; i < mp; ++i) s0[i] = std::sin(c1[i]);
+  for (Eigen::Index i = 0; i < m; ++i) {
+    const double up = std::exp(kk[i] * z), down = std::exp(-kk[i] * (z + 2.0 * h));
+    Cp[i] = (up + down) * inv[i], Sp[i] = (up - down) * inv[i];
+  }
+  for (Eigen::Index i = 0; i < mp; ++i)  // turned through w T
+    c1[i] = c0[i] * cT[i] + s0[i] * sT[i], s1[i] = s0[i] * cT[i] - c0[i] * sT[i];
+  const auto Kx = kx_.head(m), Ky = ky_.head(m), K = kk_.head(m), W = w_.head(m);
+  const auto aw = aw_.head(m), aw2 = aw2_.head(m), ch = cos_h_.head(m), sh = sin_h_.head(m);
+  const auto Cm = C.head(m), Sm = S.head(m);
+  for (int e = 0; e < 2; ++e) {
+    const auto c = cs[e].head(m), s = sn[e].head(m);
+    thread_local Eigen::ArrayXd Cc, Cs, Sc, Ss;  // kept: no allocation per sample
+    Cc = Cm * c, Cs = Cm * s, Sc = Sm * c, Ss = Sm * s;
+    End& o = end[e];
+    const auto ce = cs[e].head(me), se = sn[e].head(me);
+    const auto Ae = a_.head(me);
+    o.eta = (Ae * ce).sum(), o.eta_t = (Ae * w_.head(me) * se).sum();
+    o.eta_x = -(Ae * kx_.head(me) * se).sum(), o.eta_y = -(Ae * ky_.head(me) * se).sum();
+    o.u = Vec3((aw * ch * Cc).sum(), (aw * sh * Cc).sum(), (aw * Ss).sum());
+    o.a = Vec3((aw2 * ch * Cs).sum(), (aw2 * sh * Cs).sum(), -(aw2 * Sc).sum());
+    o.a_t = -Vec3((aw2 * W * ch * Cc).sum(), (aw2 * W * sh * Cc).sum(), (aw2 * W * Ss).sum());
+    o.grad_u.row(0) = Vec3(-(aw * ch * Kx * Cs).sum(), -(aw * ch * Ky * Cs).sum(), (aw * ch * K * Sc).sum());
+    o.grad_u.row(1) = Vec3(-(aw * sh * Kx * Cs).sum(), -(aw * sh * Ky * Cs).sum(), (aw * sh * K * Sc).sum());
+    o.grad_u.row(2) = Vec3((aw * Kx * Sc).sum(), (aw * Ky * Sc).sum(), (aw * K * Cs).sum());
+    o.grad_a.row(0) = Vec3((aw2 * ch * Kx * Cc).sum(), (aw2 * ch * Ky * Cc).sum(), (aw2 * ch * K * Ss).sum());
+    o.grad_a.row(1) = Vec3((aw2 * sh * Kx * Cc).sum(), (aw2 * sh * Ky * Cc).sum(), (aw2 * sh * K * Ss).sum());
+    o.grad_a.row(2) = Vec3((aw2 * Kx * Ss).sum(), (aw2 * Ky * Ss).sum(), -(aw2 * K * Cc).sum());
+  }
+  // The Hermite cubic through (p0, T p0') and (p1, T p1') as coefficients of 1, s, s^2, s^3.
+  const double T = cache_step_;
+  auto cubic = [T](auto p0, auto d0, auto p1, auto d1, auto* c) {
+    c[0] = p0, c[1] = T * d0;
+    c[2] = 3.0 * (p1 - p0) - T * (2.0 * d0 + d1);
+    c[3] = 2.0 * (p0 - p1) + T * (d0 + d1);
+  };
+  probe.step = step;
+  probe.origin = r;
+  cubic(end[0].eta, end[0].eta_t, end[1].eta, end[1].eta_t, probe.eta);
+  cubic(end[0].u, end[0].a, end[1].u, end[1].a, probe.u);
+  cubic(end[0].a, end[0].a_t, end[1].a, end[1].a_t, probe.a);
+  probe.eta_x[0] = end[0].eta_x, probe.eta_x[1] = end[1].eta_x - end[0].eta_x;
+  probe.eta_y[0] = end[0].eta_y, probe.eta_y[1] = end[1].eta_y - end[0].eta_y;
+  probe.grad_u[0] = end[0].grad_u, probe.grad_u[1] = end[1].grad_u - end[0].grad_u;
+  probe.grad_a[0] = end[0].grad_a, probe.grad_a[1] = end[1].grad_a - end[0].grad_a;
+}
+
+namespace {
+/// The powers 1, s, s^2, s^3 of a cache step's fraction s.
+struct Powers {
+  double p1, p2, p3;
+  explicit Powers(double s) : p1(s), p2(s * s), p3(s * s * s) {}
+};
+template <class V>
+inline V lineAt(const V* c, const Powers& s) {
+  return c[0] + s.p1 * c[1];
+}
+template <class V>
+inline V cubicAt(const V* c, const Powers& s) {
+  return c[0] + s.p1 * c[1] + s.p2 * c[2] + s.p3 * c[3];
+}
+}  // namespace
+
+double WaveField::elevation(const Vec3& r, double t, WaveProbe& probe) const {
+  if (!cached_ || r.z() < -amp_sum_ - cache_distance_) return elevation(r.x(), r.y(), t);
+  const WaveProbe& p = fresh(r, t, probe);
+  const Powers s(t * inv_cache_step_ - static_cast<double>(p.step));
+  return cubicAt(p.eta, s) + lineAt(p.eta_x, s) * (r.x() - p.origin.x()) + lineAt(p.eta_y, s) * (r.y() - p.origin.y());
+}
+
+void WaveField::kinematics(const Vec3& r, double t, Vec3& u, Vec3& a, WaveProbe& probe) const {
+  if (!cached_) return kinematics(r, t, u, a);
+  double ux = 0.0, uy = 0.0, uz = 0.0;
+  double ax, ay, az;
+  kinematics(1, &r.x(), &r.y(), &r.z(), t, &probe, &ux, &uy, &uz, &ax, &ay, &az);
+  u = Vec3(ux, uy, uz), a = Vec3(ax, ay, az);
+}
+
+void WaveField::kinematics(int n, const double* x, const double* y, const double* z, double t, WaveProbe* probes,
+                           double* ux, double* uy, double* uz, double* ax, double* ay, double* az) const {
+  if (!cached_ || amp_.empty()) {
+    for (int j = 0; j < n; ++j) {
+      Vec3 u, a;
+      kinematics(Vec3(x[j], y[j], z[j]), t, u, a);
+      if (ux) ux[j] += u.x(), uy[j] += u.y(), uz[j] += u.z();
+      ax[j] = a.x(), ay[j] = a.y(), az[j] = a.z();
+    }
+    return;
+  }
+  // Every site's samples are for the same cache step once fresh: one fraction s for all.
+  const double tau = t * inv_cache_step_;
+  const auto step = static_cast<std::int64_t>(std::floor(tau));
+  const Powers s(tau - static_cast<double>(step));
+  const double reach2 = cache_distance_ * cache_distance_;
+  for (int j = 0; j < n; ++j) {
+    const Vec3 r(x[j], y[j], z[j]);
+    if (r.z() < quiet_below_) {  // every component has decayed below the cutoff here
+      ax[j] = ay[j] = az[j] = 0.0;
+      continue;
+    }
+    WaveProbe& p = probes[j];
+    const double r2 = p.reach > 0.0 ? p.reach * p.reach : reach2;
+    if (p.step != step || (r - p.origin).squaredNorm() > r2) sample(r, step, p);
+    const Vec3 d(r.x() - p.origin.x(), r.y() - p.origin.y(), std::min(r.z(), 0.0) - std::min(p.origin.z(), 0.0));
+    // Near the surface: out of the water above it.
+    if (r.z() > -amp_sum_ && r.z() > cubicAt(p.eta, s) + lineAt(p.eta_x, s) * d.x() + lineAt(p.eta_y, s) * d.y()) {
+      ax[j] = ay[j] = az[j] = 0.0;
+      continue;
+    }
+    const Vec3 u = cubicAt(p.u, s) + p.grad_u[0] * d + s.p1 * (p.grad_u[1] * d);
+    const Vec3 a = cubicAt(p.a, s) + p.grad_a[0] * d + s.p1 * (p.grad_a[1] * d);
+    if (ux) ux[j] += u.x(), uy[j] += u.y(), uz[j] += u.z();
+    ax[j] = a.x(), ay[j] = a.y(), az[j] = a.z();
+  }
 }
 
 }  // namespace moorfarm::env

@@ -43,6 +43,35 @@ struct WaveSpec {
   /// A component whose motion at a node's depth has decayed below this fraction of its surface
   /// value, e^{k z} < cutoff, is left out of that node's sum (0: sum every component).
   double cutoff = 1e-6;
+  /// How a node's kinematics are found: `Cached` samples the field at a site once per cache
+  /// step (WaveProbe) and interpolates; `Exact` sums every component at every evaluation.
+  enum class Kinematics { Cached, Exact };
+  Kinematics kinematics = Kinematics::Cached;
+  double cache_step = 0.0;      ///< [s]; 0: 0.5 / w_max (the highest component turns 0.5 rad)
+  double cache_distance = 0.0;  ///< [m]; 0: 0.05 / k_max (0.05 rad of the shortest wave)
+};
+
+/// One site's wave kinematics (a line node, a rod slice, a body's centre of buoyancy), sampled
+/// at a point at the start and end of one cache step and interpolated for any time in the step
+/// and any position near the point: cubic Hermite in time (the field's value and its time
+/// derivative at both ends are known exactly), kept as the cubic's coefficients in the step's
+/// fraction s, plus the field's gradient (linear between the step's two ends) times the offset
+/// from the point. A site that moves farther than the cache distance, or into the next step, is
+/// sampled again where it is then. The samples depend only on the site's own trajectory, so
+/// every rank that owns the site gets the same numbers.
+struct WaveProbe {
+  std::int64_t step = -1;      ///< the cache step the samples are for (-1: none yet)
+  Vec3 origin = Vec3::Zero();  ///< the site's position when sampled
+  /// How far the site may move from the origin before it is sampled again [m]; 0: the field's
+  /// cache distance. A body's few sites take a shorter one: their wave force is the whole
+  /// platform's, and the platform moves fastest.
+  double reach = 0.0;
+  double eta[4] = {0.0, 0.0, 0.0, 0.0};  ///< elevation [m]: eta[0] + eta[1] s + eta[2] s^2 + eta[3] s^3
+  Vec3 u[4], a[4];                       ///< velocity [m/s] and acceleration [m/s^2], likewise
+  /// The elevation's slope [-] and the gradients d(u_i)/d(x_j) [1/s], d(a_i)/d(x_j) [1/s^2], each
+  /// linear over the step: [0] + s [1].
+  double eta_x[2] = {0.0, 0.0}, eta_y[2] = {0.0, 0.0};
+  Mat3 grad_u[2], grad_a[2];
 };
 
 class WaveField {
@@ -57,6 +86,19 @@ class WaveField {
   double elevation(double x, double y, double t) const;
   /// Water velocity and acceleration at r and time t (zero above the surface).
   void kinematics(const Vec3& r, double t, Vec3& u, Vec3& a) const;
+  /// The same through a site's cache (the exact sum when kinematics are `Exact`, or with
+  /// Wheeler stretching, whose depth mapping moves with the surface).
+  void kinematics(const Vec3& r, double t, Vec3& u, Vec3& a, WaveProbe& probe) const;
+  /// The same for n sites at once (a line's internal nodes): positions x, y, z, their caches;
+  /// the velocity is added to (ux, uy, uz) unless ux is null, the acceleration written to
+  /// (ax, ay, az).
+  void kinematics(int n, const double* x, const double* y, const double* z, double t, WaveProbe* probes,
+                  double* ux, double* uy, double* uz, double* ax, double* ay, double* az) const;
+  /// Elevation over r through a site's cache.
+  double elevation(const Vec3& r, double t, WaveProbe& probe) const;
+  bool cached() const { return cached_; }
+  double cacheStep() const { return cache_step_; }
+  double cacheDistance() const { return cache_distance_; }
   /// Below this depth every component's motion is below `cutoff` of its surface value (the
   /// longest wave decays slowest); nodes deeper than this skip the wave sum. -depth when the
   /// waves reach the seabed.
@@ -75,6 +117,12 @@ class WaveField {
  private:
   void add(double a, double w, double heading, double phase);
   void pack();  // the component lists into the arrays
+  /// The probe ready for (r, t): sampled again when t is in another cache step or r has moved
+  /// farther than the cache distance from where it was sampled.
+  const WaveProbe& fresh(const Vec3& r, double t, WaveProbe& probe) const;
+  void sample(const Vec3& r, std::int64_t step, WaveProbe& probe) const;
+  bool cached_ = false;
+  double cache_step_ = 0.0, inv_cache_step_ = 0.0, cache_distance_ = 0.0;
   WaveSpec spec_;
   double depth_ = 0.0, gravity_ = 9.80665, quiet_below_ = 0.0, norm_ = 1.0, amp_sum_ = 0.0;
   // Structure of arrays over components (headings folded into kx, ky): the sums over
@@ -82,6 +130,7 @@ class WaveField {
   // -ffast-math for that: vector sin, cos and exp).
   std::vector<double> amp_, omega_, k_, heading_, phase_;
   Eigen::ArrayXd a_, w_, kk_, kx_, ky_, cos_h_, sin_h_, ph_, aw_, aw2_, inv_1m_e2kh_;
+  Eigen::ArrayXd cos_wT_, sin_wT_;  // each component's turn over one cache step
 };
 
 }  // namespace moorfarm::env

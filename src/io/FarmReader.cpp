@@ -41,14 +41,15 @@ env::WaveSpec readWaves(const Field& f) {
     return w;
   }
   if (type == "regular") {
-    f.expectMap({"type", "height", "period", "heading", "phase", "stretching", "cutoff"});
+    f.expectMap({"type", "height", "period", "heading", "phase", "stretching", "cutoff", "kinematics",
+                 "cache_step", "cache_distance"});
     w.kind = Kind::Regular;
     w.height = f.requiredNumber("height", positive("m"));
     w.period = f.requiredNumber("period", positive("s"));
     w.phase = deg2rad(f.number("phase", 0.0, any("deg")));
   } else {
     f.expectMap({"type", "hs", "tp", "gamma", "heading", "components", "seed", "spreading", "directions",
-                 "w_min", "w_max", "stretching", "cutoff"});
+                 "w_min", "w_max", "stretching", "cutoff", "kinematics", "cache_step", "cache_distance"});
     w.kind = type == "jonswap" ? Kind::Jonswap : Kind::PiersonMoskowitz;
     w.hs = f.requiredNumber("hs", positive("m"));
     w.tp = f.requiredNumber("tp", positive("s"));
@@ -66,6 +67,10 @@ env::WaveSpec readWaves(const Field& f) {
   w.cutoff = f.number("cutoff", w.cutoff, Range{0.0, 1.0, false, true, "fraction of a component's surface motion"});
   const std::string st = f.choice("stretching", "none", {"none", "wheeler"});
   w.stretching = st == "wheeler" ? env::WaveSpec::Stretching::Wheeler : env::WaveSpec::Stretching::None;
+  const std::string kin = f.choice("kinematics", "cached", {"cached", "exact"});
+  w.kinematics = kin == "exact" ? env::WaveSpec::Kinematics::Exact : env::WaveSpec::Kinematics::Cached;
+  w.cache_step = f.number("cache_step", 0.0, nonNegative("s"));
+  w.cache_distance = f.number("cache_distance", 0.0, nonNegative("m"));
   return w;
 }
 

@@ -5,20 +5,22 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <type_traits>
 
 namespace moorfarm::model {
 namespace {
 
 /// Everything the internal-node loop reads, as plain pointers and numbers, so that the loop
-/// compiles to SIMD code. Optional inputs (bending, current) are null when absent; optional
+/// compiles to SIMD code. Bending forces are zeros without bending stiffness; the water's
+/// velocity and acceleration are read only by the kernels with current or inertia; optional
 /// coefficients are zero when their term is off.
 struct NodeKernel {
   int m = 0;  // internal nodes
   const double *sx, *sy, *sz, *ten;            // segments 0..N-1
   const double *vx, *vy, *vz, *pz;             // nodes 0..N
-  const double *bx, *by, *bz;                  // bending forces on nodes 0..N, or null
-  const double *cx, *cy, *cz;                  // water velocity at internal nodes, or null
-  const double *wx, *wy, *wz;                  // water acceleration at internal nodes, or null
+  const double *bx, *by, *bz;                  // bending forces on nodes 0..N
+  const double *cx, *cy, *cz;                  // water velocity at internal nodes
+  const double *wx, *wy, *wz;                  // water acceleration at internal nodes
   double inertia_n, inertia_t;                 // rho V (1 + Ca), rho V (1 + CaAx)
   double *ax, *ay, *az;                        // accelerations of internal nodes
   double weight_z, drag_n, drag_t, z_bed, bed_k, bed_c, mu, v_slip, axial_fraction, inv_mass;
@@ -29,7 +31,9 @@ struct NodeKernel {
   double dry_mass = 0.0, added_iso = 0.0, added_axial = 0.0;  // w l0, rho V Ca, rho V (CaAx - Ca) [kg]
 };
 
-template <bool Drag, bool Grounded, bool Surface>
+// One loop per combination of terms, each compiled without the others: a term switched by a
+// run-time flag inside the loop (a load under a condition) keeps GCC from vectorising it.
+template <bool Drag, bool Grounded, bool Surface, bool Current, bool Inertia>
 void runNodeKernel(const NodeKernel& k) {
   const int m = k.m;
   const double* __restrict sx = k.sx;
@@ -49,7 +53,7 @@ void runNodeKernel(const NodeKernel& k) {
   const double* __restrict cx = k.cx;
   const double* __restrict cy = k.cy;
   const double* __restrict cz = k.cz;
-  const double* __restrict bx = k.bx;
+  const double* __restrict bx = k.bx;  // never null: zeros without bending
   const double* __restrict by = k.by;
   const double* __restrict bz = k.bz;
   const double* __restrict wax = k.wx;
@@ -59,7 +63,6 @@ void runNodeKernel(const NodeKernel& k) {
   const double* __restrict wet = k.wet;
   const double buoy = k.buoyancy_z, dry_w = k.dry_weight_z;
   const double m_dry = k.dry_mass, m_add = k.added_iso, m_ax = k.added_axial;
-  const bool current = cx != nullptr, bending = bx != nullptr, inertia = wax != nullptr;
 #pragma omp simd
   for (int j = 0; j < m; ++j) {
     const int i = j + 1;  // node i sits between segments j and i
@@ -81,7 +84,7 @@ void runNodeKernel(const NodeKernel& k) {
     if constexpr (Drag) {
       // Morison drag on the water velocity relative to the node, split along and across t.
       double ux = -vx[i], uy = -vy[i], uz = -vz[i];
-      if (current) ux += cx[j], uy += cy[j], uz += cz[j];
+      if constexpr (Current) ux += cx[j], uy += cy[j], uz += cz[j];
       const double ut = ux * tx + uy * ty + uz * tz;
       ux -= ut * tx;
       uy -= ut * ty;
@@ -104,7 +107,7 @@ void runNodeKernel(const NodeKernel& k) {
       fx -= c * vx[i];
       fy -= c * vy[i];
     }
-    if (inertia) {
+    if constexpr (Inertia) {
       // Morison inertia of the accelerating water: Froude-Krylov plus added mass, across and
       // along the tangent.
       const double at = wax[j] * tx + way[j] * ty + waz[j] * tz;
@@ -113,7 +116,7 @@ void runNodeKernel(const NodeKernel& k) {
       fy += fn * (way[j] - at * ty) + ft * at * ty;
       fz += fn * (waz[j] - at * tz) + ft * at * tz;
     }
-    if (bending) fx += bx[i], fy += by[i], fz += bz[i];
+    fx += bx[i], fy += by[i], fz += bz[i];  // zero without bending stiffness
     // (a I + b t t^T)^-1 f = (f - b/(a+b) t (t.f)) / a   (paper eq. 5 added mass; frac = 0
     // when Ca = CaAx)
     double node_frac = frac, node_inv_mass = inv_mass;
@@ -127,6 +130,13 @@ void runNodeKernel(const NodeKernel& k) {
     ay[j] = (fy - tf * ty) * node_inv_mass;
     az[j] = (fz - tf * tz) * node_inv_mass;
   }
+}
+
+/// f(std::true_type) or f(std::false_type): a run-time switch turned into a template argument.
+template <class F>
+void withFlag(bool flag, F&& f) {
+  if (flag) f(std::true_type{});
+  else f(std::false_type{});
 }
 
 }  // namespace
@@ -149,6 +159,7 @@ Line::Line(std::string name, const LineType& type, double unstretched_length, in
   ten_.setZero();
   len_.setZero();
   wet_.setOnes(segments + 1);
+  probes_.resize(segments + 1);
   assert(segments >= 1 && unstretched_length > 0.0);
   const double rho = env.water_density;
   const double d = type.diameter;
@@ -175,11 +186,9 @@ Line::Line(std::string name, const LineType& type, double unstretched_length, in
   has_seabed_ = env.seabed.stiffness > 0.0 || env.seabed.damping > 0.0;
   has_current_ = env.current.active() && has_drag_;
   has_bending_ = type.EI > 0.0;
-  if (has_bending_) {
-    bend_x_.setZero(segments + 1);
-    bend_y_.setZero(segments + 1);
-    bend_z_.setZero(segments + 1);
-  }
+  bend_x_.setZero(segments + 1);  // zeros for the node kernel when there is no bending
+  bend_y_.setZero(segments + 1);
+  bend_z_.setZero(segments + 1);
 }
 
 double Line::axialTension(double strain) const {
@@ -189,7 +198,7 @@ double Line::axialTension(double strain) const {
 
 double Line::wetWeightPerLength() const { return -weight_z_ / l0_; }
 
-Vec3 Line::nodeLoad(const Vec3& r, const Vec3& v, const Vec3& q, double share, double wet) const {
+Vec3 Line::nodeLoad(const Vec3& r, const Vec3& v, const Vec3& q, double share, double wet, env::WaveProbe& probe) {
   // Weight and buoyancy, Morison drag split along and across the tangent q, seabed contact.
   // Everything acting on a node except the segments' axial forces and an attachment's reaction;
   // `share` is the node's fraction of a segment (1 inside, 1/2 at the ends), `wet` the wet
@@ -197,7 +206,7 @@ Vec3 Line::nodeLoad(const Vec3& r, const Vec3& v, const Vec3& q, double share, d
   Vec3 f(0.0, 0.0, share * (wet == 1.0 ? weight_z_ : wet * buoyancy_z_ - dry_mass_ * env_->gravity));
   Vec3 wave_u = Vec3::Zero(), wave_a = Vec3::Zero();
   if (waves_on_ && env_->waves.active() && env_->water_density > 0.0 && wet > 0.0) {
-    env_->waves.kinematics(r, time_, wave_u, wave_a);
+    env_->waves.kinematics(r, time_, wave_u, wave_a, probe);
     const double at = wave_a.dot(q);
     f += (share * wet) * (inertia_n_ * (wave_a - at * q) + inertia_t_ * at * q);
   }
@@ -238,7 +247,15 @@ void Line::updateWetFractions() {
   // the wave elevation there), in closed form (model/Cylinder.hpp).
   const int n = n_;
   for (int i = 0; i <= n; ++i) {
-    const double eta = waves && pz_[i] > lowest_surface ? env_->waves.elevation(px_[i], py_[i], time_) : 0.0;
+    // Below the lowest surface with both half segments (which end half way to the neighbours)
+    // deeper than the radius: wholly wet, as the cut below would find.
+    const bool deep = pz_[i] <= lowest_surface && pz_[std::max(i - 1, 0)] < -radius && pz_[std::min(i + 1, n)] < -radius;
+    if (deep) {
+      wet_[i] = 1.0;
+      continue;
+    }
+    const double eta =
+        waves && pz_[i] > lowest_surface ? env_->waves.elevation(Vec3(px_[i], py_[i], pz_[i]), time_, probes_[i]) : 0.0;
     const double z = pz_[i] - eta;
     // Segment directions (sx_ points from node i to i + 1) and the half lengths.
     const double before = i > 0 ? model::wetFraction(0.5 * (len_[i - 1] + 1.0) * l0_, z, -sz_[i - 1], radius) : 0.0;
@@ -246,6 +263,7 @@ void Line::updateWetFractions() {
     wet_[i] = i == 0 ? after : i == n ? before : 0.5 * (before + after);
   }
   min_wet_ = wet_.minCoeff();
+  surfaced_ = min_wet_ < 1.0;  // every node wholly wet: the kernel without wet fractions
 }
 
 void Line::addBendingForces() {
@@ -371,7 +389,6 @@ void Line::evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& 
     const bool waves = waves_on_ && env_->waves.active() && env_->water_density > 0.0;
     const bool drag = has_drag_, added_axial = has_added_axial_;
     const bool current = has_current_ || (waves && drag);  // the water moves: fill its velocity
-    const bool bending = has_bending_;
     const double mu = env_->seabed.friction, v_slip = env_->seabed.friction_velocity;
     const bool friction = grounded && mu > 0.0;
     if (current) {
@@ -382,14 +399,9 @@ void Line::evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& 
     }
     if (waves) {
       // Wave kinematics at every internal node (nodes below the quiet depth get zero without
-      // summing: the field checks first).
-      const double quiet = env_->waves.quietBelow();
-      for (int j = 0; j < m; ++j) {
-        Vec3 u = Vec3::Zero(), a = Vec3::Zero();
-        if (pz[j + 1] >= quiet) env_->waves.kinematics(Vec3(px_[j + 1], py_[j + 1], pz[j + 1]), time_, u, a);
-        if (drag) ux_[j] += u.x(), uy_[j] += u.y(), uz_[j] += u.z();
-        wx_[j] = a.x(), wy_[j] = a.y(), wz_[j] = a.z();
-      }
+      // summing: the field checks first); the water's velocity counts only for drag.
+      env_->waves.kinematics(m, px_.data() + 1, py_.data() + 1, pz + 1, time_, probes_.data() + 1,
+                             drag ? ux_.data() : nullptr, uy_.data(), uz_.data(), wx_.data(), wy_.data(), wz_.data());
     }
     const bool surface = surfaced_;
     NodeKernel k;
@@ -399,12 +411,9 @@ void Line::evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& 
     k.dry_mass = dry_mass_, k.added_iso = mass_iso_ - dry_mass_, k.added_axial = mass_axial_;
     k.sx = sx, k.sy = sy, k.sz = sz, k.ten = ten;
     k.vx = vx, k.vy = vy, k.vz = vz, k.pz = pz;
-    k.bx = bending ? bend_x_.data() : nullptr, k.by = bending ? bend_y_.data() : nullptr;
-    k.bz = bending ? bend_z_.data() : nullptr;
-    k.cx = current ? ux_.data() : nullptr, k.cy = current ? uy_.data() : nullptr;
-    k.cz = current ? uz_.data() : nullptr;
-    k.wx = waves ? wx_.data() : nullptr, k.wy = waves ? wy_.data() : nullptr;
-    k.wz = waves ? wz_.data() : nullptr;
+    k.bx = bend_x_.data(), k.by = bend_y_.data(), k.bz = bend_z_.data();
+    k.cx = ux_.data(), k.cy = uy_.data(), k.cz = uz_.data();
+    k.wx = wx_.data(), k.wy = wy_.data(), k.wz = wz_.data();
     k.inertia_n = inertia_n_, k.inertia_t = inertia_t_;
     k.ax = fx_.data(), k.ay = fy_.data(), k.az = fz_.data();
     k.weight_z = weight_z_, k.drag_n = drag ? drag_n_ : 0.0, k.drag_t = drag ? drag_t_ : 0.0;
@@ -413,23 +422,15 @@ void Line::evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& 
     k.axial_fraction = added_axial ? mass_axial_ / (mass_iso_ + mass_axial_) : 0.0;
     k.inv_mass = 1.0 / mass_iso_;
     // Only the terms the scene needs: each switch picks a kernel compiled without the others.
-    if (surface) {
-      if (drag && grounded)
-        runNodeKernel<true, true, true>(k);
-      else if (drag)
-        runNodeKernel<true, false, true>(k);
-      else if (grounded)
-        runNodeKernel<false, true, true>(k);
-      else
-        runNodeKernel<false, false, true>(k);
-    } else if (drag && grounded)
-      runNodeKernel<true, true, false>(k);
-    else if (drag)
-      runNodeKernel<true, false, false>(k);
-    else if (grounded)
-      runNodeKernel<false, true, false>(k);
-    else
-      runNodeKernel<false, false, false>(k);
+    withFlag(drag, [&](auto D) {
+      withFlag(grounded, [&](auto G) {
+        withFlag(surface, [&](auto S) {
+          withFlag(current, [&](auto C) {
+            withFlag(waves, [&](auto I) { runNodeKernel<D(), G(), S(), C(), I()>(k); });
+          });
+        });
+      });
+    });
     StridedOut(acc, m) = fx_;
     StridedOut(acc + 1, m) = fy_;
     StridedOut(acc + 2, m) = fz_;
@@ -440,12 +441,12 @@ void Line::evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& 
   const Vec3 q0(sx_[0], sy_[0], sz_[0]), qn(sx_[n - 1], sy_[n - 1], sz_[n - 1]);
   end_a_.tangent = q0;
   const double wet_a = surfaced_ ? wet_[0] : 1.0, wet_b = surfaced_ ? wet_[n] : 1.0;
-  end_a_.force = nodeLoad(rA, vA, q0, 0.5, wet_a) + ten_[0] * q0;
+  end_a_.force = nodeLoad(rA, vA, q0, 0.5, wet_a, probes_[0]) + ten_[0] * q0;
   if (has_bending_) end_a_.force += Vec3(bend_x_[0], bend_y_[0], bend_z_[0]);
   end_a_.mass_iso = 0.5 * (wet_a == 1.0 ? mass_iso_ : dry_mass_ + wet_a * (mass_iso_ - dry_mass_));
   end_a_.mass_axial = 0.5 * wet_a * mass_axial_;
   end_b_.tangent = qn;
-  end_b_.force = nodeLoad(rB, vB, qn, 0.5, wet_b) - ten_[n - 1] * qn;
+  end_b_.force = nodeLoad(rB, vB, qn, 0.5, wet_b, probes_[n]) - ten_[n - 1] * qn;
   if (has_bending_) end_b_.force += Vec3(bend_x_[n], bend_y_[n], bend_z_[n]);
   end_b_.mass_iso = 0.5 * (wet_b == 1.0 ? mass_iso_ : dry_mass_ + wet_b * (mass_iso_ - dry_mass_));
   end_b_.mass_axial = 0.5 * wet_b * mass_axial_;

@@ -130,7 +130,7 @@ class Line {
 
  private:
   double axialTension(double strain) const;
-  Vec3 nodeLoad(const Vec3& r, const Vec3& v, const Vec3& q, double share, double wet) const;
+  Vec3 nodeLoad(const Vec3& r, const Vec3& v, const Vec3& q, double share, double wet, env::WaveProbe& probe);
   /// The wet fraction of every node (wet_) when the line reaches the surface (surfaced_).
   void updateWetFractions();
   /// The segments alone (axial force and direction, node positions); evaluate() starts here.
@@ -172,6 +172,7 @@ class Line {
   Eigen::ArrayXd wx_, wy_, wz_;  // wave (fluid) acceleration at internal nodes
   Eigen::ArrayXd bend_x_, bend_y_, bend_z_;  // bending forces per node, only when EI > 0
   Eigen::ArrayXd wet_;  // wet fraction per node (0..N), valid while surfaced_
+  std::vector<env::WaveProbe> probes_;  // each node's cached wave kinematics (0..N)
   EndLoad end_a_, end_b_;
 };
 

@@ -8,7 +8,8 @@
 namespace moorfarm::model {
 
 void Rod::loads(const Vec3& rA, const Vec3& q, const Vec3& vA, const Vec3& w, const env::Environment& env,
-                core::Vec6& f, core::Mat6& m, double t, bool waves_on, AddedMass* added) const {
+                core::Vec6& f, core::Mat6& m, double t, bool waves_on, AddedMass* added,
+                env::WaveProbe* probes) const {
   // Every node's load acts at an arm s q from end A and every slice's mass sits on the axis,
   // so the sums over nodes reduce to a few scalars: with N = I - q q^T and P = q q^T, a mass
   // M3 = mu I + alpha N + epsilon P at arm c q, turning about its own centre with J, adds
@@ -44,7 +45,9 @@ void Rod::loads(const Vec3& rA, const Vec3& q, const Vec3& vA, const Vec3& w, co
     // The surface over this node: the wave's, or still water. A slice that no wave can reach
     // is wet whatever the surface does: it skips the elevation sum.
     const double top = std::max(rA.z() + a * q.z(), rA.z() + b * q.z()) + 0.5 * d * sin_tilt;
-    const double eta = waves && top > -env.waves.maxCrest() ? env.waves.elevation(node.x(), node.y(), t) : 0.0;
+    const double eta = !(waves && top > -env.waves.maxCrest()) ? 0.0
+                       : probes ? env.waves.elevation(node, t, probes[i])
+                                : env.waves.elevation(node.x(), node.y(), t);
     const WetPart wp = wetPart(a, b, rA.z() - eta, q.z(), sin_tilt, 0.5 * d);
     // Drag and added mass on the wet volume's equivalent length, at its centroid.
     const double ls = wp.volume / area, cs = wp.volume > 0.0 ? wp.axial / wp.volume : s;
@@ -62,7 +65,9 @@ void Rod::loads(const Vec3& rA, const Vec3& q, const Vec3& vA, const Vec3& w, co
       // Morison inertia across the axis on the wet slice, along it on a wet end.
       // At the wet part's centre (a midpoint rule over the slices), or at the node for an end.
       Vec3 wu, wa;
-      env.waves.kinematics(ls > 0.0 ? Vec3(rA + cs * q) : node, t, wu, wa);
+      const Vec3 at = ls > 0.0 ? Vec3(rA + cs * q) : node;
+      if (probes) env.waves.kinematics(at, t, wu, wa, probes[i]);
+      else env.waves.kinematics(at, t, wu, wa);
       u += wu;
       const Vec3 wa_t = wa.dot(q) * q;
       fn += rho * (1.0 + type.Ca) * area * ls * (wa - wa_t);

@@ -63,9 +63,11 @@ struct Rod {
   /// adds to the relative velocity of the drag, its acceleration acts through Morison inertia
   /// (Froude-Krylov plus added mass: rho (1 + Ca) across the axis, rho (1 + CaEnd) on the end
   /// hemispheres along it), and the wet length is measured to the wave surface.
-  /// `added`, if given, receives the wet part's added mass for inertialTerms().
+  /// `added`, if given, receives the wet part's added mass for inertialTerms(); `probes`, if
+  /// given, holds segments + 1 wave caches, one per slice (env::WaveProbe).
   void loads(const Vec3& rA, const Vec3& q, const Vec3& vA, const Vec3& w, const env::Environment& env,
-             core::Vec6& f, core::Mat6& m, double t = 0.0, bool waves = false, AddedMass* added = nullptr) const;
+             core::Vec6& f, core::Mat6& m, double t = 0.0, bool waves = false, AddedMass* added = nullptr,
+             env::WaveProbe* probes = nullptr) const;
   /// The velocity terms of the turning rod (centripetal force, gyroscopic moment) of its
   /// structure and of its added mass, about a reference point from which end A lies at `arm`;
   /// they go to the right-hand side of M a = f.

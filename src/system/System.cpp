@@ -11,6 +11,13 @@ namespace moorfarm::system {
 
 using model::PointKind;
 
+// A body's wave sites are sampled again after a tenth of the cache distance: the wave force on
+// a floating platform is its whole excitation, so its error goes straight into the motion and
+// every line's tension (OC4 floating in JONSWAP Hs 6 m, 60 s: 1.8e-3 of the fairlead tension's
+// standard deviation with the full distance, 3.1e-4 with a fifth, 1.5e-4 with a tenth, at 7 %
+// more time; tests/bench/bench_waves.sh); two sites per body cost little even so.
+constexpr double kBodyReach = 0.1;
+
 System::System(const FarmSpec& spec, const Ownership& own, Exchange* exchange)
     : rank_(own.rank),
       line_rank_(own.line_rank),
@@ -56,6 +63,10 @@ System::System(const FarmSpec& spec, const Ownership& own, Exchange* exchange)
   }
   body_points_.resize(bodies_.size());
   body_pose_.resize(bodies_.size());
+  body_probes_.resize(bodies_.size());
+  buoyancy_probes_.resize(bodies_.size());
+  for (auto* probes : {&body_probes_, &buoyancy_probes_})
+    for (env::WaveProbe& p : *probes) p.reach = kBodyReach * env_->waves.cacheDistance();
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
     const bool mine = ownsBody(static_cast<int>(b));
     body_offset_.push_back(mine ? state_size_ : -1);
@@ -72,6 +83,8 @@ System::System(const FarmSpec& spec, const Ownership& own, Exchange* exchange)
   rod_load_.assign(nr, core::Vec6::Zero());
   rod_rhs_.assign(nr, core::Vec6::Zero());
   rod_mass_.assign(nr, core::Mat6::Zero());
+  rod_probes_.resize(nr);
+  for (int r = 0; r < nr; ++r) rod_probes_[r].resize(rods_[r].segments + 1);
   for (int r = 0; r < nr; ++r) {
     const model::Rod& rod = rods_[r];
     const int size = ownsRod(r) ? rodStateSize(rod) : 0;
@@ -116,6 +129,7 @@ System::System(const FarmSpec& spec, const Ownership& own, Exchange* exchange)
       moving_platforms_.push_back(k);
   }
   point_r_.resize(np);
+  point_probes_.resize(np);
   point_v_.assign(np, Vec3::Zero());
   point_a_.assign(np, Vec3::Zero());
   point_axis_.assign(np, Vec3::Zero());
@@ -208,7 +222,7 @@ void System::rodLoads(int r) {
   core::Vec6 f;
   core::Mat6 m;
   model::Rod::AddedMass added;
-  rod.loads(pose.position, q, pose.velocity, pose.omega, *env_, f, m, time_, !static_, &added);
+  rod.loads(pose.position, q, pose.velocity, pose.omega, *env_, f, m, time_, !static_, &added, rod_probes_[r].data());
   if (rod.kind == model::RodKind::Body) {
     const Vec3 arm = pose.position - body_pose_[rod.body].position;
     core::Vec6 own = f;
@@ -226,12 +240,12 @@ void System::rodLoads(int r) {
   rod_mass_[r] = m;
 }
 
-Vec3 System::waterVelocity(const Vec3& r) const {
+Vec3 System::waterVelocity(const Vec3& r, env::WaveProbe& probe) const {
   // Current plus (outside the static solve) the waves' orbital velocity at r.
   Vec3 u = env_->currentAt(std::min(r.z(), 0.0), static_ ? 0.0 : time_);
   if (!static_ && env_->waves.active()) {
     Vec3 wu, wa;
-    env_->waves.kinematics(r, time_, wu, wa);
+    env_->waves.kinematics(r, time_, wu, wa, probe);
     u += wu;
   }
   return u;
@@ -363,13 +377,13 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
   for (int b : my_bodies_) {
     const model::Body& body = bodies_[b];
     model::Pose& pose = body_pose_[b];
-    const Vec3 u = waterVelocity(pose.position);
+    const Vec3 u = waterVelocity(pose.position, body_probes_[b]);
     core::Vec6 f;
     core::Mat6 m;
     Vec3 wave_a = Vec3::Zero();
     if (!static_ && env_->waves.active() && body.volume > 0.0) {
       Vec3 wave_u;
-      env_->waves.kinematics(pose.position + pose.rotation * body.cb, t, wave_u, wave_a);
+      env_->waves.kinematics(pose.position + pose.rotation * body.cb, t, wave_u, wave_a, buoyancy_probes_[b]);
     }
     body.ownLoads(static_ ? 0.0 : t, pose.position, pose.rotation, pose.velocity, pose.omega, u, *env_, f, m, wave_a);
     for (int p : body_points_[b]) pointLoadOnRigid(p, pose, f, m);
@@ -445,7 +459,7 @@ void System::pointLoad(int p, Vec3& f, Mat3& m) const {
   // fixed order: the sum does not depend on how the farm is partitioned); its own mass plus
   // the end nodes' masses.
   const model::Point& pt = points_[p];
-  const Vec3 u = waterVelocity(point_r_[p]);
+  const Vec3 u = waterVelocity(point_r_[p], point_probes_[p]);
   f = pt.ownForce(point_v_[p], u, *env_);
   m = Mat3::Identity() * pt.ownMass(*env_);
   for (const Attachment& at : point_lines_[p]) {

@@ -233,6 +233,11 @@ class System {
   std::vector<std::array<int, 2>> rod_points_;
   std::vector<core::Vec6> rod_load_, rod_rhs_;
   std::vector<core::Mat6> rod_mass_;
+  // Wave caches (env::WaveProbe), one per site: each rod slice, each point, each body's
+  // reference point and centre of buoyancy. Mutable: const queries of a load fill them, and
+  // what they return depends only on the site's own trajectory.
+  std::vector<std::vector<env::WaveProbe>> rod_probes_;
+  mutable std::vector<env::WaveProbe> point_probes_, body_probes_, buoyancy_probes_;
   static int rodStateSize(const model::Rod& r);
   /// The pose of the parent a rod's end A rides on (platform, body, or the fixed world).
   model::Pose rodParentPose(int r) const;
@@ -252,7 +257,7 @@ class System {
   bool contact_outside_guard_ = false, unstable_somewhere_ = false, guard_provisional_ = false;
   std::vector<char> seabed_in_guard_;  // per line: its seabed modes were in the last guard
   std::vector<char> flags_;  // scratch for the flags agreed over ranks (no allocation per step)
-  Vec3 waterVelocity(const Vec3& r) const;
+  Vec3 waterVelocity(const Vec3& r, env::WaveProbe& probe) const;
   // A free point, body or rod as a mass on its lines' axial springs (the step estimates).
   struct LineSprings {
     double k, c, m;  // [N/m], [N s/m], [kg]

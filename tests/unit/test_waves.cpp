@@ -136,6 +136,89 @@ TEST(Waves, DeepNodesSkipTheSumAndDirectionalSpreadingKeepsTheEnergy) {
   EXPECT_NEAR(4.0 * std::sqrt(m0), 6.0, 1e-12);
 }
 
+// The cache (WaveProbe) against the exact sum along sites that move as mooring nodes do: a
+// site near the surface orbiting with 1 m/s (a fairlead on a surging platform), one at mid depth
+// and one crossing the surface. Every evaluation at a 2 ms step over 60 s, so the samples are
+// refreshed both by the step and by the distance. The error is measured against the standard
+// deviation of the exact values along the same path.
+TEST(Waves, CachedKinematicsFollowTheExactSumAlongMovingSites) {
+  env::WaveSpec spec;
+  spec.kind = env::WaveSpec::Kind::Jonswap;
+  spec.hs = 6.0, spec.tp = 10.0, spec.components = 200, spec.seed = 3, spec.spreading = 0.0;
+  const env::WaveField sea(spec, 200.0, kG);
+  ASSERT_TRUE(sea.cached());
+  // The default step: half a radian of the fastest component.
+  EXPECT_NEAR(sea.cacheStep(), 0.5 / (3.0 * 2.0 * M_PI / 10.0 * (1.0 - 0.5 / 200 * 2.5 / 3.0)), 1e-3);
+  struct Path {
+    double z0, dz;  // depth and vertical swing [m]
+  };
+  for (const Path path : {Path{-12.0, 2.0}, Path{-60.0, 1.0}, Path{-1.0, 4.0}}) {
+    env::WaveProbe probe;
+    double err_u = 0.0, err_a = 0.0, err_eta = 0.0;
+    Vec3 su = Vec3::Zero(), sa = Vec3::Zero();  // sums of the exact values and of their squares
+    double su2 = 0.0, sa2 = 0.0, se = 0.0, se2 = 0.0;
+    int n = 0, wet = 0;
+    for (int i = 0; i <= 30000; ++i) {
+      const double t = 0.002 * i;
+      // 1 m/s around a 10 m circle in x-y, the vertical swing over 12 s.
+      const Vec3 r(30.0 + 10.0 * std::cos(0.1 * t), 10.0 * std::sin(0.1 * t), path.z0 + path.dz * std::sin(0.52 * t));
+      Vec3 u, a, ue, ae;
+      sea.kinematics(r, t, u, a, probe);
+      sea.kinematics(r, t, ue, ae);
+      const double eta = sea.elevation(r, t, probe), eta_e = sea.elevation(r.x(), r.y(), t);
+      err_eta = std::max(err_eta, std::abs(eta - eta_e));
+      se += eta_e, se2 += eta_e * eta_e;
+      ++n;
+      if (ue.norm() == 0.0 && u.norm() == 0.0) continue;  // out of the water in both
+      // Where the site is within the interpolation error of the surface, one may call it wet
+      // and the other dry: those instants are left out (they are counted, and must be rare).
+      if ((ue.norm() == 0.0) != (u.norm() == 0.0)) {
+        EXPECT_LT(std::abs(r.z() - eta_e), 1e-3) << "t " << t;
+        continue;
+      }
+      ++wet;
+      err_u = std::max(err_u, (u - ue).norm()), err_a = std::max(err_a, (a - ae).norm());
+      su += ue, su2 += ue.squaredNorm(), sa += ae, sa2 += ae.squaredNorm();
+    }
+    // The vector's standard deviation: the root of the three components' variances.
+    const double std_u = std::sqrt(su2 / wet - su.squaredNorm() / wet / wet);
+    const double std_a = std::sqrt(sa2 / wet - sa.squaredNorm() / wet / wet);
+    const double std_eta = std::sqrt(se2 / n - se * se / n / n);
+    ASSERT_GT(wet, n / 2);
+    // Submerged sites: 1e-3 of the signal's standard deviation, the accuracy farm runs are held
+    // to (fairlead tension within 0.1 % of its standard deviation of the exact-sum run). A site
+    // crossing the surface sees the shortest waves undecayed, whose curvature over the cache
+    // distance (0.05 rad of them: (0.05)^2 / 2 of their share) is the largest error: 2e-3 there
+    // (measured 0.75e-3 in u, 1.5e-3 in a).
+    const double tol = path.z0 + path.dz > 0.0 ? 2e-3 : 1e-3;
+    EXPECT_LT(err_u / std_u, tol) << "z0 " << path.z0;
+    EXPECT_LT(err_a / std_a, tol) << "z0 " << path.z0;
+    EXPECT_LT(err_eta / std_eta, tol) << "z0 " << path.z0;
+  }
+}
+
+TEST(Waves, ExactKinematicsAndWheelerStretchingSumEveryComponent) {
+  env::WaveSpec spec;
+  spec.kind = env::WaveSpec::Kind::Jonswap;
+  spec.hs = 6.0, spec.tp = 10.0, spec.components = 50;
+  spec.kinematics = env::WaveSpec::Kinematics::Exact;
+  const env::WaveField exact(spec, 200.0, kG);
+  spec.kinematics = env::WaveSpec::Kinematics::Cached, spec.stretching = env::WaveSpec::Stretching::Wheeler;
+  const env::WaveField wheeler(spec, 200.0, kG);
+  EXPECT_FALSE(exact.cached());
+  EXPECT_FALSE(wheeler.cached());  // its depth mapping moves with the surface: summed exactly
+  env::WaveProbe probe;
+  for (const env::WaveField* sea : {&exact, &wheeler}) {
+    Vec3 u, a, ue, ae;
+    const Vec3 r(3.0, 4.0, -2.0);
+    sea->kinematics(r, 7.3, u, a, probe);
+    sea->kinematics(r, 7.3, ue, ae);
+    EXPECT_EQ(u, ue);
+    EXPECT_EQ(a, ae);
+    EXPECT_EQ(probe.step, -1);  // the cache was never used
+  }
+}
+
 #include "TestFarms.hpp"
 #include "model/Rod.hpp"
 #include "solve/Integrator.hpp"
