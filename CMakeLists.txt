@@ -43,14 +43,38 @@ endif()
 # same IEEE operations either way.
 # -fopenmp-simd: honour `#pragma omp simd` on the node loops (no OpenMP runtime involved).
 set(MOORFARM_OPT -fno-math-errno -fno-trapping-math -fopenmp-simd)
+set(MOORFARM_ARCH_FLAGS "")
 if(MOORFARM_NATIVE)
   # For every target alike: Eigen's alignment and vector width must agree across the library,
   # the CLI and the tests.
-  add_compile_options(-march=native)
+  set(MOORFARM_ARCH_FLAGS -march=native)
   if(NOT MOORFARM_AVX512)
-    add_compile_options(-mno-avx512f)
+    list(APPEND MOORFARM_ARCH_FLAGS -mno-avx512f)
+  endif()
+  add_compile_options(${MOORFARM_ARCH_FLAGS})
+endif()
+# The commit the build was configured from, for `moorfarm --version` and the result files;
+# CMake configures again when HEAD moves.
+set(MOORFARM_COMMIT "unknown")
+find_package(Git QUIET)
+if(GIT_FOUND AND EXISTS ${PROJECT_SOURCE_DIR}/.git)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                  OUTPUT_VARIABLE MOORFARM_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --git-path HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                  OUTPUT_VARIABLE head_file OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --symbolic-full-name HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                  OUTPUT_VARIABLE head_ref OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  foreach(f ${head_file} .git/${head_ref} .git/packed-refs)
+    get_filename_component(f ${f} ABSOLUTE BASE_DIR ${PROJECT_SOURCE_DIR})
+    if(EXISTS ${f})
+      set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${f})
+    endif()
+  endforeach()
+  if(NOT MOORFARM_COMMIT)
+    set(MOORFARM_COMMIT "unknown")
   endif()
 endif()
+string(REPLACE ";" " " MOORFARM_ARCH_FLAGS "${MOORFARM_ARCH_FLAGS}")
 # -Wno-maybe-uninitialized: GCC 12 false positives inside its AVX-512 headers (via Eigen).
 set(MOORFARM_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter -Wno-maybe-uninitialized)
 # Debug builds check bounds in the standard library and start Eigen matrices as NaN.

@@ -1,5 +1,7 @@
 # moorfarm_core: every layer in one library; the executable is a thin CLI on top (STYLE.md 1).
+configure_file(core/BuildConfig.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/BuildConfig.hpp @ONLY)
 add_library(moorfarm_core
+  core/BuildInfo.cpp
   core/Types.cpp
   core/Curve.cpp
   core/RigidBody.cpp
@@ -36,6 +38,7 @@ add_library(moorfarm_core
   app/moorfarm_c.cpp
 )
 target_include_directories(moorfarm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(moorfarm_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(moorfarm_core PUBLIC Eigen3::Eigen MPI::MPI_CXX HDF5::HDF5 yaml-cpp::yaml-cpp)
 target_compile_options(moorfarm_core PRIVATE ${MOORFARM_WARNINGS} ${MOORFARM_OPT})
 target_compile_definitions(moorfarm_core PUBLIC ${MOORFARM_DEBUG_DEFS})

@@ -150,6 +150,11 @@ add_test(NAME example.coupling_c
 set_tests_properties(example.coupling_c PROPERTIES PASS_REGULAR_EXPRESSION " 120\\.0 ")
 
 # A missing farm file is a usage error with a message naming it.
+# What the binary is: version, commit, build options and the SIMD path its kernels run.
+add_test(NAME cli.version COMMAND moorfarm --version)
+set_tests_properties(cli.version PROPERTIES
+  PASS_REGULAR_EXPRESSION "moorfarm [0-9]+\\.[0-9]+\\.[0-9]+ \\(commit [0-9a-f]+, [^,]+, [^,]+, (avx512f|avx2\\+fma|avx|sse2|scalar) [^)]*\\)\n  build type [A-Za-z]+; kernels compiled for [^\n]+\n  running on "
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 add_test(NAME cli.missing_farm COMMAND moorfarm run ${CMAKE_CURRENT_BINARY_DIR}/tmp/no_such_farm.yaml -o x.h5)
 set_tests_properties(cli.missing_farm PROPERTIES PASS_REGULAR_EXPRESSION "File does not exist: .*no_such_farm.yaml"
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")

@@ -1,5 +1,7 @@
 #include "app/Commands.hpp"
 
+#include "core/BuildInfo.hpp"
+
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -203,7 +205,8 @@ void checkFarm(const RunOptions& options, std::ostream& out) {
       << "  platforms " << spec.platforms.size() << ", bodies " << spec.bodies.size() << ", rods " << spec.rods.size()
       << ", points " << spec.points.size()
       << ", lines " << spec.lines.size() << ", nodes " << sys.totalNodes() << ", state size "
-      << sys.stateSize() << "\n";
+      << sys.stateSize() << "\n"
+      << "  build " << core::buildLine() << ", on " << core::cpuModel() << "\n";
   auto stableStep = [&](const solve::StepLimit& limit, const char* where) {
     out << "  stable time step with " << spec.solver.scheme << " over " << spec.solver.duration << " s: " << limit.dt
         << " s (" << limit.what << ")" << where << "\n";

@@ -8,6 +8,7 @@
 
 #include "app/Batch.hpp"
 #include "app/Commands.hpp"
+#include "core/BuildInfo.hpp"
 #include "core/Error.hpp"
 
 int main(int argc, char** argv) {
@@ -17,6 +18,7 @@ int main(int argc, char** argv) {
 
   CLI::App cli{"moorfarm: lumped-mass mooring dynamics for floating wind farms"};
   cli.require_subcommand(1);
+  cli.set_version_flag("--version", moorfarm::core::buildDescription(), "version, commit, build options, SIMD path, CPU");
   moorfarm::app::RunOptions opt;
   bool quiet = false;
   auto addCommon = [&](CLI::App* sub) {

@@ -1,5 +1,7 @@
 #include "batch/BatchFile.hpp"
 
+#include "core/BuildInfo.hpp"
+
 #include <hdf5.h>
 
 #include <cmath>
@@ -150,6 +152,8 @@ BatchFile::BatchFile(const std::string& path, MPI_Comm comm, const BatchLayout& 
   if (file_ < 0) throw InputError(tmp + ": cannot create the batch file (check the directory exists and is writable)");
   io::h5::stringAttribute(file_, "format", kFormat);
   io::h5::stringAttribute(file_, "status", "running");
+  io::h5::stringAttribute(file_, "moorfarm", core::buildLine());  // version, commit, build, SIMD path
+  io::h5::stringAttribute(file_, "cpu", core::cpuModel());
   io::h5::stringAttribute(file_, "job", layout.job);
   io::h5::stringAttribute(file_, "farm", layout.farm);
   io::h5::stringAttribute(file_, "digest", layout.digest);

@@ -1,5 +1,7 @@
 #include "io/ResultWriter.hpp"
 
+#include "core/BuildInfo.hpp"
+
 #include <hdf5.h>
 
 #include <algorithm>
@@ -48,6 +50,8 @@ ResultWriter::ResultWriter(const std::string& path, MPI_Comm comm, const system:
   H5Pset_dxpl_mpio(xfer_, H5FD_MPIO_COLLECTIVE);
   stringAttribute(file_, "status", "running");
   stringAttribute(file_, "format", "moorfarm results 1");
+  stringAttribute(file_, "moorfarm", core::buildLine());  // version, commit, build, SIMD path
+  stringAttribute(file_, "cpu", core::cpuModel());
 
   for (const char* g : {"/lines", "/points"})
     H5Gclose(checkId(H5Gcreate2(file_, g, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "group create"));
