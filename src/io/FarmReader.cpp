@@ -761,8 +761,9 @@ void readSolver(const Field& f, system::SolverSpec& s) {
 }
 
 void readStatics(const Field& f, system::StaticsSpec& s) {
-  f.expectMap({"enabled", "tolerance", "max_iterations", "cfl"});
+  f.expectMap({"enabled", "tolerance", "max_iterations", "cfl", "relax_masses"});
   s.enabled = f.boolean("enabled", s.enabled);
+  s.relax_masses = f.boolean("relax_masses", s.relax_masses);
   s.tolerance = f.number("tolerance", s.tolerance, positive("m/s^2"));
   s.max_iterations = f.integer("max_iterations", s.max_iterations, 1, 2000000000);
   s.cfl = f.number("cfl", s.cfl, Range{0.0, 0.41, true, false, "fraction of the stable-step estimate"});

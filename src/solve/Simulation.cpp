@@ -41,11 +41,11 @@ StaticsResult solveStatics(system::System& sys, VecX& x, const system::StaticsSp
   // damped mode only while omega dt < 2 (sqrt 2 - 1), i.e. about 0.41 of the estimate: the
   // default cfl of 0.3 leaves a margin. Internal damping stays on: it is what removes the
   // highest axial modes, which kinetic damping alone can leave ringing.
-  const double dt = spec.cfl * sys.stableTimeStep().dt;
+  const double dt_estimate = sys.stableTimeStep().dt, dt = spec.cfl * dt_estimate;
   sys.setStatic(true);  // platforms at rest at their t = 0 pose
   struct Restore {
     system::System& s;
-    ~Restore() { s.setStatic(false); }
+    ~Restore() { s.setStatic(false), s.setRelaxedMasses(0.0); }
   } restore{sys};
   const int check_every = 20;
   VecX dxdt(x.size()), probe(x.size());
@@ -53,9 +53,12 @@ StaticsResult solveStatics(system::System& sys, VecX& x, const system::StaticsSp
   double ke_prev = 0.0;
   for (int it = 0;; ++it) {
     if (it % check_every == 0) {
+      // The residual with the bodies' real masses: the tolerance means what it always has.
       probe = x;
       sys.zeroVelocities(probe);
+      sys.setRelaxedMasses(0.0);
       sys.rhs(0.0, probe, dxdt);
+      sys.setRelaxedMasses(spec.relax_masses ? dt_estimate : 0.0);
       res.residual = sys.maxAcceleration(dxdt);
       res.iterations = it;
       if (!std::isfinite(res.residual)) return res;

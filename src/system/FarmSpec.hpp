@@ -63,6 +63,7 @@ struct StaticsSpec {
   double tolerance = 1.0e-4;   ///< largest residual node acceleration accepted [m/s^2]
   int max_iterations = 500000; ///< pseudo-time steps before giving up
   double cfl = 0.3;            ///< pseudo-time step as a fraction of the estimated stable step
+  bool relax_masses = true;    ///< bodies relax with scaled-down masses (System::setRelaxedMasses)
 };
 
 struct OutputSpec {

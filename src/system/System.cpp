@@ -407,6 +407,7 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
       f += core::wrench(fpin, arm);
       m += core::pointMassAbout(meff, arm);
     }
+    if (static_ && relax_dt_ > 0.0) m *= relaxedMassScale(b, m);
     const core::Vec6 acc = m.partialPivLu().solve(f);
     const int o = body_offset_[b];
     dxdt.segment<3>(o) = pose.velocity;
@@ -1063,6 +1064,26 @@ System::LineSprings System::addEndSpring(LineSprings sp, const model::Line& line
   sp.c += line.segmentDamping();
   sp.m += 0.5 * line.type().mass_per_length * line.segmentLength();
   return sp;
+}
+
+double System::relaxedMassScale(int b, const core::Mat6& m) const {
+  // An upper bound of the body's fastest squared frequency with mass m: every segment attached
+  // at a point p pulls through the point's mobility J M^-1 J^T (J maps the body's accelerations
+  // to the point's, a + alpha x r), bounded by its trace; the hydrostatic restoring through
+  // M^-1 H, bounded by its Frobenius norm. Scaling m by s divides it by s; s = w^2 dt^2 puts the
+  // bound at 1 / dt: 0.3 rad per pseudo-time step at the static solve's cfl of 0.3, inside
+  // semi-implicit Euler's limit of 2 even undamped.
+  const model::Pose& pose = body_pose_[b];
+  const core::Mat6 minv = m.inverse();
+  double w2 = (minv * bodies_[b].hydrostatic).norm();
+  for (int p : body_points_[b]) {
+    Eigen::Matrix<double, 3, 6> J;
+    J.leftCols<3>().setIdentity();
+    J.rightCols<3>() = -core::skew(point_r_[p] - pose.position);
+    w2 += lineSprings(0.0, {p}).k * (J * minv * J.transpose()).trace();
+  }
+  const double scale = w2 * relax_dt_ * relax_dt_;
+  return scale > 0.0 ? std::min(1.0, scale) : 1.0;
 }
 
 std::complex<double> System::springMode(const LineSprings& sp) {

@@ -88,6 +88,12 @@ class System {
   /// Static mode (the static solve): platforms stand still at their t = 0 pose whatever their
   /// motion, so no fairlead velocity enters the equilibrium.
   void setStatic(bool on) { static_ = on; }
+  /// Static solve only: with a step estimate dt > 0, each body's mass matrix is scaled down
+  /// (never up) until its modes on its lines' axial stiffness and its hydrostatic stiffness are
+  /// no slower than 1 / dt, so a platform reaches its equilibrium in about as many pseudo-time
+  /// steps as the nodes of its lines instead of over its real periods of a minute or more. The
+  /// equilibrium is the same (the masses only change the path to it); 0 turns it off.
+  void setRelaxedMasses(double dt) { relax_dt_ = dt; }
 
   /// One semi-implicit Euler step (velocities first, then positions with the new velocities),
   /// given dxdt = f(x). Used by the static solver's pseudo-time stepping.
@@ -253,6 +259,9 @@ class System {
   int state_size_ = 0;
   int total_nodes_ = 0;
   bool static_ = false;
+  double relax_dt_ = 0.0;  // setRelaxedMasses
+  /// The factor (<= 1) setRelaxedMasses applies to body b's assembled mass matrix m.
+  double relaxedMassScale(int b, const core::Mat6& m) const;
   double time_ = 0.0;  // of the evaluation under way
   bool contact_outside_guard_ = false, unstable_somewhere_ = false, guard_provisional_ = false;
   std::vector<char> seabed_in_guard_;  // per line: its seabed modes were in the last guard

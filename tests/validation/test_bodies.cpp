@@ -294,3 +294,36 @@ TEST(FloatingPlatform, OC4MooringStiffnessAsABodyMatchesTheFixedPlatformCheck) {
   EXPECT_NEAR(k11, 7.092e4, 0.005 * 7.092e4);
   EXPECT_NEAR(k11, 7.08e4, 0.03 * 7.08e4);
 }
+
+// Statics with the bodies' masses scaled down (statics.relax_masses, the default) against the
+// real masses: four floating platforms joined by shared chains reach the same rest, in under
+// half the pseudo-time steps. Both to 1e-6 m/s^2: with real masses that residual leaves up to
+// 1e-6 x 2e7 kg / 7e4 N/m ~ 3e-4 m of the bodies' offsets unsettled, so 1e-4 m is a fair bar
+// (measured: 3e-7 m).
+TEST(FloatingPlatform, RelaxedMassesReachTheSameRestInFewerSteps) {
+  auto spec = io::readFarm(testfarms::sourcePath("farm/array_2x2_cascade.yaml"));
+  spec.statics.tolerance = 1e-6;
+  auto rest = [&](bool relax, int& iterations) {
+    spec.statics.relax_masses = relax;
+    system::System sys(spec);
+    VecX x = sys.initialState();
+    const auto r = solve::solveStatics(sys, x, spec.statics, nullptr);
+    EXPECT_TRUE(r.converged) << (relax ? "relaxed" : "real masses");
+    iterations = r.iterations;
+    VecX d(x.size());
+    sys.rhs(0.0, x, d);
+    std::vector<model::Pose> poses;
+    for (int b = 0; b < static_cast<int>(spec.bodies.size()); ++b) poses.push_back(sys.bodyPose(b));
+    return poses;
+  };
+  int fast = 0, slow = 0;
+  const auto relaxed = rest(true, fast), real = rest(false, slow);
+  ASSERT_EQ(relaxed.size(), 4u);
+  for (std::size_t b = 0; b < relaxed.size(); ++b) {
+    EXPECT_LT((relaxed[b].position - real[b].position).norm(), 1e-4) << "body " << b;
+    EXPECT_LT((relaxed[b].rotation - real[b].rotation).norm(), 1e-6) << "body " << b;
+  }
+  RecordProperty("iterations_relaxed", fast);
+  RecordProperty("iterations_real", slow);
+  EXPECT_LT(fast, slow / 2);
+}
