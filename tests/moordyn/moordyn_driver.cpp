@@ -20,6 +20,7 @@
 #include <MoorDyn2.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -216,6 +217,7 @@ int main(int argc, char** argv) {
 
   double t = 0.0;
   const long steps = std::lround(duration / dtc), rows_every = std::max(1L, std::lround(every / dtc));
+  const auto start = std::chrono::steady_clock::now();  // the time stepping only, as moorfarm reports it
   for (long s = 0; s < steps; ++s) {
     const double t_next = (s + 1) * dtc;
     kinematics(s * dtc);
@@ -223,6 +225,8 @@ int main(int argc, char** argv) {
     if (MoorDyn_Step(md, x.data(), xd.data(), f.data(), &t, &dt) != MOORDYN_SUCCESS) return 1;
     if ((s + 1) % rows_every == 0) row(t);
   }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::fprintf(stderr, "moordyn_driver: %ld coupling steps of %g s in %.6g s\n", steps, dtc, wall);
   std::fclose(out);
   return MoorDyn_Close(md) == MOORDYN_SUCCESS ? 0 : 1;
 }
