@@ -11,10 +11,11 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(MOORFARM_BUILD_TESTS "Build the GoogleTest suite" ON)
-# Tuned for the machine that builds it, without AVX-512 unless asked: on the AMD EPYC
-# (AVX-512) machines this project runs on, OC4 stepping takes 1.10 s with -march=native
-# -mno-avx512f, 1.33 s generic and 4.12 s with AVX-512 (GCC 12 turns the line kernel into slow
-# masked 512-bit code there); README, "Performance". MOORFARM_NATIVE=OFF builds for any x86-64.
+# Tuned for the machine that builds it, without AVX-512 unless asked. On the AMD EPYC (AVX-512)
+# machines this project runs on, OC4 stepping (tests/bench/bench_builds.sh) takes 0.54 s with
+# AVX-512, 0.57 s with -march=native -mno-avx512f and 0.84 s generic (SSE2): AVX-512 is within
+# 5 %, not worth the clock penalty it carries on some Intel parts; README, "Performance".
+# MOORFARM_NATIVE=OFF builds for any x86-64.
 option(MOORFARM_NATIVE "Compile with -march=native" ON)
 option(MOORFARM_AVX512 "With MOORFARM_NATIVE, let the compiler use AVX-512" OFF)
 
