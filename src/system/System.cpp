@@ -407,7 +407,10 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
       f += core::wrench(fpin, arm);
       m += core::pointMassAbout(meff, arm);
     }
-    if (static_ && relax_dt_ > 0.0) m *= relaxedMassScale(b, m);
+    if (static_ && relax_dt_ > 0.0) {
+      if (!(relax_scale_[b] > 0.0)) relax_scale_[b] = relaxedMassScale(b, m);
+      m *= relax_scale_[b];
+    }
     const core::Vec6 acc = m.partialPivLu().solve(f);
     const int o = body_offset_[b];
     dxdt.segment<3>(o) = pose.velocity;

@@ -93,7 +93,12 @@ class System {
   /// no slower than 1 / dt, so a platform reaches its equilibrium in about as many pseudo-time
   /// steps as the nodes of its lines instead of over its real periods of a minute or more. The
   /// equilibrium is the same (the masses only change the path to it); 0 turns it off.
-  void setRelaxedMasses(double dt) { relax_dt_ = dt; }
+  /// Each body's factor is found at its first evaluation after the estimate changes and then
+  /// kept (its orientation hardly changes on the way to rest).
+  void setRelaxedMasses(double dt) {
+    if (dt > 0.0 && dt != relax_scale_dt_) relax_scale_.assign(bodies_.size(), 0.0), relax_scale_dt_ = dt;
+    relax_dt_ = dt;
+  }
 
   /// One semi-implicit Euler step (velocities first, then positions with the new velocities),
   /// given dxdt = f(x). Used by the static solver's pseudo-time stepping.
@@ -259,7 +264,8 @@ class System {
   int state_size_ = 0;
   int total_nodes_ = 0;
   bool static_ = false;
-  double relax_dt_ = 0.0;  // setRelaxedMasses
+  double relax_dt_ = 0.0, relax_scale_dt_ = 0.0;  // setRelaxedMasses
+  std::vector<double> relax_scale_;               // each body's factor, 0 until found
   /// The factor (<= 1) setRelaxedMasses applies to body b's assembled mass matrix m.
   double relaxedMassScale(int b, const core::Mat6& m) const;
   double time_ = 0.0;  // of the evaluation under way
