@@ -172,11 +172,14 @@ void WaveField::kinematics(const Vec3& r, double t, Vec3& u, Vec3& a) const {
   a = Vec3(ah_x, ah_y, aw);
 }
 
+bool WaveField::stale(const Vec3& r, std::int64_t step, const WaveProbe& probe) const {
+  const double reach = probe.reach > 0.0 ? probe.reach : cache_distance_;
+  return step != probe.step || (r - probe.origin).squaredNorm() > reach * reach;
+}
+
 const WaveProbe& WaveField::fresh(const Vec3& r, double t, WaveProbe& probe) const {
   const auto step = static_cast<std::int64_t>(std::floor(t * inv_cache_step_));
-  const double reach = probe.reach > 0.0 ? probe.reach : cache_distance_;
-  if (step != probe.step || (r - probe.origin).squaredNorm() > reach * reach)
-    sample(r, step, probe);
+  if (stale(r, step, probe)) sample(r, step, probe);
   return probe;
 }
 
@@ -306,7 +309,6 @@ void WaveField::kinematics(int n, const double* x, const double* y, const double
   const double tau = t * inv_cache_step_;
   const auto step = static_cast<std::int64_t>(std::floor(tau));
   const Powers s(tau - static_cast<double>(step));
-  const double reach2 = cache_distance_ * cache_distance_;
   for (int j = 0; j < n; ++j) {
     const Vec3 r(x[j], y[j], z[j]);
     if (r.z() < quiet_below_) {  // every component has decayed below the cutoff here
@@ -314,8 +316,7 @@ void WaveField::kinematics(int n, const double* x, const double* y, const double
       continue;
     }
     WaveProbe& p = probes[j];
-    const double r2 = p.reach > 0.0 ? p.reach * p.reach : reach2;
-    if (p.step != step || (r - p.origin).squaredNorm() > r2) sample(r, step, p);
+    if (stale(r, step, p)) sample(r, step, p);
     const Vec3 d(r.x() - p.origin.x(), r.y() - p.origin.y(), std::min(r.z(), 0.0) - std::min(p.origin.z(), 0.0));
     // Near the surface: out of the water above it.
     if (r.z() > -amp_sum_ && r.z() > cubicAt(p.eta, s) + lineAt(p.eta_x, s) * d.x() + lineAt(p.eta_y, s) * d.y()) {

@@ -120,6 +120,7 @@ class WaveField {
   /// The probe ready for (r, t): sampled again when t is in another cache step or r has moved
   /// farther than the cache distance from where it was sampled.
   const WaveProbe& fresh(const Vec3& r, double t, WaveProbe& probe) const;
+  bool stale(const Vec3& r, std::int64_t step, const WaveProbe& probe) const;
   void sample(const Vec3& r, std::int64_t step, WaveProbe& probe) const;
   bool cached_ = false;
   double cache_step_ = 0.0, inv_cache_step_ = 0.0, cache_distance_ = 0.0;
