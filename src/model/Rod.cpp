@@ -46,7 +46,7 @@ void Rod::loads(const Vec3& rA, const Vec3& q, const Vec3& vA, const Vec3& w, co
     // is wet whatever the surface does: it skips the elevation sum.
     const double top = std::max(rA.z() + a * q.z(), rA.z() + b * q.z()) + 0.5 * d * sin_tilt;
     const double eta = !(waves && top > -env.waves.maxCrest()) ? 0.0
-                       : probes ? env.waves.elevation(node, t, probes[i])
+                       : probes ? env.waves.elevation(node, t, probes[2 * i])
                                 : env.waves.elevation(node.x(), node.y(), t);
     const WetPart wp = wetPart(a, b, rA.z() - eta, q.z(), sin_tilt, 0.5 * d);
     // Drag and added mass on the wet volume's equivalent length, at its centroid.
@@ -66,7 +66,7 @@ void Rod::loads(const Vec3& rA, const Vec3& q, const Vec3& vA, const Vec3& w, co
       // At the wet part's centre (a midpoint rule over the slices), or at the node for an end.
       Vec3 wu, wa;
       const Vec3 at = ls > 0.0 ? Vec3(rA + cs * q) : node;
-      if (probes) env.waves.kinematics(at, t, wu, wa, probes[i]);
+      if (probes) env.waves.kinematics(at, t, wu, wa, probes[2 * i + 1]);
       else env.waves.kinematics(at, t, wu, wa);
       u += wu;
       const Vec3 wa_t = wa.dot(q) * q;

@@ -64,7 +64,9 @@ struct Rod {
   /// (Froude-Krylov plus added mass: rho (1 + Ca) across the axis, rho (1 + CaEnd) on the end
   /// hemispheres along it), and the wet length is measured to the wave surface.
   /// `added`, if given, receives the wet part's added mass for inertialTerms(); `probes`, if
-  /// given, holds segments + 1 wave caches, one per slice (env::WaveProbe).
+  /// given, holds 2 (segments + 1) wave caches (env::WaveProbe), two per slice: the surface
+  /// over its node and the kinematics at its wet part's centre, which can lie farther apart
+  /// than a cache reaches.
   void loads(const Vec3& rA, const Vec3& q, const Vec3& vA, const Vec3& w, const env::Environment& env,
              core::Vec6& f, core::Mat6& m, double t = 0.0, bool waves = false, AddedMass* added = nullptr,
              env::WaveProbe* probes = nullptr) const;

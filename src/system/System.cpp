@@ -11,7 +11,7 @@ namespace moorfarm::system {
 
 using model::PointKind;
 
-// A body's wave sites are sampled again after a tenth of the cache distance: the wave force on
+// A body's and a rod's wave sites are sampled again after a tenth of the cache distance: the wave force on
 // a floating platform is its whole excitation, so its error goes straight into the motion and
 // every line's tension (OC4 floating in JONSWAP Hs 6 m, 60 s: 1.8e-3 of the fairlead tension's
 // standard deviation with the full distance, 3.1e-4 with a fifth, 1.5e-4 with a tenth, at 7 %
@@ -84,7 +84,10 @@ System::System(const FarmSpec& spec, const Ownership& own, Exchange* exchange)
   rod_rhs_.assign(nr, core::Vec6::Zero());
   rod_mass_.assign(nr, core::Mat6::Zero());
   rod_probes_.resize(nr);
-  for (int r = 0; r < nr; ++r) rod_probes_[r].resize(rods_[r].segments + 1);
+  for (int r = 0; r < nr; ++r) {
+    rod_probes_[r].resize(2 * (rods_[r].segments + 1));  // Rod::loads
+    for (env::WaveProbe& p : rod_probes_[r]) p.reach = kBodyReach * env_->waves.cacheDistance();
+  }
   for (int r = 0; r < nr; ++r) {
     const model::Rod& rod = rods_[r];
     const int size = ownsRod(r) ? rodStateSize(rod) : 0;

@@ -244,7 +244,7 @@ class System {
   std::vector<std::array<int, 2>> rod_points_;
   std::vector<core::Vec6> rod_load_, rod_rhs_;
   std::vector<core::Mat6> rod_mass_;
-  // Wave caches (env::WaveProbe), one per site: each rod slice, each point, each body's
+  // Wave caches (env::WaveProbe), one per site: each rod slice (two: Rod::loads), each point, each body's
   // reference point and centre of buoyancy. Mutable: const queries of a load fill them, and
   // what they return depends only on the site's own trajectory.
   std::vector<std::vector<env::WaveProbe>> rod_probes_;
