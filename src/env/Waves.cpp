@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#if defined(__AVX__)
+#include <immintrin.h>
+#endif
 #include <limits>
 #include <random>
 
@@ -124,6 +128,28 @@ void WaveField::pack() {
   cos_h_ = hd.cos(), sin_h_ = hd.sin();
   kx_ = kk_ * cos_h_, ky_ = kk_ * sin_h_;
   aw_ = a_ * w_, aw2_ = a_ * w_ * w_;
+  // The weights of sample()'s sums, one row per output, grouped by the product of depth factor
+  // and phase they multiply (C cos, C sin, S cos, S sin; see there). With P = a w, and each
+  // gradient by its five independent entries (potential flow: symmetric and traceless):
+  //   C cos: u_x, u_y, da_x/dt, da_y/dt, da_x/dx, da_x/dy, da_y/dy
+  //   C sin: a_x, a_y, du_x/dx, du_x/dy, du_y/dy
+  //   S cos: a_z, du_x/dz, du_y/dz
+  //   S sin: u_z, da_z/dt, da_x/dz, da_y/dz
+  //   cos, sin (no depth factor): eta; d(eta)/dt, d(eta)/dx, d(eta)/dy
+  const Eigen::ArrayXd P = a_ * w_, P2 = P * w_;
+  by_Cc_.resize(7, padded), by_Cs_.resize(5, padded), by_Sc_.resize(3, padded), by_Ss_.resize(4, padded);
+  by_sin_.resize(3, padded), by_cos_.resize(1, padded);
+  auto rows = [](auto& m, std::initializer_list<Eigen::ArrayXd> r) {
+    int i = 0;
+    for (const Eigen::ArrayXd& v : r) m.row(i++) = v.matrix().transpose();
+  };
+  rows(by_Cc_, {P * cos_h_, P * sin_h_, -P2 * w_ * cos_h_, -P2 * w_ * sin_h_, P2 * cos_h_ * kx_, P2 * cos_h_ * ky_,
+                P2 * sin_h_ * ky_});
+  rows(by_Cs_, {P2 * cos_h_, P2 * sin_h_, -P * cos_h_ * kx_, -P * cos_h_ * ky_, -P * sin_h_ * ky_});
+  rows(by_Sc_, {-P2, P * cos_h_ * kk_, P * sin_h_ * kk_});
+  rows(by_Ss_, {P, -P2 * w_, P2 * cos_h_ * kk_, P2 * sin_h_ * kk_});
+  rows(by_sin_, {a_ * w_, -a_ * kx_, -a_ * ky_});
+  rows(by_cos_, {a_});
   // 1 / (1 - exp(-2 k h)): with it, C and S stay finite for any k h.
   inv_1m_e2kh_.resize(padded);
   for (Eigen::Index i = 0; i < padded; ++i) inv_1m_e2kh_[i] = 1.0 / -std::expm1(-2.0 * kk_[i] * depth_);
@@ -207,7 +233,11 @@ void WaveField::sample(const Vec3& r, std::int64_t step, WaveProbe& probe) const
   // Phases and depth factors in one vector loop (vector sin, cos and exp), then each output as
   // a vector dot product over the components.
   thread_local Eigen::ArrayXd cs[2], sn[2], C, S;
-  for (auto* v : {&cs[0], &sn[0], &cs[1], &sn[1], &C, &S}) v->resize(mp);
+  thread_local Eigen::ArrayXd Q[4][2];  // C cos, C sin, S cos, S sin at each end
+  // Sized once for every component (a resize to another length would allocate at every sample).
+  for (auto* v : {&cs[0], &sn[0], &cs[1], &sn[1], &C, &S, &Q[0][0], &Q[0][1], &Q[1][0], &Q[1][1], &Q[2][0], &Q[2][1],
+                  &Q[3][0], &Q[3][1]})
+    if (v->size() < a_.size()) v->resize(a_.size());
   const double *kx = kx_.data(), *ky = ky_.data(), *ph = ph_.data(), *w = w_.data(), *kk = kk_.data(),
                *inv = inv_1m_e2kh_.data(), *cT = cos_wT_.data(), *sT = sin_wT_.data();
   double *__restrict c0 = cs[0].data(), *__restrict s0 = sn[0].data(), *__restrict c1 = cs[1].data(),
@@ -223,27 +253,39 @@ void WaveField::sample(const Vec3& r, std::int64_t step, WaveProbe& probe) const
   }
   for (Eigen::Index i = 0; i < mp; ++i)  // turned through w T
     c1[i] = c0[i] * cT[i] + s0[i] * sT[i], s1[i] = s0[i] * cT[i] - c0[i] * sT[i];
-  const auto Kx = kx_.head(m), Ky = ky_.head(m), K = kk_.head(m), W = w_.head(m);
-  const auto aw = aw_.head(m), aw2 = aw2_.head(m), ch = cos_h_.head(m), sh = sin_h_.head(m);
-  const auto Cm = C.head(m), Sm = S.head(m);
+  // Every output is one weighted sum over the components: the rows of a weight matrix (pack()
+  // lists them) against the product of depth factor and phase they multiply, at both ends of
+  // the step in one pass over the weights.
   for (int e = 0; e < 2; ++e) {
-    const auto c = cs[e].head(m), s = sn[e].head(m);
-    thread_local Eigen::ArrayXd Cc, Cs, Sc, Ss;  // kept: no allocation per sample
-    Cc = Cm * c, Cs = Cm * s, Sc = Sm * c, Ss = Sm * s;
+    Q[0][e].head(m) = C.head(m) * cs[e].head(m), Q[1][e].head(m) = C.head(m) * sn[e].head(m);
+    Q[2][e].head(m) = S.head(m) * cs[e].head(m), Q[3][e].head(m) = S.head(m) * sn[e].head(m);
+  }
+  double rCc[7][2], rCs[5][2], rSc[3][2], rSs[4][2], rEs[3][2], rEc[1][2];
+  auto sums = [](const Weights& w, const double* q0, const double* q1, Eigen::Index len, double(*out)[2]) {
+    for (Eigen::Index r = 0; r < w.rows(); ++r) {
+      const double* wr = w.data() + r * w.cols();
+      double s0 = 0.0, s1 = 0.0;
+      for (Eigen::Index i = 0; i < len; ++i) s0 += wr[i] * q0[i], s1 += wr[i] * q1[i];
+      out[r][0] = s0, out[r][1] = s1;
+    }
+  };
+  sums(by_Cc_, Q[0][0].data(), Q[0][1].data(), m, rCc);
+  sums(by_Cs_, Q[1][0].data(), Q[1][1].data(), m, rCs);
+  sums(by_Sc_, Q[2][0].data(), Q[2][1].data(), m, rSc);
+  sums(by_Ss_, Q[3][0].data(), Q[3][1].data(), m, rSs);
+  sums(by_sin_, sn[0].data(), sn[1].data(), me, rEs);
+  sums(by_cos_, cs[0].data(), cs[1].data(), me, rEc);
+  for (int e = 0; e < 2; ++e) {
     End& o = end[e];
-    const auto ce = cs[e].head(me), se = sn[e].head(me);
-    const auto Ae = a_.head(me);
-    o.eta = (Ae * ce).sum(), o.eta_t = (Ae * w_.head(me) * se).sum();
-    o.eta_x = -(Ae * kx_.head(me) * se).sum(), o.eta_y = -(Ae * ky_.head(me) * se).sum();
-    o.u = Vec3((aw * ch * Cc).sum(), (aw * sh * Cc).sum(), (aw * Ss).sum());
-    o.a = Vec3((aw2 * ch * Cs).sum(), (aw2 * sh * Cs).sum(), -(aw2 * Sc).sum());
-    o.a_t = -Vec3((aw2 * W * ch * Cc).sum(), (aw2 * W * sh * Cc).sum(), (aw2 * W * Ss).sum());
-    o.grad_u.row(0) = Vec3(-(aw * ch * Kx * Cs).sum(), -(aw * ch * Ky * Cs).sum(), (aw * ch * K * Sc).sum());
-    o.grad_u.row(1) = Vec3(-(aw * sh * Kx * Cs).sum(), -(aw * sh * Ky * Cs).sum(), (aw * sh * K * Sc).sum());
-    o.grad_u.row(2) = Vec3((aw * Kx * Sc).sum(), (aw * Ky * Sc).sum(), (aw * K * Cs).sum());
-    o.grad_a.row(0) = Vec3((aw2 * ch * Kx * Cc).sum(), (aw2 * ch * Ky * Cc).sum(), (aw2 * ch * K * Ss).sum());
-    o.grad_a.row(1) = Vec3((aw2 * sh * Kx * Cc).sum(), (aw2 * sh * Ky * Cc).sum(), (aw2 * sh * K * Ss).sum());
-    o.grad_a.row(2) = Vec3((aw2 * Kx * Ss).sum(), (aw2 * Ky * Ss).sum(), -(aw2 * K * Cc).sum());
+    o.eta = rEc[0][e], o.eta_t = rEs[0][e], o.eta_x = rEs[1][e], o.eta_y = rEs[2][e];
+    o.u = Vec3(rCc[0][e], rCc[1][e], rSs[0][e]);
+    o.a = Vec3(rCs[0][e], rCs[1][e], rSc[0][e]);
+    o.a_t = Vec3(rCc[2][e], rCc[3][e], rSs[1][e]);
+    // The gradients of potential flow: symmetric, traceless.
+    const double uxx = rCs[2][e], uxy = rCs[3][e], uyy = rCs[4][e], uxz = rSc[1][e], uyz = rSc[2][e];
+    o.grad_u << uxx, uxy, uxz, uxy, uyy, uyz, uxz, uyz, -(uxx + uyy);
+    const double axx = rCc[4][e], axy = rCc[5][e], ayy = rCc[6][e], axz = rSs[2][e], ayz = rSs[3][e];
+    o.grad_a << axx, axy, axz, axy, ayy, ayz, axz, ayz, -(axx + ayy);
   }
   // The Hermite cubic through (p0, T p0') and (p1, T p1') as coefficients of 1, s, s^2, s^3.
   const double T = cache_step_;
@@ -328,6 +370,216 @@ void WaveField::kinematics(int n, const double* x, const double* y, const double
     if (ux) ux[j] += u.x(), uy[j] += u.y(), uz[j] += u.z();
     ax[j] = a.x(), ay[j] = a.y(), az[j] = a.z();
   }
+}
+
+void WaveSites::resize(int n) {
+  n_ = n;
+  step_.assign(n, -1);
+  const auto blocks = static_cast<std::size_t>((n + kLanes - 1) / kLanes);
+  origin_.assign(blocks * 3 * kLanes, 0.0);
+  coefs_.assign(blocks * kCoefs * kLanes, 0.0f);
+}
+
+void WaveSites::store(int j, const WaveProbe& p) {
+  step_[j] = p.step;
+  double* o = origin(j);
+  o[0] = p.origin.x(), o[kLanes] = p.origin.y(), o[2 * kLanes] = p.origin.z();
+  Coef* c = coefs(j);
+  auto at = [&](int f) -> Coef& { return c[f * kLanes]; };
+  for (int q = 0; q < 4; ++q) at(kEta + q) = static_cast<Coef>(p.eta[q]);
+  for (int q = 0; q < 2; ++q)
+    at(kEtaX + q) = static_cast<Coef>(p.eta_x[q]), at(kEtaY + q) = static_cast<Coef>(p.eta_y[q]);
+  for (int i = 0; i < 3; ++i)
+    for (int q = 0; q < 4; ++q)
+      at(kU + 4 * i + q) = static_cast<Coef>(p.u[q][i]), at(kA + 4 * i + q) = static_cast<Coef>(p.a[q][i]);
+  // The five independent entries of each gradient (the symmetric parts: the computed gradients
+  // are symmetric to rounding).
+  const int row[5] = {0, 0, 0, 1, 1}, col[5] = {0, 1, 2, 1, 2};
+  for (int e = 0; e < 5; ++e)
+    for (int q = 0; q < 2; ++q) {
+      const int i = row[e], k = col[e];
+      at(kGU + 2 * e + q) = static_cast<Coef>(0.5 * (p.grad_u[q](i, k) + p.grad_u[q](k, i)));
+      at(kGA + 2 * e + q) = static_cast<Coef>(0.5 * (p.grad_a[q](i, k) + p.grad_a[q](k, i)));
+    }
+}
+
+namespace {
+// One block's kLanes values as one vector (GCC and Clang vector extensions: AVX registers where
+// the build has them, SSE pairs where not).
+using Lanes = double __attribute__((vector_size(WaveSites::kLanes * sizeof(double))));
+using CoefLanes = WaveSites::Coef __attribute__((vector_size(WaveSites::kLanes * sizeof(WaveSites::Coef))));
+using Steps = std::int64_t __attribute__((vector_size(WaveSites::kLanes * sizeof(std::int64_t))));
+inline Lanes load(const double* p) {
+  Lanes v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline void save(double* p, Lanes v) { std::memcpy(p, &v, sizeof v); }
+/// kLanes coefficients to double. With AVX one vcvtps2pd from memory: GCC 12 builds the generic
+/// conversion below from 64-bit halves (two converts and an insert per field), which made the
+/// interpolation a third slower than in double precision.
+inline Lanes widen(const WaveSites::Coef* p) {
+  if constexpr (sizeof(WaveSites::Coef) == sizeof(double)) {
+    Lanes v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+  } else {
+#if defined(__AVX__)
+    static_assert(WaveSites::kLanes == 4, "one __m128 to one __m256d");
+    const __m256d v = _mm256_cvtps_pd(_mm_loadu_ps(reinterpret_cast<const float*>(p)));
+    Lanes out;
+    std::memcpy(&out, &v, sizeof out);
+    return out;
+#else
+    CoefLanes v;
+    std::memcpy(&v, p, sizeof v);
+    return __builtin_convertvector(v, Lanes);
+#endif
+  }
+}
+
+/// The block's sites whose samples are fresh (o and c its origins and coefficients; x ... az
+/// its kLanes sites' positions and outputs): the interpolation of WaveField::kinematics for one
+/// probe, one vector operation per term for the block. A site below `quiet`, or above `low` and
+/// above the surface, gets zero.
+template <bool Velocity>
+inline void interpolate(const double* o, const WaveSites::Coef* c, const double* x, const double* y, const double* z,
+                        double quiet, double low, double s1, double* ux, double* uy, double* uz, double* ax,
+                        double* ay, double* az) {
+  using S = WaveSites;
+  constexpr int L = S::kLanes;
+  const double s2 = s1 * s1, s3 = s2 * s1;
+  auto at = [&](int f) { return widen(c + f * L); };
+  auto cubic = [&](int f) { return at(f) + s1 * at(f + 1) + s2 * at(f + 2) + s3 * at(f + 3); };
+  auto line = [&](int f) { return at(f) + s1 * at(f + 1); };
+  const Lanes zero = {}, Z = load(z), oz = load(o + 2 * L);
+  const Lanes dx = load(x) - load(o), dy = load(y) - load(o + L);
+  const Lanes dz = (Z < zero ? Z : zero) - (oz < zero ? oz : zero);
+  const Lanes eta = cubic(S::kEta) + line(S::kEtaX) * dx + line(S::kEtaY) * dy;
+  const auto dry = (Z < quiet) | ((Z > low) & (Z > eta));
+  const Lanes keep = dry ? zero : zero + 1.0;
+  // The velocity and the acceleration: the cubic in time plus the gradient (linear in time)
+  // times the offset, the gradient symmetric and traceless (WaveSites).
+  auto value = [&](int cubic_at, int g, double* vx, double* vy, double* vz, bool add) {
+    const Lanes xx = line(g), xy = line(g + 2), xz = line(g + 4), yy = line(g + 6), yz = line(g + 8);
+    const Lanes v0 = keep * (cubic(cubic_at) + xx * dx + xy * dy + xz * dz);
+    const Lanes v1 = keep * (cubic(cubic_at + 4) + xy * dx + yy * dy + yz * dz);
+    const Lanes v2 = keep * (cubic(cubic_at + 8) + xz * dx + yz * dy - (xx + yy) * dz);
+    save(vx, add ? load(vx) + v0 : v0), save(vy, add ? load(vy) + v1 : v1), save(vz, add ? load(vz) + v2 : v2);
+  };
+  if (Velocity) value(S::kU, S::kGU, ux, uy, uz, true);
+  value(S::kA, S::kGA, ax, ay, az, false);
+}
+}  // namespace
+
+void WaveField::freshen(WaveSites& sites, int j, int count, const double* x, const double* y, const double* z,
+                        std::int64_t step) const {
+  // The sites' freshness tests first, without a branch (one vector compare for a block), then
+  // the rare stale ones sampled.
+  using S = WaveSites;
+  constexpr int L = S::kLanes;
+  const double* o = sites.origin(j);
+  const std::int64_t* steps = sites.step_.data() + j;
+  const double reach2 = cache_distance_ * cache_distance_;
+  bool stale[L] = {};
+  bool any = false;
+  for (int l = 0; l < count; ++l) {
+    const double dx = x[l] - o[l], dy = y[l] - o[L + l], dz = z[l] - o[2 * L + l];
+    stale[l] = ((steps[l] != step) | (dx * dx + dy * dy + dz * dz > reach2)) & !(z[l] < quiet_below_);
+    any |= stale[l];
+  }
+  if (!any) return;
+  for (int l = 0; l < count; ++l) {
+    if (!stale[l]) continue;
+    WaveProbe probe;
+    sample(Vec3(x[l], y[l], z[l]), step, probe);
+    sites.store(j + l, probe);
+  }
+}
+
+void WaveField::kinematics(WaveSites& sites, int n, const double* x, const double* y, const double* z, double t,
+                           double* ux, double* uy, double* uz, double* ax, double* ay, double* az) const {
+  if (!cached_ || amp_.empty()) {
+    kinematics(n, x, y, z, t, nullptr, ux, uy, uz, ax, ay, az);  // the exact sum (no probes used)
+    return;
+  }
+  const double tau = t * inv_cache_step_;
+  const auto step = static_cast<std::int64_t>(std::floor(tau));
+  const double s = tau - static_cast<double>(step), quiet = quiet_below_, low = -amp_sum_;
+  constexpr int L = WaveSites::kLanes;
+  const double reach2 = cache_distance_ * cache_distance_;
+  int j = 0;
+  for (; j + L <= n; j += L) {  // whole blocks
+    // Freshness in one vector test for the block (sampling is rare: at a new cache step, or a
+    // node that moved farther than the cache distance).
+    const double* o = sites.origin(j);
+    const Lanes X = load(x + j), Y = load(y + j), Z = load(z + j);
+    const Lanes dx = X - load(o), dy = Y - load(o + L), dz = Z - load(o + 2 * L);
+    Steps last;
+    std::memcpy(&last, sites.step_.data() + j, sizeof last);
+    const auto stale = ((last != step) | (dx * dx + dy * dy + dz * dz > reach2)) & (Z >= quiet);
+    bool any = false;
+    for (int l = 0; l < L; ++l) any |= stale[l] != 0;
+    if (any) freshen(sites, j, L, x + j, y + j, z + j, step);
+    if (ux)
+      interpolate<true>(sites.origin(j), sites.coefs(j), x + j, y + j, z + j, quiet, low, s, ux + j, uy + j, uz + j,
+                        ax + j, ay + j, az + j);
+    else
+      interpolate<false>(sites.origin(j), sites.coefs(j), x + j, y + j, z + j, quiet, low, s, ux, uy, uz, ax + j,
+                         ay + j, az + j);
+  }
+  if (j < n) blockPart(sites, j, n - j, x + j, y + j, z + j, step, s, ux ? ux + j : nullptr, uy + j, uz + j, ax + j,
+                       ay + j, az + j);
+}
+
+void WaveField::blockPart(WaveSites& sites, int j, int count, const double* x, const double* y, const double* z,
+                          std::int64_t step, double s, double* ux, double* uy, double* uz, double* ax, double* ay,
+                          double* az) const {
+  // Sites [j, j + count) of one block through copies into the block's lanes; the block's other
+  // lanes (other sites of the store, or padding) are read but placed below the quiet depth, so
+  // that they give zero and nothing is written to them.
+  constexpr int L = WaveSites::kLanes;
+  freshen(sites, j, count, x, y, z, step);
+  const int first = j % L;
+  double px[L], py[L], pz[L], pu[3][L], pa[3][L];
+  for (int l = 0; l < L; ++l) {  // whole-block loops with selects (no copies of variable length)
+    const int k = l - first;
+    const bool in = k >= 0 && k < count;
+    px[l] = in ? x[k] : 0.0, py[l] = in ? y[k] : 0.0, pz[l] = in ? z[k] : quiet_below_ - 1.0;
+    pu[0][l] = in && ux ? ux[k] : 0.0, pu[1][l] = in && ux ? uy[k] : 0.0, pu[2][l] = in && ux ? uz[k] : 0.0;
+  }
+  interpolate<true>(sites.origin(j - first), sites.coefs(j - first), px, py, pz, quiet_below_, -amp_sum_, s, pu[0],
+                    pu[1], pu[2], pa[0], pa[1], pa[2]);
+  for (int l = 0; l < L; ++l) {
+    const int k = l - first;
+    if (k < 0 || k >= count) continue;
+    if (ux) ux[k] = pu[0][l], uy[k] = pu[1][l], uz[k] = pu[2][l];
+    ax[k] = pa[0][l], ay[k] = pa[1][l], az[k] = pa[2][l];
+  }
+}
+
+void WaveField::kinematics(const Vec3& r, double t, Vec3& u, Vec3& a, WaveSites& sites, int j) const {
+  if (!cached_) return kinematics(r, t, u, a);
+  const double tau = t * inv_cache_step_;
+  const auto step = static_cast<std::int64_t>(std::floor(tau));
+  double ux = 0.0, uy = 0.0, uz = 0.0, ax, ay, az;
+  blockPart(sites, j, 1, &r.x(), &r.y(), &r.z(), step, tau - static_cast<double>(step), &ux, &uy, &uz, &ax, &ay, &az);
+  u = Vec3(ux, uy, uz), a = Vec3(ax, ay, az);
+}
+
+double WaveField::elevation(const Vec3& r, double t, WaveSites& sites, int j) const {
+  if (!cached_ || r.z() < -amp_sum_ - cache_distance_) return elevation(r.x(), r.y(), t);
+  const double tau = t * inv_cache_step_;
+  const auto step = static_cast<std::int64_t>(std::floor(tau));
+  freshen(sites, j, 1, &r.x(), &r.y(), &r.z(), step);
+  using S = WaveSites;
+  const Powers s(tau - static_cast<double>(step));
+  const WaveSites::Coef* c = sites.coefs(j);
+  const double* o = sites.origin(j);
+  auto at = [&](int f) { return static_cast<double>(c[f * S::kLanes]); };
+  return at(S::kEta) + s.p1 * at(S::kEta + 1) + s.p2 * at(S::kEta + 2) + s.p3 * at(S::kEta + 3) +
+         (at(S::kEtaX) + s.p1 * at(S::kEtaX + 1)) * (r.x() - o[0]) +
+         (at(S::kEtaY) + s.p1 * at(S::kEtaY + 1)) * (r.y() - o[S::kLanes]);
 }
 
 }  // namespace moorfarm::env

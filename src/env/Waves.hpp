@@ -74,6 +74,45 @@ struct WaveProbe {
   Mat3 grad_u[2], grad_a[2];
 };
 
+/// The caches of many sites in one store: a line's nodes, whose kinematics the batched
+/// WaveField::kinematics interpolates in one vector loop. The samples, their freshness and their
+/// interpolation are those of WaveProbe (sampled through one), laid out for SIMD: sites in
+/// blocks of kLanes, each block holding every field as kLanes consecutive values, so one vector
+/// load reads one field of kLanes sites. Every evaluation reads every coefficient of every node,
+/// so the coefficients are kept in single precision (relative rounding 6e-8, against the cache's
+/// own interpolation error of 1e-5 to 1e-3 of the field; the origins, farm coordinates, in
+/// double): 232 bytes a site instead of 440, 0.8 MB for the 64-platform array's 3360 nodes,
+/// which then stays within a 1 MB L2 cache. (On one OC4 mooring, whose store fits L1 either
+/// way, single and double precision cost the same.)
+class WaveSites {
+ public:
+  static constexpr int kLanes = 4;
+  using Coef = float;
+  WaveSites() = default;
+  explicit WaveSites(int n) { resize(n); }
+  void resize(int n);  ///< n sites, none sampled
+  int size() const { return n_; }
+  std::int64_t step(int j) const { return step_[j]; }  ///< the cache step site j's samples are for
+  // Coefficient offsets in a block: the elevation's cubic and slopes, the velocity's and the
+  // acceleration's cubics (component i, power p at kU + 4 i + p) and gradients. A gradient of
+  // linear potential flow is symmetric (u is the gradient of a potential, a its time
+  // derivative) and traceless (div u = 0): five entries, xx, xy, xz, yy, yz (entry e, power p
+  // at kGU + 2 e + p), zz = -(xx + yy).
+  enum : int { kEta = 0, kEtaX = kEta + 4, kEtaY = kEtaX + 2, kU = kEtaY + 2, kA = kU + 12, kGU = kA + 12,
+               kGA = kGU + 10, kCoefs = kGA + 10 };
+
+ private:
+  friend class WaveField;
+  /// Site j's origin (x, y, z at [0], [kLanes], [2 kLanes]) and coefficients (c at [c kLanes]).
+  double* origin(int j) { return origin_.data() + static_cast<std::size_t>(j / kLanes) * 3 * kLanes + j % kLanes; }
+  Coef* coefs(int j) { return coefs_.data() + static_cast<std::size_t>(j / kLanes) * kCoefs * kLanes + j % kLanes; }
+  void store(int j, const WaveProbe& p);  ///< site j takes a probe's samples
+  int n_ = 0;
+  std::vector<std::int64_t> step_;
+  std::vector<double> origin_;
+  std::vector<Coef> coefs_;
+};
+
 class WaveField {
  public:
   static constexpr int kBlock = 8;  ///< components summed per vector block
@@ -89,13 +128,19 @@ class WaveField {
   /// The same through a site's cache (the exact sum when kinematics are `Exact`, or with
   /// Wheeler stretching, whose depth mapping moves with the surface).
   void kinematics(const Vec3& r, double t, Vec3& u, Vec3& a, WaveProbe& probe) const;
-  /// The same for n sites at once (a line's internal nodes): positions x, y, z, their caches;
-  /// the velocity is added to (ux, uy, uz) unless ux is null, the acceleration written to
-  /// (ax, ay, az).
+  /// The same for n sites at once: positions x, y, z, their caches (unused, may be null, when
+  /// the kinematics are exact); the velocity is added to (ux, uy, uz) unless ux is null, the
+  /// acceleration written to (ax, ay, az).
   void kinematics(int n, const double* x, const double* y, const double* z, double t, WaveProbe* probes,
                   double* ux, double* uy, double* uz, double* ax, double* ay, double* az) const;
+  /// The same for sites [0, n) of a store (a line's nodes), in one vector loop over its blocks.
+  void kinematics(WaveSites& sites, int n, const double* x, const double* y, const double* z, double t, double* ux,
+                  double* uy, double* uz, double* ax, double* ay, double* az) const;
+  /// One site of a store (a line's end node).
+  void kinematics(const Vec3& r, double t, Vec3& u, Vec3& a, WaveSites& sites, int j) const;
   /// Elevation over r through a site's cache.
   double elevation(const Vec3& r, double t, WaveProbe& probe) const;
+  double elevation(const Vec3& r, double t, WaveSites& sites, int j) const;
   bool cached() const { return cached_; }
   double cacheStep() const { return cache_step_; }
   double cacheDistance() const { return cache_distance_; }
@@ -121,6 +166,15 @@ class WaveField {
   /// farther than the cache distance from where it was sampled.
   const WaveProbe& fresh(const Vec3& r, double t, WaveProbe& probe) const;
   bool stale(const Vec3& r, std::int64_t step, const WaveProbe& probe) const;
+  /// Sites [j, j + count) of a store, at x, y, z (indexed from 0), made fresh for the step as
+  /// fresh() makes a probe; count at most kLanes, all in one block.
+  /// Sites [j, j + count) of one block of a store (fewer than a block, or one), freshened and
+  /// interpolated through the block's lanes; the outputs indexed from 0.
+  void blockPart(WaveSites& sites, int j, int count, const double* x, const double* y, const double* z,
+                 std::int64_t step, double s, double* ux, double* uy, double* uz, double* ax, double* ay,
+                 double* az) const;
+  void freshen(WaveSites& sites, int j, int count, const double* x, const double* y, const double* z,
+               std::int64_t step) const;
   void sample(const Vec3& r, std::int64_t step, WaveProbe& probe) const;
   bool cached_ = false;
   double cache_step_ = 0.0, inv_cache_step_ = 0.0, cache_distance_ = 0.0;
@@ -132,6 +186,8 @@ class WaveField {
   std::vector<double> amp_, omega_, k_, heading_, phase_;
   Eigen::ArrayXd a_, w_, kk_, kx_, ky_, cos_h_, sin_h_, ph_, aw_, aw2_, inv_1m_e2kh_;
   Eigen::ArrayXd cos_wT_, sin_wT_;  // each component's turn over one cache step
+  using Weights = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  Weights by_Cc_, by_Cs_, by_Sc_, by_Ss_, by_sin_, by_cos_;  // sample()'s sums as matrix rows (pack())
 };
 
 }  // namespace moorfarm::env

@@ -154,12 +154,13 @@ Line::Line(std::string name, const LineType& type, double unstretched_length, in
       vx_(segments + 1), vy_(segments + 1), vz_(segments + 1),
       sx_(segments), sy_(segments), sz_(segments), len_(segments), rate_(segments), ten_(segments),
       fx_(segments - 1), fy_(segments - 1), fz_(segments - 1),
-      ux_(segments - 1), uy_(segments - 1), uz_(segments - 1),
-      wx_(segments - 1), wy_(segments - 1), wz_(segments - 1) {
+      ux_(segments + 1), uy_(segments + 1), uz_(segments + 1),
+      wx_(segments + 1), wy_(segments + 1), wz_(segments + 1) {
   ten_.setZero();
   len_.setZero();
   wet_.setOnes(segments + 1);
-  probes_.resize(segments + 1);
+  waves_.resize(segments + 1);
+  ux_.setZero(), uy_.setZero(), uz_.setZero(), wx_.setZero(), wy_.setZero(), wz_.setZero();
   assert(segments >= 1 && unstretched_length > 0.0);
   const double rho = env.water_density;
   const double d = type.diameter;
@@ -198,21 +199,20 @@ double Line::axialTension(double strain) const {
 
 double Line::wetWeightPerLength() const { return -weight_z_ / l0_; }
 
-Vec3 Line::nodeLoad(const Vec3& r, const Vec3& v, const Vec3& q, double share, double wet, env::WaveProbe& probe) {
-  // Weight and buoyancy, Morison drag split along and across the tangent q, seabed contact.
-  // Everything acting on a node except the segments' axial forces and an attachment's reaction;
-  // `share` is the node's fraction of a segment (1 inside, 1/2 at the ends), `wet` the wet
-  // fraction of its length, which carries buoyancy, drag and the water's inertia.
+Vec3 Line::nodeLoad(const Vec3& r, const Vec3& v, const Vec3& q, double share, double wet, const Vec3& water_u,
+                    const Vec3& water_a) {
+  // Weight and buoyancy, the water's inertia, Morison drag split along and across the tangent
+  // q, seabed contact. Everything acting on a node except the segments' axial forces and an
+  // attachment's reaction; `share` is the node's fraction of a segment (1 inside, 1/2 at the
+  // ends), `wet` the wet fraction of its length, which carries buoyancy, drag and the water's
+  // inertia; water_u and water_a the water's velocity (current and waves) and acceleration.
   Vec3 f(0.0, 0.0, share * (wet == 1.0 ? weight_z_ : wet * buoyancy_z_ - dry_mass_ * env_->gravity));
-  Vec3 wave_u = Vec3::Zero(), wave_a = Vec3::Zero();
-  if (waves_on_ && env_->waves.active() && env_->water_density > 0.0 && wet > 0.0) {
-    env_->waves.kinematics(r, time_, wave_u, wave_a, probe);
-    const double at = wave_a.dot(q);
-    f += (share * wet) * (inertia_n_ * (wave_a - at * q) + inertia_t_ * at * q);
+  if (wet > 0.0) {
+    const double at = water_a.dot(q);
+    f += (share * wet) * (inertia_n_ * (water_a - at * q) + inertia_t_ * at * q);
   }
   if (has_drag_ && wet > 0.0) {
-    Vec3 u = wave_u - v;
-    if (has_current_) u += env_->currentAt(r.z(), time_);
+    const Vec3 u = water_u - v;
     const double ut = u.dot(q);
     const Vec3 un = u - ut * q;
     f += (share * wet * drag_n_ * un.norm()) * un + (share * wet * drag_t_ * std::abs(ut) * ut) * q;
@@ -229,6 +229,11 @@ Vec3 Line::nodeLoad(const Vec3& r, const Vec3& v, const Vec3& q, double share, d
     }
   }
   return f;
+}
+
+double Line::surfaceAt(int i) {
+  const Vec3 r(px_[i], py_[i], pz_[i]);
+  return env_->waves.elevation(r, time_, waves_, i);
 }
 
 void Line::updateWetFractions() {
@@ -255,7 +260,7 @@ void Line::updateWetFractions() {
       continue;
     }
     const double eta =
-        waves && pz_[i] > lowest_surface ? env_->waves.elevation(Vec3(px_[i], py_[i], pz_[i]), time_, probes_[i]) : 0.0;
+        waves && pz_[i] > lowest_surface ? surfaceAt(i) : 0.0;
     const double z = pz_[i] - eta;
     // Segment directions (sx_ points from node i to i + 1) and the half lengths.
     const double before = i > 0 ? model::wetFraction(0.5 * (len_[i - 1] + 1.0) * l0_, z, -sz_[i - 1], radius) : 0.0;
@@ -380,29 +385,29 @@ void Line::evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& 
   const double* __restrict sz = sz_.data();
   const double* __restrict ten = ten_.data();
 
+  // The water's motion at every node, ends included (one batch through the wave cache: nodes
+  // below the quiet depth get zero without summing); its velocity counts only for drag.
+  const bool waves = waves_on_ && env_->waves.active() && env_->water_density > 0.0;
+  const bool drag = has_drag_, added_axial = has_added_axial_;
+  const bool current = has_current_ || (waves && drag);  // the water moves: fill its velocity
+  if (current) {
+    for (int i = 0; i <= n; ++i) {
+      const Vec3 u = has_current_ ? env_->currentAt(pz[i], time_) : Vec3::Zero();
+      ux_[i] = u.x(), uy_[i] = u.y(), uz_[i] = u.z();
+    }
+  }
+  if (waves)
+    env_->waves.kinematics(waves_, n + 1, px_.data(), py_.data(), pz, time_, drag ? ux_.data() : nullptr, uy_.data(),
+                           uz_.data(), wx_.data(), wy_.data(), wz_.data());
+
   if (m > 0) {
     const double z_bed = -env_->depth;
     bool grounded = false;
     if (has_seabed_)
       for (int i = 1; i < n; ++i) grounded |= pz[i] < z_bed;  // contact only where it happens
     grounded_ = grounded;
-    const bool waves = waves_on_ && env_->waves.active() && env_->water_density > 0.0;
-    const bool drag = has_drag_, added_axial = has_added_axial_;
-    const bool current = has_current_ || (waves && drag);  // the water moves: fill its velocity
     const double mu = env_->seabed.friction, v_slip = env_->seabed.friction_velocity;
     const bool friction = grounded && mu > 0.0;
-    if (current) {
-      for (int j = 0; j < m; ++j) {
-        const Vec3 u = has_current_ ? env_->currentAt(pz[j + 1], time_) : Vec3::Zero();
-        ux_[j] = u.x(), uy_[j] = u.y(), uz_[j] = u.z();
-      }
-    }
-    if (waves) {
-      // Wave kinematics at every internal node (nodes below the quiet depth get zero without
-      // summing: the field checks first); the water's velocity counts only for drag.
-      env_->waves.kinematics(m, px_.data() + 1, py_.data() + 1, pz + 1, time_, probes_.data() + 1,
-                             drag ? ux_.data() : nullptr, uy_.data(), uz_.data(), wx_.data(), wy_.data(), wz_.data());
-    }
     const bool surface = surfaced_;
     NodeKernel k;
     k.m = m;
@@ -412,8 +417,8 @@ void Line::evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& 
     k.sx = sx, k.sy = sy, k.sz = sz, k.ten = ten;
     k.vx = vx, k.vy = vy, k.vz = vz, k.pz = pz;
     k.bx = bend_x_.data(), k.by = bend_y_.data(), k.bz = bend_z_.data();
-    k.cx = ux_.data(), k.cy = uy_.data(), k.cz = uz_.data();
-    k.wx = wx_.data(), k.wy = wy_.data(), k.wz = wz_.data();
+    k.cx = ux_.data() + 1, k.cy = uy_.data() + 1, k.cz = uz_.data() + 1;  // the internal nodes'
+    k.wx = wx_.data() + 1, k.wy = wy_.data() + 1, k.wz = wz_.data() + 1;
     k.inertia_n = inertia_n_, k.inertia_t = inertia_t_;
     k.ax = fx_.data(), k.ay = fy_.data(), k.az = fz_.data();
     k.weight_z = weight_z_, k.drag_n = drag ? drag_n_ : 0.0, k.drag_t = drag ? drag_t_ : 0.0;
@@ -441,12 +446,19 @@ void Line::evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& 
   const Vec3 q0(sx_[0], sy_[0], sz_[0]), qn(sx_[n - 1], sy_[n - 1], sz_[n - 1]);
   end_a_.tangent = q0;
   const double wet_a = surfaced_ ? wet_[0] : 1.0, wet_b = surfaced_ ? wet_[n] : 1.0;
-  end_a_.force = nodeLoad(rA, vA, q0, 0.5, wet_a, probes_[0]) + ten_[0] * q0;
+  auto water = [&](int i, Vec3& u, Vec3& a) {
+    u = current ? Vec3(ux_[i], uy_[i], uz_[i]) : Vec3::Zero();
+    a = waves ? Vec3(wx_[i], wy_[i], wz_[i]) : Vec3::Zero();
+  };
+  Vec3 water_u, water_a;
+  water(0, water_u, water_a);
+  end_a_.force = nodeLoad(rA, vA, q0, 0.5, wet_a, water_u, water_a) + ten_[0] * q0;
   if (has_bending_) end_a_.force += Vec3(bend_x_[0], bend_y_[0], bend_z_[0]);
   end_a_.mass_iso = 0.5 * (wet_a == 1.0 ? mass_iso_ : dry_mass_ + wet_a * (mass_iso_ - dry_mass_));
   end_a_.mass_axial = 0.5 * wet_a * mass_axial_;
   end_b_.tangent = qn;
-  end_b_.force = nodeLoad(rB, vB, qn, 0.5, wet_b, probes_[n]) - ten_[n - 1] * qn;
+  water(n, water_u, water_a);
+  end_b_.force = nodeLoad(rB, vB, qn, 0.5, wet_b, water_u, water_a) - ten_[n - 1] * qn;
   if (has_bending_) end_b_.force += Vec3(bend_x_[n], bend_y_[n], bend_z_[n]);
   end_b_.mass_iso = 0.5 * (wet_b == 1.0 ? mass_iso_ : dry_mass_ + wet_b * (mass_iso_ - dry_mass_));
   end_b_.mass_axial = 0.5 * wet_b * mass_axial_;

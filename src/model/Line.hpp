@@ -130,7 +130,9 @@ class Line {
 
  private:
   double axialTension(double strain) const;
-  Vec3 nodeLoad(const Vec3& r, const Vec3& v, const Vec3& q, double share, double wet, env::WaveProbe& probe);
+  Vec3 nodeLoad(const Vec3& r, const Vec3& v, const Vec3& q, double share, double wet, const Vec3& water_u,
+                const Vec3& water_a);
+  double surfaceAt(int i);  // the wave elevation over node i, through its cache
   /// The wet fraction of every node (wet_) when the line reaches the surface (surfaced_).
   void updateWetFractions();
   /// The segments alone (axial force and direction, node positions); evaluate() starts here.
@@ -169,10 +171,10 @@ class Line {
   Eigen::ArrayXd px_, py_, pz_, vx_, vy_, vz_;
   Eigen::ArrayXd sx_, sy_, sz_, len_, rate_, ten_;
   Eigen::ArrayXd fx_, fy_, fz_, ux_, uy_, uz_;
-  Eigen::ArrayXd wx_, wy_, wz_;  // wave (fluid) acceleration at internal nodes
+  Eigen::ArrayXd wx_, wy_, wz_;  // the water's velocity (ux_, with current) and acceleration per node (0..N)
   Eigen::ArrayXd bend_x_, bend_y_, bend_z_;  // bending forces per node, only when EI > 0
   Eigen::ArrayXd wet_;  // wet fraction per node (0..N), valid while surfaced_
-  std::vector<env::WaveProbe> probes_;  // each node's cached wave kinematics (0..N)
+  env::WaveSites waves_;  // each node's cached wave kinematics (0..N)
   EndLoad end_a_, end_b_;
 };
 

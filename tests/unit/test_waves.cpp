@@ -197,6 +197,60 @@ TEST(Waves, CachedKinematicsFollowTheExactSumAlongMovingSites) {
   }
 }
 
+// A line's store (WaveSites: blocks of sites, coefficients in single precision) against one
+// WaveProbe per site: the same samples at the same instants, so they differ only by the
+// coefficients' rounding to float. Nine sites: one whole block, a partial one through the
+// batch (three sites), and two sites one at a time (a line's end nodes), moving near the
+// surface (crossing it), at mid depth and near the seabed.
+TEST(Waves, LineStoreAgreesWithOneProbePerSite) {
+  env::WaveSpec spec;
+  spec.kind = env::WaveSpec::Kind::Jonswap;
+  spec.hs = 6.0, spec.tp = 10.0, spec.components = 200, spec.seed = 5;
+  const env::WaveField sea(spec, 200.0, kG);
+  const int n = 9, batch = 7;
+  env::WaveSites sites(n);
+  std::vector<env::WaveProbe> probes(n);
+  double err_u = 0.0, err_a = 0.0, err_eta = 0.0, max_u = 0.0, max_a = 0.0, max_eta = 0.0;
+  int dry = 0;
+  for (int i = 0; i <= 20000; ++i) {
+    const double t = 0.002 * i;
+    double x[n], y[n], z[n], ux[n], uy[n], uz[n], ax[n], ay[n], az[n];
+    for (int j = 0; j < n; ++j) {
+      x[j] = 25.0 * j + 2.0 * std::sin(0.3 * t + j), y[j] = 5.0 * j;
+      z[j] = j % 3 == 0 ? 1.5 * std::sin(0.4 * t + j) - 0.5 : j % 3 == 1 ? -60.0 + j : -195.0 + 0.1 * j;
+      ux[j] = uy[j] = uz[j] = 0.0;
+    }
+    sea.kinematics(sites, batch, x, y, z, t, ux, uy, uz, ax, ay, az);
+    for (int j = batch; j < n; ++j) {
+      Vec3 u, a;
+      sea.kinematics(Vec3(x[j], y[j], z[j]), t, u, a, sites, j);
+      ux[j] = u.x(), uy[j] = u.y(), uz[j] = u.z(), ax[j] = a.x(), ay[j] = a.y(), az[j] = a.z();
+    }
+    for (int j = 0; j < n; ++j) {
+      const Vec3 r(x[j], y[j], z[j]);
+      Vec3 u, a;
+      sea.kinematics(r, t, u, a, probes[j]);
+      dry += u.norm() == 0.0;
+      max_u = std::max(max_u, u.norm()), max_a = std::max(max_a, a.norm());
+      err_u = std::max(err_u, (Vec3(ux[j], uy[j], uz[j]) - u).norm());
+      err_a = std::max(err_a, (Vec3(ax[j], ay[j], az[j]) - a).norm());
+      if (j % 3 == 0) {
+        const double eta = sea.elevation(r, t, probes[j]);
+        max_eta = std::max(max_eta, std::abs(eta));
+        err_eta = std::max(err_eta, std::abs(sea.elevation(r, t, sites, j) - eta));
+      }
+    }
+  }
+  EXPECT_GT(dry, 1000);  // the surface sites were out of the water part of the time
+  // Single-precision coefficients (relative rounding 6e-8), some twenty terms of up to a few
+  // times the result each: 1e-6 of the largest value bounds the difference; a wrong layout or
+  // a dropped gradient term would be of the order of the value itself.
+  EXPECT_LT(err_u, 1e-6 * max_u);
+  EXPECT_LT(err_a, 1e-6 * max_a);
+  EXPECT_LT(err_eta, 1e-6 * max_eta);
+  EXPECT_GT(max_u, 0.5);
+}
+
 TEST(Waves, ExactKinematicsAndWheelerStretchingSumEveryComponent) {
   env::WaveSpec spec;
   spec.kind = env::WaveSpec::Kind::Jonswap;
