@@ -392,14 +392,12 @@ void WaveSites::store(int j, const WaveProbe& p) {
   for (int i = 0; i < 3; ++i)
     for (int q = 0; q < 4; ++q)
       at(kU + 4 * i + q) = static_cast<Coef>(p.u[q][i]), at(kA + 4 * i + q) = static_cast<Coef>(p.a[q][i]);
-  // The five independent entries of each gradient (the symmetric parts: the computed gradients
-  // are symmetric to rounding).
+  // The five independent entries of each gradient (sample() builds them symmetric, traceless).
   const int row[5] = {0, 0, 0, 1, 1}, col[5] = {0, 1, 2, 1, 2};
   for (int e = 0; e < 5; ++e)
     for (int q = 0; q < 2; ++q) {
-      const int i = row[e], k = col[e];
-      at(kGU + 2 * e + q) = static_cast<Coef>(0.5 * (p.grad_u[q](i, k) + p.grad_u[q](k, i)));
-      at(kGA + 2 * e + q) = static_cast<Coef>(0.5 * (p.grad_a[q](i, k) + p.grad_a[q](k, i)));
+      at(kGU + 2 * e + q) = static_cast<Coef>(p.grad_u[q](row[e], col[e]));
+      at(kGA + 2 * e + q) = static_cast<Coef>(p.grad_a[q](row[e], col[e]));
     }
 }
 
@@ -415,27 +413,26 @@ inline Lanes load(const double* p) {
   return v;
 }
 inline void save(double* p, Lanes v) { std::memcpy(p, &v, sizeof v); }
-/// kLanes coefficients to double. With AVX one vcvtps2pd from memory: GCC 12 builds the generic
-/// conversion below from 64-bit halves (two converts and an insert per field), which made the
-/// interpolation a third slower than in double precision.
+/// kLanes coefficients to double: with AVX one vcvtps2pd from memory (GCC 12 builds the generic
+/// conversion below from 64-bit halves: two converts and an insert per field).
 inline Lanes widen(const WaveSites::Coef* p) {
-  if constexpr (sizeof(WaveSites::Coef) == sizeof(double)) {
-    Lanes v;
-    std::memcpy(&v, p, sizeof v);
-    return v;
-  } else {
 #if defined(__AVX__)
-    static_assert(WaveSites::kLanes == 4, "one __m128 to one __m256d");
-    const __m256d v = _mm256_cvtps_pd(_mm_loadu_ps(reinterpret_cast<const float*>(p)));
-    Lanes out;
-    std::memcpy(&out, &v, sizeof out);
-    return out;
+  static_assert(WaveSites::kLanes == 4 && sizeof(WaveSites::Coef) == 4, "one __m128 to one __m256d");
+  const __m256d v = _mm256_cvtps_pd(_mm_loadu_ps(p));
+  Lanes out;
+  std::memcpy(&out, &v, sizeof out);
+  return out;
 #else
-    CoefLanes v;
-    std::memcpy(&v, p, sizeof v);
-    return __builtin_convertvector(v, Lanes);
+  CoefLanes v;
+  std::memcpy(&v, p, sizeof v);
+  return __builtin_convertvector(v, Lanes);
 #endif
-  }
+}
+/// The freshness test of WaveField::stale for sites of a store, on one site (bools) or a block
+/// (vector masks): a new cache step, or moved farther than the reach; never below the quiet depth.
+template <class Step, class D>
+inline auto staleAt(Step last, std::int64_t step, D dx, D dy, D dz, double reach2, D z, double quiet) {
+  return ((last != step) | (dx * dx + dy * dy + dz * dz > reach2)) & (z >= quiet);
 }
 
 /// The block's sites whose samples are fresh (o and c its origins and coefficients; x ... az
@@ -484,8 +481,7 @@ void WaveField::freshen(WaveSites& sites, int j, int count, const double* x, con
   bool stale[L] = {};
   bool any = false;
   for (int l = 0; l < count; ++l) {
-    const double dx = x[l] - o[l], dy = y[l] - o[L + l], dz = z[l] - o[2 * L + l];
-    stale[l] = ((steps[l] != step) | (dx * dx + dy * dy + dz * dz > reach2)) & !(z[l] < quiet_below_);
+    stale[l] = staleAt(steps[l], step, x[l] - o[l], y[l] - o[L + l], z[l] - o[2 * L + l], reach2, z[l], quiet_below_);
     any |= stale[l];
   }
   if (!any) return;
@@ -513,11 +509,11 @@ void WaveField::kinematics(WaveSites& sites, int n, const double* x, const doubl
     // Freshness in one vector test for the block (sampling is rare: at a new cache step, or a
     // node that moved farther than the cache distance).
     const double* o = sites.origin(j);
-    const Lanes X = load(x + j), Y = load(y + j), Z = load(z + j);
-    const Lanes dx = X - load(o), dy = Y - load(o + L), dz = Z - load(o + 2 * L);
+    const Lanes Z = load(z + j);
     Steps last;
     std::memcpy(&last, sites.step_.data() + j, sizeof last);
-    const auto stale = ((last != step) | (dx * dx + dy * dy + dz * dz > reach2)) & (Z >= quiet);
+    const auto stale = staleAt(last, step, load(x + j) - load(o), load(y + j) - load(o + L), Z - load(o + 2 * L),
+                               reach2, Z, quiet);
     bool any = false;
     for (int l = 0; l < L; ++l) any |= stale[l] != 0;
     if (any) freshen(sites, j, L, x + j, y + j, z + j, step);

@@ -81,9 +81,9 @@ struct WaveProbe {
 /// load reads one field of kLanes sites. Every evaluation reads every coefficient of every node,
 /// so the coefficients are kept in single precision (relative rounding 6e-8, against the cache's
 /// own interpolation error of 1e-5 to 1e-3 of the field; the origins, farm coordinates, in
-/// double): 232 bytes a site instead of 440, 0.8 MB for the 64-platform array's 3360 nodes,
-/// which then stays within a 1 MB L2 cache. (On one OC4 mooring, whose store fits L1 either
-/// way, single and double precision cost the same.)
+/// double): 240 bytes a site with its step instead of 448, 0.8 MB for the 64-platform array's
+/// 3360 nodes, small enough for a 1 MB L2 cache (a reason, not measured: on one OC4 mooring,
+/// whose store fits L1 either way, a scratch benchmark found both precisions equally fast).
 class WaveSites {
  public:
   static constexpr int kLanes = 4;
@@ -92,7 +92,6 @@ class WaveSites {
   explicit WaveSites(int n) { resize(n); }
   void resize(int n);  ///< n sites, none sampled
   int size() const { return n_; }
-  std::int64_t step(int j) const { return step_[j]; }  ///< the cache step site j's samples are for
   // Coefficient offsets in a block: the elevation's cubic and slopes, the velocity's and the
   // acceleration's cubics (component i, power p at kU + 4 i + p) and gradients. A gradient of
   // linear potential flow is symmetric (u is the gradient of a potential, a its time
@@ -136,7 +135,7 @@ class WaveField {
   /// The same for sites [0, n) of a store (a line's nodes), in one vector loop over its blocks.
   void kinematics(WaveSites& sites, int n, const double* x, const double* y, const double* z, double t, double* ux,
                   double* uy, double* uz, double* ax, double* ay, double* az) const;
-  /// One site of a store (a line's end node).
+  /// One site of a store, through its block (blockPart).
   void kinematics(const Vec3& r, double t, Vec3& u, Vec3& a, WaveSites& sites, int j) const;
   /// Elevation over r through a site's cache.
   double elevation(const Vec3& r, double t, WaveProbe& probe) const;
@@ -166,13 +165,13 @@ class WaveField {
   /// farther than the cache distance from where it was sampled.
   const WaveProbe& fresh(const Vec3& r, double t, WaveProbe& probe) const;
   bool stale(const Vec3& r, std::int64_t step, const WaveProbe& probe) const;
-  /// Sites [j, j + count) of a store, at x, y, z (indexed from 0), made fresh for the step as
-  /// fresh() makes a probe; count at most kLanes, all in one block.
   /// Sites [j, j + count) of one block of a store (fewer than a block, or one), freshened and
   /// interpolated through the block's lanes; the outputs indexed from 0.
   void blockPart(WaveSites& sites, int j, int count, const double* x, const double* y, const double* z,
                  std::int64_t step, double s, double* ux, double* uy, double* uz, double* ax, double* ay,
                  double* az) const;
+  /// Sites [j, j + count) of a store, at x, y, z (indexed from 0), made fresh for the step as
+  /// fresh() makes a probe; count at most kLanes, all in one block.
   void freshen(WaveSites& sites, int j, int count, const double* x, const double* y, const double* z,
                std::int64_t step) const;
   void sample(const Vec3& r, std::int64_t step, WaveProbe& probe) const;
