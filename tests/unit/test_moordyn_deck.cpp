@@ -56,11 +56,15 @@ std::string replaced(std::string text, const std::string& from, const std::strin
   return text;
 }
 
-/// Writes the deck (and the rope table beside it) and imports it.
-io::DeckImport importDeck(const std::string& text) {
-  const std::string deck = testfarms::writeTmp("deck.dat", text);
-  std::ofstream(std::filesystem::path(deck).parent_path() / "rope_ea.txt") << kRopeTable;
-  return io::importMoorDyn(deck);
+/// Writes the deck (and the rope table beside it) and imports it. The table gets a name of this
+/// test's own: ctest runs the tests as parallel processes in one folder, and a shared table name
+/// let one test read the table while another was rewriting it (seen as "0 rows").
+io::DeckImport importDeck(std::string text) {
+  const std::string table = testfarms::writeTmp("rope_ea.txt", kRopeTable);
+  const auto at = text.find("rope_ea.txt");
+  if (at != std::string::npos)  // absent where a test names a missing table instead
+    text.replace(at, std::string("rope_ea.txt").size(), std::filesystem::path(table).filename().string());
+  return io::importMoorDyn(testfarms::writeTmp("deck.dat", text));
 }
 
 /// The message the import of `text` fails with ("" if it does not fail).
