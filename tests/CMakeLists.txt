@@ -170,10 +170,12 @@ add_test(NAME batch.identical_results_sea_states
           ${PROJECT_SOURCE_DIR}/jobs/sea_states.yaml ${CMAKE_CURRENT_BINARY_DIR}/tmp/batch_identical 2:1 3:1 2:2 3:2
           -- ${BATCH_SHORT})
 # Killed with SIGKILL on 2 ranks, resumed on 3: every case exactly once, the numbers of an
-# uninterrupted run.
+# uninterrupted run. Cases of 40 s: with the equilibrium reused, 6 s cases finish the whole
+# batch (under a second) before the script sees four of them done and kills it.
 add_test(NAME batch.killed_and_resumed
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/killed_batch.sh $<TARGET_FILE:moorfarm>
-          ${PROJECT_SOURCE_DIR}/jobs/sea_states.yaml ${CMAKE_CURRENT_BINARY_DIR}/tmp/batch_killed 2 3 -- ${BATCH_SHORT})
+          ${PROJECT_SOURCE_DIR}/jobs/sea_states.yaml ${CMAKE_CURRENT_BINARY_DIR}/tmp/batch_killed 2 3
+          -- --set solver.duration=40 --set environment.waves.components=20)
 # Cases that diverge or have bad input are recorded as failed and the batch goes on; the file
 # is protected from overwriting and from a resume by another job.
 add_test(NAME batch.failed_cases_recorded

@@ -120,6 +120,36 @@ class Counters {
   MPI_Win win_;
 };
 
+/// Does the override KEY=VALUE set something the static solve does not see? The equilibrium
+/// is solved in still water (environment.waves), before any failure (failures), and does not
+/// depend on how long the dynamics run or how often they record (solver.duration, output).
+/// Anything else (a current, a line length, the statics keys, a whole `environment` map) may
+/// move it.
+bool unseenByStatics(const std::string& override) {
+  const std::string key = override.substr(0, override.find('='));
+  auto under = [&](const std::string& prefix) {
+    return key.compare(0, prefix.size(), prefix) == 0 && (key.size() == prefix.size() || key[prefix.size()] == '.');
+  };
+  return under("environment.waves") || under("failures") || under("solver.duration") || under("output");
+}
+
+/// A group's last static equilibrium, for the next case of the same farm that differs from it
+/// only in overrides the static solve does not see. Every rank of the group keeps its own part
+/// of the state; all of them decide alike, from the same overrides.
+struct Equilibrium {
+  std::vector<std::string> key;  ///< the overrides that can move it, in job order
+  VecX x;                        ///< this rank's part of the state
+  solve::StaticsResult result;
+  int from = -1;  ///< the case that solved it; -1 while there is none
+};
+
+std::vector<std::string> staticsKey(const batch::Case& c) {
+  std::vector<std::string> key;
+  for (const std::string& o : c.overrides)
+    if (!unseenByStatics(o)) key.push_back(o);
+  return key;
+}
+
 /// One case on the ranks of `group`: its outcome on every rank, its summary on group rank 0.
 struct CaseResult {
   batch::CaseOutcome outcome;
@@ -128,7 +158,7 @@ struct CaseResult {
 
 CaseResult runCase(const batch::Job& job, const batch::Case& c, const batch::BatchFile& file,
                    const std::vector<std::string>& line_names, MPI_Comm group, bool force,
-                   const std::function<void()>& on_progress) {
+                   const std::function<void()>& on_progress, Equilibrium& last) {
   CaseResult res;
   MPI_Comm_size(group, &res.outcome.ranks);
   const double t0 = MPI_Wtime();
@@ -144,7 +174,21 @@ CaseResult runCase(const batch::Job& job, const batch::Case& c, const batch::Bat
     res.summary = std::make_unique<batch::CaseSummary>(sys, file.series());
     res.summary->on_progress = on_progress;
     VecX x = sys.initialState();
-    const solve::StaticsResult st = run.statics(x, nullptr);
+    // The equilibrium is the same to the bit whether solved again or reused (the solve is
+    // deterministic and sees the same farm): the batch's numbers do not depend on which group
+    // ran which case before.
+    std::vector<std::string> key = staticsKey(c);
+    solve::StaticsResult st;
+    if (run.spec().statics.enabled && last.from >= 0 && key == last.key && last.x.size() == x.size()) {
+      run.adoptEquilibrium(x, last.x);
+      st = last.result;
+      res.outcome.statics_from = last.from;
+    } else {
+      last.from = -1;  // until this case's solve succeeds
+      st = run.statics(x, nullptr);
+      res.outcome.statics_from = c.index;
+      if (run.spec().statics.enabled) last = Equilibrium{std::move(key), x, st, c.index};
+    }
     res.outcome.statics_iterations = st.iterations;
     res.outcome.statics_residual = st.residual;
     if (run.hasDynamics()) {
@@ -267,13 +311,14 @@ BatchSummary runBatch(const BatchOptions& options, MPI_Comm world, std::ostream&
         show();
       };
     }
+    Equilibrium last;
     for (;;) {
       long k = 0;
       if (leader) k = counters.add(Counters::kNext, 1);
       MPI_Bcast(&k, 1, MPI_LONG, 0, group);
       if (k >= static_cast<long>(pending.size())) break;
       const int c = pending[k];
-      CaseResult r = runCase(job, job.cases[c], *file, layout.line_names, group, options.force, on_progress);
+      CaseResult r = runCase(job, job.cases[c], *file, layout.line_names, group, options.force, on_progress, last);
       if (leader) {
         file->write(c, r.outcome, r.summary.get());
         counters.add(r.outcome.status == batch::BatchFile::kDone ? Counters::kDone : Counters::kFailed, 1);

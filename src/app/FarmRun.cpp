@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
 #include "core/Error.hpp"
 
@@ -60,6 +62,19 @@ solve::StaticsResult FarmRun::statics(VecX& x, solve::Observer* observer) {
          "line can hang in equilibrium (lengths, anchors, free points)";
     throw NumericalError(e.str(), "statics", -1, 0.0, 0.0);
   }
+  checkEquilibrium(x);
+  return r;
+}
+
+void FarmRun::adoptEquilibrium(VecX& x, const VecX& equilibrium) {
+  if (equilibrium.size() != x.size())
+    throw std::invalid_argument("an equilibrium of " + std::to_string(equilibrium.size()) + " states for a farm of " +
+                                std::to_string(x.size()));
+  x = equilibrium;
+  checkEquilibrium(x);
+}
+
+void FarmRun::checkEquilibrium(const VecX& x) {
   if (hasDynamics()) {
     // The guard once more on the equilibrium (its tensions and which lines reach the seabed).
     // A step chosen by solver.cfl follows the guard on the equilibrium (records stay on the
@@ -73,7 +88,6 @@ solve::StaticsResult FarmRun::statics(VecX& x, solve::Observer* observer) {
     }
     step_.estimate = again.estimate;
   }
-  return r;
 }
 
 solve::RunResult FarmRun::dynamics(VecX& x, solve::Observer& observer) {

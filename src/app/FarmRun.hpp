@@ -37,6 +37,11 @@ class FarmRun {
   /// a step chosen by solver.cfl follows it, a given solver.dt it no longer allows is refused
   /// (InputError) unless forced.
   solve::StaticsResult statics(VecX& x, solve::Observer* observer);
+  /// Take x as the equilibrium without solving: one that statics() found for a farm differing
+  /// from this one only in what the static solve does not see (the sea, failures, how long the
+  /// dynamics run and how often they record; batches reuse it so). The guard looks at it as
+  /// statics() does. A state of another size is a logic error (std::invalid_argument).
+  void adoptEquilibrium(VecX& x, const VecX& equilibrium);
   /// The dynamic run from x over solver.duration, recording every recordEvery() steps.
   solve::RunResult dynamics(VecX& x, solve::Observer& observer);
 
@@ -48,6 +53,8 @@ class FarmRun {
   solve::TimeStepChoice step_{0.0, {}};
   bool force_ = false;
   void roundToRecords();
+  /// After an equilibrium is reached: the guard on it (see statics()).
+  void checkEquilibrium(const VecX& x);
 };
 
 }  // namespace moorfarm::app

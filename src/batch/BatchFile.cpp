@@ -45,6 +45,9 @@ std::vector<Spec> caseDatasets(int lines, int bodies, int capacity, long records
       {"/cases/t_end", Kind::Real, {}, "s", "simulated time reached"},
       {"/cases/statics_iterations", Kind::Integer, {}, "", "iterations of the static solve"},
       {"/cases/statics_residual", Kind::Real, {}, "m/s^2", "largest node acceleration left by the static solve"},
+      {"/cases/statics_from", Kind::Integer, {}, "",
+       "the case whose static solve gave this equilibrium (itself, or an earlier case differing only in the sea, "
+       "failures, duration or output); -1 without statics"},
       {"/summary/tension_max", Kind::Real, {L, 2}, "N", "largest tension at end A and end B over the records"},
       {"/summary/tension_mean", Kind::Real, {L, 2}, "N", "mean tension at end A and end B over the records"},
       {"/summary/tension_std", Kind::Real, {L, 2}, "N", "standard deviation of the end tensions over the records"},
@@ -322,6 +325,7 @@ void BatchFile::write(int c, const CaseOutcome& o, const CaseSummary* s) {
   writeRow("/cases/t_end", c, &o.t_end, H5T_NATIVE_DOUBLE);
   writeRow("/cases/statics_iterations", c, &o.statics_iterations, H5T_NATIVE_INT);
   writeRow("/cases/statics_residual", c, &o.statics_residual, H5T_NATIVE_DOUBLE);
+  writeRow("/cases/statics_from", c, &o.statics_from, H5T_NATIVE_INT);
   // Last: the status that says the rows above are complete.
   writeRow("/cases/status", c, &o.status, H5T_NATIVE_INT);
   seconds_ += MPI_Wtime() - t0;

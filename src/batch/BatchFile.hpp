@@ -38,6 +38,10 @@ struct CaseOutcome {
   double t_end = 0.0;      ///< simulated time reached [s]
   int statics_iterations = 0;
   double statics_residual = 0.0;  ///< [m/s^2]
+  /// The case whose static solve gave this case's equilibrium: its own index, or an earlier
+  /// case of the same group that differs from it only in what statics does not see; -1 when
+  /// it had no statics (disabled, or the case failed before them).
+  int statics_from = -1;
 };
 
 class BatchFile {

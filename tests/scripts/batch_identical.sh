@@ -27,8 +27,9 @@ import sys
 import h5py
 import numpy as np
 ref_path, others = sys.argv[1], sys.argv[2:]
-# How a case ran, not what it computed.
-not_compared = {"cases/wall_time", "cases/ranks"}
+# How a case ran, not what it computed: which case's static solve a case reused depends on
+# which cases its group ran before it.
+not_compared = {"cases/wall_time", "cases/ranks", "cases/statics_from"}
 with h5py.File(ref_path, "r") as ref:
     names = []
     ref.visititems(lambda n, o: names.append(n) if isinstance(o, h5py.Dataset) else None)
@@ -36,6 +37,8 @@ with h5py.File(ref_path, "r") as ref:
     status = ref["/cases/status"][()]
     assert (status == 1).all(), f"cases not finished in the one-rank run: {np.flatnonzero(status != 1)}"
     events = int(ref["/events/count"][()].sum())
+    solved_here = ref["/cases/statics_from"][()] == np.arange(len(status))
+    reused_cases = set()
     assert events > 0, "the batch should have failures to compare"
     for path in others:
         with h5py.File(path, "r") as f:
@@ -51,7 +54,13 @@ with h5py.File(ref_path, "r") as ref:
                     same = np.array_equal(a, b)
                 assert same, f"{path}: dataset {n} differs from the one-rank run"
             ranks = sorted(set(f["/cases/ranks"][()].tolist()))
+            # Cases whose equilibrium one file reused and the other solved again: their
+            # identical numbers show that reuse changes nothing.
+            solved = f["/cases/statics_from"][()] == np.arange(len(status))
+            reused_cases |= set(np.flatnonzero(solved != solved_here).tolist())
             print(f"{path}: identical, cases run by groups of {ranks} ranks")
+    assert reused_cases, "no case reused its equilibrium in one run and solved it in another"
+    print(f"{len(reused_cases)} cases solved their statics in one run and reused another case's in another")
     print(f"{len(status)} cases, {len(names) - len(not_compared)} datasets, {events} failure events: identical "
           f"at 1 rank and at {', '.join(p.split('.')[-2] for p in others)} (ranks x ranks per case)")
 PY

@@ -64,10 +64,10 @@ with h5py.File(ref_path, "r") as ref, h5py.File(cut_path, "r") as cut:
     names = []
     ref.visititems(lambda n, o: names.append(n) if isinstance(o, h5py.Dataset) else None)
     for n in names:
-        if n in ("cases/wall_time", "cases/ranks"):
+        if n in ("cases/wall_time", "cases/ranks", "cases/statics_from"):
             continue
         a, b = ref[n][()], cut[n][()]
         same = np.array_equal(a.view(np.uint64), b.view(np.uint64)) if a.dtype == np.float64 else np.array_equal(a, b)
         assert same, f"dataset {n} differs from the uninterrupted run"
-print(f"killed with {before} cases finished; resume ran the other {ran}; {len(names) - 2} datasets identical to the uninterrupted run")
+print(f"killed with {before} cases finished; resume ran the other {ran}; {len(names) - 3} datasets identical to the uninterrupted run")
 PY
