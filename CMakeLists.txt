@@ -18,6 +18,10 @@ option(MOORFARM_BUILD_TESTS "Build the GoogleTest suite" ON)
 # MOORFARM_NATIVE=OFF builds for any x86-64.
 option(MOORFARM_NATIVE "Compile with -march=native" ON)
 option(MOORFARM_AVX512 "With MOORFARM_NATIVE, let the compiler use AVX-512" OFF)
+# A build for any x86-64 (MOORFARM_NATIVE=OFF) still runs its hot loops with AVX2 and FMA where
+# the CPU has them: those functions are compiled for both and chosen when the program starts
+# (core/Dispatch.hpp).
+option(MOORFARM_DISPATCH "Without MOORFARM_NATIVE, compile the hot loops for x86-64-v3 too and pick at run time" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(MPI REQUIRED COMPONENTS C CXX)
@@ -53,6 +57,9 @@ if(MOORFARM_NATIVE)
     list(APPEND MOORFARM_ARCH_FLAGS -mno-avx512f)
   endif()
   add_compile_options(${MOORFARM_ARCH_FLAGS})
+elseif(MOORFARM_DISPATCH AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_definitions(MOORFARM_DISPATCH)
+  set(MOORFARM_ARCH_FLAGS "generic x86-64 with x86-64-v3 clones")
 endif()
 # The commit the build was configured from, for `moorfarm --version` and the result files;
 # CMake configures again when HEAD moves.

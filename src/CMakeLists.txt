@@ -57,4 +57,5 @@ target_link_libraries(moorfarm_coupling_example PRIVATE moorfarm_core m)
 # The wave sums over components (env/Waves.cpp) vectorise sin, cos and exp only with
 # -ffast-math; it is confined to that file, whose results are the same on every rank of a run
 # (the file holds no NaN or infinity logic). Measured in README "Performance" (waves).
-set_source_files_properties(env/Waves.cpp PROPERTIES COMPILE_OPTIONS "-ffast-math")
+# -Wno-psabi: its block vectors are passed between inline helpers only, never across an ABI.
+set_source_files_properties(env/Waves.cpp PROPERTIES COMPILE_OPTIONS "-ffast-math;-Wno-psabi")

@@ -153,7 +153,7 @@ set_tests_properties(example.coupling_c PROPERTIES PASS_REGULAR_EXPRESSION " 120
 # What the binary is: version, commit, build options and the SIMD path its kernels run.
 add_test(NAME cli.version COMMAND moorfarm --version)
 set_tests_properties(cli.version PROPERTIES
-  PASS_REGULAR_EXPRESSION "moorfarm [0-9]+\\.[0-9]+\\.[0-9]+ \\(commit [0-9a-f]+, [^,]+, [^,]+, (avx512f|avx2\\+fma|avx|sse2|scalar) [^)]*\\)\n  build type [A-Za-z]+; kernels compiled for [^\n]+\n  running on "
+  PASS_REGULAR_EXPRESSION "moorfarm [0-9]+\\.[0-9]+\\.[0-9]+ \\(commit [0-9a-f]+, [^,]+, [^,]+, (avx512f|avx2\\+fma|avx|sse2|scalar) [^\n]*\\)\n  build type [A-Za-z]+; kernels: [^\n]+\n  running on "
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 add_test(NAME cli.missing_farm COMMAND moorfarm run ${CMAKE_CURRENT_BINARY_DIR}/tmp/no_such_farm.yaml -o x.h5)
 set_tests_properties(cli.missing_farm PROPERTIES PASS_REGULAR_EXPRESSION "File does not exist: .*no_such_farm.yaml"
@@ -241,3 +241,12 @@ if(MOORFARM_MOORDYN_ROOT)
   target_link_libraries(moordyn_driver PRIVATE ${MOORDYN_LIBRARY})
   set_target_properties(moordyn_driver PROPERTIES BUILD_RPATH ${MOORFARM_MOORDYN_ROOT}/lib)
 endif()
+
+# The portable build (MOORFARM_NATIVE=OFF): generic x86-64 with the hot loops cloned for
+# x86-64-v3 and chosen at start (core/Dispatch.hpp). It builds, names its clones, and computes
+# the floating OC4 platform in waves as this build does, to rounding. Started first (COST): its
+# own build takes the longest.
+add_test(NAME build.portable_dispatch
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/portable_build.sh ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/tmp/portable $<TARGET_FILE:moorfarm>)
+set_tests_properties(build.portable_dispatch PROPERTIES TIMEOUT 1200 COST 10000 ENVIRONMENT "${MPI_ENV}")

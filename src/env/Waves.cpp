@@ -3,12 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#if defined(__AVX__)
-#include <immintrin.h>
-#endif
 #include <limits>
 #include <random>
 
+#include "core/Dispatch.hpp"
 #include "core/Error.hpp"
 
 namespace moorfarm::env {
@@ -209,7 +207,7 @@ const WaveProbe& WaveField::fresh(const Vec3& r, double t, WaveProbe& probe) con
   return probe;
 }
 
-void WaveField::sample(const Vec3& r, std::int64_t step, WaveProbe& probe) const {
+MOORFARM_HOT void WaveField::sample(const Vec3& r, std::int64_t step, WaveProbe& probe) const {
   // Each component's phase at the step's start from its sine and cosine, at the end by turning
   // them through w T; the field, its time derivatives and its gradient at both times from the
   // same terms. With P, Q the velocity-scale terms a w C (cos, sin) and a w S (cos, sin):
@@ -261,12 +259,12 @@ void WaveField::sample(const Vec3& r, std::int64_t step, WaveProbe& probe) const
     Q[2][e].head(m) = S.head(m) * cs[e].head(m), Q[3][e].head(m) = S.head(m) * sn[e].head(m);
   }
   double rCc[7][2], rCs[5][2], rSc[3][2], rSs[4][2], rEs[3][2], rEc[1][2];
-  auto sums = [](const Weights& w, const double* q0, const double* q1, Eigen::Index len, double(*out)[2]) {
-    for (Eigen::Index r = 0; r < w.rows(); ++r) {
-      const double* wr = w.data() + r * w.cols();
-      double s0 = 0.0, s1 = 0.0;
-      for (Eigen::Index i = 0; i < len; ++i) s0 += wr[i] * q0[i], s1 += wr[i] * q1[i];
-      out[r][0] = s0, out[r][1] = s1;
+  auto sums = [](const Weights& wt, const double* q0, const double* q1, Eigen::Index len, double(*out)[2]) {
+    for (Eigen::Index row = 0; row < wt.rows(); ++row) {
+      const double* wr = wt.data() + row * wt.cols();
+      double sum0 = 0.0, sum1 = 0.0;
+      for (Eigen::Index i = 0; i < len; ++i) sum0 += wr[i] * q0[i], sum1 += wr[i] * q1[i];
+      out[row][0] = sum0, out[row][1] = sum1;
     }
   };
   sums(by_Cc_, Q[0][0].data(), Q[0][1].data(), m, rCc);
@@ -336,7 +334,7 @@ void WaveField::kinematics(const Vec3& r, double t, Vec3& u, Vec3& a, WaveProbe&
   u = Vec3(ux, uy, uz), a = Vec3(ax, ay, az);
 }
 
-void WaveField::kinematics(int n, const double* x, const double* y, const double* z, double t, WaveProbe* probes,
+MOORFARM_HOT void WaveField::kinematics(int n, const double* x, const double* y, const double* z, double t, WaveProbe* probes,
                            double* ux, double* uy, double* uz, double* ax, double* ay, double* az) const {
   if (!cached_ || amp_.empty()) {
     for (int j = 0; j < n; ++j) {
@@ -405,33 +403,24 @@ namespace {
 // One block's kLanes values as one vector (GCC and Clang vector extensions: AVX registers where
 // the build has them, SSE pairs where not).
 using Lanes = double __attribute__((vector_size(WaveSites::kLanes * sizeof(double))));
-using CoefLanes = WaveSites::Coef __attribute__((vector_size(WaveSites::kLanes * sizeof(WaveSites::Coef))));
 using Steps = std::int64_t __attribute__((vector_size(WaveSites::kLanes * sizeof(std::int64_t))));
-inline Lanes load(const double* p) {
+MOORFARM_INLINE Lanes load(const double* p) {
   Lanes v;
   std::memcpy(&v, p, sizeof v);
   return v;
 }
-inline void save(double* p, Lanes v) { std::memcpy(p, &v, sizeof v); }
-/// kLanes coefficients to double: with AVX one vcvtps2pd from memory (GCC 12 builds the generic
-/// conversion below from 64-bit halves: two converts and an insert per field).
-inline Lanes widen(const WaveSites::Coef* p) {
-#if defined(__AVX__)
-  static_assert(WaveSites::kLanes == 4 && sizeof(WaveSites::Coef) == 4, "one __m128 to one __m256d");
-  const __m256d v = _mm256_cvtps_pd(_mm_loadu_ps(p));
-  Lanes out;
-  std::memcpy(&out, &v, sizeof out);
-  return out;
-#else
-  CoefLanes v;
-  std::memcpy(&v, p, sizeof v);
-  return __builtin_convertvector(v, Lanes);
-#endif
+MOORFARM_INLINE void save(double* p, Lanes v) { std::memcpy(p, &v, sizeof v); }
+/// kLanes coefficients to double, written element by element: GCC 12 makes this one vcvtps2pd
+/// from memory with AVX (in a clone too) and two cvtps2pd without; __builtin_convertvector of
+/// a loaded float vector became two converts and an insert per field.
+MOORFARM_INLINE Lanes widen(const WaveSites::Coef* p) {
+  static_assert(WaveSites::kLanes == 4, "four elements");
+  return Lanes{p[0], p[1], p[2], p[3]};
 }
 /// The freshness test of WaveField::stale for sites of a store, on one site (bools) or a block
 /// (vector masks): a new cache step, or moved farther than the reach; never below the quiet depth.
 template <class Step, class D>
-inline auto staleAt(Step last, std::int64_t step, D dx, D dy, D dz, double reach2, D z, double quiet) {
+MOORFARM_INLINE auto staleAt(Step last, std::int64_t step, D dx, D dy, D dz, double reach2, D z, double quiet) {
   return ((last != step) | (dx * dx + dy * dy + dz * dz > reach2)) & (z >= quiet);
 }
 
@@ -440,15 +429,15 @@ inline auto staleAt(Step last, std::int64_t step, D dx, D dy, D dz, double reach
 /// probe, one vector operation per term for the block. A site below `quiet`, or above `low` and
 /// above the surface, gets zero.
 template <bool Velocity>
-inline void interpolate(const double* o, const WaveSites::Coef* c, const double* x, const double* y, const double* z,
+MOORFARM_INLINE void interpolate(const double* o, const WaveSites::Coef* c, const double* x, const double* y, const double* z,
                         double quiet, double low, double s1, double* ux, double* uy, double* uz, double* ax,
                         double* ay, double* az) {
   using S = WaveSites;
   constexpr int L = S::kLanes;
   const double s2 = s1 * s1, s3 = s2 * s1;
-  auto at = [&](int f) { return widen(c + f * L); };
-  auto cubic = [&](int f) { return at(f) + s1 * at(f + 1) + s2 * at(f + 2) + s3 * at(f + 3); };
-  auto line = [&](int f) { return at(f) + s1 * at(f + 1); };
+  auto at = [&](int f) MOORFARM_INLINE_LAMBDA { return widen(c + f * L); };
+  auto cubic = [&](int f) MOORFARM_INLINE_LAMBDA { return at(f) + s1 * at(f + 1) + s2 * at(f + 2) + s3 * at(f + 3); };
+  auto line = [&](int f) MOORFARM_INLINE_LAMBDA { return at(f) + s1 * at(f + 1); };
   const Lanes zero = {}, Z = load(z), oz = load(o + 2 * L);
   const Lanes dx = load(x) - load(o), dy = load(y) - load(o + L);
   const Lanes dz = (Z < zero ? Z : zero) - (oz < zero ? oz : zero);
@@ -457,7 +446,7 @@ inline void interpolate(const double* o, const WaveSites::Coef* c, const double*
   const Lanes keep = dry ? zero : zero + 1.0;
   // The velocity and the acceleration: the cubic in time plus the gradient (linear in time)
   // times the offset, the gradient symmetric and traceless (WaveSites).
-  auto value = [&](int cubic_at, int g, double* vx, double* vy, double* vz, bool add) {
+  auto value = [&](int cubic_at, int g, double* vx, double* vy, double* vz, bool add) MOORFARM_INLINE_LAMBDA {
     const Lanes xx = line(g), xy = line(g + 2), xz = line(g + 4), yy = line(g + 6), yz = line(g + 8);
     const Lanes v0 = keep * (cubic(cubic_at) + xx * dx + xy * dy + xz * dz);
     const Lanes v1 = keep * (cubic(cubic_at + 4) + xy * dx + yy * dy + yz * dz);
@@ -493,7 +482,7 @@ void WaveField::freshen(WaveSites& sites, int j, int count, const double* x, con
   }
 }
 
-void WaveField::kinematics(WaveSites& sites, int n, const double* x, const double* y, const double* z, double t,
+MOORFARM_HOT void WaveField::kinematics(WaveSites& sites, int n, const double* x, const double* y, const double* z, double t,
                            double* ux, double* uy, double* uz, double* ax, double* ay, double* az) const {
   if (!cached_ || amp_.empty()) {
     kinematics(n, x, y, z, t, nullptr, ux, uy, uz, ax, ay, az);  // the exact sum (no probes used)
@@ -528,7 +517,7 @@ void WaveField::kinematics(WaveSites& sites, int n, const double* x, const doubl
                        ay + j, az + j);
 }
 
-void WaveField::blockPart(WaveSites& sites, int j, int count, const double* x, const double* y, const double* z,
+MOORFARM_HOT void WaveField::blockPart(WaveSites& sites, int j, int count, const double* x, const double* y, const double* z,
                           std::int64_t step, double s, double* ux, double* uy, double* uz, double* ax, double* ay,
                           double* az) const {
   // Sites [j, j + count) of one block through copies into the block's lanes; the block's other

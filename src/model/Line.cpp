@@ -1,5 +1,6 @@
 #include "model/Line.hpp"
 
+#include "core/Dispatch.hpp"
 #include "model/Cylinder.hpp"
 
 #include <algorithm>
@@ -34,7 +35,7 @@ struct NodeKernel {
 // One loop per combination of terms, each compiled without the others: a term switched by a
 // run-time flag inside the loop (a load under a condition) keeps GCC from vectorising it.
 template <bool Drag, bool Grounded, bool Surface, bool Current, bool Inertia>
-void runNodeKernel(const NodeKernel& k) {
+MOORFARM_HOT void runNodeKernel(const NodeKernel& k) {
   const int m = k.m;
   const double* __restrict sx = k.sx;
   const double* __restrict sy = k.sy;
@@ -311,7 +312,7 @@ void Line::addBendingForces() {
   if (clamp_b_) clamp(n_, n_ - 1, clamp_dir_b_, end_b_.moment);
 }
 
-void Line::evaluateSegments(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& vB,
+MOORFARM_HOT void Line::evaluateSegments(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& vB,
                             const double* pos, const double* vel) {
   // Structure of arrays: every quantity is an Eigen array over segments or nodes, so the
   // per-node arithmetic (square roots included) runs in SIMD lanes.

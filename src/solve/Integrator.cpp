@@ -7,6 +7,8 @@
 #include <map>
 #include <stdexcept>
 
+#include "core/Dispatch.hpp"
+
 namespace moorfarm::solve {
 namespace {
 
@@ -23,6 +25,25 @@ double taylorModulus(Complex z, int s) {
   return std::abs(sum);
 }
 
+// The schemes' vector updates, one loop each over the whole state (the same IEEE operations as
+// the Eigen expressions they replace), compiled for the CPU at hand in a portable build.
+
+/// out = x + a y
+MOORFARM_HOT void sumScaled(VecX& out, const VecX& x, double a, const VecX& y) {
+  const Eigen::Index n = x.size();
+  double* __restrict o = out.data();
+  const double* __restrict px = x.data();
+  const double* __restrict py = y.data();
+  for (Eigen::Index i = 0; i < n; ++i) o[i] = px[i] + a * py[i];
+}
+/// x += a y
+MOORFARM_HOT void addScaled(VecX& x, double a, const VecX& y) {
+  const Eigen::Index n = x.size();
+  double* __restrict px = x.data();
+  const double* __restrict py = y.data();
+  for (Eigen::Index i = 0; i < n; ++i) px[i] += a * py[i];
+}
+
 /// Forward Euler: x += dt f(t, x). First order.
 class Euler final : public Integrator {
  public:
@@ -32,7 +53,7 @@ class Euler final : public Integrator {
       f(t, x, k1_);
       start = &k1_;
     }
-    x += dt * *start;
+    addScaled(x, dt, *start);
     t += dt;
   }
   int evaluationsPerStep() const override { return 1; }
@@ -52,13 +73,13 @@ class Midpoint final : public Integrator {
     k_.resize(x.size());
     xm_.resize(x.size());
     if (start)
-      xm_ = x + 0.5 * dt * *start;
+      sumScaled(xm_, x, 0.5 * dt, *start);
     else {
       f(t, x, k_);
-      xm_ = x + 0.5 * dt * k_;
+      sumScaled(xm_, x, 0.5 * dt, k_);
     }
     f(t + 0.5 * dt, xm_, k_);
-    x += dt * k_;
+    addScaled(x, dt, k_);
     t += dt;
   }
   int evaluationsPerStep() const override { return 2; }
@@ -108,16 +129,16 @@ class RK4 final : public Integrator {
     else
       f(t, x, k_);
     acc_ = k_;
-    xs_ = x + 0.5 * dt * k_;
+    sumScaled(xs_, x, 0.5 * dt, k_);
     f(t + 0.5 * dt, xs_, k_);
-    acc_ += 2.0 * k_;
-    xs_ = x + 0.5 * dt * k_;
+    addScaled(acc_, 2.0, k_);
+    sumScaled(xs_, x, 0.5 * dt, k_);
     f(t + 0.5 * dt, xs_, k_);
-    acc_ += 2.0 * k_;
-    xs_ = x + dt * k_;
+    addScaled(acc_, 2.0, k_);
+    sumScaled(xs_, x, dt, k_);
     f(t + dt, xs_, k_);
     acc_ += k_;
-    x += (dt / 6.0) * acc_;
+    addScaled(x, dt / 6.0, acc_);
     t += dt;
   }
   int evaluationsPerStep() const override { return 4; }
