@@ -15,7 +15,8 @@ core::Vec6 ExternalLoad::value(double t) const {
 }
 
 void Body::ownLoads(double t, const Vec3& r, const Mat3& R, const Vec3& v, const Vec3& w, const Vec3& u,
-                    const env::Environment& env, core::Vec6& f, core::Mat6& m, const Vec3& wave_accel) const {
+                    const env::Environment& env, core::Vec6& f, core::Mat6& m, const Vec3& wave_accel,
+                    double inertial_scale) const {
   const double rho = env.water_density, g = env.gravity;
   const Vec3 c = R * cg;  // centre of mass from the reference point, global axes
   f.setZero();
@@ -53,9 +54,9 @@ void Body::ownLoads(double t, const Vec3& r, const Mat3& R, const Vec3& v, const
   // With the reference point P accelerating at a and the body turning at w, alpha:
   //   m a_c = m (a + alpha x c + w x (w x c)),  tau_P = I_c alpha + w x I_c w + c x (m a_c).
   // The velocity-only terms move to the right-hand side.
-  const Vec3 centripetal = mass * w.cross(w.cross(c));
+  const Vec3 centripetal = inertial_scale * mass * w.cross(w.cross(c));
   f.head<3>() -= centripetal;
-  f.tail<3>() -= w.cross(inertia_c * w) + c.cross(centripetal);
+  f.tail<3>() -= inertial_scale * w.cross(inertia_c * w) + c.cross(centripetal);
   if (floating()) {
     // Displacement from the rest pose: translation, and the small rotation vector of R R0^T
     // (its skew part), which is (roll, pitch, yaw) to first order.

@@ -61,9 +61,11 @@ struct Body {
   /// `wave_accel` is the waves' water acceleration at the centre of buoyancy: in the long-wave
   /// limit (a body small against the wave length) it excites the body through Froude-Krylov,
   /// rho V a, and through its added mass, A [a; 0] (added_mass and the body-axis Ca alike).
+  /// `inertial_scale` multiplies the velocity-only inertial terms (centripetal, gyroscopic):
+  /// the static solve scales a body's whole mass matrix by it, these with it.
   void ownLoads(double t, const Vec3& r, const Mat3& R, const Vec3& v, const Vec3& w, const Vec3& u,
                 const env::Environment& env, core::Vec6& f, core::Mat6& m,
-                const Vec3& wave_accel = Vec3::Zero()) const;
+                const Vec3& wave_accel = Vec3::Zero(), double inertial_scale = 1.0) const;
   bool floating() const { return !hydrostatic.isZero() || !added_mass.isZero() ||
                                  !damping_linear.isZero() || !damping_quadratic.isZero() || !external.isZero(); }
 

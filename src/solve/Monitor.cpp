@@ -38,6 +38,15 @@ std::string InstabilityMonitor::judge(const system::System& sys, int k, const Hi
     m << sys.monitoredName(k) << " went numerically unstable: " << what << ", by t = " << t << " s";
     return m.str();
   };
+  // A free point's velocity counts as unstable growth only when it changes at a numerical pace:
+  // an explicit scheme's instability lives in modes with w dt of order 0.1 to 2 (for RK2 on an
+  // undamped mode the growth per step is (w dt)^4 / 8: too slow below w dt = 0.06 to reach the
+  // growth factors below within the two million steps watched), while physical motion, however
+  // it grows, changes over wave periods and body modes, w dt ~ 1e-3. Without it a floating
+  // pair starting in a storm (farm/shared_mooring_demo.yaml) was stopped at 2.5 s for a
+  // massless point riding smoothly with its float.
+  const bool point = !zigzag && pace_.size() > static_cast<std::size_t>(k) && pace_[k] >= 0.0;
+  if (point && h.back().share < kMinPace) return "";
   if (!zigzag || h.back().share >= kMinShare) {
     int span = 0;
     // A point's velocity or a short line's is no zig-zag: a wave front arriving along a line
@@ -82,7 +91,9 @@ std::string InstabilityMonitor::judge(const system::System& sys, int k, const Hi
 
 std::string InstabilityMonitor::afterStep(const system::System& sys, const VecX& x, long step, double t) {
   if (step % kSampleEvery != 0) return "";
-  sys.monitorSignals(x, high_, scale_, floor_);
+  if (last_step_ >= 0 && step > last_step_) dt_ = (t - last_t_) / double(step - last_step_);
+  last_step_ = step, last_t_ = t;
+  sys.monitorSignals(x, high_, scale_, floor_, pace_);
   if (objects_.size() < high_.size()) objects_.resize(high_.size());
   for (std::size_t k = 0; k < high_.size(); ++k) {
     if (scale_[k] < 0.0) continue;  // not integrated here, or not free
@@ -90,7 +101,10 @@ std::string InstabilityMonitor::afterStep(const system::System& sys, const VecX&
     const double floor = floor_[k];
     History& h = objects_[k];
     const double value = std::max(high_[k], floor);  // round-off counts as the floor
-    if (value >= h.window.h) h.window = {value, zigzag ? value / scale_[k] : 1.0};
+    // The share: a line's zig-zag share; a free point's |a| dt / |v| (the pace of its motion
+    // per step); 1 for a short line.
+    const double share = zigzag ? value / scale_[k] : pace_[k] >= 0.0 ? (dt_ > 0.0 ? pace_[k] * dt_ : 1.0) : 1.0;
+    if (value >= h.window.h) h.window = {value, share};
     if (++h.samples < kWindow) continue;
     Value v = h.window;
     h.window = Value{};

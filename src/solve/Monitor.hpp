@@ -51,6 +51,7 @@ class InstabilityMonitor {
   static constexpr int kPlateauWindows = 64;
   static constexpr double kPlateauShare = 0.2;
   static constexpr double kPlateauLevel = 1e4;  ///< a zig-zag of 1e-4 m/s rms against 1e-6
+  static constexpr double kMinPace = 0.05;      ///< a free point's |a| dt / |v| for growth to count
 
   /// Called after every step with the new state. Returns a description of this rank's first
   /// unstable object ("line L1 went numerically unstable: ..."), or "" when none is.
@@ -68,7 +69,9 @@ class InstabilityMonitor {
     int filled[kLevels] = {0, 0, 0, 0};
   };
   std::vector<History> objects_;
-  std::vector<double> high_, scale_, floor_;
+  std::vector<double> high_, scale_, floor_, pace_;
+  long last_step_ = -1;
+  double last_t_ = 0.0, dt_ = 0.0;  // the step, from consecutive samples
   std::string judge(const system::System& sys, int k, const History& h, int level, bool zigzag, double floor,
                     double t) const;
 };

@@ -230,7 +230,7 @@ void System::rodLoads(int r) {
     const Vec3 arm = pose.position - body_pose_[rod.body].position;
     core::Vec6 own = f;
     own.tail<3>() += arm.cross(f.head<3>());
-    rod_rhs_[r] = own - rod.inertialTerms(q, pose.omega, arm, added);
+    rod_rhs_[r] = own - inertialScale(rod.body) * rod.inertialTerms(q, pose.omega, arm, added);
     rod_mass_[r] = core::translateMass(m, -arm);
     rod_load_[r] = f;  // the lines' part is added once the ends' accelerations are known
     return;
@@ -254,7 +254,8 @@ Vec3 System::waterVelocity(const Vec3& r, env::WaveProbe& probe) const {
   return u;
 }
 
-void System::pointLoadOnRigid(int p, const model::Pose& pose, core::Vec6& f, core::Mat6& m) const {
+void System::pointLoadOnRigid(int p, const model::Pose& pose, core::Vec6& f, core::Mat6& m,
+                              double inertial_scale) const {
   // A point fixed to a rigid object (a body, or a rod's end): its loads and mass about the
   // object's reference point, with the centripetal part of its mass's acceleration (the
   // object turning) moved to the right-hand side.
@@ -262,7 +263,7 @@ void System::pointLoadOnRigid(int p, const model::Pose& pose, core::Vec6& f, cor
   Mat3 mp;
   pointLoad(p, fp, mp);
   const Vec3 arm = point_r_[p] - pose.position;
-  f += core::wrench(fp - mp * pose.omega.cross(pose.omega.cross(arm)), arm);
+  f += core::wrench(fp - inertial_scale * (mp * pose.omega.cross(pose.omega.cross(arm))), arm);
   m += core::pointMassAbout(mp, arm);
   f.tail<3>() += pointMoment(p);
 }
@@ -388,8 +389,10 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
       Vec3 wave_u;
       env_->waves.kinematics(pose.position + pose.rotation * body.cb, t, wave_u, wave_a, buoyancy_probes_[b]);
     }
-    body.ownLoads(static_ ? 0.0 : t, pose.position, pose.rotation, pose.velocity, pose.omega, u, *env_, f, m, wave_a);
-    for (int p : body_points_[b]) pointLoadOnRigid(p, pose, f, m);
+    const double inertial = inertialScale(b);
+    body.ownLoads(static_ ? 0.0 : t, pose.position, pose.rotation, pose.velocity, pose.omega, u, *env_, f, m, wave_a,
+                  inertial);
+    for (int p : body_points_[b]) pointLoadOnRigid(p, pose, f, m, inertial);
     for (int r : body_rods_[b]) {
       if (rods_[r].kind == model::RodKind::Body) {
         f += rod_rhs_[r];
@@ -406,7 +409,7 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
       const Mat3 meff = M.topLeftCorner<3, 3>() - M.topRightCorner<3, 3>() * X;
       const Vec3 arm = rod_pose_[r].position - pose.position;
       const Vec3 fpin = rod_rhs_[r].head<3>() - M.topRightCorner<3, 3>() * y -
-                        meff * pose.omega.cross(pose.omega.cross(arm));
+                        inertial * (meff * pose.omega.cross(pose.omega.cross(arm)));
       f += core::wrench(fpin, arm);
       m += core::pointMassAbout(meff, arm);
     }
@@ -979,11 +982,12 @@ double System::mechanicalEnergy(double* scale, double* kinetic) {
 }
 
 void System::monitorSignals(const VecX& x, std::vector<double>& high, std::vector<double>& scale,
-                            std::vector<double>& floor) const {
+                            std::vector<double>& floor, std::vector<double>& pace) const {
   const std::size_t nl = lines_.size();
   high.assign(nl + points_.size(), 0.0);
   scale.assign(nl + points_.size(), -1.0);
   floor.assign(nl + points_.size(), 0.0);
+  pace.assign(nl + points_.size(), -1.0);
   // Velocities below 1e-6 m/s (rms over the nodes) are round-off, not motion.
   constexpr double kRoundOff = 1e-6 * 1e-6;
   for (int k : my_lines_) {
@@ -1008,9 +1012,11 @@ void System::monitorSignals(const VecX& x, std::vector<double>& high, std::vecto
   }
   for (int p : free_points_) {
     if (point_offset_[p] < 0) continue;
-    high[nl + p] = x.segment<3>(point_offset_[p] + 3).squaredNorm();
+    const double v2 = x.segment<3>(point_offset_[p] + 3).squaredNorm();
+    high[nl + p] = v2;
     scale[nl + p] = 0.0;
     floor[nl + p] = kRoundOff;
+    pace[nl + p] = point_a_[p].norm() / std::sqrt(std::max(v2, kRoundOff));
   }
 }
 
@@ -1073,22 +1079,29 @@ System::LineSprings System::addEndSpring(LineSprings sp, const model::Line& line
 }
 
 double System::relaxedMassScale(int b, const core::Mat6& m) const {
-  // An upper bound of the body's fastest squared frequency with mass m: every segment attached
-  // at a point p pulls through the point's mobility J M^-1 J^T (J maps the body's accelerations
-  // to the point's, a + alpha x r), bounded by its trace; the hydrostatic restoring through
-  // M^-1 H, bounded by its Frobenius norm. Scaling m by s divides it by s; s = w^2 dt^2 puts the
-  // bound at 1 / dt: 0.3 rad per pseudo-time step at the static solve's cfl of 0.3, inside
-  // semi-implicit Euler's limit of 2 even undamped.
+  // Upper bounds of the body's fastest squared frequency w2 and of its fastest damping rate c
+  // (1/s) with mass m: every segment attached at a point p pulls and damps through the point's
+  // mobility J M^-1 J^T (J maps the body's accelerations to the point's, a + alpha x r),
+  // bounded by its trace; the hydrostatic restoring through M^-1 H, bounded by its Frobenius
+  // norm. Scaling m by s divides w2 and c by s. Semi-implicit Euler with the damping explicit
+  // is stable while (w h)^2 + 2 c h <= 4 at the pseudo-time step h; s = max(w2 dt^2, c dt) puts
+  // both w and c at or below 1 / dt, i.e. w h <= 0.3 and c h <= 0.3 at the static solve's cfl of
+  // 0.3: (0.3)^2 + 0.6 < 4. (The damping bound matters for a platform whose relaxed rotation
+  // leaves little mass at its fairleads: without it a floating pair on chains and a shared rope
+  // went unstable in pseudo-time, farm/shared_mooring_demo.yaml.)
   const model::Pose& pose = body_pose_[b];
   const core::Mat6 minv = m.inverse();
-  double w2 = (minv * bodies_[b].hydrostatic).norm();
+  double w2 = (minv * bodies_[b].hydrostatic).norm(), c = 0.0;
   for (int p : body_points_[b]) {
     Eigen::Matrix<double, 3, 6> J;
     J.leftCols<3>().setIdentity();
     J.rightCols<3>() = -core::skew(point_r_[p] - pose.position);
-    w2 += lineSprings(0.0, {p}).k * (J * minv * J.transpose()).trace();
+    const double mobility = (J * minv * J.transpose()).trace();
+    const LineSprings sp = lineSprings(0.0, {p});
+    w2 += sp.k * mobility;
+    c += sp.c * mobility;
   }
-  const double scale = w2 * relax_dt_ * relax_dt_;
+  const double scale = std::max(w2 * relax_dt_ * relax_dt_, c * relax_dt_);
   return scale > 0.0 ? std::min(1.0, scale) : 1.0;
 }
 

@@ -154,8 +154,10 @@ class System {
   /// 16 (m - 2) / m sum |v|^2 + floor (a pure zig-zag is all of it). A shorter line or a free
   /// point: `high` its velocity content sum |v|^2, `scale` 0 (its growth alone is watched).
   /// `floor`: round-off, m (1e-6 m/s)^2 (1 node for a point). [m^2/s^2]
+  /// `pace`: for a free point, |a| / |v| from the last evaluation's acceleration, the rate at
+  /// which its motion changes [1/s]; -1 for everything else.
   void monitorSignals(const VecX& x, std::vector<double>& high, std::vector<double>& scale,
-                      std::vector<double>& floor) const;
+                      std::vector<double>& floor, std::vector<double>& pace) const;
   /// The monitored object of index k: "line L1", "point M".
   std::string monitoredName(int k) const;
   /// Has line k internal (BA) damping, so that its zig-zag dies out unless a scheme feeds it?
@@ -255,7 +257,15 @@ class System {
   void rodKinematics(int r, const VecX& x);
   void rodLoads(int r);
   void pinnedRodAcceleration(int r, const VecX& x, VecX& dxdt);
-  void pointLoadOnRigid(int p, const model::Pose& pose, core::Vec6& f, core::Mat6& m) const;
+  void pointLoadOnRigid(int p, const model::Pose& pose, core::Vec6& f, core::Mat6& m,
+                        double inertial_scale = 1.0) const;
+  /// The factor on body b's velocity-only inertial terms: in the static solve with relaxed
+  /// masses, the factor its mass matrix is scaled by (so that the pseudo-time dynamics stay
+  /// those of a rigid body, only lighter: with the full terms on the scaled mass, a turning
+  /// platform's gyroscopic moment grew without bound); 1 otherwise.
+  double inertialScale(int b) const {
+    return static_ && relax_dt_ > 0.0 && relax_scale_[b] > 0.0 ? relax_scale_[b] : 1.0;
+  }
   std::vector<int> line_end_a_, line_end_b_;
   std::vector<std::vector<Attachment>> point_lines_;  // ordered by line index, A before B
   std::vector<int> line_offset_, point_offset_;       // -1 for points with no state
