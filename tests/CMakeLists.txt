@@ -42,7 +42,7 @@ gtest_discover_tests(moorfarm_tests
 # The shipped examples must stay valid and runnable.
 # check reaches each one's static equilibrium and holds its dt to the guard there; array_8x8's
 # statics takes a minute, so it is checked on its first-guess shapes (--quick).
-foreach(farm oc4_semi oc4_semi_jonswap oc4_array_2x2 oc4_array_4x4_failures oc4_floating oc4_floating_row buoy_assembly array_2x2_cascade array_8x8)
+foreach(farm oc4_semi oc4_semi_jonswap oc4_array_2x2 oc4_array_4x4_failures oc4_floating oc4_floating_row buoy_assembly array_2x2_cascade array_8x8 shared_mooring_demo)
   set(quick)
   if(farm STREQUAL "array_8x8")
     set(quick --quick)
@@ -60,6 +60,17 @@ add_test(NAME example.statics.oc4_semi
   COMMAND moorfarm statics ${PROJECT_SOURCE_DIR}/farm/oc4_semi.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/tmp/example_oc4_statics.h5)
 set_tests_properties(example.statics.oc4_semi PROPERTIES
   PASS_REGULAR_EXPRESSION "statics: residual [0-9.e-]+ m/s\\^2 after [0-9]+ iterations \\(converged\\)"
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+# The paper's demonstration starts in its storm at full amplitude: its bodies and the massless
+# connection X ride a smooth start-up that grows about 100-fold in 2.5 s, which the instability
+# monitor once took for a point going unstable (now a point's growth must change at a numerical
+# pace, |a| dt / |v| >= 0.05, to count). Its statics diverged before the relaxed masses bounded
+# the lines' damping too and scaled the bodies' gyroscopic terms with their mass.
+add_test(NAME example.run.shared_mooring_demo
+  COMMAND moorfarm run ${PROJECT_SOURCE_DIR}/farm/shared_mooring_demo.yaml
+          -o ${CMAKE_CURRENT_BINARY_DIR}/tmp/example_shared_demo.h5 --set solver.duration=6)
+set_tests_properties(example.run.shared_mooring_demo PROPERTIES
+  FAIL_REGULAR_EXPRESSION "numerically unstable|not reached"
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 # The failure example: its timed failure happens at 20 s and shows on the console.
 add_test(NAME example.run.oc4_array_4x4_failures
