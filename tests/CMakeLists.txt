@@ -72,6 +72,21 @@ add_test(NAME example.run.shared_mooring_demo
 set_tests_properties(example.run.shared_mooring_demo PROPERTIES
   FAIL_REGULAR_EXPRESSION "numerically unstable|not reached"
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+# A duration the step cannot cover in a bounded number of steps is refused before anything
+# runs (1e9 s at 1e-6 s: 1e15 steps), not run as zero steps and marked complete.
+add_test(NAME cli.too_many_steps_refused
+  COMMAND moorfarm run ${PROJECT_SOURCE_DIR}/farm/oc4_semi.yaml -o ${CMAKE_CURRENT_BINARY_DIR}/tmp/too_many_steps.h5
+          --set solver.duration=1e9 --set solver.dt=1e-6)
+set_tests_properties(cli.too_many_steps_refused PROPERTIES
+  PASS_REGULAR_EXPRESSION "1e\\+15 steps; allowed: at most 1e\\+11"
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+# -o naming the farm file (here a copy of it) is refused and leaves the file as it was: once
+# the result replaced the user's input with HDF5.
+add_test(NAME cli.output_over_input_refused
+  COMMAND bash -c "set -e; d=${CMAKE_CURRENT_BINARY_DIR}/tmp; sed 's#\\.\\./configs#${PROJECT_SOURCE_DIR}/configs#g' ${PROJECT_SOURCE_DIR}/farm/oc4_semi.yaml > $d/own_output.yaml; cp $d/own_output.yaml $d/own_output.before; if $<TARGET_FILE:moorfarm> run $d/own_output.yaml -o $d/own_output.yaml --set solver.duration=1 2> $d/own_output.log; then echo 'not refused'; exit 1; fi; grep -q 'is one of the files the farm is read from' $d/own_output.log; cmp $d/own_output.yaml $d/own_output.before; echo 'refused, input untouched'")
+set_tests_properties(cli.output_over_input_refused PROPERTIES
+  PASS_REGULAR_EXPRESSION "refused, input untouched"
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 # The failure example: its timed failure happens at 20 s and shows on the console.
 add_test(NAME example.run.oc4_array_4x4_failures
   COMMAND moorfarm run ${PROJECT_SOURCE_DIR}/farm/oc4_array_4x4_failures.yaml

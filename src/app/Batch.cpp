@@ -244,6 +244,16 @@ BatchSummary runBatch(const BatchOptions& options, MPI_Comm world, std::ostream&
   const batch::BatchLayout layout = makeLayout(job, &clusters);
   const int n = static_cast<int>(job.cases.size());
 
+  // Ranks per case asked for: refused before any file is made (a refused batch once left an
+  // empty batch file behind, and the corrected rerun was told to --resume it).
+  const int g_asked = options.ranks_per_case > 0 ? options.ranks_per_case : job.ranks_per_case;
+  if (g_asked > size)
+    throw InputError(options.job + ": ranks_per_case = " + std::to_string(g_asked) + " but the batch runs on " +
+                     std::to_string(size) + " ranks; allowed: 1 to " + std::to_string(std::min(size, clusters)));
+  if (g_asked > clusters)
+    throw InputError(options.job + ": ranks_per_case = " + std::to_string(g_asked) + " but the farm has " +
+                     std::to_string(clusters) + " mooring clusters; allowed: 1 to " + std::to_string(std::min(size, clusters)));
+
   // The batch file: new, or the interrupted one to finish.
   int exists = 0;
   if (rank == 0) exists = std::filesystem::exists(options.output);
@@ -260,15 +270,9 @@ BatchSummary runBatch(const BatchOptions& options, MPI_Comm world, std::ostream&
   const int finished_before = n - static_cast<int>(pending.size());
 
   // Groups: consecutive ranks; the last one smaller when the size does not divide.
-  int g = options.ranks_per_case > 0 ? options.ranks_per_case : job.ranks_per_case;
+  int g = g_asked;
   const char* origin = g > 0 ? "asked for" : "chosen";
   if (g <= 0) g = chooseRanksPerCase(size, static_cast<int>(pending.size()), clusters);
-  if (g > size)
-    throw InputError(options.job + ": ranks_per_case = " + std::to_string(g) + " but the batch runs on " +
-                     std::to_string(size) + " ranks; allowed: 1 to " + std::to_string(std::min(size, clusters)));
-  if (g > clusters)
-    throw InputError(options.job + ": ranks_per_case = " + std::to_string(g) + " but the farm has " +
-                     std::to_string(clusters) + " mooring clusters; allowed: 1 to " + std::to_string(std::min(size, clusters)));
   const int groups = (size + g - 1) / g;
   MPI_Comm group;
   MPI_Comm_split(world, rank / g, rank, &group);

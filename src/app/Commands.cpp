@@ -4,11 +4,14 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "core/Error.hpp"
 #include "io/FarmReader.hpp"
@@ -22,6 +25,20 @@
 
 namespace moorfarm::app {
 namespace {
+
+/// InputError when `output` names one of the files the farm was read from (the farm file, an
+/// include, a table): the result would replace the user's input with HDF5.
+void refuseOutputOverInput(const std::string& output, const std::vector<std::string>& inputs) {
+  std::error_code ec;
+  const auto out = std::filesystem::weakly_canonical(output, ec);
+  if (ec) return;  // reported when the file is created
+  for (const std::string& in : inputs) {
+    std::error_code e2;
+    if (std::filesystem::weakly_canonical(in, e2) == out && !e2)
+      throw InputError("-o " + output + " is one of the files the farm is read from (" + in +
+                       "); the result would replace it: choose another output file");
+  }
+}
 
 /// Forwards records to the result file and shows progress on a terminal (one updating line).
 class Reporter final : public solve::Observer {
@@ -93,6 +110,7 @@ RunSummary runFarm(const RunOptions& options, MPI_Comm comm, std::ostream& rank0
   NullStream quiet;
   std::ostream& log = rank == 0 ? rank0_log : quiet;
   system::FarmSpec spec = io::readFarm(options.farm, options.overrides);
+  refuseOutputOverInput(options.output, spec.inputs);
   for (const std::string& w : spec.warnings) log << "moorfarm: warning: " << w << "\n";
   if (options.statics_only) spec.solver.duration = 0.0;
   FarmRun run(spec, comm, options.force);  // refuses an unstable dt before anything is written

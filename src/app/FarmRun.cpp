@@ -35,6 +35,21 @@ FarmRun::FarmRun(const system::FarmSpec& spec, MPI_Comm comm, bool force) : spec
   step_ = solve::chooseTimeStep(spec_.solver, *sys_, force || !hasDynamics(), &x0);
   sys_->setGuardProvisional(false);
   roundToRecords();
+  checkStepCount();
+}
+
+void FarmRun::checkStepCount() const {
+  // A run must be one that can be stepped: at a microsecond a step, 1e11 steps are a day and
+  // more of one core for the smallest farm.
+  if (!hasDynamics()) return;
+  const double steps = spec_.solver.duration / step_.dt;
+  constexpr double kMaxSteps = 1e11;
+  if (!(steps <= kMaxSteps)) {
+    std::ostringstream m;
+    m << "solver.duration = " << spec_.solver.duration << " s at a step of " << step_.dt << " s is " << steps
+      << " steps; allowed: at most " << kMaxSteps << " (shorten solver.duration, or give a larger solver.dt or cfl)";
+    throw InputError(m.str());
+  }
 }
 
 void FarmRun::roundToRecords() {
@@ -85,6 +100,7 @@ void FarmRun::checkEquilibrium(const VecX& x) {
     if (spec_.solver.dt <= 0.0) {
       step_.dt = again.dt;
       roundToRecords();
+      checkStepCount();
     }
     step_.estimate = again.estimate;
   }

@@ -53,6 +53,8 @@ class FarmRun {
   solve::TimeStepChoice step_{0.0, {}};
   bool force_ = false;
   void roundToRecords();
+  /// InputError when solver.duration at the chosen step is more steps than can be run.
+  void checkStepCount() const;
   /// After an equilibrium is reached: the guard on it (see statics()).
   void checkEquilibrium(const VecX& x);
 };

@@ -754,10 +754,12 @@ void readSolver(const Field& f, system::SolverSpec& s) {
   f.expectMap({"scheme", "dt", "cfl", "dt_margin", "duration"});
   s.scheme = f.choice("scheme", s.scheme, solve::integratorNames());
   if (f.has("dt") && f.has("cfl")) f["cfl"].fail("give either solver.dt or solver.cfl, not both");
-  s.dt = f.number("dt", 0.0, positive("s"));
+  // Bounds a run can be stepped within: the stiffest scenes need steps of 1e-5 s, none 1e-9 s;
+  // 1e9 s is 32 years of simulated time (a duration of 1e18 s once made zero steps, `complete`).
+  s.dt = f.number("dt", 0.0, Range{1e-9, 1e3, false, false, "s"});
   s.cfl = f.number("cfl", s.cfl, Range{0.0, 10.0, true, false, "fraction of the stable-step estimate"});
   s.dt_margin = f.number("dt_margin", s.dt_margin, positive("-"));
-  s.duration = f.number("duration", s.duration, nonNegative("s"));
+  s.duration = f.number("duration", s.duration, Range{0.0, 1e9, false, false, "s"});
 }
 
 void readStatics(const Field& f, system::StaticsSpec& s) {

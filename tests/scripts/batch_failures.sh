@@ -2,14 +2,21 @@
 # A batch whose cases diverge or have bad input records each as failed with its reason, goes
 # on, and ends complete; the batch file is then protected: running again without --resume is
 # refused, --resume of a finished batch runs nothing, and --resume with another job is refused.
+# First, a batch refused for its ranks per case leaves no file, so the corrected run needs no
+# --resume.
 #   tests/scripts/batch_failures.sh MOORFARM SOURCE_DIR OUTDIR
 set -euo pipefail
 exe=$1 src=$2 dir=$3
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_pml=ob1 OMPI_MCA_btl=self,vader OMPI_MCA_osc=^ucx
 mkdir -p "$dir"
 out=$dir/failing_cases.h5
-rm -f "$out"
+rm -f "$out" "$out.partial"
 job=$src/tests/jobs/failing_cases.yaml
+if mpirun -n 2 --oversubscribe "$exe" batch "$job" -o "$out" --force --ranks-per-case 5 2>"$dir/rpc.log"; then
+  echo "ranks_per_case 5 on 2 ranks not refused"; exit 1
+fi
+grep -q "ranks_per_case = 5 but the batch runs on 2 ranks" "$dir/rpc.log"
+if [ -e "$out" ] || [ -e "$out.partial" ]; then echo "the refused batch left a file"; exit 1; fi
 mpirun -n 2 --oversubscribe "$exe" batch "$job" -o "$out" --force 2>"$dir/failing.log"
 grep -q "3 failed (see /cases/error)" "$dir/failing.log"
 /usr/bin/python3 - "$out" <<'PY'

@@ -241,6 +241,14 @@ TEST(FarmYamlError, SyntaxErrorGivesLineAndColumn) {
   EXPECT_NE(m.find("YAML syntax error"), std::string::npos) << m;
 }
 
+TEST(FarmYamlError, StepsThatCannotBeTakenAreRefused) {
+  // Once: zero steps and a run marked complete.
+  const std::string m = errorOf(kBase, {"solver.duration=1.0e18"});
+  EXPECT_NE(m.find("solver.duration: 1e+18 is out of range"), std::string::npos) << m;
+  const std::string m2 = errorOf(kBase, {"solver.dt=1e-300"});
+  EXPECT_NE(m2.find("solver.dt: 1e-300 is out of range"), std::string::npos) << m2;
+}
+
 TEST(FarmYamlError, DtTogetherWithCflIsAmbiguous) {
   const std::string m = errorOf(replaced(kBase, "dt: 0.002", "dt: 0.002, cfl: 0.5"));
   EXPECT_NE(m.find("solver.cfl: give either solver.dt or solver.cfl"), std::string::npos) << m;
