@@ -130,6 +130,7 @@ RunSummary runFarm(const RunOptions& options, MPI_Comm comm, std::ostream& rank0
   io::ResultWriter writer(options.output, comm, sys, spec.output);
   writer.setAttribute("farm", options.farm);
   writer.setAttribute("scheme", spec.solver.scheme);
+  writer.setAttribute("wave_ramp", spec.environment.waves.rampDuration());  // s; 0: none
   Reporter reporter(&writer, options.progress, log);
   try {
     VecX x = sys.initialState();

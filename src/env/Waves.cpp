@@ -78,6 +78,14 @@ WaveField::WaveField(const WaveSpec& spec, double depth, double gravity)
   inv_cache_step_ = 1.0 / cache_step_;
   cache_distance_ = spec.cache_distance > 0.0 ? spec.cache_distance : 0.05 / k_max;
   cos_wT_ = (w_ * cache_step_).cos(), sin_wT_ = (w_ * cache_step_).sin();
+  ramp_ = spec.ramp >= 0.0 ? spec.ramp : 2.0 * (spec.kind == Kind::Regular ? spec.period : spec.tp);
+}
+
+WaveField::Ramp WaveField::rampAt(double t) const {
+  if (!(ramp_ > 0.0) || t >= ramp_) return {};
+  if (t <= 0.0) return {0.0, 0.0, 0.0};
+  const double c = kPi / ramp_, x = c * t;
+  return {0.5 * (1.0 - std::cos(x)), 0.5 * c * std::sin(x), 0.5 * c * c * std::cos(x)};
 }
 
 double WaveField::spectrum(double w) const {
@@ -159,10 +167,12 @@ Eigen::Map<const Block> block(const Eigen::ArrayXd& a, Eigen::Index i) { return 
 }  // namespace
 
 double WaveField::elevation(double x, double y, double t) const {
+  const Ramp ramp = rampAt(t);
+  if (ramp.r == 0.0) return 0.0;
   double eta = 0.0;
   for (Eigen::Index i = 0; i < a_.size(); i += kBlock)
     eta += (block(a_, i) * (block(kx_, i) * x + block(ky_, i) * y + (block(ph_, i) - block(w_, i) * t)).cos()).sum();
-  return eta;
+  return ramp.r * eta;
 }
 
 void WaveField::kinematics(const Vec3& r, double t, Vec3& u, Vec3& a) const {
@@ -192,8 +202,10 @@ void WaveField::kinematics(const Vec3& r, double t, Vec3& u, Vec3& a) const {
     ah_x += (hacc * block(cos_h_, i)).sum(), ah_y += (hacc * block(sin_h_, i)).sum();
     aw -= (block(aw2_, i) * S * c).sum();
   }
-  u = Vec3(uh_x, uh_y, w);
-  a = Vec3(ah_x, ah_y, aw);
+  // The ramped field r(t) u: its acceleration r a + r' u.
+  const Ramp ramp = rampAt(t);
+  u = ramp.r * Vec3(uh_x, uh_y, w);
+  a = ramp.r * Vec3(ah_x, ah_y, aw) + ramp.dr * Vec3(uh_x, uh_y, w);
 }
 
 bool WaveField::stale(const Vec3& r, std::int64_t step, const WaveProbe& probe) const {
@@ -284,6 +296,15 @@ MOORFARM_HOT void WaveField::sample(const Vec3& r, std::int64_t step, WaveProbe&
     o.grad_u << uxx, uxy, uxz, uxy, uyy, uyz, uxz, uyz, -(uxx + uyy);
     const double axx = rCc[4][e], axy = rCc[5][e], ayy = rCc[6][e], axz = rSs[2][e], ayz = rSs[3][e];
     o.grad_a << axx, axy, axz, axy, ayy, ayz, axz, ayz, -(axx + ayy);
+    // The start-up ramp r(t) on the whole field, its time derivatives by the product rule.
+    const Ramp ramp = rampAt(t0 + e * cache_step_);
+    if (ramp.r != 1.0 || ramp.dr != 0.0) {
+      const double r = ramp.r, dr = ramp.dr, ddr = ramp.ddr;
+      o.eta_t = r * o.eta_t + dr * o.eta, o.eta *= r, o.eta_x *= r, o.eta_y *= r;
+      o.a_t = r * o.a_t + 2.0 * dr * o.a + ddr * o.u;
+      o.a = r * o.a + dr * o.u, o.u *= r;
+      o.grad_a = r * o.grad_a + dr * o.grad_u, o.grad_u *= r;
+    }
   }
   // The Hermite cubic through (p0, T p0') and (p1, T p1') as coefficients of 1, s, s^2, s^3.
   const double T = cache_step_;

@@ -47,6 +47,10 @@ struct WaveSpec {
   /// step (WaveProbe) and interpolates; `Exact` sums every component at every evaluation.
   enum class Kinematics { Cached, Exact };
   Kinematics kinematics = Kinematics::Cached;
+  /// The start-up ramp [s]: the whole field (elevation, velocity, acceleration) is multiplied by
+  /// r(t) = (1 - cos(pi t / ramp)) / 2 until t = ramp, so a sea starts from still water instead
+  /// of at full amplitude; -1: two peak periods (Tp, or the regular wave's period); 0: none.
+  double ramp = -1.0;
   double cache_step = 0.0;      ///< [s]; 0: 0.5 / w_max (the highest component turns 0.5 rad)
   double cache_distance = 0.0;  ///< [m]; 0: 0.05 / k_max (0.05 rad of the shortest wave)
 };
@@ -141,6 +145,12 @@ class WaveField {
   double elevation(const Vec3& r, double t, WaveProbe& probe) const;
   double elevation(const Vec3& r, double t, WaveSites& sites, int j) const;
   bool cached() const { return cached_; }
+  /// The start-up ramp's duration [s] (0: none) and its factor with two time derivatives at t.
+  double rampDuration() const { return ramp_; }
+  struct Ramp {
+    double r = 1.0, dr = 0.0, ddr = 0.0;  ///< [-], [1/s], [1/s^2]
+  };
+  Ramp rampAt(double t) const;
   double cacheStep() const { return cache_step_; }
   double cacheDistance() const { return cache_distance_; }
   /// Below this depth every component's motion is below `cutoff` of its surface value (the
@@ -176,6 +186,7 @@ class WaveField {
                std::int64_t step) const;
   void sample(const Vec3& r, std::int64_t step, WaveProbe& probe) const;
   bool cached_ = false;
+  double ramp_ = 0.0;
   double cache_step_ = 0.0, inv_cache_step_ = 0.0, cache_distance_ = 0.0;
   WaveSpec spec_;
   double depth_ = 0.0, gravity_ = 9.80665, quiet_below_ = 0.0, norm_ = 1.0, amp_sum_ = 0.0;

@@ -42,14 +42,14 @@ env::WaveSpec readWaves(const Field& f) {
   }
   if (type == "regular") {
     f.expectMap({"type", "height", "period", "heading", "phase", "stretching", "cutoff", "kinematics",
-                 "cache_step", "cache_distance"});
+                 "cache_step", "cache_distance", "ramp"});
     w.kind = Kind::Regular;
     w.height = f.requiredNumber("height", positive("m"));
     w.period = f.requiredNumber("period", positive("s"));
     w.phase = deg2rad(f.number("phase", 0.0, any("deg")));
   } else {
     f.expectMap({"type", "hs", "tp", "gamma", "heading", "components", "seed", "spreading", "directions",
-                 "w_min", "w_max", "stretching", "cutoff", "kinematics", "cache_step", "cache_distance"});
+                 "w_min", "w_max", "stretching", "cutoff", "kinematics", "cache_step", "cache_distance", "ramp"});
     w.kind = type == "jonswap" ? Kind::Jonswap : Kind::PiersonMoskowitz;
     w.hs = f.requiredNumber("hs", positive("m"));
     w.tp = f.requiredNumber("tp", positive("s"));
@@ -71,6 +71,8 @@ env::WaveSpec readWaves(const Field& f) {
   w.kinematics = kin == "exact" ? env::WaveSpec::Kinematics::Exact : env::WaveSpec::Kinematics::Cached;
   w.cache_step = f.number("cache_step", 0.0, nonNegative("s"));
   w.cache_distance = f.number("cache_distance", 0.0, nonNegative("m"));
+  const double period = w.kind == Kind::Regular ? w.period : w.tp;
+  w.ramp = f.number("ramp", 2.0 * period, Range{0.0, 1e6, false, false, "s"});
   return w;
 }
 

@@ -117,6 +117,20 @@ class Line {
   void noteRelease(double tension);
   /// Did an internal node touch the seabed in the last evaluate()?
   bool touchedSeabed() const { return grounded_; }
+  /// The high-wavenumber content of the internal nodes' accelerations at the last evaluation,
+  /// sum |a_{i+1} - 2 a_i + a_{i-1}|^2 [m^2/s^4] (0 with fewer than 3 internal nodes): with the
+  /// velocities' it tells how fast a zig-zag changes (the instability monitor).
+  double accelerationZigzag() const {
+    const int m = n_ - 1;
+    double h = 0.0;
+    if (!evaluated_ || m < 3 || fx_.size() < m) return 0.0;
+    for (int i = 1; i + 1 < m; ++i) {
+      const double dx = fx_[i + 1] - 2.0 * fx_[i] + fx_[i - 1], dy = fy_[i + 1] - 2.0 * fy_[i] + fy_[i - 1],
+                   dz = fz_[i + 1] - 2.0 * fz_[i] + fz_[i - 1];
+      h += dx * dx + dy * dy + dz * dz;
+    }
+    return h;
+  }
   /// The damping [N s/m] seabed friction puts on a node resting on the seabed while it slides
   /// slower than friction_velocity (0 without friction or for a line that floats).
   double frictionDamping() const;

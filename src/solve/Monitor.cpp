@@ -38,15 +38,16 @@ std::string InstabilityMonitor::judge(const system::System& sys, int k, const Hi
     m << sys.monitoredName(k) << " went numerically unstable: " << what << ", by t = " << t << " s";
     return m.str();
   };
-  // A free point's velocity counts as unstable growth only when it changes at a numerical pace:
-  // an explicit scheme's instability lives in modes with w dt of order 0.1 to 2 (for RK2 on an
-  // undamped mode the growth per step is (w dt)^4 / 8: too slow below w dt = 0.06 to reach the
-  // growth factors below within the two million steps watched), while physical motion, however
-  // it grows, changes over wave periods and body modes, w dt ~ 1e-3. Without it a floating
-  // pair starting in a storm (farm/shared_mooring_demo.yaml) was stopped at 2.5 s for a
-  // massless point riding smoothly with its float.
-  const bool point = !zigzag && pace_.size() > static_cast<std::size_t>(k) && pace_[k] >= 0.0;
-  if (point && h.back().share < kMinPace) return "";
+  // Motion counts as unstable only when it changes at a numerical pace: an explicit scheme's
+  // instability lives in modes with w dt of order 0.1 to 2 (for RK2 on an undamped mode the
+  // growth per step is (w dt)^4 / 8: too slow below w dt = 0.06 to reach the growth factors
+  // below within the two million steps watched), while physical motion, however it grows,
+  // changes over wave periods and body modes, w dt ~ 1e-3. Without it, a floating pair starting
+  // in a storm (farm/shared_mooring_demo.yaml) was stopped at 2.5 s for a massless point riding
+  // smoothly with its float; and a 10-segment chain in waves twice its segments long, whose
+  // nodes the waves move against each other (a physical zig-zag of 20-28 % of its motion),
+  // was stopped as the start-up ramp brought the sea in (jobs/sea_states.yaml).
+  if (h.back().pace >= 0.0 && h.back().pace < kMinPace) return "";
   if (!zigzag || h.back().share >= kMinShare) {
     int span = 0;
     // A point's velocity or a short line's is no zig-zag: a wave front arriving along a line
@@ -101,10 +102,11 @@ std::string InstabilityMonitor::afterStep(const system::System& sys, const VecX&
     const double floor = floor_[k];
     History& h = objects_[k];
     const double value = std::max(high_[k], floor);  // round-off counts as the floor
-    // The share: a line's zig-zag share; a free point's |a| dt / |v| (the pace of its motion
-    // per step); 1 for a short line.
-    const double share = zigzag ? value / scale_[k] : pace_[k] >= 0.0 ? (dt_ > 0.0 ? pace_[k] * dt_ : 1.0) : 1.0;
-    if (value >= h.window.h) h.window = {value, share};
+    // The share (a line's zig-zag share; 1 for a point or a short line) and the pace: how much
+    // the watched motion changes in one step (-1 where it is not known).
+    const double share = zigzag ? value / scale_[k] : 1.0;
+    const double pace = pace_[k] >= 0.0 && dt_ > 0.0 ? pace_[k] * dt_ : -1.0;
+    if (value >= h.window.h) h.window = {value, share, pace};
     if (++h.samples < kWindow) continue;
     Value v = h.window;
     h.window = Value{};

@@ -51,7 +51,7 @@ class InstabilityMonitor {
   static constexpr int kPlateauWindows = 64;
   static constexpr double kPlateauShare = 0.2;
   static constexpr double kPlateauLevel = 1e4;  ///< a zig-zag of 1e-4 m/s rms against 1e-6
-  static constexpr double kMinPace = 0.05;      ///< a free point's |a| dt / |v| for growth to count
+  static constexpr double kMinPace = 0.05;      ///< the watched motion's rate x dt for a verdict
 
   /// Called after every step with the new state. Returns a description of this rank's first
   /// unstable object ("line L1 went numerically unstable: ..."), or "" when none is.
@@ -60,6 +60,7 @@ class InstabilityMonitor {
  private:
   struct Value {
     double h = 0.0, share = 0.0;  // the largest H over its span, and the share at it
+    double pace = -1.0;           // the motion's rate x dt at it (-1: not known)
   };
   struct History {
     Value window;                       // the window being filled

@@ -1009,6 +1009,7 @@ void System::monitorSignals(const VecX& x, std::vector<double>& high, std::vecto
       }
     high[k] = h;
     scale[k] = 16.0 * (m - 2.0) / m * e + floor[k];
+    pace[k] = std::sqrt(lines_[k].accelerationZigzag() / std::max(h, floor[k]));
   }
   for (int p : free_points_) {
     if (point_offset_[p] < 0) continue;

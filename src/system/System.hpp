@@ -154,8 +154,10 @@ class System {
   /// 16 (m - 2) / m sum |v|^2 + floor (a pure zig-zag is all of it). A shorter line or a free
   /// point: `high` its velocity content sum |v|^2, `scale` 0 (its growth alone is watched).
   /// `floor`: round-off, m (1e-6 m/s)^2 (1 node for a point). [m^2/s^2]
-  /// `pace`: for a free point, |a| / |v| from the last evaluation's acceleration, the rate at
-  /// which its motion changes [1/s]; -1 for everything else.
+  /// `pace`: how fast the watched motion changes [1/s], from the last evaluation's
+  /// accelerations: for a free point |a| / |v|; for a line with a zig-zag, the square root of its
+  /// accelerations' high-wavenumber content over its velocities' (the zig-zag's rate, whatever
+  /// else the line does); -1 for everything else.
   void monitorSignals(const VecX& x, std::vector<double>& high, std::vector<double>& scale,
                       std::vector<double>& floor, std::vector<double>& pace) const;
   /// The monitored object of index k: "line L1", "point M".

@@ -16,6 +16,7 @@ env::WaveField regular(double H, double T, double depth, double heading = 0.0, d
   env::WaveSpec s;
   s.kind = env::WaveSpec::Kind::Regular;
   s.height = H, s.period = T, s.heading = heading, s.phase = phase;
+  s.ramp = 0.0;  // the field itself, at full amplitude from t = 0 (the ramp has its own test)
   return env::WaveField(s, depth, kG);
 }
 
@@ -23,6 +24,7 @@ env::WaveField jonswap(std::uint64_t seed, int n = 200) {
   env::WaveSpec s;
   s.kind = env::WaveSpec::Kind::Jonswap;
   s.hs = 6.0, s.tp = 10.0, s.gamma = 3.3, s.components = n, s.seed = seed;
+  s.ramp = 0.0;
   return env::WaveField(s, 200.0, kG);
 }
 }  // namespace
@@ -291,7 +293,7 @@ TEST(Waves, FixedVerticalCylinderFeelsTheMorisonInertiaForce) {
   const double H = 3.0, T = 8.0;
   env::WaveSpec ws;
   ws.kind = env::WaveSpec::Kind::Regular;
-  ws.height = H, ws.period = T;
+  ws.height = H, ws.period = T, ws.ramp = 0.0;  // the closed form at full amplitude
   env.waves = env::WaveField(ws, env.depth, kG);
   model::Rod rod;
   rod.type.diameter = 1.0, rod.type.mass_per_length = 100.0, rod.type.Ca = 1.0;
@@ -368,7 +370,7 @@ TEST(Waves, FloatingPlatformIsExcitedAsTheLongWaveModelSays) {
   solve::solveStatics(still, x, spec.statics, nullptr);
   env::WaveSpec ws;
   ws.kind = env::WaveSpec::Kind::Regular;
-  ws.height = 4.0, ws.period = 12.0;
+  ws.height = 4.0, ws.period = 12.0, ws.ramp = 0.0;  // the crest at t = 0, at full amplitude
   spec.environment.waves = env::WaveField(ws, spec.environment.depth, spec.environment.gravity);
   system::System sys(spec);
   VecX d(x.size());
@@ -387,7 +389,7 @@ TEST(Waves, WheelerStretchingMapsTheSurfaceToTheMeanWaterLevel) {
   // and under a trough alike; without stretching a trough's surface point keeps its own depth.
   env::WaveSpec s;
   s.kind = env::WaveSpec::Kind::Regular;
-  s.height = 4.0, s.period = 9.0;
+  s.height = 4.0, s.period = 9.0, s.ramp = 0.0;  // a crest and a trough at full amplitude
   const env::WaveField plain(s, 60.0, kG);
   s.stretching = env::WaveSpec::Stretching::Wheeler;
   const env::WaveField wheeler(s, 60.0, kG);
@@ -407,5 +409,45 @@ TEST(Waves, WheelerStretchingMapsTheSurfaceToTheMeanWaterLevel) {
                         a * w * std::sinh(k * (zt + 60.0)) / std::sinh(k * 60.0) * std::sin(theta));
     EXPECT_LT((u_plain - expected).norm(), 1e-9 * u0.norm()) << "t " << t;
     if (eta < 0.0) EXPECT_GT((u_plain - u0).norm(), 0.05 * u0.norm());  // and the two differ there
+  }
+}
+
+// The start-up ramp: the whole field times r(t) = (1 - cos(pi t / T_r)) / 2 until T_r (two peak
+// periods by default), its acceleration the time derivative of its velocity (r a + r' u), and
+// the field unchanged to the bit from T_r on.
+TEST(Waves, StartUpRampScalesTheFieldAndKeepsItsAccelerationTheRateOfItsVelocity) {
+  env::WaveSpec s;
+  s.kind = env::WaveSpec::Kind::Jonswap;
+  s.hs = 6.0, s.tp = 10.0, s.components = 100, s.seed = 5;
+  s.kinematics = env::WaveSpec::Kinematics::Exact;
+  const env::WaveField ramped(s, 200.0, kG);
+  EXPECT_DOUBLE_EQ(ramped.rampDuration(), 20.0);  // the default: two peak periods
+  s.ramp = 0.0;
+  const env::WaveField plain(s, 200.0, kG);
+  const Vec3 r(3.0, -2.0, -6.0);
+  Vec3 u, a, u0, a0;
+  ramped.kinematics(r, 0.0, u, a);
+  EXPECT_EQ(u.norm() + a.norm() + std::abs(ramped.elevation(r.x(), r.y(), 0.0)), 0.0);  // still water at t = 0
+  for (double t : {1.0, 5.0, 10.0, 15.0, 19.9}) {
+    const double f = 0.5 * (1.0 - std::cos(M_PI * t / 20.0)), df = 0.5 * M_PI / 20.0 * std::sin(M_PI * t / 20.0);
+    ramped.kinematics(r, t, u, a);
+    plain.kinematics(r, t, u0, a0);
+    // One multiplication apart: rounding.
+    EXPECT_NEAR(ramped.elevation(r.x(), r.y(), t), f * plain.elevation(r.x(), r.y(), t), 1e-12) << t;
+    EXPECT_LT((u - f * u0).norm(), 1e-12 * (1.0 + u0.norm())) << t;
+    EXPECT_LT((a - (f * a0 + df * u0)).norm(), 1e-12 * (1.0 + a0.norm() + u0.norm())) << t;
+    // The acceleration is the velocity's rate: central differences over +-1 ms (error h^2 u''' / 6,
+    // below 1e-6 of the acceleration for the fastest component, w = 1.9 rad/s).
+    Vec3 up, um, dummy;
+    ramped.kinematics(r, t + 1e-3, up, dummy);
+    ramped.kinematics(r, t - 1e-3, um, dummy);
+    EXPECT_LT(((up - um) / 2e-3 - a).norm(), 1e-5 * (1.0 + a.norm())) << t;
+  }
+  for (double t : {20.0, 25.0, 60.0}) {
+    ramped.kinematics(r, t, u, a);
+    plain.kinematics(r, t, u0, a0);
+    EXPECT_EQ(u, u0) << t;
+    EXPECT_EQ(a, a0) << t;
+    EXPECT_EQ(ramped.elevation(r.x(), r.y(), t), plain.elevation(r.x(), r.y(), t)) << t;
   }
 }
