@@ -221,7 +221,8 @@ void checkFarm(const RunOptions& options, std::ostream& out) {
   const system::System& sys = run.system();
   const solve::TimeStepChoice first = run.step();
   out << options.farm << ": valid\n"
-      << "  platforms " << spec.platforms.size() << ", bodies " << spec.bodies.size() << ", rods " << spec.rods.size()
+      << "  platforms " << spec.platforms.size() + spec.floating_platforms << " (" << spec.floating_platforms
+      << " floating), other bodies " << spec.bodies.size() - spec.floating_platforms << ", rods " << spec.rods.size()
       << ", points " << spec.points.size()
       << ", lines " << spec.lines.size() << ", nodes " << sys.totalNodes() << ", state size "
       << sys.stateSize() << "\n"

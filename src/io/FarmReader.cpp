@@ -621,6 +621,7 @@ class FarmBuilder {
       b.position = b.rest_position = pl.origin;
       b.orientation = b.rest_orientation = Vec3(0.0, 0.0, pl.heading);
       bidx = addBody(b);
+      ++spec_.floating_platforms;
     } else {
       model::Platform platform;
       platform.name = pl.name;

@@ -81,6 +81,7 @@ struct FarmSpec {
   std::vector<model::LineType> line_types;
   std::vector<model::Platform> platforms;
   std::vector<model::Body> bodies;
+  int floating_platforms = 0;  ///< of `bodies`, those a layout placed as floating platforms
   std::vector<model::Rod> rods;  ///< each with two points of kind Rod for its ends
   std::vector<model::Point> points;
   std::vector<LineSpec> lines;
