@@ -63,8 +63,8 @@ set_tests_properties(example.statics.oc4_semi PROPERTIES
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 # The paper's demonstration starts in its storm at full amplitude: its bodies and the massless
 # connection X ride a smooth start-up that grows about 100-fold in 2.5 s, which the instability
-# monitor once took for a point going unstable (now a point's growth must change at a numerical
-# pace, |a| dt / |v| >= 0.05, to count). Its statics diverged before the relaxed masses bounded
+# monitor once took for a point going unstable (now growth counts only at a pace the scheme can
+# grow, |a| dt / |v| >= 0.05 for RK2). Its statics diverged before the relaxed masses bounded
 # the lines' damping too and scaled the bodies' gyroscopic terms with their mass.
 add_test(NAME example.run.shared_mooring_demo
   COMMAND moorfarm run ${PROJECT_SOURCE_DIR}/farm/shared_mooring_demo.yaml

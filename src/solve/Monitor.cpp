@@ -38,25 +38,33 @@ std::string InstabilityMonitor::judge(const system::System& sys, int k, const Hi
     m << sys.monitoredName(k) << " went numerically unstable: " << what << ", by t = " << t << " s";
     return m.str();
   };
-  // Motion counts as unstable only when it changes at a numerical pace: an explicit scheme's
-  // instability lives in modes with w dt of order 0.1 to 2 (for RK2 on an undamped mode the
-  // growth per step is (w dt)^4 / 8: too slow below w dt = 0.06 to reach the growth factors
-  // below within the two million steps watched), while physical motion, however it grows,
-  // changes over wave periods and body modes, w dt ~ 1e-3. Without it, a floating pair starting
+  // Motion counts as growing unstably only when it changes at a pace the scheme can grow
+  // (min_pace_, slowestPace: for RK2 an undamped mode grows (w dt)^4 / 8 a step, too slow below
+  // w dt = 0.06 to reach the growth factors below within the two million steps watched), while
+  // physical motion, however it grows, changes over wave periods and body modes, w dt ~ 1e-3. Without it, a floating pair starting
   // in a storm (farm/shared_mooring_demo.yaml) was stopped at 2.5 s for a massless point riding
   // smoothly with its float; and a 10-segment chain in waves twice its segments long, whose
   // nodes the waves move against each other (a physical zig-zag of 20-28 % of its motion),
-  // was stopped as the start-up ramp brought the sea in (jobs/sea_states.yaml).
-  if (h.back().pace >= 0.0 && h.back().pace < kMinPace) return "";
+  // was stopped as the start-up ramp brought the sea in (jobs/sea_states.yaml). The pace counts
+  // anywhere in the span judged: an instability that saturates (a line whose nodes fly apart
+  // on slack segments at a steady velocity) keeps its grown zig-zag after its pace has fallen.
+  // Growth only: a plateau (below) is a zig-zag the scheme holds at a steady level, and such a
+  // state can change slowly (nodes chattering against seabed friction at twice the step's
+  // limit showed a pace below the gate), so it is judged without it.
+  auto paced = [&](int span) {
+    for (int i = std::max(0, n - span); i < n; ++i)
+      if (h[i].pace < 0.0 || h[i].pace >= min_pace_) return true;
+    return false;
+  };
   if (!zigzag || h.back().share >= kMinShare) {
     int span = 0;
     // A point's velocity or a short line's is no zig-zag: a wave front arriving along a line
     // raises it as steeply as an instability for a few windows, so only steady growth counts.
-    if (level == 0 && zigzag && grewSteadily(h, 4, kFastGrowth, 1.0, floor))
+    if (level == 0 && zigzag && grewSteadily(h, 4, kFastGrowth, 1.0, floor) && paced(4))
       span = 4;
     else
       for (int s : {16, 32, 64, 128})
-        if (grewSteadily(h, s, kSlowGrowth, 0.8, floor)) {
+        if (grewSteadily(h, s, kSlowGrowth, 0.8, floor) && paced(s)) {
           span = s;
           break;
         }
@@ -88,6 +96,14 @@ std::string InstabilityMonitor::judge(const system::System& sys, int k, const Hi
     }
   }
   return "";
+}
+
+double InstabilityMonitor::slowestPace(const Integrator& scheme) {
+  // log|R(i y)| per step against the growth needed: ln(1e3) / 2 in amplitude over 2e6 steps.
+  const double needed = 0.5 * std::log(kSlowGrowth) / 2e6;
+  for (double y = 1e-5; y < 4.0; y *= 1.01)
+    if (std::log(scheme.amplification(std::complex<double>(0.0, y))) >= needed) return y < kPaceCap ? 0.0 : kPaceCap;
+  return kPaceCap;  // no slow growth on the imaginary axis (RK4, AB3)
 }
 
 std::string InstabilityMonitor::afterStep(const system::System& sys, const VecX& x, long step, double t) {

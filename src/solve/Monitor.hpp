@@ -35,12 +35,24 @@
 #include <vector>
 
 #include "core/Types.hpp"
+#include "solve/Integrator.hpp"
 #include "system/System.hpp"
 
 namespace moorfarm::solve {
 
 class InstabilityMonitor {
  public:
+  /// `min_pace`: growth of motion slower than this w dt gives no verdict (slowestPace);
+  /// 0 judges every growth.
+  explicit InstabilityMonitor(double min_pace = 0.0) : min_pace_(min_pace) {}
+  /// The gate for `scheme`: kPaceCap when the scheme grows no undamped oscillation with
+  /// w dt below it by the monitor's slow-growth factor within the two million steps it watches
+  /// (|R(i w dt)|^(2 x 2e6) >= 1e3 in energy needs w dt >= 0.061 for RK2 and Heun, none below
+  /// their imaginary-axis limits for RK4 and AB3); 0 (no gate) for a scheme that grows slow
+  /// oscillations too: forward Euler, |R|^2 = 1 + (w dt)^2, from w dt = 1.9e-3, as slow as
+  /// physical motion (an undamped chain at 7x Euler's step went unnoticed behind a gate).
+  static double slowestPace(const Integrator& scheme);
+  static constexpr double kPaceCap = 0.05;
   static constexpr int kSampleEvery = 4;   ///< steps between samples
   static constexpr int kWindow = 8;        ///< samples per window
   static constexpr int kLevels = 4;        ///< resolutions: 1, 8, 64, 512 windows per value
@@ -51,7 +63,7 @@ class InstabilityMonitor {
   static constexpr int kPlateauWindows = 64;
   static constexpr double kPlateauShare = 0.2;
   static constexpr double kPlateauLevel = 1e4;  ///< a zig-zag of 1e-4 m/s rms against 1e-6
-  static constexpr double kMinPace = 0.05;      ///< the watched motion's rate x dt for a verdict
+
 
   /// Called after every step with the new state. Returns a description of this rank's first
   /// unstable object ("line L1 went numerically unstable: ..."), or "" when none is.
@@ -70,6 +82,7 @@ class InstabilityMonitor {
     int filled[kLevels] = {0, 0, 0, 0};
   };
   std::vector<History> objects_;
+  double min_pace_ = 0.0;
   std::vector<double> high_, scale_, floor_, pace_;
   long last_step_ = -1;
   double last_t_ = 0.0, dt_ = 0.0;  // the step, from consecutive samples

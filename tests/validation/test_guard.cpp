@@ -10,6 +10,7 @@
 #include "TestFarms.hpp"
 #include "core/Error.hpp"
 #include "io/FarmReader.hpp"
+#include "solve/Monitor.hpp"
 #include "solve/Simulation.hpp"
 #include "solve/Stability.hpp"
 
@@ -349,4 +350,16 @@ TEST(Monitor, AStiffShortLineIsStopped) {
   // Four segments, three internal nodes, rk4 at 1.2x its limit (the tension was off by 45 %).
   const std::string v = forcedVerdict("stiff_short", "rk4", 0.00062);
   EXPECT_NE(v.find("numerically unstable"), std::string::npos) << v;
+}
+
+TEST(Monitor, ItsPaceGateFollowsTheScheme) {
+  // The smallest w dt at which the scheme grows an undamped oscillation 1e3-fold in energy
+  // within 2e6 steps (ln|R| = ln(1e3) / 4e6 a step): RK2 (|R|^2 = 1 + y^4 / 4) at y = 0.061,
+  // above the cap, so the cap; RK4 none below 2.8, the cap; forward Euler (|R|^2 = 1 + y^2) at
+  // y = 1.86e-3, as slow as physical motion: no gate.
+  const double cap = solve::InstabilityMonitor::kPaceCap;
+  EXPECT_EQ(solve::InstabilityMonitor::slowestPace(*solve::makeIntegrator("rk2")), cap);
+  EXPECT_EQ(solve::InstabilityMonitor::slowestPace(*solve::makeIntegrator("heun")), cap);
+  EXPECT_EQ(solve::InstabilityMonitor::slowestPace(*solve::makeIntegrator("rk4")), cap);
+  EXPECT_EQ(solve::InstabilityMonitor::slowestPace(*solve::makeIntegrator("euler")), 0.0);
 }
