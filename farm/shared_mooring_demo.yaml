@@ -8,6 +8,12 @@
 # connection 31 m from the float.
 #   moorfarm run farm/shared_mooring_demo.yaml -o demo.h5
 #   moorfarm run farm/shared_mooring_demo.yaml -o demo_intact.h5 --set failures.0.time=1.0e9
+# Known (2026-12-17): after the failure the run stops at about 420 s with the instability
+# monitor's plateau verdict on C1a, the rope left dangling from W1 with the free connection X
+# at its end; it does so at half the step too (396 s), so it is the rope's physical zig-zag
+# (its 10.3 m segments against the sea's shortest waves, 17 m) that the plateau test takes for
+# a held instability, not the scheme (with C1a in 20 segments the same verdict falls on C1b).
+# Until the monitor tells the two apart, run the failure case with --set solver.duration=400.
 #
 # Shared line, from the upwind platform T1 to T2 (x grows downwind, along the waves):
 #   T1.F2 --B1 150 m-- W1 --C1a 103 m-- X --C1b 31 m-- F --C2 134 m-- W2 --B2 150 m-- T2.F2
