@@ -41,16 +41,16 @@ std::string InstabilityMonitor::judge(const system::System& sys, int k, const Hi
   // Motion counts as growing unstably only when it changes at a pace the scheme can grow
   // (min_pace_, slowestPace: for RK2 an undamped mode grows (w dt)^4 / 8 a step, too slow below
   // w dt = 0.06 to reach the growth factors below within the two million steps watched), while
-  // physical motion, however it grows, changes over wave periods and body modes, w dt ~ 1e-3. Without it, a floating pair starting
-  // in a storm (farm/shared_mooring_demo.yaml) was stopped at 2.5 s for a massless point riding
-  // smoothly with its float; and a 10-segment chain in waves twice its segments long, whose
+  // physical motion, however it grows, changes over wave periods and body modes, w dt ~ 1e-3.
+  // Without it, a floating pair starting in a storm (farm/shared_mooring_demo.yaml) was stopped
+  // at 2.5 s for a massless point riding smoothly with its float; and a 10-segment chain in waves twice its segments long, whose
   // nodes the waves move against each other (a physical zig-zag of 20-28 % of its motion),
   // was stopped as the start-up ramp brought the sea in (jobs/sea_states.yaml). The pace counts
   // anywhere in the span judged: an instability that saturates (a line whose nodes fly apart
   // on slack segments at a steady velocity) keeps its grown zig-zag after its pace has fallen.
   // Growth only: a plateau (below) is a zig-zag the scheme holds at a steady level, and such a
-  // state can change slowly (nodes chattering against seabed friction at twice the step's
-  // limit showed a pace below the gate), so it is judged without it.
+  // state can change slowly (nodes chattering against seabed friction at 1.18x the step's
+  // limit held a pace of 5.6e-3), so it is judged without it.
   auto paced = [&](int span) {
     for (int i = std::max(0, n - span); i < n; ++i)
       if (h[i].pace < 0.0 || h[i].pace >= min_pace_) return true;
@@ -108,8 +108,6 @@ double InstabilityMonitor::slowestPace(const Integrator& scheme) {
 
 std::string InstabilityMonitor::afterStep(const system::System& sys, const VecX& x, long step, double t) {
   if (step % kSampleEvery != 0) return "";
-  if (last_step_ >= 0 && step > last_step_) dt_ = (t - last_t_) / double(step - last_step_);
-  last_step_ = step, last_t_ = t;
   sys.monitorSignals(x, high_, scale_, floor_, pace_);
   if (objects_.size() < high_.size()) objects_.resize(high_.size());
   for (std::size_t k = 0; k < high_.size(); ++k) {

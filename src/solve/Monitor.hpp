@@ -43,8 +43,8 @@ namespace moorfarm::solve {
 class InstabilityMonitor {
  public:
   /// `min_pace`: growth of motion slower than this w dt gives no verdict (slowestPace);
-  /// 0 judges every growth.
-  explicit InstabilityMonitor(double min_pace = 0.0) : min_pace_(min_pace) {}
+  /// 0 judges every growth. `dt`: the run's step, which turns a rate into a pace.
+  explicit InstabilityMonitor(double min_pace = 0.0, double dt = 0.0) : min_pace_(min_pace), dt_(dt) {}
   /// The gate for `scheme`: kPaceCap when the scheme grows no undamped oscillation with
   /// w dt below it by the monitor's slow-growth factor within the two million steps it watches
   /// (|R(i w dt)|^(2 x 2e6) >= 1e3 in energy needs w dt >= 0.061 for RK2 and Heun, none below
@@ -64,7 +64,6 @@ class InstabilityMonitor {
   static constexpr double kPlateauShare = 0.2;
   static constexpr double kPlateauLevel = 1e4;  ///< a zig-zag of 1e-4 m/s rms against 1e-6
 
-
   /// Called after every step with the new state. Returns a description of this rank's first
   /// unstable object ("line L1 went numerically unstable: ..."), or "" when none is.
   std::string afterStep(const system::System& sys, const VecX& x, long step, double t);
@@ -82,10 +81,8 @@ class InstabilityMonitor {
     int filled[kLevels] = {0, 0, 0, 0};
   };
   std::vector<History> objects_;
-  double min_pace_ = 0.0;
+  double min_pace_ = 0.0, dt_ = 0.0;
   std::vector<double> high_, scale_, floor_, pace_;
-  long last_step_ = -1;
-  double last_t_ = 0.0, dt_ = 0.0;  // the step, from consecutive samples
   std::string judge(const system::System& sys, int k, const History& h, int level, bool zigzag, double floor,
                     double t) const;
 };

@@ -151,7 +151,7 @@ RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, doub
   const long progress_every = std::max(1L, n_steps / 200);
   // Anything beyond 1e7 m or m/s is a run that has blown up, even before it turns into NaN.
   const double blowup = 1e7;
-  InstabilityMonitor monitor(InstabilityMonitor::slowestPace(integrator));
+  InstabilityMonitor monitor(InstabilityMonitor::slowestPace(integrator), dt);
   for (long step = 1; step <= n_steps; ++step) {
     integrator.step(f, t, x, dt, &start);
     t = t_start + step * dt;  // no accumulated round-off in the clock
