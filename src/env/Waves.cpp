@@ -143,8 +143,9 @@ void WaveField::pack() {
   //   S sin: u_z, da_z/dt, da_x/dz, da_y/dz
   //   cos, sin (no depth factor): eta; d(eta)/dt, d(eta)/dx, d(eta)/dy
   const Eigen::ArrayXd P = a_ * w_, P2 = P * w_;
-  by_Cc_.resize(7, padded), by_Cs_.resize(5, padded), by_Sc_.resize(3, padded), by_Ss_.resize(4, padded);
-  by_sin_.resize(3, padded), by_cos_.resize(1, padded);
+  // Rows come in fours (sample()'s sums take four rows at a time): those past the outputs are zero.
+  by_Cc_.setZero(8, padded), by_Cs_.setZero(8, padded), by_Sc_.setZero(4, padded), by_Ss_.setZero(4, padded);
+  by_sin_.setZero(4, padded), by_cos_.setZero(1, padded);
   auto rows = [](auto& m, std::initializer_list<Eigen::ArrayXd> r) {
     int i = 0;
     for (const Eigen::ArrayXd& v : r) m.row(i++) = v.matrix().transpose();
@@ -215,8 +216,19 @@ bool WaveField::stale(const Vec3& r, std::int64_t step, const WaveProbe& probe) 
 
 const WaveProbe& WaveField::fresh(const Vec3& r, double t, WaveProbe& probe) const {
   const auto step = static_cast<std::int64_t>(std::floor(t * inv_cache_step_));
-  if (stale(r, step, probe)) sample(r, step, probe);
+  if (stale(r, step, probe)) {
+    const double reach = probe.reach > 0.0 ? probe.reach : cache_distance_;
+    sample(step == probe.step ? ahead(r, probe.origin, reach) : r, step, probe);
+  }
   return probe;
+}
+
+Vec3 WaveField::ahead(const Vec3& r, const Vec3& origin, double reach) {
+  // 0.9 of the reach, not all of it: a site left on the edge of its reach would be stale again
+  // at once, by rounding (and then differently in a store's vector test and a probe's).
+  const Vec3 d = r - origin;
+  const double n = d.norm();
+  return n > 0.0 ? Vec3(r + (0.9 * reach / n) * d) : r;
 }
 
 MOORFARM_HOT void WaveField::sample(const Vec3& r, std::int64_t step, WaveProbe& probe) const {
@@ -234,9 +246,8 @@ MOORFARM_HOT void WaveField::sample(const Vec3& r, std::int64_t step, WaveProbe&
   const double x = r.x(), y = r.y(), z = std::min(r.z(), 0.0);
   // The components above the cutoff at this depth: a leading run (they are sorted by k).
   const double log_cutoff = spec_.cutoff > 0.0 ? std::log(spec_.cutoff) : -1e300;
-  Eigen::Index m = 0;
   const auto n = static_cast<Eigen::Index>(amp_.size());
-  while (m < n && !(kk_[m] * z < log_cutoff)) ++m;
+  const Eigen::Index m = std::partition_point(kk_.data(), kk_.data() + n, [&](double k) { return !(k * z < log_cutoff); }) - kk_.data();
   // The elevation is a surface quantity: every component, for a site that may meet the surface
   // (elevation() sums exactly for deeper ones).
   const Eigen::Index me = r.z() > -amp_sum_ - cache_distance_ ? n : m, mp = std::max(m, me);
@@ -270,10 +281,27 @@ MOORFARM_HOT void WaveField::sample(const Vec3& r, std::int64_t step, WaveProbe&
     Q[0][e].head(m) = C.head(m) * cs[e].head(m), Q[1][e].head(m) = C.head(m) * sn[e].head(m);
     Q[2][e].head(m) = S.head(m) * cs[e].head(m), Q[3][e].head(m) = S.head(m) * sn[e].head(m);
   }
-  double rCc[7][2], rCs[5][2], rSc[3][2], rSs[4][2], rEs[3][2], rEc[1][2];
+  double rCc[8][2], rCs[8][2], rSc[4][2], rSs[4][2], rEs[4][2], rEc[1][2];
+  // Four rows at a time: eight independent sums in one pass over the components. A row's two
+  // sums alone wait on each multiply-add's latency (one chain of len / 4 vector steps); eight
+  // keep both multiply-add pipes busy (a scratch benchmark of these 23 rows over 200
+  // components: 1.15 us one row at a time, 0.60 us in fours).
   auto sums = [](const Weights& wt, const double* q0, const double* q1, Eigen::Index len, double(*out)[2]) {
-    for (Eigen::Index row = 0; row < wt.rows(); ++row) {
-      const double* wr = wt.data() + row * wt.cols();
+    const Eigen::Index rows = wt.rows(), cols = wt.cols();
+    Eigen::Index row = 0;
+    for (; row + 4 <= rows; row += 4) {
+      const double* __restrict w0 = wt.data() + row * cols;
+      const double *__restrict w1 = w0 + cols, *__restrict w2 = w1 + cols, *__restrict w3 = w2 + cols;
+      double a0 = 0.0, a1 = 0.0, a2 = 0.0, a3 = 0.0, b0 = 0.0, b1 = 0.0, b2 = 0.0, b3 = 0.0;
+      for (Eigen::Index i = 0; i < len; ++i) {
+        a0 += w0[i] * q0[i], a1 += w1[i] * q0[i], a2 += w2[i] * q0[i], a3 += w3[i] * q0[i];
+        b0 += w0[i] * q1[i], b1 += w1[i] * q1[i], b2 += w2[i] * q1[i], b3 += w3[i] * q1[i];
+      }
+      out[row][0] = a0, out[row + 1][0] = a1, out[row + 2][0] = a2, out[row + 3][0] = a3;
+      out[row][1] = b0, out[row + 1][1] = b1, out[row + 2][1] = b2, out[row + 3][1] = b3;
+    }
+    for (; row < rows; ++row) {
+      const double* __restrict wr = wt.data() + row * cols;
       double sum0 = 0.0, sum1 = 0.0;
       for (Eigen::Index i = 0; i < len; ++i) sum0 += wr[i] * q0[i], sum1 += wr[i] * q1[i];
       out[row][0] = sum0, out[row][1] = sum1;
@@ -377,7 +405,7 @@ MOORFARM_HOT void WaveField::kinematics(int n, const double* x, const double* y,
       continue;
     }
     WaveProbe& p = probes[j];
-    if (stale(r, step, p)) sample(r, step, p);
+    if (stale(r, step, p)) sample(step == p.step ? ahead(r, p.origin, p.reach > 0.0 ? p.reach : cache_distance_) : r, step, p);
     const Vec3 d(r.x() - p.origin.x(), r.y() - p.origin.y(), std::min(r.z(), 0.0) - std::min(p.origin.z(), 0.0));
     // Near the surface: out of the water above it.
     if (r.z() > -amp_sum_ && r.z() > cubicAt(p.eta, s) + lineAt(p.eta_x, s) * d.x() + lineAt(p.eta_y, s) * d.y()) {
@@ -498,7 +526,9 @@ void WaveField::freshen(WaveSites& sites, int j, int count, const double* x, con
   for (int l = 0; l < count; ++l) {
     if (!stale[l]) continue;
     WaveProbe probe;
-    sample(Vec3(x[l], y[l], z[l]), step, probe);
+    const Vec3 r(x[l], y[l], z[l]);
+    const bool moved = steps[l] == step;  // stale by distance within the step
+    sample(moved ? ahead(r, Vec3(o[l], o[L + l], o[2 * L + l]), cache_distance_) : r, step, probe);
     sites.store(j + l, probe);
   }
 }

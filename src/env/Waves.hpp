@@ -60,8 +60,9 @@ struct WaveSpec {
 /// and any position near the point: cubic Hermite in time (the field's value and its time
 /// derivative at both ends are known exactly), kept as the cubic's coefficients in the step's
 /// fraction s, plus the field's gradient (linear between the step's two ends) times the offset
-/// from the point. A site that moves farther than the cache distance, or into the next step, is
-/// sampled again where it is then. The samples depend only on the site's own trajectory, so
+/// from the point. A site that moves into the next step is sampled again where it is then; one
+/// that moves farther than the cache distance within the step, ahead of it along the way it
+/// moved (WaveField::ahead). The samples depend only on the site's own trajectory, so
 /// every rank that owns the site gets the same numbers.
 struct WaveProbe {
   std::int64_t step = -1;      ///< the cache step the samples are for (-1: none yet)
@@ -185,6 +186,11 @@ class WaveField {
   void freshen(WaveSites& sites, int j, int count, const double* x, const double* y, const double* z,
                std::int64_t step) const;
   void sample(const Vec3& r, std::int64_t step, WaveProbe& probe) const;
+  /// Where a site at r, stale by distance from `origin` within a cache step, is sampled next:
+  /// ahead of it along the way it moved, so that moving on it crosses the whole reach on both
+  /// sides before it is stale again (a platform's nodes move steadily through a cache step),
+  /// and no farther than the reach from r.
+  static Vec3 ahead(const Vec3& r, const Vec3& origin, double reach);
   bool cached_ = false;
   double ramp_ = 0.0;
   double cache_step_ = 0.0, inv_cache_step_ = 0.0, cache_distance_ = 0.0;
