@@ -8,12 +8,15 @@
 # connection 31 m from the float.
 #   moorfarm run farm/shared_mooring_demo.yaml -o demo.h5
 #   moorfarm run farm/shared_mooring_demo.yaml -o demo_intact.h5 --set failures.0.time=1.0e9
-# Known (2026-12-17): after the failure the run stops at about 420 s with the instability
-# monitor's plateau verdict on C1a, the rope left dangling from W1 with the free connection X
-# at its end; it does so at half the step too (396 s), so it is the rope's physical zig-zag
-# (its 10.3 m segments against the sea's shortest waves, 17 m) that the plateau test takes for
-# a held instability, not the scheme (with C1a in 20 segments the same verdict falls on C1b).
-# Until the monitor tells the two apart, run the failure case with --set solver.duration=400.
+# After the failure (2026-12-17): the rope C1a, left dangling from W1 with the free connection X
+# at its end, is towed through the water with kinks across it (its tension near zero, nothing
+# but drag acts on them); the instability monitor once took that for a held instability and
+# stopped the run at about 420 s, and now judges a plateau only along a line or against the
+# seabed. Runs at this step and at half of it agree to 0.5 % of each tension's standard
+# deviation up to 460 s; after that the T2 side, whose B2 chains snap between a few kN and
+# 1.9 MN with each wave as T2 drifts downwind and heaves by up to 18 m (the simplified
+# platform's hydrodynamics, open work), parts: T2 13 m apart at 600 s. Read its time series
+# after ~460 s as one sample of a sensitive motion, not as converged in the step.
 #
 # Shared line, from the upwind platform T1 to T2 (x grows downwind, along the waves):
 #   T1.F2 --B1 150 m-- W1 --C1a 103 m-- X --C1b 31 m-- F --C2 134 m-- W2 --B2 150 m-- T2.F2

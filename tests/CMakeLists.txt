@@ -72,6 +72,29 @@ add_test(NAME example.run.shared_mooring_demo
 set_tests_properties(example.run.shared_mooring_demo PROPERTIES
   FAIL_REGULAR_EXPRESSION "numerically unstable|not reached"
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+# Its failure case past the moment the monitor once stopped it (about 420 s): the rope C1a,
+# left dangling from W1, is towed through the water with kinks across it that nothing but drag
+# acts on (99.9 % of its zig-zag across the line, held at 21 % of its motion at this step and at
+# half of it); the plateau verdict now watches only a zig-zag along a line or against the seabed.
+add_test(NAME example.run.shared_mooring_demo_after_failure
+  COMMAND moorfarm run ${PROJECT_SOURCE_DIR}/farm/shared_mooring_demo.yaml
+          -o ${CMAKE_CURRENT_BINARY_DIR}/tmp/example_shared_demo_failure.h5 --set solver.duration=440
+          --set output.interval=10)
+set_tests_properties(example.run.shared_mooring_demo_after_failure PROPERTIES
+  PASS_REGULAR_EXPRESSION "t = 300 s: line C1b let go of X"
+  FAIL_REGULAR_EXPRESSION "numerically unstable|not reached"
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+# The same failure at 10 s, while the start-up ramp still brings the sea in: the released point
+# X's velocity jumps on top of its steady rise, which the monitor read as exponential growth
+# two steps after the failure (at every step tried) until it restarted its histories there.
+add_test(NAME example.run.shared_mooring_demo_early_failure
+  COMMAND moorfarm run ${PROJECT_SOURCE_DIR}/farm/shared_mooring_demo.yaml
+          -o ${CMAKE_CURRENT_BINARY_DIR}/tmp/example_shared_demo_early.h5 --set failures.0.time=10
+          --set solver.duration=12)
+set_tests_properties(example.run.shared_mooring_demo_early_failure PROPERTIES
+  PASS_REGULAR_EXPRESSION "t = 10 s: line C1b let go of X"
+  FAIL_REGULAR_EXPRESSION "numerically unstable|not reached"
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 # A duration the step cannot cover in a bounded number of steps is refused before anything
 # runs (1e9 s at 1e-6 s: 1e15 steps), not run as zero steps and marked complete.
 add_test(NAME cli.too_many_steps_refused

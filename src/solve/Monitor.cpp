@@ -81,18 +81,22 @@ std::string InstabilityMonitor::judge(const system::System& sys, int k, const Hi
     }
   }
   if (level == 0 && zigzag && n >= kPlateauWindows && sys.lineDamped(k)) {
-    double lo = h[n - 1].h, hi = lo, share = 1.0;
+    // Only the part of the zig-zag that something stiff and damped acts on (System::
+    // MonitorSignals::held): along the line, and against the seabed.
+    auto held = [&](const Value& v) { return v.h > 0.0 ? v.held / v.h : 0.0; };
+    double lo = h[n - 1].held, hi = lo, share = 1.0;
     for (int i = n - kPlateauWindows; i < n; ++i) {
-      lo = std::min(lo, h[i].h), hi = std::max(hi, h[i].h);
-      share = std::min(share, h[i].share);
+      lo = std::min(lo, h[i].held), hi = std::max(hi, h[i].held);
+      share = std::min(share, h[i].share * held(h[i]));
     }
     if (share >= kPlateauShare && lo >= kPlateauLevel * floor && hi <= 2.0 * lo) {
       std::ostringstream m;
-      m << "its zig-zag (highest-wavenumber) motion has held at least " << 100.0 * std::min(share, 1.0)
-        << " % of the line's motion, at a steady level, for the last " << kPlateauWindows * steps_per_value
-        << " steps";
+      m << "its zig-zag (highest-wavenumber) motion along the line or against the seabed has held at least "
+        << 100.0 * std::min(share, 1.0) << " % of the line's motion, at a steady level, for the last "
+        << kPlateauWindows * steps_per_value << " steps";
       return unstable(m.str()) +
-             " (the line's internal damping removes a zig-zag within a few steps: only the scheme keeps one going)";
+             " (the line's internal damping and the seabed's damping remove such a zig-zag within a few steps: "
+             "only the scheme keeps one going)";
     }
   }
   return "";
@@ -108,19 +112,20 @@ double InstabilityMonitor::slowestPace(const Integrator& scheme) {
 
 std::string InstabilityMonitor::afterStep(const system::System& sys, const VecX& x, long step, double t) {
   if (step % kSampleEvery != 0) return "";
-  sys.monitorSignals(x, high_, scale_, floor_, pace_);
-  if (objects_.size() < high_.size()) objects_.resize(high_.size());
-  for (std::size_t k = 0; k < high_.size(); ++k) {
-    if (scale_[k] < 0.0) continue;  // not integrated here, or not free
-    const bool zigzag = scale_[k] > 0.0;
-    const double floor = floor_[k];
+  sys.monitorSignals(x, signals_);
+  const auto& sig = signals_;
+  if (objects_.size() < sig.high.size()) objects_.resize(sig.high.size());
+  for (std::size_t k = 0; k < sig.high.size(); ++k) {
+    if (sig.scale[k] < 0.0) continue;  // not integrated here, or not free
+    const bool zigzag = sig.scale[k] > 0.0;
+    const double floor = sig.floor[k];
     History& h = objects_[k];
-    const double value = std::max(high_[k], floor);  // round-off counts as the floor
+    const double value = std::max(sig.high[k], floor);  // round-off counts as the floor
     // The share (a line's zig-zag share; 1 for a point or a short line) and the pace: how much
     // the watched motion changes in one step (-1 where it is not known).
-    const double share = zigzag ? value / scale_[k] : 1.0;
-    const double pace = pace_[k] >= 0.0 && dt_ > 0.0 ? pace_[k] * dt_ : -1.0;
-    if (value >= h.window.h) h.window = {value, share, pace};
+    const double share = zigzag ? value / sig.scale[k] : 1.0;
+    const double pace = sig.pace[k] >= 0.0 && dt_ > 0.0 ? sig.pace[k] * dt_ : -1.0;
+    if (value >= h.window.h) h.window = {value, share, pace, sig.held[k]};
     if (++h.samples < kWindow) continue;
     Value v = h.window;
     h.window = Value{};

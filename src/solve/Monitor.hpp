@@ -27,10 +27,16 @@
 //    seen). Judged over 128 steps to two million, this catches an instability that takes
 //    the whole run to show as well as one that explodes;
 //  - or a plateau: in a line with internal damping (BA), which damps its axial zig-zag within a
-//    few steps, the zig-zag has held a share of at least kPlateauShare, at least kPlateauLevel
-//    times the round-off floor, within a factor 2, for the last 64 windows (2048 steps). That
-//    is an instability that saturated before the growth could be seen (a node chattering on a
-//    rough seabed, a stiff pennant): only the scheme keeps such a zig-zag going.
+//    few steps, the zig-zag's held part (along the line at every node, across it at nodes on
+//    the seabed, whose damping acts there: System::MonitorSignals::held) has held a share of at
+//    least kPlateauShare, at least kPlateauLevel times the round-off floor, within a factor 2,
+//    for the last 64 windows (2048 steps). That is an instability that saturated before the
+//    growth could be seen (a node chattering on a rough seabed, a stiff pennant): only the
+//    scheme keeps such a zig-zag going. A zig-zag across a line in open water is not judged
+//    so: nothing damps it but drag, and at low tension nothing restores it either, so a slack
+//    rope towed through the water keeps kinks physically (farm/shared_mooring_demo.yaml: a
+//    rope of 10 m segments left dangling by a failure, whose zig-zag was 99.9 % across it, held
+//    at 21 % of its motion at this step and at half of it).
 #include <string>
 #include <vector>
 
@@ -67,11 +73,19 @@ class InstabilityMonitor {
   /// Called after every step with the new state. Returns a description of this rank's first
   /// unstable object ("line L1 went numerically unstable: ..."), or "" when none is.
   std::string afterStep(const system::System& sys, const VecX& x, long step, double t);
+  /// Forget every object's history: called at a failure, which changes the scene at once (a
+  /// released point's velocity jumps; on top of its steady rise as a storm's start-up ramp
+  /// brings the sea in, that read as exponential growth: farm/shared_mooring_demo.yaml with its
+  /// failure at 10 s was stopped 2 steps after it at three steps down to a quarter). The guard
+  /// checks the new scene's step at that moment (solve/Simulation.cpp); the monitor judges its
+  /// motion from then on.
+  void restart() { objects_.assign(objects_.size(), History{}); }
 
  private:
   struct Value {
     double h = 0.0, share = 0.0;  // the largest H over its span, and the share at it
     double pace = -1.0;           // the motion's rate x dt at it (-1: not known)
+    double held = 0.0;            // the part of h the plateau watches (System::MonitorSignals)
   };
   struct History {
     Value window;                       // the window being filled
@@ -82,7 +96,7 @@ class InstabilityMonitor {
   };
   std::vector<History> objects_;
   double min_pace_ = 0.0, dt_ = 0.0;
-  std::vector<double> high_, scale_, floor_, pace_;
+  system::System::MonitorSignals signals_;
   std::string judge(const system::System& sys, int k, const History& h, int level, bool zigzag, double floor,
                     double t) const;
 };

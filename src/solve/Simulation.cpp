@@ -123,12 +123,14 @@ RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, doub
   // failure triggers, by the recorder, and as the integrator's first stage.
   VecX start(x.size());
   double t = t_start;
+  InstabilityMonitor monitor(InstabilityMonitor::slowestPace(integrator), dt);
   auto evaluate = [&] {
     sys.rhs(t, x, start);
     if (!sys.failuresPending()) return;
     const auto events = sys.applyFailures(t, x, start);
     if (events.empty()) return;
     integrator.reset();  // its history belongs to the old topology
+    monitor.restart();   // and so does the monitor's
     for (const auto& e : events) observer.event(e, sys);
     recheck(t, "after the failure");
   };
@@ -151,7 +153,6 @@ RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, doub
   const long progress_every = std::max(1L, n_steps / 200);
   // Anything beyond 1e7 m or m/s is a run that has blown up, even before it turns into NaN.
   const double blowup = 1e7;
-  InstabilityMonitor monitor(InstabilityMonitor::slowestPace(integrator), dt);
   for (long step = 1; step <= n_steps; ++step) {
     integrator.step(f, t, x, dt, &start);
     t = t_start + step * dt;  // no accumulated round-off in the clock

@@ -981,13 +981,13 @@ double System::mechanicalEnergy(double* scale, double* kinetic) {
   return flags_[0] ? std::nan("") : e;
 }
 
-void System::monitorSignals(const VecX& x, std::vector<double>& high, std::vector<double>& scale,
-                            std::vector<double>& floor, std::vector<double>& pace) const {
-  const std::size_t nl = lines_.size();
-  high.assign(nl + points_.size(), 0.0);
-  scale.assign(nl + points_.size(), -1.0);
-  floor.assign(nl + points_.size(), 0.0);
-  pace.assign(nl + points_.size(), -1.0);
+void System::monitorSignals(const VecX& x, MonitorSignals& out) const {
+  const std::size_t n = lines_.size() + points_.size();
+  out.high.assign(n, 0.0);
+  out.scale.assign(n, -1.0);
+  out.floor.assign(n, 0.0);
+  out.pace.assign(n, -1.0);
+  out.held.assign(n, 0.0);
   // Velocities below 1e-6 m/s (rms over the nodes) are round-off, not motion.
   constexpr double kRoundOff = 1e-6 * 1e-6;
   for (int k : my_lines_) {
@@ -996,28 +996,44 @@ void System::monitorSignals(const VecX& x, std::vector<double>& high, std::vecto
     const double* v = x.data() + line_offset_[k] + 3 * m;  // velocities follow positions
     double h = 0.0, e = 0.0;
     for (int i = 0; i < 3 * m; ++i) e += v[i] * v[i];
-    floor[k] = m * kRoundOff;
+    out.floor[k] = m * kRoundOff;
     if (m < 3) {
-      high[k] = e;
-      scale[k] = 0.0;
+      out.high[k] = e;
+      out.scale[k] = 0.0;
       continue;
     }
-    for (int i = 1; i + 1 < m; ++i)
-      for (int c = 0; c < 3; ++c) {
-        const double d = v[3 * (i + 1) + c] - 2.0 * v[3 * i + c] + v[3 * (i - 1) + c];
-        h += d * d;
+    // The node's tangent from its neighbours' positions; "on the seabed" within a diameter.
+    const double* r = x.data() + line_offset_[k];
+    const double near_bed = -env_->depth + lines_[k].type().diameter;
+    double held = 0.0;
+    for (int i = 1; i + 1 < m; ++i) {
+      const Vec3 d(v[3 * (i + 1)] - 2.0 * v[3 * i] + v[3 * (i - 1)],
+                   v[3 * (i + 1) + 1] - 2.0 * v[3 * i + 1] + v[3 * (i - 1) + 1],
+                   v[3 * (i + 1) + 2] - 2.0 * v[3 * i + 2] + v[3 * (i - 1) + 2]);
+      const double d2 = d.squaredNorm();
+      h += d2;
+      if (r[3 * i + 2] < near_bed) {
+        held += d2;
+      } else {
+        const Vec3 t(r[3 * (i + 1)] - r[3 * (i - 1)], r[3 * (i + 1) + 1] - r[3 * (i - 1) + 1],
+                     r[3 * (i + 1) + 2] - r[3 * (i - 1) + 2]);
+        const double t2 = t.squaredNorm(), along = t.dot(d);
+        held += t2 > 0.0 ? along * along / t2 : d2;
       }
-    high[k] = h;
-    scale[k] = 16.0 * (m - 2.0) / m * e + floor[k];
-    pace[k] = std::sqrt(lines_[k].accelerationZigzag() / std::max(h, floor[k]));
+    }
+    out.high[k] = h;
+    out.held[k] = held;
+    out.scale[k] = 16.0 * (m - 2.0) / m * e + out.floor[k];
+    out.pace[k] = std::sqrt(lines_[k].accelerationZigzag() / std::max(h, out.floor[k]));
   }
+  const std::size_t nl = lines_.size();
   for (int p : free_points_) {
     if (point_offset_[p] < 0) continue;
     const double v2 = x.segment<3>(point_offset_[p] + 3).squaredNorm();
-    high[nl + p] = v2;
-    scale[nl + p] = 0.0;
-    floor[nl + p] = kRoundOff;
-    pace[nl + p] = point_a_[p].norm() / std::sqrt(std::max(v2, kRoundOff));
+    out.high[nl + p] = v2;
+    out.scale[nl + p] = 0.0;
+    out.floor[nl + p] = kRoundOff;
+    out.pace[nl + p] = point_a_[p].norm() / std::sqrt(std::max(v2, kRoundOff));
   }
 }
 

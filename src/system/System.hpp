@@ -148,18 +148,31 @@ class System {
   /// (The static solve's pseudo-time step; the dynamics' guard uses guardModes.)
   StepEstimate stableTimeStep() const;
   /// What the instability monitor watches (solve/Monitor.hpp), one entry per line (index k)
-  /// then per point (index lines + p); `scale` is -1 for what this rank does not integrate and
-  /// for fixed or attached points. A line with m >= 3 internal nodes: `high` the high-wavenumber
-  /// content of its internal nodes' velocities in x, sum |v_{i+1} - 2 v_i + v_{i-1}|^2, `scale`
-  /// 16 (m - 2) / m sum |v|^2 + floor (a pure zig-zag is all of it). A shorter line or a free
-  /// point: `high` its velocity content sum |v|^2, `scale` 0 (its growth alone is watched).
-  /// `floor`: round-off, m (1e-6 m/s)^2 (1 node for a point). [m^2/s^2]
-  /// `pace`: how fast the watched motion changes [1/s], from the last evaluation's
-  /// accelerations: for a free point |a| / |v|; for a line with a zig-zag, the square root of its
-  /// accelerations' high-wavenumber content over its velocities' (the zig-zag's rate, whatever
-  /// else the line does); -1 for everything else.
-  void monitorSignals(const VecX& x, std::vector<double>& high, std::vector<double>& scale,
-                      std::vector<double>& floor, std::vector<double>& pace) const;
+  /// then per point (index lines + p).
+  struct MonitorSignals {
+    /// A line with m >= 3 internal nodes: the high-wavenumber content of its internal nodes'
+    /// velocities, sum |v_{i+1} - 2 v_i + v_{i-1}|^2; a shorter line or a free point: its
+    /// velocity content sum |v|^2 [m^2/s^2].
+    std::vector<double> high;
+    /// 16 (m - 2) / m sum |v|^2 + floor for a line with a zig-zag (a pure zig-zag is all of
+    /// it); 0 for a shorter line or a free point (its growth alone is watched); -1 for what this
+    /// rank does not integrate and for fixed or attached points.
+    std::vector<double> scale;
+    std::vector<double> floor;  ///< round-off, m (1e-6 m/s)^2 (1 node for a point) [m^2/s^2]
+    /// How fast the watched motion changes [1/s], from the last evaluation's accelerations: for
+    /// a free point |a| / |v|; for a line with a zig-zag, the square root of its accelerations'
+    /// high-wavenumber content over its velocities' (the zig-zag's rate, whatever else the line
+    /// does); -1 for everything else.
+    std::vector<double> pace;
+    /// A line with a zig-zag: the part of `high` something stiff and damped acts on, which
+    /// the plateau verdict watches (solve/Monitor.hpp): along the line (the segments' EA and
+    /// BA) at every node, and across it at nodes on or within a diameter of the seabed (its
+    /// stiffness and damping); 0 for everything else. Across a line in open water nothing holds
+    /// a zig-zag: at low tension its kinks are free to keep their shape (a slack rope towed
+    /// through the water).
+    std::vector<double> held;
+  };
+  void monitorSignals(const VecX& x, MonitorSignals& out) const;
   /// The monitored object of index k: "line L1", "point M".
   std::string monitoredName(int k) const;
   /// Has line k internal (BA) damping, so that its zig-zag dies out unless a scheme feeds it?
