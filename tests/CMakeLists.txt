@@ -136,6 +136,14 @@ add_test(NAME cli.killed_run_leaves_readable_file
 set_tests_properties(cli.killed_run_leaves_readable_file PROPERTIES
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
+# Write failures and kills: a full device, results too large for the disk, a kill during
+# statics, the file removed mid-run (each once a crash or a lost result).
+add_test(NAME cli.write_failures
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/write_failures.sh $<TARGET_FILE:moorfarm>
+          ${PROJECT_SOURCE_DIR}/farm ${CMAKE_CURRENT_BINARY_DIR}/tmp/write_failures)
+set_tests_properties(cli.write_failures PROPERTIES TIMEOUT 120
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+
 # The farm across ranks: every dataset of the result file (tensions, positions, bodies,
 # events) identical to the bit at 1, 2, 3 and 4 ranks (oversubscribed on this machine), on
 # farms with shared lines, floating bodies and cascading failures.

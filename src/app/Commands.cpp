@@ -127,6 +127,8 @@ RunSummary runFarm(const RunOptions& options, MPI_Comm comm, std::ostream& rank0
   summary.nodes = sys.totalNodes();
   solve::TimeStepChoice step = run.step();  // the guard looks again after statics
 
+  const long records = run.hasDynamics() ? std::lround(std::floor(spec.solver.duration / spec.output.interval)) + 1 : 1;
+  io::ResultWriter::requireSpace(options.output, io::ResultWriter::estimateBytes(sys, spec.output, records), records, comm);
   io::ResultWriter writer(options.output, comm, sys, spec.output);
   writer.setAttribute("farm", options.farm);
   writer.setAttribute("scheme", spec.solver.scheme);
@@ -149,6 +151,7 @@ RunSummary runFarm(const RunOptions& options, MPI_Comm comm, std::ostream& rank0
         << summary.statics.iterations << " iterations";
       log << "moorfarm: " << m.str() << " (converged)\n";
       writer.setAttribute("statics", m.str());
+      writer.checkpoint();
     }
     step = run.step();
     summary.dt = step.dt;
@@ -205,7 +208,12 @@ RunSummary runFarm(const RunOptions& options, MPI_Comm comm, std::ostream& rank0
     writer.finish("complete");
   } catch (const std::exception& e) {
     reporter.endLine();
-    writer.finish(std::string("failed: ") + e.what());
+    try {
+      writer.finish(std::string("failed: ") + e.what());
+    } catch (const OutputError& w) {
+      // The run's own failure is the one to report; the file could not say it too.
+      if (dynamic_cast<const OutputError*>(&e) == nullptr) log << "moorfarm: error: " << w.what() << "\n";
+    }
     throw;
   }
   log << "moorfarm: wrote " << options.output << "\n";
@@ -257,6 +265,9 @@ void checkFarm(const RunOptions& options, std::ostream& out) {
   const bool above = step.dt > limit;
   out << "  solver: " << spec.solver.scheme << ", dt " << step.dt << " s, duration " << spec.solver.duration << " s"
       << (above ? "  (dt above the limit: run refuses it; --force starts it anyway)" : "") << "\n";
+  const long records = run.hasDynamics() ? std::lround(std::floor(spec.solver.duration / spec.output.interval)) + 1 : 1;
+  out << "  results: " << records << " records every " << spec.output.interval << " s, about "
+      << std::setprecision(3) << io::ResultWriter::estimateBytes(sys, spec.output, records) / 1e6 << " MB\n";
 }
 
 void describePartition(const RunOptions& options, int ranks, std::ostream& out) {

@@ -3,6 +3,8 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <csignal>
+#include <cstdlib>
 #include <cstdio>
 #include <iostream>
 
@@ -10,8 +12,13 @@
 #include "app/Commands.hpp"
 #include "core/BuildInfo.hpp"
 #include "core/Error.hpp"
+#include "io/ResultWriter.hpp"
+#include "batch/BatchFile.hpp"
 
 int main(int argc, char** argv) {
+  // A file-size limit (ulimit -f) reached makes a write fail with EFBIG, reported as such
+  // (OutputError), instead of killing the process with the file half written.
+  std::signal(SIGXFSZ, SIG_IGN);
   MPI_Init(&argc, &argv);
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
@@ -118,9 +125,19 @@ int main(int argc, char** argv) {
   } catch (const moorfarm::NumericalError& e) {
     if (rank == 0) std::cerr << "moorfarm: numerical error: " << e.what() << "\n";
     code = 3;
+  } catch (const moorfarm::OutputError& e) {
+    if (rank == 0) std::cerr << "moorfarm: error: " << e.what() << "\n";
+    code = 4;
   } catch (const std::exception& e) {
     if (rank == 0) std::cerr << "moorfarm: error: " << e.what() << "\n";
     code = 1;
+  }
+  if (moorfarm::io::ResultWriter::abandonedFile() || moorfarm::batch::BatchFile::abandonedFile()) {
+    // HDF5 (1.10) cannot close a file whose writes failed (no space): its shutdown in
+    // MPI_Finalize would crash on it. The file is as the failure left it; leave without it.
+    std::cerr.flush();
+    std::fflush(nullptr);
+    std::_Exit(code);
   }
   MPI_Finalize();
   return code;

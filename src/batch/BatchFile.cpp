@@ -4,8 +4,10 @@
 
 #include <hdf5.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <limits>
 #include <stdexcept>
 
@@ -153,6 +155,28 @@ BatchFile::BatchFile(const std::string& path, MPI_Comm comm, const BatchLayout& 
     H5Pclose(fapl);
   }
   if (file_ < 0) throw InputError(tmp + ": cannot create the batch file (check the directory exists and is writable)");
+  errno = 0;
+  try {
+    writeLayout(layout, writer);
+  } catch (const std::exception& e) {
+    // Nothing of the batch is in it yet: the partial file goes (HDF5 may not close it).
+    const int err = errno;
+    abandoned_ = true;
+    file_ = -1;
+    if (rank_ == 0) std::remove(tmp.c_str());
+    throw OutputError(path + ": creating the batch file failed: " + io::h5::whyWriteFailed(tmp, err) + " (" + e.what() + ")");
+  }
+  int renamed = 1;
+  if (rank_ == 0) renamed = std::rename(tmp.c_str(), path.c_str()) == 0;
+  MPI_Bcast(&renamed, 1, MPI_INT, 0, comm_);
+  if (!renamed) throw InputError(path + ": cannot rename " + tmp + " to it");
+  file_ = openFile(path, comm_, H5F_ACC_RDWR);
+  if (file_ < 0) throw InputError(path + ": cannot reopen the batch file just written");
+  status_.assign(cases_, kPending);
+  openDatasets();
+}
+
+void BatchFile::writeLayout(const BatchLayout& layout, bool writer) {
   io::h5::stringAttribute(file_, "format", kFormat);
   io::h5::stringAttribute(file_, "status", "running");
   io::h5::stringAttribute(file_, "moorfarm", core::buildLine());  // version, commit, build, SIMD path
@@ -204,14 +228,6 @@ BatchFile::BatchFile(const std::string& path, MPI_Comm comm, const BatchLayout& 
   }
   check(H5Fclose(file_), "batch file close");
   file_ = -1;
-  int renamed = 1;
-  if (rank_ == 0) renamed = std::rename(tmp.c_str(), path.c_str()) == 0;
-  MPI_Bcast(&renamed, 1, MPI_INT, 0, comm_);
-  if (!renamed) throw InputError(path + ": cannot rename " + tmp + " to it");
-  file_ = openFile(path, comm_, H5F_ACC_RDWR);
-  if (file_ < 0) throw InputError(path + ": cannot reopen the batch file just written");
-  status_.assign(cases_, kPending);
-  openDatasets();
 }
 
 BatchFile::BatchFile(const std::string& path, MPI_Comm comm, const std::string& digest, int cases)
@@ -335,10 +351,15 @@ std::pair<int, int> BatchFile::finish() {
   closeAll();
   MPI_Barrier(comm_);
   int counts[3] = {0, 0, 0};  // done, failed, ok
+  std::string failure;
   if (rank_ == 0) {
+    const std::string copy = path_ + ".statistics.partial";
+    errno = 0;
     try {
-      // On one rank now, through the default driver: the statistics and the status.
-      const hid_t f = checkId(H5Fopen(path_.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), "batch file reopen");
+      // On one rank now, through the default driver: the statistics and the status, into a
+      // copy that replaces the file once it is closed.
+      std::filesystem::copy_file(path_, copy, std::filesystem::copy_options::overwrite_existing);
+      const hid_t f = checkId(H5Fopen(copy.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), "batch file copy open");
       const auto status = readAll<int>(f, "/cases/status", H5T_NATIVE_INT);
       const auto tmax = readAll<double>(f, "/summary/tension_max", H5T_NATIVE_DOUBLE);
       const auto failed = readAll<int>(f, "/summary/line_failed", H5T_NATIVE_INT);
@@ -366,14 +387,22 @@ std::pair<int, int> BatchFile::finish() {
       io::h5::stringAttribute(f, "status", pending == 0 ? "complete" : "incomplete: " + std::to_string(pending) + " cases pending");
       io::h5::numberAttribute(f, "cases_done", st.done);
       io::h5::numberAttribute(f, "cases_failed", st.failed);
-      check(H5Fclose(f), "batch file close");
+      if (H5Fclose(f) < 0) {
+        abandoned_ = true;
+        throw std::runtime_error("HDF5: batch file copy close failed");
+      }
+      if (std::rename(copy.c_str(), path_.c_str()) != 0) throw std::runtime_error("renaming the copy over the batch file failed");
       counts[0] = st.done, counts[1] = st.failed, counts[2] = 1;
-    } catch (const std::exception&) {
+    } catch (const std::exception& e) {
+      failure = io::h5::whyWriteFailed(copy, errno) + " (" + e.what() + ")";
+      std::remove(copy.c_str());
       counts[2] = 0;
     }
   }
   MPI_Bcast(counts, 3, MPI_INT, 0, comm_);
-  if (!counts[2]) throw std::runtime_error(path_ + ": writing the batch statistics failed");
+  if (!counts[2])
+    throw OutputError(path_ + ": writing the batch statistics failed" + (failure.empty() ? "" : ": " + failure) +
+                      "; the file holds every finished case as before, and --resume writes them again");
   return {counts[0], counts[1]};
 }
 

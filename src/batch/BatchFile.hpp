@@ -71,13 +71,20 @@ class BatchFile {
   /// Time spent in write() on this rank [s].
   double secondsWriting() const { return seconds_; }
 
-  /// Close (collective); then rank 0 writes /statistics and the status: "complete" when every
-  /// case is in. Returns the statistics' case counts (done, failed) on every rank.
+  /// Close (collective); then rank 0 writes /statistics and the status ("complete" when every
+  /// case is in) into a copy of the file, PATH.statistics.partial, renamed over it once
+  /// closed: a batch killed at any moment of it leaves the file as it was, every finished case
+  /// in, or the finished one. Returns the statistics' case counts (done, failed) on every rank.
   std::pair<int, int> finish();
+  /// Has a batch file been left that HDF5 could not close (its writes failed)? See
+  /// io::ResultWriter::abandonedFile.
+  static bool abandonedFile() { return abandoned_; }
 
  private:
   void openDatasets();
   void closeAll();
+  void writeLayout(const BatchLayout& layout, bool writer);  // the new file's tables, then closed
+  static inline bool abandoned_ = false;
   void writeRow(const char* name, int c, const void* data, long long memtype);
 
   std::string path_;

@@ -1,5 +1,5 @@
 #pragma once
-// The two error channels users see (DESIGN.md rule 7). Internal invariants use assert().
+// The error channels users see (DESIGN.md rule 7). Internal invariants use assert().
 #include <stdexcept>
 #include <string>
 
@@ -31,6 +31,13 @@ class NumericalError : public std::runtime_error {
   int node_;
   double time_;
   double suggested_dt_;
+};
+
+/// A result could not be written: the message names the file and what the write ran into (no
+/// space, a size limit, a read-only or removed file). Exit code 4.
+class OutputError : public std::runtime_error {
+ public:
+  explicit OutputError(const std::string& message) : std::runtime_error(message) {}
 };
 
 }  // namespace moorfarm

@@ -2,8 +2,12 @@
 // Small helpers over the HDF5 C API shared by the result file and the batch file: failures
 // become exceptions, and string and number attributes are written in one call.
 #include <hdf5.h>
+#include <sys/stat.h>
+#include <sys/statvfs.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -70,6 +74,34 @@ inline std::vector<char> packStrings(const std::vector<std::string>& names, std:
   std::vector<char> data(std::max<std::size_t>(names.size(), 1) * width, '\0');
   for (std::size_t i = 0; i < names.size(); ++i) std::copy(names[i].begin(), names[i].end(), data.begin() + i * width);
   return data;
+}
+
+/// What a failed write ran into: errno when it says (MPI-IO leaves the write's own errno), else
+/// what the file and its file system show now.
+inline std::string whyWriteFailed(const std::string& path, int err) {
+  switch (err) {
+    case ENOSPC:
+    case EDQUOT:
+      return "no space left on the device";
+    case EFBIG:
+      return "the file reached a size limit (ulimit -f, or the file system's largest file)";
+    case EROFS:
+      return "the file system is read-only";
+    case EACCES:
+    case EPERM:
+      return "permission denied";
+    case EIO:
+      return "an input/output error on the device";
+    default:
+      break;
+  }
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return "the file was removed while it was written";
+  const std::size_t slash = path.find_last_of('/');
+  const std::string dir = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+  struct statvfs fs {};
+  if (::statvfs(dir.c_str(), &fs) == 0 && fs.f_bavail == 0) return "no space left on the device";
+  return err != 0 ? std::strerror(err) : "the cause was not reported";
 }
 
 }  // namespace moorfarm::io::h5

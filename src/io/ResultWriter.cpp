@@ -4,8 +4,13 @@
 
 #include <hdf5.h>
 
+#include <sys/stat.h>
+#include <sys/statvfs.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 #include "core/Error.hpp"
@@ -35,9 +40,46 @@ std::vector<std::pair<unsigned long long, unsigned long long>> runsOf(int n, Own
 
 }  // namespace
 
+double ResultWriter::estimateBytes(const system::System& sys, const system::OutputSpec& output, long records) {
+  double per_record = 1.0 + 2.0 * sys.reportedLines();  // time, end tensions
+  if (output.points) per_record += 6.0 * static_cast<double>(sys.points().size());
+  per_record += 18.0 * static_cast<double>(sys.bodies().size() + sys.rods().size());
+  if (sys.environment().waves.active()) per_record += static_cast<double>(sys.platforms().size() + sys.bodies().size());
+  for (int r = 0; r < sys.reportedLines(); ++r) {
+    const int segments = sys.lines()[sys.pieces(r).front()].segments();
+    if (output.node_positions) per_record += 3.0 * (segments + 1);
+    if (output.segment_tensions) per_record += segments;
+  }
+  return 8.0 * per_record * static_cast<double>(records);
+}
+
+void ResultWriter::requireSpace(const std::string& path, double bytes, long records, MPI_Comm comm) {
+  const std::size_t slash = path.find_last_of('/');
+  const std::string dir = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+  int rank = 0;
+  MPI_Comm_rank(comm, &rank);
+  // Unknown (a missing directory, which the file's creation reports): no refusal.
+  double free = -1.0;
+  struct statvfs fs {};
+  if (rank == 0 && ::statvfs(dir.c_str(), &fs) == 0)
+    free = static_cast<double>(fs.f_bavail) * static_cast<double>(fs.f_frsize);
+  MPI_Bcast(&free, 1, MPI_DOUBLE, 0, comm);
+  if (free < 0.0 || free >= bytes) return;
+  char m[400];
+  std::snprintf(m, sizeof m,
+                "%s: the results need about %.4g MB (%ld records) and %s has %.4g MB free: free some space, "
+                "write elsewhere, or record less (output.interval, output.node_positions, output.segment_tensions)",
+                path.c_str(), bytes / 1e6, records, dir.c_str(), free / 1e6);
+  throw OutputError(m);
+}
+
+void ResultWriter::writeFailed(const std::exception& e, int err) const {
+  throw OutputError(path_ + ": writing the results failed: " + h5::whyWriteFailed(path_, err) + " (" + e.what() + ")");
+}
+
 ResultWriter::ResultWriter(const std::string& path, MPI_Comm comm, const system::System& sys,
                            const system::OutputSpec& output, int records_per_block)
-    : comm_(comm), output_(output), block_(records_per_block) {
+    : comm_(comm), path_(path), output_(output), block_(records_per_block) {
   MPI_Comm_rank(comm_, &rank_);
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by our checks instead
   const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
@@ -46,6 +88,23 @@ ResultWriter::ResultWriter(const std::string& path, MPI_Comm comm, const system:
   H5Pclose(fapl);
   if (file_ < 0) throw InputError(path + ": cannot create the result file (check the directory exists and is writable)");
   open_ = true;
+  errno = 0;
+  try {
+    layout(sys);
+    check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "file flush");  // a valid file, status `running`, before statics
+  } catch (const std::exception& e) {
+    const int err = errno;
+    open_ = false;
+    broken_ = true;
+    closeAll();
+    writeFailed(e, err);
+  }
+  last_flush_ = MPI_Wtime();
+  struct stat st {};
+  if (::stat(path.c_str(), &st) == 0) inode_ = st.st_ino, device_ = st.st_dev;
+}
+
+void ResultWriter::layout(const system::System& sys) {
   xfer_ = H5Pcreate(H5P_DATASET_XFER);
   H5Pset_dxpl_mpio(xfer_, H5FD_MPIO_COLLECTIVE);
   stringAttribute(file_, "status", "running");
@@ -182,12 +241,31 @@ ResultWriter::ResultWriter(const std::string& path, MPI_Comm comm, const system:
   }
 }
 
-ResultWriter::~ResultWriter() {
-  if (!open_) return;
-  try {
-    finish("incomplete: the run was interrupted before it finished");
-  } catch (...) {
+void ResultWriter::closeAll() noexcept {
+  for (Channel* ch : {&time_ch_, &tension_a_, &tension_b_, &point_pos_, &point_force_, &node_pos_,
+                      &seg_tension_, &body_pose_, &body_velocity_, &body_force_, &rod_ends_,
+                      &rod_velocity_, &rod_load_, &wave_elevation_})
+    if (ch->dset >= 0) H5Dclose(ch->dset), ch->dset = -1;
+  if (events_dset_ >= 0) H5Dclose(events_dset_), events_dset_ = -1;
+  if (events_type_ >= 0) H5Tclose(events_type_), events_type_ = -1;
+  if (xfer_ >= 0) H5Pclose(xfer_), xfer_ = -1;
+  if (file_ >= 0) {
+    if (broken_)
+      abandoned_ = true;  // closing it fails, and leaves HDF5 unable to shut down cleanly
+    else
+      H5Fclose(file_);
+    file_ = -1;
   }
+}
+
+ResultWriter::~ResultWriter() {
+  if (open_) {
+    try {
+      finish("incomplete: the run was interrupted before it finished");
+    } catch (...) {
+    }
+  }
+  closeAll();
 }
 
 void ResultWriter::addChannel(Channel& ch, const std::string& name,
@@ -317,7 +395,22 @@ void ResultWriter::record(double t, const system::System& sys) {
           for (int i = 0; i < sys.lines()[k].segments(); ++i)
             seg_tension_.buffer.push_back(sys.lines()[k].segmentTension(i));
   }
-  if (static_cast<int>(time_.size()) >= block_) flush();
+  // A block of records, or the wall time since the last flush (rank 0's clock, so that every
+  // rank flushes at the same record: the flush is collective).
+  int due = static_cast<int>(time_.size()) >= block_;
+  if (!due) {
+    due = rank_ == 0 && MPI_Wtime() - last_flush_ >= kFlushSeconds;
+    MPI_Bcast(&due, 1, MPI_INT, 0, comm_);
+  }
+  if (due) {
+    errno = 0;
+    try {
+      flush();
+    } catch (const std::exception& e) {
+      broken_ = true;  // finish() only marks and closes the file then
+      writeFailed(e, errno);
+    }
+  }
 }
 
 void ResultWriter::event(const system::FailureEvent& e, const system::System& sys) {
@@ -392,12 +485,24 @@ void ResultWriter::flush() {
   }
   written_ += static_cast<long>(n);
   time_.clear();
-  H5Fflush(file_, H5F_SCOPE_GLOBAL);
+  check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "file flush");
+  last_flush_ = MPI_Wtime();
+}
+
+void ResultWriter::checkpoint() {
+  if (!open_) return;
+  errno = 0;
+  try {
+    check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "file flush");
+  } catch (const std::exception& e) {
+    writeFailed(e, errno);
+  }
 }
 
 void ResultWriter::setAttribute(const std::string& name, const std::string& value) {
   stringAttribute(file_, name.c_str(), value);
 }
+
 void ResultWriter::setAttribute(const std::string& name, double value) {
   numberAttribute(file_, name.c_str(), value);
 }
@@ -405,17 +510,29 @@ void ResultWriter::setAttribute(const std::string& name, double value) {
 void ResultWriter::finish(const std::string& status) {
   if (!open_) return;
   open_ = false;
-  flush();
-  stringAttribute(file_, "status", status);
-  numberAttribute(file_, "records", static_cast<double>(written_));
-  for (Channel* ch : {&time_ch_, &tension_a_, &tension_b_, &point_pos_, &point_force_, &node_pos_,
-                      &seg_tension_, &body_pose_, &body_velocity_, &body_force_, &rod_ends_,
-                      &rod_velocity_, &rod_load_, &wave_elevation_})
-    if (ch->dset >= 0) H5Dclose(ch->dset);
-  H5Dclose(events_dset_);
-  H5Tclose(events_type_);
-  H5Pclose(xfer_);
-  H5Fclose(file_);
+  errno = 0;
+  try {
+    if (broken_) throw std::runtime_error("an earlier write failed");
+    flush();
+    stringAttribute(file_, "status", status);
+    numberAttribute(file_, "records", static_cast<double>(written_));
+    check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "file flush");
+  } catch (const std::exception& e) {
+    const int err = errno;
+    // Say so in the file where that can still be written (not on a full disk, as a rule).
+    try {
+      stringAttribute(file_, "status", "failed: writing the results failed: " + h5::whyWriteFailed(path_, err));
+    } catch (...) {
+    }
+    broken_ = true;
+    closeAll();
+    writeFailed(e, err);
+  }
+  closeAll();
+  // A file removed (or replaced) while the run wrote it took the records with it: say so.
+  struct stat st {};
+  if (inode_ != 0 && (::stat(path_.c_str(), &st) != 0 || st.st_ino != inode_ || st.st_dev != device_))
+    throw OutputError(path_ + ": the result file was removed or replaced while the run wrote it; its records are lost");
 }
 
 }  // namespace moorfarm::io

@@ -1,0 +1,53 @@
+#!/usr/bin/env bash
+# Result files under write failures and kills, each a finding that once lost results or
+# crashed (the issue "Reliability you can prove"):
+#  1. `-o /dev/full` (every write: no space): exit 4 naming the cause, no crash in MPI_Finalize;
+#  2. results the file system cannot hold: refused before statics, exit 4, nothing written;
+#  3. a run killed during statics: the file opens, status `running`, no records;
+#  4. the result file removed while the run writes it: exit 4, saying the records are lost.
+#   tests/scripts/write_failures.sh MOORFARM FARM_DIR TMPDIR
+set -uo pipefail
+exe=$1 farms=$2 tmp=$3
+mkdir -p "$tmp"
+fail() { echo "FAIL: $*"; exit 1; }
+
+out=$("$exe" run "$farms/oc4_semi.yaml" -o /dev/full -q --set solver.duration=1 2>&1); rc=$?
+[ $rc -eq 4 ] || fail "/dev/full: exit $rc (want 4): $out"
+grep -q "no space left on the device" <<<"$out" || fail "/dev/full: the cause is not named: $out"
+echo "1. /dev/full: exit 4, $(grep -o 'writing the results failed: [^(]*' <<<"$out")"
+
+rm -f "$tmp/huge.h5"
+out=$("$exe" run "$farms/oc4_semi.yaml" -o "$tmp/huge.h5" -q --set solver.duration=1e6 --set output.interval=0.002 \
+      --set output.node_positions=true --set output.segment_tensions=true 2>&1); rc=$?
+[ $rc -eq 4 ] || fail "too large: exit $rc (want 4): $out"
+grep -q "the results need about" <<<"$out" || fail "too large: no estimate in: $out"
+[ ! -e "$tmp/huge.h5" ] || fail "too large: a file was left"
+echo "2. too large for the disk: exit 4, $(grep -o 'the results need about [^:]*' <<<"$out")"
+
+# The demo's statics take some seconds: killed 1 s in, it has not reached its dynamics.
+rm -f "$tmp/killed_statics.h5"
+"$exe" run "$farms/shared_mooring_demo.yaml" -o "$tmp/killed_statics.h5" -q --set solver.duration=10 >/dev/null 2>&1 &
+pid=$!
+sleep 1
+kill -9 $pid 2>/dev/null
+wait $pid 2>/dev/null
+/usr/bin/python3 - "$tmp/killed_statics.h5" <<'PY' || fail "killed in statics: the file does not open as a running result"
+import sys
+import h5py
+with h5py.File(sys.argv[1], "r") as f:
+    status = f.attrs["status"].decode()
+    assert status == "running", status
+    assert f["/time"].shape[0] == 0, f["/time"].shape
+    print(f"3. killed during statics: the file opens, status {status!r}, {f['/time'].shape[0]} records")
+PY
+
+rm -f "$tmp/removed.h5"
+"$exe" run "$farms/shared_mooring_demo.yaml" -o "$tmp/removed.h5" -q --set solver.duration=1 >"$tmp/removed.log" 2>&1 &
+pid=$!
+for _ in $(seq 100); do [ -e "$tmp/removed.h5" ] && break; sleep 0.05; done
+rm -f "$tmp/removed.h5"
+wait $pid; rc=$?
+out=$(cat "$tmp/removed.log")
+[ $rc -eq 4 ] || fail "removed: exit $rc (want 4): $out"
+grep -q "removed or replaced while the run wrote it" <<<"$out" || fail "removed: not reported: $out"
+echo "4. removed while written: exit 4, reported"
