@@ -44,14 +44,29 @@ double uniformDraw(std::uint64_t seed, int c, int k) {
   return static_cast<double>(key >> 11) * 0x1.0p-53;
 }
 
+namespace {
+Job readJobUnguarded(const std::string& path, const std::vector<std::string>& extra);
+}  // namespace
+
 Job readJob(const std::string& path, const std::vector<std::string>& extra) {
+  try {
+    return readJobUnguarded(path, extra);
+  } catch (const YAML::Exception& e) {  // a malformed document yaml-cpp fails on only when walked
+    const std::string at = e.mark.is_null() ? "" : ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1);
+    throw InputError(path + at + ": malformed YAML: " + e.msg);
+  }
+}
+
+namespace {
+Job readJobUnguarded(const std::string& path, const std::vector<std::string>& extra) {
   const io::Field root = io::loadYaml(path, {});
   root.expectMap({"farm", "set", "matrix", "monte_carlo", "series", "ranks_per_case"});
   Job job;
   job.source = path;
   const auto dir = std::filesystem::path(path).parent_path();
   job.farm = (dir / root["farm"].text()).lexically_normal().string();
-  if (!std::filesystem::exists(job.farm)) root["farm"].fail("the farm file '" + job.farm + "' does not exist");
+  if (const std::string problem = io::inputFileProblem(job.farm); !problem.empty())
+    root["farm"].fail("the farm file '" + job.farm + "': " + problem);
   std::vector<std::string> common;
   if (root.has("set")) {
     const io::Field s = root["set"];
@@ -209,5 +224,6 @@ Job readJob(const std::string& path, const std::vector<std::string>& extra) {
   job.digest = hex;
   return job;
 }
+}  // namespace
 
 }  // namespace moorfarm::batch

@@ -16,6 +16,11 @@
 namespace moorfarm::io {
 namespace {
 
+// What a farm file may ask for (README "Bounds"): each refused with its key and the bound.
+constexpr long long kMaxPlatforms = 100000;       // platforms and bodies
+constexpr long long kMaxNodes = 50000000;         // line nodes in all (some 5 GB of state and copies)
+constexpr long long kMaxWaveComponents = 100000;  // components x directions
+
 using model::PointKind;
 using system::FarmSpec;
 using system::LineSpec;
@@ -59,6 +64,9 @@ env::WaveSpec readWaves(const Field& f) {
     w.seed = static_cast<std::uint64_t>(f.integer("seed", 1, 0, 2000000000));
     w.spreading = f.number("spreading", 0.0, nonNegative("-"));
     w.directions = f.integer("directions", w.spreading > 0.0 ? 9 : 1, 1, 1000);
+    if (static_cast<long long>(w.components) * w.directions > kMaxWaveComponents)
+      f.fail("components x directions = " + std::to_string(static_cast<long long>(w.components) * w.directions) +
+             " wave components; at most " + std::to_string(kMaxWaveComponents) + " in all");
     w.w_min_factor = f.number("w_min", w.w_min_factor, positive("x 2 pi / Tp"));
     w.w_max_factor = f.number("w_max", w.w_max_factor, positive("x 2 pi / Tp"));
     if (!(w.w_max_factor > w.w_min_factor)) f["w_max"].fail("w_max must exceed w_min");
@@ -184,6 +192,7 @@ std::vector<std::vector<double>> readTimeTable(const Field& f, int columns, cons
   if (f.has("rows")) return f["rows"].table(columns, 2);
   const Field ff = f["file"];
   const std::string path = (std::filesystem::path(base_dir) / ff.text()).string();
+  if (const std::string problem = inputFileProblem(path); !problem.empty()) ff.fail(what + " '" + path + "': " + problem);
   std::ifstream in(path);
   if (!in) ff.fail("cannot open " + what + " '" + path + "'");
   InputLog::record(path);
@@ -804,7 +813,23 @@ bool definesOverride(const std::string& path, const std::string& ov) {
 
 }  // namespace
 
+namespace {
+FarmSpec readFarmUnguarded(const std::string& file, const std::vector<std::string>& overrides, const std::string& origin);
+}  // namespace
+
 FarmSpec readFarm(const std::string& file, const std::vector<std::string>& overrides, const std::string& origin) {
+  // yaml-cpp accepts some malformed documents (a flow map with a double comma) and fails only
+  // when they are walked: that is bad input too, named by file and, where known, position.
+  try {
+    return readFarmUnguarded(file, overrides, origin);
+  } catch (const YAML::Exception& e) {
+    const std::string at = e.mark.is_null() ? "" : ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1);
+    throw InputError(file + at + ": malformed YAML: " + e.msg);
+  }
+}
+
+namespace {
+FarmSpec readFarmUnguarded(const std::string& file, const std::vector<std::string>& overrides, const std::string& origin) {
   // An override such as templates.oc4.lines.L1.segments=40 goes to the file that defines
   // templates.oc4, which may be an included one; every other override goes to the farm file.
   const std::string base_dir = std::filesystem::path(file).parent_path().string();
@@ -816,8 +841,11 @@ FarmSpec readFarm(const std::string& file, const std::vector<std::string>& overr
   if (!deck) {
     const Field plain = loadYaml(file, {});
     if (plain.has("include"))
-      for (const Field& inc : plain["include"].items())
+      for (const Field& inc : plain["include"].items()) {
         include_paths.push_back((std::filesystem::path(base_dir) / inc.text()).string());
+        if (const std::string problem = inputFileProblem(include_paths.back()); !problem.empty())
+          inc.fail("included file '" + include_paths.back() + "': " + problem);
+      }
   }
   std::vector<std::vector<std::string>> include_overrides(include_paths.size());
   std::vector<std::string> own_overrides;
@@ -915,6 +943,9 @@ FarmSpec readFarm(const std::string& file, const std::vector<std::string>& overr
         const auto ts = findTemplates(g["template"], &owner);
         const int rows = g.integer("rows", 1, 1, 100000);
         const int cols = g.integer("columns", 1, 1, 100000);
+        if (static_cast<long long>(rows) * cols > kMaxPlatforms)
+          g.fail("rows x columns = " + std::to_string(static_cast<long long>(rows) * cols) + " platforms; a farm holds at most " +
+                 std::to_string(kMaxPlatforms));
         const auto spacing = g["spacing"].numbers(2, positive("m"));
         std::vector<double> grid_origin{0.0, 0.0};
         if (g.has("origin")) grid_origin = g["origin"].numbers(2, any("m"));
@@ -978,6 +1009,14 @@ FarmSpec readFarm(const std::string& file, const std::vector<std::string>& overr
     spec.breaking.scale = br.number("scale", 1.0, positive("-"));
   }
   if (spec.breaking.enabled) b.addBreakPoints();
+  if (spec.platforms.size() + spec.bodies.size() > static_cast<std::size_t>(kMaxPlatforms))
+    root["layout"].fail(std::to_string(spec.platforms.size() + spec.bodies.size()) +
+                        " platforms and bodies; a farm holds at most " + std::to_string(kMaxPlatforms));
+  long long nodes = 0;
+  for (const auto& l : spec.lines) nodes += l.segments + 1;
+  if (nodes > kMaxNodes)
+    root.fail(std::to_string(nodes) + " line nodes in all; a farm holds at most " + std::to_string(kMaxNodes) +
+              " (fewer segments, or the farm split into batch cases)");
   if (spec.lines.empty() && spec.rods.empty() && spec.bodies.empty())
     root.fail("the farm has no lines, rods or bodies: nothing moves; add 'lines' at the top level or in a placed template");
 
@@ -987,5 +1026,6 @@ FarmSpec readFarm(const std::string& file, const std::vector<std::string>& overr
   spec.inputs = inputs.files();
   return spec;
 }
+}  // namespace
 
 }  // namespace moorfarm::io

@@ -15,6 +15,7 @@
 #include "core/Error.hpp"
 #include "core/Types.hpp"
 #include "io/InputLog.hpp"
+#include "io/YamlField.hpp"
 
 namespace moorfarm::io {
 namespace {
@@ -194,7 +195,8 @@ Word decompose(const std::string& text) {
   w.letters = upper(text.substr(0, i));
   const std::size_t digits = i;
   while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) ++i;
-  if (i > digits) w.number = std::stol(text.substr(digits, i - digits));
+  // More digits than any id: no number (the id is then reported as unknown).
+  if (i > digits && i - digits <= 9) w.number = std::stol(text.substr(digits, i - digits));
   w.rest = upper(text.substr(i));
   return w;
 }
@@ -369,8 +371,8 @@ std::string DeckReader::number(const Row& r, std::size_t i, const char* column, 
 std::string DeckReader::count(const Row& r, std::size_t i, const char* column) const {
   const std::string& t = r.fields[i].text;
   if (t.empty() || !std::all_of(t.begin(), t.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); }) ||
-      std::stol(t) < 1)
-    fail(r, i, std::string(column) + " '" + t + "' must be a whole number >= 1");
+      t.size() > 9 || std::stol(t) < 1)
+    fail(r, i, std::string(column) + " '" + t + "' must be a whole number from 1 to 999999999");
   return t;
 }
 
@@ -424,6 +426,8 @@ Curve DeckReader::curve(const Row& r, std::size_t i, const char* column) const {
                                                 "supported by moorfarm; give one number or a table file");
   // A table file, as MoorDyn reads it: three header lines, then "x y" rows.
   const std::string path = (std::filesystem::path(base_dir_) / t).string();
+  if (const std::string problem = inputFileProblem(path); !problem.empty())
+    fail(r, i, std::string(column) + " '" + t + "' is neither a number nor a readable table file (" + path + ": " + problem + ")");
   std::ifstream in(path);
   if (!in) fail(r, i, std::string(column) + " '" + t + "' is neither a number nor a readable table file (" + path + ")");
   InputLog::record(path);
@@ -765,7 +769,7 @@ void DeckReader::readOutputs() {
         std::size_t k = 0;
         while (k < digits.size() && std::isdigit(static_cast<unsigned char>(digits[k]))) ++k;
         if (k == 0) fail(r, i, "output channel '" + r.fields[i].text + "': no " + what + " number after " + prefix);
-        const long id = std::stol(digits.substr(0, k));
+        const long id = k <= 9 ? std::stol(digits.substr(0, k)) : -1;
         if (id < 1 || id > static_cast<long>(count))
           fail(r, i, "output channel '" + r.fields[i].text + "': there is no " + what + " " + std::to_string(id));
         return digits.substr(k);
@@ -970,6 +974,8 @@ DeckImport importMoorDynText(const std::string& text, const std::string& name, c
 }
 
 DeckImport importMoorDyn(const std::string& path) {
+  if (const std::string problem = inputFileProblem(path); !problem.empty())
+    throw InputError(path + ": cannot open the MoorDyn deck: " + problem);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open the MoorDyn deck");
   InputLog::record(path);

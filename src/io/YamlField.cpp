@@ -1,6 +1,7 @@
 #include "io/YamlField.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -252,7 +253,7 @@ Field withOverrides(YAML::Node root, const std::shared_ptr<YamlContext>& ctx, co
     };
     auto child = [&](YAML::Node& node, const std::string& k, bool last) -> YAML::Node {
       if (node.IsSequence()) {
-        if (!isIndex(k) || std::stoul(k) >= node.size())
+        if (!isIndex(k) || k.size() > 9 || std::stoul(k) >= node.size())
           throw InputError(origin + ": --set '" + ov + "': '" + k + "' is not an index of the list (0 to " +
                            std::to_string(node.size() - 1) + ")");
         return node[std::stoul(k)];
@@ -289,7 +290,24 @@ std::shared_ptr<YamlContext> context(const std::string& file, const std::string&
 
 }  // namespace
 
+std::string inputFileProblem(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (ec == std::errc::filename_too_long) return "the name is too long for the file system";
+  if (ec || !fs::exists(st)) return "no such file";
+  if (fs::is_directory(st)) return "it is a directory, not a file";
+  if (!fs::is_regular_file(st)) return "it is not a regular file (a device, pipe or socket)";
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (ec) return "its size cannot be read";
+  if (size > kMaxInputBytes)
+    return "it is " + std::to_string(size) + " bytes; input files are read up to " + std::to_string(kMaxInputBytes) + " bytes";
+  return "";
+}
+
 Field loadYaml(const std::string& file, const std::vector<std::string>& overrides, const std::string& origin) {
+  if (const std::string problem = inputFileProblem(file); !problem.empty())
+    throw InputError(file + ": cannot open the file: " + problem);
   YAML::Node root;
   try {
     root = YAML::LoadFile(file);

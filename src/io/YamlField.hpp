@@ -5,6 +5,7 @@
 
 #include <limits>
 #include <map>
+#include <cstdint>
 #include <memory>
 #include <set>
 #include <string>
@@ -79,6 +80,14 @@ class Field {
   std::string path_;
   std::shared_ptr<const YamlContext> ctx_;
 };
+
+/// The largest input file moorfarm reads (a farm, an include, a job, a MoorDyn deck, a table) [bytes].
+constexpr std::uintmax_t kMaxInputBytes = 256u << 20;
+
+/// Why `path` cannot be read as an input file, or "" when it can: it must name a regular file
+/// (not a directory, device or pipe: /dev/zero would be read without end) of at most
+/// kMaxInputBytes, within the system's name-length limits.
+std::string inputFileProblem(const std::string& path);
 
 /// Load a YAML file, apply "dotted.key=value" overrides, and return the root Field.
 /// Throws InputError naming the position of a syntax error or a malformed override.

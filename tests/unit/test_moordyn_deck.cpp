@@ -275,4 +275,13 @@ TEST(MoorDynDeck, BuoyAssemblyDeckRunsAsItsYamlFarm) {
 }
 
 }  // namespace
+// Once a hang and an escape as exit 1 (the issue "Reliability you can prove"): an EA table
+// that is /dev/zero was read without end; a NumSegs past any integer type threw "stol".
+TEST(MoorDynDeckError, TableFilesMustBeRegularAndCountsBounded) {
+  expectAt(errorOf(replaced(kDeck, "rope 0.2 20.0 rope_ea.txt", "rope 0.2 20.0 /dev/zero")), 6, 15,
+           "/dev/zero: it is not a regular file");
+  expectAt(errorOf(replaced(kDeck, "1 chain 1 3 250 10 -", "1 chain 1 3 250 99999999999999999999 -")), 16, 17,
+           "NumSegs '99999999999999999999' must be a whole number from 1 to 999999999");
+}
+
 }  // namespace moorfarm

@@ -411,3 +411,39 @@ TEST(FarmYamlError, CurrentScaleWithoutACurrent) {
   EXPECT_NE(m.find("environment.current_scale: current_scale scales environment.current, which is not given"),
             std::string::npos) << m;
 }
+
+// Inputs that once hung or escaped as exit 1 (the issue "Reliability you can prove"): each is
+// now bad input, exit 2, with a location.
+TEST(FarmYamlError, SizesAFarmCanAskForAreBounded) {
+  // A 100000 x 100000 grid: 1e10 platforms, an int counter overflowed and the expansion hung.
+  std::string m = errorOf(kBase, {"layout.0.grid.rows=100000", "layout.0.grid.columns=100000"});
+  EXPECT_NE(m.find("rows x columns = 10000000000 platforms; a farm holds at most 100000"), std::string::npos) << m;
+  // 100000 components in 1000 directions each: 1e8 wave components, a sea that never built.
+  m = errorOf(kBase, {"environment.waves={type: jonswap, hs: 6, tp: 10, components: 100000, spreading: 2, directions: 1000}"});
+  EXPECT_NE(m.find("components x directions = 100000000 wave components; at most 100000"), std::string::npos) << m;
+  // Line nodes in all: 60 lines of 1e6 segments.
+  m = errorOf(replaced(kBase, "segments: 30,", "segments: 100000,"), {"layout.0.grid.rows=100", "layout.0.grid.columns=10",
+                                                                      "templates.oc4.lines.L1.segments=100000"});
+  EXPECT_NE(m.find("line nodes in all; a farm holds at most 50000000"), std::string::npos) << m;
+}
+
+TEST(FarmYamlError, NamedFilesMustBeRegularFilesOfBoundedSize) {
+  // A directory, a device read without end, a name beyond the file system's limit.
+  for (const auto& [include, expected] :
+       std::vector<std::pair<std::string, std::string>>{{".", "it is a directory, not a file"},
+                                                        {"/dev/zero", "it is not a regular file"},
+                                                        {std::string(5000, 'a') + ".yaml", "the name is too long"}}) {
+    const std::string m = errorOf("include: [" + include + "]\n" + kBase);
+    EXPECT_NE(m.find(":1:11: include[0]: included file"), std::string::npos) << m;
+    EXPECT_NE(m.find(expected), std::string::npos) << m;
+  }
+}
+
+TEST(FarmYamlError, MalformedFlowMapsAndHugeIndicesAreBadInput) {
+  // yaml-cpp takes a flow map with a double comma and fails only when it is walked.
+  std::string m = errorOf(replaced(kBase, "depth: 200", "{depth: 200,, water_density: 1025}"));
+  EXPECT_NE(m.find("malformed YAML"), std::string::npos) << m;
+  // An index beyond any integer type: "stoul" escaped as exit 1.
+  m = errorOf(kBase, {"layout.99999999999999999999.name=x"});
+  EXPECT_NE(m.find("'99999999999999999999' is not an index of the list"), std::string::npos) << m;
+}
