@@ -240,6 +240,9 @@ Field withOverrides(YAML::Node root, const std::shared_ptr<YamlContext>& ctx, co
     } catch (const YAML::ParserException& e) {
       throw InputError(origin + ": --set '" + ov + "': the value is not valid YAML: " + e.msg);
     }
+    // An empty or null value read as "not given" and left the default in place unnoticed.
+    if (!value.IsDefined() || value.IsNull())
+      throw InputError(origin + ": --set '" + ov + "': no value (empty or null); give one, or leave the key out for its default");
     std::vector<std::string> keys;
     std::stringstream ss(path);
     for (std::string k; std::getline(ss, k, '.');) {

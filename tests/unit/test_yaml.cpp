@@ -447,3 +447,11 @@ TEST(FarmYamlError, MalformedFlowMapsAndHugeIndicesAreBadInput) {
   m = errorOf(kBase, {"layout.99999999999999999999.name=x"});
   EXPECT_NE(m.find("'99999999999999999999' is not an index of the list"), std::string::npos) << m;
 }
+
+TEST(FarmYamlError, AnOverrideWithoutAValueIsRefused) {
+  // `solver.dt=` and `solver=~` once left the defaults in place without a word.
+  for (const std::string ov : {"solver.dt=", "solver=~"}) {
+    const std::string m = errorOf(kBase, {ov});
+    EXPECT_NE(m.find("--set '" + ov + "': no value (empty or null)"), std::string::npos) << m;
+  }
+}
