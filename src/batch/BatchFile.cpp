@@ -146,6 +146,8 @@ BatchFile::BatchFile(const std::string& path, MPI_Comm comm, const BatchLayout& 
   records_ = static_cast<long>(layout.record_times.size());
   event_capacity_ = 2 * lines_ + 8;
   series_ = layout.series;
+  if (const std::string problem = io::h5::outputPathProblem(path); !problem.empty())
+    throw InputError(path + ": cannot write the batch file there: " + problem);
   const std::string tmp = path + ".partial";
   const bool writer = rank_ == 0;
   {

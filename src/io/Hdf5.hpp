@@ -76,6 +76,16 @@ inline std::vector<char> packStrings(const std::vector<std::string>& names, std:
   return data;
 }
 
+/// Why `path` cannot take a result file, or "" when it can: it must be new or a regular file
+/// (a result is built beside it and renamed over it, which must never replace a device such
+/// as /dev/full, a directory or a pipe).
+inline std::string outputPathProblem(const std::string& path) {
+  struct stat st {};
+  if (::lstat(path.c_str(), &st) != 0) return "";  // new
+  if (S_ISREG(st.st_mode)) return "";
+  return "it exists and is not a regular file (a device, directory, link or pipe); results go to a new or a regular file";
+}
+
 /// What a failed write ran into: errno when it says (MPI-IO leaves the write's own errno), else
 /// what the file and its file system show now.
 inline std::string whyWriteFailed(const std::string& path, int err) {

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <stdexcept>
 
@@ -82,22 +83,37 @@ ResultWriter::ResultWriter(const std::string& path, MPI_Comm comm, const system:
     : comm_(comm), path_(path), output_(output), block_(records_per_block) {
   MPI_Comm_rank(comm_, &rank_);
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by our checks instead
+  // Built as PATH.partial and renamed once it is a valid file (status `running`, before
+  // statics): a run killed while the file is laid out leaves no file at PATH that does not open.
+  if (const std::string problem = h5::outputPathProblem(path); !problem.empty())
+    throw InputError(path + ": cannot write the results there: " + problem);
+  const std::string partial = path + ".partial";
   const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
   H5Pset_fapl_mpio(fapl, comm, MPI_INFO_NULL);
-  file_ = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+  file_ = H5Fcreate(partial.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
   H5Pclose(fapl);
   if (file_ < 0) throw InputError(path + ": cannot create the result file (check the directory exists and is writable)");
   open_ = true;
   errno = 0;
   try {
     layout(sys);
-    check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "file flush");  // a valid file, status `running`, before statics
+    check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "file flush");
   } catch (const std::exception& e) {
     const int err = errno;
     open_ = false;
     broken_ = true;
     closeAll();
+    if (rank_ == 0) std::remove(partial.c_str());
     writeFailed(e, err);
+  }
+  MPI_Barrier(comm_);
+  int renamed = 1;
+  if (rank_ == 0) renamed = std::rename(partial.c_str(), path.c_str()) == 0;
+  MPI_Bcast(&renamed, 1, MPI_INT, 0, comm_);
+  if (!renamed) {
+    open_ = false;
+    closeAll();
+    throw OutputError(path + ": cannot rename " + partial + " to it: " + std::strerror(errno));
   }
   last_flush_ = MPI_Wtime();
   struct stat st {};

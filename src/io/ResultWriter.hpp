@@ -2,7 +2,8 @@
 // The result file (README "Result file reference"): one HDF5 file written through MPI-IO, with
 // time-major global datasets that every rank fills by hyperslab. Records are buffered in memory
 // and written in blocks of 64 records or every 30 s of wall time, whichever comes first; the
-// file is flushed once it is created (before statics) and after each block, so a run that dies
+// file is built as PATH.partial, flushed and renamed to PATH before statics, and flushed after
+// each block, so a run that dies
 // leaves a file that opens, whose `status` attribute says it did not finish. A write that fails
 // throws OutputError naming what it ran into, and every HDF5 handle is closed on every path.
 #include <mpi.h>

@@ -15,9 +15,13 @@ exe=$1 dir=$2 n=${3:-20} seed=${4:-1}
 root=$here/../..
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 mkdir -p "$dir"
-RANDOM=$seed
-# A random delay in [0, max) seconds, to the millisecond.
-delay() { awk -v m="$1" -v r="$RANDOM$RANDOM" 'BEGIN {srand(r); printf "%.3f", m * rand()}'; }
+# The k-th random delay in [0, max) seconds, to the millisecond (from SEED and k alone: a
+# subshell does not advance bash's $RANDOM). Every 4th falls in the last 3 % of the time,
+# where the batch writes its statistics and a run its last block.
+delay() {
+  awk -v m="$1" -v k="$2" -v s="$seed" 'BEGIN {srand(7919 * s + k); f = rand(); if (k % 4 == 0) f = 0.97 + 0.03 * f;
+                                              printf "%.3f", m * f}'
+}
 wall() { local t0; t0=$(date +%s.%N); "$@" >/dev/null 2>&1; awk -v a="$t0" -v b="$(date +%s.%N)" 'BEGIN {print b - a}'; }
 killat() {  # killat SECONDS CMD...: run CMD, SIGKILL it after SECONDS (if still running)
   local s=$1; shift
@@ -34,7 +38,7 @@ total=$(wall "$exe" "${run[@]}" -o "$dir/run_full.h5")
 echo "uninterrupted: $total s"
 bad=0
 for i in $(seq "$n"); do
-  s=$(delay "$total")
+  s=$(delay "$total" "$i")
   rm -f "$dir/run_killed.h5"
   killat "$s" "$exe" "${run[@]}" -o "$dir/run_killed.h5"
   verdict=$(/usr/bin/python3 - "$dir/run_killed.h5" <<'PY'
@@ -75,17 +79,19 @@ bbad=0
 for i in $(seq "$n"); do
   cut=$dir/batch_killed.h5
   rm -f "$cut" "$cut.partial" "$cut.statistics.partial"
-  s=$(delay "$total")
+  s=$(delay "$total" "$((100 + i))")
   killat "$s" "$exe" batch "$job" -o "$cut" -q "${set_[@]}"
   note="killed at $s s"
+  [ -e "$cut.statistics.partial" ] && note="$note (inside the final statistics)"
   if [ ! -e "$cut" ]; then
     note="$note (before the file was in place)"
     "$exe" batch "$job" -o "$cut" -q "${set_[@]}" >/dev/null 2>&1
   else
     if [ $((i % 2)) -eq 0 ]; then
-      r=$(delay "$total")
+      r=$(delay "$total" "$((200 + i))")
       killat "$r" "$exe" batch "$job" -o "$cut" -q --resume "${set_[@]}"
       note="$note, its resume killed at $r s"
+      [ -e "$cut.statistics.partial" ] && note="$note (inside its statistics)"
     fi
     "$exe" batch "$job" -o "$cut" -q --resume "${set_[@]}" >/dev/null 2>"$dir/resume.err" ||
       note="$note; resume failed: $(tail -1 "$dir/resume.err")"

@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # Result files under write failures and kills, each a finding that once lost results or
 # crashed (the issue "Reliability you can prove"):
-#  1. `-o /dev/full` (every write: no space): exit 4 naming the cause, no crash in MPI_Finalize;
+#  1. `-o /dev/full`: refused (exit 2), the device left as it is (a result is built beside
+#     its path and renamed over it: never over a device);
+#  1b. a full file system (a 2 MB tmpfs, where this machine lets root mount one): exit 4
+#     naming the cause, no crash in MPI_Finalize, no `.partial` left; a batch the same;
 #  2. results the file system cannot hold: refused before statics, exit 4, nothing written;
 #  3. a run killed during statics: the file opens, status `running`, no records;
 #  4. the result file removed while the run writes it: exit 4, saying the records are lost.
@@ -12,9 +15,34 @@ mkdir -p "$tmp"
 fail() { echo "FAIL: $*"; exit 1; }
 
 out=$("$exe" run "$farms/oc4_semi.yaml" -o /dev/full -q --set solver.duration=1 2>&1); rc=$?
-[ $rc -eq 4 ] || fail "/dev/full: exit $rc (want 4): $out"
-grep -q "no space left on the device" <<<"$out" || fail "/dev/full: the cause is not named: $out"
-echo "1. /dev/full: exit 4, $(grep -o 'writing the results failed: [^(]*' <<<"$out")"
+[ $rc -eq 2 ] || fail "/dev/full: exit $rc (want 2): $out"
+grep -q "is not a regular file" <<<"$out" || fail "/dev/full: not refused as a device: $out"
+[ -c /dev/full ] || fail "/dev/full is no longer a device"
+echo "1. /dev/full: refused, exit 2, the device untouched"
+
+full=$tmp/full_fs
+mkdir -p "$full"
+if mountpoint -q "$full" || mount -t tmpfs -o size=2M tmpfs "$full" 2>/dev/null; then
+  trap 'umount "$full" 2>/dev/null' EXIT
+  rm -f "$full"/*
+  # The disk fills while the run is in its statics (another writer), so the first block of
+  # records finds no space.
+  "$exe" run "$farms/shared_mooring_demo.yaml" -o "$full/run.h5" -q --set solver.duration=60 \
+    --set output.interval=0.2 >"$tmp/full.log" 2>&1 &
+  pid=$!
+  sleep 1
+  dd if=/dev/zero of="$full/fill" bs=4k 2>/dev/null
+  wait $pid; rc=$?
+  out=$(cat "$tmp/full.log")
+  [ $rc -eq 4 ] || fail "full disk: exit $rc (want 4): $out"
+  grep -q "no space left on the device" <<<"$out" || fail "full disk: the cause is not named: $out"
+  ! grep -q "Segmentation" <<<"$out" || fail "full disk: crashed: $out"
+  [ ! -e "$full/run.h5.partial" ] || fail "full disk: a .partial file was left"
+  echo "1b. full file system: exit 4, $(grep -o 'writing the results failed: [^(]*' <<<"$out")"
+  umount "$full" 2>/dev/null || true
+else
+  echo "1b. full file system: not tested here (this machine does not let us mount a tmpfs)"
+fi
 
 rm -f "$tmp/huge.h5"
 out=$("$exe" run "$farms/oc4_semi.yaml" -o "$tmp/huge.h5" -q --set solver.duration=1e6 --set output.interval=0.002 \
