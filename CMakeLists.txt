@@ -48,6 +48,14 @@ endif()
 # same IEEE operations either way.
 # -fopenmp-simd: honour `#pragma omp simd` on the node loops (no OpenMP runtime involved).
 set(MOORFARM_OPT -fno-math-errno -fno-trapping-math -fopenmp-simd)
+# The sanitizer build (`.ci/run --sanitize`): AddressSanitizer and UndefinedBehaviorSanitizer
+# on everything, undefined behaviour fatal; Open MPI's own leaks are suppressed by name in
+# .ci/lsan.supp, not by turning leak detection off.
+option(MOORFARM_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(MOORFARM_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 set(MOORFARM_ARCH_FLAGS "")
 if(MOORFARM_NATIVE)
   # For every target alike: Eigen's alignment and vector width must agree across the library,

@@ -16,6 +16,7 @@
 #include "core/Error.hpp"
 #include "io/FarmReader.hpp"
 #include "io/MoorDynDeck.hpp"
+#include "io/Hdf5.hpp"
 #include "io/ResultWriter.hpp"
 #include "app/FarmRun.hpp"
 #include "batch/Job.hpp"
@@ -38,6 +39,27 @@ void refuseOutputOverInput(const std::string& output, const std::vector<std::str
       throw InputError("-o " + output + " is one of the files the farm is read from (" + in +
                        "); the result would replace it: choose another output file");
   }
+}
+
+/// An existing file at `output` that is not a moorfarm result (no `format` attribute "moorfarm
+/// results ..."; any other HDF5 file or anything else) is refused: a run would replace it.
+/// Returns true when it is an earlier result, which the run replaces (and says so).
+bool existingResult(const std::string& output) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(output, ec)) return false;  // new (or refused when created)
+  bool result = false;
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  if (H5Fis_hdf5(output.c_str()) > 0) {
+    const hid_t f = H5Fopen(output.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (f >= 0) {
+      result = io::h5::readStringAttribute(f, "format").rfind("moorfarm results", 0) == 0;
+      H5Fclose(f);
+    }
+  }
+  if (!result)
+    throw InputError("-o " + output + " exists and is not a moorfarm result file; the run would replace it: choose "
+                     "another output file, or remove it first");
+  return true;
 }
 
 /// Forwards records to the result file and shows progress on a terminal (one updating line).
@@ -111,6 +133,18 @@ RunSummary runFarm(const RunOptions& options, MPI_Comm comm, std::ostream& rank0
   std::ostream& log = rank == 0 ? rank0_log : quiet;
   system::FarmSpec spec = io::readFarm(options.farm, options.overrides);
   refuseOutputOverInput(options.output, spec.inputs);
+  int replaces = 0;  // rank 0 looks; every rank learns (the refusal is collective)
+  std::string refusal;
+  if (rank == 0) {
+    try {
+      replaces = existingResult(options.output) ? 1 : 0;
+    } catch (const InputError& e) {
+      replaces = -1, refusal = e.what();
+    }
+  }
+  MPI_Bcast(&replaces, 1, MPI_INT, 0, comm);
+  if (replaces < 0) throw InputError(refusal.empty() ? "-o " + options.output + " exists and is not a moorfarm result file" : refusal);
+  if (replaces > 0) log << "moorfarm: warning: " << options.output << " holds an earlier result; this run replaces it when it starts\n";
   for (const std::string& w : spec.warnings) log << "moorfarm: warning: " << w << "\n";
   if (options.statics_only) spec.solver.duration = 0.0;
   FarmRun run(spec, comm, options.force);  // refuses an unstable dt before anything is written

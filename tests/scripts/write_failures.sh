@@ -7,7 +7,9 @@
 #     naming the cause, no crash in MPI_Finalize, no `.partial` left; a batch the same;
 #  2. results the file system cannot hold: refused before statics, exit 4, nothing written;
 #  3. a run killed during statics: the file opens, status `running`, no records;
-#  4. the result file removed while the run writes it: exit 4, saying the records are lost.
+#  4. the result file removed while the run writes it: exit 4, saying the records are lost;
+#  5. `-o` naming an existing file that is not a moorfarm result: refused (exit 2), untouched;
+#     an earlier result is replaced, with a warning.
 #   tests/scripts/write_failures.sh MOORFARM FARM_DIR TMPDIR
 set -uo pipefail
 exe=$1 farms=$2 tmp=$3
@@ -79,3 +81,13 @@ out=$(cat "$tmp/removed.log")
 [ $rc -eq 4 ] || fail "removed: exit $rc (want 4): $out"
 grep -q "removed or replaced while the run wrote it" <<<"$out" || fail "removed: not reported: $out"
 echo "4. removed while written: exit 4, reported"
+
+echo "not a result" > "$tmp/other.txt"
+out=$("$exe" run "$farms/oc4_semi.yaml" -o "$tmp/other.txt" -q --set solver.duration=1 2>&1); rc=$?
+[ $rc -eq 2 ] || fail "existing non-result: exit $rc (want 2): $out"
+[ "$(cat "$tmp/other.txt")" = "not a result" ] || fail "existing non-result: the file was changed"
+"$exe" run "$farms/oc4_semi.yaml" -o "$tmp/earlier.h5" -q --set solver.duration=1 >/dev/null 2>&1
+out=$("$exe" run "$farms/oc4_semi.yaml" -o "$tmp/earlier.h5" -q --set solver.duration=1 2>&1); rc=$?
+[ $rc -eq 0 ] || fail "earlier result: exit $rc: $out"
+grep -q "holds an earlier result; this run replaces it" <<<"$out" || fail "earlier result replaced without a word: $out"
+echo "5. an existing non-result refused and untouched; an earlier result replaced with a warning"
