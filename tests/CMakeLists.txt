@@ -35,9 +35,16 @@ target_compile_definitions(moorfarm_tests PRIVATE
   MOORFARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MOORFARM_TEST_TMP="${CMAKE_CURRENT_BINARY_DIR}/tmp")
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+# The sanitizer build lists its tests when ctest runs, under the suppressions ctest is given
+# (.ci/run --sanitize): listing them at build time would meet Open MPI's leaks unsuppressed.
+if(MOORFARM_SANITIZE)
+  set(MOORFARM_DISCOVERY PRE_TEST)
+else()
+  set(MOORFARM_DISCOVERY POST_BUILD)
+endif()
 gtest_discover_tests(moorfarm_tests
   PROPERTIES ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_pml=ob1;OMPI_MCA_btl=self,vader;OMPI_MCA_osc=^ucx"
-  DISCOVERY_TIMEOUT 60)
+  DISCOVERY_TIMEOUT 60 DISCOVERY_MODE ${MOORFARM_DISCOVERY})
 
 # The shipped examples must stay valid and runnable.
 # check reaches each one's static equilibrium and holds its dt to the guard there; array_8x8's
