@@ -27,12 +27,12 @@ mkdir -p "$full"
 if mountpoint -q "$full" || mount -t tmpfs -o size=2M tmpfs "$full" 2>/dev/null; then
   trap 'umount "$full" 2>/dev/null' EXIT
   rm -f "$full"/*
-  # The disk fills while the run is in its statics (another writer), so the first block of
-  # records finds no space.
+  # The disk fills while the run is in its statics, so the first block of records finds no space.
   "$exe" run "$farms/shared_mooring_demo.yaml" -o "$full/run.h5" -q --set solver.duration=60 \
     --set output.interval=0.2 >"$tmp/full.log" 2>&1 &
   pid=$!
-  sleep 1
+  # Once the file is in place (its size checked, statics begun), another writer fills the disk.
+  for _ in $(seq 1200); do [ -e "$full/run.h5" ] && break; sleep 0.05; done
   dd if=/dev/zero of="$full/fill" bs=4k 2>/dev/null
   wait $pid; rc=$?
   out=$(cat "$tmp/full.log")
@@ -54,11 +54,12 @@ grep -q "the results need about" <<<"$out" || fail "too large: no estimate in: $
 [ ! -e "$tmp/huge.h5" ] || fail "too large: a file was left"
 echo "2. too large for the disk: exit 4, $(grep -o 'the results need about [^:]*' <<<"$out")"
 
-# The demo's statics take some seconds: killed 1 s in, it has not reached its dynamics.
 rm -f "$tmp/killed_statics.h5"
 "$exe" run "$farms/shared_mooring_demo.yaml" -o "$tmp/killed_statics.h5" -q --set solver.duration=10 >/dev/null 2>&1 &
 pid=$!
-sleep 1
+# Once its file is in place the run is in statics (some seconds): kill it half a second later.
+for _ in $(seq 1200); do [ -e "$tmp/killed_statics.h5" ] && break; sleep 0.05; done
+sleep 0.5
 kill -9 $pid 2>/dev/null
 wait $pid 2>/dev/null
 /usr/bin/python3 - "$tmp/killed_statics.h5" <<'PY' || fail "killed in statics: the file does not open as a running result"
