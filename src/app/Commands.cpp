@@ -41,25 +41,19 @@ void refuseOutputOverInput(const std::string& output, const std::vector<std::str
   }
 }
 
-/// An existing file at `output` that is not a moorfarm result (no `format` attribute "moorfarm
-/// results ..."; any other HDF5 file or anything else) is refused: a run would replace it.
-/// Returns true when it is an earlier result, which the run replaces (and says so).
-bool existingResult(const std::string& output) {
+/// What stands at `output` now: nothing (or what the file's creation refuses: a directory, a
+/// device), an earlier moorfarm result (`format` "moorfarm results ..."), or any other file.
+enum class ExistingOutput : int { None = 0, Result = 1, Other = 2 };
+ExistingOutput existingOutput(const std::string& output) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(output, ec)) return false;  // new (or refused when created)
-  bool result = false;
+  if (!std::filesystem::is_regular_file(output, ec)) return ExistingOutput::None;
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  if (H5Fis_hdf5(output.c_str()) > 0) {
-    const hid_t f = H5Fopen(output.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-    if (f >= 0) {
-      result = io::h5::readStringAttribute(f, "format").rfind("moorfarm results", 0) == 0;
-      H5Fclose(f);
-    }
-  }
-  if (!result)
-    throw InputError("-o " + output + " exists and is not a moorfarm result file; the run would replace it: choose "
-                     "another output file, or remove it first");
-  return true;
+  if (H5Fis_hdf5(output.c_str()) <= 0) return ExistingOutput::Other;
+  const hid_t f = H5Fopen(output.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (f < 0) return ExistingOutput::Other;
+  const bool result = io::h5::readStringAttribute(f, "format").rfind("moorfarm results", 0) == 0;
+  H5Fclose(f);
+  return result ? ExistingOutput::Result : ExistingOutput::Other;
 }
 
 /// Forwards records to the result file and shows progress on a terminal (one updating line).
@@ -133,18 +127,15 @@ RunSummary runFarm(const RunOptions& options, MPI_Comm comm, std::ostream& rank0
   std::ostream& log = rank == 0 ? rank0_log : quiet;
   system::FarmSpec spec = io::readFarm(options.farm, options.overrides);
   refuseOutputOverInput(options.output, spec.inputs);
-  int replaces = 0;  // rank 0 looks; every rank learns (the refusal is collective)
-  std::string refusal;
-  if (rank == 0) {
-    try {
-      replaces = existingResult(options.output) ? 1 : 0;
-    } catch (const InputError& e) {
-      replaces = -1, refusal = e.what();
-    }
-  }
-  MPI_Bcast(&replaces, 1, MPI_INT, 0, comm);
-  if (replaces < 0) throw InputError(refusal.empty() ? "-o " + options.output + " exists and is not a moorfarm result file" : refusal);
-  if (replaces > 0) log << "moorfarm: warning: " << options.output << " holds an earlier result; this run replaces it when it starts\n";
+  // Rank 0 looks; every rank learns (the refusal is collective). Anything but an earlier
+  // result is refused: the run would replace it.
+  int existing = rank == 0 ? static_cast<int>(existingOutput(options.output)) : 0;
+  MPI_Bcast(&existing, 1, MPI_INT, 0, comm);
+  if (existing == static_cast<int>(ExistingOutput::Other))
+    throw InputError("-o " + options.output + " exists and is not a moorfarm result file; the run would replace it: choose "
+                     "another output file, or remove it first");
+  if (existing == static_cast<int>(ExistingOutput::Result))
+    log << "moorfarm: warning: " << options.output << " holds an earlier result; this run replaces it when it starts\n";
   for (const std::string& w : spec.warnings) log << "moorfarm: warning: " << w << "\n";
   if (options.statics_only) spec.solver.duration = 0.0;
   FarmRun run(spec, comm, options.force);  // refuses an unstable dt before anything is written
@@ -161,7 +152,7 @@ RunSummary runFarm(const RunOptions& options, MPI_Comm comm, std::ostream& rank0
   summary.nodes = sys.totalNodes();
   solve::TimeStepChoice step = run.step();  // the guard looks again after statics
 
-  const long records = run.hasDynamics() ? std::lround(std::floor(spec.solver.duration / spec.output.interval)) + 1 : 1;
+  const long records = run.recordCount();
   io::ResultWriter::requireSpace(options.output, io::ResultWriter::estimateBytes(sys, spec.output, records), records, comm);
   io::ResultWriter writer(options.output, comm, sys, spec.output);
   writer.setAttribute("farm", options.farm);
@@ -299,7 +290,7 @@ void checkFarm(const RunOptions& options, std::ostream& out) {
   const bool above = step.dt > limit;
   out << "  solver: " << spec.solver.scheme << ", dt " << step.dt << " s, duration " << spec.solver.duration << " s"
       << (above ? "  (dt above the limit: run refuses it; --force starts it anyway)" : "") << "\n";
-  const long records = run.hasDynamics() ? std::lround(std::floor(spec.solver.duration / spec.output.interval)) + 1 : 1;
+  const long records = run.recordCount();
   out << "  results: " << records << " records every " << spec.output.interval << " s, about "
       << std::setprecision(3) << io::ResultWriter::estimateBytes(sys, spec.output, records) / 1e6 << " MB\n";
 }

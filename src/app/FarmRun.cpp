@@ -64,6 +64,10 @@ long FarmRun::recordEvery() const {
   return std::max(1L, std::lround(spec_.output.interval / step_.dt));
 }
 
+long FarmRun::recordCount() const {
+  return hasDynamics() ? std::lround(std::floor(spec_.solver.duration / spec_.output.interval)) + 1 : 1;
+}
+
 solve::StaticsResult FarmRun::statics(VecX& x, solve::Observer* observer) {
   solve::StaticsResult r;
   if (!spec_.statics.enabled) return r;

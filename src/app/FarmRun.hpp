@@ -31,6 +31,8 @@ class FarmRun {
   bool hasDynamics() const { return spec_.solver.duration > 0.0; }
   /// Steps between records: output.interval / dt, rounded (at least 1).
   long recordEvery() const;
+  /// Records the result file will hold: one every output.interval, t = 0 included (1 for statics only).
+  long recordCount() const;
 
   /// The static equilibrium from x (when statics are enabled). Throws NumericalError, with
   /// what to change, when it is not reached. Then the guard looks again at the equilibrium:

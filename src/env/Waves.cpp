@@ -209,17 +209,17 @@ void WaveField::kinematics(const Vec3& r, double t, Vec3& u, Vec3& a) const {
   a = ramp.r * Vec3(ah_x, ah_y, aw) + ramp.dr * Vec3(uh_x, uh_y, w);
 }
 
-bool WaveField::stale(const Vec3& r, std::int64_t step, const WaveProbe& probe) const {
+void WaveField::refresh(const Vec3& r, std::int64_t step, WaveProbe& probe) const {
   const double reach = probe.reach > 0.0 ? probe.reach : cache_distance_;
-  return step != probe.step || (r - probe.origin).squaredNorm() > reach * reach;
+  if (step != probe.step) {
+    sample(r, step, probe);
+  } else if ((r - probe.origin).squaredNorm() > reach * reach) {
+    sample(ahead(r, probe.origin, reach), step, probe);
+  }
 }
 
 const WaveProbe& WaveField::fresh(const Vec3& r, double t, WaveProbe& probe) const {
-  const auto step = static_cast<std::int64_t>(std::floor(t * inv_cache_step_));
-  if (stale(r, step, probe)) {
-    const double reach = probe.reach > 0.0 ? probe.reach : cache_distance_;
-    sample(step == probe.step ? ahead(r, probe.origin, reach) : r, step, probe);
-  }
+  refresh(r, static_cast<std::int64_t>(std::floor(t * inv_cache_step_)), probe);
   return probe;
 }
 
@@ -405,7 +405,7 @@ MOORFARM_HOT void WaveField::kinematics(int n, const double* x, const double* y,
       continue;
     }
     WaveProbe& p = probes[j];
-    if (stale(r, step, p)) sample(step == p.step ? ahead(r, p.origin, p.reach > 0.0 ? p.reach : cache_distance_) : r, step, p);
+    refresh(r, step, p);
     const Vec3 d(r.x() - p.origin.x(), r.y() - p.origin.y(), std::min(r.z(), 0.0) - std::min(p.origin.z(), 0.0));
     // Near the surface: out of the water above it.
     if (r.z() > -amp_sum_ && r.z() > cubicAt(p.eta, s) + lineAt(p.eta_x, s) * d.x() + lineAt(p.eta_y, s) * d.y()) {

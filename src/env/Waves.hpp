@@ -175,7 +175,9 @@ class WaveField {
   /// The probe ready for (r, t): sampled again when t is in another cache step or r has moved
   /// farther than the cache distance from where it was sampled.
   const WaveProbe& fresh(const Vec3& r, double t, WaveProbe& probe) const;
-  bool stale(const Vec3& r, std::int64_t step, const WaveProbe& probe) const;
+  /// The same for a cache step: sampled where r is at a new step, ahead of it (ahead()) when it
+  /// moved beyond its reach within the step.
+  void refresh(const Vec3& r, std::int64_t step, WaveProbe& probe) const;
   /// Sites [j, j + count) of one block of a store (fewer than a block, or one), freshened and
   /// interpolated through the block's lanes; the outputs indexed from 0.
   void blockPart(WaveSites& sites, int j, int count, const double* x, const double* y, const double* z,

@@ -76,6 +76,12 @@ inline std::vector<char> packStrings(const std::vector<std::string>& names, std:
   return data;
 }
 
+/// The directory a file path is in ("." for a bare name).
+inline std::string directoryOf(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  return slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+}
+
 /// Why `path` cannot take a result file, or "" when it can: it must be new or a regular file
 /// (a result is built beside it and renamed over it, which must never replace a device such
 /// as /dev/full, a directory or a pipe).
@@ -107,10 +113,8 @@ inline std::string whyWriteFailed(const std::string& path, int err) {
   }
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) return "the file was removed while it was written";
-  const std::size_t slash = path.find_last_of('/');
-  const std::string dir = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
   struct statvfs fs {};
-  if (::statvfs(dir.c_str(), &fs) == 0 && fs.f_bavail == 0) return "no space left on the device";
+  if (::statvfs(directoryOf(path).c_str(), &fs) == 0 && fs.f_bavail == 0) return "no space left on the device";
   return err != 0 ? std::strerror(err) : "the cause was not reported";
 }
 

@@ -55,8 +55,7 @@ double ResultWriter::estimateBytes(const system::System& sys, const system::Outp
 }
 
 void ResultWriter::requireSpace(const std::string& path, double bytes, long records, MPI_Comm comm) {
-  const std::size_t slash = path.find_last_of('/');
-  const std::string dir = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+  const std::string dir = h5::directoryOf(path);
   int rank = 0;
   MPI_Comm_rank(comm, &rank);
   // Unknown (a missing directory, which the file's creation reports): no refusal.

@@ -96,26 +96,17 @@ for i in $(seq "$n"); do
     "$exe" batch "$job" -o "$cut" -q --resume "${set_[@]}" >/dev/null 2>"$dir/resume.err" ||
       note="$note; resume failed: $(tail -1 "$dir/resume.err")"
   fi
-  verdict=$(/usr/bin/python3 - "$ref" "$cut" <<'PY'
+  verdict=$(PYTHONPATH="$(dirname "$0")" /usr/bin/python3 - "$ref" "$cut" <<'PY'
 import sys
 import h5py
-import numpy as np
+import same_batch
 try:
     with h5py.File(sys.argv[1], "r") as ref, h5py.File(sys.argv[2], "r") as cut:
         if cut.attrs["status"] != b"complete":
             print(f"BAD: status {cut.attrs['status']!r}")
             sys.exit(0)
-        names = []
-        ref.visititems(lambda n, o: names.append(n) if isinstance(o, h5py.Dataset) else None)
-        for n in names:
-            if n in ("cases/wall_time", "cases/ranks", "cases/statics_from"):
-                continue
-            a, b = ref[n][()], cut[n][()]
-            same = np.array_equal(a.view(np.uint64), b.view(np.uint64)) if a.dtype == np.float64 else np.array_equal(a, b)
-            if not same:
-                print(f"BAD: {n} differs from the uninterrupted batch")
-                sys.exit(0)
-        print(f"ok: complete, {len(names) - 3} datasets identical")
+        count, differs = same_batch.compared(ref, cut)
+        print(f"BAD: {differs} differs from the uninterrupted batch" if differs else f"ok: complete, {count} datasets identical")
 except OSError as e:
     print(f"BAD: does not open ({e})")
 PY

@@ -42,12 +42,12 @@ with h5py.File(sys.argv[1], "r") as f:  # it opens
 PY
 )
 mpirun -n "$again" --oversubscribe "$exe" batch "$job" -o "$cut" -q --resume "${extra[@]}" 2>"$dir/resume.log"
-/usr/bin/python3 - "$ref" "$cut" "$dir/resume.log" "$before" "$dir/before.json" <<'PY'
+PYTHONPATH="$(dirname "$0")" /usr/bin/python3 - "$ref" "$cut" "$dir/resume.log" "$before" "$dir/before.json" <<'PY'
 import json
 import re
 import sys
 import h5py
-import numpy as np
+import same_batch
 ref_path, cut_path, log_path, before = sys.argv[1], sys.argv[2], sys.argv[3], int(sys.argv[4])
 log = open(log_path).read()
 m = re.search(r"(\d+) to run \((\d+) already in", log)
@@ -61,13 +61,7 @@ with h5py.File(ref_path, "r") as ref, h5py.File(cut_path, "r") as cut:
     wall = cut["/cases/wall_time"][()]
     for c, w in json.load(open(sys.argv[5])).items():
         assert wall[int(c)] == w, f"case {c} finished before the kill but was run again"
-    names = []
-    ref.visititems(lambda n, o: names.append(n) if isinstance(o, h5py.Dataset) else None)
-    for n in names:
-        if n in ("cases/wall_time", "cases/ranks", "cases/statics_from"):
-            continue
-        a, b = ref[n][()], cut[n][()]
-        same = np.array_equal(a.view(np.uint64), b.view(np.uint64)) if a.dtype == np.float64 else np.array_equal(a, b)
-        assert same, f"dataset {n} differs from the uninterrupted run"
-print(f"killed with {before} cases finished; resume ran the other {ran}; {len(names) - 3} datasets identical to the uninterrupted run")
+    count, differs = same_batch.compared(ref, cut)
+    assert differs is None, f"dataset {differs} differs from the uninterrupted run"
+print(f"killed with {before} cases finished; resume ran the other {ran}; {count} datasets identical to the uninterrupted run")
 PY
