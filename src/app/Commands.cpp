@@ -286,13 +286,22 @@ void checkFarm(const RunOptions& options, std::ostream& out) {
         << (first.estimate.dt < step.estimate.dt ? "; a given solver.dt above it is refused before statics" : "")
         << "\n";
   if (step.estimate.undamped) out << "  that mode has no damping: " << step.estimate.advice << "\n";
-  const double limit = spec.solver.dt_margin * std::min(step.estimate.dt, first.estimate.dt);
-  const bool above = step.dt > limit;
+  // As FarmRun refuses: a given solver.dt above the limit on the first-guess shapes (before
+  // statics) or on the equilibrium; a step chosen by solver.cfl follows the equilibrium's.
+  const double margin = spec.solver.dt_margin;
+  const bool above_first = spec.solver.dt > 0.0 && step.dt > margin * first.estimate.dt;
+  const bool above = above_first || step.dt > margin * step.estimate.dt;
   out << "  solver: " << spec.solver.scheme << ", dt " << step.dt << " s, duration " << spec.solver.duration << " s"
-      << (above ? "  (dt above the limit: run refuses it; --force starts it anyway)" : "") << "\n";
+      << (above ? (options.force ? "  (dt above the limit: --force starts it anyway)" : "  (dt above the limit: run refuses it)") : "")
+      << "\n";
   const long records = run.recordCount();
   out << "  results: " << records << " records every " << spec.output.interval << " s, about "
       << std::setprecision(3) << io::ResultWriter::estimateBytes(sys, spec.output, records) / 1e6 << " MB\n";
+  // check refuses what run refuses, with the same message (exit 2).
+  if (above && !options.force) {
+    const solve::TimeStepChoice& tight = above_first && first.estimate.dt < step.estimate.dt ? first : step;
+    throw InputError(solve::stepRefusal(spec.solver, {step.dt, tight.estimate}));
+  }
 }
 
 void describePartition(const RunOptions& options, int ranks, std::ostream& out) {

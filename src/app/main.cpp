@@ -49,6 +49,7 @@ int main(int argc, char** argv) {
   check->add_flag("--quick", opt.quick,
                   "the stable step on the first-guess shapes only (no static equilibrium: faster, and the run may "
                   "find a smaller step at the equilibrium)");
+  check->add_flag("--force", opt.force, "report a dt above the stable-step estimate instead of refusing it, as run --force runs it");
   int ranks = 1;
   CLI::App* part = cli.add_subcommand("partition", "how the farm splits into mooring clusters over N ranks");
   addCommon(part);

@@ -262,6 +262,7 @@ class DeckReader {
   std::vector<FailureDef> failures_;
   std::vector<std::string> warnings_;
   bool node_outputs_ = false;
+  bool no_statics_ = false;  // TmaxIC 0
 
   // Options, in moorfarm's terms.
   std::string depth_, rho_ = "1025", g_ = "9.80665", kbot_ = "3.0e6", cbot_ = "3.0e5", friction_ = "0",
@@ -732,7 +733,12 @@ void DeckReader::readOptions() {
       fail(r, 0, r.fields[1].text + " '" + value + "': " +
                      (key == "waterkin" ? "MoorDyn water-kinematics files" : "3D seafloor files") +
                      " are not supported by moorfarm");
-    } else if (key == "dtic" || key == "icdt" || key == "tmaxic" || key == "ictmax" || key == "cdscaleic" ||
+    } else if (key == "tmaxic" || key == "ictmax") {
+      // MoorDyn relaxes to equilibrium for up to TmaxIC seconds; 0 starts the dynamics from
+      // the given positions (its catenary first guess), as statics.enabled: false does.
+      if (std::strtod(num().c_str(), nullptr) <= 0.0) no_statics_ = true;
+      else skipped("it tunes MoorDyn's initial-condition solver; moorfarm's static solve converges to statics.tolerance");
+    } else if (key == "dtic" || key == "icdt" || key == "cdscaleic" ||
                key == "icdfac" || key == "threshic" || key == "icthresh" || key == "icgendynamic" ||
                key == "gendynamicic") {
       num();
@@ -943,6 +949,7 @@ std::string DeckReader::emit() const {
     if (std::isfinite(dt)) y << ", dt: " << (dt_.empty() || dt < std::strtod(dt_.c_str(), nullptr) ? shortest(dt) : dt_);
   }
   y << "}\n";
+  if (no_statics_) y << "statics: {enabled: false}  # TmaxIC 0: no initial-condition solve\n";
   y << "output: {";
   if (!dt_out_.empty() && std::strtod(dt_out_.c_str(), nullptr) > 0.0) y << "interval: " << dt_out_ << ", ";
   y << "node_positions: " << (node_outputs_ ? "true" : "false") << "}\n";

@@ -9,6 +9,20 @@
 
 namespace moorfarm::solve {
 
+std::string stepRefusal(const system::SolverSpec& solver, const TimeStepChoice& c) {
+  std::ostringstream m;
+  m << "solver.dt: " << c.dt << " s exceeds the stable step of this scene with scheme " << solver.scheme
+    << ", " << c.estimate.dt << " s (" << c.estimate.what << "), times solver.dt_margin = " << solver.dt_margin
+    << "; allowed: dt <= " << solver.dt_margin * c.estimate.dt << " s. ";
+  if (c.estimate.undamped)
+    m << "That mode has no damping and " << solver.scheme << " amplifies such a mode at every step (the limit "
+      << "keeps its growth under " << kAllowedGrowth << "x over the " << solver.duration << " s run): "
+      << c.estimate.advice << ". ";
+  m << "Use a smaller solver.dt or set solver.cfl instead (--force starts it anyway; the instability "
+       "monitor still stops it if it goes unstable).";
+  return m.str();
+}
+
 TimeStepChoice chooseTimeStep(const system::SolverSpec& solver, system::System& sys, bool force,
                               const VecX* state) {
   if (state) {
@@ -18,19 +32,7 @@ TimeStepChoice chooseTimeStep(const system::SolverSpec& solver, system::System& 
   const auto scheme = makeIntegrator(solver.scheme);
   TimeStepChoice c{0.0, guardLimit(sys, *scheme, solver.duration)};
   c.dt = solver.dt > 0.0 ? solver.dt : solver.cfl * c.estimate.dt;
-  if (c.dt > solver.dt_margin * c.estimate.dt && !force) {
-    std::ostringstream m;
-    m << "solver.dt: " << c.dt << " s exceeds the stable step of this scene with scheme " << solver.scheme
-      << ", " << c.estimate.dt << " s (" << c.estimate.what << "), times solver.dt_margin = " << solver.dt_margin
-      << "; allowed: dt <= " << solver.dt_margin * c.estimate.dt << " s. ";
-    if (c.estimate.undamped)
-      m << "That mode has no damping and " << solver.scheme << " amplifies such a mode at every step (the limit "
-        << "keeps its growth under " << kAllowedGrowth << "x over the " << solver.duration << " s run): "
-        << c.estimate.advice << ". ";
-    m << "Use a smaller solver.dt or set solver.cfl instead (--force starts it anyway; the instability "
-         "monitor still stops it if it goes unstable).";
-    throw InputError(m.str());
-  }
+  if (c.dt > solver.dt_margin * c.estimate.dt && !force) throw InputError(stepRefusal(solver, c));
   return c;
 }
 
@@ -66,6 +68,16 @@ StaticsResult solveStatics(system::System& sys, VecX& x, const system::StaticsSp
         res.converged = true;
         x = probe;
         return res;
+      }
+      if (it == 0 && !(dt_estimate < 1e299)) {
+        // Something moves and nothing gives it a stiffness (no line, no hydrostatics): no
+        // pseudo-time step exists, and no equilibrium it could relax to.
+        int index = -1, node = -1;
+        std::string mine;
+        if (sys.maxAccelerationHere(dxdt, &index) == res.residual && index >= 0) mine = sys.describeStateIndex(index, &node);
+        throw InputError("statics: " + sys.agreeMessage(mine) + " accelerates at " + std::to_string(res.residual) +
+                         " m/s^2 with nothing to hold it (no line, no hydrostatic stiffness), so there is no static "
+                         "equilibrium to relax to; set statics.enabled: false to start the dynamics from the given positions");
       }
       if (it >= spec.max_iterations) {
         // Where it fails to settle: the rank that holds the largest residual names it.

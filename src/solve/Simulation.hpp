@@ -34,6 +34,8 @@ struct TimeStepChoice {
 };
 TimeStepChoice chooseTimeStep(const system::SolverSpec& solver, system::System& sys, bool force,
                               const VecX* state = nullptr);
+/// What a refused step is told: the step, the limit and its mode, and what to do instead.
+std::string stepRefusal(const system::SolverSpec& solver, const TimeStepChoice& choice);
 
 /// How runDynamics re-checks the step when the scene changes under it (a failure, a line
 /// reaching the seabed the guard had not counted on): with `refuse` (what `run`, a batch case

@@ -1156,8 +1156,35 @@ void System::forEachMassOnLines(
   }
 }
 
+void System::forEachOwnMode(
+    const std::function<void(const LineSprings& sp, const std::string& object, const char* mechanism)>& f) const {
+  // A body: each degree of freedom with its diagonal hydrostatic stiffness, over its mass (or
+  // principal inertia) and added mass, with its linear damping.
+  for (const model::Body& b : bodies_) {
+    for (int i = 0; i < 6; ++i) {
+      const double k = b.hydrostatic(i, i);
+      const double m = (i < 3 ? b.mass : b.inertia[i - 3] + b.added_inertia[i - 3]) + b.added_mass(i, i);
+      if (k > 0.0 && m > 0.0) f({k, b.damping_linear[i], m}, "body " + b.name, "body hydrostatic stiffness");
+    }
+  }
+  // A rod that moves: heave on the water plane it has lying flat in the surface (d L, the
+  // largest any pose gives), with its mass and the added mass of the part a floating rod has
+  // under water (its weight over the weight of water it could displace, at most all of it).
+  for (const model::Rod& r : rods_) {
+    if (rodStateSize(r) == 0) continue;
+    const double d = r.type.diameter, len = r.length();
+    const double volume = 0.25 * kPi * d * d * len, rho = env_->water_density;
+    const double wet = volume > 0.0 ? std::clamp(r.mass() / (rho * volume), 0.0, 1.0) : 0.0;
+    const double k = rho * env_->gravity * d * len, m = r.mass() + r.type.Ca * rho * volume * wet;
+    if (k > 0.0 && m > 0.0) f({k, 0.0, m}, "rod " + r.name, "rod heave on the water plane");
+  }
+}
+
 System::StepEstimate System::stableTimeStep() const {
   StepEstimate best{1e300, "scene", "nothing limits the step"};
+  forEachOwnMode([&](const LineSprings& sp, const std::string& object, const char* mechanism) {
+    if (2.0 / std::sqrt(sp.k / sp.m) < best.dt) best = {2.0 / std::sqrt(sp.k / sp.m), object, mechanism};
+  });
   for (const model::Line& line : lines_) {
     const auto lim = line.stableTimeStep();
     if (lim.dt < best.dt) best = {lim.dt, "line " + line.name(), lim.mechanism};
@@ -1218,6 +1245,9 @@ std::vector<model::SceneMode> System::guardModes() {
   forEachMassOnLines([&](double mass, const std::vector<int>& points, const std::string& object, const char* mechanism) {
     const LineSprings sp = lineSprings(mass, points);
     if (sp.k > 0.0 && sp.m > 0.0) out.push_back({{springMode(sp), mechanism}, object});
+  });
+  forEachOwnMode([&](const LineSprings& sp, const std::string& object, const char* mechanism) {
+    out.push_back({{springMode(sp), mechanism}, object});
   });
   return out;
 }

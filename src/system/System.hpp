@@ -310,6 +310,11 @@ class System {
   void forEachMassOnLines(
       const std::function<void(double mass, const std::vector<int>& points, const std::string& object,
                                const char* mechanism)>& f) const;
+  /// The modes a free body or a free or pinned rod has on its own, lines or none: a body's
+  /// hydrostatic stiffness per degree of freedom, a rod's heave on the water plane it has
+  /// floating flat. Parameters only, alike on every rank. They matter where nothing faster
+  /// bounds the step: a rod or body with no lines.
+  void forEachOwnMode(const std::function<void(const LineSprings& sp, const std::string& object, const char* mechanism)>& f) const;
 
   // Failures: definitions, which have happened, and the lines whose end tensions they watch.
   std::vector<FailureSpec> failures_;

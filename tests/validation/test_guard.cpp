@@ -363,3 +363,27 @@ TEST(Monitor, ItsPaceGateFollowsTheScheme) {
   EXPECT_EQ(solve::InstabilityMonitor::slowestPace(*solve::makeIntegrator("rk4")), cap);
   EXPECT_EQ(solve::InstabilityMonitor::slowestPace(*solve::makeIntegrator("euler")), 0.0);
 }
+
+TEST(Guard, StaticsOfAFreePointWithNothingToHoldItIsRefusedWithTheWayOut) {
+  // A free point and no line: nothing gives a stiffness, so no pseudo-time step exists (the
+  // estimate is "nothing limits the step") and there is no equilibrium; the static solve once
+  // stepped at 0.3e300 s to an infinite residual. It says so, and what to do.
+  system::FarmSpec s;
+  s.environment.depth = 100.0;
+  model::Point p;
+  p.name = "P";
+  p.kind = model::PointKind::Free;
+  p.position = Vec3(0.0, 0.0, -10.0);
+  p.mass = 100.0;
+  s.points.push_back(p);
+  system::System sys(s);
+  VecX x = sys.initialState();
+  try {
+    solve::solveStatics(sys, x, s.statics, nullptr);
+    ADD_FAILURE() << "statics of an unheld point was not refused";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("point P"), std::string::npos) << m;
+    EXPECT_NE(m.find("statics.enabled: false"), std::string::npos) << m;
+  }
+}

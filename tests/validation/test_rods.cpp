@@ -204,6 +204,40 @@ TEST(Rod, FreeHorizontalRodReleasedUnderWaterAcceleratesAsNetBuoyancyOverMassPlu
   }
 }
 
+TEST(Rod, AloneWithNoLinesItsHeaveOnTheWaterPlaneBoundsTheStepAndStaticsFloatsItAtItsDraft) {
+  // A free rod and nothing else (MoorDyn's rod_tests/AddedMass.txt is one): no line bounds the
+  // step, so the static solve once stepped at the 1e300 s "nothing limits" estimate and went
+  // to an infinite residual. Its own fastest mode is heave on the water plane it has floating
+  // flat, k = rho g d L, over its mass and the added mass of its wet share m / (rho V).
+  const model::Rod rod = horizontalRod(4);
+  const double R = 0.6, L = 10.0, m = 5000.0, V = M_PI * R * R * L;
+  system::System sys(rodAlone(rod, kRho));
+  const double wet = m / (kRho * V);
+  const double omega = std::sqrt(kRho * kG * 2.0 * R * L / (m + 0.9 * kRho * V * wet));
+  const auto est = sys.stableTimeStep();
+  EXPECT_EQ(est.object, "rod R");
+  EXPECT_NEAR(est.dt, 2.0 / omega, 1e-12 * est.dt);
+  // Released 50 m down, it rises and floats level: the wet part of each disk is the segment
+  // below a chord at height h under the axis, R^2 acos(h / R) - h sqrt(R^2 - h^2) = wet pi R^2
+  // (h solved by bisection; h > 0 as the rod is lighter than half its volume of water).
+  VecX x = sys.initialState();
+  system::StaticsSpec spec;
+  spec.tolerance = 1e-6;
+  const auto r = solve::solveStatics(sys, x, spec, nullptr);
+  ASSERT_TRUE(r.converged) << r.residual << " after " << r.iterations;
+  double lo = -R, hi = R;
+  for (int i = 0; i < 100; ++i) {
+    const double h = 0.5 * (lo + hi);
+    const double area = R * R * std::acos(h / R) - h * std::sqrt(R * R - h * h);
+    (area > wet * M_PI * R * R ? lo : hi) = h;
+  }
+  const double h = 0.5 * (lo + hi);
+  // x holds end A (3) and the rod's orientation (4) first; both ends at the axis height h.
+  const Vec3 a = x.segment<3>(0);
+  EXPECT_NEAR(a.z(), h, 1e-6) << "a residual of 1e-6 m/s^2 on the heave stiffness k / (m + a) leaves ~1e-7 m";
+  EXPECT_NEAR(a.x(), -5.0, 1e-6);  // no horizontal force on a level floating rod
+}
+
 TEST(Rod, PinnedRodHangsAtTheAngleOfAConstantAcceleration) {
   // A rod pinned to a platform towed with constant acceleration a hangs, in the platform's
   // frame, along g_eff = (-a, 0, -g): at atan(-a/g) from the vertical (air: no water loads).
