@@ -52,6 +52,16 @@ set(MOORFARM_OPT -fno-math-errno -fno-trapping-math -fopenmp-simd)
 # on everything, undefined behaviour fatal; Open MPI's own leaks are suppressed by name in
 # .ci/lsan.supp, not by turning leak detection off.
 option(MOORFARM_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+# The fuzz targets as libFuzzer binaries (clang only): every target compiled with coverage
+# instrumentation and ASan + UBSan, for the long runs of tests/fuzz/README.md.
+option(MOORFARM_FUZZ "Build tests/fuzz with libFuzzer, ASan and UBSan (clang)" OFF)
+if(MOORFARM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "MOORFARM_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(MOORFARM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)

@@ -3,6 +3,7 @@
 # multi-rank tests arrive with the partitioning work).
 include(GoogleTest)
 add_subdirectory(bench)
+add_subdirectory(fuzz)
 
 add_executable(moorfarm_tests
   test_main.cpp
