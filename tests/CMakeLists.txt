@@ -57,6 +57,7 @@ foreach(farm oc4_semi oc4_semi_jonswap oc4_array_2x2 oc4_array_4x4_failures oc4_
   endif()
   add_test(NAME example.check.${farm} COMMAND moorfarm check ${PROJECT_SOURCE_DIR}/farm/${farm}.yaml ${quick})
   set_tests_properties(example.check.${farm} PROPERTIES
+    PASS_REGULAR_EXPRESSION "memory: [0-9.]+ MB peak resident here"
     FAIL_REGULAR_EXPRESSION "dt above the limit"
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endforeach()

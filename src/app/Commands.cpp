@@ -1,6 +1,7 @@
 #include "app/Commands.hpp"
 
 #include "core/BuildInfo.hpp"
+#include "solve/Integrator.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -297,6 +298,18 @@ void checkFarm(const RunOptions& options, std::ostream& out) {
   const long records = run.recordCount();
   out << "  results: " << records << " records every " << spec.output.interval << " s, about "
       << std::setprecision(3) << io::ResultWriter::estimateBytes(sys, spec.output, records) / 1e6 << " MB\n";
+  // Memory: what this process holds now, measured (the model with its line and wave caches,
+  // and statics), and what a run adds: the integrator's copies of the state and the result
+  // writer's block of records. Per rank a run holds about its share of the model.
+  {
+    const auto scheme = solve::makeIntegrator(spec.solver.scheme);
+    const double state_bytes = 8.0 * static_cast<double>(sys.stateSize()) * (scheme->evaluationsPerStep() + 3);
+    const double buffer_bytes = io::ResultWriter::estimateBytes(sys, spec.output, std::min<long>(records, 64));
+    out << "  memory: " << std::setprecision(3) << core::peakResidentBytes() / 1e6
+        << " MB peak resident here (the model, its caches" << (equilibrium ? ", statics" : "")
+        << "); a run adds about " << (state_bytes + buffer_bytes) / 1e6 << " MB (" << spec.solver.scheme
+        << " stages of the state, a block of records)\n";
+  }
   // check refuses what run refuses, with the same message (exit 2).
   if (above && !options.force) {
     const solve::TimeStepChoice& tight = above_first && first.estimate.dt < step.estimate.dt ? first : step;

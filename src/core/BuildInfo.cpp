@@ -1,5 +1,6 @@
 #include "core/BuildInfo.hpp"
 
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -38,6 +39,14 @@ std::string cpuModel() {
       if (colon != std::string::npos) return line.substr(line.find_first_not_of(" \t", colon + 1));
     }
   return "unknown CPU";
+}
+
+double peakResidentBytes() {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("VmHWM:", 0) == 0) return 1024.0 * std::strtod(line.c_str() + 6, nullptr);  // "VmHWM:  1234 kB"
+  return 0.0;
 }
 
 namespace {

@@ -11,6 +11,9 @@ namespace moorfarm::core {
 std::string simdPath();
 /// The CPU this process runs on ("model name" of /proc/cpuinfo; "unknown CPU" elsewhere).
 std::string cpuModel();
+/// The most memory this process has held resident so far (VmHWM of /proc/self/status) [bytes];
+/// 0 where that is not known.
+double peakResidentBytes();
 /// One line: "moorfarm 0.1.0 (commit abc1234, GCC 12.2.0, -march=native -mno-avx512f, avx2+fma)".
 std::string buildLine();
 /// Several lines: buildLine(), the options and the CPU.
