@@ -249,6 +249,15 @@ add_test(NAME batch.killed_and_resumed
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/killed_batch.sh $<TARGET_FILE:moorfarm>
           ${PROJECT_SOURCE_DIR}/jobs/sea_states.yaml ${CMAKE_CURRENT_BINARY_DIR}/tmp/batch_killed 2 3
           -- --set solver.duration=40 --set environment.waves.components=20)
+# mpirun killed alone: the ranks of a run and of a batch die with it at once and write
+# nothing more (they once ran on for a second, writing); the batch resumed at once is exact.
+add_test(NAME cli.killed_mpirun_stops_ranks
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/killed_mpirun.sh $<TARGET_FILE:moorfarm>
+          ${PROJECT_SOURCE_DIR}/farm/oc4_array_2x2.yaml ${PROJECT_SOURCE_DIR}/jobs/sea_states.yaml
+          ${CMAKE_CURRENT_BINARY_DIR}/tmp/killed_mpirun
+          -- --set solver.duration=40 --set environment.waves.components=20)
+set_tests_properties(cli.killed_mpirun_stops_ranks PROPERTIES
+  PASS_REGULAR_EXPRESSION "ranks gone [0-9]+ ms after mpirun was killed.*datasets identical to the uninterrupted run")
 # Cases that diverge or have bad input are recorded as failed and the batch goes on; the file
 # is protected from overwriting and from a resume by another job.
 add_test(NAME batch.failed_cases_recorded

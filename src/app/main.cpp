@@ -1,5 +1,6 @@
 // moorfarm: the command line. Parses arguments and hands over to app/Commands.
 #include <mpi.h>
+#include <sys/prctl.h>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -19,6 +20,16 @@ int main(int argc, char** argv) {
   // A file-size limit (ulimit -f) reached makes a write fail with EFBIG, reported as such
   // (OutputError), instead of killing the process with the file half written.
   std::signal(SIGXFSZ, SIG_IGN);
+  // A rank started by mpirun dies with it. Killed, mpirun leaves its ranks running for a
+  // second or more, still stepping and writing: a file they share could change under a
+  // --resume started then. The kernel's parent-death signal stops them at once, as a kill of
+  // the whole job would (the file is as the last flush left it). A run started on its own
+  // (a singleton, or under nohup) does not depend on its parent.
+  if (std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr || std::getenv("PMIX_RANK") != nullptr) {
+    const pid_t launcher = getppid();
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (getppid() != launcher) return 1;  // the launcher died before that took effect
+  }
   MPI_Init(&argc, &argv);
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);

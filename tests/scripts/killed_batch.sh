@@ -24,9 +24,18 @@ for _ in $(seq 600); do
   sleep 0.05
   [ "$(done_cases)" -ge 4 ] && break
 done
-pkill -9 -f -- "-o $cut" || true
-kill -9 "$pid" 2>/dev/null || true
-wait "$pid" 2>/dev/null || true
+if [ "${KILL:-all}" = launcher ]; then
+  # mpirun alone (tests/scripts/killed_mpirun.sh): its ranks must go with it, at once, and
+  # the resume below starts as soon as they have.
+  kill -9 "$pid"
+  wait "$pid" 2>/dev/null || true
+  for _ in $(seq 50); do pgrep -f -- "-o $cut" > /dev/null || break; sleep 0.01; done
+  if pgrep -f -- "-o $cut" > /dev/null; then echo "batch ranks still running 0.5 s after mpirun was killed"; pkill -9 -f -- "-o $cut"; exit 1; fi
+else
+  pkill -9 -f -- "-o $cut" || true
+  kill -9 "$pid" 2>/dev/null || true
+  wait "$pid" 2>/dev/null || true
+fi
 before=$(/usr/bin/python3 - "$cut" "$dir/before.json" <<'PY'
 import json
 import sys
