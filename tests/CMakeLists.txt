@@ -249,6 +249,13 @@ add_test(NAME batch.killed_and_resumed
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/killed_batch.sh $<TARGET_FILE:moorfarm>
           ${PROJECT_SOURCE_DIR}/jobs/sea_states.yaml ${CMAKE_CURRENT_BINARY_DIR}/tmp/batch_killed 2 3
           -- --set solver.duration=40 --set environment.waves.components=20)
+# A batch that loses one rank mid-case (SIGKILL; mpirun then aborts the rest): rank 0, which
+# hosts the work queue, and a worker. The file resumes to the uninterrupted numbers.
+foreach(victim 1 3)
+  add_test(NAME batch.lost_rank_${victim}_and_resumed
+    COMMAND bash -c "KILL=rank:${victim} bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/killed_batch.sh $<TARGET_FILE:moorfarm> ${PROJECT_SOURCE_DIR}/jobs/sea_states.yaml ${CMAKE_CURRENT_BINARY_DIR}/tmp/batch_lost_rank_${victim} 3 2 -- --set solver.duration=40 --set environment.waves.components=20")
+  set_tests_properties(batch.lost_rank_${victim}_and_resumed PROPERTIES PASS_REGULAR_EXPRESSION "datasets identical to the uninterrupted run")
+endforeach()
 # mpirun killed alone: the ranks of a run and of a batch die with it at once and write
 # nothing more (they once ran on for a second, writing); the batch resumed at once is exact.
 add_test(NAME cli.killed_mpirun_stops_ranks

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Resume: a batch on RANKS ranks killed with SIGKILL part-way leaves a file that opens; the
+# Resume: a batch on RANKS ranks killed with SIGKILL part-way (every process; or, with
+# KILL=launcher, mpirun alone; with KILL=rank:N, one rank) leaves a file that opens; the
 # same batch with --resume on RESUME ranks runs exactly the cases that were not finished
 # (those that were keep their rows untouched), and the result equals an uninterrupted one-rank
 # run to the bit.
@@ -24,7 +25,15 @@ for _ in $(seq 600); do
   sleep 0.05
   [ "$(done_cases)" -ge 4 ] && break
 done
-if [ "${KILL:-all}" = launcher ]; then
+if [[ "${KILL:-all}" == rank:* ]]; then
+  # One rank lost mid-case (KILL=rank:N, the N-th process mpirun started, 1 = rank 0): mpirun
+  # aborts the others, and what the file holds must resume like any kill.
+  victim=$(pgrep -P "$pid" | sort -n | sed -n "${KILL#rank:}p")
+  [ -n "$victim" ] || { echo "no rank ${KILL#rank:} under mpirun"; exit 1; }
+  kill -9 "$victim"
+  wait "$pid" 2>/dev/null || true
+  for _ in $(seq 300); do pgrep -f -- "-o $cut" > /dev/null || break; sleep 0.01; done
+elif [ "${KILL:-all}" = launcher ]; then
   # mpirun alone (tests/scripts/killed_mpirun.sh): its ranks must go with it, at once, and
   # the resume below starts as soon as they have.
   kill -9 "$pid"
