@@ -249,6 +249,14 @@ add_test(NAME batch.killed_and_resumed
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/killed_batch.sh $<TARGET_FILE:moorfarm>
           ${PROJECT_SOURCE_DIR}/jobs/sea_states.yaml ${CMAKE_CURRENT_BINARY_DIR}/tmp/batch_killed 2 3
           -- --set solver.duration=40 --set environment.waves.components=20)
+# Killed inside the final statistics write, at each of its writes, its close and its rename
+# (under gdb): the file is as before the statistics began and resumes to the same numbers.
+add_test(NAME batch.killed_in_statistics_and_resumed
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/kill_in_statistics.sh $<TARGET_FILE:moorfarm>
+          ${PROJECT_SOURCE_DIR}/jobs/sea_states.yaml ${CMAKE_CURRENT_BINARY_DIR}/tmp/batch_kill_in_statistics
+          -- --set solver.duration=5 --set environment.waves.components=20)
+set_tests_properties(batch.killed_in_statistics_and_resumed PROPERTIES
+  PASS_REGULAR_EXPRESSION "all kill points inside the statistics: resumed identical")
 # A batch that loses one rank mid-case (SIGKILL; mpirun then aborts the rest): rank 0, which
 # hosts the work queue, and a worker. The file resumes to the uninterrupted numbers.
 foreach(victim 1 3)
