@@ -41,6 +41,11 @@ templates:
         - [-8.534e7, 0, 0, 0, 7.247e9, 0]
         - [0, 0, 0, 0, 0, 0]
       hydrostatic: [0, 0, 3.744e6, 1.4527e9, 1.4527e9, 0]  # N/m, N m/rad (diagonal)
+      # The waves press on the water plane at the reference point (the default `waterplane`:
+      # 372.47 m^2 there), where the long-wave model also puts Froude-Krylov on the volume and
+      # the added mass's share (at cb). Patches at the four columns without the columns' own
+      # volume and added-mass terms there would not cancel them column by column: pitch came
+      # out 3.3x the centred model's at 10 s. That needs the platform built of its members.
     points:
       F1: {type: coupled, position: [20.434, 35.393, -14.0]}
       F2: {type: coupled, position: [-40.868, 0.0, -14.0]}

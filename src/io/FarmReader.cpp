@@ -381,7 +381,7 @@ core::Vec6 readVec6(const Field& f, const Range& r) {
 model::Body readBody(const Field& f, const std::string& name, bool placed, const std::string& base_dir) {
   std::set<std::string> keys{"mass", "cg", "volume", "cb", "inertia", "CdA", "Ca", "rotational_drag",
                              "added_inertia", "hydrostatic", "added_mass", "damping_linear",
-                             "damping_quadratic", "external", "external_loads"};
+                             "damping_quadratic", "external", "external_loads", "waterplane"};
   if (placed) keys.insert({"position", "orientation", "motion"});
   f.expectMap(keys);
   model::Body b;
@@ -437,6 +437,16 @@ model::Body readBody(const Field& f, const std::string& name, bool placed, const
   if (f.has("damping_quadratic"))
     b.damping_quadratic = readVec6(f["damping_quadratic"], nonNegative("N s^2/m^2, N m s^2/rad^2"));
   if (f.has("external")) b.external = readVec6(f["external"], any("N, N m"));
+  if (f.has("waterplane")) {
+    const auto patches = f["waterplane"].items();
+    if (patches.empty()) f["waterplane"].fail("give at least one patch [x, y, area], or leave the key out");
+    if (patches.size() > 10000) f["waterplane"].fail(std::to_string(patches.size()) + " patches; allowed: at most 10000");
+    for (const Field& p : patches) {
+      const auto xy = p.numbers(3, any("m, m, m^2"));
+      if (!(xy[2] > 0.0)) p.fail("a patch's area (its third number) must be > 0 m^2");
+      b.waterplane.push_back({xy[0], xy[1], xy[2]});
+    }
+  }
   return b;
 }
 

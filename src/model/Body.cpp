@@ -14,9 +14,16 @@ core::Vec6 ExternalLoad::value(double t) const {
   return values[k] + s * (values[k + 1] - values[k]);
 }
 
+std::vector<Body::WaterplanePatch> Body::waterplanePatches(const env::Environment& env) const {
+  if (!waterplane.empty()) return waterplane;
+  const double rho_g = env.water_density * env.gravity;
+  if (!(hydrostatic(2, 2) > 0.0) || !(rho_g > 0.0)) return {};
+  return {{0.0, 0.0, hydrostatic(2, 2) / rho_g}};
+}
+
 void Body::ownLoads(double t, const Vec3& r, const Mat3& R, const Vec3& v, const Vec3& w, const Vec3& u,
                     const env::Environment& env, core::Vec6& f, core::Mat6& m, const Vec3& wave_accel,
-                    double inertial_scale) const {
+                    double inertial_scale, const std::vector<double>* patch_eta) const {
   const double rho = env.water_density, g = env.gravity;
   const Vec3 c = R * cg;  // centre of mass from the reference point, global axes
   f.setZero();
@@ -50,6 +57,11 @@ void Body::ownLoads(double t, const Vec3& r, const Mat3& R, const Vec3& v, const
     f += core::wrench(rho * volume * wave_accel, R * cb);
     if (Ca.any()) f.head<3>() += rho * volume * R * Ca.asDiagonal() * R.transpose() * wave_accel;
     f += added_mass.leftCols<3>() * wave_accel;
+  }
+  if (patch_eta != nullptr && rho > 0.0) {
+    const auto patches = waterplanePatches(env);
+    for (std::size_t i = 0; i < patches.size() && i < patch_eta->size(); ++i)
+      f += core::wrench(Vec3(0.0, 0.0, rho * g * patches[i].area * (*patch_eta)[i]), R * Vec3(patches[i].x, patches[i].y, 0.0));
   }
   // With the reference point P accelerating at a and the body turning at w, alpha:
   //   m a_c = m (a + alpha x c + w x (w x c)),  tau_P = I_c alpha + w x I_c w + c x (m a_c).

@@ -49,6 +49,17 @@ struct Body {
   core::Vec6 damping_linear = core::Vec6::Zero();     ///< per DOF [N s/m, N m s/rad]
   core::Vec6 damping_quadratic = core::Vec6::Zero();  ///< per DOF [N s^2/m^2, N m s^2/rad^2]
   core::Vec6 external = core::Vec6::Zero();           ///< constant force and moment [N, N m]
+  /// The water plane the waves press on: patches in the body frame at the reference point's
+  /// height, each with its area. Empty: one patch at the reference point with the area of the
+  /// heave stiffness, hydrostatic(2, 2) / (rho g).
+  struct WaterplanePatch {
+    double x = 0.0, y = 0.0;  ///< body frame from the reference point [m]
+    double area = 0.0;        ///< [m^2]
+  };
+  std::vector<WaterplanePatch> waterplane;
+  /// The patches the waves press on: `waterplane`, or the default one (none for a body with
+  /// no heave stiffness).
+  std::vector<WaterplanePatch> waterplanePatches(const env::Environment& env) const;
 
   static constexpr int kStateSize = 13;
   static constexpr int kPositionPart = 7;  ///< position + quaternion; then 6 velocities
@@ -63,9 +74,14 @@ struct Body {
   /// rho V a, and through its added mass, A [a; 0] (added_mass and the body-axis Ca alike).
   /// `inertial_scale` multiplies the velocity-only inertial terms (centripetal, gyroscopic):
   /// the static solve scales a body's whole mass matrix by it, these with it.
+  /// `patch_eta`, for a floating body in waves, holds the wave elevation over each patch of
+  /// waterplanePatches(): the incident wave's pressure on the mean water plane, rho g eta per
+  /// patch, pushes up there (the surface term of Froude-Krylov, which with rho V a above is
+  /// its long-wave form: for a column of draft T in deep water, rho g A eta e^(-k T)).
   void ownLoads(double t, const Vec3& r, const Mat3& R, const Vec3& v, const Vec3& w, const Vec3& u,
                 const env::Environment& env, core::Vec6& f, core::Mat6& m,
-                const Vec3& wave_accel = Vec3::Zero(), double inertial_scale = 1.0) const;
+                const Vec3& wave_accel = Vec3::Zero(), double inertial_scale = 1.0,
+                const std::vector<double>* patch_eta = nullptr) const;
   bool floating() const { return !hydrostatic.isZero() || !added_mass.isZero() ||
                                  !damping_linear.isZero() || !damping_quadratic.isZero() || !external.isZero(); }
 

@@ -67,6 +67,15 @@ System::System(const FarmSpec& spec, const Ownership& own, Exchange* exchange)
   buoyancy_probes_.resize(bodies_.size());
   for (auto* probes : {&body_probes_, &buoyancy_probes_})
     for (env::WaveProbe& p : *probes) p.reach = kBodyReach * env_->waves.cacheDistance();
+  waterplane_.resize(bodies_.size());
+  waterplane_probes_.resize(bodies_.size());
+  waterplane_eta_.resize(bodies_.size());
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    if (bodies_[b].floating() || !bodies_[b].waterplane.empty()) waterplane_[b] = bodies_[b].waterplanePatches(*env_);
+    waterplane_probes_[b].resize(waterplane_[b].size());
+    for (env::WaveProbe& p : waterplane_probes_[b]) p.reach = kBodyReach * env_->waves.cacheDistance();
+    waterplane_eta_[b].assign(waterplane_[b].size(), 0.0);
+  }
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
     const bool mine = ownsBody(static_cast<int>(b));
     body_offset_.push_back(mine ? state_size_ : -1);
@@ -389,9 +398,17 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
       Vec3 wave_u;
       env_->waves.kinematics(pose.position + pose.rotation * body.cb, t, wave_u, wave_a, buoyancy_probes_[b]);
     }
+    // The waves' pressure on the water plane: the elevation over each patch where it is now.
+    const bool pressed = !static_ && env_->waves.active() && !waterplane_[b].empty();
+    if (pressed)
+      for (std::size_t i = 0; i < waterplane_[b].size(); ++i) {
+        const auto& patch = waterplane_[b][i];
+        const Vec3 at = pose.position + pose.rotation * Vec3(patch.x, patch.y, 0.0);
+        waterplane_eta_[b][i] = env_->waves.elevation(at, t, waterplane_probes_[b][i]);
+      }
     const double inertial = inertialScale(b);
     body.ownLoads(static_ ? 0.0 : t, pose.position, pose.rotation, pose.velocity, pose.omega, u, *env_, f, m, wave_a,
-                  inertial);
+                  inertial, pressed ? &waterplane_eta_[b] : nullptr);
     for (int p : body_points_[b]) pointLoadOnRigid(p, pose, f, m, inertial);
     for (int r : body_rods_[b]) {
       if (rods_[r].kind == model::RodKind::Body) {

@@ -266,6 +266,10 @@ class System {
   // what they return depends only on the site's own trajectory.
   std::vector<std::vector<env::WaveProbe>> rod_probes_;
   mutable std::vector<env::WaveProbe> point_probes_, body_probes_, buoyancy_probes_;
+  // Per body: its water-plane patches, a wave cache over each and the elevations there.
+  std::vector<std::vector<model::Body::WaterplanePatch>> waterplane_;
+  mutable std::vector<std::vector<env::WaveProbe>> waterplane_probes_;
+  mutable std::vector<std::vector<double>> waterplane_eta_;
   static int rodStateSize(const model::Rod& r);
   /// The pose of the parent a rod's end A rides on (platform, body, or the fixed world).
   model::Pose rodParentPose(int r) const;

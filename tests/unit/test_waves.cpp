@@ -361,8 +361,11 @@ TEST(Waves, ChainUnderARegularWaveConvergesWithTheTimeStep) {
 TEST(Waves, FloatingPlatformIsExcitedAsTheLongWaveModelSays) {
   // The OC4 system (configs/oc4_floating.yaml) at rest on its chains in a 4 m, 12 s regular
   // wave: at t = 0 the crest is over it, the water at the centre of buoyancy accelerates
-  // downwards, and the platform's heave acceleration is (rho V + A33) a_z / (M + A33): the
-  // Froude-Krylov and added-mass excitation of the long-wave model. Its fairleads' end-node
+  // downwards, and the platform's heave acceleration is
+  //   [(rho V + A33) a_z + rho g sum_i A_i eta_i] / (M + A33):
+  // Froude-Krylov on the volume and the added mass's share, and the wave's pressure on its
+  // water plane (the default patch: at the reference point, the heave stiffness's area).
+  // Its fairleads' end-node
   // masses and the chains' own wave loads change it by less than 0.5 %.
   auto spec = io::readFarm(testfarms::sourcePath("farm/oc4_floating.yaml"));
   system::System still(spec);
@@ -379,8 +382,15 @@ TEST(Waves, FloatingPlatformIsExcitedAsTheLongWaveModelSays) {
   Vec3 u, a;
   spec.environment.waves.kinematics(Vec3(x[o], x[o + 1], x[o + 2] - 13.15), 0.0, u, a);
   const double rho = 1025.0, V = 13917.0, M = 1.40727e7, A33 = 1.47e7;
-  const double expected = (rho * V + A33) * a.z() / (M + A33);
+  const auto patches = spec.bodies.back().waterplanePatches(spec.environment);
+  ASSERT_EQ(patches.size(), 1u);
+  double pressure = 0.0;  // rho g sum A eta over the patches (the platform is level at rest)
+  for (const auto& patch : patches)
+    pressure += rho * spec.environment.gravity * patch.area *
+                spec.environment.waves.elevation(x[o] + patch.x, x[o + 1] + patch.y, 0.0);
+  const double expected = ((rho * V + A33) * a.z() + pressure) / (M + A33);
   EXPECT_LT(a.z(), -0.05);  // a real excitation
+  EXPECT_GT(pressure, 0.5 * (rho * V + A33) * -a.z());  // the water plane's term is not small
   EXPECT_NEAR(d[o + 9], expected, 0.005 * std::abs(expected));
 }
 

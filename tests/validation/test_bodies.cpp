@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include <Eigen/Eigenvalues>
 
@@ -326,4 +327,107 @@ TEST(FloatingPlatform, RelaxedMassesReachTheSameRestInFewerSteps) {
   RecordProperty("iterations_relaxed", fast);
   RecordProperty("iterations_real", slow);
   EXPECT_LT(fast, slow / 2);
+}
+
+namespace {
+
+/// A floating body alone, OC4's size: buoyancy balancing weight at its rest pose, the heave
+/// stiffness of its water plane, heave added mass, and 20 % of critical damping in heave;
+/// held in surge by a critically damped spring (a mooring's stand-in: free in surge, the
+/// waves' first push makes it drift, and heave then meets the waves at a Doppler-shifted
+/// frequency), pitch and roll critically damped (the surge load at the centre of buoyancy,
+/// 13 m down, rings an undamped pitch mode for ever).
+model::Body floatingAlone() {
+  model::Body b;
+  b.name = "B";
+  b.volume = 13917.0;
+  b.mass = 1025.0 * b.volume;
+  b.cb = Vec3(0.0, 0.0, -13.15);
+  b.cg = Vec3(0.0, 0.0, -13.15);  // with the centre of buoyancy: no pitch moment from heave
+  b.inertia = Vec3(1e10, 1e10, 1e10);
+  b.hydrostatic.diagonal() << 0.0, 0.0, 3.744e6, 1e9, 1e9, 0.0;
+  b.added_mass(2, 2) = 1.47e7;
+  b.damping_linear[2] = 0.4 * std::sqrt(3.744e6 * (b.mass + 1.47e7));
+  b.hydrostatic(0, 0) = 1e5;
+  b.damping_linear[0] = 2.0 * std::sqrt(1e5 * b.mass);
+  b.damping_linear[3] = b.damping_linear[4] = 2.0 * std::sqrt(1e9 * (1e10 + b.mass * 13.15 * 13.15));
+  return b;
+}
+
+}  // namespace
+
+TEST(FloatingPlatform, WavesPressOnTheWaterPlanePatchesWithRhoGAEtaAndItsMoments) {
+  // Two patches 20 m fore and aft of the reference point (the body pitched 0.1 rad about y),
+  // elevations 0.5 m and -0.3 m over them: the upward forces rho g A eta at the patches
+  // rotated with the body, their sum and its moment about the reference point.
+  model::Body b = floatingAlone();
+  b.waterplane = {{20.0, 0.0, 100.0}, {-20.0, 0.0, 150.0}};
+  env::Environment env;
+  const Mat3 R = Eigen::AngleAxisd(0.1, Vec3::UnitY()).toRotationMatrix();
+  core::Vec6 with, without;
+  core::Mat6 m;
+  const std::vector<double> eta{0.5, -0.3};
+  b.ownLoads(0.0, Vec3::Zero(), R, Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), env, with, m, Vec3::Zero(), 1.0, &eta);
+  b.ownLoads(0.0, Vec3::Zero(), R, Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), env, without, m);
+  const double rho_g = 1025.0 * 9.80665, f1 = rho_g * 100.0 * 0.5, f2 = rho_g * 150.0 * -0.3;
+  const Vec3 arm1 = R * Vec3(20.0, 0.0, 0.0), arm2 = R * Vec3(-20.0, 0.0, 0.0);
+  const Vec3 force(0.0, 0.0, f1 + f2);
+  const Vec3 moment = arm1.cross(Vec3(0.0, 0.0, f1)) + arm2.cross(Vec3(0.0, 0.0, f2));
+  const core::Vec6 d = with - without;
+  EXPECT_LT((d.head<3>() - force).norm(), 1e-9 * std::abs(f1));
+  EXPECT_LT((d.tail<3>() - moment).norm(), 1e-9 * std::abs(f1) * 20.0);
+  // With no patches given, one at the reference point with the heave stiffness's area.
+  const auto patches = floatingAlone().waterplanePatches(env);
+  ASSERT_EQ(patches.size(), 1u);
+  EXPECT_NEAR(patches[0].area, 3.744e6 / rho_g, 1e-12 * patches[0].area);
+}
+
+TEST(FloatingPlatform, HeaveInRegularWavesMatchesTheClosedFormOfItsModelFrom6To25Seconds) {
+  // Heave of the body above in regular waves 2 m high (deep water, 1000 m), steady state:
+  //   (m + A33) z'' + B33 z' + K33 z = F cos(w t),
+  //   F = [rho g A_wp - (rho V + A33) w^2 e^(k z_b)] H / 2
+  // (the water plane's pressure, Froude-Krylov on the volume and the added mass's share, both
+  // at the centre of buoyancy). Without the water-plane term F lost rho g A_wp H / 2: the
+  // heave came out 2.1x too large at 6 s, 2.3x at 10 s and 5.5x at 17.4 s. RK4 at T / 500 and the exact wave sum: the
+  // amplitude over the last five periods, after 30 of them, within 1 % (the transient left
+  // after 30 periods at 20 % damping of the 17.4 s mode is below 1e-4 of it). Measured: 0.57 %
+  // low at 6 s, 0.17 % at 10 s, 0.01 % at 17.4 s, 0.002 % at 25 s, shrinking with the wave
+  // number as the body's own surge (~0.3 m) and pitch, which move the points the waves are
+  // read at, matter less; the closed form leaves them out.
+  const double rho = 1025.0, g = 9.80665, depth = 1000.0;
+  const auto omegaOf = [](double T) { return 2.0 * kPi / T; };
+  for (const double T : {6.0, 10.0, 17.4, 25.0}) {
+    system::FarmSpec s;
+    s.environment.depth = depth;
+    env::WaveSpec w;
+    w.kind = env::WaveSpec::Kind::Regular;
+    w.height = 2.0;
+    w.period = T;
+    w.ramp = 0.0;
+    w.kinematics = env::WaveSpec::Kinematics::Exact;
+    s.environment.waves = env::WaveField(w, depth, g);
+    const model::Body b = floatingAlone();
+    s.bodies.push_back(b);
+    system::System sys(s);
+    VecX x = sys.initialState();
+    auto rk4 = solve::makeIntegrator("rk4");
+    const solve::RhsFn f = [&](double t, const VecX& st, VecX& ds) { sys.rhs(t, st, ds); };
+    const double dt = T / 500.0;
+    // The first harmonic of the heave over the last five periods (a projection: peaks read
+    // between steps and harmonics of the small surge-pitch coupling stay out of it).
+    double t = 0.0, c = 0.0, sn = 0.0;
+    for (int i = 0; i < 35 * 500; ++i) {
+      rk4->step(f, t, x, dt);
+      if (i >= 30 * 500) c += x[2] * std::cos(omegaOf(T) * t), sn += x[2] * std::sin(omegaOf(T) * t);
+    }
+    const double omega = omegaOf(T), k = s.environment.waves.waveNumberOf(0);
+    const double F = (rho * g * 3.744e6 / (rho * g) - (rho * b.volume + 1.47e7) * omega * omega * std::exp(k * -13.15)) * 1.0;
+    const double M = b.mass + 1.47e7, B = b.damping_linear[2], K = 3.744e6;
+    const double expected = std::abs(F) / std::hypot(K - omega * omega * M, omega * B);
+    const double amplitude = 2.0 * std::hypot(c, sn) / (5 * 500);
+    RecordProperty("heave_rao_" + std::to_string(static_cast<int>(T)), std::to_string(amplitude));
+    std::printf("heave in 2 m waves of %g s: %.5f m, closed form %.5f m\n", T, amplitude, expected);
+    EXPECT_NEAR(amplitude, expected, 0.01 * expected) << "T = " << T << " s";
+    std::printf("DEBUG T %g amp %.6f expected %.6f rel %.5f surge %.4f\n", T, amplitude, expected, amplitude / expected - 1, x[0]);
+  }
 }
