@@ -134,11 +134,12 @@ void WaveField::pack() {
   cos_h_ = hd.cos(), sin_h_ = hd.sin();
   kx_ = kk_ * cos_h_, ky_ = kk_ * sin_h_;
   aw_ = a_ * w_, aw2_ = a_ * w_ * w_;
+  pa_ = aw2_ / kk_;  // the dynamic pressure's scale over rho: g a tanh(k h) = a w^2 / k
   // The weights of sample()'s sums, one row per output, grouped by the product of depth factor
   // and phase they multiply (C cos, C sin, S cos, S sin; see there). With P = a w, and each
   // gradient by its five independent entries (potential flow: symmetric and traceless):
-  //   C cos: u_x, u_y, da_x/dt, da_y/dt, da_x/dx, da_x/dy, da_y/dy
-  //   C sin: a_x, a_y, du_x/dx, du_x/dy, du_y/dy
+  //   C cos: u_x, u_y, da_x/dt, da_y/dt, da_x/dx, da_x/dy, da_y/dy, p / rho
+  //   C sin: a_x, a_y, du_x/dx, du_x/dy, du_y/dy, d(p / rho)/dt
   //   S cos: a_z, du_x/dz, du_y/dz
   //   S sin: u_z, da_z/dt, da_x/dz, da_y/dz
   //   cos, sin (no depth factor): eta; d(eta)/dt, d(eta)/dx, d(eta)/dy
@@ -151,8 +152,8 @@ void WaveField::pack() {
     for (const Eigen::ArrayXd& v : r) m.row(i++) = v.matrix().transpose();
   };
   rows(by_Cc_, {P * cos_h_, P * sin_h_, -P2 * w_ * cos_h_, -P2 * w_ * sin_h_, P2 * cos_h_ * kx_, P2 * cos_h_ * ky_,
-                P2 * sin_h_ * ky_});
-  rows(by_Cs_, {P2 * cos_h_, P2 * sin_h_, -P * cos_h_ * kx_, -P * cos_h_ * ky_, -P * sin_h_ * ky_});
+                P2 * sin_h_ * ky_, pa_});
+  rows(by_Cs_, {P2 * cos_h_, P2 * sin_h_, -P * cos_h_ * kx_, -P * cos_h_ * ky_, -P * sin_h_ * ky_, pa_ * w_});
   rows(by_Sc_, {-P2, P * cos_h_ * kk_, P * sin_h_ * kk_});
   rows(by_Ss_, {P, -P2 * w_, P2 * cos_h_ * kk_, P2 * sin_h_ * kk_});
   rows(by_sin_, {a_ * w_, -a_ * kx_, -a_ * ky_});
@@ -209,6 +210,27 @@ void WaveField::kinematics(const Vec3& r, double t, Vec3& u, Vec3& a) const {
   a = ramp.r * Vec3(ah_x, ah_y, aw) + ramp.dr * Vec3(uh_x, uh_y, w);
 }
 
+double WaveField::pressure(const Vec3& r, double t) const {
+  // p / rho = sum g a cosh(k (z + h)) / cosh(k h) cos(theta) = sum (a w^2 / k) C cos(theta),
+  // C as in kinematics(); the same depth mapping (Wheeler) and ramp.
+  if (amp_.empty() || r.z() < quiet_below_) return 0.0;
+  double z = std::min(r.z(), 0.0);
+  if (r.z() > -amp_sum_ || spec_.stretching == WaveSpec::Stretching::Wheeler) {
+    const double eta = elevation(r.x(), r.y(), t);
+    if (r.z() > eta) return 0.0;
+    if (spec_.stretching == WaveSpec::Stretching::Wheeler) z = (r.z() - eta) * depth_ / (depth_ + eta);
+  }
+  double p = 0.0;
+  const double log_cutoff = spec_.cutoff > 0.0 ? std::log(spec_.cutoff) : -1e300;
+  for (Eigen::Index i = 0; i < a_.size(); i += kBlock) {
+    if (kk_[i] * z < log_cutoff) break;
+    const Block theta = block(kx_, i) * r.x() + block(ky_, i) * r.y() + (block(ph_, i) - block(w_, i) * t);
+    const Block up = (block(kk_, i) * z).exp(), down = (-block(kk_, i) * (z + 2.0 * depth_)).exp();
+    p += (block(pa_, i) * (up + down) * block(inv_1m_e2kh_, i) * theta.cos()).sum();
+  }
+  return rampAt(t).r * p;
+}
+
 void WaveField::refresh(const Vec3& r, std::int64_t step, WaveProbe& probe) const {
   const double reach = probe.reach > 0.0 ? probe.reach : cache_distance_;
   if (step != probe.step) {
@@ -238,7 +260,7 @@ MOORFARM_HOT void WaveField::sample(const Vec3& r, std::int64_t step, WaveProbe&
   //   u_h = P_c, u_z = Q_s, a_h = w P_s, a_z = -w Q_c, da_h/dt = -w^2 P_c, da_z/dt = -w^2 Q_s,
   //   d/dx of cos(theta) = -k_x sin(theta), d/dz of C = k S and of S = k C.
   struct End {
-    double eta = 0.0, eta_t = 0.0, eta_x = 0.0, eta_y = 0.0;
+    double eta = 0.0, eta_t = 0.0, eta_x = 0.0, eta_y = 0.0, p = 0.0, p_t = 0.0;
     Vec3 u = Vec3::Zero(), a = Vec3::Zero(), a_t = Vec3::Zero();
     Mat3 grad_u = Mat3::Zero(), grad_a = Mat3::Zero();
   } end[2];
@@ -319,6 +341,7 @@ MOORFARM_HOT void WaveField::sample(const Vec3& r, std::int64_t step, WaveProbe&
     o.u = Vec3(rCc[0][e], rCc[1][e], rSs[0][e]);
     o.a = Vec3(rCs[0][e], rCs[1][e], rSc[0][e]);
     o.a_t = Vec3(rCc[2][e], rCc[3][e], rSs[1][e]);
+    o.p = rCc[7][e], o.p_t = rCs[5][e];
     // The gradients of potential flow: symmetric, traceless.
     const double uxx = rCs[2][e], uxy = rCs[3][e], uyy = rCs[4][e], uxz = rSc[1][e], uyz = rSc[2][e];
     o.grad_u << uxx, uxy, uxz, uxy, uyy, uyz, uxz, uyz, -(uxx + uyy);
@@ -329,6 +352,7 @@ MOORFARM_HOT void WaveField::sample(const Vec3& r, std::int64_t step, WaveProbe&
     if (ramp.r != 1.0 || ramp.dr != 0.0) {
       const double r = ramp.r, dr = ramp.dr, ddr = ramp.ddr;
       o.eta_t = r * o.eta_t + dr * o.eta, o.eta *= r, o.eta_x *= r, o.eta_y *= r;
+      o.p_t = r * o.p_t + dr * o.p, o.p *= r;
       o.a_t = r * o.a_t + 2.0 * dr * o.a + ddr * o.u;
       o.a = r * o.a + dr * o.u, o.u *= r;
       o.grad_a = r * o.grad_a + dr * o.grad_u, o.grad_u *= r;
@@ -344,6 +368,7 @@ MOORFARM_HOT void WaveField::sample(const Vec3& r, std::int64_t step, WaveProbe&
   probe.step = step;
   probe.origin = r;
   cubic(end[0].eta, end[0].eta_t, end[1].eta, end[1].eta_t, probe.eta);
+  cubic(end[0].p, end[0].p_t, end[1].p, end[1].p_t, probe.p);
   cubic(end[0].u, end[0].a, end[1].u, end[1].a, probe.u);
   cubic(end[0].a, end[0].a_t, end[1].a, end[1].a_t, probe.a);
   probe.eta_x[0] = end[0].eta_x, probe.eta_x[1] = end[1].eta_x - end[0].eta_x;
@@ -373,6 +398,17 @@ double WaveField::elevation(const Vec3& r, double t, WaveProbe& probe) const {
   const WaveProbe& p = fresh(r, t, probe);
   const Powers s(t * inv_cache_step_ - static_cast<double>(p.step));
   return cubicAt(p.eta, s) + lineAt(p.eta_x, s) * (r.x() - p.origin.x()) + lineAt(p.eta_y, s) * (r.y() - p.origin.y());
+}
+
+double WaveField::pressure(const Vec3& r, double t, WaveProbe& probe) const {
+  if (!cached_ || amp_.empty()) return pressure(r, t);
+  if (r.z() < quiet_below_) return 0.0;
+  const WaveProbe& p = fresh(r, t, probe);
+  const Powers s(t * inv_cache_step_ - static_cast<double>(p.step));
+  const Vec3 d(r.x() - p.origin.x(), r.y() - p.origin.y(), std::min(r.z(), 0.0) - std::min(p.origin.z(), 0.0));
+  if (r.z() > -amp_sum_ && r.z() > cubicAt(p.eta, s) + lineAt(p.eta_x, s) * d.x() + lineAt(p.eta_y, s) * d.y()) return 0.0;
+  // Its gradient is minus the acceleration (linearised Euler).
+  return cubicAt(p.p, s) - cubicAt(p.a, s).dot(d);
 }
 
 void WaveField::kinematics(const Vec3& r, double t, Vec3& u, Vec3& a, WaveProbe& probe) const {

@@ -72,6 +72,7 @@ struct WaveProbe {
   /// platform's, and the platform moves fastest.
   double reach = 0.0;
   double eta[4] = {0.0, 0.0, 0.0, 0.0};  ///< elevation [m]: eta[0] + eta[1] s + eta[2] s^2 + eta[3] s^3
+  double p[4] = {0.0, 0.0, 0.0, 0.0};    ///< dynamic pressure over density [m^2/s^2], likewise (gradient: -a)
   Vec3 u[4], a[4];                       ///< velocity [m/s] and acceleration [m/s^2], likewise
   /// The elevation's slope [-] and the gradients d(u_i)/d(x_j) [1/s], d(a_i)/d(x_j) [1/s^2], each
   /// linear over the step: [0] + s [1].
@@ -142,6 +143,12 @@ class WaveField {
                   double* uy, double* uz, double* ax, double* ay, double* az) const;
   /// One site of a store, through its block (blockPart).
   void kinematics(const Vec3& r, double t, Vec3& u, Vec3& a, WaveSites& sites, int j) const;
+  /// The incident wave's dynamic pressure over the water density at r and time t [m^2/s^2]
+  /// (zero above the surface): the exact sum, g a cosh(k (z + h)) / cosh(k h) cos(theta) per
+  /// component. Its gradient is minus the water's acceleration.
+  double pressure(const Vec3& r, double t) const;
+  /// The same through a site's cache (the exact sum where kinematics are exact).
+  double pressure(const Vec3& r, double t, WaveProbe& probe) const;
   /// Elevation over r through a site's cache.
   double elevation(const Vec3& r, double t, WaveProbe& probe) const;
   double elevation(const Vec3& r, double t, WaveSites& sites, int j) const;
@@ -202,7 +209,7 @@ class WaveField {
   // components run as whole-array operations, which vectorise (Waves.cpp is built with
   // -ffast-math for that: vector sin, cos and exp).
   std::vector<double> amp_, omega_, k_, heading_, phase_;
-  Eigen::ArrayXd a_, w_, kk_, kx_, ky_, cos_h_, sin_h_, ph_, aw_, aw2_, inv_1m_e2kh_;
+  Eigen::ArrayXd a_, w_, kk_, kx_, ky_, cos_h_, sin_h_, ph_, aw_, aw2_, pa_, inv_1m_e2kh_;
   Eigen::ArrayXd cos_wT_, sin_wT_;  // each component's turn over one cache step
   using Weights = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   Weights by_Cc_, by_Cs_, by_Sc_, by_Ss_, by_sin_, by_cos_;  // sample()'s sums as matrix rows (pack())

@@ -30,6 +30,10 @@ void Rod::loads(const Vec3& rA, const Vec3& q, const Vec3& vA, const Vec3& w, co
   double lift = 0.0, lift_arm = 0.0;       // buoyancy and its first moment along the axis
   Vec3 force = Vec3::Zero(), moment_arm = Vec3::Zero();  // sum of f and of s f
   double lift_lateral = 0.0;                             // buoyancy's moment across the axis
+  double p_end_a = 0.0, p_end_b = 0.0;  // the wave's dynamic pressure on each wet end face [Pa]
+  bool wet_a = false, wet_b = false;
+  bool crossing = false;                // some slice is not all wet: the first ...
+  double eta_cross = 0.0;               // ... has this elevation over it
   const double sin_tilt = std::sqrt(std::max(0.0, 1.0 - q.z() * q.z()));  // of the axis from vertical
   for (int i = 0; i <= segments; ++i) {
     const double s = i * h;
@@ -49,6 +53,7 @@ void Rod::loads(const Vec3& rA, const Vec3& q, const Vec3& vA, const Vec3& w, co
                        : probes ? env.waves.elevation(node, t, probes[2 * i])
                                 : env.waves.elevation(node.x(), node.y(), t);
     const WetPart wp = wetPart(a, b, rA.z() - eta, q.z(), sin_tilt, 0.5 * d);
+    if (!crossing && wp.volume < area * l * (1.0 - 1e-12)) crossing = true, eta_cross = eta;  // not all wet
     // Drag and added mass on the wet volume's equivalent length, at its centroid.
     const double ls = wp.volume / area, cs = wp.volume > 0.0 ? wp.axial / wp.volume : s;
     if (ls > 0.0) {
@@ -71,7 +76,16 @@ void Rod::loads(const Vec3& rA, const Vec3& q, const Vec3& vA, const Vec3& w, co
       u += wu;
       const Vec3 wa_t = wa.dot(q) * q;
       fn += rho * (1.0 + type.Ca) * area * ls * (wa - wa_t);
-      if (end && wet) fn += rho * (1.0 + type.CaEnd) * hemisphere * wa_t;
+      if (end && wet) {
+        // Along the axis: the end's added mass on a hemisphere, and (after the loop, once the
+        // surface crossing is known) the incident wave's dynamic pressure on the end face.
+        fn += rho * type.CaEnd * hemisphere * wa_t;
+        // Exact at the end; through a cache at the wet part's centre (where the cache samples),
+        // carried to the end along the gradient -rho a.
+        (i == 0 ? p_end_a : p_end_b) =
+            rho * (probes ? env.waves.pressure(at, t, probes[2 * i + 1]) - wa.dot(node - at) : env.waves.pressure(node, t));
+        (i == 0 ? wet_a : wet_b) = true;
+      }
     }
     const Vec3 rel = u - (vA + w.cross(s * q));
     const Vec3 rel_t = rel.dot(q) * q, rel_n = rel - rel_t;
@@ -84,6 +98,20 @@ void Rod::loads(const Vec3& rA, const Vec3& q, const Vec3& vA, const Vec3& w, co
     }
     force += fn;
     moment_arm += s * fn;
+  }
+  // Froude-Krylov along the axis: the dynamic pressure on the wet end faces, pushing into the
+  // rod (both ends wet: their difference is rho V a along the axis). Where the surface cuts
+  // the rod, the buoyancy above, measured to the wave surface, already holds rho g A eta of
+  // it: the end's share is then p - rho g eta, so that a column of draft T feels
+  // rho g A (T + eta e^(-k T)) in deep water, not rho g A (T + eta) (exact for a vertical
+  // column; a tilted one's surface term is approximate).
+  if (wet_a || wet_b) {
+    // With an end wet and a slice not all wet, the surface cuts the rod.
+    const double surface = crossing ? rho * g * eta_cross : 0.0;
+    const Vec3 fa = wet_a ? Vec3(area * (p_end_a - surface) * q) : Vec3::Zero();
+    const Vec3 fb = wet_b ? Vec3(-area * (p_end_b - surface) * q) : Vec3::Zero();
+    force += fa + fb;
+    moment_arm += L * fb;
   }
   // Weight at the slices' centres, buoyancy at the wet parts' centres, vertical both.
   const Vec3 up = Vec3::UnitZ();

@@ -61,8 +61,9 @@ struct Rod {
   /// the current; the structural and added mass of every node.
   /// At time t with `waves` on (the static solve turns them off), the water's wave motion
   /// adds to the relative velocity of the drag, its acceleration acts through Morison inertia
-  /// (Froude-Krylov plus added mass: rho (1 + Ca) across the axis, rho (1 + CaEnd) on the end
-  /// hemispheres along it), and the wet length is measured to the wave surface.
+  /// across the axis (Froude-Krylov plus added mass, rho (1 + Ca)), along it through the
+  /// dynamic pressure on each wet end face (Froude-Krylov) and rho CaEnd on the end
+  /// hemispheres (added mass), and the wet length is measured to the wave surface.
   /// `added`, if given, receives the wet part's added mass for inertialTerms(); `probes`, if
   /// given, holds 2 (segments + 1) wave caches (env::WaveProbe), two per slice: the surface
   /// over its node and the kinematics at its wet part's centre, which can lie farther apart

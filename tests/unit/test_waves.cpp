@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <complex>
 
 #include "env/Waves.hpp"
@@ -68,6 +69,32 @@ TEST(Waves, RegularWaveKinematicsEqualTheClosedForm) {
   Vec3 u, acc;
   f.kinematics(Vec3(0, 0, 2.5), 0.0, u, acc);  // crest at t = 0 is a cos(phi) = 0.9 m
   EXPECT_EQ(u.norm() + acc.norm(), 0.0);
+}
+
+TEST(Waves, DynamicPressureIsTheClosedFormAndItsGradientIsMinusTheAcceleration) {
+  // Airy: p / rho = g a cosh(k(z+h)) / cosh(kh) cos(theta); linearised Euler, grad p = -rho a,
+  // checked by central differences (0.01 m: the error, k^2 dx^2 / 6 of the gradient, is 1e-7
+  // of it) in x, y and z, in intermediate depth; zero above the surface.
+  const double H = 4.0, T = 9.0, h = 50.0, b = 0.4, phi = 1.1;
+  const auto f = regular(H, T, h, b, phi);
+  const double a = H / 2, w = 2 * M_PI / T, k = env::waveNumber(w, h, kG);
+  for (const Vec3 r : {Vec3(0, 0, -1), Vec3(37, -12, -10), Vec3(-250, 80, -30), Vec3(5, 5, -49.9)}) {
+    for (double t : {0.0, 1.3, 4.4, 8.7}) {
+      const double theta = k * (r.x() * std::cos(b) + r.y() * std::sin(b)) - w * t + phi;
+      const double p = kG * a * std::cosh(k * (r.z() + h)) / std::cosh(k * h) * std::cos(theta);
+      EXPECT_NEAR(f.pressure(r, t), p, 1e-12 * kG * a) << r.transpose() << " t " << t;
+      Vec3 u, acc, grad;
+      f.kinematics(r, t, u, acc);
+      const double dx = 0.01;
+      for (int j = 0; j < 3; ++j) {
+        Vec3 e = Vec3::Zero();
+        e[j] = dx;
+        grad[j] = (f.pressure(r + e, t) - f.pressure(r - e, t)) / (2 * dx);
+      }
+      EXPECT_LT((grad + acc).norm(), 1e-6 * a * w * w) << r.transpose() << " t " << t;
+    }
+  }
+  EXPECT_EQ(f.pressure(Vec3(0, 0, 2.5), 0.0), 0.0);  // above the crest (0.9 m at t = 0)
 }
 
 TEST(Waves, IrregularSeaHasTheRequestedHsAndPeakAndTheSeedFixesIt) {
@@ -156,9 +183,9 @@ TEST(Waves, CachedKinematicsFollowTheExactSumAlongMovingSites) {
   };
   for (const Path path : {Path{-12.0, 2.0}, Path{-60.0, 1.0}, Path{-1.0, 4.0}}) {
     env::WaveProbe probe;
-    double err_u = 0.0, err_a = 0.0, err_eta = 0.0;
+    double err_u = 0.0, err_a = 0.0, err_eta = 0.0, err_p = 0.0;
     Vec3 su = Vec3::Zero(), sa = Vec3::Zero();  // sums of the exact values and of their squares
-    double su2 = 0.0, sa2 = 0.0, se = 0.0, se2 = 0.0;
+    double su2 = 0.0, sa2 = 0.0, se = 0.0, se2 = 0.0, sp = 0.0, sp2 = 0.0;
     int n = 0, wet = 0;
     for (int i = 0; i <= 30000; ++i) {
       const double t = 0.002 * i;
@@ -181,6 +208,9 @@ TEST(Waves, CachedKinematicsFollowTheExactSumAlongMovingSites) {
       ++wet;
       err_u = std::max(err_u, (u - ue).norm()), err_a = std::max(err_a, (a - ae).norm());
       su += ue, su2 += ue.squaredNorm(), sa += ae, sa2 += ae.squaredNorm();
+      // The dynamic pressure through the same cache (its gradient: minus the acceleration).
+      const double pc = sea.pressure(r, t, probe), pe = sea.pressure(r, t);
+      err_p = std::max(err_p, std::abs(pc - pe)), sp += pe, sp2 += pe * pe;
     }
     // The vector's standard deviation: the root of the three components' variances.
     const double std_u = std::sqrt(su2 / wet - su.squaredNorm() / wet / wet);
@@ -196,6 +226,9 @@ TEST(Waves, CachedKinematicsFollowTheExactSumAlongMovingSites) {
     EXPECT_LT(err_u / std_u, tol) << "z0 " << path.z0;
     EXPECT_LT(err_a / std_a, tol) << "z0 " << path.z0;
     EXPECT_LT(err_eta / std_eta, tol) << "z0 " << path.z0;
+    const double std_p = std::sqrt(sp2 / wet - sp * sp / wet / wet);
+    EXPECT_LT(err_p / std_p, tol) << "z0 " << path.z0;
+    std::printf("cached pressure along the path at %g m: largest error %.2e of its std\n", path.z0, err_p / std_p);
   }
 }
 

@@ -238,6 +238,58 @@ TEST(Rod, AloneWithNoLinesItsHeaveOnTheWaterPlaneBoundsTheStepAndStaticsFloatsIt
   EXPECT_NEAR(a.x(), -5.0, 1e-6);  // no horizontal force on a level floating rod
 }
 
+TEST(Rod, WaveLoadsAlongTheAxisAreTheDynamicPressureOnTheEnds) {
+  // Froude-Krylov along a rod's axis comes from the incident wave's pressure on its end faces
+  // (the slices carry it across the axis). Regular waves 2 m high, 12 s, 200 m of water; no
+  // drag, CaEnd 0 (so the end hemispheres add nothing).
+  env::WaveSpec w;
+  w.kind = env::WaveSpec::Kind::Regular;
+  w.height = 2.0, w.period = 12.0, w.ramp = 0.0, w.kinematics = env::WaveSpec::Kinematics::Exact;
+  env::Environment env;
+  env.depth = 200.0;
+  env.water_density = kRho;
+  env.waves = env::WaveField(w, env.depth, kG);
+  const double a = 1.0, omega = 2 * M_PI / 12.0, k = env.waves.waveNumberOf(0), h = env.depth;
+  // 1. A vertical column (d 6 m, draft 20 m) through the surface: the vertical force is
+  //    rho g A (T + a cosh(k (h - T)) / cosh(k h) cos(w t)) minus its weight, the bottom's
+  //    pressure. (Before, its buoyancy measured to the wave surface and a hemisphere's
+  //    Froude-Krylov gave about rho g A (T + eta): 1.75x the wave load, e^(k T) = 1.75 at 12 s.)
+  model::Rod column;
+  column.name = "C";
+  column.type = cylinder(6.0, 1000.0, 1.0, 0.0);
+  column.kind = model::RodKind::Fixed;
+  column.end_a = Vec3(0.0, 0.0, -20.0);
+  column.end_b = Vec3(0.0, 0.0, 10.0);
+  column.segments = 30;
+  const double A = M_PI * 9.0, T = 20.0;
+  for (const double t : {0.0, 2.0, 3.0, 5.5, 9.0}) {
+    core::Vec6 f;
+    core::Mat6 m;
+    column.loads(column.end_a, Vec3::UnitZ(), Vec3::Zero(), Vec3::Zero(), env, f, m, t, true);
+    const double expected = kRho * kG * A * (T + a * std::cosh(k * (h - T)) / std::cosh(k * h) * std::cos(omega * t)) -
+                            1000.0 * 30.0 * kG;
+    EXPECT_NEAR(f[2], expected, 1e-9 * kRho * kG * A * T) << "t " << t;
+  }
+  // 2. A horizontal rod 10 m long, 40 m down, along the waves: the end faces' pressure
+  //    difference is rho V a_x at its centre times sin(k L / 2) / (k L / 2) (0.9968 here: the
+  //    long-wave limit rho V a_x is (k L)^2 / 24 off), exactly.
+  model::Rod bar = horizontalRod(4);
+  bar.type.CaEnd = 0.0;
+  bar.end_a = Vec3(-5.0, 0.0, -40.0), bar.end_b = Vec3(5.0, 0.0, -40.0);
+  const double V = M_PI * 0.36 * 10.0;
+  for (const double t : {0.0, 2.0, 3.0, 5.5}) {
+    core::Vec6 f, still;
+    core::Mat6 m;
+    bar.loads(bar.end_a, Vec3::UnitX(), Vec3::Zero(), Vec3::Zero(), env, f, m, t, true);
+    bar.loads(bar.end_a, Vec3::UnitX(), Vec3::Zero(), Vec3::Zero(), env, still, m, t, false);
+    Vec3 u, acc;
+    env.waves.kinematics(Vec3(0.0, 0.0, -40.0), t, u, acc);
+    const double amp = kRho * V * a * omega * omega * std::exp(-k * 40.0);
+    const double finite = std::sin(5.0 * k) / (5.0 * k);
+    EXPECT_NEAR(f[0] - still[0], kRho * V * acc.x() * finite, 1e-9 * amp) << "t " << t;
+  }
+}
+
 TEST(Rod, PinnedRodHangsAtTheAngleOfAConstantAcceleration) {
   // A rod pinned to a platform towed with constant acceleration a hangs, in the platform's
   // frame, along g_eff = (-a, 0, -g): at atan(-a/g) from the vertical (air: no water loads).
