@@ -58,27 +58,10 @@ rod_types:
 
 templates:
   oc4_thrust:   # oc4_float with the rotor's thrust
-    motion: {type: free}
+    extends: oc4_float
     body:
-      mass: 1.40727e7
-      cg: [0.0, 0.0, -9.878]
-      volume: 13917.0
-      cb: [0.0, 0.0, -13.15]
-      inertia: [1.1325e10, 1.1325e10, 1.226e10]
-      added_mass:
-        - [6.49e6, 0, 0, 0, -8.534e7, 0]
-        - [0, 6.49e6, 0, 8.534e7, 0, 0]
-        - [0, 0, 1.47e7, 0, 0, 0]
-        - [0, 8.534e7, 0, 7.247e9, 0, 0]
-        - [-8.534e7, 0, 0, 0, 7.247e9, 0]
-        - [0, 0, 0, 0, 0, 0]
-      hydrostatic: [0, 0, 3.744e6, 1.4527e9, 1.4527e9, 0]
       external_loads:
         - {at: [0.0, 0.0, 90.0], force: [8.0e5, 0.0, 0.0], moment: [0.0, 0.0, 0.0]}
-    points:
-      F1: {type: coupled, position: [20.434, 35.393, -14.0]}
-      F2: {type: coupled, position: [-40.868, 0.0, -14.0]}
-      F3: {type: coupled, position: [20.434, -35.393, -14.0]}
   two_chains:   # oc4_mooring without its F2 chain
     points:
       A1: {type: fixed, position: [418.8, 725.383, -200.0]}

@@ -1,6 +1,8 @@
 #include "io/FarmReader.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -378,13 +380,15 @@ core::Vec6 readVec6(const Field& f, const Range& r) {
 }
 
 /// A body's properties; `placed` bodies (farm level) also give their position and orientation.
-model::Body readBody(const Field& f, const std::string& name, bool placed, const std::string& base_dir) {
+model::Body readBody(const Field& f, const std::string& name, bool placed, const std::string& base_dir,
+                     const model::Body* base = nullptr) {
   std::set<std::string> keys{"mass", "cg", "volume", "cb", "inertia", "CdA", "Ca", "rotational_drag",
                              "added_inertia", "hydrostatic", "added_mass", "damping_linear",
                              "damping_quadratic", "external", "external_loads", "waterplane"};
   if (placed) keys.insert({"position", "orientation", "motion"});
   f.expectMap(keys);
-  model::Body b;
+  // A template that extends another starts from its body: every key given overrides.
+  model::Body b = base != nullptr ? *base : model::Body{};
   b.name = name;
   if (placed) {
     b.position = f["position"].vec3("m");
@@ -395,11 +399,13 @@ model::Body readBody(const Field& f, const std::string& name, bool placed, const
     b.rest_position = b.position;
     b.rest_orientation = b.orientation;
   }
-  b.mass = f.requiredNumber("mass", positive("kg"));
+  if (base == nullptr || f.has("mass")) b.mass = f.requiredNumber("mass", positive("kg"));
   if (f.has("cg")) b.cg = f["cg"].vec3("m");
-  b.volume = f.number("volume", 0.0, nonNegative("m^3"));
-  const auto inertia = f["inertia"].numbers(3, positive("kg m^2"));
-  b.inertia = Vec3(inertia[0], inertia[1], inertia[2]);
+  b.volume = f.number("volume", b.volume, nonNegative("m^3"));
+  if (base == nullptr || f.has("inertia")) {
+    const auto inertia = f["inertia"].numbers(3, positive("kg m^2"));
+    b.inertia = Vec3(inertia[0], inertia[1], inertia[2]);
+  }
   auto vec3 = [&](const char* key, const char* unit) {
     const auto v = f[key].numbers(3, nonNegative(unit));
     return Vec3(v[0], v[1], v[2]);
@@ -410,6 +416,7 @@ model::Body readBody(const Field& f, const std::string& name, bool placed, const
   if (f.has("rotational_drag")) b.rotational_drag = vec3("rotational_drag", "N m s^2/rad^2");
   if (f.has("added_inertia")) b.added_inertia = vec3("added_inertia", "kg m^2");
   if (f.has("external_loads")) {
+    b.external_loads.clear();  // given: they replace an extended template's
     for (const Field& e : f["external_loads"].items()) {
       e.expectMap({"at", "force", "moment", "rows", "file"});
       model::ExternalLoad load;
@@ -438,6 +445,7 @@ model::Body readBody(const Field& f, const std::string& name, bool placed, const
     b.damping_quadratic = readVec6(f["damping_quadratic"], nonNegative("N s^2/m^2, N m s^2/rad^2"));
   if (f.has("external")) b.external = readVec6(f["external"], any("N, N m"));
   if (f.has("waterplane")) {
+    b.waterplane.clear();
     const auto patches = f["waterplane"].items();
     if (patches.empty()) f["waterplane"].fail("give at least one patch [x, y, area], or leave the key out");
     if (patches.size() > 10000) f["waterplane"].fail(std::to_string(patches.size()) + " patches; allowed: at most 10000");
@@ -450,40 +458,56 @@ model::Body readBody(const Field& f, const std::string& name, bool placed, const
   return b;
 }
 
-TemplateDef readTemplate(const Field& f, const std::string& name, const std::string& base_dir) {
-  f.expectMap({"motion", "body", "points", "rods", "lines", "failures"});
-  TemplateDef t{name, {}, false, false, {}, {}, {}, {}, {}, f};
+/// `base`, for a template that `extends` another: its definition, which this one starts from.
+/// The motion and each key of the body given here override; points, rods and lines replace
+/// the base's of the same name and add the others; failures, given, replace the base's.
+TemplateDef readTemplate(const Field& f, const std::string& name, const std::string& base_dir,
+                         const TemplateDef* base = nullptr) {
+  f.expectMap({"extends", "motion", "body", "points", "rods", "lines", "failures"});
+  TemplateDef t = base != nullptr ? *base : TemplateDef{name, {}, false, false, {}, {}, {}, {}, {}, f};
+  t.name = name, t.where = f;
   if (f.has("failures")) t.failures = f["failures"].items();
-  t.has_motion = f.has("motion");
-  if (t.has_motion) {
+  if (f.has("motion")) {
+    t.has_motion = true;
     const Field m = f["motion"];
     if (m.text("type", "") == "free") {
       m.expectMap({"type"});
       t.floating = true;
-      if (!f.has("body"))
+      if (!f.has("body") && !(base != nullptr && base->floating))
         f.fail("a template with motion type 'free' needs a 'body' with its mass, inertia and hydrodynamics");
     } else {
+      t.floating = false;
       t.motion = readMotion(m, base_dir);
     }
   }
   if (f.has("body")) {
     if (!t.floating) f["body"].fail("'body' describes a floating platform: give it with motion {type: free}");
-    t.body = readBody(f["body"], name, false, base_dir);
+    t.body = readBody(f["body"], name, false, base_dir, base != nullptr && base->floating ? &base->body : nullptr);
+  } else if (base != nullptr) {
+    t.body.name = name;
   }
+  // Same name: replaced in place; new: added.
+  auto upsert = [](auto& list, auto item, auto nameOf) {
+    for (auto& old : list)
+      if (nameOf(old) == nameOf(item)) return void(old = std::move(item));
+    list.push_back(std::move(item));
+  };
   if (f.has("points")) {
     const Field pts = f["points"];
     for (const std::string& key : pts.mapKeys())
-      t.points.push_back(readPoint(pts[key], objectName(pts[key], key), true));
+      upsert(t.points, readPoint(pts[key], objectName(pts[key], key), true), [](const PointDef& d) { return d.point.name; });
   }
   if (f.has("rods")) {
     const Field rs = f["rods"];
-    for (const std::string& key : rs.mapKeys()) t.rods.push_back(readRod(rs[key], objectName(rs[key], key), true));
+    for (const std::string& key : rs.mapKeys())
+      upsert(t.rods, readRod(rs[key], objectName(rs[key], key), true), [](const RodDef& d) { return d.rod.name; });
   }
   // Line ends are resolved when the template is placed, since a mooring-pattern template may
   // name the fairleads of the platform template it is placed with.
   if (f.has("lines")) {
     const Field ls = f["lines"];
-    for (const std::string& key : ls.mapKeys()) t.lines.push_back(readLine(ls[key], objectName(ls[key], key)));
+    for (const std::string& key : ls.mapKeys())
+      upsert(t.lines, readLine(ls[key], objectName(ls[key], key)), [](const LineDef& d) { return d.name; });
   }
   return t;
 }
@@ -904,14 +928,41 @@ FarmSpec readFarmUnguarded(const std::string& file, const std::vector<std::strin
       for (const std::string& key : rt.mapKeys()) b.addRodType(rt[key], objectName(rt[key], key));
     }
   }
+  // Templates, each after the one it extends (`extends: NAME`, from any file read).
+  std::map<std::string, Field> template_fields;
   for (const Field& src : sources) {
     if (!src.has("templates")) continue;
     const Field ts = src["templates"];
     for (const std::string& key : ts.mapKeys()) {
-      if (templates.count(key)) ts[key].fail("template '" + key + "' is defined twice");
-      templates.emplace(key, readTemplate(ts[key], objectName(ts[key], key), base_dir));
+      if (template_fields.count(key)) ts[key].fail("template '" + key + "' is defined twice");
+      template_fields.emplace(key, ts[key]);
     }
   }
+  std::vector<std::string> resolving;  // the chain of `extends` being followed
+  std::function<const TemplateDef&(const std::string&)> resolve = [&](const std::string& key) -> const TemplateDef& {
+    if (const auto done = templates.find(key); done != templates.end()) return done->second;
+    const Field& f = template_fields.at(key);
+    const TemplateDef* base = nullptr;
+    if (f.isMap() && f.has("extends")) {
+      const Field e = f["extends"];
+      const std::string parent = e.text();
+      if (!template_fields.count(parent)) {
+        std::string list;
+        for (const auto& [name, unused] : template_fields) list += (list.empty() ? "" : ", ") + name;
+        e.fail("template '" + key + "' extends '" + parent + "', which is not a template; allowed: " + list);
+      }
+      if (std::find(resolving.begin(), resolving.end(), parent) != resolving.end() || parent == key) {
+        std::string chain;
+        for (const std::string& n : resolving) chain += n + " -> ";
+        e.fail("templates extend each other in a circle: " + chain + key + " -> " + parent);
+      }
+      resolving.push_back(key);
+      base = &resolve(parent);
+      resolving.pop_back();
+    }
+    return templates.emplace(key, readTemplate(f, objectName(f, key), base_dir, base)).first->second;
+  };
+  for (const auto& [key, unused] : template_fields) resolve(key);
 
   // `template: NAME` or `template: [PLATFORM_TYPE, MOORING_PATTERN, ...]`; the motion comes
   // from the one template that declares it, unless the placement gives its own.

@@ -455,3 +455,50 @@ TEST(FarmYamlError, AnOverrideWithoutAValueIsRefused) {
     EXPECT_NE(m.find("--set '" + ov + "': no value (empty or null)"), std::string::npos) << m;
   }
 }
+
+TEST(FarmYaml, TemplateExtendsAnotherAndOverridesItsKeys) {
+  // configs/oc4_floating.yaml's platform with damping and a thrust added, one fairlead moved
+  // and one added, without copying the body (the paper's demonstration needed the copy).
+  const std::string text = "include: [" + testfarms::sourcePath("configs/oc4_chain.yaml") + ", " +
+                           testfarms::sourcePath("configs/oc4_floating.yaml") + R"(]
+environment: {depth: 200}
+templates:
+  oc4_damped:
+    extends: oc4_float
+    body:
+      damping_linear: [1e5, 1e5, 2e5, 0, 0, 0]
+      external: [8e5, 0, 0, 0, 0, 0]
+    points:
+      F2: {type: coupled, position: [-40.0, 0.0, -15.0]}
+      F4: {type: coupled, position: [0.0, 0.0, -14.0]}
+  oc4_damped_light:
+    extends: oc4_damped
+    body: {mass: 1.4e7}
+layout:
+  - {name: P, template: [oc4_damped_light, oc4_mooring], position: [0, 0]}
+)";
+  const auto spec = io::readFarm(testfarms::writeTmp("yaml_case.yaml", text));
+  ASSERT_EQ(spec.bodies.size(), 1u);
+  const model::Body& b = spec.bodies[0];
+  EXPECT_EQ(b.mass, 1.4e7);                        // the last override
+  EXPECT_EQ(b.volume, 13917.0);                    // from oc4_float
+  EXPECT_EQ(b.hydrostatic(2, 2), 3.744e6);         // from oc4_float
+  EXPECT_EQ(b.added_mass(2, 2), 1.47e7);           // from oc4_float
+  EXPECT_EQ(b.damping_linear[2], 2e5);             // from oc4_damped
+  EXPECT_EQ(b.external[0], 8e5);                   // from oc4_damped
+  int fairleads = 0;
+  for (const model::Point& p : spec.points) {
+    if (p.name == "P.F2") EXPECT_NEAR(p.position.z(), -15.0, 1e-12);
+    fairleads += p.name == "P.F1" || p.name == "P.F2" || p.name == "P.F3" || p.name == "P.F4";
+  }
+  EXPECT_EQ(fairleads, 4);  // F1, F3 inherited, F2 replaced, F4 added
+  EXPECT_EQ(spec.lines.size(), 3u);
+}
+
+TEST(FarmYamlError, TemplateExtendingAnUnknownOrItselfInACircle) {
+  const std::string unknown = errorOf(replaced(kBase, "  oc4:\n", "  oc4:\n    extends: oc5\n"));
+  EXPECT_NE(unknown.find("extends 'oc5', which is not a template; allowed: oc4"), std::string::npos) << unknown;
+  EXPECT_TRUE(std::regex_search(unknown, kLocated)) << unknown;
+  const std::string circle = errorOf(replaced(kBase, "  oc4:\n", "  a:\n    extends: b\n  b:\n    extends: a\n  oc4:\n"));
+  EXPECT_NE(circle.find("extend each other in a circle: a -> b -> a"), std::string::npos) << circle;
+}
