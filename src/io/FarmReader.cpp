@@ -399,11 +399,12 @@ model::Body readBody(const Field& f, const std::string& name, bool placed, const
     b.rest_position = b.position;
     b.rest_orientation = b.orientation;
   }
-  if (base == nullptr || f.has("mass")) b.mass = f.requiredNumber("mass", positive("kg"));
+  // 0 (mass, inertia): carried by the rods fixed to the body (checked when the system is built).
+  if (base == nullptr || f.has("mass")) b.mass = f.requiredNumber("mass", nonNegative("kg"));
   if (f.has("cg")) b.cg = f["cg"].vec3("m");
   b.volume = f.number("volume", b.volume, nonNegative("m^3"));
   if (base == nullptr || f.has("inertia")) {
-    const auto inertia = f["inertia"].numbers(3, positive("kg m^2"));
+    const auto inertia = f["inertia"].numbers(3, nonNegative("kg m^2"));
     b.inertia = Vec3(inertia[0], inertia[1], inertia[2]);
   }
   auto vec3 = [&](const char* key, const char* unit) {

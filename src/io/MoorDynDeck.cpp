@@ -534,9 +534,8 @@ void DeckReader::readBodies() {
     }
     const auto ca = barList(r, 13, "Ca", {1, 3});
     for (int k = 0; k < 3; ++k) b.Ca[k] = ca[ca.size() == 1 ? 0 : k];
-    if (b.kind == BodyDef::kFree && std::strtod(b.mass.c_str(), nullptr) <= 0.0)
-      fail(r, 8, "Mass " + b.mass + ": a free body needs a mass > 0 (moorfarm does not add its rods' and points' "
-                                    "mass to decide this)");
+    if (b.kind == BodyDef::kFree && std::strtod(b.mass.c_str(), nullptr) < 0.0)
+      fail(r, 8, "Mass " + b.mass + ": a body's mass must be >= 0 (0: its rods and points carry it)");
     bodies_.push_back(b);
   }
 }

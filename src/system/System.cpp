@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/Error.hpp"
 #include "model/Catenary.hpp"
 
 namespace moorfarm::system {
@@ -116,6 +117,17 @@ System::System(const FarmSpec& spec, const Ownership& own, Exchange* exchange)
     // The ends of a rod fixed to a body are points of the body: the body takes their loads.
     if (rod.kind == model::RodKind::Body) body_points_.at(rod.body).push_back(p);
   }
+  // A body may take its whole mass, or its inertia, from the rods and points fixed to it
+  // (mass 0, inertia 0): then it needs some, or its mass matrix is singular.
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    const model::Body& body = bodies_[b];
+    if (body.mass > 0.0 && (body.inertia.array() > 0.0).all()) continue;
+    if (!(bodyMass(static_cast<int>(b)) > body.mass))
+      throw InputError("body " + body.name + ": its mass and inertia are " + (body.mass > 0.0 ? "partly " : "") +
+                       "zero and no rod or point with mass is fixed to it to carry them; give the body's mass and "
+                       "its inertia (all three > 0), or fix rods (attachment: body) or points with mass to it");
+  }
+
   for (int k = 0; k < static_cast<int>(lines_.size()); ++k)
     if (ownsLine(k)) my_lines_.push_back(k);
   for (int b = 0; b < static_cast<int>(bodies_.size()); ++b)
@@ -653,7 +665,7 @@ double System::kineticEnergy(const VecX& x) {
     const int o = body_offset_[b];
     const Vec3 w = x.segment<3>(o + 10);
     keys.push_back(2 * kind + b);
-    values.push_back(0.5 * bodies_[b].mass * x.segment<3>(o + 7).squaredNorm() +
+    values.push_back(0.5 * bodyMass(b) * x.segment<3>(o + 7).squaredNorm() +
                      0.5 * (bodies_[b].inertia.array() * w.array().square()).sum());  // principal axes, approx.
   }
   for (int k : my_rods_) {
@@ -1155,13 +1167,21 @@ System::LineSprings System::lineSprings(double mass, const std::vector<int>& poi
   return sp;
 }
 
+double System::bodyMass(int b) const {
+  double m = bodies_[b].mass;
+  for (int r : body_rods_[b])
+    if (rods_[r].kind == model::RodKind::Body) m += rods_[r].mass();
+  for (int p : body_points_[b]) m += points_[p].mass;
+  return m;
+}
+
 void System::forEachMassOnLines(
     const std::function<void(double, const std::vector<int>&, const std::string&, const char*)>& f) const {
   for (int p = 0; p < static_cast<int>(points_.size()); ++p)
     if (points_[p].kind == PointKind::Free && !points_[p].dormant)
       f(points_[p].ownMass(*env_), {p}, "point " + points_[p].name, "point mass on line stiffness");
   for (std::size_t b = 0; b < bodies_.size(); ++b)
-    f(bodies_[b].mass, body_points_[b], "body " + bodies_[b].name, "body mass on line stiffness");
+    f(bodyMass(static_cast<int>(b)), body_points_[b], "body " + bodies_[b].name, "body mass on line stiffness");
   // A free or pinned rod: the mass an end feels is a quarter of the rod's when it may also turn
   // (a free uniform rod: 1 / (1/m + (L/2)^2 / (m L^2 / 12)) = m / 4).
   for (std::size_t k = 0; k < rods_.size(); ++k) {
@@ -1180,7 +1200,8 @@ void System::forEachOwnMode(
   for (const model::Body& b : bodies_) {
     for (int i = 0; i < 6; ++i) {
       const double k = b.hydrostatic(i, i);
-      const double m = (i < 3 ? b.mass : b.inertia[i - 3] + b.added_inertia[i - 3]) + b.added_mass(i, i);
+      const double m = (i < 3 ? bodyMass(static_cast<int>(&b - bodies_.data())) : b.inertia[i - 3] + b.added_inertia[i - 3]) +
+                       b.added_mass(i, i);
       if (k > 0.0 && m > 0.0) f({k, b.damping_linear[i], m}, "body " + b.name, "body hydrostatic stiffness");
     }
   }

@@ -204,6 +204,8 @@ class System {
   const std::vector<model::Point>& points() const { return points_; }
   const std::vector<model::Platform>& platforms() const { return platforms_; }
   const std::vector<model::Body>& bodies() const { return bodies_; }
+  /// A body's structural mass with that of the rods fixed to it [kg].
+  double bodyMass(int b) const;
   const std::vector<model::Rod>& rods() const { return rods_; }
   /// Rod r's end A (position, velocity, ...) and orientation: its axis is rotation.col(2).
   const model::Pose& rodPose(int r) const { return rod_pose_[r]; }

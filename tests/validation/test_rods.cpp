@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "TestFarms.hpp"
+#include "core/Error.hpp"
 #include "io/FarmReader.hpp"
 #include "solve/Integrator.hpp"
 #include "solve/Simulation.hpp"
@@ -398,6 +399,33 @@ TEST(Rod, FixedToABodyAddsItsBuoyancyWeightAndMass) {
   EXPECT_NEAR(d[7 + 2], expected, 1e-9 * std::abs(expected));
   EXPECT_LT(d.segment<3>(10).norm(), 1e-9);
   EXPECT_NEAR(sys.rodLoad(0)[2], (kRho * V - mr) * kG, 1e-6);  // what the rod itself carries
+}
+
+TEST(Rod, ABodyWithNoMassOfItsOwnTakesItFromItsRods) {
+  // The body above with mass 0 and inertia 0 (MoorDyn's decks give `Mass 0` when the rods
+  // carry everything; moorfarm once refused them): it heaves as its rod alone,
+  // (rho V - m_r) g / (m_r + end added mass), and does not turn. With no rod to carry them the
+  // zeros are refused, naming the body.
+  system::FarmSpec s = rodOnBody(Vec3(0.0, 0.0, -2.0));
+  s.bodies[0].mass = 0.0;
+  s.bodies[0].inertia = Vec3::Zero();
+  system::System sys(s);
+  VecX x = sys.initialState(), d(x.size());
+  sys.rhs(0.0, x, d);
+  const double V = M_PI * 4.0 / 4.0 * 4.0, mr = 1500.0 * 4.0;
+  const double ends = 2.0 * kRho * 0.7 * M_PI * 8.0 / 12.0;
+  const double expected = (kRho * V - mr) * kG / (mr + ends);
+  EXPECT_NEAR(d[7 + 2], expected, 1e-9 * std::abs(expected));
+  EXPECT_LT(d.segment<3>(10).norm(), 1e-9);
+  EXPECT_EQ(sys.bodyMass(0), mr);
+  s.rods.clear();
+  s.points.clear();
+  try {
+    system::System empty(s);
+    ADD_FAILURE() << "a body with no mass and nothing to carry it was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("body W: its mass and inertia are zero"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Rod, TurningWithItsBodyCarriesItsAddedMassRoundTheCircle) {
