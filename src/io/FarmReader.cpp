@@ -272,6 +272,9 @@ struct LineDef {
   int segments;
   Field where;
   bool rod_ends_pinned = false;
+  bool generated = false;  // by a pattern (`radial`): `where` is the pattern's, with no such keys
+  /// Where a key of the line is written, for messages.
+  Field at(const char* key) const { return generated ? where : where[key]; }
 };
 
 /// A rod as written: its type is resolved when it is added (types may come from includes).
@@ -464,7 +467,7 @@ model::Body readBody(const Field& f, const std::string& name, bool placed, const
 /// the base's of the same name and add the others; failures, given, replace the base's.
 TemplateDef readTemplate(const Field& f, const std::string& name, const std::string& base_dir,
                          const TemplateDef* base = nullptr) {
-  f.expectMap({"extends", "motion", "body", "points", "rods", "lines", "failures"});
+  f.expectMap({"extends", "motion", "body", "points", "rods", "lines", "radial", "failures"});
   TemplateDef t = base != nullptr ? *base : TemplateDef{name, {}, false, false, {}, {}, {}, {}, {}, f};
   t.name = name, t.where = f;
   if (f.has("failures")) t.failures = f["failures"].items();
@@ -509,6 +512,49 @@ TemplateDef readTemplate(const Field& f, const std::string& name, const std::str
     const Field ls = f["lines"];
     for (const std::string& key : ls.mapKeys())
       upsert(t.lines, readLine(ls[key], objectName(ls[key], key)), [](const LineDef& d) { return d.name; });
+  }
+  if (f.has("radial")) {
+    // A spread mooring by count and angle: line i (1..count) at first_angle + (i - 1) 360 /
+    // count degrees, from anchor A<i> at the anchor radius to fairlead F<i> (at the fairlead
+    // radius, or the point of that name the platform template placed with it gives).
+    const Field r = f["radial"];
+    r.expectMap({"count", "first_angle", "anchor", "fairlead", "line", "names"});
+    const int count = r.integer("count", 0, 1, 1000);
+    const double first = deg2rad(r.number("first_angle", 0.0, any("deg")));
+    const Field anchor = r["anchor"], line = r["line"];
+    anchor.expectMap({"radius", "z"});
+    line.expectMap({"type", "length", "segments"});
+    const double anchor_radius = anchor.requiredNumber("radius", positive("m")), anchor_z = anchor.requiredNumber("z", any("m"));
+    std::string fairlead_name = "F", anchor_name = "A", line_name = "L";
+    if (r.has("names")) {
+      const Field n = r["names"];
+      n.expectMap({"fairlead", "anchor", "line"});
+      fairlead_name = n.text("fairlead", "F"), anchor_name = n.text("anchor", "A"), line_name = n.text("line", "L");
+    }
+    std::optional<std::pair<double, double>> fairlead;  // radius, z; none: the platform's points
+    if (r.has("fairlead")) {
+      const Field fl = r["fairlead"];
+      fl.expectMap({"radius", "z"});
+      fairlead = std::pair{fl.requiredNumber("radius", nonNegative("m")), fl.requiredNumber("z", any("m"))};
+    }
+    const std::string type = line["type"].text();
+    const double length = line.requiredNumber("length", positive("m"));
+    const int segments = line.integer("segments", 20, 1, 100000);
+    for (int i = 1; i <= count; ++i) {
+      const double angle = first + 2.0 * kPi * (i - 1) / count;
+      const Vec3 dir(std::cos(angle), std::sin(angle), 0.0);
+      const std::string a = anchor_name + std::to_string(i), fl = fairlead_name + std::to_string(i);
+      model::Point pa;
+      pa.name = a, pa.kind = PointKind::Fixed, pa.position = anchor_radius * dir + Vec3(0.0, 0.0, anchor_z);
+      upsert(t.points, PointDef{pa, r}, [](const PointDef& d) { return d.point.name; });
+      if (fairlead) {
+        model::Point pf;
+        pf.name = fl, pf.kind = PointKind::Coupled, pf.position = fairlead->first * dir + Vec3(0.0, 0.0, fairlead->second);
+        upsert(t.points, PointDef{pf, r}, [](const PointDef& d) { return d.point.name; });
+      }
+      upsert(t.lines, LineDef{line_name + std::to_string(i), type, a, fl, length, segments, line, false, true},
+             [](const LineDef& d) { return d.name; });
+    }
   }
   return t;
 }
@@ -634,21 +680,21 @@ class FarmBuilder {
     if (t == type_index_.end()) {
       std::string list;
       for (const auto& [n, i] : type_index_) list += (list.empty() ? "" : ", ") + n;
-      d.where["type"].fail("unknown line type '" + d.type + "'; allowed: " +
+      d.at("type").fail("unknown line type '" + d.type + "'; allowed: " +
                            (list.empty() ? "(no line_types defined)" : list));
     }
     ls.type = t->second;
-    ls.end_a = resolve(d.where["end_a"], prefix + d.end_a);
-    ls.end_b = resolve(d.where["end_b"], prefix + d.end_b);
-    if (ls.end_a == ls.end_b) d.where["end_b"].fail("end_a and end_b are the same point");
+    ls.end_a = resolve(d.at("end_a"), d.end_a, prefix + d.end_a);
+    ls.end_b = resolve(d.at("end_b"), d.end_b, prefix + d.end_b);
+    if (ls.end_a == ls.end_b) d.at("end_b").fail("end_a and end_b are the same point");
     ls.rod_ends_pinned = d.rod_ends_pinned;
     spec_.lines.push_back(ls);
   }
 
-  int resolve(const Field& where, const std::string& name) const {
+  int resolve(const Field& where, const std::string& written, const std::string& name) const {
     const auto it = point_index_.find(name);
     if (it == point_index_.end())
-      where.fail("'" + where.text() + "' names no point; use a farm-level point name or "
+      where.fail("'" + written + "' names no point; use a farm-level point name or "
                  "PLATFORM.POINT for a point of a placed template (e.g. T1.F1)");
     return it->second;
   }
@@ -724,7 +770,7 @@ class FarmBuilder {
           if (local.count(ref)) continue;
           std::string list;
           for (const auto& n : local) list += (list.empty() ? "" : ", ") + n;
-          d.where[end].fail("'" + ref + "' is not a point of template " + template_names +
+          d.at(end).fail("'" + ref + "' is not a point of template " + template_names +
                             " (placed as " + pl.name + "); allowed: " +
                             (list.empty() ? "(no points defined)" : list));
         }
@@ -756,7 +802,7 @@ class FarmBuilder {
   void addFailure(const Field& f, const std::string& prefix) {
     f.expectMap({"point", "lines", "time", "tension", "joined"});
     system::FailureSpec fs;
-    fs.point = resolve(f["point"], prefix + f["point"].text());
+    fs.point = resolve(f["point"], f["point"].text(), prefix + f["point"].text());
     if (!f.has("time") && !f.has("tension"))
       f.fail("a failure needs a trigger: 'time' [s], 'tension' [N], or both (whichever comes first)");
     fs.time = f.number("time", fs.time, nonNegative("s"));

@@ -2,6 +2,8 @@
 // each asserting that the message names the location and the key (DESIGN.md rule 7).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <regex>
 
 #include "TestFarms.hpp"
@@ -501,4 +503,62 @@ TEST(FarmYamlError, TemplateExtendingAnUnknownOrItselfInACircle) {
   EXPECT_TRUE(std::regex_search(unknown, kLocated)) << unknown;
   const std::string circle = errorOf(replaced(kBase, "  oc4:\n", "  a:\n    extends: b\n  b:\n    extends: a\n  oc4:\n"));
   EXPECT_NE(circle.find("extend each other in a circle: a -> b -> a"), std::string::npos) << circle;
+}
+
+TEST(FarmYaml, RadialMooringPatternByCountAndAngle) {
+  // configs/oc4_floating.yaml's oc4_mooring typed point by point, and the same by count and
+  // angle: anchors at 837.6 m, 60 + 120 i degrees, on oc4_float's fairleads. The config's
+  // coordinates are rounded to the millimetre (725.383 for 837.6 sin 60 = 725.3826).
+  const std::string include = "include: [" + testfarms::sourcePath("configs/oc4_chain.yaml") + ", " +
+                              testfarms::sourcePath("configs/oc4_floating.yaml") + "]\nenvironment: {depth: 200}\n";
+  const auto typed = io::readFarm(testfarms::writeTmp("typed.yaml", include + R"(
+layout:
+  - {name: P, template: [oc4_float, oc4_mooring], position: [0, 0]}
+)"));
+  const auto radial = io::readFarm(testfarms::writeTmp("radial.yaml", include + R"(
+templates:
+  three_legs:
+    radial: {count: 3, first_angle: 60, anchor: {radius: 837.6, z: -200},
+             line: {type: oc4_chain, length: 835.35, segments: 20}}
+layout:
+  - {name: P, template: [oc4_float, three_legs], position: [0, 0]}
+)"));
+  ASSERT_EQ(radial.points.size(), typed.points.size());
+  ASSERT_EQ(radial.lines.size(), typed.lines.size());
+  for (const model::Point& p : typed.points) {
+    const auto it = std::find_if(radial.points.begin(), radial.points.end(), [&](const model::Point& q) { return q.name == p.name; });
+    ASSERT_NE(it, radial.points.end()) << p.name;
+    EXPECT_LT((it->position - p.position).norm(), 1e-3) << p.name;
+    EXPECT_EQ(it->kind, p.kind) << p.name;
+  }
+  for (std::size_t k = 0; k < typed.lines.size(); ++k) {
+    EXPECT_EQ(radial.lines[k].name, typed.lines[k].name);
+    EXPECT_EQ(radial.lines[k].length, typed.lines[k].length);
+  }
+  // With its own fairleads (radius and depth) it is a whole mooring on a fixed platform.
+  const auto own = io::readFarm(testfarms::writeTmp("own.yaml", include + R"(
+templates:
+  six_legs:
+    radial: {count: 6, anchor: {radius: 800, z: -200}, fairlead: {radius: 40, z: -14},
+             line: {type: oc4_chain, length: 770, segments: 10}, names: {line: M}}
+layout:
+  - {name: Q, template: six_legs, position: [0, 0]}
+)"));
+  ASSERT_EQ(own.lines.size(), 6u);
+  EXPECT_EQ(own.lines[5].name, "Q.M6");
+  const auto f4 = std::find_if(own.points.begin(), own.points.end(), [](const model::Point& q) { return q.name == "Q.F4"; });
+  ASSERT_NE(f4, own.points.end());
+  EXPECT_LT((f4->position - Vec3(-40.0, 0.0, -14.0)).norm(), 1e-9);  // 180 degrees
+}
+
+TEST(FarmYamlError, RadialPatternWithoutFairleadsToHangFrom) {
+  // No `fairlead` and no platform template with F1..F3 placed with it: the generated lines'
+  // ends are refused at the pattern's line, naming the missing point.
+  const std::string m = errorOf(replaced(kBase, "layout:\n", R"(  legs:
+    radial: {count: 3, anchor: {radius: 800, z: -200}, line: {type: chain, length: 800}}
+layout:
+  - {name: X, template: legs, position: [9000, 9000]}
+)"));
+  EXPECT_NE(m.find("'F1' is not a point of template"), std::string::npos) << m;
+  EXPECT_TRUE(std::regex_search(m, kLocated)) << m;
 }
