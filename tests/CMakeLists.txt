@@ -50,7 +50,7 @@ gtest_discover_tests(moorfarm_tests
 # The shipped examples must stay valid and runnable.
 # check reaches each one's static equilibrium and holds its dt to the guard there; array_8x8's
 # statics takes a minute, so it is checked on its first-guess shapes (--quick).
-foreach(farm oc4_semi oc4_semi_jonswap oc4_array_2x2 oc4_array_4x4_failures oc4_floating oc4_floating_row buoy_assembly array_2x2_cascade array_8x8 shared_mooring_demo)
+foreach(farm oc4_semi oc4_semi_jonswap oc4_array_2x2 oc4_array_4x4_failures oc4_floating oc4_floating_row oc4_members_waves buoy_assembly array_2x2_cascade array_8x8 shared_mooring_demo)
   set(quick)
   if(farm STREQUAL "array_8x8")
     set(quick --quick)

@@ -175,7 +175,8 @@ model::RodType readRodType(const Field& f, const std::string& name) {
   model::RodType t;
   t.name = name;
   t.diameter = f.requiredNumber("diameter", positive("m"));
-  t.mass_per_length = f.requiredNumber("mass_per_length", positive("kg/m"));
+  // 0: a member of a body or platform whose structure the body carries (a free rod needs mass).
+  t.mass_per_length = f.requiredNumber("mass_per_length", nonNegative("kg/m"));
   t.Cd = f.number("Cd", 0.0, nonNegative("-"));
   t.Ca = f.number("Ca", 0.0, nonNegative("-"));
   t.CdAx = f.number("CdAx", 0.0, nonNegative("-"));

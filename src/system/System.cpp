@@ -100,6 +100,9 @@ System::System(const FarmSpec& spec, const Ownership& own, Exchange* exchange)
   }
   for (int r = 0; r < nr; ++r) {
     const model::Rod& rod = rods_[r];
+    if (rodStateSize(rod) > 0 && !(rod.mass() > 0.0))
+      throw InputError("rod " + rod.name + ": a free or pinned rod needs a mass (its type's mass_per_length is 0, "
+                       "which only a rod fixed to a body or platform may have)");
     const int size = ownsRod(r) ? rodStateSize(rod) : 0;
     rod_offset_.push_back(size > 0 ? state_size_ : -1);
     state_size_ += size;

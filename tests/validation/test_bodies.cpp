@@ -431,3 +431,53 @@ TEST(FloatingPlatform, HeaveInRegularWavesMatchesTheClosedFormOfItsModelFrom6To2
     std::printf("DEBUG T %g amp %.6f expected %.6f rel %.5f surge %.4f\n", T, amplitude, expected, amplitude / expected - 1, x[0]);
   }
 }
+
+TEST(FloatingPlatform, OC4BuiltOfItsMembersFloatsAtItsDraftAndDecaysAtItsNaturalPeriods) {
+  // configs/oc4_members.yaml: the body's mass only; buoyancy, the water plane's restoring and
+  // the added mass from its 16 members. At rest on the three chains it floats at the draft the
+  // report gives (reference point within 0.15 m of the still water line: the wet volume is
+  // 13919 m^3 against the report's 13917, and the chains pull 1.9 MN down, as the matrix model
+  // assumes), and released from offsets it swings at REFERENCE.md's coupled periods, heave
+  // 17.3 s and pitch 26.8 s within 5 % (measured 17.29 s, 25.64 s), surge 107 s within 10 %
+  // (measured 113.1 s: strip theory's surge added mass, rho Ca V = 8.75e6 kg against the
+  // report's 6.49e6, lengthens it by sqrt((M + 8.75e6) / (M + 6.49e6)) = 1.054).
+  const std::string text = "include: [" + testfarms::sourcePath("configs/oc4_chain.yaml") + ", " +
+                           testfarms::sourcePath("configs/oc4_floating.yaml") + ", " +
+                           testfarms::sourcePath("configs/oc4_members.yaml") + R"(]
+environment: {depth: 200, seabed: {stiffness: 3.0e6, damping: 3.0e5}}
+layout:
+  - {name: T1, template: [oc4_members, oc4_mooring], position: [0, 0]}
+solver: {scheme: rk2, duration: 60}
+)";
+  const auto spec = io::readFarm(testfarms::writeTmp("oc4_members.yaml", text));
+  system::System sys(spec);
+  VecX rest = sys.initialState();
+  const auto st = solve::solveStatics(sys, rest, spec.statics, nullptr);
+  ASSERT_TRUE(st.converged);
+  const int o = static_cast<int>(rest.size()) - 13;
+  std::printf("OC4 of members at rest: reference point z %.4f m, x %.4f m\n", rest[o + 2], rest[o]);
+  EXPECT_LT(std::abs(rest[o + 2]), 0.15);
+  const double dt = 0.005;
+  auto released = [&](int dof, double offset) {
+    VecX x = rest;
+    if (dof < 3) {
+      x[o + dof] += offset;
+    } else {  // a turn about y by `offset` radians
+      const Eigen::Quaterniond q = Eigen::Quaterniond(Eigen::AngleAxisd(offset, Vec3::UnitY())) *
+                                   Eigen::Quaterniond(x[o + 3], x[o + 4], x[o + 5], x[o + 6]);
+      x[o + 3] = q.w(), x[o + 4] = q.x(), x[o + 5] = q.y(), x[o + 6] = q.z();
+    }
+    return x;
+  };
+  const double surge = decayPeriod(sys, released(0, 3.0), 0, dt, 600.0, 3);
+  const double heave = decayPeriod(sys, released(2, -0.5), 2, dt, 200.0, 4);
+  const double pitch = decayPeriod(sys, released(4, deg2rad(2.0)), 4, dt, 300.0, 4);
+  std::printf("OC4 of members: surge %.1f s, heave %.2f s, pitch %.2f s (REFERENCE.md 107, 17.3, 26.8)\n", surge, heave,
+              pitch);
+  RecordProperty("members_surge_period", std::to_string(surge));
+  RecordProperty("members_heave_period", std::to_string(heave));
+  RecordProperty("members_pitch_period", std::to_string(pitch));
+  EXPECT_NEAR(surge, 107.0, 0.10 * 107.0);
+  EXPECT_NEAR(heave, 17.3, 0.05 * 17.3);
+  EXPECT_NEAR(pitch, 26.8, 0.05 * 26.8);
+}

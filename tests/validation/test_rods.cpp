@@ -428,6 +428,19 @@ TEST(Rod, ABodyWithNoMassOfItsOwnTakesItFromItsRods) {
   }
 }
 
+TEST(Rod, AFreeRodWithNoMassIsRefused) {
+  // mass_per_length 0 is for members whose body carries the structure (configs/oc4_members);
+  // a free rod with none would have a singular mass matrix in air.
+  model::Rod r = horizontalRod(2);
+  r.type.mass_per_length = 0.0;
+  try {
+    system::System sys(rodAlone(r, kRho));
+    ADD_FAILURE() << "a free rod with no mass was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("rod R: a free or pinned rod needs a mass"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Rod, TurningWithItsBodyCarriesItsAddedMassRoundTheCircle) {
   // A vertical rod fixed to a body at 3 m from its reference, the pair spinning about the
   // vertical at w, under water without gravity or drag. The water reacts to every slice's whole
