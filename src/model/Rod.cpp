@@ -32,8 +32,8 @@ void Rod::loads(const Vec3& rA, const Vec3& q, const Vec3& vA, const Vec3& w, co
   double lift_lateral = 0.0;                             // buoyancy's moment across the axis
   double p_end_a = 0.0, p_end_b = 0.0;  // the wave's dynamic pressure on each wet end face [Pa]
   bool wet_a = false, wet_b = false;
-  bool crossing = false;                // some slice is not all wet: the first ...
-  double eta_cross = 0.0;               // ... has this elevation over it
+  bool crossing = false, cut = false;   // some slice is not all wet; one is cut by the surface
+  double eta_cross = 0.0;               // the elevation over the cut one (or the first not all wet)
   const double sin_tilt = std::sqrt(std::max(0.0, 1.0 - q.z() * q.z()));  // of the axis from vertical
   for (int i = 0; i <= segments; ++i) {
     const double s = i * h;
@@ -53,7 +53,10 @@ void Rod::loads(const Vec3& rA, const Vec3& q, const Vec3& vA, const Vec3& w, co
                        : probes ? env.waves.elevation(node, t, probes[2 * i])
                                 : env.waves.elevation(node.x(), node.y(), t);
     const WetPart wp = wetPart(a, b, rA.z() - eta, q.z(), sin_tilt, 0.5 * d);
-    if (!crossing && wp.volume < area * l * (1.0 - 1e-12)) crossing = true, eta_cross = eta;  // not all wet
+    if (wp.volume < area * l * (1.0 - 1e-12) && (!crossing || (!cut && wp.volume > 0.0))) {
+      // Not all wet: the surface is here or beyond. A slice it cuts, if any, says where.
+      crossing = true, eta_cross = eta, cut = wp.volume > 0.0;
+    }
     // Drag and added mass on the wet volume's equivalent length, at its centroid.
     const double ls = wp.volume / area, cs = wp.volume > 0.0 ? wp.axial / wp.volume : s;
     if (ls > 0.0) {
