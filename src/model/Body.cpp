@@ -59,8 +59,11 @@ void Body::ownLoads(double t, const Vec3& r, const Mat3& R, const Vec3& v, const
     f += added_mass.leftCols<3>() * wave_accel;
   }
   if (patch_eta != nullptr && rho > 0.0) {
-    const auto patches = waterplanePatches(env);
-    for (std::size_t i = 0; i < patches.size() && i < patch_eta->size(); ++i)
+    // The patches of waterplanePatches(), without building its vector at every evaluation.
+    const WaterplanePatch fallback{0.0, 0.0, hydrostatic(2, 2) / (rho * g)};
+    const WaterplanePatch* patches = waterplane.empty() ? &fallback : waterplane.data();
+    const std::size_t n = waterplane.empty() ? (hydrostatic(2, 2) > 0.0 ? 1 : 0) : waterplane.size();
+    for (std::size_t i = 0; i < n && i < patch_eta->size(); ++i)
       f += core::wrench(Vec3(0.0, 0.0, rho * g * patches[i].area * (*patch_eta)[i]), R * Vec3(patches[i].x, patches[i].y, 0.0));
   }
   // With the reference point P accelerating at a and the body turning at w, alpha:

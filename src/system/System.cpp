@@ -1200,11 +1200,11 @@ void System::forEachOwnMode(
     const std::function<void(const LineSprings& sp, const std::string& object, const char* mechanism)>& f) const {
   // A body: each degree of freedom with its diagonal hydrostatic stiffness, over its mass (or
   // principal inertia) and added mass, with its linear damping.
-  for (const model::Body& b : bodies_) {
+  for (int j = 0; j < static_cast<int>(bodies_.size()); ++j) {
+    const model::Body& b = bodies_[j];
     for (int i = 0; i < 6; ++i) {
       const double k = b.hydrostatic(i, i);
-      const double m = (i < 3 ? bodyMass(static_cast<int>(&b - bodies_.data())) : b.inertia[i - 3] + b.added_inertia[i - 3]) +
-                       b.added_mass(i, i);
+      const double m = (i < 3 ? bodyMass(j) : b.inertia[i - 3] + b.added_inertia[i - 3]) + b.added_mass(i, i);
       if (k > 0.0 && m > 0.0) f({k, b.damping_linear[i], m}, "body " + b.name, "body hydrostatic stiffness");
     }
   }
