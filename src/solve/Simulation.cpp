@@ -112,22 +112,41 @@ StaticsResult solveStatics(system::System& sys, VecX& x, const system::StaticsSp
   }
 }
 
-RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, double dt,
+RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, double dt0,
                       double duration, long output_every, Observer& observer, double t_start,
                       const GuardOptions& guard) {
   RunResult r;
-  const long n_steps = std::lround(duration / dt);
+  // The step, and the clock and record schedule kept in whole steps of it: a change of step
+  // (GuardOptions::adapt) starts a new stretch at the time it happens.
+  double dt = dt0, t_stretch = t_start;
+  long stretch_steps = 0, remaining = std::lround(duration / dt), to_record = output_every, every = output_every;
   const double run_duration = guard.run_duration > 0.0 ? guard.run_duration : duration;
   const RhsFn f = [&sys](double t, const VecX& s, VecX& ds) { sys.rhs(t, s, ds); };
+  InstabilityMonitor monitor(InstabilityMonitor::slowestPace(integrator), dt);
   // The guard again, on the scene as it is now (after a failure, or a line reaching the
-  // seabed): stop here if dt is no longer stable, unless the run was forced.
+  // seabed): stop here if dt is no longer stable, unless the run was forced, or shorten the
+  // step when it may.
   auto recheck = [&](double t, const std::string& why) {
-    if (!guard.refuse) return;  // the same on every rank: guardLimit is collective
+    if (!guard.refuse && !guard.adapt) return;  // the same on every rank: guardLimit is collective
     const StepLimit lim = guardLimit(sys, integrator, std::max(1.0, t_start + run_duration - t));
-    if (dt <= guard.dt_margin * lim.dt) return;
+    const double allowed = guard.dt_margin * lim.dt;
+    if (dt <= allowed) return;
+    const double q = std::ceil(dt / allowed * (1.0 + 1e-12));
+    if (guard.adapt && q <= 1e6) {
+      const long n = static_cast<long>(q);
+      dt /= n;
+      t_stretch = t, stretch_steps = 0;
+      remaining *= n, to_record *= n, every *= n;
+      integrator.reset();  // its history holds the old step
+      monitor = InstabilityMonitor(InstabilityMonitor::slowestPace(integrator), dt);
+      std::ostringstream m;
+      m << why << ": the stable step is now " << lim.dt << " s (" << lim.what << ")";
+      observer.stepChanged(t, dt, m.str());
+      return;
+    }
     std::ostringstream m;
     m << why << " at t = " << t << " s: the stable step is now " << lim.dt << " s (" << lim.what
-      << "), below dt = " << dt << " s; rerun with solver.dt <= " << guard.dt_margin * lim.dt << " s";
+      << "), below dt = " << dt << " s; rerun with solver.dt <= " << allowed << " s";
     if (lim.undamped) m << ", or " << lim.advice;
     throw NumericalError(m.str(), lim.what, -1, t, lim.dt);
   };
@@ -135,18 +154,63 @@ RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, doub
   // failure triggers, by the recorder, and as the integrator's first stage.
   VecX start(x.size());
   double t = t_start;
-  InstabilityMonitor monitor(InstabilityMonitor::slowestPace(integrator), dt);
-  auto evaluate = [&] {
-    sys.rhs(t, x, start);
-    if (!sys.failuresPending()) return;
-    const auto events = sys.applyFailures(t, x, start);
-    if (events.empty()) return;
+  // Failures are located within the step (System::locateFailure): the step is taken again up to
+  // the instant the failure's time comes or its watched tension crosses the threshold, the
+  // failure applied there, and the rest of the step taken after it. A failure's time is then as
+  // accurate as the interpolation (second order in dt), not the step (first order: a cascade's
+  // next failure, and everything after it, would be off by up to a step at every scheme).
+  VecX previous;                         // x at the start of the step, while failures pend
+  std::vector<double> watch, watch_now;  // the watched tensions at the start and end of the step
+  auto apply = [&](int due) {
+    const auto events = sys.applyFailures(t, x, start, due);
+    if (events.empty()) return false;
     integrator.reset();  // its history belongs to the old topology
     monitor.restart();   // and so does the monitor's
     for (const auto& e : events) observer.event(e, sys);
-    recheck(t, "after the failure");
+    return true;
   };
-  evaluate();
+  auto evaluate = [&](bool stepped) {
+    sys.rhs(t, x, start);
+    if (!sys.failuresPending()) return;
+    bool failed = false;
+    if (stepped) {
+      sys.watchedTensions(watch_now);
+      const auto c = sys.locateFailure(t - dt, t, watch, watch_now);
+      if (c.failure >= 0 && c.fraction < 1.0 - 1e-9) {
+        const double t_end = t, t0 = t - dt, h = c.fraction * dt;
+        x = previous;
+        integrator.reset();
+        double clock = t0;
+        if (h > 0.0) integrator.step(f, clock, x, h);
+        t = t0 + h;
+        sys.rhs(t, x, start);
+        apply(c.failure);
+        // The rest of the step, in pieces the guard allows the scene the failure left.
+        const double rest = t_end - t;
+        long pieces = 1;
+        if (guard.refuse || guard.adapt) {
+          const StepLimit lim = guardLimit(sys, integrator, std::max(1.0, t_start + run_duration - t));
+          pieces = std::max(1L, static_cast<long>(std::ceil(rest / (guard.dt_margin * lim.dt) * (1.0 - 1e-12))));
+        }
+        for (long i = 1; i <= pieces; ++i) {
+          clock = t;
+          integrator.step(f, clock, x, rest / pieces, i == 1 ? &start : nullptr);
+          t = i == pieces ? t_end : t + rest / pieces;
+        }
+        integrator.reset();
+        sys.rhs(t, x, start);
+        failed = true;
+      }
+    }
+    failed = apply(-1) || failed;  // what is due at the step's end (or left of it)
+    if (failed) recheck(t, "after the failure");
+    if (sys.failuresPending()) {
+      if (failed) sys.watchedTensions(watch);
+      else std::swap(watch, watch_now);
+    }
+  };
+  evaluate(false);
+  if (sys.failuresPending()) sys.watchedTensions(watch);
   observer.record(t, sys);
   // With nothing driving the scene its mechanical energy can only fall (drag, damping and the
   // seabed dissipate; a failure turns elastic energy into motion): every 32 steps it is held to
@@ -162,15 +226,18 @@ RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, doub
     energy0 = sys.mechanicalEnergy(&energy_scale, &kinetic);
     kinetic_max = kinetic;
   }
-  const long progress_every = std::max(1L, n_steps / 200);
+  const long progress_every = std::max(1L, remaining / 200);
   // Anything beyond 1e7 m or m/s is a run that has blown up, even before it turns into NaN.
   const double blowup = 1e7;
-  for (long step = 1; step <= n_steps; ++step) {
+  while (remaining > 0) {
+    if (sys.failuresPending()) previous = x;
     integrator.step(f, t, x, dt, &start);
-    t = t_start + step * dt;  // no accumulated round-off in the clock
+    --remaining, ++r.steps, --to_record;
+    t = t_stretch + double(++stretch_steps) * dt;  // no accumulated round-off in the clock
+    const long step = r.steps;
     // One vectorised reduction per step (and one flag over the ranks): false for NaN,
     // infinity or a runaway value. The lowest rank that has it names the object.
-    const std::string unstable = monitor.afterStep(sys, x, step, t);
+    const std::string unstable = monitor.afterStep(sys, x, stretch_steps, t);
     if (sys.diverged(x, blowup, !unstable.empty())) {
       std::string message, object;
       int node = -1;
@@ -196,7 +263,7 @@ RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, doub
       throw NumericalError(message, message.substr(0, message.find(" went")), -1, t, 0.5 * dt);
     }
     if (sys.contactOutsideGuard()) recheck(t, "a line the guard found clear of the seabed touched it");
-    evaluate();
+    evaluate(true);
     if (unforced && step % 32 == 0) {
       double scale = 0.0, kinetic = 0.0;
       const double e = sys.mechanicalEnergy(&scale, &kinetic);
@@ -213,15 +280,15 @@ RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, doub
         throw NumericalError(m.str(), "scene", -1, t, 0.5 * dt);
       }
     }
-    if (step % output_every == 0 || step == n_steps) observer.record(t, sys);
+    if (to_record == 0 || remaining == 0) observer.record(t, sys), to_record = every;
     if (step % progress_every == 0) {
       std::ostringstream d;
       d << "t = " << t << " of " << duration << " s";
-      observer.progress("dynamics", double(step) / n_steps, d.str());
+      observer.progress("dynamics", (t - t_start) / duration, d.str());
     }
-    r.steps = step;
   }
   r.t_end = t;
+  r.dt_end = dt;
   return r;
 }
 

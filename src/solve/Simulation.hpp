@@ -20,6 +20,9 @@ class Observer {
   virtual void progress(const char* phase, double fraction, const std::string& detail) {}
   /// Called for every line end that fails, in the order the failures are applied.
   virtual void event(const system::FailureEvent& e, const system::System& sys) {}
+  /// Called when the run shortens its step (GuardOptions::adapt): from time t on, steps of dt;
+  /// `why` names the change in the scene and the mode that now sets the limit.
+  virtual void stepChanged(double t, double dt, const std::string& why) {}
 };
 
 /// Chooses dt from the solver settings and the stable-step guard (solve/Stability.hpp) for the
@@ -42,8 +45,13 @@ std::string stepRefusal(const system::SolverSpec& solver, const TimeStepChoice& 
 /// and the coupling API ask for unless forced), a dt above dt_margin x the new limit stops the
 /// run there with a NumericalError giving the step that works; without, the run goes on and
 /// the instability monitor, always on, still watches.
+/// With `adapt` (a step the farm did not fix: solver.cfl or solver.accuracy), the run instead
+/// divides its step by the smallest whole number that brings it under the new limit and goes
+/// on (records stay on the output interval: the new step divides the old one), telling the
+/// observer (Observer::stepChanged).
 struct GuardOptions {
   bool refuse = false;
+  bool adapt = false;
   double dt_margin = 1.0;
   double run_duration = 0.0;  ///< the whole run's length for the growth allowance; 0: this call's
 };
@@ -63,6 +71,7 @@ StaticsResult solveStatics(system::System& sys, VecX& x, const system::StaticsSp
 struct RunResult {
   long steps = 0;
   double t_end = 0.0;
+  double dt_end = 0.0;  ///< the step at the end (below the first one after GuardOptions::adapt)
 };
 /// Step from t = 0 to duration with a fixed dt, calling observer.record every output_every
 /// steps (and at t = 0). After every step pending failures are checked and applied (the

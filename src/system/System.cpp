@@ -738,7 +738,51 @@ void System::detach(int line, int from, int to) {
   });
 }
 
-std::vector<FailureEvent> System::applyFailures(double t, VecX& x, VecX& dxdt) {
+void System::watchedTensions(std::vector<double>& out) {
+  // One value per (failure, line) from that line's owner, then the largest per failure.
+  std::vector<double>& v = watch_scratch_;
+  v.clear();
+  for (std::size_t f = 0; f < failures_.size(); ++f) {
+    const FailureSpec& fs = failures_[f];
+    if (failed_[f] || !std::isfinite(fs.tension)) continue;
+    for (int r : fs.lines) {
+      const int k = pieceAt(r, fs.point);
+      v.push_back(k >= 0 && ownsLine(k) ? endTension(k, line_end_b_[k] == fs.point) : 0.0);
+    }
+  }
+  if (!v.empty()) exchange_->fromOwners(v);
+  out.assign(failures_.size(), -std::numeric_limits<double>::infinity());
+  std::size_t i = 0;
+  for (std::size_t f = 0; f < failures_.size(); ++f) {
+    const FailureSpec& fs = failures_[f];
+    if (failed_[f] || !std::isfinite(fs.tension)) continue;
+    for (std::size_t j = 0; j < fs.lines.size(); ++j) out[f] = std::max(out[f], v[i++]);
+  }
+}
+
+System::Crossing System::locateFailure(double t0, double t1, const std::vector<double>& before,
+                                       const std::vector<double>& after) const {
+  Crossing c;
+  c.fraction = std::numeric_limits<double>::infinity();
+  const double dt = t1 - t0;
+  if (!(dt > 0.0) || before.size() != failures_.size() || after.size() != failures_.size()) return Crossing{};
+  for (std::size_t f = 0; f < failures_.size(); ++f) {
+    if (failed_[f]) continue;
+    const FailureSpec& fs = failures_[f];
+    double theta = std::numeric_limits<double>::infinity();
+    // The clock's last-bit rounding against the given time, as applyFailures allows it.
+    const double slack = 1e-9 * std::max(1.0, std::abs(fs.time));
+    if (fs.time > t0 + slack && fs.time <= t1 + slack) theta = std::min(1.0, (fs.time - t0) / dt);
+    if (std::isfinite(fs.tension) && before[f] <= fs.tension && after[f] > fs.tension)
+      theta = std::min(theta, (fs.tension - before[f]) / (after[f] - before[f]));
+    if (theta < c.fraction) c.fraction = theta, c.failure = static_cast<int>(f);
+  }
+  if (c.failure < 0) return Crossing{};
+  c.fraction = std::clamp(c.fraction, 0.0, 1.0);
+  return c;
+}
+
+std::vector<FailureEvent> System::applyFailures(double t, VecX& x, VecX& dxdt, int due) {
   // The scratch describes (t, x): rhs() has just run. Find the first pending failure, in
   // order, that triggers; apply it, evaluate again (the topology changed) and look again from
   // the start, so a failure it causes at this same instant is caught too. Timed triggers every
@@ -761,7 +805,7 @@ std::vector<FailureEvent> System::applyFailures(double t, VecX& x, VecX& dxdt) {
     for (int f = 0; f < nf; ++f) {
       if (failed_[f]) continue;
       const FailureSpec& fs = failures_[f];
-      hit[f] = timedAt(fs);
+      hit[f] = timedAt(fs) || f == due;
       if (!hit[f] && std::isfinite(fs.tension))
         for (int r : fs.lines) {
           int k;

@@ -120,7 +120,25 @@ class System {
   /// failure it causes at the same instant is caught too. Applying a failure adds the new free
   /// points' states to x and keeps every other state value exactly. Returns the events in the
   /// order applied; dxdt is f(t, x) for the final topology.
-  std::vector<FailureEvent> applyFailures(double t, VecX& x, VecX& dxdt);
+  /// `due`: a failure (index in FarmSpec order) applied now whatever its trigger says: the one
+  /// locateFailure found (its tension, interpolated, crossed within the step; its time came).
+  std::vector<FailureEvent> applyFailures(double t, VecX& x, VecX& dxdt, int due = -1);
+  /// What the pending failures watch, at the last evaluation, into `out` (collective while a
+  /// tension trigger pends): per failure in FarmSpec order, the largest end tension of its lines
+  /// at its point, the same on every rank.
+  void watchedTensions(std::vector<double>& out);
+  /// Where within the step from t0 to t1 the first pending failure triggers: its time, or the
+  /// crossing of its threshold by the watched tension interpolated linearly between `before`
+  /// (watchedTensions at t0) and `after` (at t1). The failure's index and the fraction of the
+  /// step (0, 1]; index -1 when none triggers within the step. The earliest wins; at the same
+  /// instant, the first in FarmSpec order. Breaking strengths are not located (applyFailures
+  /// finds them at the step's end).
+  struct Crossing {
+    int failure = -1;
+    double fraction = 1.0;
+  };
+  Crossing locateFailure(double t0, double t1, const std::vector<double>& before,
+                         const std::vector<double>& after) const;
   /// True while some failure has not happened yet.
   bool failuresPending() const { return pending_failures_ > 0; }
   /// Line indices attached to point p, in order.
@@ -326,6 +344,7 @@ class System {
   std::vector<FailureSpec> failures_;
   std::vector<bool> failed_;
   int pending_failures_ = 0;
+  std::vector<double> watch_scratch_;  // watchedTensions' values per (failure, line)
   void pointLoad(int p, Vec3& f, Mat3& m) const;
   void detach(int line, int from, int to);
   int pieceAt(int reported, int point) const;

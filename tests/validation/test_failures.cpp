@@ -1,6 +1,7 @@
 // Line failures: triggers, the detach mechanism, events, cascades (paper "failure simulation").
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "TestFarms.hpp"
@@ -68,16 +69,25 @@ std::vector<system::FailureEvent> checkAt(system::System& sys, double t, VecX& x
 
 }  // namespace
 
-TEST(FailureTrigger, TensionThresholdFailsAtTheFirstStepAboveItAtEveryDt) {
+TEST(FailureTrigger, TensionThresholdFailsWhereItsTensionCrossesItAtEveryDt) {
+  // The failure is located within the step where the tension crosses the threshold
+  // (System::locateFailure): the step is taken again to the crossing, interpolated linearly
+  // between the step's two evaluations, the line let go of there, the rest of the step taken
+  // after. Its time is then the same at every dt to far less than a step (before it was the
+  // first step end above the threshold, off by up to a step: a cascade's next failure, and all
+  // after it, moved with dt at every order of the scheme).
   const double threshold = 1.6e6;
+  std::vector<double> times;
   for (double dt : {0.001, 0.002, 0.004}) {
     const auto log = run(surgingOC4(INFINITY, threshold), dt, 20.0);
     ASSERT_EQ(log.events.size(), 1u) << "dt " << dt;
     const auto& e = log.events[0];
     EXPECT_STREQ(e.cause, "tension");
-    EXPECT_GT(e.tension, threshold);
-    // The record of the step before the event holds the last tension below the threshold.
-    const auto it = std::find(log.times.begin(), log.times.end(), e.time);
+    // At the located instant the tension is the threshold to second order in dt: within 0.1 %
+    // (the crossing rises ~0.1 MN/s, so an instant off by 1e-4 s would be 10 N).
+    EXPECT_NEAR(e.tension, threshold, 1e-3 * threshold) << "dt " << dt;
+    // Between the two records (one a step) of the step where it crossed.
+    const auto it = std::upper_bound(log.times.begin(), log.times.end(), e.time - 1e-12);
     ASSERT_NE(it, log.times.end());
     const std::size_t k = it - log.times.begin();
     ASSERT_GT(k, 0u);
@@ -85,7 +95,11 @@ TEST(FailureTrigger, TensionThresholdFailsAtTheFirstStepAboveItAtEveryDt) {
     EXPECT_NEAR(log.times[k] - log.times[k - 1], dt, 1e-12);
     // After the event the line's end B hangs from a massless point: it carries nothing.
     EXPECT_LT(log.tension_b[k][1], 1e-6 * threshold);
+    times.push_back(e.time);
   }
+  // The located times agree to a tenth of the finest step (a tenth of a millisecond).
+  EXPECT_NEAR(times[1], times[0], 1e-4);
+  EXPECT_NEAR(times[2], times[0], 1e-4);
 }
 
 TEST(FailureTrigger, TimedFailureHappensAtItsTime) {
@@ -110,10 +124,8 @@ TEST(FailureTrigger, TimedFailureHappensAtItsTime) {
     EventLog log;
     solve::runDynamics(sys, x, *integ, dt, 300.0 + 2 * dt, 1000000, log);
     ASSERT_EQ(log.events.size(), 1u);
-    // With dt dividing 300 s the failure is at 300 s exactly; otherwise at the first step end
-    // at or after it.
-    EXPECT_GE(log.events[0].time, 300.0 - 1e-9);
-    EXPECT_LT(log.events[0].time, 300.0 + dt);
+    // At 300 s whether dt divides it or not: a step that passes it is taken again to it.
+    EXPECT_NEAR(log.events[0].time, 300.0, 1e-9);
     if (dt == 0.002) EXPECT_NEAR(log.events[0].time, 300.0, 1e-9);
   }
 }
@@ -514,7 +526,7 @@ TEST(FailureCascade, ThreeFloatingPlatformsInARowSameEventsEveryRun) {
   EXPECT_STREQ(a.events[0].cause, "time");
   EXPECT_STREQ(a.events[1].cause, "tension");
   EXPECT_GT(a.events[1].time, 25.0);  // the platform needs time to move: a consequence
-  EXPECT_GT(a.events[1].tension, 1.8e6);
+  EXPECT_NEAR(a.events[1].tension, 1.8e6, 1e-3 * 1.8e6);  // located at the crossing
   ASSERT_EQ(b.events.size(), 2u);
   for (int i = 0; i < 2; ++i) {
     EXPECT_EQ(a.events[i].time, b.events[i].time);

@@ -302,6 +302,55 @@ TEST(Guard, RecoilAfterAFailureIsAnticipatedAndRunsRightAtTheStepItAllows) {
 
 namespace {
 
+/// The anchor tension at every record, and the step changes the run announced.
+struct AnchorTensionAndSteps : AnchorTension {
+  std::vector<std::pair<double, double>> changes;  // (t, new dt)
+  void stepChanged(double t, double dt, const std::string&) override { changes.emplace_back(t, dt); }
+};
+
+}  // namespace
+
+TEST(Guard, AStepTheFarmDidNotFixIsShortenedAtAFailureThatNeedsIt) {
+  // The recoil scene at 1.2x the step the guard allows after the failure: refused at 5 s as
+  // above when the farm fixed solver.dt; with a step the guard or the accuracy pilot chose
+  // (GuardOptions::adapt) the run divides its step by the smallest whole number that the new
+  // limit allows (2 here) and goes on, on the same records.
+  const auto spec = io::readFarm(testfarms::writeTmp("recoil.yaml", kRecoil));
+  system::System probe(spec);
+  VecX x0 = probe.initialState();
+  ASSERT_TRUE(solve::solveStatics(probe, x0, spec.statics, nullptr).converged);
+  const double limit = solve::chooseTimeStep(spec.solver, probe, false, &x0).estimate.dt;
+  // 1.2x the limit or just above, on a step that lands on the failure at 5 s (as a tenth of it
+  // does): both runs see the failure at the same instant.
+  const double dt0 = 5.0 / std::floor(5.0 / (1.2 * limit));
+  const long every = 5;  // records every 6 limits
+  auto run = [&](double dt, long record_every, bool adapt, AnchorTensionAndSteps& log) {
+    system::System sys(spec);
+    VecX x = x0;
+    solve::GuardOptions g;
+    g.refuse = true;
+    g.adapt = adapt;
+    auto rk2 = solve::makeIntegrator("rk2");
+    return solve::runDynamics(sys, x, *rk2, dt, 15.0 - std::fmod(15.0, every * dt0), record_every, log, 0.0, g);
+  };
+  AnchorTensionAndSteps adapted, fine;
+  const auto r = run(dt0, every, true, adapted);
+  ASSERT_EQ(adapted.changes.size(), 1u);
+  EXPECT_NEAR(adapted.changes[0].first, 5.0, 1e-9);
+  EXPECT_DOUBLE_EQ(adapted.changes[0].second, dt0 / 2.0);
+  EXPECT_DOUBLE_EQ(r.dt_end, dt0 / 2.0);
+  EXPECT_LE(r.dt_end, limit);
+  // The records fall where a run at a tenth of the first step puts them, and agree with it as
+  // the run at the guard's own step does (1 % of the peak, test above).
+  run(dt0 / 10.0, 10 * every, false, fine);
+  ASSERT_TRUE(fine.changes.empty());
+  ASSERT_EQ(adapted.t.size(), fine.t.size());
+  const double peak = *std::max_element(fine.t.begin(), fine.t.end());
+  for (std::size_t i = 0; i < fine.t.size(); ++i) ASSERT_NEAR(adapted.t[i], fine.t[i], 0.01 * peak) << "record " << i;
+}
+
+namespace {
+
 /// A stability-matrix scene (tests/stability/NAME.yaml) forced to `dt` with `scheme` from its
 /// equilibrium: what the monitor said, "" when the run came out complete.
 std::string forcedVerdict(const std::string& name, const std::string& scheme, double dt) {
