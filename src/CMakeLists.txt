@@ -16,6 +16,7 @@ add_library(moorfarm_core
   system/System.cpp
   system/Exchange.cpp
   solve/Integrator.cpp
+  solve/Accuracy.cpp
   solve/Simulation.cpp
   solve/Stability.cpp
   solve/Monitor.cpp

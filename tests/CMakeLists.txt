@@ -27,6 +27,7 @@ add_executable(moorfarm_tests
   validation/test_failures.cpp
   validation/test_bodies.cpp
   validation/test_rods.cpp
+  validation/test_accuracy.cpp
   validation/test_guard.cpp
   validation/test_surface.cpp
 )
@@ -181,8 +182,14 @@ add_test(NAME mpi.identical_results_in_waves
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/mpi_identical.sh $<TARGET_FILE:moorfarm>
           ${PROJECT_SOURCE_DIR}/farm/array_2x2_cascade.yaml ${CMAKE_CURRENT_BINARY_DIR}/tmp/mpi_waves 2 3
           -- "--set=environment.waves={type: jonswap, hs: 4, tp: 9, components: 40, seed: 3}" --set solver.duration=20)
+# solver.accuracy: the pilot's choice (and the step it shortens after the cascade's second
+# failure) the same at every rank count.
+add_test(NAME mpi.identical_results_accuracy
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/mpi_identical.sh $<TARGET_FILE:moorfarm>
+          ${PROJECT_SOURCE_DIR}/farm/oc4_floating_row.yaml ${CMAKE_CURRENT_BINARY_DIR}/tmp/mpi_accuracy 2 3
+          -- "--set=solver={accuracy: 1.0e-3, duration: 50}")
 set_tests_properties(mpi.identical_results_2x2_cascade mpi.identical_results_floating_row
-  mpi.identical_results_breaking mpi.identical_results_in_waves PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE ENVIRONMENT "${MPI_ENV}")
+  mpi.identical_results_breaking mpi.identical_results_in_waves mpi.identical_results_accuracy PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE ENVIRONMENT "${MPI_ENV}")
 
 # More ranks than mooring clusters: one clear message from every rank, never a hang.
 add_test(NAME mpi.more_ranks_than_clusters_refused

@@ -77,6 +77,14 @@ class Reporter final : public solve::Observer {
     log_ << m.str();
     failed_.push_back(sys.reportedName(e.line) + " " + where + " (" + std::to_string(e.time) + " s)");
   }
+  void stepChanged(double t, double dt, const std::string& why) override {
+    endLine();
+    std::ostringstream m;
+    m << "t = " << t << " s: step shortened to " << dt << " s (" << why << ")";
+    log_ << "moorfarm: " << m.str() << "\n";
+    if (writer_) writer_->setAttribute("dt_changes", (changes_.empty() ? "" : changes_ + "; ") + m.str());
+    changes_ += (changes_.empty() ? "" : "; ") + m.str();
+  }
   /// The farm summary: lines failed, in order.
   std::string failureSummary() const {
     if (failed_.empty()) return "no line failed";
@@ -87,7 +95,9 @@ class Reporter final : public solve::Observer {
   void progress(const char* phase, double fraction, const std::string& detail) override {
     if (!show_) return;
     const double elapsed = seconds();
-    std::fprintf(stderr, "\r%-9s %5.1f %%", phase, 100.0 * fraction);
+    // A fraction below 0: a phase of unknown length (the accuracy pilot), shown without one.
+    if (fraction >= 0.0) std::fprintf(stderr, "\r%-9s %5.1f %%", phase, 100.0 * fraction);
+    else std::fprintf(stderr, "\r%-9s", phase);
     if (fraction > 0.01 && fraction < 1.0)
       std::fprintf(stderr, "  ETA %6.1f s", elapsed * (1.0 - fraction) / fraction);
     if (!detail.empty()) std::fprintf(stderr, "  %s", detail.c_str());
@@ -110,6 +120,7 @@ class Reporter final : public solve::Observer {
   std::ostream& log_;
   bool dirty_ = false;
   std::vector<std::string> failed_;
+  std::string changes_;  // the step changes so far, for the result file
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
@@ -117,6 +128,18 @@ class Reporter final : public solve::Observer {
 struct NullStream : std::ostream {
   NullStream() : std::ostream(nullptr) {}
 };
+
+/// The accuracy pilot's choice and table in the result file's root attributes.
+void recordAccuracy(io::ResultWriter& writer, const solve::AccuracyChoice& a) {
+  writer.setAttribute("accuracy_target", a.target);
+  writer.setAttribute("accuracy_predicted_error", a.predicted_error);
+  writer.setAttribute("accuracy_window", a.window);
+  writer.setAttribute("accuracy_predicted_evaluations", a.run_evaluations);
+  writer.setAttribute("accuracy_predicted_seconds", a.run_seconds);
+  writer.setAttribute("accuracy_pilot_seconds", a.pilot_seconds);
+  writer.setAttribute("accuracy_pilot_evaluations", a.pilot_evaluations);
+  writer.setAttribute("accuracy_pilot", a.report());
+}
 
 }  // namespace
 
@@ -157,7 +180,6 @@ RunSummary runFarm(const RunOptions& options, MPI_Comm comm, std::ostream& rank0
   io::ResultWriter::requireSpace(options.output, io::ResultWriter::estimateBytes(sys, spec.output, records), records, comm);
   io::ResultWriter writer(options.output, comm, sys, spec.output);
   writer.setAttribute("farm", options.farm);
-  writer.setAttribute("scheme", spec.solver.scheme);
   writer.setAttribute("wave_ramp", spec.environment.waves.rampDuration());  // s; 0: none
   Reporter reporter(&writer, options.progress, log);
   try {
@@ -178,7 +200,18 @@ RunSummary runFarm(const RunOptions& options, MPI_Comm comm, std::ostream& rank0
       log << "moorfarm: " << m.str() << " (converged)\n";
       writer.setAttribute("statics", m.str());
       writer.checkpoint();
+    } else if (run.hasDynamics() && spec.solver.accuracy > 0.0) {
+      reporter.restartClock();
+      run.statics(x, &reporter);  // no equilibrium to solve: the accuracy pilot from the given state
+      reporter.endLine();
     }
+    reporter.endLine();
+    if (const solve::AccuracyChoice* a = run.accuracy()) {
+      log << "moorfarm: " << a->report() << "\n";
+      recordAccuracy(writer, *a);
+    }
+    spec.solver.scheme = run.spec().solver.scheme;  // the pilot's choice with solver.accuracy
+    writer.setAttribute("scheme", spec.solver.scheme);
     step = run.step();
     summary.dt = step.dt;
     summary.dt_estimate = step.estimate.dt;
@@ -223,7 +256,9 @@ RunSummary runFarm(const RunOptions& options, MPI_Comm comm, std::ostream& rank0
       }
       summary.steps = r.steps;
       reporter.endLine();
-      log << "moorfarm: " << r.steps << " steps of " << step.dt << " s (" << spec.solver.scheme
+      log << "moorfarm: " << r.steps << " steps of " << step.dt << " s"
+          << (r.dt_end != step.dt ? " (" + std::to_string(r.dt_end) + " s from the last change)" : "") << " ("
+          << spec.solver.scheme
           << ", estimate " << step.estimate.dt << " s) in " << summary.wall_dynamics << " s, "
           << std::setprecision(3)
           << double(r.steps) * summary.nodes / std::max(summary.wall_dynamics, 1e-9)
@@ -262,7 +297,7 @@ void checkFarm(const RunOptions& options, std::ostream& out) {
       << sys.stateSize() << "\n"
       << "  build " << core::buildLine() << ", on " << core::cpuModel() << "\n";
   auto stableStep = [&](const solve::StepLimit& limit, const char* where) {
-    out << "  stable time step with " << spec.solver.scheme << " over " << spec.solver.duration << " s: " << limit.dt
+    out << "  stable time step with " << run.spec().solver.scheme << " over " << spec.solver.duration << " s: " << limit.dt
         << " s (" << limit.what << ")" << where << "\n";
   };
   const bool equilibrium = !options.quick && spec.statics.enabled && run.hasDynamics();
@@ -278,11 +313,25 @@ void checkFarm(const RunOptions& options, std::ostream& out) {
       throw;
     }
   }
+  if (spec.solver.accuracy > 0.0 && run.hasDynamics()) {
+    if (!options.quick && !spec.statics.enabled) {
+      VecX x = run.system().initialState();
+      run.statics(x, nullptr);  // no equilibrium to solve: the pilot from the given state
+    }
+    if (const solve::AccuracyChoice* a = run.accuracy()) {
+      std::string report = a->report();
+      for (std::size_t i = 0; (i = report.find('\n', i)) != std::string::npos; i += 3) report.replace(i, 1, "\n  ");
+      out << "  " << report << "\n";
+    } else {
+      out << "  accuracy: the pilot runs at the start of the run (--quick skips it here); until then, "
+          << spec.solver.scheme << " at solver.cfl\n";
+    }
+  }
   const solve::TimeStepChoice& step = run.step();
   stableStep(step.estimate, equilibrium            ? " at the static equilibrium"
                             : spec.statics.enabled ? " on the first-guess shapes (--quick)"
                                                    : "");
-  if (equilibrium && first.estimate.dt != step.estimate.dt)
+  if (equilibrium && first.estimate.dt != step.estimate.dt && !run.accuracy())  // first: the provisional scheme's
     out << "    on the first-guess shapes: " << first.estimate.dt << " s (" << first.estimate.what << ")"
         << (first.estimate.dt < step.estimate.dt ? "; a given solver.dt above it is refused before statics" : "")
         << "\n";
@@ -292,7 +341,7 @@ void checkFarm(const RunOptions& options, std::ostream& out) {
   const double margin = spec.solver.dt_margin;
   const bool above_first = spec.solver.dt > 0.0 && step.dt > margin * first.estimate.dt;
   const bool above = above_first || step.dt > margin * step.estimate.dt;
-  out << "  solver: " << spec.solver.scheme << ", dt " << step.dt << " s, duration " << spec.solver.duration << " s"
+  out << "  solver: " << run.spec().solver.scheme << ", dt " << step.dt << " s, duration " << spec.solver.duration << " s"
       << (above ? (options.force ? "  (dt above the limit: --force starts it anyway)" : "  (dt above the limit: run refuses it)") : "")
       << "\n";
   const long records = run.recordCount();
@@ -302,12 +351,12 @@ void checkFarm(const RunOptions& options, std::ostream& out) {
   // and statics), and what a run adds: the integrator's copies of the state and the result
   // writer's block of records. Per rank a run holds about its share of the model.
   {
-    const auto scheme = solve::makeIntegrator(spec.solver.scheme);
+    const auto scheme = solve::makeIntegrator(run.spec().solver.scheme);
     const double state_bytes = 8.0 * static_cast<double>(sys.stateSize()) * (scheme->evaluationsPerStep() + 3);
     const double buffer_bytes = io::ResultWriter::estimateBytes(sys, spec.output, std::min<long>(records, 64));
     out << "  memory: " << std::setprecision(3) << core::peakResidentBytes() / 1e6
         << " MB peak resident here (the model, its caches" << (equilibrium ? ", statics" : "")
-        << "); a run adds about " << (state_bytes + buffer_bytes) / 1e6 << " MB (" << spec.solver.scheme
+        << "); a run adds about " << (state_bytes + buffer_bytes) / 1e6 << " MB (" << run.spec().solver.scheme
         << " stages of the state, a block of records)\n";
   }
   // check refuses what run refuses, with the same message (exit 2).

@@ -16,6 +16,9 @@ struct Quiet final : solve::Observer {
 
 Coupling::Coupling(const std::string& farm_file, const std::vector<std::string>& overrides)
     : spec_(io::readFarm(farm_file, overrides)) {
+  if (spec_.solver.accuracy > 0.0)
+    throw InputError(farm_file + ": solver.accuracy chooses the step from a pilot of the whole run, which a coupled "
+                     "code steps as it goes: give solver.scheme and solver.dt (or solver.cfl) for coupling");
   if (spec_.platforms.empty())
     throw InputError(farm_file + ": the farm has no platforms for a coupled code to move");
   // The platforms marked `motion: {type: coupled}` are the coupler's; with none marked, all are.

@@ -16,17 +16,16 @@ FarmRun::FarmRun(const system::FarmSpec& spec, MPI_Comm comm, bool force) : spec
   MPI_Comm_size(comm, &size);
   // On several ranks: the partition by mooring cluster (the same on every rank, so a bad
   // request fails everywhere alike), and the exchange that links the parts.
-  system::Ownership own;
-  own.rank = rank;
+  own_.rank = rank;
   if (size > 1) {
     part_ = parallel::partitionFarm(spec_, size);
-    own.line_rank = part_.line_rank;
-    own.point_rank = part_.point_rank;
-    own.body_rank = part_.body_rank;
-    own.rod_rank = part_.rod_rank;
+    own_.line_rank = part_.line_rank;
+    own_.point_rank = part_.point_rank;
+    own_.body_rank = part_.body_rank;
+    own_.rod_rank = part_.rod_rank;
     exchange_ = std::make_unique<parallel::MpiExchange>(comm);
   }
-  sys_ = std::make_unique<system::System>(spec_, own, exchange_.get());
+  sys_ = std::make_unique<system::System>(spec_, own_, exchange_.get());
   if (exchange_) exchange_->rebuild(*sys_);
   // The guard on the initial shapes (catenaries), before anything is written; statics()
   // checks again on the equilibrium.
@@ -70,7 +69,10 @@ long FarmRun::recordCount() const {
 
 solve::StaticsResult FarmRun::statics(VecX& x, solve::Observer* observer) {
   solve::StaticsResult r;
-  if (!spec_.statics.enabled) return r;
+  if (!spec_.statics.enabled) {
+    if (hasDynamics() && spec_.solver.accuracy > 0.0) chooseByAccuracy(x, observer);
+    return r;
+  }
   r = solve::solveStatics(*sys_, x, spec_.statics, observer);
   if (!r.converged) {
     std::ostringstream e;
@@ -81,7 +83,7 @@ solve::StaticsResult FarmRun::statics(VecX& x, solve::Observer* observer) {
          "line can hang in equilibrium (lengths, anchors, free points)";
     throw NumericalError(e.str(), "statics", -1, 0.0, 0.0);
   }
-  checkEquilibrium(x);
+  checkEquilibrium(x, observer);
   return r;
 }
 
@@ -90,10 +92,10 @@ void FarmRun::adoptEquilibrium(VecX& x, const VecX& equilibrium) {
     throw std::invalid_argument("an equilibrium of " + std::to_string(equilibrium.size()) + " states for a farm of " +
                                 std::to_string(x.size()));
   x = equilibrium;
-  checkEquilibrium(x);
+  checkEquilibrium(x, nullptr);
 }
 
-void FarmRun::checkEquilibrium(const VecX& x) {
+void FarmRun::checkEquilibrium(const VecX& x, solve::Observer* observer) {
   if (hasDynamics()) {
     // The guard once more on the equilibrium (its tensions and which lines reach the seabed).
     // A step chosen by solver.cfl follows the guard on the equilibrium (records stay on the
@@ -107,13 +109,54 @@ void FarmRun::checkEquilibrium(const VecX& x) {
       checkStepCount();
     }
     step_.estimate = again.estimate;
+    if (spec_.solver.accuracy > 0.0) chooseByAccuracy(x, observer);
   }
+}
+
+void FarmRun::chooseByAccuracy(const VecX& x, solve::Observer* observer) {
+  // Each pilot run gets a system of its own in the starting topology (a failure in the window
+  // changes it); the exchange follows it there and comes back to the run's system after.
+  std::string note;
+  double split = 0.0;
+  const system::FarmSpec pilot = solve::pilotFarm(spec_, &note, &split);
+  auto fresh = [&]() -> system::System& {
+    pilot_sys_ = std::make_unique<system::System>(pilot, own_, exchange_.get());
+    if (exchange_) exchange_->rebuild(*pilot_sys_);
+    return *pilot_sys_;
+  };
+  struct Back {
+    FarmRun& run;
+    ~Back() {
+      run.pilot_sys_.reset();
+      if (run.exchange_) run.exchange_->rebuild(*run.sys_);
+    }
+  } back{*this};
+  VecX dxdt(x.size());
+  sys_->rhs(0.0, x, dxdt);  // the guard's modes at the start, for every scheme's limit
+  int trials = 0;
+  auto progress = [&](const solve::AccuracyTrial& t) {
+    if (!observer) return;
+    std::ostringstream d;
+    d << "trial " << ++trials << ": " << t.scheme << " at dt = " << t.dt << " s, error ";
+    if (t.unstable) d << "unstable";
+    else d << t.error;
+    observer->progress("pilot", -1.0, d.str());
+  };
+  accuracy_ = solve::chooseForAccuracy(spec_.solver, spec_.output.interval, *sys_, x, fresh, split, progress);
+  accuracy_->note = note;
+  spec_.solver.scheme = accuracy_->scheme;
+  // The chosen step is on the output interval already; the guard's estimate is the scheme's.
+  const auto scheme = solve::makeIntegrator(accuracy_->scheme);
+  step_.estimate = solve::guardLimit(*sys_, *scheme, spec_.solver.duration);
+  step_.dt = accuracy_->dt;
+  checkStepCount();
 }
 
 solve::RunResult FarmRun::dynamics(VecX& x, solve::Observer& observer) {
   auto integrator = solve::makeIntegrator(spec_.solver.scheme);
   solve::GuardOptions guard;
   guard.refuse = !force_;
+  guard.adapt = !(spec_.solver.dt > 0.0);  // a step the guard or the pilot chose may shorten
   guard.dt_margin = spec_.solver.dt_margin;
   return solve::runDynamics(*sys_, x, *integrator, step_.dt, spec_.solver.duration, recordEvery(), observer, 0.0,
                             guard);

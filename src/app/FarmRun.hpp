@@ -6,9 +6,11 @@
 
 #include <iosfwd>
 #include <memory>
+#include <optional>
 
 #include "parallel/MpiExchange.hpp"
 #include "parallel/Partition.hpp"
+#include "solve/Accuracy.hpp"
 #include "solve/Simulation.hpp"
 #include "system/FarmSpec.hpp"
 #include "system/System.hpp"
@@ -37,14 +39,19 @@ class FarmRun {
   /// The static equilibrium from x (when statics are enabled). Throws NumericalError, with
   /// what to change, when it is not reached. Then the guard looks again at the equilibrium:
   /// a step chosen by solver.cfl follows it, a given solver.dt it no longer allows is refused
-  /// (InputError) unless forced.
+  /// (InputError) unless forced. With solver.accuracy the pilot then chooses scheme and step
+  /// from the equilibrium (or from x, statics disabled): accuracy().
+  /// `observer` hears progress (statics, the pilot).
   solve::StaticsResult statics(VecX& x, solve::Observer* observer);
   /// Take x as the equilibrium without solving: one that statics() found for a farm differing
   /// from this one only in what the static solve does not see (the sea, failures, how long the
   /// dynamics run and how often they record; batches reuse it so). The guard looks at it as
   /// statics() does. A state of another size is a logic error (std::invalid_argument).
   void adoptEquilibrium(VecX& x, const VecX& equilibrium);
-  /// The dynamic run from x over solver.duration, recording every recordEvery() steps.
+  /// What the solver.accuracy pilot chose (null without solver.accuracy, or before statics()).
+  const solve::AccuracyChoice* accuracy() const { return accuracy_ ? &*accuracy_ : nullptr; }
+  /// The dynamic run from x over solver.duration, recording every recordEvery() steps, with
+  /// spec().solver.scheme (the pilot's choice with solver.accuracy).
   solve::RunResult dynamics(VecX& x, solve::Observer& observer);
 
  private:
@@ -54,11 +61,16 @@ class FarmRun {
   std::unique_ptr<system::System> sys_;
   solve::TimeStepChoice step_{0.0, {}};
   bool force_ = false;
+  system::Ownership own_;
+  std::unique_ptr<system::System> pilot_sys_;  // the system of the pilot run under way
+  std::optional<solve::AccuracyChoice> accuracy_;
+  /// solver.accuracy: the pilot from x (the run's starting state), then scheme and step.
+  void chooseByAccuracy(const VecX& x, solve::Observer* observer);
   void roundToRecords();
   /// InputError when solver.duration at the chosen step is more steps than can be run.
   void checkStepCount() const;
   /// After an equilibrium is reached: the guard on it (see statics()).
-  void checkEquilibrium(const VecX& x);
+  void checkEquilibrium(const VecX& x, solve::Observer* observer);
 };
 
 }  // namespace moorfarm::app

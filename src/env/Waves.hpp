@@ -155,6 +155,8 @@ class WaveField {
   bool cached() const { return cached_; }
   /// The start-up ramp's duration [s] (0: none) and its factor with two time derivatives at t.
   double rampDuration() const { return ramp_; }
+  /// The same sea with another start-up ramp [s] (0: none): what the accuracy pilot runs.
+  void setRampDuration(double ramp) { ramp_ = ramp; }
   struct Ramp {
     double r = 1.0, dr = 0.0, ddr = 0.0;  ///< [-], [1/s], [1/s^2]
   };

@@ -845,9 +845,20 @@ class FarmBuilder {
 };
 
 void readSolver(const Field& f, system::SolverSpec& s) {
-  f.expectMap({"scheme", "dt", "cfl", "dt_margin", "duration"});
+  f.expectMap({"scheme", "dt", "cfl", "dt_margin", "duration", "accuracy", "accuracy_window"});
   s.scheme = f.choice("scheme", s.scheme, solve::integratorNames());
+  s.scheme_given = f.has("scheme");
   if (f.has("dt") && f.has("cfl")) f["cfl"].fail("give either solver.dt or solver.cfl, not both");
+  // solver.accuracy chooses the step itself (solve/Accuracy.hpp). Below 1e-6 the pilot's
+  // estimate itself (a difference of two runs at 1e-7 and less of the tensions) is not to be
+  // trusted; above 0.5 nothing is being asked.
+  s.accuracy = f.number("accuracy", 0.0, Range{1e-6, 0.5, false, false, "relative error of line-end tensions"});
+  for (const char* k : {"dt", "cfl"})
+    if (f.has("accuracy") && f.has(k))
+      f[k].fail(std::string("give either solver.accuracy (the pilot chooses the step) or solver.") + k + ", not both");
+  if (f.has("accuracy_window") && !f.has("accuracy"))
+    f["accuracy_window"].fail("solver.accuracy_window is the window of the solver.accuracy pilot: give solver.accuracy too");
+  s.accuracy_window = f.number("accuracy_window", 0.0, Range{1e-3, 1e9, false, false, "s"});
   // Bounds a run can be stepped within: the stiffest scenes need steps of 1e-5 s, none 1e-9 s;
   // 1e9 s is 32 years of simulated time (a duration of 1e18 s once made zero steps, `complete`).
   s.dt = f.number("dt", 0.0, Range{1e-9, 1e3, false, false, "s"});

@@ -172,10 +172,14 @@ RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, doub
   auto evaluate = [&](bool stepped) {
     sys.rhs(t, x, start);
     if (!sys.failuresPending()) return;
-    bool failed = false;
+    bool failed = false, due = !stepped || sys.breakingWatched();
     if (stepped) {
       sys.watchedTensions(watch_now);
       const auto c = sys.locateFailure(t - dt, t, watch, watch_now);
+      // Nothing crossed and nothing timed within the step: no failure is due at its end either
+      // (the watched tensions are agreed by every rank), and the per-step look of applyFailures
+      // (a collective) is skipped unless breaking strengths are watched.
+      due = due || c.failure >= 0;
       if (c.failure >= 0 && c.fraction < 1.0 - 1e-9) {
         const double t_end = t, t0 = t - dt, h = c.fraction * dt;
         x = previous;
@@ -202,7 +206,7 @@ RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, doub
         failed = true;
       }
     }
-    failed = apply(-1) || failed;  // what is due at the step's end (or left of it)
+    if (due) failed = apply(-1) || failed;  // what is due at the step's end (or left of it)
     if (failed) recheck(t, "after the failure");
     if (sys.failuresPending()) {
       if (failed) sys.watchedTensions(watch);

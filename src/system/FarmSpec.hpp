@@ -56,6 +56,12 @@ struct SolverSpec {
   double cfl = 0.5;         ///< fraction of the estimated stable step, used when dt is 0
   double dt_margin = 1.0;   ///< a dt above dt_margin x estimate is refused (unless forced)
   double duration = 60.0;   ///< simulated time [s]
+  /// Relative L2 error in line-end tensions the run may have; 0: none asked, scheme and dt as
+  /// given. With it the pilot (solve/Accuracy.hpp) chooses the scheme (among all, or only
+  /// `scheme` when the farm names one) and dt.
+  double accuracy = 0.0;
+  double accuracy_window = 0.0;  ///< the pilot's window [s]; 0: solve::defaultAccuracyWindow
+  bool scheme_given = false;     ///< the farm names solver.scheme
 };
 
 struct StaticsSpec {

@@ -139,6 +139,9 @@ class System {
   };
   Crossing locateFailure(double t0, double t1, const std::vector<double>& before,
                          const std::vector<double>& after) const;
+  /// True when some line is checked against its breaking strength (breaking.enabled): a trigger
+  /// locateFailure does not see, which applyFailures must look for after every step.
+  bool breakingWatched() const { return !breakable_.empty(); }
   /// True while some failure has not happened yet.
   bool failuresPending() const { return pending_failures_ > 0; }
   /// Line indices attached to point p, in order.
