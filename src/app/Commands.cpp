@@ -203,7 +203,6 @@ RunSummary runFarm(const RunOptions& options, MPI_Comm comm, std::ostream& rank0
     } else if (run.hasDynamics() && spec.solver.accuracy > 0.0) {
       reporter.restartClock();
       run.statics(x, &reporter);  // no equilibrium to solve: the accuracy pilot from the given state
-      reporter.endLine();
     }
     reporter.endLine();
     if (const solve::AccuracyChoice* a = run.accuracy()) {

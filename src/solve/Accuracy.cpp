@@ -29,7 +29,6 @@ class TensionSampler : public Observer {
 };
 
 struct PilotRun {
-  double dt = 0.0;
   std::vector<double> tensions;
   bool unstable = false;
   double seconds = 0.0;
@@ -126,7 +125,6 @@ AccuracyChoice chooseForAccuracy(const system::SolverSpec& solver, double output
 
   auto run = [&](const std::string& scheme, double h) {
     PilotRun r;
-    r.dt = h;
     system::System& s = fresh();
     VecX x = x0;
     const auto integrator = makeIntegrator(scheme);

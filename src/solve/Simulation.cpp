@@ -126,9 +126,11 @@ RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, doub
   // The guard again, on the scene as it is now (after a failure, or a line reaching the
   // seabed): stop here if dt is no longer stable, unless the run was forced, or shorten the
   // step when it may.
+  // The guard's limit on the scene as it is at time t, over what is left of the run (collective).
+  auto limitNow = [&](double t) { return guardLimit(sys, integrator, std::max(1.0, t_start + run_duration - t)); };
   auto recheck = [&](double t, const std::string& why) {
     if (!guard.refuse && !guard.adapt) return;  // the same on every rank: guardLimit is collective
-    const StepLimit lim = guardLimit(sys, integrator, std::max(1.0, t_start + run_duration - t));
+    const StepLimit lim = limitNow(t);
     const double allowed = guard.dt_margin * lim.dt;
     if (dt <= allowed) return;
     const double q = std::ceil(dt / allowed * (1.0 + 1e-12));
@@ -192,10 +194,8 @@ RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, doub
         // The rest of the step, in pieces the guard allows the scene the failure left.
         const double rest = t_end - t;
         long pieces = 1;
-        if (guard.refuse || guard.adapt) {
-          const StepLimit lim = guardLimit(sys, integrator, std::max(1.0, t_start + run_duration - t));
-          pieces = std::max(1L, static_cast<long>(std::ceil(rest / (guard.dt_margin * lim.dt) * (1.0 - 1e-12))));
-        }
+        if (guard.refuse || guard.adapt)
+          pieces = std::max(1L, static_cast<long>(std::ceil(rest / (guard.dt_margin * limitNow(t).dt) * (1.0 - 1e-12))));
         for (long i = 1; i <= pieces; ++i) {
           clock = t;
           integrator.step(f, clock, x, rest / pieces, i == 1 ? &start : nullptr);

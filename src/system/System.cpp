@@ -738,6 +738,14 @@ void System::detach(int line, int from, int to) {
   });
 }
 
+namespace {
+
+/// How far before a failure's time a step's clock (start + steps x dt) may read and the time
+/// count as come: its last-bit rounding.
+double clockSlack(double time) { return 1e-9 * std::max(1.0, std::abs(time)); }
+
+}  // namespace
+
 void System::watchedTensions(std::vector<double>& out) {
   // One value per (failure, line) from that line's owner, then the largest per failure.
   std::vector<double>& v = watch_scratch_;
@@ -770,8 +778,7 @@ System::Crossing System::locateFailure(double t0, double t1, const std::vector<d
     if (failed_[f]) continue;
     const FailureSpec& fs = failures_[f];
     double theta = std::numeric_limits<double>::infinity();
-    // The clock's last-bit rounding against the given time, as applyFailures allows it.
-    const double slack = 1e-9 * std::max(1.0, std::abs(fs.time));
+    const double slack = clockSlack(fs.time);
     if (fs.time > t0 + slack && fs.time <= t1 + slack) theta = std::min(1.0, (fs.time - t0) / dt);
     if (std::isfinite(fs.tension) && before[f] <= fs.tension && after[f] > fs.tension)
       theta = std::min(theta, (fs.tension - before[f]) / (after[f] - before[f]));
@@ -795,8 +802,7 @@ std::vector<FailureEvent> System::applyFailures(double t, VecX& x, VecX& dxdt, i
   while (pending_failures_ > 0) {
     hit.assign(nf + 1, 0);
     auto timedAt = [&](const FailureSpec& fs) {
-      // The step's clock is step * dt: allow for its last-bit rounding against the given time.
-      return t >= fs.time - 1e-9 * std::max(1.0, std::abs(fs.time));
+      return t >= fs.time - clockSlack(fs.time);
     };
     auto pieceEnd = [&](const FailureSpec& fs, int r, int* k) {
       *k = pieceAt(r, fs.point);
