@@ -127,10 +127,11 @@ add_test(NAME example.run.oc4_array_4x4_failures
 set_tests_properties(example.run.oc4_array_4x4_failures PROPERTIES
   PASS_REGULAR_EXPRESSION "t = 20 s: line T6.L2 let go of T6.F2 \\(time"
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
-# check refuses what run refuses: a step above the guard's limit exits 2 from both with the
-# same message (check once printed "run refuses it" and exited 0); check --force reports it.
+# check refuses what run refuses: a step above the guard's limit at the equilibrium exits 2
+# from both with the same message (check once printed "run refuses it" and exited 0); check
+# --force reports it; check --quick, which does not solve the equilibrium, says the run decides.
 add_test(NAME cli.check_refuses_what_run_refuses
-  COMMAND bash -c "d=${CMAKE_CURRENT_BINARY_DIR}/tmp; f=${PROJECT_SOURCE_DIR}/farm/oc4_semi.yaml; $<TARGET_FILE:moorfarm> check $f --quick --set solver.dt=0.05 --set solver.duration=1 > $d/cr_check.log 2>&1; c=$?; $<TARGET_FILE:moorfarm> run $f -o $d/cr_run.h5 --set solver.dt=0.05 --set solver.duration=1 > $d/cr_run.log 2>&1; r=$?; $<TARGET_FILE:moorfarm> check $f --quick --force --set solver.dt=0.05 --set solver.duration=1 > $d/cr_force.log 2>&1; k=$?; echo \"exits: check $c run $r check --force $k\"; [ $c = 2 ] && [ $r = 2 ] && [ $k = 0 ] && grep -h -o 'solver.dt: 0.05 s exceeds the stable step[^;]*' $d/cr_check.log $d/cr_run.log | uniq | wc -l | grep -qx 1 && echo 'same refusal'")
+  COMMAND bash -c "d=${CMAKE_CURRENT_BINARY_DIR}/tmp; f=${PROJECT_SOURCE_DIR}/farm/oc4_semi.yaml; $<TARGET_FILE:moorfarm> check $f --set solver.dt=0.05 --set solver.duration=1 > $d/cr_check.log 2>&1; c=$?; $<TARGET_FILE:moorfarm> run $f -o $d/cr_run.h5 --set solver.dt=0.05 --set solver.duration=1 > $d/cr_run.log 2>&1; r=$?; $<TARGET_FILE:moorfarm> check $f --force --set solver.dt=0.05 --set solver.duration=1 > $d/cr_force.log 2>&1; k=$?; $<TARGET_FILE:moorfarm> check $f --quick --set solver.dt=0.05 --set solver.duration=1 > $d/cr_quick.log 2>&1; q=$?; echo \"exits: check $c run $r check --force $k check --quick $q\"; [ $c = 2 ] && [ $r = 2 ] && [ $k = 0 ] && [ $q = 0 ] && grep -q 'the run checks it at the static equilibrium' $d/cr_quick.log && grep -h -o 'solver.dt: 0.05 s exceeds the stable step[^;]*' $d/cr_check.log $d/cr_run.log | uniq | wc -l | grep -qx 1 && echo 'same refusal'")
 set_tests_properties(cli.check_refuses_what_run_refuses PROPERTIES
   PASS_REGULAR_EXPRESSION "same refusal"
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")

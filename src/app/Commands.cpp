@@ -331,17 +331,20 @@ void checkFarm(const RunOptions& options, std::ostream& out) {
                             : spec.statics.enabled ? " on the first-guess shapes (--quick)"
                                                    : "");
   if (equilibrium && first.estimate.dt != step.estimate.dt && !run.accuracy())  // first: the provisional scheme's
-    out << "    on the first-guess shapes: " << first.estimate.dt << " s (" << first.estimate.what << ")"
-        << (first.estimate.dt < step.estimate.dt ? "; a given solver.dt above it is refused before statics" : "")
-        << "\n";
+    out << "    on the first-guess shapes: " << first.estimate.dt << " s (" << first.estimate.what << ")\n";
   if (step.estimate.undamped) out << "  that mode has no damping: " << step.estimate.advice << "\n";
-  // As FarmRun refuses: a given solver.dt above the limit on the first-guess shapes (before
-  // statics) or on the equilibrium; a step chosen by solver.cfl follows the equilibrium's.
+  // As FarmRun refuses: a given solver.dt above the limit where the run starts (the static
+  // equilibrium, or the given shapes without statics); a step chosen by solver.cfl follows it.
+  // With --quick and statics on, the equilibrium is not known: a dt above the first-guess
+  // shapes' limit is reported, and the run decides.
   const double margin = spec.solver.dt_margin;
-  const bool above_first = spec.solver.dt > 0.0 && step.dt > margin * first.estimate.dt;
-  const bool above = above_first || step.dt > margin * step.estimate.dt;
+  const bool unknown_start = spec.statics.enabled && !equilibrium && run.hasDynamics();
+  const bool above = step.dt > margin * step.estimate.dt;
   out << "  solver: " << run.spec().solver.scheme << ", dt " << step.dt << " s, duration " << spec.solver.duration << " s"
-      << (above ? (options.force ? "  (dt above the limit: --force starts it anyway)" : "  (dt above the limit: run refuses it)") : "")
+      << (!above                ? ""
+          : unknown_start       ? "  (above the limit on the first-guess shapes: the run checks it at the static equilibrium)"
+          : options.force       ? "  (dt above the limit: --force starts it anyway)"
+                                : "  (dt above the limit: run refuses it)")
       << "\n";
   const long records = run.recordCount();
   out << "  results: " << records << " records every " << spec.output.interval << " s, about "
@@ -359,10 +362,7 @@ void checkFarm(const RunOptions& options, std::ostream& out) {
         << " stages of the state, a block of records)\n";
   }
   // check refuses what run refuses, with the same message (exit 2).
-  if (above && !options.force) {
-    const solve::TimeStepChoice& tight = above_first && first.estimate.dt < step.estimate.dt ? first : step;
-    throw InputError(solve::stepRefusal(spec.solver, {step.dt, tight.estimate}));
-  }
+  if (above && !unknown_start && !options.force) throw InputError(solve::stepRefusal(spec.solver, step));
 }
 
 void describePartition(const RunOptions& options, int ranks, std::ostream& out) {

@@ -33,8 +33,11 @@ Coupling::Coupling(const std::string& farm_file, const std::vector<std::string>&
   sys_ = std::make_unique<system::System>(spec_);
   integrator_ = solve::makeIntegrator(spec_.solver.scheme);
   const VecX x0 = sys_->initialState();
+  // As a run: a dt above the limit of the shapes the coupling starts from is refused, and
+  // with statics those are the equilibrium init() solves (the first-guess shapes only set a
+  // provisional step here).
   sys_->setGuardProvisional(spec_.statics.enabled);
-  dt_ = solve::chooseTimeStep(spec_.solver, *sys_, false, &x0).dt;
+  dt_ = solve::chooseTimeStep(spec_.solver, *sys_, spec_.statics.enabled, &x0).dt;
   sys_->setGuardProvisional(false);
   pose_.assign(coupled_.size(), {});
 }
@@ -57,8 +60,8 @@ void Coupling::init(const double* poses) {
                                std::to_string(r.residual) + " m/s^2)",
                            "statics", -1, 0.0, 0.0);
   }
-  VecX d(x_.size());
-  sys_->rhs(t_, x_, d);
+  // The guard where the coupling starts (it evaluates the system at x_).
+  dt_ = solve::chooseTimeStep(spec_.solver, *sys_, false, &x_).dt;
 }
 
 void Coupling::step(const double* poses, double dt) {

@@ -27,11 +27,15 @@ FarmRun::FarmRun(const system::FarmSpec& spec, MPI_Comm comm, bool force) : spec
   }
   sys_ = std::make_unique<system::System>(spec_, own_, exchange_.get());
   if (exchange_) exchange_->rebuild(*sys_);
-  // The guard on the initial shapes (catenaries), before anything is written; statics()
-  // checks again on the equilibrium.
+  // The guard on the initial shapes, before anything is written. Without statics they are
+  // the run's start and a given dt above the limit is refused here. With statics they are a
+  // first guess (catenaries, a free point where it was placed) that can stretch or slacken a
+  // line far from where the run starts: the estimate sets the provisional step, and the
+  // refusal waits for the equilibrium (checkEquilibrium), so that a dt the run's start allows
+  // is never refused for a shape the run never has.
   const VecX x0 = sys_->initialState();
   sys_->setGuardProvisional(spec_.statics.enabled);
-  step_ = solve::chooseTimeStep(spec_.solver, *sys_, force || !hasDynamics(), &x0);
+  step_ = solve::chooseTimeStep(spec_.solver, *sys_, force || !hasDynamics() || spec_.statics.enabled, &x0);
   sys_->setGuardProvisional(false);
   roundToRecords();
   checkStepCount();

@@ -125,11 +125,13 @@ TEST(Results, StaticsThatDoNotConvergeNameWhere) {
 }
 
 TEST(Results, UnstableStepIsRefusedBeforeAnyFileIsWritten) {
+  // Without statics the given shapes are where the run starts: the guard refuses there,
+  // before the result file exists.
   app::RunOptions o;
   o.farm = farmFile();
   o.output = testfarms::tmpPath("results_refused.h5");
   std::filesystem::remove(o.output);
-  o.overrides = {"solver.dt=0.05"};
+  o.overrides = {"solver.dt=0.05", "statics.enabled=false"};
   std::ostringstream log;
   try {
     app::runFarm(o, MPI_COMM_SELF, log);
@@ -140,6 +142,38 @@ TEST(Results, UnstableStepIsRefusedBeforeAnyFileIsWritten) {
     EXPECT_NE(m.find("--force"), std::string::npos) << m;
   }
   EXPECT_FALSE(std::filesystem::exists(o.output));
+}
+
+TEST(Results, WithStaticsTheStepIsRefusedAtTheEquilibriumAndTheFileSaysSo) {
+  // With statics the run starts from the equilibrium, so that is where a given dt is judged;
+  // the file created before statics is left saying why the run did not go on.
+  app::RunOptions o;
+  o.farm = farmFile();
+  o.output = testfarms::tmpPath("results_refused_statics.h5");
+  std::filesystem::remove(o.output);
+  o.overrides = {"solver.dt=0.05"};
+  std::ostringstream log;
+  EXPECT_THROW(app::runFarm(o, MPI_COMM_SELF, log), InputError);
+  const std::string status = statusOf(o.output);
+  EXPECT_EQ(status.rfind("failed: solver.dt: 0.05 s exceeds the stable step", 0), 0u) << status;
+}
+
+TEST(Results, AStepTheEquilibriumAllowsIsNotRefusedForAStretchedFirstGuess) {
+  // The pennant of the accuracy study is placed 6 % longer than it is (8.49 m between the
+  // clump and the fairlead for 8 m of wire of EA 1.2e9 N): its first-guess tension of 72 MN
+  // sets a transverse limit of 0.12 ms with heun, while at the equilibrium (the clump hanging
+  // below the fairlead, some 200 kN) heun is stable at 0.34 ms. A dt of 0.3 ms was refused
+  // (only --force ran it); the run starts at the equilibrium, so it is judged there.
+  app::RunOptions o;
+  o.farm = testfarms::sourcePath("tests/bench/scenes/pennant_clump.yaml");
+  o.output = testfarms::tmpPath("results_first_guess.h5");
+  o.overrides = {"solver={scheme: heun, dt: 0.0003, duration: 0.3}"};
+  std::ostringstream log;
+  const app::RunSummary r = app::runFarm(o, MPI_COMM_SELF, log);
+  EXPECT_EQ(statusOf(o.output), "complete");
+  // And the limit really is higher at the equilibrium than on the first guess: the step is
+  // inside it (not a run that got through on --force).
+  EXPECT_GT(r.dt_estimate, 0.0003) << log.str();
 }
 
 TEST(Results, TheRefusalLimitFollowsTheScheme) {
