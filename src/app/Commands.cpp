@@ -85,6 +85,10 @@ class Reporter final : public solve::Observer {
     if (writer_) writer_->setAttribute("dt_changes", (changes_.empty() ? "" : changes_ + "; ") + m.str());
     changes_ += (changes_.empty() ? "" : "; ") + m.str();
   }
+  void warning(double, const std::string& text) override {
+    endLine();
+    log_ << "moorfarm: warning: " << text << "\n";
+  }
   /// The farm summary: lines failed, in order.
   std::string failureSummary() const {
     if (failed_.empty()) return "no line failed";
@@ -128,6 +132,30 @@ class Reporter final : public solve::Observer {
 struct NullStream : std::ostream {
   NullStream() : std::ostream(nullptr) {}
 };
+
+/// The in-run accuracy checks: a line in the log, the table and the largest error in the file.
+void recordChecks(io::ResultWriter& writer, const solve::AccuracyCheck& c, std::ostream& log) {
+  const auto& results = c.results();
+  const solve::AccuracyCheckResult* worst = nullptr;
+  int above = 0, after = 0;
+  for (const auto& r : results) {
+    if (r.failed) continue;
+    if (!worst || r.error > worst->error) worst = &r;
+    above += r.error > c.target();
+    after += r.after_failure;
+  }
+  std::ostringstream m;
+  m << "accuracy checks: " << results.size() << " span(s) of " << c.span() << " s run again at half the step ("
+    << after << " after failures), " << c.evaluations() << " evaluations";
+  if (worst)
+    m << "; the largest error " << worst->error << " (line " << worst->line << ", t " << worst->t0 << " - " << worst->t1
+      << " s), " << above << " above the target " << c.target();
+  log << "moorfarm: " << m.str() << "\n";
+  writer.setAttribute("accuracy_checks", c.table());
+  writer.setAttribute("accuracy_check_largest_error", worst ? worst->error : 0.0);
+  writer.setAttribute("accuracy_checks_above_target", static_cast<double>(above));
+  writer.setAttribute("accuracy_check_evaluations", c.evaluations());
+}
 
 /// The accuracy pilot's choice and table in the result file's root attributes.
 void recordAccuracy(io::ResultWriter& writer, const solve::AccuracyChoice& a) {
@@ -232,6 +260,7 @@ RunSummary runFarm(const RunOptions& options, MPI_Comm comm, std::ostream& rank0
       const double output_before = writer.secondsWriting();
       const auto r = run.dynamics(x, reporter);
       summary.wall_dynamics = reporter.seconds();
+      if (const solve::AccuracyCheck* c = run.accuracyChecks()) recordChecks(writer, *c, log);
       if (exchange) {
         // Traffic and time in the exchange, over the ranks (statistics, not physics).
         double local[2] = {exchange->secondsExchanging() - exchange_before, writer.secondsWriting() - output_before};

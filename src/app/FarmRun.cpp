@@ -162,6 +162,20 @@ solve::RunResult FarmRun::dynamics(VecX& x, solve::Observer& observer) {
   guard.refuse = !force_;
   guard.adapt = !(spec_.solver.dt > 0.0);  // a step the guard or the pilot chose may shorten
   guard.dt_margin = spec_.solver.dt_margin;
+  checks_.reset();
+  if (accuracy_ && spec_.solver.accuracy_checks > 0.0) {
+    checks_ = std::make_unique<solve::AccuracyCheck>(*accuracy_, spec_.solver.duration, spec_.output.interval,
+                                                     spec_.solver.accuracy_checks);
+    checks_->warn = [&observer, target = accuracy_->target](const solve::AccuracyCheckResult& r) {
+      std::ostringstream m;
+      m << "accuracy: from t = " << r.t0 << " to " << r.t1 << " s" << (r.after_failure ? " (after a failure)" : "")
+        << " the tension error of line " << r.line << " is about " << r.error << ", above the target " << target
+        << " (the span run again at half the step); a smaller solver.accuracy, or solver.scheme and solver.dt, "
+           "would meet it there";
+      observer.warning(r.t1, m.str());
+    };
+    guard.hook = checks_.get();
+  }
   return solve::runDynamics(*sys_, x, *integrator, step_.dt, spec_.solver.duration, recordEvery(), observer, 0.0,
                             guard);
 }

@@ -53,6 +53,9 @@ class FarmRun {
   /// The dynamic run from x over solver.duration, recording every recordEvery() steps, with
   /// spec().solver.scheme (the pilot's choice with solver.accuracy).
   solve::RunResult dynamics(VecX& x, solve::Observer& observer);
+  /// The in-run accuracy checks of the last dynamics() (null without solver.accuracy or with
+  /// solver.accuracy_checks 0).
+  const solve::AccuracyCheck* accuracyChecks() const { return checks_.get(); }
 
  private:
   system::FarmSpec spec_;
@@ -64,6 +67,7 @@ class FarmRun {
   system::Ownership own_;
   std::unique_ptr<system::System> pilot_sys_;  // the system of the pilot run under way
   std::optional<solve::AccuracyChoice> accuracy_;
+  std::unique_ptr<solve::AccuracyCheck> checks_;
   /// solver.accuracy: the pilot from x (the run's starting state), then scheme and step.
   void chooseByAccuracy(const VecX& x, solve::Observer* observer);
   void roundToRecords();

@@ -50,6 +50,11 @@ std::vector<Spec> caseDatasets(int lines, int bodies, int capacity, long records
       {"/cases/statics_from", Kind::Integer, {}, "",
        "the case whose static solve gave this equilibrium (itself, or an earlier case differing only in the sea, "
        "failures, duration or output); -1 without statics"},
+      {"/cases/accuracy_predicted", Kind::Real, {}, "",
+       "with solver.accuracy: the pilot's predicted relative tension error of the case (0 without)"},
+      {"/cases/accuracy_check_error", Kind::Real, {}, "",
+       "with solver.accuracy: the largest error of the case's in-run checks, spans run again at half the step "
+       "(0 when none ran)"},
       {"/summary/tension_max", Kind::Real, {L, 2}, "N", "largest tension at end A and end B over the records"},
       {"/summary/tension_mean", Kind::Real, {L, 2}, "N", "mean tension at end A and end B over the records"},
       {"/summary/tension_std", Kind::Real, {L, 2}, "N", "standard deviation of the end tensions over the records"},
@@ -344,6 +349,8 @@ void BatchFile::write(int c, const CaseOutcome& o, const CaseSummary* s) {
   writeRow("/cases/statics_iterations", c, &o.statics_iterations, H5T_NATIVE_INT);
   writeRow("/cases/statics_residual", c, &o.statics_residual, H5T_NATIVE_DOUBLE);
   writeRow("/cases/statics_from", c, &o.statics_from, H5T_NATIVE_INT);
+  writeRow("/cases/accuracy_predicted", c, &o.accuracy_predicted, H5T_NATIVE_DOUBLE);
+  writeRow("/cases/accuracy_check_error", c, &o.accuracy_check_error, H5T_NATIVE_DOUBLE);
   // Last: the status that says the rows above are complete.
   writeRow("/cases/status", c, &o.status, H5T_NATIVE_INT);
   seconds_ += MPI_Wtime() - t0;

@@ -42,6 +42,10 @@ struct CaseOutcome {
   /// case of the same group that differs from it only in what statics does not see; -1 when
   /// it had no statics (disabled, or the case failed before them).
   int statics_from = -1;
+  /// With solver.accuracy: the pilot's predicted error and the largest error of the in-run
+  /// checks (solve::AccuracyCheck; 0 when none ran); both 0 without it.
+  double accuracy_predicted = 0.0;
+  double accuracy_check_error = 0.0;
 };
 
 class BatchFile {

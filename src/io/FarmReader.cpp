@@ -845,7 +845,7 @@ class FarmBuilder {
 };
 
 void readSolver(const Field& f, system::SolverSpec& s) {
-  f.expectMap({"scheme", "dt", "cfl", "dt_margin", "duration", "accuracy", "accuracy_window"});
+  f.expectMap({"scheme", "dt", "cfl", "dt_margin", "duration", "accuracy", "accuracy_window", "accuracy_checks"});
   s.scheme = f.choice("scheme", s.scheme, solve::integratorNames());
   s.scheme_given = f.has("scheme");
   if (f.has("dt") && f.has("cfl")) f["cfl"].fail("give either solver.dt or solver.cfl, not both");
@@ -859,6 +859,9 @@ void readSolver(const Field& f, system::SolverSpec& s) {
   if (f.has("accuracy_window") && !f.has("accuracy"))
     f["accuracy_window"].fail("solver.accuracy_window is the window of the solver.accuracy pilot: give solver.accuracy too");
   s.accuracy_window = f.number("accuracy_window", 0.0, Range{1e-3, 1e9, false, false, "s"});
+  if (f.has("accuracy_checks") && !f.has("accuracy"))
+    f["accuracy_checks"].fail("solver.accuracy_checks is the share of the run the checks of solver.accuracy may use: give solver.accuracy too");
+  s.accuracy_checks = f.number("accuracy_checks", s.accuracy_checks, Range{0.0, 1.0, false, false, "share of the run's evaluations"});
   // Bounds a run can be stepped within: the stiffest scenes need steps of 1e-5 s, none 1e-9 s;
   // 1e9 s is 32 years of simulated time (a duration of 1e18 s once made zero steps, `complete`).
   s.dt = f.number("dt", 0.0, Range{1e-9, 1e3, false, false, "s"});

@@ -99,6 +99,7 @@ std::string AccuracyChoice::report() const {
     m << line;
   }
   if (!skipped.empty()) m << "  " << skipped << "\n";
+  if (!excluded.empty()) m << "  " << excluded << "\n";
   m << "accuracy: chose " << scheme << " at dt = " << dt << " s, predicted error " << predicted_error
     << " (target " << target << "), " << run_evaluations << " evaluations, about " << run_seconds
     << " s of dynamics; the pilot took " << pilot_seconds << " s (" << pilot_evaluations << " evaluations)";
@@ -113,12 +114,14 @@ AccuracyChoice chooseForAccuracy(const system::SolverSpec& solver, double output
   const double duration = solver.duration;
   const double window = accuracyWindow(solver);
   choice.window = window;
-  // Samples: the records themselves when the window holds 40 or more, else 40 on a finer grid
+  // Samples: every record the window holds when that is 40 or more, else 40 on a finer grid
   // that divides the output interval; every step tried (a whole fraction of the grid, and its
-  // halves) lands on them, and the chosen one records on the output interval.
+  // halves) lands on them, and the chosen one records on the output interval. Every record,
+  // not every other: the error of a shock (a motion that starts at full speed, a snap) lives in
+  // a few records, and a pilot that sampled every second one measured a stiff pennant's error
+  // at 4.2e-4 where the run's records have 1.4e-3.
   const double want = window / 40.0;
-  const double ds = want >= output_interval ? output_interval * std::floor(want / output_interval)
-                                            : output_interval / std::ceil(output_interval / want);
+  const double ds = want >= output_interval ? output_interval : output_interval / std::ceil(output_interval / want);
   choice.sample_interval = ds;
   const double grid = std::min(ds, output_interval);
   auto onGrid = [&](double h) { return grid / std::ceil(grid / h * (1.0 - 1e-12)); };
@@ -177,6 +180,15 @@ AccuracyChoice chooseForAccuracy(const system::SolverSpec& solver, double output
   const std::vector<std::string> names = solver.scheme_given ? std::vector<std::string>{solver.scheme}
                                                              : integratorNames();
   for (const std::string& name : names) {
+    // Forward Euler's first-order error in the mean loads drives the slow motion of free bodies
+    // (a floating platform's surge, periods of a minute and more), which builds it up over far
+    // more than any window: on four floating platforms in a JONSWAP sea its error grew from
+    // 2e-5 in the first 8 s to 5e-3 in the last of 60 s, 5x above the pilot's estimate, where
+    // ab2's held (0.9x). With free bodies it is tried only when the farm names it.
+    if (name == "euler" && !solver.scheme_given && !sys.bodies().empty()) {
+      choice.excluded = "euler not tried: with free bodies its error grows over the run beyond what the window shows";
+      continue;
+    }
     const auto scheme = makeIntegrator(name);
     const double limit = guardLimit(sys, *scheme, duration).dt;
     if (!(limit > 0.0)) continue;
@@ -194,70 +206,107 @@ AccuracyChoice chooseForAccuracy(const system::SolverSpec& solver, double output
     return a.scheme < b.scheme;
   });
 
+  // The search, best first: every scheme has a next step to try (its limit, then what its
+  // measured error and order predict), and the cheapest of them per simulated second is tried
+  // next. The first that meets the target is the choice: every other step still to try costs
+  // more. A scheme ends at round-off, unstable at two steps in a row (the guard's limit is
+  // stable, so that is a scene it cannot judge), or at 1/64 of its limit (a scheme that needs
+  // a smaller step is not the cheapest: the pilot's own cost there would be a large share of
+  // the run's).
+  //
+  // What the pilot spends. Once a scheme has been measured, the cheapest step predicted for a
+  // measured scheme is the fallback F (its cost per second c_F). A scheme not yet tried is
+  // tried at its limit only where that can pay: on a run long enough that one pair of runs is
+  // within kShare of it (3 W <= kShare x duration), only while the pilot, with the trial and
+  // a pair at F to follow, stays within kShare of a run at F (four trials that each could have
+  // paid for themselves, and did not, once took a 600 s run's pilot to 17 %); on a shorter
+  // run, whose pilot cannot be that small, when the trial costs less than it could save
+  // against F over the run (what earlier trials spent is spent: counting it against this one
+  // once kept a slack chain from ab3 at its limit and chose a run 1.6x as costly).
+  constexpr double kShare = 0.05;
+  const bool long_run = 3.0 * window <= kShare * duration;
+  struct Search {
+    const Candidate* c = nullptr;
+    double h = 0.0;
+    bool measured = false, done = false, have_coarse = false;
+    PilotRun coarse;
+    double previous = std::numeric_limits<double>::infinity();
+    int unstable_in_a_row = 0;
+    double cost() const { return c->evaluations / h; }
+  };
+  std::vector<Search> searches;
+  for (const Candidate& c : candidates) {
+    Search s;
+    s.c = &c;
+    s.h = c.dt_max;
+    searches.push_back(std::move(s));
+  }
   int best = -1;              // index into choice.trials
   double best_seconds = 0.0;  // the chosen step's own pilot run, for the predicted wall time
   AccuracyTrial closest;      // the smallest error found, for the refusal
-  auto bestCost = [&] { return best < 0 ? std::numeric_limits<double>::infinity() : choice.trials[best].cost; };
-  // Once a choice is made, the pilot looks further only where it can save more than it spends:
-  // a trial of `evaluations` that could bring the run's cost per second down to `cost`.
-  auto worthIt = [&](double evaluations, double cost) {
-    return best < 0 || evaluations < (bestCost() - cost) * duration;
-  };
   std::vector<std::string> unaffordable;
-  for (const Candidate& c : candidates) {
-    if (c.lowest_cost >= bestCost()) break;
-    if (!worthIt(3.0 * window * c.lowest_cost, c.lowest_cost)) {
-      unaffordable.push_back(c.scheme);
+  while (best < 0) {
+    Search* next = nullptr;
+    for (Search& s : searches)
+      if (!s.done && (!next || s.cost() < next->cost())) next = &s;
+    if (!next) break;
+    Search& s = *next;
+    const double cost = s.cost();
+    const double trial = (s.have_coarse ? 2.0 : 3.0) * window * cost;
+    if (!s.measured) {
+      const Search* fallback = nullptr;
+      for (const Search& f : searches)
+        if (&f != &s && f.measured && !f.done && (!fallback || f.cost() < fallback->cost())) fallback = &f;
+      if (fallback) {
+        const double cf = fallback->cost();
+        const bool pays = long_run ? choice.pilot_evaluations + trial + 3.0 * window * cf <= kShare * cf * duration
+                                   : trial < (cf - cost) * duration;
+        if (!pays) {
+          s.done = true;
+          unaffordable.push_back(s.c->scheme);
+          continue;
+        }
+      }
+    }
+    const double factor = std::pow(2.0, s.c->order) / (std::pow(2.0, s.c->order) - 1.0);
+    if (!s.have_coarse) s.coarse = run(s.c->scheme, s.h);
+    PilotRun fine = run(s.c->scheme, 0.5 * s.h);
+    s.measured = true;
+    AccuracyTrial t;
+    t.scheme = s.c->scheme;
+    t.dt = s.h;
+    t.cost = cost;
+    t.unstable = s.coarse.unstable || fine.unstable;
+    double d = 0.0;
+    if (!t.unstable) {
+      d = difference(s.coarse, fine);
+      t.error = d * factor;
+      t.floor = d > s.previous / 1.5;
+    }
+    choice.trials.push_back(t);
+    if (progress) progress(t);
+    if (!t.unstable && (closest.error < 0.0 || t.error < closest.error)) closest = t;
+    if (!t.unstable && t.error <= choice.target) {
+      best = static_cast<int>(choice.trials.size()) - 1;
+      best_seconds = s.coarse.seconds;
+      break;
+    }
+    s.unstable_in_a_row = t.unstable ? s.unstable_in_a_row + 1 : 0;
+    if (t.floor || s.unstable_in_a_row == 2) {
+      s.done = true;
       continue;
     }
-    const double factor = std::pow(2.0, c.order) / (std::pow(2.0, c.order) - 1.0);
-    double h = c.dt_max, previous = std::numeric_limits<double>::infinity();
-    PilotRun coarse = run(c.scheme, h);
-    // A scheme ends at the target, at round-off, above the best's cost, unstable at two steps
-    // in a row (the guard's limit is stable, so that is a scene it cannot judge), or at 1/64
-    // of its limit (a scheme that needs a smaller step is not the cheapest: the pilot's own
-    // cost there would be a large share of the run's).
-    int unstable_in_a_row = 0;
-    for (int level = 0; level < 40 && h >= c.dt_max / 64.0 * (1.0 - 1e-9); ++level) {
-      const double cost = c.evaluations / h;
-      if (cost >= bestCost() || !worthIt(2.0 * window * cost, cost)) break;
-      PilotRun fine = run(c.scheme, 0.5 * h);
-      AccuracyTrial t;
-      t.scheme = c.scheme;
-      t.dt = h;
-      t.cost = cost;
-      t.unstable = coarse.unstable || fine.unstable;
-      double d = 0.0;
-      if (!t.unstable) {
-        d = difference(coarse, fine);
-        t.error = d * factor;
-        t.floor = d > previous / 1.5;
-      }
-      choice.trials.push_back(t);
-      if (progress) progress(t);
-      if (!t.unstable && (closest.error < 0.0 || t.error < closest.error)) closest = t;
-      if (!t.unstable && t.error <= choice.target) {
-        best = static_cast<int>(choice.trials.size()) - 1;
-        best_seconds = coarse.seconds;
-        break;
-      }
-      unstable_in_a_row = t.unstable ? unstable_in_a_row + 1 : 0;
-      if (t.floor || unstable_in_a_row == 2) break;
-      // Next: the step the nominal order predicts for 80 % of the target, at most half this one
-      // and at least an eighth.
-      double next = 0.5 * h;
-      if (!t.unstable && t.error > 0.0)
-        next = std::clamp(h * std::pow(0.8 * choice.target / t.error, 1.0 / c.order), 0.125 * h, next);
-      next = onGrid(next);
-      previous = next == 0.5 * h && !t.unstable ? d : std::numeric_limits<double>::infinity();
-      if (next == 0.5 * h) {
-        coarse = std::move(fine);
-      } else {
-        if (c.evaluations / next >= bestCost() || !worthIt(3.0 * window * c.evaluations / next, c.evaluations / next)) break;
-        coarse = run(c.scheme, next);
-      }
-      h = next;
-    }
+    // Next: the step the nominal order predicts for 80 % of the target, at most half this one
+    // and at least an eighth; after a halving the finer run is the coarser of the next pair.
+    double h = 0.5 * s.h;
+    if (!t.unstable && t.error > 0.0)
+      h = std::clamp(s.h * std::pow(0.8 * choice.target / t.error, 1.0 / s.c->order), 0.125 * s.h, h);
+    h = onGrid(h);
+    s.previous = h == 0.5 * s.h && !t.unstable ? d : std::numeric_limits<double>::infinity();
+    s.have_coarse = h == 0.5 * s.h;
+    if (s.have_coarse) s.coarse = std::move(fine);
+    s.h = h;
+    if (h < s.c->dt_max / 64.0 * (1.0 - 1e-9)) s.done = true;
   }
   if (best < 0) {
     std::ostringstream m;
@@ -273,7 +322,7 @@ AccuracyChoice chooseForAccuracy(const system::SolverSpec& solver, double output
   }
   if (!unaffordable.empty()) {
     std::ostringstream m;
-    m << "not tried, as the trial would cost more than it could save:";
+    m << "not tried, as the trial would cost more than it could save or take the pilot above 5 % of the run:";
     for (const auto& n : unaffordable) m << " " << n;
     choice.skipped = m.str();
   }
@@ -284,6 +333,148 @@ AccuracyChoice chooseForAccuracy(const system::SolverSpec& solver, double output
   choice.run_evaluations = chosen.cost * duration;
   choice.run_seconds = best_seconds * duration / window;
   return choice;
+}
+
+}  // namespace moorfarm::solve
+
+namespace moorfarm::solve {
+
+namespace {
+
+/// Both end tensions of every reported line, NaN for the lines another rank integrates.
+class SpanSampler : public Observer {
+ public:
+  explicit SpanSampler(const std::function<std::vector<double>(const system::System&)>& take) : take_(take) {}
+  std::vector<std::vector<double>> rows;
+  void record(double, const system::System& sys) override { rows.push_back(take_(sys)); }
+
+ private:
+  std::function<std::vector<double>(const system::System&)> take_;
+};
+
+}  // namespace
+
+AccuracyCheck::AccuracyCheck(const AccuracyChoice& choice, double duration, double record_interval, double share)
+    : scheme_(choice.scheme), target_(choice.target), predicted_(choice.predicted_error), interval_(record_interval) {
+  const auto scheme = makeIntegrator(scheme_);
+  order_ = scheme->order();
+  evaluations_per_step_ = scheme->evaluationsPerStep();
+  // A quarter of the pilot's window, in whole records: long enough for the burst of error a
+  // snap makes (its first seconds), short enough that a check costs half a window's pair.
+  span_ = record_interval * std::max(1.0, std::ceil(0.25 * choice.window / record_interval - 1e-9));
+  duration_ = duration;
+  budget_ = share * choice.run_evaluations;
+  // Periodic checks from the window's middle, spread over the run, with half the budget.
+  const double cost = 2.0 * span_ / choice.dt * evaluations_per_step_;
+  const double periodic = std::floor(0.5 * budget_ / cost);
+  next_periodic_ = 0.5 * choice.window;
+  period_ = periodic >= 1.0 ? std::max(span_, (duration - next_periodic_) / periodic)
+                            : std::numeric_limits<double>::infinity();
+  if (!(periodic >= 1.0)) next_periodic_ = std::numeric_limits<double>::infinity();
+}
+
+std::vector<double> AccuracyCheck::sample(const system::System& sys) const {
+  std::vector<double> row(2 * sys.reportedLines(), std::numeric_limits<double>::quiet_NaN());
+  for (int r = 0; r < sys.reportedLines(); ++r) {
+    if (!sys.ownsLine(sys.pieces(r).front())) continue;
+    row[2 * r] = sys.reportedTension(r, false);
+    row[2 * r + 1] = sys.reportedTension(r, true);
+  }
+  return row;
+}
+
+void AccuracyCheck::start(double t, const VecX& x, double dt, bool after_failure) {
+  active_ = true;
+  after_failure_ = after_failure;
+  t0_ = t;
+  dt_ = dt;
+  x0_ = x;
+  main_.clear();
+}
+
+bool AccuracyCheck::atRecord(double t, const VecX& x, double dt, bool changed, system::System& sys) {
+  const double eps = 1e-9 * interval_;
+  if (changed) {
+    active_ = false;  // the span no longer holds one topology and one step: dropped
+    failure_waiting_ = true;
+  }
+  if (active_) {
+    main_.push_back(sample(sys));
+    if (t >= t0_ + span_ - eps) {
+      finish(t, sys);
+      return true;
+    }
+    return false;
+  }
+  const bool periodic = t >= next_periodic_ - eps;
+  if (!failure_waiting_ && !periodic) return false;
+  while (next_periodic_ <= t + eps) next_periodic_ += period_;
+  const bool after_failure = failure_waiting_;
+  failure_waiting_ = false;
+  const double cost = 2.0 * span_ / dt * evaluations_per_step_;
+  if (t + span_ > duration_ + eps || spent_ + cost > budget_ * (1.0 + 1e-9)) return false;
+  start(t, x, dt, after_failure);
+  main_.push_back(sample(sys));
+  return false;
+}
+
+void AccuracyCheck::finish(double t, system::System& sys) {
+  active_ = false;
+  AccuracyCheckResult r;
+  r.t0 = t0_;
+  r.t1 = t;
+  r.after_failure = after_failure_;
+  SpanSampler shadow([this](const system::System& s) { return sample(s); });
+  VecX y = x0_;
+  const auto integrator = makeIntegrator(scheme_);
+  GuardOptions quiet;  // no refusal, no change of step, no failure: the system stays as it is
+  quiet.failures = false;
+  const double h = 0.5 * dt_;
+  const long every = 2 * std::max(1L, std::lround(interval_ / dt_));
+  try {
+    runDynamics(sys, y, *integrator, h, t - t0_, every, shadow, t0_, quiet);
+  } catch (const NumericalError&) {
+    r.failed = true;  // agreed by every rank, as the run's own divergence is
+  }
+  spent_ += std::round((t - t0_) / h) * evaluations_per_step_;
+  const double factor = std::pow(2.0, order_) / (std::pow(2.0, order_) - 1.0);
+  double worst = 0.0;
+  int line = std::numeric_limits<int>::max();
+  if (!r.failed && shadow.rows.size() == main_.size()) {
+    for (int l = 0; l < sys.reportedLines(); ++l) {
+      double d = 0.0, ref = 0.0;
+      for (std::size_t j = 0; j < main_.size(); ++j)
+        for (int e = 0; e < 2; ++e) {
+          const double a = main_[j][2 * l + e], b = shadow.rows[j][2 * l + e];
+          if (std::isnan(a) || std::isnan(b)) continue;
+          d += (a - b) * (a - b);
+          ref += b * b;
+        }
+      if (!(ref > 0.0)) continue;
+      const double e = std::sqrt(d / ref) * factor;
+      if (e > worst) worst = e, line = l;
+    }
+  } else {
+    r.failed = true;
+  }
+  r.error = sys.exchange().maxOf(worst);
+  line = sys.exchange().minOf(worst == r.error && line < sys.reportedLines() ? line : std::numeric_limits<int>::max());
+  if (line < sys.reportedLines()) r.line = sys.reportedName(line);
+  results_.push_back(r);
+  if (!r.failed && r.error > target_ && warn) warn(r);
+}
+
+std::string AccuracyCheck::table() const {
+  std::ostringstream m;
+  m << "accuracy checks (each span run again at half the step; target " << target_ << ", the pilot predicted "
+    << predicted_ << "):";
+  for (const AccuracyCheckResult& r : results_) {
+    m << "\n  t " << r.t0 << " - " << r.t1 << " s" << (r.after_failure ? " (after a failure)" : "") << ": ";
+    if (r.failed) m << "no estimate (the run at half the step went unstable)";
+    else m << "error " << r.error << (r.line.empty() ? "" : " (line " + r.line + ")") << (r.error > target_ ? ", above the target" : "");
+  }
+  if (results_.empty()) m << " none in this run";
+  return m.str();
 }
 
 }  // namespace moorfarm::solve

@@ -9,7 +9,7 @@
 //
 // The pilot. From the run's starting state (the static equilibrium) the scene runs for a window
 // of W seconds (solver.accuracy_window) at a candidate step h and at h / 2. The tension histories,
-// sampled at the records (or, when the window holds fewer than 40, on a finer grid both steps
+// sampled at every record (or, when the window holds fewer than 40, on a finer grid both steps
 // land on), give the error of the run at h by Richardson extrapolation with the scheme's
 // nominal order p:
 //   e(h) = || T_h - T_{h/2} || x 2^p / (2^p - 1).
@@ -22,16 +22,20 @@
 // failure (k1 = t_f / (W/2)) and after it (k2 = (duration - t_f) / (W/2)).
 //
 // The search. Every scheme's cost per simulated second is at least its evaluations per step over
-// its largest stable step (the guard's limit, solve/Stability.hpp); the schemes are tried in that
-// order. A scheme is tried at its limit, and while the error is above the target at a smaller
-// step, predicted from the measured error and the nominal order (from a half to an eighth of
-// the step at once; after a halving the finer run of one pair is the coarser of the next, down
-// to 1/64 of the limit); it stops as soon as its cost
-// exceeds the best found. A scheme whose next step would cost more than the best choice so far
-// is not tried, nor, once a choice is made, a trial that costs more than it could save (its
-// evaluations against the best's cost per second less its own, times the run's duration): the
-// pilot never spends more than it can win back. A 600 s run's 8 s window makes one pair of runs
-// 4 % of its cost. What is chosen was measured: its error is the pilot's, never extrapolated.
+// its largest stable step (the guard's limit, solve/Stability.hpp). Best first: each scheme has
+// a next step to try (its limit, then the step its measured error and nominal order predict
+// for the target: from a half to an eighth of the step at once, down to 1/64 of the limit;
+// after a halving the finer run of one pair is the coarser of the next), and the cheapest of
+// them per simulated second is tried next; the first that meets the target is the choice, as
+// every step still untried costs more. What is chosen was measured: its error is the pilot's,
+// never extrapolated. A scheme not yet tried is tried only where that can pay against the
+// cheapest step predicted for the schemes measured (the fallback): on a run long enough that
+// a pair of runs is within 5 % of it, while the pilot with the trial and a pair at the
+// fallback stays within 5 % of the run; on a shorter one, when the trial costs less than it
+// could save against the fallback over the run.
+//
+// Not euler where there are free bodies (unless the farm names it): its first-order error in
+// the mean loads drives their slow motion and builds up over the run far beyond the window.
 //
 // Failures. A timed failure later in the run is moved into the window's second half (pilotFarm):
 // a snap excites exactly the fast modes whose error matters, and the rest of the run is motion
@@ -42,6 +46,7 @@
 #include <vector>
 
 #include "core/Types.hpp"
+#include "solve/Simulation.hpp"
 #include "system/FarmSpec.hpp"
 #include "system/System.hpp"
 
@@ -70,6 +75,7 @@ struct AccuracyChoice {
   std::vector<AccuracyTrial> trials;  ///< in the order run
   std::string note;                   ///< what the pilot's farm changed (pilotFarm), or empty
   std::string skipped;                ///< the schemes not worth a trial, or empty
+  std::string excluded;               ///< the schemes left out for the scene, and why, or empty
   /// The pilot's table and the choice, for the log.
   std::string report() const;
 };
@@ -100,5 +106,64 @@ system::FarmSpec pilotFarm(const system::FarmSpec& spec, std::string* note, doub
 AccuracyChoice chooseForAccuracy(const system::SolverSpec& solver, double output_interval,
                                  system::System& sys, const VecX& x0, const PilotSystem& fresh, double split,
                                  const std::function<void(const AccuracyTrial&)>& progress = {});
+
+/// The in-run accuracy check: spans of the run itself taken again at half the step.
+///
+/// At the start of a check (time t0) the state is kept; the run goes on at its step h and its
+/// line-end tensions are kept at each record; when the span (t0, t0 + L] is done, the same system
+/// is run from the kept state over it at h / 2 (failures not looked at: it must not change the
+/// system's topology), and each line's error over the span is estimated as in the pilot,
+//   e = || T_h - T_{h/2} ||_2 / || T_{h/2} ||_2 x 2^p / (2^p - 1),
+/// over the span's records. What it measures is the error the run makes within the span (the
+/// two runs share its start: an error carried in from before is not counted), where it is made:
+/// the moments after a failure, the peak of a storm, which the pilot's window may not have had.
+/// A check whose estimate is above the target is reported (AccuracyCheck::warn) with its span
+/// and its line. The run itself is unchanged: the check integrates beside it, and the run's
+/// system is evaluated again at the run's state before the run goes on.
+///
+/// When: after every failure (a check under way when a failure or a change of step happens is
+/// dropped, and one starts at the next record), and periodically from the pilot window's middle
+/// (the time its second half stands for) at intervals that use half the budget; a check starts
+/// only while the checks' evaluations stay within `share` of the run's.
+struct AccuracyCheckResult {
+  double t0 = 0.0, t1 = 0.0;  ///< the span [s]
+  double error = 0.0;         ///< the largest over the lines of the estimated error over the span
+  std::string line;           ///< the line with that error
+  bool after_failure = false;
+  bool failed = false;  ///< the run at half the step went unstable: no estimate
+};
+
+class AccuracyCheck : public RecordHook {
+ public:
+  /// `choice`: the pilot's; `duration`: the run's; `record_interval` [s]; `share`: of the
+  /// run's evaluations the checks may use (solver.accuracy_checks).
+  AccuracyCheck(const AccuracyChoice& choice, double duration, double record_interval, double share);
+  bool atRecord(double t, const VecX& x, double dt, bool changed, system::System& sys) override;
+
+  const std::vector<AccuracyCheckResult>& results() const { return results_; }
+  double span() const { return span_; }
+  double evaluations() const { return spent_; }
+  double target() const { return target_; }
+  /// Heard at each check's end whose estimate is above the target (every rank alike).
+  std::function<void(const AccuracyCheckResult&)> warn;
+  /// A line per check, for the log and the result file.
+  std::string table() const;
+
+ private:
+  void start(double t, const VecX& x, double dt, bool after_failure);
+  void finish(double t, system::System& sys);
+  std::vector<double> sample(const system::System& sys) const;
+
+  std::string scheme_;
+  int order_ = 1, evaluations_per_step_ = 1;
+  double target_ = 0.0, predicted_ = 0.0, span_ = 0.0, period_ = 0.0, next_periodic_ = 0.0;
+  double budget_ = 0.0, spent_ = 0.0, interval_ = 0.0, duration_ = 0.0;
+  // The check under way.
+  bool active_ = false, after_failure_ = false, failure_waiting_ = false;
+  double t0_ = 0.0, dt_ = 0.0;
+  VecX x0_;
+  std::vector<std::vector<double>> main_;  ///< the run's tensions at the span's records
+  std::vector<AccuracyCheckResult> results_;
+};
 
 }  // namespace moorfarm::solve

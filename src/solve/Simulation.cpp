@@ -123,6 +123,7 @@ RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, doub
   const double run_duration = guard.run_duration > 0.0 ? guard.run_duration : duration;
   const RhsFn f = [&sys](double t, const VecX& s, VecX& ds) { sys.rhs(t, s, ds); };
   InstabilityMonitor monitor(InstabilityMonitor::slowestPace(integrator), dt);
+  bool changed = false;  // a failure or a change of step since the last record (RecordHook)
   // The guard again, on the scene as it is now (after a failure, or a line reaching the
   // seabed): stop here if dt is no longer stable, unless the run was forced, or shorten the
   // step when it may.
@@ -139,6 +140,7 @@ RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, doub
       dt /= n;
       t_stretch = t, stretch_steps = 0;
       remaining *= n, to_record *= n, every *= n;
+      changed = true;
       integrator.reset();  // its history holds the old step
       monitor = InstabilityMonitor(InstabilityMonitor::slowestPace(integrator), dt);
       std::ostringstream m;
@@ -166,6 +168,7 @@ RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, doub
   auto apply = [&](int due) {
     const auto events = sys.applyFailures(t, x, start, due);
     if (events.empty()) return false;
+    changed = true;
     integrator.reset();  // its history belongs to the old topology
     monitor.restart();   // and so does the monitor's
     for (const auto& e : events) observer.event(e, sys);
@@ -173,7 +176,7 @@ RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, doub
   };
   auto evaluate = [&](bool stepped) {
     sys.rhs(t, x, start);
-    if (!sys.failuresPending()) return;
+    if (!guard.failures || !sys.failuresPending()) return;
     bool failed = false, due = !stepped || sys.breakingWatched();
     if (stepped) {
       sys.watchedTensions(watch_now);
@@ -213,9 +216,15 @@ RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, doub
       else std::swap(watch, watch_now);
     }
   };
+  // A record: the hook first (it may step the system elsewhere and then asks for (t, x) again).
+  auto record = [&]() {
+    if (guard.hook && guard.hook->atRecord(t, x, dt, changed, sys)) sys.rhs(t, x, start);
+    changed = false;
+    observer.record(t, sys);
+  };
   evaluate(false);
-  if (sys.failuresPending()) sys.watchedTensions(watch);
-  observer.record(t, sys);
+  if (guard.failures && sys.failuresPending()) sys.watchedTensions(watch);
+  record();
   // With nothing driving the scene its mechanical energy can only fall (drag, damping and the
   // seabed dissipate; a failure turns elastic energy into motion): every 32 steps it is held to
   // its start plus 1 % of the scale: the lines' elastic energy at the start, the largest
@@ -234,7 +243,7 @@ RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, doub
   // Anything beyond 1e7 m or m/s is a run that has blown up, even before it turns into NaN.
   const double blowup = 1e7;
   while (remaining > 0) {
-    if (sys.failuresPending()) previous = x;
+    if (guard.failures && sys.failuresPending()) previous = x;
     integrator.step(f, t, x, dt, &start);
     --remaining, ++r.steps, --to_record;
     t = t_stretch + double(++stretch_steps) * dt;  // no accumulated round-off in the clock
@@ -284,7 +293,7 @@ RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, doub
         throw NumericalError(m.str(), "scene", -1, t, 0.5 * dt);
       }
     }
-    if (to_record == 0 || remaining == 0) observer.record(t, sys), to_record = every;
+    if (to_record == 0 || remaining == 0) record(), to_record = every;
     if (step % progress_every == 0) {
       std::ostringstream d;
       d << "t = " << t << " of " << duration << " s";

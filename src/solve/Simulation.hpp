@@ -23,6 +23,9 @@ class Observer {
   /// Called when the run shortens its step (GuardOptions::adapt): from time t on, steps of dt;
   /// `why` names the change in the scene and the mode that now sets the limit.
   virtual void stepChanged(double t, double dt, const std::string& why) {}
+  /// Something the user should know at time t that does not stop the run (an accuracy check
+  /// above its target).
+  virtual void warning(double t, const std::string& text) {}
 };
 
 /// Chooses dt from the solver settings and the stable-step guard (solve/Stability.hpp) for the
@@ -49,11 +52,28 @@ std::string stepRefusal(const system::SolverSpec& solver, const TimeStepChoice& 
 /// divides its step by the smallest whole number that brings it under the new limit and goes
 /// on (records stay on the output interval: the new step divides the old one), telling the
 /// observer (Observer::stepChanged).
+/// Something that looks at the run at every record besides the observer, and may integrate
+/// the same system elsewhere in between (the in-run accuracy check, solve/Accuracy.hpp).
+class RecordHook {
+ public:
+  virtual ~RecordHook() = default;
+  /// At every record (t = t_start too), before the observer's record, with the system evaluated
+  /// at (t, x); `dt` is the step now, `changed` says that a failure or a change of step happened
+  /// since the previous record. Returns true when it evaluated the system at other states:
+  /// runDynamics then evaluates it at (t, x) again before going on. Collective when the system
+  /// is partitioned: every rank is called at the same records.
+  virtual bool atRecord(double t, const VecX& x, double dt, bool changed, system::System& sys) = 0;
+};
+
 struct GuardOptions {
   bool refuse = false;
   bool adapt = false;
   double dt_margin = 1.0;
   double run_duration = 0.0;  ///< the whole run's length for the growth allowance; 0: this call's
+  /// false: pending failures are not looked at (a run beside the real one, which must not
+  /// change the system's topology: the accuracy check's run at half the step).
+  bool failures = true;
+  RecordHook* hook = nullptr;  ///< called at every record, when given
 };
 
 struct StaticsResult {

@@ -61,6 +61,9 @@ struct SolverSpec {
   /// `scheme` when the farm names one) and dt.
   double accuracy = 0.0;
   double accuracy_window = 0.0;  ///< the pilot's window [s]; 0: solve::defaultAccuracyWindow
+  /// With accuracy: the share of the run's evaluations the in-run checks (solve::AccuracyCheck)
+  /// may use; 0: none.
+  double accuracy_checks = 0.1;
   bool scheme_given = false;     ///< the farm names solver.scheme
 };
 

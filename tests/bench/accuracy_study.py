@@ -11,8 +11,9 @@ over the lines of the relative L2 error of the line's two end tensions over the 
 prints, per scene and target:
   - the choice, its predicted error, its actual error and their ratio (the claim: within 2x);
   - its cost in right-hand-side evaluations and wall time, against the cheapest sweep run whose
-    actual error meets the target (the claim: within 1.5x);
-  - the pilot's wall time against the run's.
+    actual error meets the target (the claim: within 1.5x), and against the cheapest among the
+    schemes the pilot considers for the scene (no euler where there are free bodies);
+  - the pilot's evaluations and wall time against the run's.
 Costs are evaluations (steps x evaluations a step, deterministic); wall times are single runs.
 """
 import argparse
@@ -61,6 +62,9 @@ def run(exe, farm, overrides, solver, interval, out):
             for k in ("accuracy_predicted_error", "accuracy_pilot_seconds", "accuracy_pilot_evaluations"):
                 if k in a:
                     r[k] = float(a[k])
+            if "accuracy_pilot" in a:
+                pilot = a["accuracy_pilot"]
+                r["euler_excluded"] = "euler not tried" in (pilot.decode() if isinstance(pilot, bytes) else str(pilot))
         r["evaluations"] = r["steps"] * EVALS[r["scheme"]]
     return r
 
@@ -115,6 +119,9 @@ def study(exe, name, targets, tmp):
         target = r["target"]
         ok = [s for s in runs if s["kind"] == "sweep" and s["rc"] == 0 and s["actual"] <= target]
         best = min(ok, key=lambda s: s["evaluations"]) if ok else None
+        # Among the schemes the pilot considers for this scene (no euler where there are free bodies).
+        considered = [s for s in ok if not (r.get("euler_excluded") and s["scheme"] == "euler")]
+        best_considered = min(considered, key=lambda s: s["evaluations"]) if considered else None
         row = {"scene": name, "target": target, "dt_ref": dt_ref, "ref_error": ref_error, "rc": r["rc"]}
         if r["rc"] == 0:
             row.update(scheme=r["scheme"], dt=r["dt"], predicted=r["accuracy_predicted_error"], actual=r["actual"],
@@ -123,6 +130,8 @@ def study(exe, name, targets, tmp):
         if best:
             row.update(best_scheme=best["scheme"], best_dt=best["dt"], best_actual=best["actual"],
                        best_evaluations=best["evaluations"], best_wall=best["wall"])
+        if best_considered:
+            row.update(considered_evaluations=best_considered["evaluations"])
         rows.append(row)
     return rows, runs
 
@@ -137,20 +146,22 @@ def main():
     targets = [float(t) for t in args.targets.split(",")]
     tmp = tempfile.mkdtemp()
     all_rows = []
-    print("| scene | target | choice | predicted | actual | pred/actual | evaluations | cheapest hand-picked (actual) | its evaluations | cost ratio | pilot / run wall | reference dt (rk4 at 2x: error) |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |", flush=True)
+    print("| scene | target | choice | predicted | actual | pred/actual | evaluations | cheapest hand-picked (actual) | its evaluations | cost ratio | ratio among schemes considered | pilot / run evaluations | pilot / run wall | reference dt (rk4 at 2x: error) |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |", flush=True)
     for name in args.scenes.split(","):
         rows, runs = study(args.exe, name, targets, tmp)
         all_rows += rows
         for r in rows:
             if r["rc"] != 0:
-                print(f"| {name} | {r['target']:g} | exit {r['rc']} | | | | | | | | |")
+                print(f"| {name} | {r['target']:g} | exit {r['rc']} | | | | | | | | | | | |")
                 continue
             best = (f"{r['best_scheme']} {r['best_dt']:.4g} s ({r['best_actual']:.2g})" if "best_scheme" in r else "none")
             ratio = f"{r['evaluations'] / r['best_evaluations']:.2f}" if "best_scheme" in r else "-"
+            ratio_c = f"{r['evaluations'] / r['considered_evaluations']:.2f}" if "considered_evaluations" in r else "-"
             print(f"| {name} | {r['target']:g} | {r['scheme']} {r['dt']:.4g} s | {r['predicted']:.2g} | {r['actual']:.2g} "
                   f"| {r['predicted'] / r['actual']:.2f} | {r['evaluations']} | {best} | {r.get('best_evaluations', '-')} "
-                  f"| {ratio} | {r['pilot_wall']:.3g} / {r['wall']:.3g} s | {r['dt_ref']:.3g} s ({r['ref_error']:.1g}) |", flush=True)
+                  f"| {ratio} | {ratio_c} | {r['pilot_evaluations'] / r['evaluations']:.2f} | {r['pilot_wall']:.3g} / {r['wall']:.3g} s "
+                  f"| {r['dt_ref']:.3g} s ({r['ref_error']:.1g}) |", flush=True)
     if args.json:
         with open(args.json, "w") as f:
             json.dump(all_rows, f, indent=1)

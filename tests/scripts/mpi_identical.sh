@@ -40,6 +40,13 @@ with h5py.File(ref_path, "r") as ref:
                 else:
                     same = np.array_equal(a, b)
                 assert same, f"{path}: dataset {n} differs from the one-rank run"
-    print(f"{len(names)} datasets, {ref['/time'].shape[0]} records, {events} events: identical at 1 and "
+            # What the accuracy pilot chose and what the in-run checks found (no wall times).
+            for k in ("scheme", "dt", "accuracy_predicted_error", "accuracy_checks", "accuracy_check_largest_error",
+                      "accuracy_checks_above_target"):
+                if k in ref.attrs:
+                    assert k in f.attrs and f.attrs[k] == ref.attrs[k], (path, k, ref.attrs[k], f.attrs.get(k))
+    table = ref.attrs.get("accuracy_checks", b"")
+    checks = (table.decode() if isinstance(table, bytes) else str(table)).count("\n  t ")
+    print(f"{len(names)} datasets, {ref['/time'].shape[0]} records, {events} events, {checks} accuracy checks: identical at 1 and "
           + ", ".join(p.split(".")[-2] for p in others) + " ranks")
 PY

@@ -165,7 +165,7 @@ TEST(FarmYamlError, UnknownKeyNamesKeyAndAllowedKeys) {
   EXPECT_NE(m.find("yaml_case.yaml:19:"), std::string::npos) << m;  // the solver line
   EXPECT_NE(m.find("solver.dtt"), std::string::npos) << m;
   EXPECT_NE(m.find("unknown key 'dtt'"), std::string::npos) << m;
-  EXPECT_NE(m.find("allowed keys here: accuracy, accuracy_window, cfl, dt, dt_margin, duration, scheme"), std::string::npos) << m;
+  EXPECT_NE(m.find("allowed keys here: accuracy, accuracy_checks, accuracy_window, cfl, dt, dt_margin, duration, scheme"), std::string::npos) << m;
 }
 
 TEST(FarmYamlError, WrongTypeNamesValueAndExpectation) {

@@ -81,6 +81,29 @@ struct Surging {
   }
 };
 
+/// The pilot of `spec` from its static equilibrium (returned through `start`), as a run has it:
+/// the farm as pilotFarm changes it, and the split that goes with it.
+solve::AccuracyChoice pilotOf(const system::FarmSpec& spec, VecX* start = nullptr) {
+  system::System sys(spec);
+  VecX x = sys.initialState();
+  EXPECT_TRUE(solve::solveStatics(sys, x, spec.statics, nullptr).converged);
+  VecX d(x.size());
+  sys.rhs(0.0, x, d);
+  std::string note;
+  double split = 0.0;
+  const system::FarmSpec pilot_spec = solve::pilotFarm(spec, &note, &split);
+  std::unique_ptr<system::System> pilot;
+  solve::AccuracyChoice c = solve::chooseForAccuracy(
+      spec.solver, spec.output.interval, sys, x,
+      [&]() -> system::System& {
+        pilot = std::make_unique<system::System>(pilot_spec);
+        return *pilot;
+      },
+      split);
+  if (start) *start = x;
+  return c;
+}
+
 }  // namespace
 
 TEST(Accuracy, ThePilotPredictsTheErrorOfTheRunItChooses) {
@@ -158,6 +181,10 @@ TEST(Accuracy, TheReaderTakesTheKeysAndRefusesWhatContradictsThem) {
   refused("{accuracy_window: 5}", "give solver.accuracy too");
   refused("{accuracy: 1.0e-9}", "accuracy");
   refused("{accuracy: 2}", "accuracy");
+  refused("{accuracy_checks: 0.2}", "give solver.accuracy too");
+  refused("{accuracy: 1.0e-3, accuracy_checks: 1.5}", "accuracy_checks");
+  EXPECT_DOUBLE_EQ(spec.solver.accuracy_checks, 0.1);
+  EXPECT_DOUBLE_EQ(io::readFarm(farm, {"solver={accuracy: 1.0e-3, accuracy_checks: 0}"}).solver.accuracy_checks, 0.0);
 }
 
 TEST(Accuracy, ATimedFailureLaterInTheRunHappensInThePilotsWindow) {
@@ -184,4 +211,171 @@ TEST(Accuracy, ATimedFailureLaterInTheRunHappensInThePilotsWindow) {
   const auto calm = solve::pilotFarm(sea, &note);
   EXPECT_DOUBLE_EQ(calm.environment.waves.rampDuration(), 4.0);
   EXPECT_NE(note.find("ramp of 20 s shortened to 4 s"), std::string::npos) << note;
+}
+
+TEST(Accuracy, AShockAtTheStartIsMeasuredOnEveryRecord) {
+  // The stiff pennant with its clump (tests/bench/scenes/pennant_clump.yaml): the platform's
+  // surge starts at full speed, a shock whose error lives in a few records of the first
+  // seconds. heun at its stable step for a 20 s run: the pilot's prediction against the run's
+  // actual error over its records, against rk4 at a tenth of the step. Sampling every other
+  // record the pilot predicted 0.3x of it; the claim is within 2x (measured 0.9x).
+  const std::string farm = testfarms::sourcePath("tests/bench/scenes/pennant_clump.yaml");
+  const system::FarmSpec spec =
+      io::readFarm(farm, {"solver={scheme: heun, accuracy: 1.0e-2, duration: 20}", "output.interval=0.1"});
+  VecX x;
+  const solve::AccuracyChoice c = pilotOf(spec, &x);
+  EXPECT_DOUBLE_EQ(c.sample_interval, 0.1);
+  auto run = [&](const std::string& scheme, double dt) {
+    system::System s(spec);
+    VecX y = x;
+    Tensions t;
+    auto integ = solve::makeIntegrator(scheme);
+    solve::runDynamics(s, y, *integ, dt, spec.solver.duration, std::lround(0.1 / dt), t);
+    return t;
+  };
+  const double actual = relativeError(run(c.scheme, c.dt), run("rk4", 0.1 / std::ceil(0.1 / (c.dt / 10.0))));
+  EXPECT_GT(c.predicted_error / actual, 0.5) << c.report() << "\nactual " << actual;
+  EXPECT_LT(c.predicted_error / actual, 2.0) << c.report() << "\nactual " << actual;
+}
+
+namespace {
+
+/// The OC4 mooring surging, one fairlead letting go of its chain at 20 s of a 30 s run (or
+/// `duration`), from
+/// its equilibrium, with the pilot's choice for `target`.
+struct SurgingFailure {
+  system::FarmSpec spec;
+  VecX x;
+  solve::AccuracyChoice choice;
+  explicit SurgingFailure(double target, double duration = 30.0) {
+    spec = io::readFarm(testfarms::sourcePath("farm/oc4_semi.yaml"),
+                        {kSurge, "solver={accuracy: " + std::to_string(target) + ", duration: " + std::to_string(duration) + "}",
+                         "output.interval=0.05",
+                         "failures=[{point: T1.F1, lines: [T1.L1], time: 20}]"});
+    choice = pilotOf(spec, &x);
+  }
+  /// The run at (scheme, dt), with `check` looking at it when given.
+  Tensions run(const std::string& scheme, double dt, solve::AccuracyCheck* check = nullptr) const {
+    system::System s(spec);
+    VecX y = x;
+    Tensions t;
+    solve::GuardOptions guard;
+    guard.hook = check;
+    auto integ = solve::makeIntegrator(scheme);
+    solve::runDynamics(s, y, *integ, dt, spec.solver.duration, std::lround(spec.output.interval / dt), t, 0.0, guard);
+    return t;
+  }
+};
+
+/// relativeError over the records in [t0, t1] and for line `l` alone.
+double spanError(const Tensions& a, const Tensions& ref, double t0, double t1, double interval, int l) {
+  double d = 0.0, r = 0.0;
+  for (std::size_t j = 0; j < ref.rows.size(); ++j) {
+    const double t = j * interval;
+    if (t < t0 - 1e-9 || t > t1 + 1e-9) continue;
+    for (int e = 0; e < 2; ++e) {
+      const double v = a.rows[j][2 * l + e], w = ref.rows[j][2 * l + e];
+      d += (v - w) * (v - w);
+      r += w * w;
+    }
+  }
+  return std::sqrt(d / r);
+}
+
+}  // namespace
+
+TEST(Accuracy, TheInRunCheckLeavesTheRunAsItIsAndMeasuresTheSpanAfterAFailure) {
+  // The check (solve::AccuracyCheck) runs spans again at half the step on the run's own system:
+  // the run's records must be the same to the bit with and without it. After the failure its
+  // estimate for the span is set against that span's actual error (rk4 at a tenth of the step):
+  // the two runs of a check share the span's start, so the error is the one made in the span;
+  // right after a failure that is nearly all of it (the error before is far smaller), and the
+  // claim is the pilot's, within 2x (measured 1.00 here: 2.28e-3 for the released chain's
+  // recoil, above the 1e-3 the run meets over its whole length, so the check warns; 1.00 on
+  // the floating row's snap too).
+  SurgingFailure s(1e-3);
+  const std::string scheme = s.choice.scheme;
+  const double dt = s.choice.dt;
+  solve::AccuracyCheck check(s.choice, s.spec.solver.duration, s.spec.output.interval, 0.5);
+  std::vector<solve::AccuracyCheckResult> warned;
+  check.warn = [&](const solve::AccuracyCheckResult& r) { warned.push_back(r); };
+  const Tensions checked = s.run(scheme, dt, &check);
+  const Tensions plain = s.run(scheme, dt);
+  ASSERT_EQ(checked.rows.size(), plain.rows.size());
+  for (std::size_t j = 0; j < plain.rows.size(); ++j) ASSERT_EQ(checked.rows[j], plain.rows[j]) << "record " << j;
+  // A check starts at the failure, periodic ones from the window's middle (4 s).
+  const auto& results = check.results();
+  ASSERT_FALSE(results.empty()) << check.table();
+  EXPECT_DOUBLE_EQ(results.front().t0, 4.0) << check.table();
+  const solve::AccuracyCheckResult* after = nullptr;
+  for (const auto& r : results)
+    if (r.after_failure) after = &r;
+  ASSERT_NE(after, nullptr) << check.table();
+  EXPECT_NEAR(after->t0, 20.0, 1e-9) << check.table();
+  EXPECT_NEAR(after->t1 - after->t0, 2.0, 1e-9);  // a quarter of the 8 s window
+  EXPECT_FALSE(after->failed);
+  const Tensions ref = s.run("rk4", 0.05 / std::ceil(0.05 / (dt / 10.0)));
+  int line = -1;
+  {
+    system::System names(s.spec);
+    for (int r = 0; r < names.reportedLines(); ++r)
+      if (names.reportedName(r) == after->line) line = r;
+  }
+  ASSERT_GE(line, 0) << after->line;
+  const double actual = spanError(plain, ref, after->t0, after->t1, 0.05, line);
+  EXPECT_GT(after->error / actual, 0.5) << check.table() << "\nactual " << actual;
+  EXPECT_LT(after->error / actual, 2.0) << check.table() << "\nactual " << actual;
+  // Warned exactly for the spans above the target; within its budget.
+  std::size_t above = 0;
+  for (const auto& r : results) above += !r.failed && r.error > 1e-3;
+  EXPECT_EQ(warned.size(), above);
+  EXPECT_LE(check.evaluations(), 0.5 * s.choice.run_evaluations * (1.0 + 1e-9));
+}
+
+TEST(Accuracy, TheInRunChecksStayWithinTheirShare) {
+  // A check of 2 s at half the step costs as much as 4 s of the run. With the default share
+  // (a tenth) a 60 s run has room for one: the one after the failure, which goes first (the
+  // periodic ones get half the share, too little here); a 30 s run has room for none, nor a
+  // share of 0.
+  SurgingFailure s(1e-3, 60.0);
+  solve::AccuracyCheck check(s.choice, s.spec.solver.duration, s.spec.output.interval, 0.1);
+  s.run(s.choice.scheme, s.choice.dt, &check);
+  EXPECT_LE(check.evaluations(), 0.1 * s.choice.run_evaluations * (1.0 + 1e-9));
+  ASSERT_EQ(check.results().size(), 1u) << check.table();
+  EXPECT_TRUE(check.results()[0].after_failure) << check.table();
+  solve::AccuracyCheck none(s.choice, s.spec.solver.duration, s.spec.output.interval, 0.0);
+  s.run(s.choice.scheme, s.choice.dt, &none);
+  EXPECT_TRUE(none.results().empty()) << none.table();
+  SurgingFailure shorter(1e-3);
+  solve::AccuracyCheck few(shorter.choice, shorter.spec.solver.duration, shorter.spec.output.interval, 0.1);
+  shorter.run(shorter.choice.scheme, shorter.choice.dt, &few);
+  EXPECT_TRUE(few.results().empty()) << few.table();
+}
+
+TEST(Accuracy, EulerIsNotTriedWhereFreeBodiesMoveUnlessTheFarmNamesIt) {
+  // farm/buoy_assembly.yaml: a free body on six tethers. Forward Euler's error in the mean
+  // loads builds up through a free body's slow motion beyond any window (measured 5x above the
+  // pilot's estimate on four floating platforms), so the search leaves it out and says so; a
+  // farm that names euler gets it tried.
+  const std::string farm = testfarms::sourcePath("farm/buoy_assembly.yaml");
+  for (const std::string solver : {"{accuracy: 1.0e-2, duration: 20}", "{scheme: euler, accuracy: 1.0e-2, duration: 20}"}) {
+    const system::FarmSpec spec = io::readFarm(farm, {"solver=" + solver});
+    ASSERT_FALSE(spec.bodies.empty());
+    solve::AccuracyChoice c;
+    try {
+      c = pilotOf(spec);
+    } catch (const InputError& e) {
+      ADD_FAILURE() << solver << ": " << e.what();
+      continue;
+    }
+    bool euler = false;
+    for (const auto& t : c.trials) euler = euler || t.scheme == "euler";
+    if (spec.solver.scheme_given) {
+      EXPECT_TRUE(euler) << c.report();
+      EXPECT_TRUE(c.excluded.empty()) << c.report();
+    } else {
+      EXPECT_FALSE(euler) << c.report();
+      EXPECT_NE(c.report().find("euler not tried: with free bodies"), std::string::npos) << c.report();
+    }
+  }
 }
