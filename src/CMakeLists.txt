@@ -17,6 +17,7 @@ add_library(moorfarm_core
   system/Exchange.cpp
   solve/Integrator.cpp
   solve/Accuracy.cpp
+  solve/Segments.cpp
   solve/Simulation.cpp
   solve/Stability.cpp
   solve/Monitor.cpp

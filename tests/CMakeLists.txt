@@ -127,6 +127,12 @@ add_test(NAME example.run.oc4_array_4x4_failures
 set_tests_properties(example.run.oc4_array_4x4_failures PROPERTIES
   PASS_REGULAR_EXPRESSION "t = 20 s: line T6.L2 let go of T6.F2 \\(time"
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+# check with solver.accuracy: the pilot's choice and the segment estimate per line type.
+add_test(NAME cli.check_accuracy_and_segments
+  COMMAND moorfarm check ${PROJECT_SOURCE_DIR}/farm/oc4_semi.yaml --set "solver={accuracy: 1.0e-3, duration: 60}")
+set_tests_properties(cli.check_accuracy_and_segments PROPERTIES
+  PASS_REGULAR_EXPRESSION "accuracy: chose [a-z0-9]+ at dt = .*oc4_chain: 20 segments, error [0-9.e-]+ \\(line T1\\.L[123]\\), above the target 0.001: about [0-9]+ segments would meet it"
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 # check refuses what run refuses: a step above the guard's limit at the equilibrium exits 2
 # from both with the same message (check once printed "run refuses it" and exited 0); check
 # --force reports it; check --quick, which does not solve the equilibrium, says the run decides.

@@ -19,6 +19,7 @@
 #include "io/MoorDynDeck.hpp"
 #include "io/Hdf5.hpp"
 #include "io/ResultWriter.hpp"
+#include "solve/Segments.hpp"
 #include "app/FarmRun.hpp"
 #include "batch/Job.hpp"
 #include "parallel/MpiExchange.hpp"
@@ -350,6 +351,11 @@ void checkFarm(const RunOptions& options, std::ostream& out) {
       std::string report = a->report();
       for (std::size_t i = 0; (i = report.find('\n', i)) != std::string::npos; i += 3) report.replace(i, 1, "\n  ");
       out << "  " << report << "\n";
+      // The spatial side, from the equilibrium the run starts at (statics at twice the segments).
+      if (equilibrium)
+        out << "  " << solve::describeSegments(solve::estimateSegments(spec, run.system(), spec.solver.accuracy),
+                                              spec.solver.accuracy)
+            << "\n";
     } else {
       out << "  accuracy: the pilot runs at the start of the run (--quick skips it here); until then, "
           << spec.solver.scheme << " at solver.cfl\n";

@@ -8,6 +8,7 @@
 
 #include "TestFarms.hpp"
 #include "model/Catenary.hpp"
+#include "solve/Segments.hpp"
 #include "solve/Simulation.hpp"
 #include "system/System.hpp"
 
@@ -117,4 +118,39 @@ TEST(OC4Validation, SurgeAndHeaveStiffnessMatchTheDefinitionReport) {
   EXPECT_LT(std::abs(k33_fine - 1.91e4), std::abs(k33 - 1.91e4));
   RecordProperty("K11_40", std::to_string(k11));
   RecordProperty("K33_40", std::to_string(k33));
+}
+
+TEST(OC4Validation, TheSegmentEstimateFollowsTheCatenary) {
+  // solve/Segments.hpp: the error of a line's static end tensions at N segments, estimated from
+  // a solve at 2N, against the elastic catenary itself: the anchor end carries H (the chain
+  // lies on a frictionless seabed there), the fairlead hypot(H, V). Measured 1.07x at 10
+  // segments and 1.33x at 20 (the lumped line's top segment sits half a segment below the
+  // fairlead, an error that falls 4-fold per doubling); the claim is the pilot's, within 2x.
+  // Where the estimate is above the target the suggested count meets it.
+  const double target = 1e-3;
+  for (int n : {10, 20}) {
+    auto spec = testfarms::oc4Spec(n);
+    spec.statics.tolerance = 1e-6;  // tensions settled far below the differences measured
+    const auto r = relax(spec);
+    const double w = r.sys.lines()[0].wetWeightPerLength();
+    const auto cat = model::solveCatenary({kSpanX, kSpanZ, 835.35, w, 7.536e8, true, 0.0});
+    ASSERT_TRUE(cat.converged);
+    auto actualError = [&](const system::System& sys) {
+      const double da = sys.reportedTension(0, false) - cat.H, db = sys.reportedTension(0, true) - std::hypot(cat.H, cat.V);
+      return std::hypot(da, db) / std::hypot(cat.H, std::hypot(cat.H, cat.V));
+    };
+    const auto estimates = solve::estimateSegments(spec, r.sys, target);
+    ASSERT_EQ(estimates.size(), 1u);
+    const solve::SegmentEstimate& e = estimates[0];
+    EXPECT_EQ(e.segments, n);
+    const double actual = actualError(r.sys);
+    EXPECT_GT(e.error / actual, 0.5) << n << " segments: estimate " << e.error << ", actual " << actual;
+    EXPECT_LT(e.error / actual, 2.0) << n << " segments: estimate " << e.error << ", actual " << actual;
+    EXPECT_EQ(e.suggested > 0, e.error > target);
+    if (e.suggested > 0) {
+      auto finer = testfarms::oc4Spec(e.suggested);
+      finer.statics.tolerance = 1e-6;
+      EXPECT_LE(actualError(relax(finer).sys), target) << e.suggested << " segments";
+    }
+  }
 }
