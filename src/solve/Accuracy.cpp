@@ -103,6 +103,12 @@ std::string AccuracyChoice::report() const {
   m << "accuracy: chose " << scheme << " at dt = " << dt << " s, predicted error " << predicted_error
     << " (target " << target << "), " << run_evaluations << " evaluations, about " << run_seconds
     << " s of dynamics; the pilot took " << pilot_seconds << " s (" << pilot_evaluations << " evaluations)";
+  // Below 1e-6 (the smallest target solver.accuracy takes) the estimate is a difference of two
+  // runs at the level of the static solve's tolerance, and an error that grows slowly through
+  // the run (a chain lying on a frictionless seabed, which nothing holds along it) is far
+  // beyond what the window shows: the step is then the stable limit's, not the target's.
+  if (predicted_error < 1e-6)
+    m << "; an estimate below 1e-6 is not one the pilot can stand by (the step is set by stability, far inside the target)";
   return m.str();
 }
 
@@ -147,9 +153,29 @@ AccuracyChoice chooseForAccuracy(const system::SolverSpec& solver, double output
     choice.pilot_evaluations += r.evaluations;
     return r;
   };
-  // The Richardson difference of two runs (module comment), the largest over the lines.
+  // The Richardson difference of two runs (module comment), the largest over the lines. The
+  // window is cut into parts, each standing for a stretch of the run; a part's first half is
+  // the stretch's start (counted once), its second half the rest of it (counted as often as
+  // it fits). Without a failure in the window: one part, the whole window, for the whole run.
+  // With one: the first half of the window for the run before the failure, the second half
+  // for the run after it.
   if (!(split > 0.0)) split = 0.5 * window;
-  const double k1 = split / (0.5 * window), k2 = (duration - split) / (0.5 * window);
+  const bool failure = split > 0.5 * window * (1.0 + 1e-12);
+  struct Piece {
+    double from, to, weight;  // [s] in the window, and how often it counts
+  };
+  std::vector<Piece> pieces;
+  auto part = [&](double from, double length, double stretch) {
+    const double half = 0.5 * length;
+    pieces.push_back({from, from + half, std::min(1.0, stretch / half)});
+    pieces.push_back({from + half, from + length, std::max(0.0, (stretch - half) / half)});
+  };
+  if (failure) {
+    part(0.0, 0.5 * window, split);
+    part(0.5 * window, 0.5 * window, duration - split);
+  } else {
+    part(0.0, window, duration);
+  }
   auto difference = [&](const PilotRun& a, const PilotRun& b) {
     double worst = 0.0;
     const size_t n = a.tensions.size();
@@ -157,18 +183,20 @@ AccuracyChoice chooseForAccuracy(const system::SolverSpec& solver, double output
     const size_t per = samples > 0 ? n / samples : 0;
     if (per > 0 && b.tensions.size() == n && per * samples == n) {
       for (size_t l = 0; l + 1 < per; l += 2) {
-        double s1 = 0.0, s2 = 0.0, r1 = 0.0, r2 = 0.0;
+        double sum = 0.0, ref = 0.0;
         for (long j = 0; j < samples; ++j) {
-          const bool first = j * ds <= 0.5 * window + 1e-9 * ds;
+          // The piece a sample is in: a sample on a boundary belongs to the earlier one.
+          const double t = j * ds;
+          std::size_t k = 0;
+          while (k + 1 < pieces.size() && t > pieces[k].to + 1e-9 * ds) ++k;
           for (size_t e = 0; e < 2; ++e) {
             const size_t i = j * per + l + e;
-            const double d = a.tensions[i] - b.tensions[i], t = b.tensions[i];
-            (first ? s1 : s2) += d * d;
-            (first ? r1 : r2) += t * t;
+            const double d = a.tensions[i] - b.tensions[i], v = b.tensions[i];
+            sum += pieces[k].weight * d * d;
+            ref += pieces[k].weight * v * v;
           }
         }
-        const double ref = k1 * r1 + k2 * r2;
-        if (ref > 0.0) worst = std::max(worst, std::sqrt((k1 * s1 + k2 * s2) / ref));
+        if (ref > 0.0) worst = std::max(worst, std::sqrt(sum / ref));
       }
     }
     return sys.exchange().maxOf(worst);

@@ -18,8 +18,13 @@
 // second half for the rest of the run, weighted by their shares of solver.duration:
 //   e^2 = (k1 S1 + k2 S2) / (k1 R1 + k2 R2),  k1 = 1, k2 = (duration - W/2) / (W/2),
 // with S the squared differences and R the squared tensions of the h/2 run over each half. With
-// a timed failure moved into the window (below), the halves stand for the run before the first
-// failure (k1 = t_f / (W/2)) and after it (k2 = (duration - t_f) / (W/2)).
+// a timed failure moved into the window (below), each half stands for a stretch of the run, the
+// one before the first failure (t_f long) and the one after it (duration - t_f), and is cut the
+// same way: its first quarter of the window is the stretch's start, counted once (the start of
+// the motion, the snap of the failure), its second quarter the rest of the stretch, counted
+// (stretch - W/4) / (W/4) times. A snap's error is a burst: on the floating row 98 % of the
+// released line's error over the run is in the 2 s after its failure; counted for the whole
+// 40 s after it, the pilot predicted 3x the error the run had (now 1.06x).
 //
 // The search. Every scheme's cost per simulated second is at least its evaluations per step over
 // its largest stable step (the guard's limit, solve/Stability.hpp). Best first: each scheme has

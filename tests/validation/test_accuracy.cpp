@@ -332,6 +332,20 @@ TEST(Accuracy, TheInRunCheckLeavesTheRunAsItIsAndMeasuresTheSpanAfterAFailure) {
   EXPECT_LE(check.evaluations(), 0.5 * s.choice.run_evaluations * (1.0 + 1e-9));
 }
 
+TEST(Accuracy, AFailuresSnapCountsOnceAndTheMotionAfterItForTheRestOfTheRun) {
+  // OC4 surging, a chain let go of at 20 s of 60: the pilot moves the failure into its window;
+  // the snap's error is a burst (2.3e-3 over the 2 s after it, 1e-8 after 40 s), so the
+  // window's quarter after the failure counts once and the quarter after that for the rest of
+  // the run. Counting the whole half after the failure for the 40 s after it predicted 3.1x the
+  // run's error; now 1.16x (the claim: within 2x).
+  SurgingFailure s(1e-3, 60.0);
+  const Tensions run = s.run(s.choice.scheme, s.choice.dt);
+  const Tensions ref = s.run("rk4", 0.05 / std::ceil(0.05 / (s.choice.dt / 10.0)));
+  const double actual = relativeError(run, ref);
+  EXPECT_GT(s.choice.predicted_error / actual, 0.5) << s.choice.report() << "\nactual " << actual;
+  EXPECT_LT(s.choice.predicted_error / actual, 2.0) << s.choice.report() << "\nactual " << actual;
+}
+
 TEST(Accuracy, TheInRunChecksStayWithinTheirShare) {
   // A check of 2 s at half the step costs as much as 4 s of the run. With the default share
   // (a tenth) a 60 s run has room for one: the one after the failure, which goes first (the
