@@ -133,6 +133,14 @@ add_test(NAME cli.check_accuracy_and_segments
 set_tests_properties(cli.check_accuracy_and_segments PROPERTIES
   PASS_REGULAR_EXPRESSION "accuracy: chose [a-z0-9]+ at dt = .*oc4_chain: 20 segments, error [0-9.e-]+ \\(line T1\\.L[123]\\), above the target 0.001: about [0-9]+ segments would meet it"
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+# run with solver.accuracy: the in-run check after a failure warns with its span and line
+# (OC4's released chain: its recoil's error over the 2 s after 20 s is above the 1e-3 the
+# run meets over its length), and the result file keeps the checks.
+add_test(NAME cli.accuracy_check_warns_after_a_failure
+  COMMAND bash -c "d=${CMAKE_CURRENT_BINARY_DIR}/tmp; $<TARGET_FILE:moorfarm> run ${PROJECT_SOURCE_DIR}/farm/oc4_semi.yaml -o $d/acc_check.h5 --set 'solver={accuracy: 1.0e-3, duration: 60}' --set 'templates.oc4.motion={type: harmonic, amplitude: [5, 0, 1, 0, 2, 0], period: [20, 0, 10, 0, 25, 0]}' --set 'failures=[{point: T1.F1, lines: [T1.L1], time: 20}]' --set output.interval=0.05 2>&1 && /usr/bin/python3 -c \"import h5py; a = h5py.File('$d/acc_check.h5').attrs; print('above', int(a['accuracy_checks_above_target']), 'status', a['status'].decode())\"")
+set_tests_properties(cli.accuracy_check_warns_after_a_failure PROPERTIES
+  PASS_REGULAR_EXPRESSION "warning: accuracy: from t = 20 to 22 s \\(after a failure\\) the tension error of line T1\\.L1 is about [0-9.e-]+, above the target 0\\.001.*above 1 status complete"
+  ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 # check refuses what run refuses: a step above the guard's limit at the equilibrium exits 2
 # from both with the same message (check once printed "run refuses it" and exited 0); check
 # --force reports it; check --quick, which does not solve the equilibrium, says the run decides.
