@@ -26,13 +26,17 @@ struct Pose {
     return Vec3(std::atan2(r(2, 1), r(2, 2)), -std::asin(std::clamp(r(2, 0), -1.0, 1.0)), std::atan2(r(1, 0), r(0, 0)));
   }
 
+  /// Velocity of a point fixed in the body, `arm` from the reference point in global axes:
+  /// v + omega x arm.
+  Vec3 velocityAt(const Vec3& arm) const { return velocity + omega.cross(arm); }
+  /// Its acceleration: a + alpha x arm + omega x (omega x arm).
+  Vec3 accelerationAt(const Vec3& arm) const { return accel + alpha.cross(arm) + omega.cross(omega.cross(arm)); }
   /// Kinematics of a point fixed in the body at body-frame offset `body_offset`.
   void pointKinematics(const Vec3& body_offset, Vec3& r, Vec3& v, Vec3& a) const {
     const Vec3 arm = rotation * body_offset;
     r = position + arm;
-    const Vec3 w_arm = omega.cross(arm);
-    v = velocity + w_arm;
-    a = accel + alpha.cross(arm) + omega.cross(w_arm);
+    v = velocityAt(arm);
+    a = accelerationAt(arm);
   }
 };
 

@@ -224,10 +224,9 @@ void System::rodKinematics(int r, const VecX& x) {
   // solve, which updates them.
   const model::Pose parent = rodParentPose(r);
   const Vec3 arm = parent.rotation * rod.end_a;
-  const Vec3 w_arm = parent.omega.cross(arm);
   pose.position = parent.position + arm;
-  pose.velocity = parent.velocity + w_arm;
-  pose.accel = parent.accel + parent.alpha.cross(arm) + parent.omega.cross(w_arm);
+  pose.velocity = parent.velocityAt(arm);
+  pose.accel = parent.accelerationAt(arm);
   if (rod.kind == model::RodKind::Pinned) {
     pose.rotation = rotationOf(x.data() + o);
     pose.omega = x.segment<3>(o + 4);
@@ -331,14 +330,14 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
       const model::Pose& pose = rod_pose_[pt.rod];
       const Vec3 arm = (pt.rod_end_b ? rods_[pt.rod].length() : 0.0) * pose.rotation.col(2);
       point_r_[p] = pose.position + arm;
-      point_v_[p] = pose.velocity + pose.omega.cross(arm);
+      point_v_[p] = pose.velocityAt(arm);
       point_axis_[p] = (pt.rod_end_b ? 1.0 : -1.0) * pose.rotation.col(2);
     } else if (pt.kind == PointKind::Body) {
       if (!ownsBody(pt.body)) continue;
       const model::Pose& pose = body_pose_[pt.body];
       const Vec3 arm = pose.rotation * pt.position;
       point_r_[p] = pose.position + arm;
-      point_v_[p] = pose.velocity + pose.omega.cross(arm);
+      point_v_[p] = pose.velocityAt(arm);
     } else if (pt.kind == PointKind::Coupled) {
       poses_[pt.platform].pointKinematics(pt.position, point_r_[p], point_v_[p], point_a_[p]);
     } else if (pt.kind == PointKind::Free && point_offset_[p] >= 0) {
@@ -458,7 +457,7 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
     pose.alpha = acc.tail<3>();
     for (int p : body_points_[b]) {
       const Vec3 arm = point_r_[p] - pose.position;
-      point_a_[p] = pose.accel + pose.alpha.cross(arm) + pose.omega.cross(pose.omega.cross(arm));
+      point_a_[p] = pose.accelerationAt(arm);
     }
     for (int r : body_rods_[b]) {
       rodKinematics(r, x);  // end A's acceleration, now that the body's is known
@@ -471,7 +470,7 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
     for (int p : rod_points_[r]) {
       if (p < 0) continue;
       const Vec3 arm = point_r_[p] - pose.position;
-      point_a_[p] = pose.accel + pose.alpha.cross(arm) + pose.omega.cross(pose.omega.cross(arm));
+      point_a_[p] = pose.accelerationAt(arm);
     }
   }
   exchange_->accelerations(*this);

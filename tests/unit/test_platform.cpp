@@ -24,6 +24,12 @@ TEST(Platform, HarmonicPointKinematicsMatchFiniteDifferences) {
   EXPECT_LT((v - (rp - rm) / (2 * h)).norm(), 1e-6);
   EXPECT_LT((a - (vp - vm) / (2 * h)).norm(), 1e-6);
   EXPECT_LT((a - (rp - 2 * r + rm) / (h * h)).norm(), 1e-3);  // second difference: more round-off
+  // The same kinematics from the point's arm in global axes, as System uses it for points on
+  // bodies and rods and for a rod's end on its parent: one definition, the same to the bit.
+  const model::Pose pose = p.pose(t);
+  const Vec3 arm = pose.rotation * offset;
+  EXPECT_EQ(pose.velocityAt(arm), v);
+  EXPECT_EQ(pose.accelerationAt(arm), a);
 }
 
 TEST(Platform, TableMotionInterpolatesAndHolds) {
