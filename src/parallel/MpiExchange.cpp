@@ -115,8 +115,8 @@ void MpiExchange::kinematics(system::System& sys) {
   for (Peer& p : peers_)
     for (std::size_t i = 0; i < p.recv_points.size(); ++i) {
       const double* d = p.in[kKinematics].data() + kKinematicsSize * i;
-      sys.setGhostKinematics(p.recv_points[i], Vec3(d[0], d[1], d[2]), Vec3(d[3], d[4], d[5]));
-      sys.setGhostAxis(p.recv_points[i], Vec3(d[6], d[7], d[8]));
+      setGhostKinematics(sys, p.recv_points[i], Vec3(d[0], d[1], d[2]), Vec3(d[3], d[4], d[5]));
+      setGhostAxis(sys, p.recv_points[i], Vec3(d[6], d[7], d[8]));
     }
 }
 
@@ -139,7 +139,7 @@ void MpiExchange::endLoads(system::System& sys) {
       l.mass_axial = d[4];
       l.tangent = Vec3(d[5], d[6], d[7]);
       l.moment = Vec3(d[8], d[9], d[10]);
-      sys.setGhostEndLoad(p.recv_ends[i].line, p.recv_ends[i].end_b, l);
+      setGhostEndLoad(sys, p.recv_ends[i].line, p.recv_ends[i].end_b, l);
     }
 }
 
@@ -155,7 +155,7 @@ void MpiExchange::accelerations(system::System& sys) {
   for (Peer& p : peers_)
     for (std::size_t i = 0; i < p.recv_points.size(); ++i) {
       const double* d = p.in[kAccelerations].data() + 3 * i;
-      sys.setGhostAcceleration(p.recv_points[i], Vec3(d[0], d[1], d[2]));
+      setGhostAcceleration(sys, p.recv_points[i], Vec3(d[0], d[1], d[2]));
     }
 }
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <numeric>
 
+#include "system/System.hpp"
+
 namespace moorfarm::system {
 
 double Exchange::orderedSum(const std::vector<long long>& keys, const std::vector<double>& values) {
@@ -13,5 +15,10 @@ double Exchange::orderedSum(const std::vector<long long>& keys, const std::vecto
   for (std::size_t i : order) sum += values[i];
   return sum;
 }
+
+void Exchange::setGhostKinematics(System& s, int p, const Vec3& r, const Vec3& v) { s.setGhostKinematics(p, r, v); }
+void Exchange::setGhostAxis(System& s, int p, const Vec3& axis) { s.setGhostAxis(p, axis); }
+void Exchange::setGhostAcceleration(System& s, int p, const Vec3& a) { s.setGhostAcceleration(p, a); }
+void Exchange::setGhostEndLoad(System& s, int line, bool end_b, const model::EndLoad& e) { s.setGhostEndLoad(line, end_b, e); }
 
 }  // namespace moorfarm::system

@@ -13,6 +13,12 @@
 #include <string>
 #include <vector>
 
+#include "core/Types.hpp"
+
+namespace moorfarm::model {
+struct EndLoad;
+}
+
 namespace moorfarm::system {
 
 class System;
@@ -46,6 +52,14 @@ class Exchange {
   virtual double orderedSum(const std::vector<long long>& keys, const std::vector<double>& values);
   /// The message of the lowest rank that has one (others pass ""), on every rank.
   virtual std::string firstMessage(const std::string& mine) { return mine; }
+
+ protected:
+  // What an exchange writes into a system: the state of objects another rank integrates
+  // (System's ghost setters are private to it and to this class).
+  static void setGhostKinematics(System& s, int p, const Vec3& r, const Vec3& v);
+  static void setGhostAxis(System& s, int p, const Vec3& axis);
+  static void setGhostAcceleration(System& s, int p, const Vec3& a);
+  static void setGhostEndLoad(System& s, int line, bool end_b, const model::EndLoad& e);
 };
 
 }  // namespace moorfarm::system

@@ -58,16 +58,12 @@ class System {
     return k == model::PointKind::Free || k == model::PointKind::Body || k == model::PointKind::Rod;
   }
   int lineEndPoint(int k, bool end_b) const { return end_b ? line_end_b_[k] : line_end_a_[k]; }
-  // What the exchange reads and writes.
+  // What the exchange reads (it writes through Exchange's ghost setters, below).
   const Vec3& pointVelocity(int p) const { return point_v_[p]; }
   const Vec3& pointAcceleration(int p) const { return point_a_[p]; }
-  void setGhostKinematics(int p, const Vec3& r, const Vec3& v) { point_r_[p] = r, point_v_[p] = v; }
   /// A rod end point's outward axis direction (+ the rod's axis at end B, - at end A): what a
   /// clamped line end there is held to. Zero for other points.
   const Vec3& pointAxis(int p) const { return point_axis_[p]; }
-  void setGhostAxis(int p, const Vec3& axis) { point_axis_[p] = axis; }
-  void setGhostAcceleration(int p, const Vec3& a) { point_a_[p] = a; }
-  void setGhostEndLoad(int k, bool end_b, const model::EndLoad& e) { lines_[k].setEndLoad(end_b, e); }
   /// Has any rank's state gone non-finite or beyond `limit` in norm? (Collective; also agrees
   /// contactOutsideGuard.)
   /// `unstable_here`: this rank's instability monitor found a line unstable, agreed as
@@ -259,6 +255,13 @@ class System {
   const env::Environment& environment() const { return *env_; }
 
  private:
+  // The kinematics and end loads of objects another rank integrates: written by the exchange
+  // alone (Exchange's protected setters), so that nothing else can put state into a system.
+  friend class Exchange;
+  void setGhostKinematics(int p, const Vec3& r, const Vec3& v) { point_r_[p] = r, point_v_[p] = v; }
+  void setGhostAxis(int p, const Vec3& axis) { point_axis_[p] = axis; }
+  void setGhostAcceleration(int p, const Vec3& a) { point_a_[p] = a; }
+  void setGhostEndLoad(int k, bool end_b, const model::EndLoad& e) { lines_[k].setEndLoad(end_b, e); }
   int rank_ = 0;
   std::vector<int> line_rank_, point_rank_, body_rank_, rod_rank_;
   std::vector<int> my_lines_, my_bodies_, my_rods_;  // what this rank integrates, in index order
