@@ -2,7 +2,7 @@
 # and its three-line mooring; combine the two in a layout: template: [oc4_float, oc4_mooring].
 #   moorfarm run farm/oc4_floating.yaml -o oc4_floating.h5
 # The whole floating system (platform with ballast, tower and rotor-nacelle assembly) as one
-# rigid body, from the OC4 definition report (NREL/TP-5000-60601) and REFERENCE.md:
+# rigid body, from the OC4 definition report (NREL/TP-5000-60601):
 #   mass   1.3473e7 (platform, CM -13.46 m) + 2.49718e5 (tower, CM +43.4 m) + 3.5e5 (RNA, hub
 #          +90 m) = 1.40727e7 kg, centre of mass -9.878 m.
 #   inertia about that centre, roll and pitch: platform 6.827e9 + 1.3473e7 x 13.46^2, tower as a
@@ -21,7 +21,7 @@
 #          added mass living in the three offset columns' heave plates, A33 x mean(x^2) =
 #          1.47e7 x 416.67 = 6.125e9: A44 = A55 = 7.247e9 kg m^2.
 # Free decay with the mooring (tests/validation/test_bodies.cpp): surge ~105 s, heave ~17.4 s,
-# pitch ~27 s against REFERENCE.md's 107 s, 17.3 s and 26.8 s.
+# pitch ~27 s against the report's 107 s, 17.3 s and 26.8 s.
 # Needs the oc4_chain line type: include configs/oc4_chain.yaml too.
 
 templates:

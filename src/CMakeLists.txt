@@ -1,4 +1,4 @@
-# moorfarm_core: every layer in one library; the executable is a thin CLI on top (STYLE.md 1).
+# moorfarm_core: every layer in one library; the executable is a thin CLI on top.
 configure_file(core/BuildConfig.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/BuildConfig.hpp @ONLY)
 add_library(moorfarm_core
   core/BuildInfo.cpp

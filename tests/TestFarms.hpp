@@ -13,7 +13,7 @@ std::string writeTmp(const std::string& name, const std::string& text);
 /// A path inside the source tree (farm/, configs/ ...).
 std::string sourcePath(const std::string& rel);
 
-/// The OC4-DeepCwind mooring of REFERENCE.md, platform fixed at the origin, no friction.
+/// The OC4-DeepCwind mooring of OpenFAST's r-test decks (the OC4-DeepCwind definition, NREL/TP-5000-60601), platform fixed at the origin, no friction.
 system::FarmSpec oc4Spec(int segments = 20);
 
 /// A line in air without gravity between two fixed points `span` apart along x.

@@ -11,7 +11,7 @@ namespace moorfarm::app {
 
 namespace {
 
-// OC4-DeepCwind geometry (REFERENCE.md): fairleads 40.868 m from the centre, 14 m down; the
+// OC4-DeepCwind geometry (OpenFAST's r-test MoorDyn decks): fairleads 40.868 m from the centre, 14 m down; the
 // anchor 837.6 m out on the seabed at 200 m; the chain 835.35 m.
 constexpr double kFairleadRadius = 40.868, kFairleadZ = -14.0;
 constexpr double kAnchorRadius = 837.6, kDepth = 200.0, kAnchorChain = 835.35;

@@ -1,5 +1,5 @@
 #pragma once
-// The error channels users see (DESIGN.md rule 7). Internal invariants use assert().
+// The error channels users see: each names what was wrong, where, and what is allowed. Internal invariants use assert().
 #include <stdexcept>
 #include <string>
 

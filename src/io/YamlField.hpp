@@ -1,6 +1,6 @@
 #pragma once
 // Strict access to a YAML document: every value read through a Field knows its file, line,
-// column and dotted key path, so any complaint names all of them (DESIGN.md rule 7).
+// column and dotted key path, so any complaint names all of them: a message a user can act on without a debugger.
 #include <yaml-cpp/yaml.h>
 
 #include <limits>

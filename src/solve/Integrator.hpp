@@ -1,5 +1,5 @@
 #pragma once
-// Explicit time integrators over one contiguous state vector (DESIGN.md rule 2). The integrator
+// Explicit time integrators over one contiguous state vector (one layout for every object, so a scheme is a few vector operations). The integrator
 // owns the state's history (Adams-Bashforth derivatives); the model only evaluates f(t, x).
 #include <complex>
 #include <functional>

@@ -1,4 +1,4 @@
-// Observed order of accuracy of every integrator on a smooth problem (STYLE.md 13).
+// Observed order of accuracy of every integrator on a smooth problem.
 #include <gtest/gtest.h>
 
 #include <cmath>

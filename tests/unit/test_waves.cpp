@@ -355,7 +355,7 @@ TEST(Waves, FixedVerticalCylinderFeelsTheMorisonInertiaForce) {
 }
 
 TEST(Waves, ChainUnderARegularWaveConvergesWithTheTimeStep) {
-  // REFERENCE.md's Lowe & Langley wave cases need digitised inputs we do not have; instead the
+  // The Lowe & Langley (2006) wave cases of MoorDyn's tests need digitised inputs we do not have; instead the
   // OC4 chains (fairleads held) under a 6 m, 10 s regular wave: the fairlead tension swings by
   // a few kN (the wave reaches the upper chain: drag and inertia on the nodes), and RK2 at 2 ms
   // follows RK4 at 0.5 ms over 30 s to within 1 % of that swing.

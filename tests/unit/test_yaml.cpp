@@ -1,5 +1,5 @@
 // The farm description reader: template expansion, overrides, and one test per class of error,
-// each asserting that the message names the location and the key (DESIGN.md rule 7).
+// each asserting that the message names the location and the key (file:line:column, then the dotted key).
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -170,8 +170,8 @@ TEST(FloatingPlatform, OC4FreeDecayPeriodsInSurgeHeaveAndPitch) {
   // 2 pi sqrt((M + A33) / (rho g A_wp + K33)): 17.4 s. Pitch is coupled to surge through the
   // mass (the centre of mass 9.9 m and the surge added mass 13 m below the reference) and the
   // fairleads 14 m down: the 2-DOF surge-pitch problem with I55 = I_cg + M z_g^2 + A55,
-  // C55 = rho g I_wp + rho g V z_b - M g z_g + K55 (REFERENCE.md's 8.73e7 N m/rad) and
-  // K15 ~ K11 z_fairlead gives 25.6 s (27.2 s for pitch alone). REFERENCE.md's coupled periods
+  // C55 = rho g I_wp + rho g V z_b - M g z_g + K55 (the OC4 definition report's 8.73e7 N m/rad) and
+  // K15 ~ K11 z_fairlead gives 25.6 s (27.2 s for pitch alone). The OC4 report's coupled periods
   // 107 s, 17.3 s and 26.8 s are to be met within 10 %, the closed forms within 3 % / 2 %.
   const auto base = io::readFarm(testfarms::sourcePath("farm/oc4_floating.yaml"));
   const double dt = 0.004, M = 1.40727e7, rho_g = 1025.0 * 9.80665;
@@ -437,7 +437,7 @@ TEST(FloatingPlatform, OC4BuiltOfItsMembersFloatsAtItsDraftAndDecaysAtItsNatural
   // the added mass from its 16 members. At rest on the three chains it floats at the draft the
   // report gives (reference point within 0.15 m of the still water line: the wet volume is
   // 13919 m^3 against the report's 13917, and the chains pull 1.9 MN down, as the matrix model
-  // assumes), and released from offsets it swings at REFERENCE.md's coupled periods, heave
+  // assumes), and released from offsets it swings at the OC4 report's coupled periods, heave
   // 17.3 s and pitch 26.8 s within 5 % (measured 17.29 s, 25.64 s), surge 107 s within 10 %
   // (measured 113.1 s: strip theory's surge added mass, rho Ca V = 8.75e6 kg against the
   // report's 6.49e6, lengthens it by sqrt((M + 8.75e6) / (M + 6.49e6)) = 1.054).
@@ -472,7 +472,7 @@ solver: {scheme: rk2, duration: 60}
   const double surge = decayPeriod(sys, released(0, 3.0), 0, dt, 600.0, 3);
   const double heave = decayPeriod(sys, released(2, -0.5), 2, dt, 200.0, 4);
   const double pitch = decayPeriod(sys, released(4, deg2rad(2.0)), 4, dt, 300.0, 4);
-  std::printf("OC4 of members: surge %.1f s, heave %.2f s, pitch %.2f s (REFERENCE.md 107, 17.3, 26.8)\n", surge, heave,
+  std::printf("OC4 of members: surge %.1f s, heave %.2f s, pitch %.2f s (OC4 report: 107, 17.3, 26.8)\n", surge, heave,
               pitch);
   RecordProperty("members_surge_period", std::to_string(surge));
   RecordProperty("members_heave_period", std::to_string(heave));

@@ -1,4 +1,4 @@
-// The three quasi-static chains of REFERENCE.md (MoorDyn's validation against OrcaFlex) in 50,
+// The three quasi-static chains of MoorDyn's validation against OrcaFlex (MoorDyn's tests) in 50,
 // 200 and 600 m of water: static fairlead and anchor tensions.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// OC4-DeepCwind mooring at rest (REFERENCE.md): fairlead tension against an elastic catenary
+// OC4-DeepCwind mooring at rest (OpenFAST's r-test decks; the OC4 definition report, NREL/TP-5000-60601): fairlead tension against an elastic catenary
 // that this test solves itself (Irvine's equations, by nested bisection: independent of the
 // library's Newton solver), against MoorDyn's published 1.10858 MN, and the linearised surge
 // and heave stiffness against the OC4 definition report.
@@ -88,7 +88,7 @@ TEST(OC4Validation, FairleadTensionMatchesElasticCatenaryAndMoorDyn) {
   const auto sol = model::solveCatenary(cp);
   ASSERT_TRUE(sol.converged);
   EXPECT_NEAR(std::hypot(sol.H, sol.V), catenary, 1e-6 * catenary);
-  // The vertical load of the mooring on the platform is about 3 x 631 kN (REFERENCE.md).
+  // The vertical load of the mooring on the platform is about 3 x 631 kN (the OC4 definition report).
   EXPECT_NEAR(-mooringForce(r.sys).z(), 3 * 631e3, 0.01 * 3 * 631e3);
 }
 
