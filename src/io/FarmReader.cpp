@@ -229,8 +229,9 @@ model::Motion readMotion(const Field& f, const std::string& base_dir) {
     f.expectMap({"type"});
     m.kind = model::Motion::Kind::External;  // at its placement until a coupled code moves it
   } else if (type == "harmonic") {
-    f.expectMap({"type", "amplitude", "period", "phase"});
+    f.expectMap({"type", "amplitude", "period", "phase", "ramp"});
     m.kind = model::Motion::Kind::Harmonic;
+    m.ramp = f.number("ramp", 0.0, Range{0.0, 1e6, false, false, "s; 0: none"});
     const auto amp = f["amplitude"].numbers(6, any("m, m, m, deg, deg, deg"));
     const auto per = f["period"].numbers(6, nonNegative("s; 0 switches a DOF off"));
     std::vector<double> ph(6, 0.0);

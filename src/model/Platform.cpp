@@ -19,6 +19,17 @@ void Motion::evaluate(double t, std::array<double, 6>& q, std::array<double, 6>&
       qd[k] = amplitude[k] * w * c;
       qdd[k] = -amplitude[k] * w * w * s;
     }
+    if (ramp > 0.0 && t < ramp) {
+      // r q, r' q + r q', r'' q + 2 r' q' + r q''.
+      const double a = kPi / ramp, r = 0.5 * (1.0 - std::cos(a * std::max(t, 0.0)));
+      const double r1 = t > 0.0 ? 0.5 * a * std::sin(a * t) : 0.0, r2 = 0.5 * a * a * std::cos(a * std::max(t, 0.0));
+      for (int k = 0; k < 6; ++k) {
+        const double q0 = q[k], qd0 = qd[k], qdd0 = qdd[k];
+        q[k] = r * q0;
+        qd[k] = r1 * q0 + r * qd0;
+        qdd[k] = r2 * q0 + 2.0 * r1 * qd0 + r * qdd0;
+      }
+    }
   } else if (kind == Kind::Tow) {
     for (int k = 0; k < 6; ++k) {
       q[k] = velocity[k] * t + 0.5 * acceleration[k] * t * t;

@@ -50,7 +50,11 @@ struct Motion {
   enum class Kind { Fixed, Harmonic, Table, External, Tow };
   Kind kind = Kind::Fixed;
   // Harmonic: dof(t) = amplitude sin(2 pi t / period + phase); period 0 switches a DOF off.
+  // With a ramp (> 0) every DOF is multiplied by r(t) = (1 - cos(pi t / ramp)) / 2 until
+  // t = ramp (its rates by the product rule), so the motion starts at rest at the placement
+  // instead of at full speed, a shock to the lines at t = 0.
   std::array<double, 6> amplitude{}, period{}, phase{};
+  double ramp = 0.0;  ///< [s]
   // Tow.
   std::array<double, 6> velocity{}, acceleration{};
   // Table: times strictly increasing, one row of six DOF values per time; piecewise linear,
