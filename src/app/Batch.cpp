@@ -197,8 +197,7 @@ CaseResult runCase(const batch::Job& job, const batch::Case& c, const batch::Bat
       res.outcome.t_end = r.t_end;
       if (const solve::AccuracyChoice* a = run.accuracy()) res.outcome.accuracy_predicted = a->predicted_error;
       if (const solve::AccuracyCheck* checks = run.accuracyChecks())
-        for (const auto& k : checks->results())
-          if (!k.failed) res.outcome.accuracy_check_error = std::max(res.outcome.accuracy_check_error, k.error);
+        if (const solve::AccuracyCheckResult* k = checks->largest()) res.outcome.accuracy_check_error = k->error;
     } else {
       VecX dxdt(x.size());
       sys.rhs(0.0, x, dxdt);

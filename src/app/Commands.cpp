@@ -137,11 +137,10 @@ struct NullStream : std::ostream {
 /// The in-run accuracy checks: a line in the log, the table and the largest error in the file.
 void recordChecks(io::ResultWriter& writer, const solve::AccuracyCheck& c, std::ostream& log) {
   const auto& results = c.results();
-  const solve::AccuracyCheckResult* worst = nullptr;
+  const solve::AccuracyCheckResult* worst = c.largest();
   int above = 0, after = 0;
   for (const auto& r : results) {
     if (r.failed) continue;
-    if (!worst || r.error > worst->error) worst = &r;
     above += r.error > c.target();
     after += r.after_failure;
   }

@@ -176,6 +176,13 @@ solve::RunResult FarmRun::dynamics(VecX& x, solve::Observer& observer) {
     };
     guard.hook = checks_.get();
   }
+  // The warning callback holds the observer, which lives only as long as this run.
+  struct Unhook {
+    std::unique_ptr<solve::AccuracyCheck>& checks;
+    ~Unhook() {
+      if (checks) checks->warn = nullptr;
+    }
+  } unhook{checks_};
   return solve::runDynamics(*sys_, x, *integrator, step_.dt, spec_.solver.duration, recordEvery(), observer, 0.0,
                             guard);
 }

@@ -42,6 +42,28 @@ struct Candidate {
   double lowest_cost = 0.0;  ///< evaluations per simulated second at dt_max
 };
 
+/// Both end tensions of every reported line, NaN for the lines another rank integrates: what
+/// an in-run check keeps of the run and of its run at half the step, record by record.
+std::vector<double> endTensions(const system::System& sys) {
+  std::vector<double> row(2 * sys.reportedLines(), std::numeric_limits<double>::quiet_NaN());
+  for (int r = 0; r < sys.reportedLines(); ++r) {
+    if (!sys.ownsLine(sys.pieces(r).front())) continue;
+    row[2 * r] = sys.reportedTension(r, false);
+    row[2 * r + 1] = sys.reportedTension(r, true);
+  }
+  return row;
+}
+
+class SpanSampler : public Observer {
+ public:
+  std::vector<std::vector<double>> rows;
+  void record(double, const system::System& sys) override { rows.push_back(endTensions(sys)); }
+};
+
+/// Richardson's factor for a scheme of order p: the error of the run at h is its difference
+/// from the run at h / 2 times 2^p / (2^p - 1).
+double richardson(int order) { return std::pow(2.0, order) / (std::pow(2.0, order) - 1.0); }
+
 }  // namespace
 
 double defaultAccuracyWindow(double duration) {
@@ -296,7 +318,6 @@ AccuracyChoice chooseForAccuracy(const system::SolverSpec& solver, double output
         }
       }
     }
-    const double factor = std::pow(2.0, s.c->order) / (std::pow(2.0, s.c->order) - 1.0);
     if (!s.have_coarse) s.coarse = run(s.c->scheme, s.h);
     PilotRun fine = run(s.c->scheme, 0.5 * s.h);
     s.measured = true;
@@ -308,7 +329,7 @@ AccuracyChoice chooseForAccuracy(const system::SolverSpec& solver, double output
     double d = 0.0;
     if (!t.unstable) {
       d = difference(s.coarse, fine);
-      t.error = d * factor;
+      t.error = d * richardson(s.c->order);
       t.floor = d > s.previous / 1.5;
     }
     choice.trials.push_back(t);
@@ -363,25 +384,6 @@ AccuracyChoice chooseForAccuracy(const system::SolverSpec& solver, double output
   return choice;
 }
 
-}  // namespace moorfarm::solve
-
-namespace moorfarm::solve {
-
-namespace {
-
-/// Both end tensions of every reported line, NaN for the lines another rank integrates.
-class SpanSampler : public Observer {
- public:
-  explicit SpanSampler(const std::function<std::vector<double>(const system::System&)>& take) : take_(take) {}
-  std::vector<std::vector<double>> rows;
-  void record(double, const system::System& sys) override { rows.push_back(take_(sys)); }
-
- private:
-  std::function<std::vector<double>(const system::System&)> take_;
-};
-
-}  // namespace
-
 AccuracyCheck::AccuracyCheck(const AccuracyChoice& choice, double duration, double record_interval, double share)
     : scheme_(choice.scheme), target_(choice.target), predicted_(choice.predicted_error), interval_(record_interval) {
   const auto scheme = makeIntegrator(scheme_);
@@ -401,16 +403,6 @@ AccuracyCheck::AccuracyCheck(const AccuracyChoice& choice, double duration, doub
   if (!(periodic >= 1.0)) next_periodic_ = std::numeric_limits<double>::infinity();
 }
 
-std::vector<double> AccuracyCheck::sample(const system::System& sys) const {
-  std::vector<double> row(2 * sys.reportedLines(), std::numeric_limits<double>::quiet_NaN());
-  for (int r = 0; r < sys.reportedLines(); ++r) {
-    if (!sys.ownsLine(sys.pieces(r).front())) continue;
-    row[2 * r] = sys.reportedTension(r, false);
-    row[2 * r + 1] = sys.reportedTension(r, true);
-  }
-  return row;
-}
-
 void AccuracyCheck::start(double t, const VecX& x, double dt, bool after_failure) {
   active_ = true;
   after_failure_ = after_failure;
@@ -427,7 +419,7 @@ bool AccuracyCheck::atRecord(double t, const VecX& x, double dt, bool changed, s
     failure_waiting_ = true;
   }
   if (active_) {
-    main_.push_back(sample(sys));
+    main_.push_back(endTensions(sys));
     if (t >= t0_ + span_ - eps) {
       finish(t, sys);
       return true;
@@ -442,7 +434,7 @@ bool AccuracyCheck::atRecord(double t, const VecX& x, double dt, bool changed, s
   const double cost = 2.0 * span_ / dt * evaluations_per_step_;
   if (t + span_ > duration_ + eps || spent_ + cost > budget_ * (1.0 + 1e-9)) return false;
   start(t, x, dt, after_failure);
-  main_.push_back(sample(sys));
+  main_.push_back(endTensions(sys));
   return false;
 }
 
@@ -452,7 +444,7 @@ void AccuracyCheck::finish(double t, system::System& sys) {
   r.t0 = t0_;
   r.t1 = t;
   r.after_failure = after_failure_;
-  SpanSampler shadow([this](const system::System& s) { return sample(s); });
+  SpanSampler shadow;
   VecX y = x0_;
   const auto integrator = makeIntegrator(scheme_);
   GuardOptions quiet;  // no refusal, no change of step, no failure: the system stays as it is
@@ -465,7 +457,7 @@ void AccuracyCheck::finish(double t, system::System& sys) {
     r.failed = true;  // agreed by every rank, as the run's own divergence is
   }
   spent_ += std::round((t - t0_) / h) * evaluations_per_step_;
-  const double factor = std::pow(2.0, order_) / (std::pow(2.0, order_) - 1.0);
+  const double factor = richardson(order_);
   double worst = 0.0;
   int line = std::numeric_limits<int>::max();
   if (!r.failed && shadow.rows.size() == main_.size()) {
@@ -490,6 +482,13 @@ void AccuracyCheck::finish(double t, system::System& sys) {
   if (line < sys.reportedLines()) r.line = sys.reportedName(line);
   results_.push_back(r);
   if (!r.failed && r.error > target_ && warn) warn(r);
+}
+
+const AccuracyCheckResult* AccuracyCheck::largest() const {
+  const AccuracyCheckResult* worst = nullptr;
+  for (const AccuracyCheckResult& r : results_)
+    if (!r.failed && (!worst || r.error > worst->error)) worst = &r;
+  return worst;
 }
 
 std::string AccuracyCheck::table() const {

@@ -149,6 +149,8 @@ class AccuracyCheck : public RecordHook {
   double span() const { return span_; }
   double evaluations() const { return spent_; }
   double target() const { return target_; }
+  /// The check with the largest estimate (null when none gave one).
+  const AccuracyCheckResult* largest() const;
   /// Heard at each check's end whose estimate is above the target (every rank alike).
   std::function<void(const AccuracyCheckResult&)> warn;
   /// A line per check, for the log and the result file.
@@ -157,7 +159,6 @@ class AccuracyCheck : public RecordHook {
  private:
   void start(double t, const VecX& x, double dt, bool after_failure);
   void finish(double t, system::System& sys);
-  std::vector<double> sample(const system::System& sys) const;
 
   std::string scheme_;
   int order_ = 1, evaluations_per_step_ = 1;

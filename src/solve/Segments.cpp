@@ -31,22 +31,20 @@ std::vector<SegmentEstimate> estimateSegments(const system::FarmSpec& spec, cons
     }
     VecX d(x.size());
     sys.rhs(0.0, x, d);
-    double worst = -1.0;
     for (int k = 0; k < lines; ++k) {
       if (spec.lines[k].type != type) continue;
       const double a = sys.reportedTension(k, false), b = sys.reportedTension(k, true);
       const double da = a - base.reportedTension(k, false), db = b - base.reportedTension(k, true);
       const double ref = std::hypot(a, b);
       if (!(ref > 0.0)) continue;
-      const double err = std::hypot(da, db) / ref * 4.0 / 3.0;
-      if (err > worst) {
-        worst = err;
+      const double err = std::hypot(da, db) / ref * 4.0 / 3.0;  // Richardson, order 2
+      if (e.line.empty() || err > e.error) {
         e.error = err;
         e.line = spec.lines[k].name;
         e.segments = spec.lines[k].segments;
       }
     }
-    if (worst < 0.0) e.note = "no line of this type carries tension at rest";
+    if (e.line.empty()) e.note = "no line of this type carries tension at rest";
     else if (e.error > target)
       e.suggested = static_cast<int>(std::ceil(e.segments * std::sqrt(e.error / (0.8 * target)) - 1e-9));
     out.push_back(e);
