@@ -7,6 +7,7 @@ add_library(moorfarm_core
   core/RigidBody.cpp
   env/Environment.cpp
   env/Waves.cpp
+  env/Wind.cpp
   model/Line.cpp
   model/Platform.cpp
   model/Catenary.cpp

@@ -12,6 +12,7 @@ add_executable(moorfarm_tests
   unit/test_rigidbody.cpp
   unit/test_catenary.cpp
   unit/test_waves.cpp
+  unit/test_wind.cpp
   unit/test_batch.cpp
   unit/test_integrators.cpp
   unit/test_stability.cpp
@@ -197,6 +198,13 @@ add_test(NAME mpi.identical_results_in_waves
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/mpi_identical.sh $<TARGET_FILE:moorfarm>
           ${PROJECT_SOURCE_DIR}/farm/array_2x2_cascade.yaml ${CMAKE_CURRENT_BINARY_DIR}/tmp/mpi_waves 2 3
           -- "--set=environment.waves={type: jonswap, hs: 4, tp: 9, components: 40, seed: 3}" --set solver.duration=20)
+# Wind: each platform's rotor reads its own turbulent series, built alike on every rank.
+add_test(NAME mpi.identical_results_wind
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/mpi_identical.sh $<TARGET_FILE:moorfarm>
+          ${PROJECT_SOURCE_DIR}/farm/oc4_floating_row.yaml ${CMAKE_CURRENT_BINARY_DIR}/tmp/mpi_wind 2 3
+          -- --set solver.duration=50
+          "--set=templates.oc4_float.body.rotor={hub: [0, 0, 90], thrust: {rows: [[3, 1.7e5], [11.3, 8.2e5], [25, 3.7e5]]}}"
+          "--set=environment.wind={speed: 9, turbulence: 0.2, ramp: 10, seed: 4}")
 # solver.accuracy: the pilot's choice (and the step it shortens after the cascade's second
 # failure) the same at every rank count.
 add_test(NAME mpi.identical_results_accuracy
@@ -204,7 +212,8 @@ add_test(NAME mpi.identical_results_accuracy
           ${PROJECT_SOURCE_DIR}/farm/oc4_floating_row.yaml ${CMAKE_CURRENT_BINARY_DIR}/tmp/mpi_accuracy 2 3
           -- "--set=solver={accuracy: 1.0e-3, duration: 50}")
 set_tests_properties(mpi.identical_results_2x2_cascade mpi.identical_results_floating_row
-  mpi.identical_results_breaking mpi.identical_results_in_waves mpi.identical_results_accuracy PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE ENVIRONMENT "${MPI_ENV}")
+  mpi.identical_results_breaking mpi.identical_results_in_waves mpi.identical_results_accuracy
+  mpi.identical_results_wind PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE ENVIRONMENT "${MPI_ENV}")
 
 # More ranks than mooring clusters: one clear message from every rank, never a hang.
 add_test(NAME mpi.more_ranks_than_clusters_refused

@@ -209,6 +209,13 @@ RunSummary runFarm(const RunOptions& options, MPI_Comm comm, std::ostream& rank0
   io::ResultWriter writer(options.output, comm, sys, spec.output);
   writer.setAttribute("farm", options.farm);
   writer.setAttribute("wave_ramp", spec.environment.waves.rampDuration());  // s; 0: none
+  if (spec.environment.wind.active()) {
+    const env::WindSpec& w = spec.environment.wind;
+    writer.setAttribute("wind_speed", w.speed);             // m/s at hub height
+    writer.setAttribute("wind_turbulence", w.turbulence);   // sigma / mean
+    writer.setAttribute("wind_ramp", w.turbulence > 0.0 ? w.ramp : 0.0);  // s; 0: none
+    writer.setAttribute("wind_seed", static_cast<double>(w.seed));
+  }
   Reporter reporter(&writer, options.progress, log);
   try {
     VecX x = sys.initialState();
@@ -324,6 +331,19 @@ void checkFarm(const RunOptions& options, std::ostream& out) {
       << ", lines " << spec.lines.size() << ", nodes " << sys.totalNodes() << ", state size "
       << sys.stateSize() << "\n"
       << "  build " << core::buildLine() << ", on " << core::cpuModel() << "\n";
+  int rotors = 0;
+  for (const model::Body& b : spec.bodies) rotors += static_cast<int>(b.rotors.size());
+  if (const env::WindSpec& w = spec.environment.wind; w.active() || rotors > 0) {
+    out << "  wind: ";
+    if (w.active())
+      out << w.speed << " m/s towards " << w.heading * 180.0 / kPi << " deg, "
+          << (w.turbulence > 0.0 ? std::to_string(std::lround(100.0 * w.turbulence)) + " % turbulence (Kaimal, seed " +
+                                       std::to_string(w.seed) + ")"
+                                 : std::string("steady"));
+    else
+      out << "none (environment.wind not given: the rotors give no thrust)";
+    out << "; rotors " << rotors << "\n";
+  }
   auto stableStep = [&](const solve::StepLimit& limit, const char* where) {
     out << "  stable time step with " << run.spec().solver.scheme << " over " << spec.solver.duration << " s: " << limit.dt
         << " s (" << limit.what << ")" << where << "\n";

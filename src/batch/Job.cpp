@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "core/Error.hpp"
+#include "core/Random.hpp"
 #include "io/FarmReader.hpp"
 #include "io/YamlField.hpp"
 
@@ -17,12 +18,7 @@ namespace moorfarm::batch {
 
 namespace {
 
-std::uint64_t splitmix64(std::uint64_t x) {
-  x += 0x9E3779B97F4A7C15ULL;
-  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
-  return x ^ (x >> 31);
-}
+using core::splitmix64;
 
 /// A YAML value as the text --set takes (flow style: numbers, strings, lists, maps).
 std::string flowText(const YAML::Node& n) {

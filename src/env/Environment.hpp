@@ -5,6 +5,7 @@
 
 #include "core/Types.hpp"
 #include "env/Waves.hpp"
+#include "env/Wind.hpp"
 
 namespace moorfarm::env {
 
@@ -41,6 +42,7 @@ struct Environment {
   /// beyond the ends; empty: steady.
   std::vector<double> current_times, current_factors;
   WaveField waves;  ///< still water unless environment.waves says otherwise
+  WindSpec wind;    ///< no wind unless environment.wind says otherwise (the rotors' series: System)
 
   /// Current velocity at depth z and time t [m/s].
   Vec3 currentAt(double z, double t) const;

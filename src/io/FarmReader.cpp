@@ -86,8 +86,24 @@ env::WaveSpec readWaves(const Field& f) {
   return w;
 }
 
+env::WindSpec readWind(const Field& f) {
+  f.expectMap({"speed", "heading", "turbulence", "length_scale", "cutoff", "period", "ramp", "seed"});
+  env::WindSpec w;
+  w.speed = f.requiredNumber("speed", Range{0.0, 100.0, true, false, "m/s"});
+  w.heading = deg2rad(f.number("heading", 0.0, any("deg")));
+  w.turbulence = f.number("turbulence", 0.0, Range{0.0, 1.0, false, false, "sigma / mean speed"});
+  w.length_scale = f.number("length_scale", 0.0, Range{0.0, 1e5, false, false, "m; 0: IEC 61400-1's from the hub height"});
+  w.cutoff = f.number("cutoff", w.cutoff, Range{0.01, 10.0, false, false, "Hz"});
+  w.period = f.number("period", 0.0, Range{0.0, 1e6, false, false, "s; 0: max(600 s, the run)"});
+  if (w.period > 0.0 && w.period * w.cutoff < 1.0)
+    f["period"].fail("period x cutoff must be >= 1 (the series needs at least one harmonic); give a longer period");
+  w.ramp = f.number("ramp", w.ramp, Range{0.0, 1e6, false, false, "s"});
+  w.seed = static_cast<std::uint64_t>(f.integer("seed", 1, 0, 2000000000));
+  return w;
+}
+
 env::Environment readEnvironment(const Field& f, const std::string& base_dir) {
-  f.expectMap({"depth", "water_density", "gravity", "seabed", "current", "current_scale", "waves"});
+  f.expectMap({"depth", "water_density", "gravity", "seabed", "current", "current_scale", "waves", "wind"});
   env::Environment e;
   e.depth = f.requiredNumber("depth", positive("m"));
   e.water_density = f.number("water_density", e.water_density, nonNegative("kg/m^3"));
@@ -126,6 +142,7 @@ env::Environment readEnvironment(const Field& f, const std::string& base_dir) {
     }
   }
   if (f.has("waves")) e.waves = env::WaveField(readWaves(f["waves"]), e.depth, e.gravity);
+  if (f.has("wind")) e.wind = readWind(f["wind"]);
   return e;
 }
 
@@ -213,7 +230,8 @@ std::vector<std::vector<double>> readTimeTable(const Field& f, int columns, cons
       ff.fail(path + ":" + std::to_string(lineno) + ": expected " + std::to_string(columns) + " columns (" +
               header + "), found " + std::to_string(row.size()));
     if (!rows.empty() && !(row[0] > rows.back()[0]))
-      ff.fail(path + ":" + std::to_string(lineno) + ": times must increase strictly");
+      ff.fail(path + ":" + std::to_string(lineno) + ": the first column (" + header.substr(0, header.find(',')) +
+              ") must increase strictly from row to row");
     rows.push_back(row);
   }
   if (rows.size() < 2) ff.fail("a " + what + " needs at least 2 rows");
@@ -389,7 +407,7 @@ model::Body readBody(const Field& f, const std::string& name, bool placed, const
                      const model::Body* base = nullptr) {
   std::set<std::string> keys{"mass", "cg", "volume", "cb", "inertia", "CdA", "Ca", "rotational_drag",
                              "added_inertia", "hydrostatic", "added_mass", "damping_linear",
-                             "damping_quadratic", "external", "external_loads", "waterplane"};
+                             "damping_quadratic", "external", "external_loads", "waterplane", "rotor"};
   if (placed) keys.insert({"position", "orientation", "motion"});
   f.expectMap(keys);
   // A template that extends another starts from its body: every key given overrides.
@@ -442,6 +460,26 @@ model::Body readBody(const Field& f, const std::string& name, bool placed, const
         if (e.has("moment")) load.constant.tail<3>() = e["moment"].vec3("N m");
       }
       b.external_loads.push_back(load);
+    }
+  }
+  if (f.has("rotor")) {
+    // Given: it replaces an extended template's; `rotor: none` removes it.
+    b.rotors.clear();
+    const Field r = f["rotor"];
+    if (!(r.isScalar() && r.text() == "none")) {
+      r.expectMap({"hub", "thrust", "relative_velocity"});
+      model::Rotor rotor;
+      rotor.hub = r["hub"].vec3("m");
+      const Field t = r["thrust"];
+      t.expectMap({"rows", "file"});
+      for (const auto& row : readTimeTable(t, 2, base_dir, "thrust curve", "wind speed [m/s], thrust [N]")) {
+        if (!(row[0] >= 0.0)) t.fail("a thrust curve's wind speeds must be >= 0 m/s; found " + std::to_string(row[0]));
+        if (!(row[1] >= 0.0)) t.fail("a thrust curve's thrusts must be >= 0 N; found " + std::to_string(row[1]));
+        rotor.speeds.push_back(row[0]);
+        rotor.thrusts.push_back(row[1]);
+      }
+      rotor.relative = r.boolean("relative_velocity", true);
+      b.rotors.push_back(rotor);
     }
   }
   if (f.has("hydrostatic")) b.hydrostatic = readMatrix6(f["hydrostatic"], "N/m, N/rad, N m/m, N m/rad");

@@ -45,6 +45,7 @@ double ResultWriter::estimateBytes(const system::System& sys, const system::Outp
   double per_record = 1.0 + 2.0 * sys.reportedLines();  // time, end tensions
   if (output.points) per_record += 6.0 * static_cast<double>(sys.points().size());
   per_record += 18.0 * static_cast<double>(sys.bodies().size() + sys.rods().size());
+  if (sys.anyRotor()) per_record += 2.0 * static_cast<double>(sys.bodies().size());
   if (sys.environment().waves.active()) per_record += static_cast<double>(sys.platforms().size() + sys.bodies().size());
   for (int r = 0; r < sys.reportedLines(); ++r) {
     const int segments = sys.lines()[sys.pieces(r).front()].segments();
@@ -164,6 +165,10 @@ void ResultWriter::layout(const system::System& sys) {
                "reference-point velocity and angular velocity, global axes", body_rows);
     addChannel(body_force_, "/bodies/force", {nb, 6}, "N, N m",
                "net force and moment about the reference point that the lines exert on the body", body_rows);
+    if (sys.anyRotor())
+      addChannel(body_rotor_, "/bodies/rotor", {nb, 2}, "m/s, N",
+                 "wind speed at each body's hub (the undisturbed series) and its rotor's thrust; zeros without a rotor",
+                 body_rows);
   }
   if (!sys.rods().empty()) {
     H5Gclose(checkId(H5Gcreate2(file_, "/rods", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "group create"));
@@ -258,7 +263,7 @@ void ResultWriter::layout(const system::System& sys) {
 
 void ResultWriter::closeAll() noexcept {
   for (Channel* ch : {&time_ch_, &tension_a_, &tension_b_, &point_pos_, &point_force_, &node_pos_,
-                      &seg_tension_, &body_pose_, &body_velocity_, &body_force_, &rod_ends_,
+                      &seg_tension_, &body_pose_, &body_velocity_, &body_force_, &body_rotor_, &rod_ends_,
                       &rod_velocity_, &rod_load_, &wave_elevation_})
     if (ch->dset >= 0) H5Dclose(ch->dset), ch->dset = -1;
   if (events_dset_ >= 0) H5Dclose(events_dset_), events_dset_ = -1;
@@ -362,6 +367,10 @@ void ResultWriter::record(double t, const system::System& sys) {
     body_velocity_.buffer.insert(body_velocity_.buffer.end(), pose.omega.data(), pose.omega.data() + 3);
     const core::Vec6 f = sys.bodyMooringLoad(b);
     body_force_.buffer.insert(body_force_.buffer.end(), f.data(), f.data() + 6);
+    if (body_rotor_.dset >= 0) {
+      const auto rotor = sys.rotorState(b);
+      body_rotor_.buffer.insert(body_rotor_.buffer.end(), rotor.begin(), rotor.end());
+    }
   }
   for (int r = 0; r < static_cast<int>(sys.rods().size()); ++r) {
     if (!sys.ownsRod(r)) continue;
@@ -467,7 +476,7 @@ void ResultWriter::flush() {
   const auto n = static_cast<hsize_t>(time_.size());
   if (n == 0) return;
   for (Channel* ch : {&time_ch_, &tension_a_, &tension_b_, &point_pos_, &point_force_, &node_pos_,
-                      &seg_tension_, &body_pose_, &body_velocity_, &body_force_, &rod_ends_,
+                      &seg_tension_, &body_pose_, &body_velocity_, &body_force_, &body_rotor_, &rod_ends_,
                       &rod_velocity_, &rod_load_, &wave_elevation_}) {
     if (ch->dset < 0) continue;
     std::vector<hsize_t> dims{static_cast<hsize_t>(written_) + n}, start{static_cast<hsize_t>(written_)}, count{n};

@@ -100,7 +100,7 @@ class ResultWriter final : public solve::Observer {
   long events_written_ = 0;
   long long events_dset_ = -1, events_type_ = -1;
   Channel time_ch_, tension_a_, tension_b_, point_pos_, point_force_, node_pos_, seg_tension_;
-  Channel body_pose_, body_velocity_, body_force_;
+  Channel body_pose_, body_velocity_, body_force_, body_rotor_;
   Channel rod_ends_, rod_velocity_, rod_load_, wave_elevation_;
 };
 

@@ -24,6 +24,23 @@ struct ExternalLoad {
   core::Vec6 value(double t) const;
 };
 
+/// A wind turbine's rotor on a body: its thrust, from a steady thrust curve (thrust against
+/// wind speed, as a turbine's own controller holds it), acts at the hub along the wind. With
+/// `relative`, the curve is read at the wind speed relative to the hub's motion along the wind,
+/// U - v_hub . n: a platform moving downwind feels less thrust, which damps its surge and pitch
+/// by the curve's slope dT/dU (aerodynamic damping; above rated speed a pitch-regulated
+/// curve falls with U, so its damping there is negative, as a floating turbine with an
+/// onshore controller has). Outside the table the thrust is held at its end values.
+struct Rotor {
+  Vec3 hub = Vec3::Zero();     ///< body frame, from the reference point [m]
+  std::vector<double> speeds;  ///< [m/s], strictly increasing
+  std::vector<double> thrusts; ///< [N], one per speed
+  bool relative = true;
+  double thrust(double wind_speed) const;
+  /// The steepest slope |dT/dU| of the curve [N s/m]: the most damping (either sign) it gives.
+  double steepestSlope() const;
+};
+
 struct Body {
   std::string name;
   Vec3 position = Vec3::Zero();     ///< initial reference-point position [m]
@@ -39,6 +56,7 @@ struct Body {
   Vec3 rotational_drag = Vec3::Zero();
   Vec3 added_inertia = Vec3::Zero();  ///< added moment of inertia about each body axis [kg m^2]
   std::vector<ExternalLoad> external_loads;
+  std::vector<Rotor> rotors;  ///< none, or the turbine's rotor (at most one: the reader's rule)
 
   // A floating platform's simplified hydrodynamics, about the reference point, in global axes,
   // for motions from its rest pose (by default where it starts): all zero for a plain body.

@@ -77,6 +77,22 @@ System::System(const FarmSpec& spec, const Ownership& own, Exchange* exchange)
     for (env::WaveProbe& p : waterplane_probes_[b]) p.reach = kBodyReach * env_->waves.cacheDistance();
     waterplane_eta_[b].assign(waterplane_[b].size(), 0.0);
   }
+  // Each rotor's wind: its own series, drawn from the wind's seed and the rotor's index among
+  // the farm's rotors (bodies in farm order), so a rank builds the same series for a body as
+  // any other would; the series holds the whole run unless the farm sets its period.
+  wind_.resize(bodies_.size());
+  rotor_state_.assign(bodies_.size(), {0.0, 0.0});
+  int rotor_index = 0;
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    if (bodies_[b].rotors.empty() || !env_->wind.active()) continue;
+    const env::WindSpec& w = env_->wind;
+    const double hub_z = (bodies_[b].position + rotationRPY(bodies_[b].orientation.x(), bodies_[b].orientation.y(),
+                                                            bodies_[b].orientation.z()) *
+                                                    bodies_[b].rotors[0].hub).z();
+    const double scale = w.length_scale > 0.0 ? w.length_scale : env::iecLengthScale(hub_z);
+    const double period = w.period > 0.0 ? w.period : std::max(600.0, std::ceil(spec.solver.duration));
+    wind_[b] = env::WindSeries(w, rotor_index++, scale, period);
+  }
   for (std::size_t b = 0; b < bodies_.size(); ++b) {
     const bool mine = ownsBody(static_cast<int>(b));
     body_offset_.push_back(mine ? state_size_ : -1);
@@ -423,6 +439,16 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
     const double inertial = inertialScale(b);
     body.ownLoads(static_ ? 0.0 : t, pose.position, pose.rotation, pose.velocity, pose.omega, u, *env_, f, m, wave_a,
                   inertial, pressed ? &waterplane_eta_[b] : nullptr);
+    if (!body.rotors.empty() && env_->wind.active()) {
+      // The rotor's thrust at the hub along the wind; the static solve balances the mean.
+      const model::Rotor& rotor = body.rotors[0];
+      const Vec3 n = env_->wind.direction(), arm = pose.rotation * rotor.hub;
+      const double wind = static_ ? wind_[b].mean() : wind_[b].speed(t);
+      const double relative = rotor.relative && !static_ ? wind - n.dot(pose.velocityAt(arm)) : wind;
+      const double thrust = rotor.thrust(relative);
+      f += core::wrench(thrust * n, arm);
+      rotor_state_[b] = {wind, thrust};
+    }
     for (int p : body_points_[b]) pointLoadOnRigid(p, pose, f, m, inertial);
     for (int r : body_rods_[b]) {
       if (rods_[r].kind == model::RodKind::Body) {
@@ -1227,6 +1253,13 @@ double System::bodyMass(int b) const {
   return m;
 }
 
+bool System::anyRotor() const {
+  if (!env_->wind.active()) return false;
+  for (const model::Body& b : bodies_)
+    if (!b.rotors.empty()) return true;
+  return false;
+}
+
 void System::forEachMassOnLines(
     const std::function<void(double, const std::vector<int>&, const std::string&, const char*)>& f) const {
   for (int p = 0; p < static_cast<int>(points_.size()); ++p)
@@ -1254,7 +1287,11 @@ void System::forEachOwnMode(
     for (int i = 0; i < 6; ++i) {
       const double k = b.hydrostatic(i, i);
       const double m = (i < 3 ? bodyMass(j) : b.inertia[i - 3] + b.added_inertia[i - 3]) + b.added_mass(i, i);
-      if (k > 0.0 && m > 0.0) f({k, b.damping_linear[i], m}, "body " + b.name, "body hydrostatic stiffness");
+      // A rotor's damping, the thrust curve's steepest slope, on the horizontal DOFs.
+      const double rotor = i < 2 && !b.rotors.empty() && b.rotors[0].relative && env_->wind.active()
+                               ? b.rotors[0].steepestSlope()
+                               : 0.0;
+      if (k > 0.0 && m > 0.0) f({k, b.damping_linear[i] + rotor, m}, "body " + b.name, "body hydrostatic stiffness");
     }
   }
   // A rod that moves: heave on the water plane it has lying flat in the surface (d L, the

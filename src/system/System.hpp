@@ -236,6 +236,10 @@ class System {
   const model::Pose& bodyPose(int b) const { return body_pose_[b]; }
   /// Net force and moment (about the reference point) that the lines exert on body b [N, N m].
   core::Vec6 bodyMooringLoad(int b) const;
+  /// A body's rotor at the last evaluation: the wind speed at its hub [m/s] and its thrust
+  /// [N] (zeros for a body without one).
+  std::array<double, 2> rotorState(int b) const { return rotor_state_[b]; }
+  bool anyRotor() const;
   /// Net force and moment that the lines exert on platform k about its reference point at
   /// time t, through its coupled points, plus the loads on its coupled rods [N, N m] (valid
   /// after rhs at t).
@@ -296,6 +300,10 @@ class System {
   std::vector<std::vector<model::Body::WaterplanePatch>> waterplane_;
   mutable std::vector<std::vector<env::WaveProbe>> waterplane_probes_;
   mutable std::vector<std::vector<double>> waterplane_eta_;
+  // Per body with a rotor: its hub's wind series, and at the last evaluation the wind speed
+  // there and the thrust (what the results record).
+  std::vector<env::WindSeries> wind_;
+  mutable std::vector<std::array<double, 2>> rotor_state_;
   static int rodStateSize(const model::Rod& r);
   /// The pose of the parent a rod's end A rides on (platform, body, or the fixed world).
   model::Pose rodParentPose(int r) const;

@@ -562,3 +562,51 @@ layout:
   EXPECT_NE(m.find("'F1' is not a point of template"), std::string::npos) << m;
   EXPECT_TRUE(std::regex_search(m, kLocated)) << m;
 }
+
+TEST(FarmYaml, WindAndARotorFromTheTurbineTemplate) {
+  // farm/oc4_floating_wind.yaml: the rotor comes from configs/nrel5mw_rotor.yaml's template,
+  // which extends oc4_float; --set reaches both the farm's wind and the included template.
+  const auto spec = io::readFarm(testfarms::sourcePath("farm/oc4_floating_wind.yaml"),
+                                 {"environment.wind.heading=90", "templates.oc4_turbine.body.rotor.relative_velocity=false"});
+  EXPECT_DOUBLE_EQ(spec.environment.wind.speed, 10.0);
+  EXPECT_DOUBLE_EQ(spec.environment.wind.turbulence, 0.15);
+  EXPECT_NEAR(spec.environment.wind.direction().y(), 1.0, 1e-15);
+  ASSERT_EQ(spec.bodies.size(), 1u);
+  ASSERT_EQ(spec.bodies[0].rotors.size(), 1u);
+  const model::Rotor& r = spec.bodies[0].rotors[0];
+  EXPECT_FALSE(r.relative);
+  EXPECT_DOUBLE_EQ(r.hub.z(), 90.0);
+  EXPECT_DOUBLE_EQ(r.thrust(10.0), 691.496e3);
+  EXPECT_DOUBLE_EQ(r.thrust(1.0), 171.7e3);   // held below cut-in
+  EXPECT_DOUBLE_EQ(r.thrust(30.0), 369.3e3);  // and above cut-out
+  EXPECT_DOUBLE_EQ(spec.bodies[0].mass, 1.40727e7);  // the rest of oc4_float's body stays
+  const auto bare = io::readFarm(testfarms::sourcePath("farm/oc4_floating_wind.yaml"), {"templates.oc4_turbine.body.rotor=none"});
+  EXPECT_TRUE(bare.bodies[0].rotors.empty());
+}
+
+TEST(FarmYamlError, WindAndRotorKeysAreChecked) {
+  const std::string farm = testfarms::sourcePath("farm/oc4_floating_wind.yaml");
+  auto error = [&](const std::vector<std::string>& overrides) {
+    try {
+      io::readFarm(farm, overrides);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    ADD_FAILURE() << "no InputError";
+    return std::string();
+  };
+  std::string m = error({"environment.wind.speed=0"});
+  EXPECT_NE(m.find("environment.wind.speed: 0 is out of range; allowed: 0 < x <= 100 [m/s]"), std::string::npos) << m;
+  m = error({"environment.wind.turbulance=0.1"});
+  EXPECT_NE(m.find("unknown key 'turbulance'"), std::string::npos) << m;
+  EXPECT_NE(m.find("length_scale"), std::string::npos) << m;
+  m = error({"environment.wind.period=1"});
+  EXPECT_NE(m.find("period x cutoff must be >= 1"), std::string::npos) << m;
+  m = error({"templates.oc4_turbine.body.rotor.thrust.rows=[[5, 1.0e5], [4, 2.0e5]]"});
+  EXPECT_NE(m.find("the first column must increase strictly"), std::string::npos) << m;
+  m = error({"templates.oc4_turbine.body.rotor.thrust.rows=[[4, -1.0e5], [5, 2.0e5]]"});
+  EXPECT_NE(m.find("thrusts must be >= 0 N"), std::string::npos) << m;
+  m = error({"templates.oc4_turbine.body.rotor.hubb=[0, 0, 90]"});
+  EXPECT_NE(m.find("allowed keys here: hub, relative_velocity, thrust"), std::string::npos) << m;
+  EXPECT_NE(m.find("command line (--set templates.oc4_turbine.body.rotor.hubb"), std::string::npos) << m;  // where it came from
+}

@@ -481,3 +481,79 @@ solver: {scheme: rk2, duration: 60}
   EXPECT_NEAR(heave, 17.3, 0.05 * 17.3);
   EXPECT_NEAR(pitch, 26.8, 0.05 * 26.8);
 }
+
+namespace {
+
+/// Successive velocity maxima of a free decay in surge: time and value.
+std::vector<std::pair<double, double>> surgePeaks(system::System& sys, VecX x, double dt, double duration) {
+  auto integ = solve::makeIntegrator("rk4");
+  const solve::RhsFn f = [&](double t, const VecX& s, VecX& ds) { sys.rhs(t, s, ds); };
+  std::vector<std::pair<double, double>> peaks;
+  double t = 0.0, v1 = 0.0, v2 = 0.0;
+  const int o = static_cast<int>(x.size()) - 13;
+  while (t < duration) {
+    integ->step(f, t, x, dt);
+    const double v = x[o + 7];
+    if (v2 < v1 && v1 > v && v1 > 0.0) peaks.push_back({t - dt, v1});
+    v2 = v1;
+    v1 = v;
+  }
+  return peaks;
+}
+
+}  // namespace
+
+TEST(Rotor, ThrustOnTheRelativeWindDampsSurgeByTheCurvesSlope) {
+  // A body on a surge spring k (no gravity, no water, nothing else), a rotor at its reference
+  // point in a steady 8.5 m/s wind, the thrust curve one piece from 8 to 9 m/s (478 kN to
+  // 579.2 kN, the NREL 5 MW turbine's there). With the relative wind U - v the thrust is
+  // T(8.5) - c v, c = dT/dU = 101.2 kN s/m: a damped oscillator about x = T(8.5) / k with
+  // zeta = c / (2 sqrt(k m)) = 0.16, so successive velocity peaks fall by
+  // exp(-2 pi zeta / sqrt(1 - zeta^2)). Released 1 m off, |v| < 0.32 m/s keeps the relative
+  // wind inside the piece. Without relative velocity the thrust is constant: no decay.
+  // Tolerance 1e-3 on zeta: rk4 at 10 ms on a 20 s period errs by ~1e-9.
+  const double k = 1.0e5, m = 1.0e6, c = 101.2e3;
+  auto scene = [&](bool relative) {
+    system::FarmSpec s = bodyAlone(0.0, 0.0);
+    model::Body& b = s.bodies[0];
+    b.position = Vec3::Zero();
+    b.volume = 0.0;
+    b.mass = m;
+    b.hydrostatic(0, 0) = k;
+    b.rest_position = Vec3::Zero();
+    model::Rotor r;
+    r.speeds = {8.0, 9.0};
+    r.thrusts = {478.0e3, 579.2e3};
+    r.relative = relative;
+    b.rotors.push_back(r);
+    s.environment.wind.speed = 8.5;
+    return s;
+  };
+  const double x_eq = 528.6e3 / k, zeta = c / (2.0 * std::sqrt(k * m));
+  for (bool relative : {true, false}) {
+    system::FarmSpec spec = scene(relative);
+    spec.bodies[0].position.x() = x_eq + 1.0;
+    system::System sys(spec);
+    const auto peaks = surgePeaks(sys, sys.initialState(), 0.01, 80.0);
+    ASSERT_GE(peaks.size(), 3u);
+    const double ratio = peaks[2].second / peaks[1].second;
+    if (relative) {
+      const double delta = -std::log(ratio), measured = delta / std::sqrt(4.0 * kPi * kPi + delta * delta);
+      RecordProperty("zeta", std::to_string(measured));
+      EXPECT_NEAR(measured, zeta, 1e-3 * zeta);
+      EXPECT_NEAR(sys.rotorState(0)[1], 528.6e3 - c * peaks.back().second, 0.05 * c);  // thrust near the last peak: T(8.5) - c v
+    } else {
+      EXPECT_NEAR(ratio, 1.0, 1e-6);
+    }
+  }
+  // The static solve finds the offset the mean thrust holds.
+  system::FarmSpec spec = scene(true);
+  system::System sys(spec);
+  VecX x = sys.initialState();
+  // Equilibrium by the rhs: at x_eq, at rest, the acceleration is zero.
+  const int o = static_cast<int>(x.size()) - 13;
+  x[o] = x_eq;
+  VecX dx(x.size());
+  sys.rhs(0.0, x, dx);
+  EXPECT_NEAR(dx[o + 7], 0.0, 1e-12);
+}
