@@ -52,7 +52,7 @@ gtest_discover_tests(moorfarm_tests
 # The shipped examples must stay valid and runnable.
 # check reaches each one's static equilibrium and holds its dt to the guard there; array_8x8's
 # statics takes a minute, so it is checked on its first-guess shapes (--quick).
-foreach(farm oc4_semi oc4_semi_jonswap oc4_array_2x2 oc4_array_4x4_failures oc4_floating oc4_floating_row oc4_members_waves buoy_assembly array_2x2_cascade array_8x8 shared_mooring_demo)
+foreach(farm oc4_semi oc4_semi_jonswap oc4_array_2x2 oc4_array_4x4_failures oc4_floating oc4_floating_row oc4_members_waves buoy_assembly array_2x2_cascade array_8x8 shared_mooring_demo oc4_floating_wind)
   set(quick)
   if(farm STREQUAL "array_8x8")
     set(quick --quick)
@@ -230,7 +230,7 @@ add_test(NAME mpi.killed_run_leaves_readable_file
 set_tests_properties(mpi.killed_run_leaves_readable_file PROPERTIES TIMEOUT 120 RUN_SERIAL TRUE ENVIRONMENT "${MPI_ENV}")
 
 # The batch jobs in jobs/ expand and every case's input checks out.
-add_test(NAME jobs.batch_dry_run COMMAND bash -c "$<TARGET_FILE:moorfarm> batch ${PROJECT_SOURCE_DIR}/jobs/sea_states.yaml --dry-run && $<TARGET_FILE:moorfarm> batch ${PROJECT_SOURCE_DIR}/jobs/monte_carlo.yaml --dry-run")
+add_test(NAME jobs.batch_dry_run COMMAND bash -c "$<TARGET_FILE:moorfarm> batch ${PROJECT_SOURCE_DIR}/jobs/sea_states.yaml --dry-run && $<TARGET_FILE:moorfarm> batch ${PROJECT_SOURCE_DIR}/jobs/monte_carlo.yaml --dry-run && $<TARGET_FILE:moorfarm> batch ${PROJECT_SOURCE_DIR}/jobs/wind_monte_carlo.yaml --dry-run")
 set_tests_properties(jobs.batch_dry_run PROPERTIES PASS_REGULAR_EXPRESSION "32 cases on .*50 cases on"
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 
