@@ -106,6 +106,7 @@ set(MOORFARM_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wno-unused-parameter -W
 # Debug builds check bounds in the standard library and start Eigen matrices as NaN.
 set(MOORFARM_DEBUG_DEFS $<$<CONFIG:Debug>:_GLIBCXX_ASSERTIONS EIGEN_INITIALIZE_MATRICES_BY_NAN>)
 
+include(GNUInstallDirs)
 add_subdirectory(src)
 if(MOORFARM_BUILD_TESTS)
   enable_testing()

@@ -38,13 +38,32 @@ add_library(moorfarm_core
   app/Commands.cpp
   app/Generate.cpp
   app/Coupling.cpp
-  app/moorfarm_c.cpp
 )
 target_include_directories(moorfarm_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(moorfarm_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(moorfarm_core PUBLIC Eigen3::Eigen MPI::MPI_CXX HDF5::HDF5 yaml-cpp::yaml-cpp)
 target_compile_options(moorfarm_core PRIVATE ${MOORFARM_WARNINGS} ${MOORFARM_OPT})
 target_compile_definitions(moorfarm_core PUBLIC ${MOORFARM_DEBUG_DEFS})
+# Position independent, so the shared library below can hold it; -fno-semantic-interposition
+# keeps GCC inlining and calling its functions directly, as in a non-PIC build (measured in
+# README "Install and link").
+set_target_properties(moorfarm_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(moorfarm_core PRIVATE -fno-semantic-interposition)
+
+# libmoorfarm.so: the C coupling interface (api/moorfarm/moorfarm_c.h) and its header-only
+# C++ wrapper (api/moorfarm/moorfarm.hpp) over the whole engine, which stays inside: only the
+# moorfarm_* functions are exported, so a host sees none of moorfarm's internals or of the
+# static pieces they are built from.
+add_library(moorfarm_shared SHARED app/moorfarm_c.cpp)
+add_library(moorfarm::moorfarm ALIAS moorfarm_shared)
+set_target_properties(moorfarm_shared PROPERTIES OUTPUT_NAME moorfarm EXPORT_NAME moorfarm
+                      CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+                      VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+target_include_directories(moorfarm_shared PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/api>
+                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(moorfarm_shared PRIVATE moorfarm_core)
+target_link_options(moorfarm_shared PRIVATE -Wl,--exclude-libs,ALL -Wl,--no-undefined)
+target_compile_options(moorfarm_shared PRIVATE ${MOORFARM_WARNINGS})
 
 add_executable(moorfarm app/main.cpp)
 target_link_libraries(moorfarm PRIVATE moorfarm_core)
@@ -53,12 +72,31 @@ if(TARGET CLI11::CLI11)
 endif()
 target_compile_options(moorfarm PRIVATE ${MOORFARM_WARNINGS})
 
-# A coupled code in miniature, in C, through app/moorfarm_c.h.
+# A coupled code in miniature, in C, through the shared library's moorfarm/moorfarm_c.h.
 add_executable(moorfarm_coupling_example app/coupling_example.c)
-target_link_libraries(moorfarm_coupling_example PRIVATE moorfarm_core m)
+target_link_libraries(moorfarm_coupling_example PRIVATE moorfarm::moorfarm m)
 
 # The wave sums over components (env/Waves.cpp) vectorise sin, cos and exp only with
 # -ffast-math; it is confined to that file, whose results are the same on every rank of a run
 # (the file holds no NaN or infinity logic). Measured in README "Performance" (waves).
 # -Wno-psabi: its block vectors are passed between inline helpers only, never across an ABI.
 set_source_files_properties(env/Waves.cpp PROPERTIES COMPILE_OPTIONS "-ffast-math;-Wno-psabi")
+
+# cmake --install: the program, the shared library, its two public headers, the CMake package
+# (moorfarmConfig.cmake, target moorfarm::moorfarm) and moorfarm.pc. tests/install/ builds an
+# outside project against the installed tree both ways.
+include(CMakePackageConfigHelpers)
+install(TARGETS moorfarm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS moorfarm_shared EXPORT moorfarmTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES api/moorfarm/moorfarm_c.h api/moorfarm/moorfarm.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/moorfarm)
+install(EXPORT moorfarmTargets NAMESPACE moorfarm:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/moorfarm)
+configure_package_config_file(cmake/moorfarmConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/moorfarmConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/moorfarm)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/moorfarmConfigVersion.cmake
+                                 VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/moorfarmConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/moorfarmConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/moorfarm)
+configure_file(cmake/moorfarm.pc.in ${CMAKE_CURRENT_BINARY_DIR}/moorfarm.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/moorfarm.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)

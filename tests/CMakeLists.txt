@@ -32,7 +32,7 @@ add_executable(moorfarm_tests
   validation/test_guard.cpp
   validation/test_surface.cpp
 )
-target_link_libraries(moorfarm_tests PRIVATE moorfarm_core GTest::gtest)
+target_link_libraries(moorfarm_tests PRIVATE moorfarm_core moorfarm::moorfarm GTest::gtest)
 target_include_directories(moorfarm_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(moorfarm_tests PRIVATE
   MOORFARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -252,6 +252,15 @@ set_tests_properties(cli.generate_matches_farm_array_8x8 PROPERTIES
 add_test(NAME example.coupling_c
   COMMAND moorfarm_coupling_example ${PROJECT_SOURCE_DIR}/farm/oc4_semi.yaml)
 set_tests_properties(example.coupling_c PROPERTIES PASS_REGULAR_EXPRESSION " 120\\.0 ")
+
+# The installed tree (cmake --install into a fresh prefix) serves outside projects: one with
+# find_package(moorfarm) in C++, one with pkg-config in C, both printing what the in-tree
+# example prints; the prefix holds the two public headers and nothing internal.
+add_test(NAME install.outside_project
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/install_consumer.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/tmp/install $<TARGET_FILE:moorfarm_coupling_example>)
+set_tests_properties(install.outside_project PROPERTIES TIMEOUT 300
+  PASS_REGULAR_EXPRESSION "CMake and pkg-config consumers print what the in-tree example prints")
 
 # A missing farm file is a usage error with a message naming it.
 # What the binary is: version, commit, build options and the SIMD path its kernels run.

@@ -8,7 +8,7 @@
 //   c.init(poses);                       // 6 per platform: surge, sway, heave [m], roll, pitch, yaw [rad]
 //   for (...) { c.step(next_poses, 0.1); c.loads(f); }   // 6 per platform: force [N], moment [N m]
 // Poses are displacements from each platform's placement in the farm file. The C interface is
-// app/moorfarm_c.h.
+// api/moorfarm/moorfarm_c.h.
 #include <array>
 #include <memory>
 #include <string>

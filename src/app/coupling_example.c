@@ -4,7 +4,7 @@
 #include <math.h>
 #include <stdio.h>
 
-#include "app/moorfarm_c.h"
+#include <moorfarm/moorfarm_c.h>
 
 int main(int argc, char** argv) {
   const char* farm = argc > 1 ? argv[1] : "farm/oc4_semi.yaml";

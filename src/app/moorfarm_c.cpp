@@ -1,10 +1,11 @@
 // The C interface: thin wrappers that turn exceptions into return codes and a message.
-#include "app/moorfarm_c.h"
+#include <moorfarm/moorfarm_c.h>
 
 #include <exception>
 #include <string>
 
 #include "app/Coupling.hpp"
+#include "core/BuildInfo.hpp"
 
 struct moorfarm_coupling {
   moorfarm::app::Coupling impl;
@@ -26,6 +27,13 @@ int guarded(F&& f) {
 }  // namespace
 
 extern "C" {
+
+int moorfarm_version(void) { return moorfarm::core::versionNumber(); }
+
+const char* moorfarm_version_string(void) {
+  static const std::string text = moorfarm::core::versionText();
+  return text.c_str();
+}
 
 moorfarm_coupling* moorfarm_create(const char* farm_file) {
   moorfarm_coupling* c = nullptr;

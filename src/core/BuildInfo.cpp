@@ -61,6 +61,10 @@ std::string compiler() {
 }
 }  // namespace
 
+int versionNumber() { return MOORFARM_VERSION_NUMBER; }
+
+std::string versionText() { return std::string(MOORFARM_VERSION) + " (commit " + MOORFARM_COMMIT + ")"; }
+
 std::string buildLine() {
   std::ostringstream s;
   s << "moorfarm " << MOORFARM_VERSION << " (commit " << MOORFARM_COMMIT << ", " << compiler() << ", "

@@ -7,6 +7,9 @@
 
 namespace moorfarm::core {
 
+/// The version as MAJOR * 10000 + MINOR * 100 + PATCH, and as "0.1.0 (commit abc1234)".
+int versionNumber();
+std::string versionText();
 /// The SIMD instruction set the kernels were compiled for, e.g. "avx2+fma (256-bit)".
 std::string simdPath();
 /// The CPU this process runs on ("model name" of /proc/cpuinfo; "unknown CPU" elsewhere).

@@ -2,11 +2,14 @@
 // motion prescribed in the farm file would.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <cmath>
 
 #include "TestFarms.hpp"
 #include "app/Coupling.hpp"
-#include "app/moorfarm_c.h"
+#include <moorfarm/moorfarm.hpp>
+#include <moorfarm/moorfarm_c.h>
 #include "io/FarmReader.hpp"
 #include "solve/Simulation.hpp"
 
@@ -75,4 +78,27 @@ TEST(Coupling, CInterfaceReportsErrors) {
   EXPECT_NEAR(-loads[2], 3 * 631e3, 0.01 * 3 * 631e3);  // the vertical mooring load at rest
   EXPECT_NEAR(moorfarm_time(c), 0.1, 1e-12);
   moorfarm_destroy(c);
+}
+
+TEST(Coupling, CppWrapperThrowsWhatTheCInterfaceSays) {
+  try {
+    moorfarm::Farm missing("/nonexistent/farm.yaml");
+    ADD_FAILURE() << "no exception for a missing farm file";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot open"), std::string::npos) << e.what();
+  }
+  moorfarm::Farm farm(testfarms::sourcePath("farm/oc4_semi.yaml"));
+  EXPECT_EQ(farm.platforms(), 1);
+  EXPECT_EQ(farm.name(0), "T1");
+  EXPECT_THROW(farm.init(std::vector<double>(5, 0.0)), std::invalid_argument);  // 6 per platform
+  farm.init(std::vector<double>(6, 0.0));
+  EXPECT_THROW(farm.step(std::vector<double>(6, 0.0), 0.0031), std::runtime_error);  // not whole steps
+  farm.step(std::vector<double>(6, 0.0), 0.1);
+  EXPECT_NEAR(-farm.loads()[2], 3 * 631e3, 0.01 * 3 * 631e3);  // as the C interface gives it
+  EXPECT_NEAR(farm.time(), 0.1, 1e-12);
+  // The number and the text tell the same version: "MAJOR.MINOR.PATCH (commit ...)".
+  int major = -1, minor = -1, patch = -1;
+  ASSERT_EQ(std::sscanf(moorfarm::Farm::version().c_str(), "%d.%d.%d (commit ", &major, &minor, &patch), 3)
+      << moorfarm::Farm::version();
+  EXPECT_EQ(moorfarm_version(), major * 10000 + minor * 100 + patch);
 }

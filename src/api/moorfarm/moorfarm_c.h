@@ -1,0 +1,41 @@
+/* moorfarm's C interface for coupled codes (the meaning of each call: src/app/Coupling.hpp in
+ * moorfarm's sources; the C++ wrapper over it: moorfarm/moorfarm.hpp). Installed with the
+ * shared library libmoorfarm: find_package(moorfarm) and target moorfarm::moorfarm, or
+ * pkg-config moorfarm.
+ * Every function returns 0 on success and non-zero on error; moorfarm_last_error() then says why.
+ * Poses and loads are 6 doubles per platform, in the order moorfarm_platform_name gives. */
+#ifndef MOORFARM_C_H
+#define MOORFARM_C_H
+#if defined(__GNUC__)
+#define MOORFARM_API __attribute__((visibility("default")))
+#else
+#define MOORFARM_API
+#endif
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* The library's version, MAJOR * 10000 + MINOR * 100 + PATCH, and as text with the commit it
+ * was built from ("0.1.0 (commit 0123456789ab)"). */
+MOORFARM_API int moorfarm_version(void);
+MOORFARM_API const char* moorfarm_version_string(void);
+
+typedef struct moorfarm_coupling moorfarm_coupling;
+
+/* Read a farm file; NULL on error. */
+MOORFARM_API moorfarm_coupling* moorfarm_create(const char* farm_file);
+MOORFARM_API void moorfarm_destroy(moorfarm_coupling* c);
+MOORFARM_API int moorfarm_platform_count(const moorfarm_coupling* c);
+MOORFARM_API const char* moorfarm_platform_name(const moorfarm_coupling* c, int k);
+/* poses: surge, sway, heave [m], roll, pitch, yaw [rad] per platform, from its placement. */
+MOORFARM_API int moorfarm_init(moorfarm_coupling* c, const double* poses);
+MOORFARM_API int moorfarm_step(moorfarm_coupling* c, const double* poses, double dt);
+/* loads: force [N] and moment about the platform's reference point [N m] per platform. */
+MOORFARM_API int moorfarm_loads(const moorfarm_coupling* c, double* loads);
+MOORFARM_API double moorfarm_time(const moorfarm_coupling* c);
+MOORFARM_API const char* moorfarm_last_error(void);
+
+#ifdef __cplusplus
+}
+#endif
+#endif
