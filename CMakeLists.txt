@@ -36,6 +36,22 @@ find_package(yaml-cpp REQUIRED)
 if(TARGET yaml-cpp AND NOT TARGET yaml-cpp::yaml-cpp)
   add_library(yaml-cpp::yaml-cpp ALIAS yaml-cpp)
 endif()
+# The Python package (src/python): pybind11 and Python's headers, Debian pybind11-dev and
+# python3-dev.
+option(MOORFARM_PYTHON "Build the moorfarm Python module" ON)
+if(MOORFARM_PYTHON)
+  # Debian's own Python, whose python3-h5py and python3-numpy the package and its tests use
+  # (not another python3 first on PATH, such as a pyenv shim), unless told otherwise.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 CONFIG QUIET)
+  if(NOT Python3_FOUND OR NOT pybind11_FOUND)
+    message(FATAL_ERROR "moorfarm's Python module needs pybind11 and Python's headers (Debian: pybind11-dev "
+                        "python3-dev); or configure with -DMOORFARM_PYTHON=OFF.")
+  endif()
+endif()
 find_package(CLI11 QUIET CONFIG)
 if(NOT CLI11_FOUND AND NOT EXISTS /usr/include/CLI/CLI.hpp)
   message(FATAL_ERROR "moorfarm's command line needs CLI11 (Debian: libcli11-dev).")

@@ -1,123 +1,33 @@
-"""Read moorfarm result files and batch files (README "Result file reference" and "Batch file
-reference") into plain numpy arrays, so the plotting scripts need not know which they have.
+"""The plotting scripts' reader: the moorfarm Python package's result reader (src/python/moorfarm/
+results.py, h5py and numpy only), read from the source tree when the package is not installed,
+with a script's error handling: a bad file or case is one line on stderr and exit 2.
 
     import moorfarm_h5
     with moorfarm_h5.open_file("out.h5") as r:      # a run, or a batch (then give case=)
         t, tension, names = r.line_tension(case=3)  # [T], [T, L, 2] (end A, end B), [L]
 """
+import importlib.util
+import os
 import sys
 
-import h5py
-import numpy as np
+_spec = importlib.util.spec_from_file_location(
+    "moorfarm_results", os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "src", "python", "moorfarm", "results.py"))
+_results = importlib.util.module_from_spec(_spec)
+_spec.loader.exec_module(_results)
 
 
-def _text(v):
-    return v.decode() if isinstance(v, bytes) else str(v)
+def _exit(message):
+    print(f"{sys.argv[0].split('/')[-1]}: {message}", file=sys.stderr)
+    raise SystemExit(2)
 
 
-class Results:
-    """A run file or a batch file, opened read-only."""
-
-    def __init__(self, path):
-        self.path = path
-        self.f = h5py.File(path, "r")
-        self.batch = _text(self.f.attrs.get("format", b"")).startswith("moorfarm batch")
-        self.status = _text(self.f.attrs.get("status", b""))
-        self.line_names = [_text(n) for n in self.f["/lines/names"][()]]
-        self.body_names = [_text(n) for n in self.f["/bodies/names"][()]] if "/bodies/names" in self.f else []
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        self.f.close()
-
+class Results(_results.Results):
     def fail(self, message):
-        print(f"{sys.argv[0].split('/')[-1]}: {self.path}: {message}", file=sys.stderr)
-        raise SystemExit(2)
-
-    # --- batches -------------------------------------------------------------------------
-    @property
-    def cases(self):
-        return len(self.f["/cases/status"]) if self.batch else 1
-
-    def case_label(self, case):
-        return _text(self.f["/cases/label"][case]) if self.batch else self.path
-
-    def check_case(self, case):
-        """A batch needs a finished case; a run takes no case."""
-        if not self.batch:
-            if case is not None:
-                self.fail("a run file has no cases; drop --case")
-            return
-        if case is None:
-            self.fail(f"a batch file: choose a case with --case (0 to {self.cases - 1})")
-        if not 0 <= case < self.cases:
-            self.fail(f"no case {case}; the batch has cases 0 to {self.cases - 1}")
-        status = int(self.f["/cases/status"][case])
-        if status != 1:
-            why = _text(self.f["/cases/error"][case]) if status == 2 else "it has not run yet"
-            self.fail(f"case {case} did not finish: {why}")
-
-    def finished(self):
-        """Indices of the finished cases of a batch."""
-        return np.flatnonzero(self.f["/cases/status"][()] == 1)
-
-    def parameter(self, key):
-        """Every case's value of a varied key (NaN where it is not a number)."""
-        names = [_text(n) for n in self.f["/cases/parameter_names"][()]]
-        if key not in names:
-            self.fail(f"the job does not vary '{key}'; it varies: {', '.join(names) or 'nothing'}")
-        return self.f["/cases/parameters"][:, names.index(key)]
-
-    # --- time series -----------------------------------------------------------------------
-    def line_tension(self, case=None):
-        """Times [T], end tensions [T, L, 2] (end A, end B) [N], line names."""
-        self.check_case(case)
-        if self.batch:
-            if "/series/line_tension" not in self.f:
-                self.fail("the batch kept no line tension series (job key series: [line_tension])")
-            return self.f["/series/time"][()], self.f["/series/line_tension"][case], self.line_names
-        a, b = self.f["/lines/tension_a"][()], self.f["/lines/tension_b"][()]
-        return self.f["/time"][()], np.stack([a, b], axis=-1), self.line_names
-
-    def body_pose(self, case=None):
-        """Times [T], poses [T, B, 6] (x, y, z [m], roll, pitch, yaw [rad]), body names; None without bodies."""
-        self.check_case(case)
-        if self.batch:
-            if "/series/body_pose" not in self.f:
-                return None
-            return self.f["/series/time"][()], self.f["/series/body_pose"][case], self.body_names
-        if "/bodies/pose" not in self.f:
-            return None
-        return self.f["/time"][()], self.f["/bodies/pose"][()], self.body_names
-
-    # --- failures --------------------------------------------------------------------------
-    def events(self, case=None):
-        """Failures in order: a list of (time [s], line index, cause)."""
-        self.check_case(case)
-        if self.batch:
-            n = min(int(self.f["/events/count"][case]), self.f["/events/time"].shape[1])
-            causes = ["time", "tension", "breaking"]
-            return [(float(self.f["/events/time"][case, i]), int(self.f["/events/line"][case, i]),
-                     causes[int(self.f["/events/cause"][case, i])]) for i in range(n)]
-        rows = self.f["/events"][()]
-        return [(float(r["time"]), self.line_names.index(_text(r["line"])), _text(r["cause"])) for r in rows]
-
-    def line_ends(self):
-        """Each line's end A and end B position at the start [L, 2, 3] [m]."""
-        if self.batch:
-            return self.f["/lines/end_position"][()]
-        if "/points/position" not in self.f:
-            self.fail("the run kept no point positions (output.points: false): no map can be drawn")
-        p = self.f["/points/position"][0]
-        a, b = self.f["/lines/end_a_point"][()], self.f["/lines/end_b_point"][()]
-        return np.stack([p[a], p[b]], axis=1)
+        _exit(f"{self.path}: {message}")
 
 
 def open_file(path):
     try:
         return Results(path)
     except (OSError, KeyError) as e:
-        print(f"{sys.argv[0].split('/')[-1]}: {path}: not a moorfarm result or batch file ({e})", file=sys.stderr)
-        raise SystemExit(2)
+        _exit(f"{path}: not a moorfarm result or batch file ({e})")

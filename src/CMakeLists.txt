@@ -100,3 +100,26 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/moorfarmConfig.cmake ${CMAKE_CURRENT_B
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/moorfarm)
 configure_file(cmake/moorfarm.pc.in ${CMAKE_CURRENT_BINARY_DIR}/moorfarm.pc @ONLY)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/moorfarm.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+# The Python package moorfarm: its pure-Python part (python/moorfarm/*.py) and the engine as the
+# extension moorfarm._core, laid out in build/python/moorfarm so that PYTHONPATH=build/python
+# imports it from the build tree; installed into PREFIX/lib/python3.X/dist-packages (on
+# Debian's path for the prefix /usr/local, where .ci/setup installs it).
+if(MOORFARM_PYTHON)
+  pybind11_add_module(moorfarm_python MODULE NO_EXTRAS python/module.cpp)
+  set_target_properties(moorfarm_python PROPERTIES OUTPUT_NAME _core
+                        LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/moorfarm)
+  target_link_libraries(moorfarm_python PRIVATE moorfarm_core)
+  target_link_options(moorfarm_python PRIVATE -Wl,--exclude-libs,ALL)
+  target_compile_options(moorfarm_python PRIVATE ${MOORFARM_WARNINGS})
+  target_include_directories(moorfarm_python PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+  set(MOORFARM_PYTHON_SOURCES python/moorfarm/__init__.py python/moorfarm/results.py)
+  foreach(f ${MOORFARM_PYTHON_SOURCES})
+    get_filename_component(name ${f} NAME)
+    configure_file(${f} ${PROJECT_BINARY_DIR}/python/moorfarm/${name} COPYONLY)
+  endforeach()
+  set(MOORFARM_PYTHON_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
+      CACHE STRING "where the Python package is installed, relative to the prefix")
+  install(TARGETS moorfarm_python LIBRARY DESTINATION ${MOORFARM_PYTHON_DIR}/moorfarm)
+  install(FILES ${MOORFARM_PYTHON_SOURCES} DESTINATION ${MOORFARM_PYTHON_DIR}/moorfarm)
+endif()

@@ -253,6 +253,20 @@ add_test(NAME example.coupling_c
   COMMAND moorfarm_coupling_example ${PROJECT_SOURCE_DIR}/farm/oc4_semi.yaml)
 set_tests_properties(example.coupling_c PROPERTIES PASS_REGULAR_EXPRESSION " 120\\.0 ")
 
+# The Python package from the build tree: statics, a run with overrides (to the bit the command
+# line's), errors, and step-wise coupling (what the C interface gives).
+if(MOORFARM_PYTHON)
+  add_test(NAME python.package
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_module.py ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+  set_tests_properties(python.package PROPERTIES TIMEOUT 300
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  # The notebook-style example of postproc/ runs and draws its figure.
+  add_test(NAME python.example
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/postproc/python_example.py -o ${CMAKE_CURRENT_BINARY_DIR}/tmp/python_example.png)
+  set_tests_properties(python.example PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "wrote .*python_example.png"
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endif()
+
 # The installed tree (cmake --install into a fresh prefix) serves outside projects: one with
 # find_package(moorfarm) in C++, one with pkg-config in C, both printing what the in-tree
 # example prints; the prefix holds the two public headers and nothing internal.

@@ -6,7 +6,7 @@
 # checks that the prefix holds the public headers and nothing internal.
 #   tests/scripts/install_consumer.sh BUILD_DIR SOURCE_DIR WORK_DIR IN_TREE_EXAMPLE
 set -euo pipefail
-build=$1 src=$2 work=$3 example=$4
+build=$1 src=$(cd "$2" && pwd) work=$3 example=$4
 rm -rf "$work" && mkdir -p "$work"
 prefix=$work/prefix
 cmake --install "$build" --prefix "$prefix" >/dev/null
@@ -26,4 +26,15 @@ export PKG_CONFIG_PATH=$prefix/lib/pkgconfig
 cc -o "$work/consumer_c" "$src/src/app/coupling_example.c" $(pkg-config --cflags --libs moorfarm) -lm
 LD_LIBRARY_PATH=$(pkg-config --variable=libdir moorfarm) "$work/consumer_c" "$farm" > "$work/pkgconfig.txt"
 diff "$work/in_tree.txt" "$work/pkgconfig.txt"
+
+# The Python package, imported from the prefix alone (from another directory, so nothing of
+# the source or build tree is on the path), runs the OC4 farm's statics.
+site=$(echo "$prefix"/lib/python3*/dist-packages)
+if [ -d "$site/moorfarm" ]; then
+  (cd / && PYTHONPATH=$site /usr/bin/python3 -c "
+import moorfarm
+assert moorfarm.__file__.startswith('$site'), moorfarm.__file__
+eq = moorfarm.statics('$farm')
+print('python: moorfarm', moorfarm.__version__, 'from the prefix: fairlead tension', round(eq['tension'][0, 1]), 'N')")
+fi
 echo "installed moorfarm $(pkg-config --modversion moorfarm): CMake and pkg-config consumers print what the in-tree example prints ($(wc -l < "$work/in_tree.txt") lines)"
