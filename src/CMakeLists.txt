@@ -76,6 +76,13 @@ target_compile_options(moorfarm PRIVATE ${MOORFARM_WARNINGS})
 add_executable(moorfarm_coupling_example app/coupling_example.c)
 target_link_libraries(moorfarm_coupling_example PRIVATE moorfarm::moorfarm m)
 
+# The same in Fortran, through the module over the C interface (api/moorfarm/moorfarm.f90).
+if(MOORFARM_FORTRAN)
+  add_executable(moorfarm_coupling_example_f api/moorfarm/moorfarm.f90 app/coupling_example.f90)
+  set_target_properties(moorfarm_coupling_example_f PROPERTIES Fortran_MODULE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fortran)
+  target_link_libraries(moorfarm_coupling_example_f PRIVATE moorfarm::moorfarm)
+endif()
+
 # The wave sums over components (env/Waves.cpp) vectorise sin, cos and exp only with
 # -ffast-math; it is confined to that file, whose results are the same on every rank of a run
 # (the file holds no NaN or infinity logic). Measured in README "Performance" (waves).
@@ -90,7 +97,7 @@ install(TARGETS moorfarm RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS moorfarm_shared EXPORT moorfarmTargets
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(FILES api/moorfarm/moorfarm_c.h api/moorfarm/moorfarm.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/moorfarm)
+install(FILES api/moorfarm/moorfarm_c.h api/moorfarm/moorfarm.hpp api/moorfarm/moorfarm.f90 DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/moorfarm)
 install(EXPORT moorfarmTargets NAMESPACE moorfarm:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/moorfarm)
 configure_package_config_file(cmake/moorfarmConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/moorfarmConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/moorfarm)

@@ -253,6 +253,13 @@ add_test(NAME example.coupling_c
   COMMAND moorfarm_coupling_example ${PROJECT_SOURCE_DIR}/farm/oc4_semi.yaml)
 set_tests_properties(example.coupling_c PROPERTIES PASS_REGULAR_EXPRESSION " 120\\.0 ")
 
+# The Fortran module over the C interface: its example prints what the C one prints.
+if(MOORFARM_FORTRAN)
+  add_test(NAME example.coupling_fortran
+    COMMAND bash -c "diff <($<TARGET_FILE:moorfarm_coupling_example> ${PROJECT_SOURCE_DIR}/farm/oc4_semi.yaml) <($<TARGET_FILE:moorfarm_coupling_example_f> ${PROJECT_SOURCE_DIR}/farm/oc4_semi.yaml) && echo same-output")
+  set_tests_properties(example.coupling_fortran PROPERTIES PASS_REGULAR_EXPRESSION "same-output")
+endif()
+
 # The Python package from the build tree: statics, a run with overrides (to the bit the command
 # line's), errors, and step-wise coupling (what the C interface gives).
 if(MOORFARM_PYTHON)

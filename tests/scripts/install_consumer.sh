@@ -2,6 +2,7 @@
 # The installed tree works for an outside project: `cmake --install` into a fresh prefix, then
 #   1. tests/install/ (CMake, find_package(moorfarm), C++ through moorfarm/moorfarm.hpp),
 #   2. src/app/coupling_example.c compiled alone with `pkg-config --cflags --libs moorfarm` (C),
+#   3. src/app/coupling_example.f90 with the installed moorfarm.f90 and pkg-config (Fortran),
 # both run on the OC4 farm and print, line for line, what the in-tree example prints. Also
 # checks that the prefix holds the public headers and nothing internal.
 #   tests/scripts/install_consumer.sh BUILD_DIR SOURCE_DIR WORK_DIR IN_TREE_EXAMPLE
@@ -11,7 +12,7 @@ rm -rf "$work" && mkdir -p "$work"
 prefix=$work/prefix
 cmake --install "$build" --prefix "$prefix" >/dev/null
 headers=$(cd "$prefix/include" && find . -type f | sort | tr '\n' ' ')
-[ "$headers" = "./moorfarm/moorfarm.hpp ./moorfarm/moorfarm_c.h " ] || { echo "installed headers: $headers"; exit 1; }
+[ "$headers" = "./moorfarm/moorfarm.f90 ./moorfarm/moorfarm.hpp ./moorfarm/moorfarm_c.h " ] || { echo "installed headers: $headers"; exit 1; }
 [ -x "$prefix/bin/moorfarm" ] || { echo "no bin/moorfarm"; exit 1; }
 "$prefix/bin/moorfarm" --version | head -1
 farm=$src/farm/oc4_semi.yaml
@@ -26,6 +27,15 @@ export PKG_CONFIG_PATH=$prefix/lib/pkgconfig
 cc -o "$work/consumer_c" "$src/src/app/coupling_example.c" $(pkg-config --cflags --libs moorfarm) -lm
 LD_LIBRARY_PATH=$(pkg-config --variable=libdir moorfarm) "$work/consumer_c" "$farm" > "$work/pkgconfig.txt"
 diff "$work/in_tree.txt" "$work/pkgconfig.txt"
+
+# Fortran: the installed module source compiled with the host, linked by pkg-config.
+if command -v gfortran >/dev/null; then
+  (cd "$work" && gfortran -o consumer_f "$prefix/include/moorfarm/moorfarm.f90" "$src/src/app/coupling_example.f90" \
+     $(pkg-config --libs moorfarm))
+  LD_LIBRARY_PATH=$(pkg-config --variable=libdir moorfarm) "$work/consumer_f" "$farm" > "$work/fortran.txt"
+  diff "$work/in_tree.txt" "$work/fortran.txt"
+  echo "fortran: the installed module's host prints what the in-tree example prints"
+fi
 
 # The Python package, imported from the prefix alone (from another directory, so nothing of
 # the source or build tree is on the path), runs the OC4 farm's statics.
