@@ -1,7 +1,7 @@
 # The OC4-DeepCwind mooring chain and the three-line OC4 mooring as a platform template.
 # Included by farm/oc4_semi.yaml and farm/oc4_array_2x2.yaml; check with:
 #   moorfarm check farm/oc4_semi.yaml
-# Sources: OpenFAST r-test MoorDyn/MAP decks for OC4 (see README "Validation").
+# Sources: OpenFAST r-test MoorDyn/MAP decks for OC4 (see tests/README.md, "Validation").
 line_types:
   oc4_chain:
     diameter: 0.0766         # m

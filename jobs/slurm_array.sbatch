@@ -4,7 +4,7 @@
 # which runs
 #   srun build/src/moorfarm run farm/array_32x32.yaml -o results/array_32x32_$SLURM_JOB_ID.h5
 # The result file is written collectively through MPI-IO: put it on the parallel file system.
-# Scaling expectations for this size are in README "Performance" (farm across ranks).
+# Scaling expectations for this size are in tests/README.md, "The farm across ranks".
 #SBATCH --job-name=moorfarm-array
 #SBATCH --nodes=4
 #SBATCH --ntasks-per-node=32

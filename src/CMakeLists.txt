@@ -46,7 +46,7 @@ target_compile_options(moorfarm_core PRIVATE ${MOORFARM_WARNINGS} ${MOORFARM_OPT
 target_compile_definitions(moorfarm_core PUBLIC ${MOORFARM_DEBUG_DEFS})
 # Position independent, so the shared library below can hold it; -fno-semantic-interposition
 # keeps GCC inlining and calling its functions directly, as in a non-PIC build (measured in
-# README "Install and link").
+# src/api/README.md, "Install and link").
 set_target_properties(moorfarm_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(moorfarm_core PRIVATE -fno-semantic-interposition)
 
@@ -85,7 +85,7 @@ endif()
 
 # The wave sums over components (env/Waves.cpp) vectorise sin, cos and exp only with
 # -ffast-math; it is confined to that file, whose results are the same on every rank of a run
-# (the file holds no NaN or infinity logic). Measured in README "Performance" (waves).
+# (the file holds no NaN or infinity logic). Measured in tests/README.md, "Waves".
 # -Wno-psabi: its block vectors are passed between inline helpers only, never across an ABI.
 set_source_files_properties(env/Waves.cpp PROPERTIES COMPILE_OPTIONS "-ffast-math;-Wno-psabi")
 

@@ -387,7 +387,7 @@ set_tests_properties(import.oc3_chains PROPERTIES ENVIRONMENT "OMPI_ALLOW_RUN_AS
 
 # The side-by-side comparison with MoorDyn needs MoorDyn, which is not part of this repository:
 # configure with -DMOORFARM_MOORDYN_ROOT=<a MoorDyn v2 install prefix> to build the driver
-# (README, "MoorDyn side by side").
+# (tests/README.md, "MoorDyn side by side").
 set(MOORFARM_MOORDYN_ROOT "" CACHE PATH "MoorDyn v2 install prefix, for tests/moordyn/moordyn_driver")
 if(MOORFARM_MOORDYN_ROOT)
   find_library(MOORDYN_LIBRARY NAMES moordyn PATHS ${MOORFARM_MOORDYN_ROOT}/lib ${MOORFARM_MOORDYN_ROOT}/lib64

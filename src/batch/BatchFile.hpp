@@ -1,5 +1,5 @@
 #pragma once
-// The batch file (README "Batch file reference"): one HDF5 file for a whole batch, opened by
+// The batch file (postproc/README.md, "Batch file reference"): one HDF5 file for a whole batch, opened by
 // every rank through MPI-IO. Its layout is fixed when the batch starts: a case table, per-case
 // summaries, failure events, optional time series, all sized for every case. A case's rows
 // are written by the rank that leads its group with independent I/O, its status last; so a

@@ -1,5 +1,5 @@
 #pragma once
-// Batch statistics over the cases that finished (README "Batch file reference"): empirical
+// Batch statistics over the cases that finished (postproc/README.md, "Batch file reference"): empirical
 // exceedance of the largest line tension, the probability of k failed lines, the size of the
 // cascades, and how often each line failed. Pure functions of the per-case summaries in case
 // order, so they are the same however the batch was run.

@@ -4,7 +4,7 @@
 // twice, for x86-64-v3 (AVX2 and FMA, 256-bit vectors) and for the baseline x86-64 (SSE2), and
 // the dynamic loader binds the one the CPU supports when the program starts (GCC's
 // target_clones, an ifunc resolved once). One binary then runs on any x86-64 and at near the
-// speed of a native build where AVX2 is there (README, "Performance": the builds compared).
+// speed of a native build where AVX2 is there (tests/README.md, "Builds and CPUs").
 // Helpers a marked function calls must be inlined into each clone to run at its width: GCC does
 // not inline a function of the default target into an x86-64-v3 clone on its own (the
 // architectures differ), so such helpers are marked MOORFARM_INLINE (always_inline).

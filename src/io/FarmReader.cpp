@@ -18,7 +18,7 @@
 namespace moorfarm::io {
 namespace {
 
-// What a farm file may ask for (README "Bounds"): each refused with its key and the bound.
+// What a farm file may ask for (README.md, "Command line": bounds): each refused with its key and the bound.
 constexpr long long kMaxPlatforms = 100000;       // platforms and bodies
 constexpr long long kMaxNodes = 50000000;         // line nodes in all (some 5 GB of state and copies)
 constexpr long long kMaxWaveComponents = 100000;  // components x directions

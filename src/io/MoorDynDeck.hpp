@@ -7,7 +7,7 @@
 // every reference to a line type, rod type, point, rod end or body; a feature moorfarm does not
 // model is an error naming it, never dropped. Messages name the deck, the line and the column:
 // "deck.dat:14:23: LINES: AttachB '9': there is no point 9 (points are 1 to 6)".
-// The mapping is documented in the README ("MoorDyn decks").
+// The mapping is documented in farm/README.md ("MoorDyn decks").
 #include <string>
 #include <vector>
 

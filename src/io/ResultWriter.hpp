@@ -1,5 +1,5 @@
 #pragma once
-// The result file (README "Result file reference"): one HDF5 file written through MPI-IO, with
+// The result file (postproc/README.md, "Result file reference"): one HDF5 file written through MPI-IO, with
 // time-major global datasets that every rank fills by hyperslab. Records are buffered in memory
 // and written in blocks of 64 records or every 30 s of wall time, whichever comes first; the
 // file is built as PATH.partial, flushed and renamed to PATH before statics, and flushed after

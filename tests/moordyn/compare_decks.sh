@@ -69,14 +69,14 @@ run_case oc3_surge lines.txt 60 0.5 "--surge 5 20 -90" "--surge 5 20 -90"
 run_case rod_hanging RodHanging.txt 60 0.5 "" ""
 # A buoyant rod released 10 m down, with added mass and no drag, rising: compared until its
 # top reaches the surface (2.3 s; a rod lying level across the surface is where the codes'
-# waterline rules differ, README).
+# waterline rules differ, tests/README.md).
 run_case rod_added_mass rod_tests/AddedMass.txt 4 0.05 "--no-ic" "--no-ic --until 2.3"
 
 # A free body carrying two 10 m cans (one fixed to it, one pinned), moored by three nylon lines
 # and a cable-buoyancy-cable chain. Neither code's initial solve converges on it (the 200 m
 # cable has 54 m of slack on a frictionless seabed: no rest without friction), so both start
 # from the deck's positions, the body 2 m above its cans' entry into the water: it drops in and
-# bobs. The differences are the codes' different rod models (README, MoorDyn side by side);
+# bobs. The differences are the codes' different rod models (tests/README.md, "MoorDyn side by side");
 # the three variants below take them apart one by one.
 run_case bodies_rods BodiesAndRods.dat 20 0.1 "--no-ic" "--no-ic"
 # 1. Everything submerged, the pinned can fixed to the body: the rods' hydrodynamics, the

@@ -23,7 +23,7 @@ CLI = os.path.join(BUILD, "src", "moorfarm")
 
 class Package(unittest.TestCase):
     def test_statics_gives_the_validated_fairlead_tension(self):
-        # README "Validation": the OC4 fairlead at rest with 20 segments, 1.1038 MN (the elastic
+        # tests/README.md, "Validation": the OC4 fairlead at rest with 20 segments, 1.1038 MN (the elastic
         # catenary 1.1054 MN); 1e-4: the number is given to 5 digits.
         eq = moorfarm.statics(OC4)
         self.assertTrue(eq["converged"])

@@ -1,7 +1,7 @@
 // solver.accuracy (solve/Accuracy.hpp): the pilot's predicted error against the error the run
 // it chooses actually has, measured against a converged reference; the reader's keys; a target
 // no scheme reaches. The study over seven scenes and three targets is
-// tests/bench/accuracy_study.py (README, "Speed or accuracy by a number").
+// tests/bench/accuracy_study.py (tests/README.md, "Speed or accuracy by a number").
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -69,7 +69,7 @@ def statics(farm, overrides=None, force=False):
 
 
 class Coupling(_core.Coupling):
-    """The C coupling interface for Python (README "Coupling to another code"): `platforms`
+    """The C coupling interface for Python (src/api/README.md): `platforms`
     (names, the order of poses and loads), init(poses), step(poses, dt), loads(), time,
     line_tensions() ({"lines", "tension" (L, 2) [N]} at the last step)."""
 

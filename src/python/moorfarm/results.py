@@ -1,5 +1,5 @@
-"""Read moorfarm result files and batch files (README "Result file reference" and "Batch file
-reference") into plain numpy arrays, with the names and units the files carry; the plotting
+"""Read moorfarm result files and batch files (postproc/README.md) into plain numpy arrays,
+with the names and units the files carry; the plotting
 scripts of postproc/ read through it too (postproc/moorfarm_h5.py).
 
     import moorfarm
