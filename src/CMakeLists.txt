@@ -26,6 +26,7 @@ add_library(moorfarm_core
   io/YamlField.cpp
   io/FarmReader.cpp
   io/ResultWriter.cpp
+  io/Xdmf.cpp
   io/MoorDynDeck.cpp
   parallel/Partition.cpp
   parallel/MpiExchange.cpp

@@ -13,6 +13,7 @@ add_executable(moorfarm_tests
   unit/test_catenary.cpp
   unit/test_waves.cpp
   unit/test_wind.cpp
+  unit/test_xdmf.cpp
   unit/test_batch.cpp
   unit/test_integrators.cpp
   unit/test_stability.cpp
@@ -272,6 +273,21 @@ if(MOORFARM_PYTHON)
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/postproc/python_example.py -o ${CMAKE_CURRENT_BINARY_DIR}/tmp/python_example.png)
   set_tests_properties(python.example PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "wrote .*python_example.png"
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endif()
+
+# ParaView reads the XDMF beside a result file (the floating row after its two failures, lines
+# with segment tensions): its "XDMF Reader" gives every record's points and fields as the file
+# holds them, and renders a picture offscreen (xvfb-run). Debian: paraview, python3-paraview, xvfb.
+find_program(PVPYTHON pvpython)
+find_program(XVFB_RUN xvfb-run)
+if(PVPYTHON AND XVFB_RUN)
+  add_test(NAME paraview.reads_the_xdmf
+    COMMAND bash -c "d=${CMAKE_CURRENT_BINARY_DIR}/tmp && rm -f $d/xdmf_row.h5 $d/xdmf_row.xdmf && $<TARGET_FILE:moorfarm> run ${PROJECT_SOURCE_DIR}/farm/oc4_floating_row.yaml -o $d/xdmf_row.h5 -q --set output.node_positions=true --set output.segment_tensions=true --set solver.duration=60 && ${XVFB_RUN} -a ${PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/paraview/read_xdmf.py $d/xdmf_row.xdmf $d/xdmf_row.h5 $d/xdmf_row.png")
+  set_tests_properties(paraview.reads_the_xdmf PROPERTIES TIMEOUT 300
+    PASS_REGULAR_EXPRESSION "paraview: 61 time steps, 9 blocks x records equal to the result file")
+else()
+  message(STATUS "pvpython or xvfb-run not found: the ParaView test of the XDMF output is not registered "
+                 "(Debian: paraview python3-paraview xvfb)")
 endif()
 
 # The installed tree (cmake --install into a fresh prefix) serves outside projects: one with

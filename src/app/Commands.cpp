@@ -403,6 +403,19 @@ void checkFarm(const RunOptions& options, std::ostream& out) {
   const long records = run.recordCount();
   out << "  results: " << records << " records every " << spec.output.interval << " s, about "
       << std::setprecision(3) << io::ResultWriter::estimateBytes(sys, spec.output, records) / 1e6 << " MB\n";
+  // The XDMF beside the result (io/Xdmf.hpp): what ParaView will show, and what it will not.
+  {
+    const bool lines = spec.output.node_positions && sys.totalNodes() > 0;
+    const bool others = (spec.output.points && !spec.points.empty()) || !sys.bodies().empty() || !sys.rods().empty();
+    out << "  3-D (OUT.xdmf beside the result, for ParaView): ";
+    if (!lines && !others)
+      out << "not written: nothing it can draw is recorded; set output.node_positions: true for the lines\n";
+    else if (!lines)
+      out << "points, bodies and rods only; the lines need output.node_positions: true\n";
+    else
+      out << "lines" << (spec.output.segment_tensions ? " coloured by segment tension" : " (their tension needs output.segment_tensions: true)")
+          << (others ? ", points, bodies and rods" : "") << "\n";
+  }
   // Memory: what this process holds now, measured (the model with its line and wave caches,
   // and statics), and what a run adds: the integrator's copies of the state and the result
   // writer's block of records. Per rank a run holds about its share of the model.

@@ -1,5 +1,10 @@
 #include "io/ResultWriter.hpp"
 
+#include <filesystem>
+#include <iostream>
+
+#include "io/Xdmf.hpp"
+
 #include "core/BuildInfo.hpp"
 
 #include <hdf5.h>
@@ -253,12 +258,28 @@ void ResultWriter::layout(const system::System& sys) {
     addChannel(node_pos_, "/lines/node_position", {static_cast<unsigned long long>(offsets.back()), 3}, "m",
                "node positions of all lines; line k owns rows node_offset[k] .. node_offset[k+1]-1, end A first", node_rows);
     writeIndex("/lines/node_offset", offsets, "first node row of each line in node_position (and the total)");
+    // Each segment's two node rows, in segment order: the lines as polylines (the XDMF's topology).
+    std::vector<long long> ends;
+    for (std::size_t r = 0; r + 1 < offsets.size(); ++r)
+      for (long long n = offsets[r]; n + 1 < offsets[r + 1]; ++n) ends.insert(ends.end(), {n, n + 1});
+    writeIndex("/lines/segment_nodes", ends,
+               "the node rows (into node_position) each segment joins, in segment order (segment_tension's columns)", 2);
   }
   if (output_.segment_tensions) {
     addChannel(seg_tension_, "/lines/segment_tension", {static_cast<unsigned long long>(seg_offsets.back())}, "N",
                "axial force (elastic + damping) in every segment; line k owns columns segment_offset[k] ..", segment_rows);
     writeIndex("/lines/segment_offset", seg_offsets, "first segment column of each line (and the total)");
   }
+  // What the XDMF beside the file (io/Xdmf.hpp) will describe; its times come from the records.
+  xdmf_.h5_name = std::filesystem::path(path_).filename().string();
+  xdmf_.nodes = offsets.back();
+  xdmf_.segments = seg_offsets.back();
+  xdmf_.node_positions = output_.node_positions;
+  xdmf_.segment_tensions = output_.segment_tensions;
+  xdmf_.points = static_cast<long long>(sys.points().size());
+  xdmf_.point_positions = output_.points;
+  xdmf_.bodies = static_cast<long long>(sys.bodies().size());
+  xdmf_.rods = static_cast<long long>(sys.rods().size());
 }
 
 void ResultWriter::closeAll() noexcept {
@@ -324,9 +345,10 @@ void ResultWriter::writeNames(const std::string& name, const std::vector<std::st
   H5Tclose(type);
 }
 
-void ResultWriter::writeIndex(const std::string& name, const std::vector<long long>& values, const char* description) {
-  const hsize_t dims[1] = {values.size()};
-  const hid_t space = H5Screate_simple(1, dims, nullptr);
+void ResultWriter::writeIndex(const std::string& name, const std::vector<long long>& values, const char* description,
+                              int columns) {
+  const hsize_t dims[2] = {values.size() / static_cast<hsize_t>(columns), static_cast<hsize_t>(columns)};
+  const hid_t space = H5Screate_simple(columns > 1 ? 2 : 1, dims, nullptr);
   const hid_t d = checkId(H5Dcreate2(file_, name.c_str(), H5T_NATIVE_LLONG, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "index create");
   if (!values.empty()) check(H5Dwrite(d, H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, xfer_, values.data()), "index write");
   stringAttribute(d, "description", description);
@@ -508,6 +530,7 @@ void ResultWriter::flush() {
     ch->buffer.clear();
   }
   written_ += static_cast<long>(n);
+  if (rank_ == 0) xdmf_.times.insert(xdmf_.times.end(), time_.begin(), time_.end());
   time_.clear();
   check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "file flush");
   last_flush_ = MPI_Wtime();
@@ -553,6 +576,16 @@ void ResultWriter::finish(const std::string& status) {
     writeFailed(e, err);
   }
   closeAll();
+  // The XDMF beside it, for ParaView: the records the file holds (a failed run's too).
+  if (rank_ == 0 && xdmf_.any()) {
+    try {
+      writeXdmf(xdmfPath(path_), xdmf_);
+    } catch (const OutputError& e) {
+      std::cerr << "moorfarm: warning: " << e.what() << " (the result file is complete without it)\n";
+    }
+  } else if (rank_ == 0) {
+    removeOwnXdmf(xdmfPath(path_));  // an earlier run's, which this file's arrays no longer match
+  }
   // A file removed (or replaced) while the run wrote it took the records with it: say so.
   struct stat st {};
   if (inode_ != 0 && (::stat(path_.c_str(), &st) != 0 || st.st_ino != inode_ || st.st_dev != device_))

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "io/Xdmf.hpp"
 #include "solve/Simulation.hpp"
 #include "system/FarmSpec.hpp"
 
@@ -71,7 +72,9 @@ class ResultWriter final : public solve::Observer {
   /// write ran into (errno, else the file system's state).
   [[noreturn]] void writeFailed(const std::exception& e, int err) const;
   void writeNames(const std::string& name, const std::vector<std::string>& names);
-  void writeIndex(const std::string& name, const std::vector<long long>& values, const char* description);
+  /// An integer dataset written at layout: `columns` > 1 makes it [values / columns, columns].
+  void writeIndex(const std::string& name, const std::vector<long long>& values, const char* description,
+                  int columns = 1);
 
   MPI_Comm comm_;
   std::string path_;
@@ -85,7 +88,8 @@ class ResultWriter final : public solve::Observer {
   long written_ = 0;
   double seconds_ = 0.0;
   bool open_ = false;
-  bool broken_ = false;  // a write failed: nothing more is written but the status
+  bool broken_ = false;
+  XdmfContent xdmf_;  // rank 0: what the XDMF beside the file describes  // a write failed: nothing more is written but the status
   static inline bool abandoned_ = false;
   std::vector<double> time_;
   struct EventRow {
