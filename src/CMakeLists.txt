@@ -77,6 +77,11 @@ target_compile_options(moorfarm PRIVATE ${MOORFARM_WARNINGS})
 add_executable(moorfarm_coupling_example app/coupling_example.c)
 target_link_libraries(moorfarm_coupling_example PRIVATE moorfarm::moorfarm m)
 
+# A coupled code across ranks (moorfarm_create_on): every rank the same poses, the farm split by
+# mooring cluster, every platform's loads on every rank.
+add_executable(moorfarm_coupling_mpi_example app/coupling_mpi_example.c)
+target_link_libraries(moorfarm_coupling_mpi_example PRIVATE moorfarm::moorfarm MPI::MPI_C m)
+
 # The same in Fortran, through the module over the C interface (api/moorfarm/moorfarm.f90).
 if(MOORFARM_FORTRAN)
   add_executable(moorfarm_coupling_example_f api/moorfarm/moorfarm.f90 app/coupling_example.f90)

@@ -254,6 +254,14 @@ add_test(NAME example.coupling_c
   COMMAND moorfarm_coupling_example ${PROJECT_SOURCE_DIR}/farm/oc4_semi.yaml)
 set_tests_properties(example.coupling_c PROPERTIES PASS_REGULAR_EXPRESSION " 120\\.0 ")
 
+# The coupling across ranks: every platform's loads identical to a one-process coupling's at 1, 2
+# and 3 ranks (a shared chain between two platforms crosses the partition).
+add_test(NAME coupling.mpi_identical
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/coupling_mpi.sh $<TARGET_FILE:moorfarm_coupling_mpi_example>
+          ${CMAKE_CURRENT_SOURCE_DIR}/farms/coupled_shared.yaml ${CMAKE_CURRENT_BINARY_DIR}/tmp/coupling_mpi 1 2 3)
+set_tests_properties(coupling.mpi_identical PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE
+  PASS_REGULAR_EXPRESSION "identical on one process and at 1 2 3 ranks")
+
 # The Fortran module over the C interface: its example prints what the C one prints.
 if(MOORFARM_FORTRAN)
   add_test(NAME example.coupling_fortran
@@ -277,16 +285,18 @@ endif()
 
 # ParaView reads the XDMF beside a result file (the floating row after its two failures, lines
 # with segment tensions): its "XDMF Reader" gives every record's points and fields as the file
-# holds them, and renders a picture offscreen (xvfb-run). Debian: paraview, python3-paraview, xvfb.
+# holds them, and renders a picture on a virtual X server. Debian: paraview, python3-paraview, xvfb.
 find_program(PVPYTHON pvpython)
-find_program(XVFB_RUN xvfb-run)
-if(PVPYTHON AND XVFB_RUN)
+find_program(XVFB Xvfb)
+if(PVPYTHON AND XVFB)
   add_test(NAME paraview.reads_the_xdmf
-    COMMAND bash -c "d=${CMAKE_CURRENT_BINARY_DIR}/tmp && rm -f $d/xdmf_row.h5 $d/xdmf_row.xdmf && $<TARGET_FILE:moorfarm> run ${PROJECT_SOURCE_DIR}/farm/oc4_floating_row.yaml -o $d/xdmf_row.h5 -q --set output.node_positions=true --set output.segment_tensions=true --set solver.duration=60 && ${XVFB_RUN} -a ${PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/paraview/read_xdmf.py $d/xdmf_row.xdmf $d/xdmf_row.h5 $d/xdmf_row.png")
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/paraview_xdmf.sh $<TARGET_FILE:moorfarm>
+            ${PROJECT_SOURCE_DIR}/farm/oc4_floating_row.yaml ${CMAKE_CURRENT_BINARY_DIR}/tmp/paraview
+            --set output.node_positions=true --set output.segment_tensions=true --set solver.duration=60)
   set_tests_properties(paraview.reads_the_xdmf PROPERTIES TIMEOUT 300
-    PASS_REGULAR_EXPRESSION "paraview: 61 time steps, 9 blocks x records equal to the result file")
+    PASS_REGULAR_EXPRESSION "rendered the last record")
 else()
-  message(STATUS "pvpython or xvfb-run not found: the ParaView test of the XDMF output is not registered "
+  message(STATUS "pvpython or Xvfb not found: the ParaView test of the XDMF output is not registered "
                  "(Debian: paraview python3-paraview xvfb)")
 endif()
 

@@ -5,6 +5,8 @@
 
 #include "core/Error.hpp"
 #include "io/FarmReader.hpp"
+#include "app/FarmRun.hpp"
+#include "parallel/MpiExchange.hpp"
 #include "solve/Simulation.hpp"
 
 namespace moorfarm::app {
@@ -14,7 +16,7 @@ struct Quiet final : solve::Observer {
 };
 }  // namespace
 
-Coupling::Coupling(const std::string& farm_file, const std::vector<std::string>& overrides)
+Coupling::Coupling(const std::string& farm_file, const std::vector<std::string>& overrides, MPI_Comm comm)
     : spec_(io::readFarm(farm_file, overrides)) {
   if (spec_.solver.accuracy > 0.0)
     throw InputError(farm_file + ": solver.accuracy chooses the step from a pilot of the whole run, which a coupled "
@@ -30,7 +32,25 @@ Coupling::Coupling(const std::string& farm_file, const std::vector<std::string>&
     spec_.platforms[k].motion = model::Motion{};
     spec_.platforms[k].motion.kind = model::Motion::Kind::External;
   }
-  sys_ = std::make_unique<system::System>(spec_);
+  // Across ranks as a run is split (app/FarmRun.hpp); alone, no MPI at all.
+  system::Ownership own;
+  if (comm != MPI_COMM_NULL) {
+    FarmSplit split = splitFarm(spec_, comm);
+    own = std::move(split.own);
+    exchange_ = std::move(split.exchange);
+  }
+  sys_ = std::make_unique<system::System>(spec_, own, exchange_.get());
+  if (exchange_) exchange_->rebuild(*sys_);
+  // A platform's loads come from the rank that integrates its cluster: the one that owns its
+  // points and rods (a cluster is never split).
+  for (int k : coupled_) {
+    int mine = -1;  // whether this rank owns its first coupled point or rod (-1: it has none)
+    for (int p = 0; p < static_cast<int>(spec_.points.size()) && mine < 0; ++p)
+      if (spec_.points[p].kind == model::PointKind::Coupled && spec_.points[p].platform == k) mine = sys_->ownsPoint(p);
+    for (int r = 0; r < static_cast<int>(spec_.rods.size()) && mine < 0; ++r)
+      if (spec_.rods[r].kind == model::RodKind::Coupled && spec_.rods[r].platform == k) mine = sys_->ownsRod(r);
+    owns_.push_back(mine < 0 ? own.rank == 0 : mine == 1);  // nothing hangs from it: rank 0 reports its zeros
+  }
   integrator_ = solve::makeIntegrator(spec_.solver.scheme);
   const VecX x0 = sys_->initialState();
   // As a run: a dt above the limit of the shapes the coupling starts from is refused, and
@@ -40,6 +60,7 @@ Coupling::Coupling(const std::string& farm_file, const std::vector<std::string>&
   dt_ = solve::chooseTimeStep(spec_.solver, *sys_, spec_.statics.enabled, &x0).dt;
   sys_->setGuardProvisional(false);
   pose_.assign(coupled_.size(), {});
+  motion_.assign(coupled_.size(), model::Motion{});
 }
 
 void Coupling::init(const double* poses) {
@@ -50,6 +71,7 @@ void Coupling::init(const double* poses) {
     m.t1 = 1.0;
     m.q0 = m.q1 = pose_[k];
     sys_->setPlatformMotion(coupled_[k], m);
+    motion_[k] = m;
   }
   t_ = 0.0;
   x_ = sys_->initialState();
@@ -80,6 +102,7 @@ void Coupling::step(const double* poses, double dt) {
     std::copy(poses + 6 * k, poses + 6 * k + 6, m.q1.begin());
     pose_[k] = m.q1;
     sys_->setPlatformMotion(coupled_[k], m);
+    motion_[k] = m;
   }
   Quiet quiet;
   solve::GuardOptions guard;
@@ -90,11 +113,48 @@ void Coupling::step(const double* poses, double dt) {
   t_ += n * dt_;
 }
 
-void Coupling::loads(double* out) const {
-  for (int k = 0; k < platforms(); ++k) {
-    const core::Vec6 f = sys_->platformMooringLoad(coupled_[k], t_);
-    std::copy(f.data(), f.data() + 6, out + 6 * k);
+void Coupling::save() {
+  auto s = std::make_unique<Saved>();
+  s->x = x_;
+  s->t = t_;
+  s->pose = pose_;
+  s->motion = motion_;
+  s->integrator = integrator_->clone();
+  s->waves = sys_->waveCaches();
+  s->pending_failures = sys_->pendingFailures();
+  saved_ = std::move(s);
+}
+
+void Coupling::restore() {
+  if (!saved_) throw InputError("coupling: restore without a saved state (call save first)");
+  if (sys_->pendingFailures() != saved_->pending_failures) {
+    std::ostringstream m;
+    m << "coupling: a line failed after the state was saved at t = " << saved_->t
+      << " s; a restore cannot undo a failure (save again after it)";
+    throw InputError(m.str());
   }
+  x_ = saved_->x;
+  t_ = saved_->t;
+  pose_ = saved_->pose;
+  motion_ = saved_->motion;
+  integrator_ = saved_->integrator->clone();  // the saved one stays for another restore
+  sys_->setWaveCaches(saved_->waves);
+  // The platforms moving as they were at the saved time, and the system evaluated there, so
+  // loads() reads the loads it read then.
+  for (int k = 0; k < platforms(); ++k) sys_->setPlatformMotion(coupled_[k], motion_[k]);
+  VecX dx(x_.size());
+  sys_->rhs(t_, x_, dx);
+}
+
+void Coupling::loads(double* out) const {
+  std::vector<double> all(6 * static_cast<std::size_t>(platforms()), 0.0);
+  for (int k = 0; k < platforms(); ++k) {
+    if (!owns_[k]) continue;
+    const core::Vec6 f = sys_->platformMooringLoad(coupled_[k], t_);
+    std::copy(f.data(), f.data() + 6, all.begin() + 6 * k);
+  }
+  if (exchange_) exchange_->fromOwners(all);  // the owner's values, bit for bit, on every rank
+  std::copy(all.begin(), all.end(), out);
 }
 
 }  // namespace moorfarm::app

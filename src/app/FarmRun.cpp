@@ -10,21 +10,29 @@
 
 namespace moorfarm::app {
 
-FarmRun::FarmRun(const system::FarmSpec& spec, MPI_Comm comm, bool force) : spec_(spec), force_(force) {
-  int rank = 0, size = 1;
-  MPI_Comm_rank(comm, &rank);
+FarmSplit splitFarm(const system::FarmSpec& spec, MPI_Comm comm) {
+  FarmSplit s;
+  int size = 1;
+  MPI_Comm_rank(comm, &s.own.rank);
   MPI_Comm_size(comm, &size);
   // On several ranks: the partition by mooring cluster (the same on every rank, so a bad
   // request fails everywhere alike), and the exchange that links the parts.
-  own_.rank = rank;
   if (size > 1) {
-    part_ = parallel::partitionFarm(spec_, size);
-    own_.line_rank = part_.line_rank;
-    own_.point_rank = part_.point_rank;
-    own_.body_rank = part_.body_rank;
-    own_.rod_rank = part_.rod_rank;
-    exchange_ = std::make_unique<parallel::MpiExchange>(comm);
+    s.part = parallel::partitionFarm(spec, size);
+    s.own.line_rank = s.part.line_rank;
+    s.own.point_rank = s.part.point_rank;
+    s.own.body_rank = s.part.body_rank;
+    s.own.rod_rank = s.part.rod_rank;
+    s.exchange = std::make_unique<parallel::MpiExchange>(comm);
   }
+  return s;
+}
+
+FarmRun::FarmRun(const system::FarmSpec& spec, MPI_Comm comm, bool force) : spec_(spec), force_(force) {
+  FarmSplit split = splitFarm(spec_, comm);
+  own_ = std::move(split.own);
+  part_ = std::move(split.part);
+  exchange_ = std::move(split.exchange);
   sys_ = std::make_unique<system::System>(spec_, own_, exchange_.get());
   if (exchange_) exchange_->rebuild(*sys_);
   // The guard on the initial shapes, before anything is written. Without statics they are

@@ -17,6 +17,17 @@
 
 namespace moorfarm::app {
 
+/// A farm split over the ranks of comm (collective): the partition by mooring cluster, each
+/// object's rank, and the exchange that links the parts; on one rank everything is its own and
+/// there is no exchange. Throws InputError, alike on every rank, for a partition that cannot be
+/// made (more ranks than clusters).
+struct FarmSplit {
+  system::Ownership own;
+  parallel::Partition part;
+  std::unique_ptr<parallel::MpiExchange> exchange;
+};
+FarmSplit splitFarm(const system::FarmSpec& spec, MPI_Comm comm);
+
 class FarmRun {
  public:
   /// Collective over comm. Throws InputError (the same on every rank) for a partition that

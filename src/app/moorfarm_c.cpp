@@ -1,6 +1,8 @@
 // The C interface: thin wrappers that turn exceptions into return codes and a message.
 #include <moorfarm/moorfarm_c.h>
 
+#include <mpi.h>
+
 #include <exception>
 #include <string>
 
@@ -41,6 +43,19 @@ moorfarm_coupling* moorfarm_create(const char* farm_file) {
   return c;
 }
 
+moorfarm_coupling* moorfarm_create_on(const char* farm_file, int fortran_comm) {
+  moorfarm_coupling* c = nullptr;
+  int up = 0;
+  MPI_Initialized(&up);
+  if (!up) {
+    last_error = "moorfarm_create_on: MPI is not initialised; call MPI_Init first (or use moorfarm_create on one process)";
+    return nullptr;
+  }
+  const MPI_Comm comm = MPI_Comm_f2c(fortran_comm);
+  if (guarded([&] { c = new moorfarm_coupling{moorfarm::app::Coupling(farm_file, {}, comm)}; }) != 0) return nullptr;
+  return c;
+}
+
 void moorfarm_destroy(moorfarm_coupling* c) { delete c; }
 
 int moorfarm_platform_count(const moorfarm_coupling* c) { return c->impl.platforms(); }
@@ -59,6 +74,14 @@ int moorfarm_step(moorfarm_coupling* c, const double* poses, double dt) {
 
 int moorfarm_loads(const moorfarm_coupling* c, double* loads) {
   return guarded([&] { c->impl.loads(loads); });
+}
+
+int moorfarm_save(moorfarm_coupling* c) {
+  return guarded([&] { c->impl.save(); });
+}
+
+int moorfarm_restore(moorfarm_coupling* c) {
+  return guarded([&] { c->impl.restore(); });
 }
 
 double moorfarm_time(const moorfarm_coupling* c) { return c->impl.time(); }

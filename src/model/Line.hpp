@@ -142,6 +142,10 @@ class Line {
   /// Wet weight per unit length (weight minus buoyancy) [N/m].
   double wetWeightPerLength() const;
 
+  /// Each node's cached wave kinematics, as a value (a coupling's saved state keeps it).
+  const env::WaveSites& waveSites() const { return waves_; }
+  void setWaveSites(const env::WaveSites& sites) { waves_ = sites; }
+
  private:
   double axialTension(double strain) const;
   Vec3 nodeLoad(const Vec3& r, const Vec3& v, const Vec3& q, double share, double wet, const Vec3& water_u,

@@ -155,11 +155,16 @@ PYBIND11_MODULE(_core, m) {
   m.def("statics", &statics, py::arg("farm"), py::arg("overrides"), py::arg("force"));
 
   py::class_<app::Coupling>(m, "Coupling")
-      .def(py::init([](const std::string& farm, const std::vector<std::string>& overrides) {
+      .def(py::init([](const std::string& farm, const std::vector<std::string>& overrides, const py::object& comm) {
              ensureMpi();
-             return new app::Coupling(farm, overrides);
+             if (comm.is_none()) return new app::Coupling(farm, overrides);
+             // An mpi4py communicator (its Fortran handle, py2f()) or the handle itself.
+             const int handle = py::hasattr(comm, "py2f") ? comm.attr("py2f")().cast<int>() : comm.cast<int>();
+             const MPI_Comm c = MPI_Comm_f2c(handle);
+             py::gil_scoped_release free;
+             return new app::Coupling(farm, overrides, c);
            }),
-           py::arg("farm"), py::arg("overrides"))
+           py::arg("farm"), py::arg("overrides"), py::arg("comm") = py::none())
       .def_property_readonly("platforms",
                              [](const app::Coupling& c) {
                                std::vector<std::string> names;
@@ -179,6 +184,8 @@ PYBIND11_MODULE(_core, m) {
              c.loads(out.mutable_data());
              return out;
            })
+      .def("save", &app::Coupling::save)
+      .def("restore", &app::Coupling::restore)
       .def("line_tensions", [](const app::Coupling& c) { return lineTensions(c.system()); })
       .def_property_readonly("time", &app::Coupling::time);
 }

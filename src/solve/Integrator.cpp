@@ -56,6 +56,7 @@ class Euler final : public Integrator {
     addScaled(x, dt, *start);
     t += dt;
   }
+  std::unique_ptr<Integrator> clone() const override { return std::make_unique<Euler>(*this); }
   int evaluationsPerStep() const override { return 1; }
   int order() const override { return 1; }
   double stabilityScale() const override { return 1.0; }  // |1 + z| <= 1: z in [-2, 0]
@@ -82,6 +83,7 @@ class Midpoint final : public Integrator {
     addScaled(x, dt, k_);
     t += dt;
   }
+  std::unique_ptr<Integrator> clone() const override { return std::make_unique<Midpoint>(*this); }
   int evaluationsPerStep() const override { return 2; }
   int order() const override { return 2; }
   double stabilityScale() const override { return 1.0; }  // |1 + z + z^2/2| <= 1: z in [-2, 0]
@@ -107,6 +109,7 @@ class Heun final : public Integrator {
     x += 0.5 * dt * (k1_ + k2_);
     t += dt;
   }
+  std::unique_ptr<Integrator> clone() const override { return std::make_unique<Heun>(*this); }
   int evaluationsPerStep() const override { return 2; }
   int order() const override { return 2; }
   double stabilityScale() const override { return 1.0; }  // same polynomial as the midpoint
@@ -141,6 +144,7 @@ class RK4 final : public Integrator {
     addScaled(x, dt / 6.0, acc_);
     t += dt;
   }
+  std::unique_ptr<Integrator> clone() const override { return std::make_unique<RK4>(*this); }
   int evaluationsPerStep() const override { return 4; }
   int order() const override { return 4; }
   double stabilityScale() const override { return 2.7853 / 2.0; }  // real-axis limit -2.7853
@@ -183,6 +187,7 @@ class AdamsBashforth final : public Integrator {
     t += dt;
   }
   void reset() override { history_.clear(); }
+  std::unique_ptr<Integrator> clone() const override { return std::make_unique<AdamsBashforth>(*this); }
   int evaluationsPerStep() const override { return 1; }
   int order() const override { return order_; }
   // Real-axis stability intervals of AB2 and AB3: [-1, 0] and [-6/11, 0].

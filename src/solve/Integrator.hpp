@@ -22,6 +22,9 @@ class Integrator {
   virtual void step(const RhsFn& f, double& t, VecX& x, double dt, const VecX* start = nullptr) = 0;
   /// Forget any history (after a topology change or a change of dt).
   virtual void reset() {}
+  /// A copy with this one's history (a multistep scheme's past derivatives), so that a run
+  /// saved and restored goes on as if it had not been (the coupling's save and restore).
+  virtual std::unique_ptr<Integrator> clone() const = 0;
   /// Right-hand-side evaluations per step, once started.
   virtual int evaluationsPerStep() const = 0;
   /// Nominal order of accuracy.

@@ -1253,6 +1253,27 @@ double System::bodyMass(int b) const {
   return m;
 }
 
+System::WaveCaches System::waveCaches() const {
+  WaveCaches c;
+  for (const model::Line& l : lines_) c.lines.push_back(l.waveSites());
+  c.rods = rod_probes_;
+  c.waterplanes = waterplane_probes_;
+  c.points = point_probes_;
+  c.bodies = body_probes_;
+  c.buoyancy = buoyancy_probes_;
+  return c;
+}
+
+void System::setWaveCaches(const WaveCaches& c) {
+  if (c.lines.size() != lines_.size()) throw std::logic_error("wave caches of another topology");
+  for (std::size_t k = 0; k < lines_.size(); ++k) lines_[k].setWaveSites(c.lines[k]);
+  rod_probes_ = c.rods;
+  waterplane_probes_ = c.waterplanes;
+  point_probes_ = c.points;
+  body_probes_ = c.bodies;
+  buoyancy_probes_ = c.buoyancy;
+}
+
 bool System::anyRotor() const {
   if (!env_->wind.active()) return false;
   for (const model::Body& b : bodies_)

@@ -140,6 +140,8 @@ class System {
   bool breakingWatched() const { return !breakable_.empty(); }
   /// True while some failure has not happened yet.
   bool failuresPending() const { return pending_failures_ > 0; }
+  /// Triggers (timed, tension, breaking) still to fire: falls by one with every failure.
+  int pendingFailures() const { return pending_failures_; }
   /// Line indices attached to point p, in order.
   const std::vector<Attachment>& attachments(int p) const { return point_lines_[p]; }
 
@@ -239,6 +241,16 @@ class System {
   /// A body's rotor at the last evaluation: the wind speed at its hub [m/s] and its thrust
   /// [N] (zeros for a body without one).
   std::array<double, 2> rotorState(int b) const { return rotor_state_[b]; }
+  /// The wave kinematics cached at every site (line nodes, rod slices, points, bodies, water
+  /// planes): each is sampled where its site was when it first needed it, so a run that goes
+  /// back in time (a coupling's restore) keeps them with the state to sample the sea as before.
+  struct WaveCaches {
+    std::vector<env::WaveSites> lines;
+    std::vector<std::vector<env::WaveProbe>> rods, waterplanes;
+    std::vector<env::WaveProbe> points, bodies, buoyancy;
+  };
+  WaveCaches waveCaches() const;
+  void setWaveCaches(const WaveCaches& c);
   bool anyRotor() const;
   /// Net force and moment that the lines exert on platform k about its reference point at
   /// time t, through its coupled points, plus the loads on its coupled rods [N, N m] (valid

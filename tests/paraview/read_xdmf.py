@@ -56,6 +56,8 @@ with h5py.File(h5, "r") as f:
         segs = f["/lines/segment_nodes"].shape[0]
         assert blocks["lines"].GetNumberOfCells() == segs, (blocks["lines"].GetNumberOfCells(), segs)
 
+print(f"paraview: {len(times)} time steps, {checked} blocks x records equal to the result file", flush=True)
+
 view = GetActiveViewOrCreate("RenderView")
 view.ViewSize = [1200, 500]
 view.ViewTime = times[-1]
@@ -74,4 +76,4 @@ ResetCamera(view)
 view.GetActiveCamera().Dolly(1.7)  # the farm fills the picture: its extent is long and flat
 Render(view)
 SaveScreenshot(png, view, ImageResolution=[1200, 500])
-print(f"paraview: {len(times)} time steps, {checked} blocks x records equal to the result file, wrote {png}")
+print(f"paraview: rendered the last record, wrote {png}")

@@ -8,6 +8,7 @@
 
 #include "TestFarms.hpp"
 #include "app/Coupling.hpp"
+#include "core/Error.hpp"
 #include <moorfarm/moorfarm.hpp>
 #include <moorfarm/moorfarm_c.h>
 #include "io/FarmReader.hpp"
@@ -101,4 +102,70 @@ TEST(Coupling, CppWrapperThrowsWhatTheCInterfaceSays) {
   ASSERT_EQ(std::sscanf(moorfarm::Farm::version().c_str(), "%d.%d.%d (commit ", &major, &minor, &patch), 3)
       << moorfarm::Farm::version();
   EXPECT_EQ(moorfarm_version(), major * 10000 + minor * 100 + patch);
+}
+
+namespace {
+
+/// The surge of the coupling tests: 4 m over 60 s, as pose i of steps of 0.1 s.
+std::vector<double> surge(int i) {
+  std::vector<double> p(6, 0.0);
+  p[0] = 4.0 * std::sin(2.0 * kPi * i * 0.1 / 60.0);
+  return p;
+}
+
+}  // namespace
+
+TEST(Coupling, ARestoredStateStepsOnAsIfItHadNeverBeenLeft) {
+  // A predictor-corrector host: save at t = 1 s, step 0.5 s ahead with a predicted motion
+  // (another surge), restore, and step again with the real one. Its loads must be those of a
+  // run that stepped the real motion straight through, to the bit: the state, time, poses and
+  // the multistep scheme's history (ab3) and the wave caches of every site (a JONSWAP sea;
+  // without them the restored run differed in the 6th digit) all come back. The loads right after restore() are the saved time's.
+  const std::vector<std::string> over = {"solver.scheme=ab3", "solver.dt=0.002",
+                                         "environment.waves={type: jonswap, hs: 4, tp: 9, components: 40, seed: 2}"};
+  const std::string farm = testfarms::sourcePath("farm/oc4_semi.yaml");
+  app::Coupling straight(farm, over), host(farm, over);
+  std::vector<double> zero(6, 0.0), loads(6), expected(6), at_save(6), after_restore(6);
+  straight.init(zero.data());
+  host.init(zero.data());
+  for (int i = 1; i <= 10; ++i) {
+    straight.step(surge(i).data(), 0.1);
+    host.step(surge(i).data(), 0.1);
+  }
+  host.save();
+  host.loads(at_save.data());
+  for (int i = 11; i <= 15; ++i) {
+    std::vector<double> predicted = surge(i);
+    predicted[0] += 0.3;  // the predictor's guess is off
+    host.step(predicted.data(), 0.1);
+  }
+  host.restore();
+  EXPECT_DOUBLE_EQ(host.time(), 1.0);
+  host.loads(after_restore.data());
+  for (int j = 0; j < 6; ++j) EXPECT_EQ(after_restore[j], at_save[j]) << j;
+  for (int i = 11; i <= 20; ++i) {
+    straight.step(surge(i).data(), 0.1);
+    host.step(surge(i).data(), 0.1);
+    straight.loads(expected.data());
+    host.loads(loads.data());
+    for (int j = 0; j < 6; ++j) ASSERT_EQ(loads[j], expected[j]) << "step " << i << ", load " << j;
+  }
+  host.restore();  // the saved state stays for another restore
+  EXPECT_DOUBLE_EQ(host.time(), 1.0);
+}
+
+TEST(Coupling, ARestoreCannotUndoAFailure) {
+  app::Coupling c(testfarms::sourcePath("farm/oc4_semi.yaml"), {"failures=[{point: T1.F1, lines: [T1.L1], time: 1.5}]"});
+  std::vector<double> zero(6, 0.0);
+  EXPECT_THROW(c.restore(), InputError);  // nothing saved yet
+  c.init(zero.data());
+  c.step(zero.data(), 1.0);
+  c.save();
+  c.step(zero.data(), 1.0);  // T1.L1 lets go at 1.5 s
+  try {
+    c.restore();
+    ADD_FAILURE() << "restored across a failure";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("a line failed after the state was saved at t = 1"), std::string::npos) << e.what();
+  }
 }

@@ -22,7 +22,8 @@ module moorfarm
   implicit none
   private
   public :: moorfarm_farm, moorfarm_open, moorfarm_close, moorfarm_platforms, moorfarm_name, moorfarm_start, &
-            moorfarm_advance, moorfarm_get_loads, moorfarm_now, moorfarm_error, moorfarm_version_text, c_double
+            moorfarm_advance, moorfarm_get_loads, moorfarm_now, moorfarm_error, moorfarm_version_text, &
+            moorfarm_save_state, moorfarm_restore_state, c_double
 
   type :: moorfarm_farm
     type(c_ptr) :: handle = c_null_ptr
@@ -34,6 +35,12 @@ module moorfarm
       character(kind=c_char), intent(in) :: farm_file(*)
       type(c_ptr) :: c_create
     end function c_create
+    function c_create_on(farm_file, comm) bind(c, name="moorfarm_create_on")
+      import :: c_ptr, c_char, c_int
+      character(kind=c_char), intent(in) :: farm_file(*)
+      integer(c_int), value :: comm
+      type(c_ptr) :: c_create_on
+    end function c_create_on
     subroutine c_destroy(c) bind(c, name="moorfarm_destroy")
       import :: c_ptr
       type(c_ptr), value :: c
@@ -73,6 +80,16 @@ module moorfarm
       type(c_ptr), value :: c
       real(c_double) :: c_time
     end function c_time
+    function c_save(c) bind(c, name="moorfarm_save")
+      import :: c_ptr, c_int
+      type(c_ptr), value :: c
+      integer(c_int) :: c_save
+    end function c_save
+    function c_restore(c) bind(c, name="moorfarm_restore")
+      import :: c_ptr, c_int
+      type(c_ptr), value :: c
+      integer(c_int) :: c_restore
+    end function c_restore
     function c_last_error() bind(c, name="moorfarm_last_error")
       import :: c_ptr
       type(c_ptr) :: c_last_error
@@ -108,12 +125,19 @@ contains
     end do
   end function from_c
 
-  !> Read a farm file (YAML or a MoorDyn deck); ierr = 0 on success.
-  subroutine moorfarm_open(farm, farm_file, ierr)
+  !> Read a farm file (YAML or a MoorDyn deck); ierr = 0 on success. With `comm` (a Fortran
+  !> MPI communicator, MPI initialised), the farm is split over its ranks, which all make the
+  !> same calls after; without it, this process alone.
+  subroutine moorfarm_open(farm, farm_file, ierr, comm)
     type(moorfarm_farm), intent(out) :: farm
     character(len=*), intent(in) :: farm_file
     integer, intent(out) :: ierr
-    farm%handle = c_create(trim(farm_file) // c_null_char)
+    integer, intent(in), optional :: comm
+    if (present(comm)) then
+      farm%handle = c_create_on(trim(farm_file) // c_null_char, int(comm, c_int))
+    else
+      farm%handle = c_create(trim(farm_file) // c_null_char)
+    end if
     ierr = merge(0, 1, c_associated(farm%handle))
   end subroutine moorfarm_open
 
@@ -170,6 +194,21 @@ contains
     type(moorfarm_farm), intent(in) :: farm
     moorfarm_now = c_time(farm%handle)
   end function moorfarm_now
+
+  !> Keep the state (lines, bodies, time, poses, a multistep scheme's history) to return to:
+  !> a predictor-corrector host saves, predicts, restores and corrects.
+  subroutine moorfarm_save_state(farm, ierr)
+    type(moorfarm_farm), intent(inout) :: farm
+    integer, intent(out) :: ierr
+    ierr = c_save(farm%handle)
+  end subroutine moorfarm_save_state
+
+  !> Back to the saved state (ierr /= 0 without one, or when a line failed since).
+  subroutine moorfarm_restore_state(farm, ierr)
+    type(moorfarm_farm), intent(inout) :: farm
+    integer, intent(out) :: ierr
+    ierr = c_restore(farm%handle)
+  end subroutine moorfarm_restore_state
 
   !> Why the last call failed.
   function moorfarm_error() result(text)

@@ -45,6 +45,9 @@ class Farm {
     return out;
   }
   double time() const { return moorfarm_time(c_); }
+  /// Keep the state and return to it (predictor-corrector hosts): see moorfarm_save.
+  void save() { check(moorfarm_save(c_)); }
+  void restore() { check(moorfarm_restore(c_)); }
 
   static std::string version() { return moorfarm_version_string(); }
 

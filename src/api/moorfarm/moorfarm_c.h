@@ -22,8 +22,14 @@ MOORFARM_API const char* moorfarm_version_string(void);
 
 typedef struct moorfarm_coupling moorfarm_coupling;
 
-/* Read a farm file; NULL on error. */
+/* Read a farm file; NULL on error. One process, no MPI (nothing needs MPI_Init). */
 MOORFARM_API moorfarm_coupling* moorfarm_create(const char* farm_file);
+/* The same across the ranks of a communicator, given as its Fortran handle (MPI_Comm_c2f(comm)
+ * in C; a Fortran communicator as it is), so that this header needs no mpi.h: collective, MPI
+ * initialised by the host. The farm is split by mooring cluster over the ranks as `mpirun
+ * moorfarm run` splits it; every rank then makes every call below with the same arguments, and
+ * every rank gets every platform's loads, identical to the bit to a one-process coupling. */
+MOORFARM_API moorfarm_coupling* moorfarm_create_on(const char* farm_file, int fortran_comm);
 MOORFARM_API void moorfarm_destroy(moorfarm_coupling* c);
 MOORFARM_API int moorfarm_platform_count(const moorfarm_coupling* c);
 MOORFARM_API const char* moorfarm_platform_name(const moorfarm_coupling* c, int k);
@@ -33,6 +39,12 @@ MOORFARM_API int moorfarm_step(moorfarm_coupling* c, const double* poses, double
 /* loads: force [N] and moment about the platform's reference point [N m] per platform. */
 MOORFARM_API int moorfarm_loads(const moorfarm_coupling* c, double* loads);
 MOORFARM_API double moorfarm_time(const moorfarm_coupling* c);
+/* Keep the state (lines, bodies, time, poses, a multistep scheme's history) and return to it,
+ * for hosts that step an interval again (predictor-corrector, implicit coupling): after
+ * moorfarm_restore the steps are those of a run that never left the saved state, to the bit.
+ * One saved state per handle; moorfarm_restore fails without one or when a line failed since. */
+MOORFARM_API int moorfarm_save(moorfarm_coupling* c);
+MOORFARM_API int moorfarm_restore(moorfarm_coupling* c);
 MOORFARM_API const char* moorfarm_last_error(void);
 
 #ifdef __cplusplus

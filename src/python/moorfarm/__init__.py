@@ -71,7 +71,10 @@ def statics(farm, overrides=None, force=False):
 class Coupling(_core.Coupling):
     """The C coupling interface for Python (src/api/README.md): `platforms`
     (names, the order of poses and loads), init(poses), step(poses, dt), loads(), time,
-    line_tensions() ({"lines", "tension" (L, 2) [N]} at the last step)."""
+    line_tensions() ({"lines", "tension" (L, 2) [N]} at the last step), save() and restore()
+    (one saved state to return to, for predictor-corrector hosts)."""
 
-    def __init__(self, farm, overrides=None):
-        super().__init__(str(farm), _sets(overrides))
+    def __init__(self, farm, overrides=None, comm=None):
+        """`comm`: an mpi4py communicator (or its Fortran handle) to split the farm over its
+        ranks, every rank then making the same calls; None: this process alone."""
+        super().__init__(str(farm), _sets(overrides), comm)
