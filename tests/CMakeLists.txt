@@ -276,6 +276,12 @@ if(MOORFARM_PYTHON)
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/test_module.py ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
   set_tests_properties(python.package PROPERTIES TIMEOUT 300
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+  # The Python coupling across 3 ranks (mpi4py's COMM_WORLD) prints what the C coupling on one
+  # process prints, to the last digit (mpi4py: Debian python3-mpi4py, which ParaView brings).
+  add_test(NAME python.coupling_mpi
+    COMMAND bash -c "d=${CMAKE_CURRENT_BINARY_DIR}/tmp/python_mpi && mkdir -p $d && $<TARGET_FILE:moorfarm_coupling_mpi_example> --serial ${CMAKE_CURRENT_SOURCE_DIR}/farms/coupled_shared.yaml > $d/c.txt && mpirun -n 3 --oversubscribe ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/python/coupling_mpi.py ${CMAKE_CURRENT_SOURCE_DIR}/farms/coupled_shared.yaml > $d/py.txt && test -s $d/c.txt && diff $d/c.txt $d/py.txt && echo python-mpi-same")
+  set_tests_properties(python.coupling_mpi PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE PASS_REGULAR_EXPRESSION "python-mpi-same"
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;${MPI_ENV}")
   # The notebook-style example of postproc/ runs and draws its figure.
   add_test(NAME python.example
     COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/postproc/python_example.py -o ${CMAKE_CURRENT_BINARY_DIR}/tmp/python_example.png)
