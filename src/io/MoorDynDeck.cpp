@@ -707,6 +707,13 @@ void DeckReader::readOptions() {
       if (it == schemes.end())
         fail(r, 0, "tScheme '" + value + "' is not one moorfarm has; allowed: Euler, Heun, RK2, RK4, AB2, AB3");
       scheme_ = it->second;
+      if (scheme_ == "heun")
+        warnings_.push_back(name_ + ":" + std::to_string(r.line) +
+                            ": tScheme Heun imported as moorfarm's heun, the classic two-evaluation Heun "
+                            "(explicit trapezoidal rule). MoorDyn's Heun predicts with the derivative of the step "
+                            "before and corrects once: one evaluation a step, so moorfarm's costs twice the "
+                            "evaluations at the same dtM and differs from it by the schemes' error; ab2 is the "
+                            "one-evaluation second-order scheme here (solver.scheme)");
     } else if (key == "g" || key == "gravity") g_ = num();
     else if (key == "rho" || key == "wtrdnsty" || key == "rhow") rho_ = num();
     else if (key == "wtrdpth") depth_ = num();

@@ -284,4 +284,15 @@ TEST(MoorDynDeckError, TableFilesMustBeRegularAndCountsBounded) {
            "NumSegs '99999999999999999999' must be a whole number from 1 to 999999999");
 }
 
+TEST(MoorDynDeck, HeunIsImportedAsTheClassicHeunWithAWarningNamingTheLine) {
+  // MoorDyn's Heun takes one evaluation a step (a predictor from the step before's derivative);
+  // moorfarm's heun takes two: the same name for two schemes, so the import says so.
+  const io::DeckImport imported = importDeck(replaced(kDeck, "RK4 tScheme", "Heun tScheme"));
+  EXPECT_EQ(YAML::Load(imported.yaml)["solver"]["scheme"].as<std::string>(), "heun");
+  ASSERT_EQ(imported.warnings.size(), 2u);
+  EXPECT_NE(imported.warnings[0].find("deck.dat:20: tScheme Heun imported as moorfarm's heun"), std::string::npos)
+      << imported.warnings[0];
+  EXPECT_NE(imported.warnings[0].find("one evaluation a step"), std::string::npos) << imported.warnings[0];
+}
+
 }  // namespace moorfarm
