@@ -12,7 +12,9 @@
 # at its end, is towed through the water with kinks across it (its tension near zero, nothing
 # but drag acts on them); the instability monitor once took that for a held instability and
 # stopped the run at about 420 s, and now judges a plateau only along a line or against the
-# seabed. Runs at this step and at half of it agree to 0.5 % of each tension's standard
+# seabed; and at 488 s (at this step and at half of it) for C1a gone slack, every segment shorter
+# than its length, its nodes moving along it: along a line a zig-zag is now held only next to a
+# taut segment (2026-12-24), and the run reaches 600 s. Runs at this step and at half of it agree to 0.5 % of each tension's standard
 # deviation up to 460 s; after that the T2 side, whose B2 chains snap between a few kN and
 # 1.9 MN with each wave as T2 drifts downwind and heaves by up to 18 m (the simplified
 # platform's hydrodynamics, open work), parts: T2 13 m apart at 600 s. Read its time series

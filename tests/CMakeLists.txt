@@ -84,14 +84,14 @@ add_test(NAME example.run.shared_mooring_demo
 set_tests_properties(example.run.shared_mooring_demo PROPERTIES
   FAIL_REGULAR_EXPRESSION "numerically unstable|not reached"
   ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
-# Its failure case past the moment the monitor once stopped it (about 420 s): the rope C1a,
-# left dangling from W1, is towed through the water with kinks across it that nothing but drag
-# acts on (99.9 % of its zig-zag across the line, held at 21 % of its motion at this step and at
-# half of it); the plateau verdict now watches only a zig-zag along a line or against the seabed.
+# Its failure case to the end, past the moments the monitor once stopped it: about 420 s (the
+# rope C1a, left dangling from W1, towed through the water with kinks across it that nothing
+# but drag acts on; the plateau verdict now watches only a zig-zag along a line or against the
+# seabed) and 488 s (C1a slack, all its segments shorter than their length, its nodes moving
+# along it: along a line the zig-zag counts only next to a taut segment).
 add_test(NAME example.run.shared_mooring_demo_after_failure
   COMMAND moorfarm run ${PROJECT_SOURCE_DIR}/farm/shared_mooring_demo.yaml
-          -o ${CMAKE_CURRENT_BINARY_DIR}/tmp/example_shared_demo_failure.h5 --set solver.duration=440
-          --set output.interval=10)
+          -o ${CMAKE_CURRENT_BINARY_DIR}/tmp/example_shared_demo_failure.h5 --set output.interval=10)
 set_tests_properties(example.run.shared_mooring_demo_after_failure PROPERTIES
   PASS_REGULAR_EXPRESSION "t = 300 s: line C1b let go of X"
   FAIL_REGULAR_EXPRESSION "numerically unstable|not reached"

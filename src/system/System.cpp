@@ -1110,8 +1110,18 @@ void System::monitorSignals(const VecX& x, MonitorSignals& out) const {
       continue;
     }
     // The node's tangent from its neighbours' positions; "on the seabed" within a diameter.
+    // Along the line the zig-zag is held only where a segment next to the node is taut: a
+    // slack segment (shorter than its unstretched length) has no stiffness and no damping
+    // against it (tension-only), so a slack rope's nodes move along it as drag and their
+    // neighbours take them. The paper's demonstration's C1a, slack and kinked after its
+    // failure, was stopped at 488 s at its step and at half of it for such a zig-zag.
     const double* r = x.data() + line_offset_[k];
     const double near_bed = -env_->depth + lines_[k].type().diameter;
+    const double l0 = lines_[k].segmentLength();
+    auto taut = [&](int a, int b) {
+      const Vec3 s(r[3 * b] - r[3 * a], r[3 * b + 1] - r[3 * a + 1], r[3 * b + 2] - r[3 * a + 2]);
+      return s.squaredNorm() > l0 * l0;
+    };
     double held = 0.0;
     for (int i = 1; i + 1 < m; ++i) {
       const Vec3 d(v[3 * (i + 1)] - 2.0 * v[3 * i] + v[3 * (i - 1)],
@@ -1121,7 +1131,7 @@ void System::monitorSignals(const VecX& x, MonitorSignals& out) const {
       h += d2;
       if (r[3 * i + 2] < near_bed) {
         held += d2;
-      } else {
+      } else if (taut(i - 1, i) || taut(i, i + 1)) {
         const Vec3 t(r[3 * (i + 1)] - r[3 * (i - 1)], r[3 * (i + 1) + 1] - r[3 * (i - 1) + 1],
                      r[3 * (i + 1) + 2] - r[3 * (i - 1) + 2]);
         const double t2 = t.squaredNorm(), along = t.dot(d);

@@ -436,3 +436,42 @@ TEST(Guard, StaticsOfAFreePointWithNothingToHoldItIsRefusedWithTheWayOut) {
     EXPECT_NE(m.find("statics.enabled: false"), std::string::npos) << m;
   }
 }
+
+TEST(Monitor, AlongASlackLineTheZigzagIsNotHeldAlongATautOneItIs) {
+  // The plateau verdict judges the zig-zag that stiffness and damping act on (the "held"
+  // part): along a taut line, and against the seabed. A slack line (segments shorter than
+  // their unstretched length) has neither along it: a rope left slack and kinked after a
+  // failure moves along itself as drag has it (the paper's demonstration was stopped so at
+  // 488 s, at its step and at half of it). The same nodes, the same zig-zag velocities along
+  // the line: on the slack line none of it is held, on the taut line all of it is.
+  const std::string line = R"(
+environment: {depth: 500.0}
+line_types: {rope: {diameter: 0.1, mass_per_length: 8.0, EA: 1.0e7, BA: -0.5, Cd: 1.2, Ca: 1.0}}
+points: {A: {type: fixed, position: [0, 0, -100]}, B: {type: fixed, position: [100, 0, -100]}}
+lines: {L1: {type: rope, length: LENGTH, segments: 10, end_a: A, end_b: B}}
+statics: {enabled: false}
+solver: {duration: 1}
+)";
+  for (const double length : {150.0, 90.0}) {  // slack (150 m between points 100 m apart), taut
+    std::string yaml = line;
+    yaml.replace(yaml.find("LENGTH"), 6, std::to_string(length));
+    const auto spec = io::readFarm(testfarms::writeTmp("zigzag.yaml", yaml));
+    system::System sys(spec);
+    VecX x = sys.initialState();
+    const int m = 9;  // internal nodes
+    ASSERT_EQ(x.size(), 6 * m);
+    for (int i = 0; i < m; ++i) {
+      x[3 * i] = 10.0 * (i + 1);  // nodes evenly on the straight chord, 10 m apart
+      x[3 * i + 1] = 0.0;
+      x[3 * i + 2] = -100.0;
+      x[3 * m + 3 * i] = (i % 2 ? 0.1 : -0.1);  // velocities alternating along the line
+    }
+    system::System::MonitorSignals sig;
+    sys.monitorSignals(x, sig);
+    ASSERT_GT(sig.high[0], 0.0);
+    if (length > 100.0)
+      EXPECT_EQ(sig.held[0], 0.0) << "slack: 10 m segments of 15 m unstretched length";
+    else
+      EXPECT_NEAR(sig.held[0], sig.high[0], 1e-12 * sig.high[0]) << "taut: every node's zig-zag is along the line";
+  }
+}
