@@ -8,6 +8,8 @@
 # connection 31 m from the float.
 #   moorfarm run farm/shared_mooring_demo.yaml -o demo.h5
 #   moorfarm run farm/shared_mooring_demo.yaml -o demo_intact.h5 --set failures.0.time=1.0e9
+# Its 600 s, failure included, at the guard's step (0.6 ms, rk2): 20.8 s of dynamics on one core
+# of the AMD EPYC VM (29x real time; medians of 3, 2026-12-24), statics about 2 s more.
 # After the failure (2026-12-17): the rope C1a, left dangling from W1 with the free connection X
 # at its end, is towed through the water with kinks across it (its tension near zero, nothing
 # but drag acts on them); the instability monitor once took that for a held instability and
