@@ -6,6 +6,8 @@
 #include <exception>
 #include <vector>
 
+#include <mpi.h>  // from the target's MPI usage (moorfarmConfig.cmake)
+
 #include <moorfarm/moorfarm.hpp>
 
 int main(int argc, char** argv) {
@@ -14,7 +16,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    std::fprintf(stderr, "moorfarm %s\n", moorfarm::Farm::version().c_str());
+    int mpi_version = 0, mpi_subversion = 0;
+    MPI_Get_version(&mpi_version, &mpi_subversion);  // links through moorfarm::moorfarm alone
+    std::fprintf(stderr, "moorfarm %s, MPI %d.%d\n", moorfarm::Farm::version().c_str(), mpi_version, mpi_subversion);
     moorfarm::Farm farm(argv[1]);
     std::vector<double> pose(6 * farm.platforms(), 0.0);
     farm.init(pose);
