@@ -472,12 +472,14 @@ model::Body readBody(const Field& f, const std::string& name, bool placed, const
       rotor.hub = r["hub"].vec3("m");
       const Field t = r["thrust"];
       t.expectMap({"rows", "file"});
+      std::vector<double> speeds, thrusts;
       for (const auto& row : readTimeTable(t, 2, base_dir, "thrust curve", "wind speed [m/s], thrust [N]")) {
         if (!(row[0] >= 0.0)) t.fail("a thrust curve's wind speeds must be >= 0 m/s; found " + std::to_string(row[0]));
         if (!(row[1] >= 0.0)) t.fail("a thrust curve's thrusts must be >= 0 N; found " + std::to_string(row[1]));
-        rotor.speeds.push_back(row[0]);
-        rotor.thrusts.push_back(row[1]);
+        speeds.push_back(row[0]);
+        thrusts.push_back(row[1]);
       }
+      rotor.curve = core::Curve(std::move(speeds), std::move(thrusts));
       rotor.relative = r.boolean("relative_velocity", true);
       b.rotors.push_back(rotor);
     }

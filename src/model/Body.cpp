@@ -14,18 +14,9 @@ core::Vec6 ExternalLoad::value(double t) const {
   return values[k] + s * (values[k + 1] - values[k]);
 }
 
-double Rotor::thrust(double wind_speed) const {
-  if (wind_speed <= speeds.front()) return thrusts.front();
-  if (wind_speed >= speeds.back()) return thrusts.back();
-  const std::size_t k = static_cast<std::size_t>(std::upper_bound(speeds.begin(), speeds.end(), wind_speed) - speeds.begin()) - 1;
-  const double s = (wind_speed - speeds[k]) / (speeds[k + 1] - speeds[k]);
-  return thrusts[k] + s * (thrusts[k + 1] - thrusts[k]);
-}
-
 double Rotor::steepestSlope() const {
   double m = 0.0;
-  for (std::size_t k = 0; k + 1 < speeds.size(); ++k)
-    m = std::max(m, std::abs(thrusts[k + 1] - thrusts[k]) / (speeds[k + 1] - speeds[k]));
+  for (double slope : curve.slopesOver(curve.x().front(), curve.x().back())) m = std::max(m, std::abs(slope));
   return m;
 }
 

@@ -5,9 +5,11 @@
 // parameters only; its pose and velocities live in the state vector:
 //   [ position (3), orientation quaternion w x y z (4) | velocity (3), angular velocity (3) ]
 // with the angular velocity in global axes.
+#include <algorithm>
 #include <string>
 #include <vector>
 
+#include "core/Curve.hpp"
 #include "core/RigidBody.hpp"
 #include "core/Types.hpp"
 #include "env/Environment.hpp"
@@ -32,11 +34,13 @@ struct ExternalLoad {
 /// curve falls with U, so its damping there is negative, as a floating turbine with an
 /// onshore controller has). Outside the table the thrust is held at its end values.
 struct Rotor {
-  Vec3 hub = Vec3::Zero();     ///< body frame, from the reference point [m]
-  std::vector<double> speeds;  ///< [m/s], strictly increasing
-  std::vector<double> thrusts; ///< [N], one per speed
+  Vec3 hub = Vec3::Zero();  ///< body frame, from the reference point [m]
+  core::Curve curve;        ///< thrust [N] against wind speed [m/s], speeds strictly increasing
   bool relative = true;
-  double thrust(double wind_speed) const;
+  /// The curve at the wind speed, held at its end values outside the table.
+  double thrust(double wind_speed) const {
+    return curve(std::clamp(wind_speed, curve.x().front(), curve.x().back()));
+  }
   /// The steepest slope |dT/dU| of the curve [N s/m]: the most damping (either sign) it gives.
   double steepestSlope() const;
 };

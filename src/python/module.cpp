@@ -9,6 +9,7 @@
 #include <mpi.h>
 
 #include <cstdlib>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -102,30 +103,30 @@ py::dict run(const std::string& farm, const std::string& output, const std::vect
 py::dict statics(const std::string& farm, const std::vector<std::string>& overrides, bool force) {
   ensureMpi();
   system::FarmSpec spec = io::readFarm(farm, overrides);
+  std::unique_ptr<app::FarmRun> fr;
   solve::StaticsResult r;
-  py::dict d;
   {
-    py::gil_scoped_release free;
-    app::FarmRun fr(spec, MPI_COMM_SELF, force);
-    VecX x = fr.system().initialState();
-    r = fr.statics(x, nullptr);
+    py::gil_scoped_release free;  // the engine's work; Python's objects are built after it
+    fr = std::make_unique<app::FarmRun>(spec, MPI_COMM_SELF, force);
+    VecX x = fr->system().initialState();
+    r = fr->statics(x, nullptr);
     VecX dx(x.size());
-    fr.system().rhs(0.0, x, dx);  // the scratch (tensions, poses) at the equilibrium
-    py::gil_scoped_acquire held;
-    d = lineTensions(fr.system());
-    const auto& bodies = fr.system().bodies();
-    py::array_t<double> pose({static_cast<int>(bodies.size()), 6});
-    auto p = pose.mutable_unchecked<2>();
-    std::vector<std::string> names;
-    for (int b = 0; b < static_cast<int>(bodies.size()); ++b) {
-      names.push_back(bodies[b].name);
-      const model::Pose& q = fr.system().bodyPose(b);
-      const Vec3 rpy = q.rollPitchYaw();
-      for (int i = 0; i < 3; ++i) p(b, i) = q.position[i], p(b, 3 + i) = rpy[i];
-    }
-    d["bodies"] = names;
-    d["body_pose"] = pose;
+    fr->system().rhs(0.0, x, dx);  // the scratch (tensions, poses) at the equilibrium
   }
+  const system::System& sys = fr->system();
+  py::dict d = lineTensions(sys);
+  const auto& bodies = sys.bodies();
+  py::array_t<double> pose({static_cast<int>(bodies.size()), 6});
+  auto p = pose.mutable_unchecked<2>();
+  std::vector<std::string> names;
+  for (int b = 0; b < static_cast<int>(bodies.size()); ++b) {
+    names.push_back(bodies[b].name);
+    const model::Pose& q = sys.bodyPose(b);
+    const Vec3 rpy = q.rollPitchYaw();
+    for (int i = 0; i < 3; ++i) p(b, i) = q.position[i], p(b, 3 + i) = rpy[i];
+  }
+  d["bodies"] = names;
+  d["body_pose"] = pose;
   d["iterations"] = r.iterations;
   d["residual"] = r.residual;
   d["converged"] = r.converged;

@@ -1315,14 +1315,21 @@ void System::forEachOwnMode(
   // principal inertia) and added mass, with its linear damping.
   for (int j = 0; j < static_cast<int>(bodies_.size()); ++j) {
     const model::Body& b = bodies_[j];
+    // A rotor on the relative wind damps by the thrust curve's steepest slope c along the wind
+    // n at its hub (arm a from the reference point, at rest): c n n^T in translation and
+    // c (a x n)(a x n)^T in rotation; each DOF gets its diagonal entry.
+    core::Vec6 rotor = core::Vec6::Zero();
+    if (!b.rotors.empty() && b.rotors[0].relative && env_->wind.active()) {
+      const Vec3 n = env_->wind.direction();
+      const Vec3 arm = rotationRPY(b.rest_orientation.x(), b.rest_orientation.y(), b.rest_orientation.z()) * b.rotors[0].hub;
+      core::Vec6 shape;
+      shape << n, arm.cross(n);
+      rotor = b.rotors[0].steepestSlope() * shape.cwiseAbs2();
+    }
     for (int i = 0; i < 6; ++i) {
       const double k = b.hydrostatic(i, i);
       const double m = (i < 3 ? bodyMass(j) : b.inertia[i - 3] + b.added_inertia[i - 3]) + b.added_mass(i, i);
-      // A rotor's damping, the thrust curve's steepest slope, on the horizontal DOFs.
-      const double rotor = i < 2 && !b.rotors.empty() && b.rotors[0].relative && env_->wind.active()
-                               ? b.rotors[0].steepestSlope()
-                               : 0.0;
-      if (k > 0.0 && m > 0.0) f({k, b.damping_linear[i] + rotor, m}, "body " + b.name, "body hydrostatic stiffness");
+      if (k > 0.0 && m > 0.0) f({k, b.damping_linear[i] + rotor[i], m}, "body " + b.name, "body hydrostatic stiffness");
     }
   }
   // A rod that moves: heave on the water plane it has lying flat in the surface (d L, the

@@ -522,8 +522,7 @@ TEST(Rotor, ThrustOnTheRelativeWindDampsSurgeByTheCurvesSlope) {
     b.hydrostatic(0, 0) = k;
     b.rest_position = Vec3::Zero();
     model::Rotor r;
-    r.speeds = {8.0, 9.0};
-    r.thrusts = {478.0e3, 579.2e3};
+    r.curve = core::Curve({8.0, 9.0}, {478.0e3, 579.2e3});
     r.relative = relative;
     b.rotors.push_back(r);
     s.environment.wind.speed = 8.5;
