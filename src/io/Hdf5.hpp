@@ -42,10 +42,27 @@ inline void stringAttribute(hid_t obj, const char* name, const std::string& valu
   H5Tclose(type);
 }
 
-/// Set (or replace) a scalar number attribute.
+/// Set (or replace) a scalar number attribute. One that exists as a number is overwritten in
+/// place: its object header keeps its size and nothing is allocated, so the change reaches the
+/// file as one rewritten header (ResultWriter's record count relies on that).
 inline void numberAttribute(hid_t obj, const char* name, double value) {
+  if (H5Aexists(obj, name) > 0) {
+    const hid_t attr = H5Aopen(obj, name, H5P_DEFAULT);
+    const hid_t type = H5Aget_type(attr), old_space = H5Aget_space(attr);
+    const bool same = H5Tget_class(type) == H5T_FLOAT && H5Tget_size(type) == sizeof(double) &&
+                      H5Sget_simple_extent_type(old_space) == H5S_SCALAR;
+    H5Tclose(type);
+    H5Sclose(old_space);
+    if (same) {
+      const herr_t written = H5Awrite(attr, H5T_NATIVE_DOUBLE, &value);
+      H5Aclose(attr);
+      check(written, "attribute write");
+      return;
+    }
+    H5Aclose(attr);
+    H5Adelete(obj, name);
+  }
   const hid_t space = H5Screate(H5S_SCALAR);
-  if (H5Aexists(obj, name) > 0) H5Adelete(obj, name);
   const hid_t attr = checkId(H5Acreate2(obj, name, H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT), "attribute create");
   check(H5Awrite(attr, H5T_NATIVE_DOUBLE, &value), "attribute write");
   H5Aclose(attr);

@@ -129,6 +129,8 @@ void ResultWriter::layout(const system::System& sys) {
   xfer_ = H5Pcreate(H5P_DATASET_XFER);
   H5Pset_dxpl_mpio(xfer_, H5FD_MPIO_COLLECTIVE);
   stringAttribute(file_, "status", "running");
+  numberAttribute(file_, "records", 0.0);
+  numberAttribute(file_, "event_rows", 0.0);
   stringAttribute(file_, "format", "moorfarm results 1");
   stringAttribute(file_, "moorfarm", core::buildLine());  // version, commit, build, SIMD path
   stringAttribute(file_, "cpu", core::cpuModel());
@@ -486,6 +488,8 @@ void ResultWriter::event(const system::FailureEvent& e, const system::System& sy
 void ResultWriter::flush() {
   // Collective: every rank extends every dataset alike and writes its own selection (possibly
   // none). Events are the same on every rank; rank 0 writes them.
+  const auto n = static_cast<hsize_t>(time_.size());
+  if (n == 0 && events_.empty()) return;
   if (!events_.empty()) {
     const hsize_t start[1] = {static_cast<hsize_t>(events_written_)}, count[1] = {events_.size()};
     const hsize_t dims[1] = {start[0] + count[0]};
@@ -504,12 +508,10 @@ void ResultWriter::flush() {
     events_written_ += static_cast<long>(events_.size());
     events_.clear();
   }
-  const auto n = static_cast<hsize_t>(time_.size());
-  if (n == 0) return;
   for (Channel* ch : {&time_ch_, &tension_a_, &tension_b_, &point_pos_, &point_force_, &node_pos_,
                       &seg_tension_, &body_pose_, &body_velocity_, &body_force_, &body_rotor_, &rod_ends_,
                       &rod_velocity_, &rod_load_, &wave_elevation_}) {
-    if (ch->dset < 0) continue;
+    if (ch->dset < 0 || n == 0) continue;
     std::vector<hsize_t> dims{static_cast<hsize_t>(written_) + n}, start{static_cast<hsize_t>(written_)}, count{n};
     for (auto s : ch->shape) {
       dims.push_back(s);
@@ -542,6 +544,15 @@ void ResultWriter::flush() {
   if (rank_ == 0) xdmf_.times.insert(xdmf_.times.end(), time_.begin(), time_.end());
   time_.clear();
   check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "file flush");
+  // Only now that the records, their chunk index and the file's end of allocation are all in
+  // the file does it say it holds them, in a second flush. A kill inside the first can leave
+  // the newest chunks indexed past the end of allocation that the file records (HDF5 writes
+  // its metadata in no fixed order and parallel HDF5 has no journal; seen once: h5py's "addr
+  // overflow" reading /time); the counts on disk are then still the last flush's, and the
+  // rows below them were complete before it began.
+  numberAttribute(file_, "records", static_cast<double>(written_));
+  numberAttribute(file_, "event_rows", static_cast<double>(events_written_));
+  check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "file flush");
   last_flush_ = MPI_Wtime();
 }
 
@@ -571,7 +582,6 @@ void ResultWriter::finish(const std::string& status) {
     if (broken_) throw std::runtime_error("an earlier write failed");
     flush();
     stringAttribute(file_, "status", status);
-    numberAttribute(file_, "records", static_cast<double>(written_));
     check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "file flush");
   } catch (const std::exception& e) {
     const int err = errno;

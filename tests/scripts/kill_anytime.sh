@@ -52,12 +52,12 @@ if not os.path.exists(path):
 try:
     with h5py.File(path, "r") as f:
         status = f.attrs["status"].decode()
-        n = f["/time"].shape[0]
-        t = f["/time"][()]
+        n = int(f.attrs["records"])  # the records the file says it holds: those must read
+        t = f["/time"][:n]
         lengths = set()
         f.visititems(lambda name, o: lengths.add(o.shape[0]) if isinstance(o, h5py.Dataset) and
                      o.maxshape and o.maxshape[0] is None and name != "events" else None)
-        ok = status in ("running", "complete") and lengths <= {n} and (n < 2 or (t[1:] > t[:-1]).all())
+        ok = status in ("running", "complete") and bool(lengths) and min(lengths) >= n and (n < 2 or (t[1:] > t[:-1]).all())
         print(("ok" if ok else "BAD") + f": status {status!r}, {n} records")
 except OSError as e:
     print(f"BAD: does not open ({e})")

@@ -33,6 +33,17 @@ class Results:
         self.line_names = [_text(n) for n in self.f["/lines/names"][()]]
         self.body_names = [_text(n) for n in self.f["/bodies/names"][()]] if "/bodies/names" in self.f else []
 
+    def _read(self, name):
+        """A run file's dataset: along its time axis (or the events' rows) only the records the
+        file says it holds (attribute `records`, `event_rows`): a killed run's rows past them may
+        be half written."""
+        d = self.f[name]
+        if self.batch or not d.maxshape or d.maxshape[0] is not None:
+            return d[()]
+        count = "event_rows" if name.strip("/") == "events" else "records"
+        n = int(self.f.attrs.get(count, d.shape[0]))
+        return d[:min(n, d.shape[0])]
+
     def __enter__(self):
         return self
 
@@ -49,7 +60,7 @@ class Results:
             self.f.visititems(lambda n, o: names.append("/" + n) if isinstance(o, h5py.Dataset) else None)
             self.fail(f"no dataset {name}; the file has: {', '.join(sorted(names))}")
         d = self.f[name]
-        return d[()], _text(d.attrs.get("units", b"")), _text(d.attrs.get("description", b""))
+        return self._read(name), _text(d.attrs.get("units", b"")), _text(d.attrs.get("description", b""))
 
     @property
     def attributes(self):
@@ -98,8 +109,8 @@ class Results:
             if "/series/line_tension" not in self.f:
                 self.fail("the batch kept no line tension series (job key series: [line_tension])")
             return self.f["/series/time"][()], self.f["/series/line_tension"][case], self.line_names
-        a, b = self.f["/lines/tension_a"][()], self.f["/lines/tension_b"][()]
-        return self.f["/time"][()], np.stack([a, b], axis=-1), self.line_names
+        a, b = self._read("/lines/tension_a"), self._read("/lines/tension_b")
+        return self._read("/time"), np.stack([a, b], axis=-1), self.line_names
 
     def body_pose(self, case=None):
         """Times [T], poses [T, B, 6] (x, y, z [m], roll, pitch, yaw [rad]), body names; None without bodies."""
@@ -110,7 +121,7 @@ class Results:
             return self.f["/series/time"][()], self.f["/series/body_pose"][case], self.body_names
         if "/bodies/pose" not in self.f:
             return None
-        return self.f["/time"][()], self.f["/bodies/pose"][()], self.body_names
+        return self._read("/time"), self._read("/bodies/pose"), self.body_names
 
     # --- failures --------------------------------------------------------------------------
     def events(self, case=None):
@@ -121,7 +132,7 @@ class Results:
             causes = ["time", "tension", "breaking"]
             return [(float(self.f["/events/time"][case, i]), int(self.f["/events/line"][case, i]),
                      causes[int(self.f["/events/cause"][case, i])]) for i in range(n)]
-        rows = self.f["/events"][()]
+        rows = self._read("/events")
         return [(float(r["time"]), self.line_names.index(_text(r["line"])), _text(r["cause"])) for r in rows]
 
     def line_ends(self):
