@@ -11,10 +11,73 @@
 namespace moorfarm::model {
 namespace {
 
+/// What acts on a node besides its segments' axial forces and bending, per node of a whole
+/// segment's length: optional coefficients are zero when their term is off.
+struct NodeCoefficients {
+  double weight_z = 0.0;                        // (rho A - w) g l0 [N]: weight and buoyancy
+  double buoyancy_z = 0.0, dry_weight_z = 0.0;  // rho A g l0, w g l0 [N] (at the free surface)
+  double drag_n = 0.0, drag_t = 0.0;            // 0.5 rho Cd d l0, 0.5 rho CdAx pi d l0 [kg/m]
+  double inertia_n = 0.0, inertia_t = 0.0;      // rho V (1 + Ca), rho V (1 + CaAx) [kg]
+  double z_bed = 0.0, bed_k = 0.0, bed_c = 0.0;  // seabed height [m], contact stiffness, damping
+  double mu = 0.0, v_slip = 1.0;                 // friction coefficient, friction velocity [m/s]
+};
+
+/// The one definition of a node's load (paper eqs. 3-4 and the seabed), added to f, which
+/// holds the segments' axial forces: weight and buoyancy, Morison drag on the water's velocity
+/// relative to the node split along and across the unit tangent t, seabed contact with
+/// regularised Coulomb friction, and the Morison inertia of the accelerating water. `share` is
+/// the node's part of a segment's length (1 inside, 1/2 at an end), `wet` the wet part of it,
+/// which carries buoyancy, drag and the water's inertia (the node's own weight stays whole).
+/// The internal nodes' SIMD loop and the end nodes both call it: each term switched off at
+/// compile time is one the scene does not have (a run-time condition in the loop keeps GCC
+/// from vectorising it). Scalar and branch-free, so it inlines into the loop's lanes; forced
+/// to (GCC 12 left the OC4 line's evaluation 4-6 % slower at 20 and 40 segments otherwise,
+/// tests/bench/bench_line_kernel).
+template <bool Drag, bool Grounded, bool Surface, bool Current, bool Inertia>
+[[gnu::always_inline]] inline void addNodeLoad(const NodeCoefficients& k, double share, double wet, double tx, double ty, double tz,
+                        double z, double vx, double vy, double vz, double cx, double cy, double cz, double wax,
+                        double way, double waz, double& fx, double& fy, double& fz) {
+  const double f = Surface ? wet : 1.0;
+  fz += share * (Surface ? f * k.buoyancy_z - k.dry_weight_z : k.weight_z);
+  if constexpr (Drag) {
+    double ux = -vx, uy = -vy, uz = -vz;
+    if constexpr (Current) ux += cx, uy += cy, uz += cz;
+    const double ut = ux * tx + uy * ty + uz * tz;
+    ux -= ut * tx;
+    uy -= ut * ty;
+    uz -= ut * tz;
+    const double sf = share * f;
+    const double cn = sf * k.drag_n * std::sqrt(ux * ux + uy * uy + uz * uz);
+    const double ct = sf * k.drag_t * std::abs(ut) * ut;
+    fx += cn * ux + ct * tx;
+    fy += cn * uy + ct * ty;
+    fz += cn * uz + ct * tz;
+  }
+  if constexpr (Grounded) {
+    // Spring-damper over the contact area d*l below the seabed (it never pulls), and
+    // regularised Coulomb friction (mu = 0 when the scene has none).
+    const double pen = k.z_bed - z;
+    const double spring = k.bed_k * pen - k.bed_c * vz;
+    const double normal = pen > 0.0 && spring > 0.0 ? share * spring : 0.0;
+    fz += normal;
+    const double vh = std::sqrt(vx * vx + vy * vy);
+    const double c = k.mu * normal / (vh > k.v_slip ? vh : k.v_slip);
+    fx -= c * vx;
+    fy -= c * vy;
+  }
+  if constexpr (Inertia) {
+    // Froude-Krylov plus added mass, across and along the tangent.
+    const double at = wax * tx + way * ty + waz * tz;
+    const double fn = share * f * k.inertia_n, ft = share * f * k.inertia_t;
+    fx += fn * (wax - at * tx) + ft * at * tx;
+    fy += fn * (way - at * ty) + ft * at * ty;
+    fz += fn * (waz - at * tz) + ft * at * tz;
+  }
+}
+
 /// Everything the internal-node loop reads, as plain pointers and numbers, so that the loop
 /// compiles to SIMD code. Bending forces are zeros without bending stiffness; the water's
-/// velocity and acceleration are read only by the kernels with current or inertia; optional
-/// coefficients are zero when their term is off.
+/// velocity and acceleration are read only by the kernels with current or inertia.
 struct NodeKernel {
   int m = 0;  // internal nodes
   const double *sx, *sy, *sz, *ten;            // segments 0..N-1
@@ -22,18 +85,16 @@ struct NodeKernel {
   const double *bx, *by, *bz;                  // bending forces on nodes 0..N
   const double *cx, *cy, *cz;                  // water velocity at internal nodes
   const double *wx, *wy, *wz;                  // water acceleration at internal nodes
-  double inertia_n, inertia_t;                 // rho V (1 + Ca), rho V (1 + CaAx)
   double *ax, *ay, *az;                        // accelerations of internal nodes
-  double weight_z, drag_n, drag_t, z_bed, bed_k, bed_c, mu, v_slip, axial_fraction, inv_mass;
+  NodeCoefficients load;
+  double axial_fraction, inv_mass;
   // Nodes at the free surface: each node's wet fraction (nodes 0..N) scales its buoyancy,
   // added mass, drag and the water's inertia force; the node's own weight and mass stay.
   const double* wet = nullptr;
-  double buoyancy_z = 0.0, dry_weight_z = 0.0;  // rho A g l0, w g l0 [N]
   double dry_mass = 0.0, added_iso = 0.0, added_axial = 0.0;  // w l0, rho V Ca, rho V (CaAx - Ca) [kg]
 };
 
-// One loop per combination of terms, each compiled without the others: a term switched by a
-// run-time flag inside the loop (a load under a condition) keeps GCC from vectorising it.
+// One loop per combination of terms, each compiled without the others.
 template <bool Drag, bool Grounded, bool Surface, bool Current, bool Inertia>
 MOORFARM_HOT void runNodeKernel(const NodeKernel& k) {
   const int m = k.m;
@@ -48,8 +109,7 @@ MOORFARM_HOT void runNodeKernel(const NodeKernel& k) {
   double* __restrict ax = k.ax;
   double* __restrict ay = k.ay;
   double* __restrict az = k.az;
-  const double wz = k.weight_z, dn = k.drag_n, dt = k.drag_t, z_bed = k.z_bed;
-  const double bk = k.bed_k, bc = k.bed_c, mu = k.mu, v_slip = k.v_slip;
+  const NodeCoefficients load = k.load;
   const double frac = k.axial_fraction, inv_mass = k.inv_mass;
   const double* __restrict cx = k.cx;
   const double* __restrict cy = k.cy;
@@ -60,9 +120,7 @@ MOORFARM_HOT void runNodeKernel(const NodeKernel& k) {
   const double* __restrict wax = k.wx;
   const double* __restrict way = k.wy;
   const double* __restrict waz = k.wz;
-  const double in_n = k.inertia_n, in_t = k.inertia_t;
   const double* __restrict wet = k.wet;
-  const double buoy = k.buoyancy_z, dry_w = k.dry_weight_z;
   const double m_dry = k.dry_mass, m_add = k.added_iso, m_ax = k.added_axial;
 #pragma omp simd
   for (int j = 0; j < m; ++j) {
@@ -78,45 +136,13 @@ MOORFARM_HOT void runNodeKernel(const NodeKernel& k) {
     tx = ok ? tx * it : sx[i];
     ty = ok ? ty * it : sy[i];
     tz = ok ? tz * it : sz[i];
-    // Axial forces of the two segments, weight and buoyancy.
+    // Axial forces of the two segments, then the node's own load.
     double fx = ten[i] * sx[i] - ten[j] * sx[j];
     double fy = ten[i] * sy[i] - ten[j] * sy[j];
-    double fz = ten[i] * sz[i] - ten[j] * sz[j] + (Surface ? f * buoy - dry_w : wz);
-    if constexpr (Drag) {
-      // Morison drag on the water velocity relative to the node, split along and across t.
-      double ux = -vx[i], uy = -vy[i], uz = -vz[i];
-      if constexpr (Current) ux += cx[j], uy += cy[j], uz += cz[j];
-      const double ut = ux * tx + uy * ty + uz * tz;
-      ux -= ut * tx;
-      uy -= ut * ty;
-      uz -= ut * tz;
-      const double cn = f * dn * std::sqrt(ux * ux + uy * uy + uz * uz);
-      const double ct = f * dt * std::abs(ut) * ut;
-      fx += cn * ux + ct * tx;
-      fy += cn * uy + ct * ty;
-      fz += cn * uz + ct * tz;
-    }
-    if constexpr (Grounded) {
-      // Spring-damper over the contact area d*l below the seabed (it never pulls), and
-      // regularised Coulomb friction (mu = 0 when the scene has none).
-      const double pen = z_bed - pz[i];
-      const double spring = bk * pen - bc * vz[i];
-      const double normal = pen > 0.0 && spring > 0.0 ? spring : 0.0;
-      fz += normal;
-      const double vh = std::sqrt(vx[i] * vx[i] + vy[i] * vy[i]);
-      const double c = mu * normal / (vh > v_slip ? vh : v_slip);
-      fx -= c * vx[i];
-      fy -= c * vy[i];
-    }
-    if constexpr (Inertia) {
-      // Morison inertia of the accelerating water: Froude-Krylov plus added mass, across and
-      // along the tangent.
-      const double at = wax[j] * tx + way[j] * ty + waz[j] * tz;
-      const double fn = f * in_n, ft = f * in_t;
-      fx += fn * (wax[j] - at * tx) + ft * at * tx;
-      fy += fn * (way[j] - at * ty) + ft * at * ty;
-      fz += fn * (waz[j] - at * tz) + ft * at * tz;
-    }
+    double fz = ten[i] * sz[i] - ten[j] * sz[j];
+    addNodeLoad<Drag, Grounded, Surface, Current, Inertia>(
+        load, 1.0, f, tx, ty, tz, pz[i], vx[i], vy[i], vz[i], Current ? cx[j] : 0.0, Current ? cy[j] : 0.0,
+        Current ? cz[j] : 0.0, Inertia ? wax[j] : 0.0, Inertia ? way[j] : 0.0, Inertia ? waz[j] : 0.0, fx, fy, fz);
     fx += bx[i], fy += by[i], fz += bz[i];  // zero without bending stiffness
     // (a I + b t t^T)^-1 f = (f - b/(a+b) t (t.f)) / a   (paper eq. 5 added mass; frac = 0
     // when Ca = CaAx)
@@ -199,38 +225,6 @@ double Line::axialTension(double strain) const {
 }
 
 double Line::wetWeightPerLength() const { return -weight_z_ / l0_; }
-
-Vec3 Line::nodeLoad(const Vec3& r, const Vec3& v, const Vec3& q, double share, double wet, const Vec3& water_u,
-                    const Vec3& water_a) {
-  // Weight and buoyancy, the water's inertia, Morison drag split along and across the tangent
-  // q, seabed contact. Everything acting on a node except the segments' axial forces and an
-  // attachment's reaction; `share` is the node's fraction of a segment (1 inside, 1/2 at the
-  // ends), `wet` the wet fraction of its length, which carries buoyancy, drag and the water's
-  // inertia; water_u and water_a the water's velocity (current and waves) and acceleration.
-  Vec3 f(0.0, 0.0, share * (wet == 1.0 ? weight_z_ : wet * buoyancy_z_ - dry_mass_ * env_->gravity));
-  if (wet > 0.0) {
-    const double at = water_a.dot(q);
-    f += (share * wet) * (inertia_n_ * (water_a - at * q) + inertia_t_ * at * q);
-  }
-  if (has_drag_ && wet > 0.0) {
-    const Vec3 u = water_u - v;
-    const double ut = u.dot(q);
-    const Vec3 un = u - ut * q;
-    f += (share * wet * drag_n_ * un.norm()) * un + (share * wet * drag_t_ * std::abs(ut) * ut) * q;
-  }
-  const double z_bed = -env_->depth;
-  if (has_seabed_ && r.z() < z_bed) {
-    // Spring-damper over the contact area d*l; the seabed pushes but never pulls.
-    const double normal = std::max(0.0, share * (bed_k_ * (z_bed - r.z()) - bed_c_ * v.z()));
-    f.z() += normal;
-    const double mu = env_->seabed.friction;
-    if (mu > 0.0) {
-      const Vec3 vh(v.x(), v.y(), 0.0);
-      f -= (mu * normal / std::max(vh.norm(), env_->seabed.friction_velocity)) * vh;
-    }
-  }
-  return f;
-}
 
 double Line::surfaceAt(int i) {
   const Vec3 r(px_[i], py_[i], pz_[i]);
@@ -401,30 +395,31 @@ void Line::evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& 
     env_->waves.kinematics(waves_, n + 1, px_.data(), py_.data(), pz, time_, drag ? ux_.data() : nullptr, uy_.data(),
                            uz_.data(), wx_.data(), wy_.data(), wz_.data());
 
+  NodeCoefficients load;
+  load.weight_z = weight_z_, load.buoyancy_z = buoyancy_z_, load.dry_weight_z = dry_mass_ * env_->gravity;
+  load.drag_n = drag ? drag_n_ : 0.0, load.drag_t = drag ? drag_t_ : 0.0;
+  load.inertia_n = inertia_n_, load.inertia_t = inertia_t_;
+  load.z_bed = -env_->depth, load.bed_k = bed_k_, load.bed_c = bed_c_;
+  load.mu = env_->seabed.friction, load.v_slip = env_->seabed.friction_velocity;
+  const bool surface = surfaced_;
   if (m > 0) {
-    const double z_bed = -env_->depth;
     bool grounded = false;
     if (has_seabed_)
-      for (int i = 1; i < n; ++i) grounded |= pz[i] < z_bed;  // contact only where it happens
+      for (int i = 1; i < n; ++i) grounded |= pz[i] < load.z_bed;  // contact only where it happens
     grounded_ = grounded;
-    const double mu = env_->seabed.friction, v_slip = env_->seabed.friction_velocity;
-    const bool friction = grounded && mu > 0.0;
-    const bool surface = surfaced_;
+    const bool friction = grounded && load.mu > 0.0;
     NodeKernel k;
     k.m = m;
+    k.load = load;
+    k.load.mu = friction ? load.mu : 0.0;
     k.wet = surface ? wet_.data() : nullptr;
-    k.buoyancy_z = buoyancy_z_, k.dry_weight_z = dry_mass_ * env_->gravity;
     k.dry_mass = dry_mass_, k.added_iso = mass_iso_ - dry_mass_, k.added_axial = mass_axial_;
     k.sx = sx, k.sy = sy, k.sz = sz, k.ten = ten;
     k.vx = vx, k.vy = vy, k.vz = vz, k.pz = pz;
     k.bx = bend_x_.data(), k.by = bend_y_.data(), k.bz = bend_z_.data();
     k.cx = ux_.data() + 1, k.cy = uy_.data() + 1, k.cz = uz_.data() + 1;  // the internal nodes'
     k.wx = wx_.data() + 1, k.wy = wy_.data() + 1, k.wz = wz_.data() + 1;
-    k.inertia_n = inertia_n_, k.inertia_t = inertia_t_;
     k.ax = fx_.data(), k.ay = fy_.data(), k.az = fz_.data();
-    k.weight_z = weight_z_, k.drag_n = drag ? drag_n_ : 0.0, k.drag_t = drag ? drag_t_ : 0.0;
-    k.z_bed = z_bed, k.bed_k = bed_k_, k.bed_c = bed_c_, k.mu = friction ? mu : 0.0;
-    k.v_slip = v_slip;
     k.axial_fraction = added_axial ? mass_axial_ / (mass_iso_ + mass_axial_) : 0.0;
     k.inv_mass = 1.0 / mass_iso_;
     // Only the terms the scene needs: each switch picks a kernel compiled without the others.
@@ -447,19 +442,26 @@ void Line::evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& 
   const Vec3 q0(sx_[0], sy_[0], sz_[0]), qn(sx_[n - 1], sy_[n - 1], sz_[n - 1]);
   end_a_.tangent = q0;
   const double wet_a = surfaced_ ? wet_[0] : 1.0, wet_b = surfaced_ ? wet_[n] : 1.0;
-  auto water = [&](int i, Vec3& u, Vec3& a) {
-    u = current ? Vec3(ux_[i], uy_[i], uz_[i]) : Vec3::Zero();
-    a = waves ? Vec3(wx_[i], wy_[i], wz_[i]) : Vec3::Zero();
+  // An end node's load is the internal nodes' (addNodeLoad) over half a segment, with its one
+  // segment's direction as the tangent; every term is on (those the scene lacks add zero: no
+  // drag coefficient, no contact above the seabed, still water) but the free surface's.
+  auto endForce = [&](int i, const Vec3& r, const Vec3& v, const Vec3& q, const Vec3& axial) {
+    const Vec3 u = current ? Vec3(ux_[i], uy_[i], uz_[i]) : Vec3::Zero();
+    const Vec3 a = waves ? Vec3(wx_[i], wy_[i], wz_[i]) : Vec3::Zero();
+    Vec3 f = axial;
+    withFlag(surface, [&](auto S) {
+      addNodeLoad<true, true, S(), true, true>(load, 0.5, surface ? wet_[i] : 1.0, q.x(), q.y(), q.z(), r.z(), v.x(),
+                                               v.y(), v.z(), u.x(), u.y(), u.z(), a.x(), a.y(), a.z(), f.x(),
+                                               f.y(), f.z());
+    });
+    return f;
   };
-  Vec3 water_u, water_a;
-  water(0, water_u, water_a);
-  end_a_.force = nodeLoad(rA, vA, q0, 0.5, wet_a, water_u, water_a) + ten_[0] * q0;
+  end_a_.force = endForce(0, rA, vA, q0, ten_[0] * q0);
   if (has_bending_) end_a_.force += Vec3(bend_x_[0], bend_y_[0], bend_z_[0]);
   end_a_.mass_iso = 0.5 * (wet_a == 1.0 ? mass_iso_ : dry_mass_ + wet_a * (mass_iso_ - dry_mass_));
   end_a_.mass_axial = 0.5 * wet_a * mass_axial_;
   end_b_.tangent = qn;
-  water(n, water_u, water_a);
-  end_b_.force = nodeLoad(rB, vB, qn, 0.5, wet_b, water_u, water_a) - ten_[n - 1] * qn;
+  end_b_.force = endForce(n, rB, vB, qn, -ten_[n - 1] * qn);
   if (has_bending_) end_b_.force += Vec3(bend_x_[n], bend_y_[n], bend_z_[n]);
   end_b_.mass_iso = 0.5 * (wet_b == 1.0 ? mass_iso_ : dry_mass_ + wet_b * (mass_iso_ - dry_mass_));
   end_b_.mass_axial = 0.5 * wet_b * mass_axial_;

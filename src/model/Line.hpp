@@ -148,8 +148,6 @@ class Line {
 
  private:
   double axialTension(double strain) const;
-  Vec3 nodeLoad(const Vec3& r, const Vec3& v, const Vec3& q, double share, double wet, const Vec3& water_u,
-                const Vec3& water_a);
   double surfaceAt(int i);  // the wave elevation over node i, through its cache
   /// The wet fraction of every node (wet_) when the line reaches the surface (surfaced_).
   void updateWetFractions();

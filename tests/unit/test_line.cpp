@@ -225,3 +225,71 @@ TEST(Line, BuoyantLineStartsFromItsUpsideDownCatenary) {
     EXPECT_LT(worst, 0.01 * sag) << "end B " << drop_b << " m lower";
   }
 }
+
+TEST(Line, EndAndInternalNodesCarryOneLoadDefinition) {
+  // An internal node's load and an end node's come from one definition (addNodeLoad in
+  // Line.cpp) over their share of a segment (1 and 1/2). A slack straight line laid across the
+  // waves (every node at the same x and depth, so the same water) with every node moving alike
+  // carries no axial force: each internal node's mass times its acceleration is then its load,
+  // and each end's load must be half of it. Three places: mid-water in waves and a current,
+  // on the seabed sliding with friction, and across the free surface (wet part about 0.6).
+  model::LineType type;
+  type.diameter = 0.2;
+  type.mass_per_length = 60.0;
+  type.EA = 1.0e8;
+  type.Cd = 1.2;
+  type.CdAx = 0.4;
+  type.Ca = type.CaAx = 1.0;  // an isotropic added mass: the internal node's mass is a number
+  env::Environment env;
+  env.depth = 100.0;
+  env.seabed.friction = 0.6;
+  env.current = env::CurrentProfile({0.0, -100.0}, {Vec3(0.3, 0.2, 0.0), Vec3(0.1, 0.05, 0.0)});
+  env::WaveSpec waves;
+  waves.kind = env::WaveSpec::Kind::Regular;
+  waves.height = 4.0;
+  waves.period = 9.0;
+  waves.ramp = 0.0;
+  waves.kinematics = env::WaveSpec::Kinematics::Exact;
+  env.waves = env::WaveField(waves, env.depth, env.gravity);
+  const int segments = 5;
+  struct Place {
+    const char* name;
+    double z;
+    Vec3 v;
+  };
+  for (const Place& place : {Place{"mid-water", -30.0, Vec3(0.1, -0.4, 0.2)},
+                             Place{"seabed", -100.02, Vec3(0.05, 0.3, -0.01)},
+                             Place{"free surface", 0.02, Vec3(-0.2, 0.1, 0.05)}}) {
+    model::Line line("L", type, 10.0, segments, env);
+    // At the free surface: 2 cm above the wave's elevation there (the same along y).
+    const double z = std::string(place.name) == "free surface" ? env.waves.elevation(2.0, 0.0, 3.7) + place.z : place.z;
+    auto node = [&](int i) { return Vec3(2.0, 9.9 * i / segments, z); };  // slack: 9.9 m of 10
+    std::vector<double> pos, vel, acc(3 * (segments - 1));
+    for (int i = 1; i < segments; ++i)
+      for (int c = 0; c < 3; ++c) pos.push_back(node(i)[c]), vel.push_back(place.v[c]);
+    line.setClock(3.7, true);
+    line.evaluate(node(0), place.v, node(segments), place.v, pos.data(), vel.data(), acc.data());
+    for (int i = 0; i < segments; ++i) ASSERT_EQ(line.segmentTension(i), 0.0) << place.name;
+    const double wet = line.wetFraction(0);
+    if (std::string(place.name) == "free surface") EXPECT_GT(wet, 0.3) << "the line is not across the surface";
+    if (std::string(place.name) == "free surface") EXPECT_LT(wet, 0.9) << "the line is not across the surface";
+    for (const model::EndLoad* end : {&line.endA(), &line.endB()}) {
+      // The end node's mass is half an internal node's, so its load is its mass times the
+      // internal nodes' acceleration.
+      for (int j = 0; j < segments - 1; ++j) {
+        const Vec3 a(acc[3 * j], acc[3 * j + 1], acc[3 * j + 2]);
+        const Vec3 expected = end->mass_iso * a;
+        // Rounding: the same few terms summed in a different order at most (1e-12 of the load).
+        EXPECT_LT((end->force - expected).norm(), 1e-12 * expected.norm())
+            << place.name << ": end " << (end == &line.endA() ? "A" : "B") << " against node " << j + 1 << ": "
+            << end->force.transpose() << " vs " << expected.transpose();
+      }
+    }
+    // Every term is in the load (so the comparison is not between two zeros): drag and the
+    // water's inertia move it off the weight's vertical, and on the seabed friction opposes
+    // the sliding.
+    const Vec3 f = line.endA().force;
+    EXPECT_GT(std::hypot(f.x(), f.y()), 1.0) << place.name;
+    if (std::string(place.name) == "seabed") EXPECT_GT(f.z(), 0.0) << "the seabed holds the line up";
+  }
+}
