@@ -33,6 +33,7 @@ add_library(moorfarm_core
   io/MoorDynDeck.cpp
   parallel/Partition.cpp
   parallel/MpiExchange.cpp
+  parallel/WorkQueue.cpp
   batch/Job.cpp
   batch/CaseSummary.cpp
   batch/Statistics.cpp

@@ -19,6 +19,7 @@
 #include "core/Error.hpp"
 #include "io/FarmReader.hpp"
 #include "parallel/Partition.hpp"
+#include "parallel/WorkQueue.hpp"
 
 namespace moorfarm::app {
 namespace {
@@ -84,42 +85,6 @@ batch::BatchLayout makeLayout(const batch::Job& job, int* clusters) {
   throw InputError(job.source + ": no case of the job has valid input; the first says: " + first_error);
 }
 
-/// The batch's shared counters on rank 0 of the world: the next case to hand out, and the
-/// cases finished and failed so far. Fetch-and-add through MPI one-sided atomics, so a group
-/// takes its next case without waiting for rank 0 to be free.
-class Counters {
- public:
-  enum { kNext = 0, kDone = 1, kFailed = 2 };
-  explicit Counters(MPI_Comm world) {
-    int rank = 0;
-    MPI_Comm_rank(world, &rank);
-    MPI_Win_allocate(rank == 0 ? 3 * sizeof(long) : 0, sizeof(long), MPI_INFO_NULL, world, &base_, &win_);
-    if (rank == 0) std::fill(base_, base_ + 3, 0L);
-    MPI_Barrier(world);
-    MPI_Win_lock_all(0, win_);
-  }
-  ~Counters() {
-    MPI_Win_unlock_all(win_);
-    MPI_Win_free(&win_);
-  }
-  long add(int which, long v) {
-    long old = 0;
-    MPI_Fetch_and_op(&v, &old, MPI_LONG, 0, which, MPI_SUM, win_);
-    MPI_Win_flush(0, win_);
-    return old;
-  }
-  long read(int which) {
-    long v = 0, dummy = 0;
-    MPI_Fetch_and_op(&dummy, &v, MPI_LONG, 0, which, MPI_NO_OP, win_);
-    MPI_Win_flush(0, win_);
-    return v;
-  }
-
- private:
-  long* base_ = nullptr;
-  MPI_Win win_;
-};
-
 /// Does the override KEY=VALUE set something the static solve does not see? The equilibrium
 /// is solved in still water (environment.waves), before any failure (failures), and does not
 /// depend on how long the dynamics run or how often they record (solver.duration, output).
@@ -157,14 +122,14 @@ struct CaseResult {
 };
 
 CaseResult runCase(const batch::Job& job, const batch::Case& c, const batch::BatchFile& file,
-                   const std::vector<std::string>& line_names, MPI_Comm group, bool force,
+                   const std::vector<std::string>& line_names, const parallel::Comm& group, bool force,
                    const std::function<void()>& on_progress, Equilibrium& last) {
   CaseResult res;
-  MPI_Comm_size(group, &res.outcome.ranks);
-  const double t0 = MPI_Wtime();
+  res.outcome.ranks = group.size();
+  const double t0 = parallel::Comm::now();
   try {
     const system::FarmSpec spec = io::readFarm(job.farm, c.overrides, job.caseOrigin(c.index));
-    FarmRun run(spec, group, force);
+    FarmRun run(spec, group.handle(), force);
     system::System& sys = run.system();
     std::vector<std::string> names;
     for (int r = 0; r < sys.reportedLines(); ++r) names.push_back(sys.reportedName(r));
@@ -207,7 +172,7 @@ CaseResult runCase(const batch::Job& job, const batch::Case& c, const batch::Bat
       throw InputError("it records " + std::to_string(res.summary->records) + " times, the batch's series " +
                        std::to_string(file.records()) +
                        ": with `series`, every case needs the same solver.duration, dt and output.interval");
-    res.summary->gather(group);
+    res.summary->gather(group.handle());
     res.outcome.status = batch::BatchFile::kDone;
   } catch (const NumericalError& e) {
     res.outcome.status = batch::BatchFile::kFailed;
@@ -219,7 +184,7 @@ CaseResult runCase(const batch::Job& job, const batch::Case& c, const batch::Bat
     res.outcome.error = std::string("bad input: ") + e.what();
     res.summary.reset();
   }
-  res.outcome.wall_time = MPI_Wtime() - t0;
+  res.outcome.wall_time = parallel::Comm::now() - t0;
   return res;
 }
 
@@ -238,10 +203,9 @@ int chooseRanksPerCase(int world, int pending, int clusters) {
   return std::max(1, std::min(clusters, world / pending));
 }
 
-BatchSummary runBatch(const BatchOptions& options, MPI_Comm world, std::ostream& log) {
-  int rank = 0, size = 1;
-  MPI_Comm_rank(world, &rank);
-  MPI_Comm_size(world, &size);
+BatchSummary runBatch(const BatchOptions& options, MPI_Comm world_comm, std::ostream& log) {
+  const parallel::Comm world(world_comm);
+  const int rank = world.rank(), size = world.size();
   const batch::Job job = batch::readJob(options.job, options.overrides);
   int clusters = 1;
   const batch::BatchLayout layout = makeLayout(job, &clusters);
@@ -258,15 +222,13 @@ BatchSummary runBatch(const BatchOptions& options, MPI_Comm world, std::ostream&
                      std::to_string(clusters) + " mooring clusters; allowed: 1 to " + std::to_string(std::min(size, clusters)));
 
   // The batch file: new, or the interrupted one to finish.
-  int exists = 0;
-  if (rank == 0) exists = std::filesystem::exists(options.output);
-  MPI_Bcast(&exists, 1, MPI_INT, 0, world);
+  const int exists = world.broadcast(rank == 0 ? static_cast<int>(std::filesystem::exists(options.output)) : 0);
   if (exists && !options.resume)
     throw InputError(options.output + " already exists: pass --resume to finish the batch it holds, or remove it "
                                       "(or choose another -o) to start again");
   std::unique_ptr<batch::BatchFile> file;
-  if (exists) file = std::make_unique<batch::BatchFile>(options.output, world, job.digest, n);
-  else file = std::make_unique<batch::BatchFile>(options.output, world, layout);
+  if (exists) file = std::make_unique<batch::BatchFile>(options.output, world_comm, job.digest, n);
+  else file = std::make_unique<batch::BatchFile>(options.output, world_comm, layout);
   std::vector<int> pending;
   for (int c = 0; c < n; ++c)
     if (file->statusAtOpen()[c] == batch::BatchFile::kPending) pending.push_back(c);
@@ -277,11 +239,8 @@ BatchSummary runBatch(const BatchOptions& options, MPI_Comm world, std::ostream&
   const char* origin = g > 0 ? "asked for" : "chosen";
   if (g <= 0) g = chooseRanksPerCase(size, static_cast<int>(pending.size()), clusters);
   const int groups = (size + g - 1) / g;
-  MPI_Comm group;
-  MPI_Comm_split(world, rank / g, rank, &group);
-  int group_rank = 0;
-  MPI_Comm_rank(group, &group_rank);
-  const bool leader = group_rank == 0;
+  const parallel::Comm group = world.split(g);
+  const bool leader = group.rank() == 0;
   if (rank == 0) {
     log << "moorfarm: batch: " << n << " cases of " << job.farm << "; " << pending.size() << " to run"
         << (finished_before ? " (" + std::to_string(finished_before) + " already in " + options.output + ")" : "")
@@ -291,19 +250,18 @@ BatchSummary runBatch(const BatchOptions& options, MPI_Comm world, std::ostream&
 
   // Who shows what: a live line on rank 0's terminal, or one line per case from its leader.
   std::FILE* const live_stream = rank == 0 ? options.progress : nullptr;
-  int live = live_stream != nullptr;
-  MPI_Bcast(&live, 1, MPI_INT, 0, world);
+  const int live = world.broadcast(static_cast<int>(live_stream != nullptr));
   BatchSummary summary;
   summary.cases = n;
   summary.groups = groups;
   summary.ranks_per_case = g;
-  const double start = MPI_Wtime();
+  const double start = parallel::Comm::now();
   {
-    Counters counters(world);
+    parallel::WorkQueue queue(world);
     auto show = [&] {
-      const long done = counters.read(Counters::kDone), failed = counters.read(Counters::kFailed);
+      const long done = queue.done(), failed = queue.failed();
       const long finished = done + failed, total = static_cast<long>(pending.size());
-      const double elapsed = MPI_Wtime() - start;
+      const double elapsed = parallel::Comm::now() - start;
       std::fprintf(live_stream, "\rbatch: %ld of %ld cases done, %ld failed", finished, total, failed);
       if (finished > 0 && finished < total)
         std::fprintf(live_stream, "; ETA %s   ", duration(elapsed * double(total - finished) / double(finished)).c_str());
@@ -313,22 +271,20 @@ BatchSummary runBatch(const BatchOptions& options, MPI_Comm world, std::ostream&
     if (live && rank == 0) {
       // At most a few updates a second; reading the counters also drives MPI's progress here.
       on_progress = [&, last = 0.0]() mutable {
-        if (MPI_Wtime() - last < 0.25) return;
-        last = MPI_Wtime();
+        if (parallel::Comm::now() - last < 0.25) return;
+        last = parallel::Comm::now();
         show();
       };
     }
     Equilibrium last;
     for (;;) {
-      long k = 0;
-      if (leader) k = counters.add(Counters::kNext, 1);
-      MPI_Bcast(&k, 1, MPI_LONG, 0, group);
+      const long k = queue.next(group);
       if (k >= static_cast<long>(pending.size())) break;
       const int c = pending[k];
       CaseResult r = runCase(job, job.cases[c], *file, layout.line_names, group, options.force, on_progress, last);
       if (leader) {
         file->write(c, r.outcome, r.summary.get());
-        counters.add(r.outcome.status == batch::BatchFile::kDone ? Counters::kDone : Counters::kFailed, 1);
+        queue.finished(r.outcome.status == batch::BatchFile::kDone);
         ++summary.ran;
         std::ostringstream m;
         if (r.outcome.status == batch::BatchFile::kFailed)
@@ -343,23 +299,18 @@ BatchSummary runBatch(const BatchOptions& options, MPI_Comm world, std::ostream&
       }
       if (on_progress) show();
     }
-    MPI_Barrier(world);  // every group done before the window goes
+    world.barrier();  // every group done before the queue goes
     if (live_stream) {   // the final counts: other groups may have finished after this one
       show();
       std::fprintf(live_stream, "\n");
     }
   }
-  summary.wall = MPI_Wtime() - start;
-  int ran = leader ? summary.ran : 0, total_ran = 0;
-  MPI_Allreduce(&ran, &total_ran, 1, MPI_INT, MPI_SUM, world);
-  summary.ran = total_ran;
-  double writing = file->secondsWriting();
-  MPI_Allreduce(MPI_IN_PLACE, &writing, 1, MPI_DOUBLE, MPI_MAX, world);
-  summary.seconds_writing = writing;
+  summary.wall = parallel::Comm::now() - start;
+  summary.ran = world.sum(leader ? summary.ran : 0);
+  summary.seconds_writing = world.max(file->secondsWriting());
   const auto [done, failed] = file->finish();
   summary.done = done;
   summary.failed = failed;
-  MPI_Comm_free(&group);
   if (rank == 0) {
     char m[256];
     std::snprintf(m, sizeof m, "%d cases ran in %.3g s (%.3g cases/min), %.3g s of it writing case rows", summary.ran,

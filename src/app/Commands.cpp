@@ -24,6 +24,7 @@
 #include "batch/Job.hpp"
 #include "parallel/MpiExchange.hpp"
 #include "parallel/Partition.hpp"
+#include "parallel/WorkQueue.hpp"
 #include "system/System.hpp"
 
 namespace moorfarm::app {
@@ -172,17 +173,15 @@ void recordAccuracy(io::ResultWriter& writer, const solve::AccuracyChoice& a) {
 }  // namespace
 
 RunSummary runFarm(const RunOptions& options, MPI_Comm comm, std::ostream& rank0_log) {
-  int rank = 0, size = 1;
-  MPI_Comm_rank(comm, &rank);
-  MPI_Comm_size(comm, &size);
+  const parallel::Comm ranks(comm);
+  const int rank = ranks.rank(), size = ranks.size();
   NullStream quiet;
   std::ostream& log = rank == 0 ? rank0_log : quiet;
   system::FarmSpec spec = io::readFarm(options.farm, options.overrides);
   refuseOutputOverInput(options.output, spec.inputs);
   // Rank 0 looks; every rank learns (the refusal is collective). Anything but an earlier
   // result is refused: the run would replace it.
-  int existing = rank == 0 ? static_cast<int>(existingOutput(options.output)) : 0;
-  MPI_Bcast(&existing, 1, MPI_INT, 0, comm);
+  const int existing = ranks.broadcast(rank == 0 ? static_cast<int>(existingOutput(options.output)) : 0);
   if (existing == static_cast<int>(ExistingOutput::Other))
     throw InputError("-o " + options.output + " exists and is not a moorfarm result file; the run would replace it: choose "
                      "another output file, or remove it first");
@@ -270,11 +269,10 @@ RunSummary runFarm(const RunOptions& options, MPI_Comm comm, std::ostream& rank0
       if (const solve::AccuracyCheck* c = run.accuracyChecks()) recordChecks(writer, *c, log);
       if (exchange) {
         // Traffic and time in the exchange, over the ranks (statistics, not physics).
-        double local[2] = {exchange->secondsExchanging() - exchange_before, writer.secondsWriting() - output_before};
-        double worst[2];
-        long traffic[2] = {exchange->messagesPerEvaluation(), exchange->bytesPerEvaluation()}, total[2];
-        MPI_Reduce(local, worst, 2, MPI_DOUBLE, MPI_MAX, 0, comm);
-        MPI_Reduce(traffic, total, 2, MPI_LONG, MPI_SUM, 0, comm);
+        double worst[2] = {exchange->secondsExchanging() - exchange_before, writer.secondsWriting() - output_before};
+        long total[2] = {exchange->messagesPerEvaluation(), exchange->bytesPerEvaluation()};
+        ranks.maxOnRoot(worst, 2);
+        ranks.sumOnRoot(total, 2);
         const int stages = solve::makeIntegrator(spec.solver.scheme)->evaluationsPerStep();
         char m[320];
         std::snprintf(m, sizeof m,

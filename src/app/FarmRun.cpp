@@ -7,14 +7,15 @@
 #include <string>
 
 #include "core/Error.hpp"
+#include "parallel/WorkQueue.hpp"
 
 namespace moorfarm::app {
 
 FarmSplit splitFarm(const system::FarmSpec& spec, MPI_Comm comm) {
   FarmSplit s;
-  int size = 1;
-  MPI_Comm_rank(comm, &s.own.rank);
-  MPI_Comm_size(comm, &size);
+  const parallel::Comm ranks(comm);
+  s.own.rank = ranks.rank();
+  const int size = ranks.size();
   // On several ranks: the partition by mooring cluster (the same on every rank, so a bad
   // request fails everywhere alike), and the exchange that links the parts.
   if (size > 1) {

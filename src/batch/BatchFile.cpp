@@ -14,6 +14,7 @@
 #include "batch/Statistics.hpp"
 #include "core/Error.hpp"
 #include "io/Hdf5.hpp"
+#include "parallel/WorkQueue.hpp"
 
 namespace moorfarm::batch {
 namespace {
@@ -143,7 +144,7 @@ hsize_t extent(hid_t file, const char* name, int axis) {
 
 BatchFile::BatchFile(const std::string& path, MPI_Comm comm, const BatchLayout& layout)
     : path_(path), comm_(comm) {
-  MPI_Comm_rank(comm_, &rank_);
+  rank_ = parallel::Comm(comm_).rank();
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by our checks instead
   cases_ = static_cast<int>(layout.labels.size());
   lines_ = static_cast<int>(layout.line_names.size());
@@ -175,7 +176,7 @@ BatchFile::BatchFile(const std::string& path, MPI_Comm comm, const BatchLayout& 
   }
   int renamed = 1;
   if (rank_ == 0) renamed = std::rename(tmp.c_str(), path.c_str()) == 0;
-  MPI_Bcast(&renamed, 1, MPI_INT, 0, comm_);
+  renamed = parallel::Comm(comm_).broadcast(renamed);
   if (!renamed) throw InputError(path + ": cannot rename " + tmp + " to it");
   file_ = openFile(path, comm_, H5F_ACC_RDWR);
   if (file_ < 0) throw InputError(path + ": cannot reopen the batch file just written");
@@ -239,7 +240,7 @@ void BatchFile::writeLayout(const BatchLayout& layout, bool writer) {
 
 BatchFile::BatchFile(const std::string& path, MPI_Comm comm, const std::string& digest, int cases)
     : path_(path), comm_(comm) {
-  MPI_Comm_rank(comm_, &rank_);
+  rank_ = parallel::Comm(comm_).rank();
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   file_ = openFile(path, comm_, H5F_ACC_RDWR);
   if (file_ < 0) throw InputError(path + ": cannot open it to resume (not an HDF5 file, or not writable)");
@@ -304,7 +305,7 @@ void BatchFile::writeRow(const char* name, int c, const void* data, long long me
 }
 
 void BatchFile::write(int c, const CaseOutcome& o, const CaseSummary* s) {
-  const double t0 = MPI_Wtime();
+  const double t0 = parallel::Comm::now();
   if (s) {
     if (s->lines != lines_)
       throw std::logic_error("batch file: the case's line count differs from the file's");
@@ -353,12 +354,12 @@ void BatchFile::write(int c, const CaseOutcome& o, const CaseSummary* s) {
   writeRow("/cases/accuracy_check_error", c, &o.accuracy_check_error, H5T_NATIVE_DOUBLE);
   // Last: the status that says the rows above are complete.
   writeRow("/cases/status", c, &o.status, H5T_NATIVE_INT);
-  seconds_ += MPI_Wtime() - t0;
+  seconds_ += parallel::Comm::now() - t0;
 }
 
 std::pair<int, int> BatchFile::finish() {
   closeAll();
-  MPI_Barrier(comm_);
+  parallel::Comm(comm_).barrier();
   int counts[3] = {0, 0, 0};  // done, failed, ok
   std::string failure;
   if (rank_ == 0) {
@@ -408,7 +409,7 @@ std::pair<int, int> BatchFile::finish() {
       counts[2] = 0;
     }
   }
-  MPI_Bcast(counts, 3, MPI_INT, 0, comm_);
+  parallel::Comm(comm_).broadcast(counts, 3);
   if (!counts[2])
     throw OutputError(path_ + ": writing the batch statistics failed" + (failure.empty() ? "" : ": " + failure) +
                       "; the file holds every finished case as before, and --resume writes them again");

@@ -5,6 +5,8 @@
 #include <cstring>
 #include <limits>
 
+#include "parallel/WorkQueue.hpp"
+
 namespace moorfarm::batch {
 
 CaseSummary::CaseSummary(const system::System& sys, SeriesChoice choice)
@@ -80,20 +82,12 @@ void CaseSummary::event(const system::FailureEvent& e, const system::System& sys
 }
 
 void CaseSummary::gather(MPI_Comm group) {
-  int rank = 0, size = 1;
-  MPI_Comm_rank(group, &rank);
-  MPI_Comm_size(group, &size);
+  const parallel::Comm ranks(group);
   for (std::size_t i = 0; i < tension_std.size(); ++i)
     tension_std[i] = records > 1 ? std::sqrt(m2_[i] / static_cast<double>(records)) : 0.0;
-  if (size == 1) return;
-  auto sum = [&](std::vector<double>& v) {
-    if (v.empty()) return;
-    MPI_Reduce(rank == 0 ? MPI_IN_PLACE : v.data(), v.data(), static_cast<int>(v.size()), MPI_DOUBLE, MPI_SUM, 0, group);
-  };
-  auto min = [&](std::vector<double>& v) {
-    if (v.empty()) return;
-    MPI_Reduce(rank == 0 ? MPI_IN_PLACE : v.data(), v.data(), static_cast<int>(v.size()), MPI_DOUBLE, MPI_MIN, 0, group);
-  };
+  if (ranks.size() == 1) return;
+  auto sum = [&](std::vector<double>& v) { ranks.sumOnRoot(v); };
+  auto min = [&](std::vector<double>& v) { ranks.minOnRoot(v); };
   // Exact: each entry is non-zero on its owner only, and x + 0 = x.
   sum(tension_max);
   sum(tension_mean);

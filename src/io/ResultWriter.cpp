@@ -21,6 +21,7 @@
 
 #include "core/Error.hpp"
 #include "io/Hdf5.hpp"
+#include "parallel/WorkQueue.hpp"
 
 namespace moorfarm::io {
 namespace {
@@ -62,14 +63,13 @@ double ResultWriter::estimateBytes(const system::System& sys, const system::Outp
 
 void ResultWriter::requireSpace(const std::string& path, double bytes, long records, MPI_Comm comm) {
   const std::string dir = h5::directoryOf(path);
-  int rank = 0;
-  MPI_Comm_rank(comm, &rank);
+  const int rank = parallel::Comm(comm).rank();
   // Unknown (a missing directory, which the file's creation reports): no refusal.
   double free = -1.0;
   struct statvfs fs {};
   if (rank == 0 && ::statvfs(dir.c_str(), &fs) == 0)
     free = static_cast<double>(fs.f_bavail) * static_cast<double>(fs.f_frsize);
-  MPI_Bcast(&free, 1, MPI_DOUBLE, 0, comm);
+  free = parallel::Comm(comm).broadcast(free);
   if (free < 0.0 || free >= bytes) return;
   char m[400];
   std::snprintf(m, sizeof m,
@@ -86,7 +86,7 @@ void ResultWriter::writeFailed(const std::exception& e, int err) const {
 ResultWriter::ResultWriter(const std::string& path, MPI_Comm comm, const system::System& sys,
                            const system::OutputSpec& output, int records_per_block)
     : comm_(comm), path_(path), output_(output), block_(records_per_block) {
-  MPI_Comm_rank(comm_, &rank_);
+  rank_ = parallel::Comm(comm_).rank();
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // errors are reported by our checks instead
   // Built as PATH.partial and renamed once it is a valid file (status `running`, before
   // statics): a run killed while the file is laid out leaves no file at PATH that does not open.
@@ -111,16 +111,16 @@ ResultWriter::ResultWriter(const std::string& path, MPI_Comm comm, const system:
     if (rank_ == 0) std::remove(partial.c_str());
     writeFailed(e, err);
   }
-  MPI_Barrier(comm_);
+  parallel::Comm(comm_).barrier();
   int renamed = 1;
   if (rank_ == 0) renamed = std::rename(partial.c_str(), path.c_str()) == 0;
-  MPI_Bcast(&renamed, 1, MPI_INT, 0, comm_);
+  renamed = parallel::Comm(comm_).broadcast(renamed);
   if (!renamed) {
     open_ = false;
     closeAll();
     throw OutputError(path + ": cannot rename " + partial + " to it: " + std::strerror(errno));
   }
-  last_flush_ = MPI_Wtime();
+  last_flush_ = parallel::Comm::now();
   struct stat st {};
   if (::stat(path.c_str(), &st) == 0) inode_ = st.st_ino, device_ = st.st_dev;
 }
@@ -368,11 +368,11 @@ void ResultWriter::writeIndex(const std::string& name, const std::vector<long lo
 }
 
 void ResultWriter::record(double t, const system::System& sys) {
-  const double t0 = MPI_Wtime();
+  const double t0 = parallel::Comm::now();
   struct Clock {
     double t0;
     double& total;
-    ~Clock() { total += MPI_Wtime() - t0; }
+    ~Clock() { total += parallel::Comm::now() - t0; }
   } clock{t0, seconds_};
   time_.push_back(t);
   if (rank_ == 0) time_ch_.buffer.push_back(t);
@@ -456,8 +456,8 @@ void ResultWriter::record(double t, const system::System& sys) {
   // rank flushes at the same record: the flush is collective).
   int due = static_cast<int>(time_.size()) >= block_;
   if (!due) {
-    due = rank_ == 0 && MPI_Wtime() - last_flush_ >= kFlushSeconds;
-    MPI_Bcast(&due, 1, MPI_INT, 0, comm_);
+    due = rank_ == 0 && parallel::Comm::now() - last_flush_ >= kFlushSeconds;
+    due = parallel::Comm(comm_).broadcast(due);
   }
   if (due) {
     errno = 0;
@@ -553,7 +553,7 @@ void ResultWriter::flush() {
   numberAttribute(file_, "records", static_cast<double>(written_));
   numberAttribute(file_, "event_rows", static_cast<double>(events_written_));
   check(H5Fflush(file_, H5F_SCOPE_GLOBAL), "file flush");
-  last_flush_ = MPI_Wtime();
+  last_flush_ = parallel::Comm::now();
 }
 
 void ResultWriter::checkpoint() {
