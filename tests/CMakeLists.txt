@@ -1,6 +1,6 @@
 # GoogleTest suite: unit tests per module and validation against analytic and published numbers.
-# Everything links moorfarm_core; MPI is initialised by test_main.cpp (one rank here: the
-# multi-rank tests arrive with the partitioning work).
+# Everything links moorfarm_core; MPI is initialised by test_main.cpp (one rank for
+# moorfarm_tests; moorfarm_mpi_tests runs under mpirun at 1, 2 and 3 ranks, below).
 include(GoogleTest)
 add_subdirectory(bench)
 add_subdirectory(fuzz)
@@ -219,6 +219,16 @@ set_tests_properties(cli.write_failures PROPERTIES TIMEOUT 120
 # events) identical to the bit at 1, 2, 3 and 4 ranks (oversubscribed on this machine), on
 # farms with shared lines, floating bodies and cascading failures.
 set(MPI_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_pml=ob1;OMPI_MCA_btl=self,vader;OMPI_MCA_osc=^ucx")
+# parallel/ in process under mpirun: the batch's groups, work queue and collectives, at 1, 2
+# and 3 ranks (each test holds at any rank count).
+add_executable(moorfarm_mpi_tests test_main.cpp parallel/test_workqueue.cpp)
+target_link_libraries(moorfarm_mpi_tests PRIVATE moorfarm_core GTest::gtest)
+foreach(ranks 1 2 3)
+  add_test(NAME mpi.gtest_parallel_${ranks}
+    COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe $<TARGET_FILE:moorfarm_mpi_tests>)
+  set_tests_properties(mpi.gtest_parallel_${ranks} PROPERTIES TIMEOUT 60 ENVIRONMENT "${MPI_ENV}")
+endforeach()
+
 add_test(NAME mpi.identical_results_2x2_cascade
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/mpi_identical.sh $<TARGET_FILE:moorfarm>
           ${PROJECT_SOURCE_DIR}/farm/array_2x2_cascade.yaml ${CMAKE_CURRENT_BINARY_DIR}/tmp/mpi_cascade 2 3 4)
