@@ -15,6 +15,9 @@ add_library(moorfarm_core
   model/Rod.cpp
   model/Cylinder.cpp
   system/System.cpp
+  system/SystemLoads.cpp
+  system/SystemFailures.cpp
+  system/SystemModes.cpp
   system/Exchange.cpp
   solve/Integrator.cpp
   solve/Accuracy.cpp
