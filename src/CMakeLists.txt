@@ -27,6 +27,7 @@ add_library(moorfarm_core
   solve/Monitor.cpp
   io/InputLog.cpp
   io/YamlField.cpp
+  io/Keys.cpp
   io/FarmReader.cpp
   io/FarmEnvironment.cpp
   io/FarmObjects.cpp

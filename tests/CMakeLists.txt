@@ -185,6 +185,10 @@ set_tests_properties(validation.oc4_members_rao PROPERTIES
 
 # The paper's figures and claims from short runs of the demonstration (the failure at 10 s,
 # 40 s in all): every figure is drawn and every claim row has its numbers.
+# farm/README.md's generated key tables and farm/moorfarm.schema.json must be what the key table
+# (src/io/Keys.cpp) gives; the message names the command that regenerates them.
+add_test(NAME docs.farm_keys_current
+  COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/scripts/farm_keys.py $<TARGET_FILE:moorfarm>)
 add_test(NAME postproc.plot_paper
   COMMAND sh -c "set -e; d=${CMAKE_CURRENT_BINARY_DIR}/tmp/paper; rm -rf $d; mkdir -p $d; \
     $<TARGET_FILE:moorfarm> run ${PROJECT_SOURCE_DIR}/farm/shared_mooring_demo.yaml -o $d/failure.h5 -q \

@@ -18,6 +18,7 @@
 #include "io/FarmReader.hpp"
 #include "io/MoorDynDeck.hpp"
 #include "io/Hdf5.hpp"
+#include "io/Keys.hpp"
 #include "io/ResultWriter.hpp"
 #include "solve/Segments.hpp"
 #include "app/FarmRun.hpp"
@@ -481,6 +482,26 @@ int describeBatch(const std::string& path, const std::vector<std::string>& overr
   }
   if (bad) out << bad << " of " << job.cases.size() << " cases have bad input\n";
   return bad;
+}
+
+void printKeys(const std::vector<std::string>& sections, bool schema, std::ostream& out) {
+  if (schema) {
+    if (!sections.empty()) throw InputError("moorfarm keys --schema: the schema covers the whole file; give no sections");
+    out << io::keys::jsonSchema();
+    return;
+  }
+  std::vector<std::string> paths = sections;
+  std::string known;
+  for (const io::keys::Section& s : io::keys::table()) {
+    known += (known.empty() ? "" : ", ") + s.path;
+    if (sections.empty()) paths.push_back(s.path);
+  }
+  for (const std::string& p : paths) {
+    bool found = false;
+    for (const io::keys::Section& s : io::keys::table()) found |= s.path == p;
+    if (!found) throw InputError("moorfarm keys: no section " + p + " in the key table; it has: " + known);
+  }
+  out << io::keys::markdown(paths);
 }
 
 }  // namespace moorfarm::app

@@ -55,4 +55,9 @@ int describeBatch(const std::string& job, const std::vector<std::string>& overri
 /// `moorfarm partition -n N`: the mooring clusters, their assignment to N ranks, balance and cut.
 void describePartition(const RunOptions& options, int ranks, std::ostream& out);
 
+/// `moorfarm keys [SECTION...] [--schema]`: the key table's rows for those sections (all in the
+/// table when none is given) as farm/README.md shows them, or the farm file's JSON Schema.
+/// An unknown section is an InputError naming the sections the table has.
+void printKeys(const std::vector<std::string>& sections, bool schema, std::ostream& out);
+
 }  // namespace moorfarm::app

@@ -97,6 +97,12 @@ int main(int argc, char** argv) {
   batch->add_flag("--force", bopt.force, "run cases whose dt exceeds the stable-step estimate");
   batch->add_flag("-q,--quiet", bopt.quiet, "no line per finished case, no live status line");
 
+  std::vector<std::string> key_sections;
+  bool key_schema = false;
+  CLI::App* keys = cli.add_subcommand("keys", "the farm file's key table: markdown rows (farm/README.md) or a JSON Schema");
+  keys->add_option("sections", key_sections, "sections, e.g. solver statics (default: every section in the table)");
+  keys->add_flag("--schema", key_schema, "a JSON Schema of the farm file (farm/moorfarm.schema.json) instead");
+
   int code = 0;
   try {
     cli.parse(argc, argv);
@@ -108,7 +114,9 @@ int main(int argc, char** argv) {
   }
   try {
     opt.progress = !quiet && rank == 0 && isatty(fileno(stderr));
-    if (check->parsed()) {
+    if (keys->parsed()) {
+      if (rank == 0) moorfarm::app::printKeys(key_sections, key_schema, std::cout);
+    } else if (check->parsed()) {
       moorfarm::app::checkFarm(opt, std::cout);
     } else if (batch->parsed()) {
       if (dry_run) {

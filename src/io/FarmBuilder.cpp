@@ -13,6 +13,7 @@
 
 #include "core/Error.hpp"
 #include "io/FarmParts.hpp"
+#include "io/Keys.hpp"
 #include "solve/Integrator.hpp"
 
 namespace moorfarm::io::farm {
@@ -631,9 +632,10 @@ void buildFarm(const Field& root, const std::vector<Field>& sources, const std::
     for (const Field& f : root["failures"].items()) b.addFailure(f, "");
   if (root.has("breaking")) {
     const Field br = root["breaking"];
-    br.expectMap({"enabled", "scale"});
-    spec.breaking.enabled = br.boolean("enabled", false);
-    spec.breaking.scale = br.number("scale", 1.0, positive("-"));
+    const keys::Section& k = keys::section("breaking");
+    br.expectMap(k.names());
+    spec.breaking.enabled = br.boolean("enabled", spec.breaking.enabled);
+    spec.breaking.scale = br.number("scale", spec.breaking.scale, k["scale"].range);
   }
   if (spec.breaking.enabled) b.addBreakPoints();
   if (spec.platforms.size() + spec.bodies.size() > static_cast<std::size_t>(kMaxPlatforms))

@@ -14,6 +14,7 @@
 
 #include "core/Error.hpp"
 #include "io/FarmParts.hpp"
+#include "io/Keys.hpp"
 #include "solve/Integrator.hpp"
 
 namespace moorfarm::io::farm {
@@ -339,43 +340,48 @@ TemplateDef readTemplate(const Field& f, const std::string& name, const std::str
 }
 
 void readSolver(const Field& f, system::SolverSpec& s) {
-  f.expectMap({"scheme", "dt", "cfl", "dt_margin", "duration", "accuracy", "accuracy_window", "accuracy_checks"});
-  s.scheme = f.choice("scheme", s.scheme, solve::integratorNames());
+  // Keys, ranges and defaults: the key table (io/Keys.cpp).
+  const keys::Section& k = keys::section("solver");
+  f.expectMap(k.names());
+  s.scheme = f.choice("scheme", s.scheme, k["scheme"].choices);
   s.scheme_given = f.has("scheme");
   if (f.has("dt") && f.has("cfl")) f["cfl"].fail("give either solver.dt or solver.cfl, not both");
   // solver.accuracy chooses the step itself (solve/Accuracy.hpp). Below 1e-6 the pilot's
   // estimate itself (a difference of two runs at 1e-7 and less of the tensions) is not to be
   // trusted; above 0.5 nothing is being asked.
-  s.accuracy = f.number("accuracy", 0.0, Range{1e-6, 0.5, false, false, "relative error of line-end tensions"});
-  for (const char* k : {"dt", "cfl"})
-    if (f.has("accuracy") && f.has(k))
-      f[k].fail(std::string("give either solver.accuracy (the pilot chooses the step) or solver.") + k + ", not both");
+  s.accuracy = f.number("accuracy", 0.0, k["accuracy"].range);
+  for (const char* key : {"dt", "cfl"})
+    if (f.has("accuracy") && f.has(key))
+      f[key].fail(std::string("give either solver.accuracy (the pilot chooses the step) or solver.") + key + ", not both");
   if (f.has("accuracy_window") && !f.has("accuracy"))
     f["accuracy_window"].fail("solver.accuracy_window is the window of the solver.accuracy pilot: give solver.accuracy too");
-  s.accuracy_window = f.number("accuracy_window", 0.0, Range{1e-3, 1e9, false, false, "s"});
+  s.accuracy_window = f.number("accuracy_window", 0.0, k["accuracy_window"].range);
   if (f.has("accuracy_checks") && !f.has("accuracy"))
     f["accuracy_checks"].fail("solver.accuracy_checks is the share of the run the checks of solver.accuracy may use: give solver.accuracy too");
-  s.accuracy_checks = f.number("accuracy_checks", s.accuracy_checks, Range{0.0, 1.0, false, false, "share of the run's evaluations"});
+  s.accuracy_checks = f.number("accuracy_checks", s.accuracy_checks, k["accuracy_checks"].range);
   // Bounds a run can be stepped within: the stiffest scenes need steps of 1e-5 s, none 1e-9 s;
   // 1e9 s is 32 years of simulated time (a duration of 1e18 s once made zero steps, `complete`).
-  s.dt = f.number("dt", 0.0, Range{1e-9, 1e3, false, false, "s"});
-  s.cfl = f.number("cfl", s.cfl, Range{0.0, 10.0, true, false, "fraction of the stable-step estimate"});
-  s.dt_margin = f.number("dt_margin", s.dt_margin, positive("-"));
-  s.duration = f.number("duration", s.duration, Range{0.0, 1e9, false, false, "s"});
+  s.dt = f.number("dt", 0.0, k["dt"].range);
+  s.cfl = f.number("cfl", s.cfl, k["cfl"].range);
+  s.dt_margin = f.number("dt_margin", s.dt_margin, k["dt_margin"].range);
+  s.duration = f.number("duration", s.duration, k["duration"].range);
 }
 
 void readStatics(const Field& f, system::StaticsSpec& s) {
-  f.expectMap({"enabled", "tolerance", "max_iterations", "cfl", "relax_masses"});
+  const keys::Section& k = keys::section("statics");
+  f.expectMap(k.names());
   s.enabled = f.boolean("enabled", s.enabled);
   s.relax_masses = f.boolean("relax_masses", s.relax_masses);
-  s.tolerance = f.number("tolerance", s.tolerance, positive("m/s^2"));
-  s.max_iterations = f.integer("max_iterations", s.max_iterations, 1, 2000000000);
-  s.cfl = f.number("cfl", s.cfl, Range{0.0, 0.41, true, false, "fraction of the stable-step estimate"});
+  s.tolerance = f.number("tolerance", s.tolerance, k["tolerance"].range);
+  const Range& iterations = k["max_iterations"].range;
+  s.max_iterations = f.integer("max_iterations", s.max_iterations, static_cast<int>(iterations.lo), static_cast<int>(iterations.hi));
+  s.cfl = f.number("cfl", s.cfl, k["cfl"].range);
 }
 
 void readOutput(const Field& f, system::OutputSpec& o) {
-  f.expectMap({"interval", "points", "node_positions", "segment_tensions"});
-  o.interval = f.number("interval", o.interval, positive("s"));
+  const keys::Section& k = keys::section("output");
+  f.expectMap(k.names());
+  o.interval = f.number("interval", o.interval, k["interval"].range);
   o.points = f.boolean("points", o.points);
   o.node_positions = f.boolean("node_positions", o.node_positions);
   o.segment_tensions = f.boolean("segment_tensions", o.segment_tensions);

@@ -10,6 +10,7 @@
 #include "core/Error.hpp"
 #include "io/FarmParts.hpp"
 #include "io/InputLog.hpp"
+#include "io/Keys.hpp"
 #include "io/MoorDynDeck.hpp"
 #include "io/YamlField.hpp"
 
@@ -84,8 +85,9 @@ FarmSpec readFarmUnguarded(const std::string& file, const std::vector<std::strin
   }
   const Field root = deck ? loadYamlText(deck->yaml, file + " (imported from MoorDyn)", own_overrides, origin)
                           : loadYaml(file, own_overrides, origin);
-  root.expectMap({"include", "environment", "line_types", "rod_types", "templates", "layout", "bodies",
-                  "rods", "points", "shared_lines", "lines", "failures", "breaking", "solver", "statics", "output"});
+  std::set<std::string> top;
+  for (const auto& [name, doc] : keys::topLevel()) top.insert(name);
+  root.expectMap(top);
   FarmSpec spec;
   spec.source = file;
   if (deck) spec.warnings = deck->warnings;

@@ -5,10 +5,13 @@
 #include <algorithm>
 
 #include <regex>
+#include <sstream>
 
 #include "TestFarms.hpp"
 #include "core/Error.hpp"
 #include "io/FarmReader.hpp"
+#include "io/Keys.hpp"
+#include "solve/Integrator.hpp"
 
 using namespace moorfarm;
 
@@ -631,5 +634,79 @@ TEST(FarmYamlError, ADampingMatrixThatAddsEnergyIsRefused) {
   } catch (const InputError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("damping_linear: a damping matrix must not add energy"), std::string::npos) << m;
+  }
+}
+
+// The key table (io/Keys.cpp) is what the reader checks: each section's keys, each number's
+// range, each default; farm/README.md and farm/moorfarm.schema.json are generated from it
+// (tests/scripts/farm_keys.py, ctest docs.farm_keys_current).
+TEST(KeyTable, DefaultsAreTheSpecsDefaultsAndSchemesAreTheIntegrators) {
+  const system::SolverSpec solver;
+  const system::StaticsSpec statics;
+  const system::OutputSpec output;
+  const system::BreakingSpec breaking;
+  auto fallback = [](const char* section, const char* key) { return io::keys::section(section)[key].fallback; };
+  const auto& scheme = io::keys::section("solver")["scheme"];
+  EXPECT_EQ(scheme.choices, solve::integratorNames());
+  EXPECT_EQ(scheme.choices.at(static_cast<int>(scheme.fallback)), solver.scheme);
+  EXPECT_EQ(fallback("solver", "dt"), solver.dt);
+  EXPECT_EQ(fallback("solver", "cfl"), solver.cfl);
+  EXPECT_EQ(fallback("solver", "dt_margin"), solver.dt_margin);
+  EXPECT_EQ(fallback("solver", "duration"), solver.duration);
+  EXPECT_EQ(fallback("solver", "accuracy"), solver.accuracy);
+  EXPECT_EQ(fallback("solver", "accuracy_window"), solver.accuracy_window);
+  EXPECT_EQ(fallback("solver", "accuracy_checks"), solver.accuracy_checks);
+  EXPECT_EQ(fallback("statics", "enabled"), statics.enabled ? 1.0 : 0.0);
+  EXPECT_EQ(fallback("statics", "tolerance"), statics.tolerance);
+  EXPECT_EQ(fallback("statics", "max_iterations"), statics.max_iterations);
+  EXPECT_EQ(fallback("statics", "cfl"), statics.cfl);
+  EXPECT_EQ(fallback("statics", "relax_masses"), statics.relax_masses ? 1.0 : 0.0);
+  EXPECT_EQ(fallback("output", "interval"), output.interval);
+  EXPECT_EQ(fallback("output", "points"), output.points ? 1.0 : 0.0);
+  EXPECT_EQ(fallback("output", "node_positions"), output.node_positions ? 1.0 : 0.0);
+  EXPECT_EQ(fallback("output", "segment_tensions"), output.segment_tensions ? 1.0 : 0.0);
+  EXPECT_EQ(fallback("breaking", "enabled"), breaking.enabled ? 1.0 : 0.0);
+  EXPECT_EQ(fallback("breaking", "scale"), breaking.scale);
+}
+
+TEST(KeyTable, TheReaderHoldsEveryNumberToItsRangeAndEverySectionToItsKeys) {
+  // Every number of every section in the table, set just outside its range (at an open end,
+  // the end itself), is refused naming the dotted key; at the range's closed end, or just
+  // inside an open one, it reads. An unknown key in each section is refused listing the
+  // table's keys.
+  for (const io::keys::Section& section : io::keys::table()) {
+    for (const io::keys::Key& key : section.keys) {
+      if (key.type != io::keys::Type::Number && key.type != io::keys::Type::Integer) continue;
+      const std::string dotted = section.path + "." + key.name;
+      std::vector<std::string> extra;
+      if (section.path == "solver" && key.name.rfind("accuracy_", 0) == 0) extra.push_back("solver.accuracy=1.0e-3");
+      // kBase gives solver.dt, which cfl and accuracy may not be given with.
+      std::string base = kBase;
+      if (section.path == "solver") base = std::regex_replace(base, std::regex("dt: 0.002, "), "");
+      for (bool low : {true, false}) {
+        const double end = low ? key.range.lo : key.range.hi;
+        if (!std::isfinite(end)) continue;
+        const bool open = low ? key.range.lo_open : key.range.hi_open;
+        const double step = key.type == io::keys::Type::Integer ? 1.0 : std::max(std::abs(end), 1e-12) * 1e-6;
+        const double outside = open ? end : (low ? end - step : end + step);
+        const double inside = open ? (low ? end + step : end - step) : end;
+        auto with = [&](double v) {
+          std::ostringstream value;
+          value.precision(17);
+          if (key.type == io::keys::Type::Integer) value << static_cast<long>(v);
+          else value << v;
+          std::vector<std::string> o = extra;
+          o.push_back(dotted + "=" + value.str());
+          return o;
+        };
+        const std::string refused = errorOf(base, with(outside));
+        EXPECT_NE(refused.find(dotted), std::string::npos) << dotted << " = " << outside << ": " << refused;
+        EXPECT_NO_THROW(io::readFarm(testfarms::writeTmp("yaml_case.yaml", base), with(inside)))
+            << dotted << " = " << inside;
+      }
+    }
+    const std::string unknown = errorOf(kBase, {section.path + ".no_such_key=1"});
+    for (const io::keys::Key& key : section.keys)
+      EXPECT_NE(unknown.find(key.name), std::string::npos) << section.path << ": " << unknown;
   }
 }

@@ -1,0 +1,272 @@
+#include "io/Keys.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace moorfarm::io::keys {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+Key number(std::string name, std::string unit, Range range, double fallback, std::string default_text, std::string doc) {
+  Key k;
+  k.name = std::move(name), k.type = Type::Number, k.unit = std::move(unit), k.range = range;
+  k.fallback = fallback, k.default_text = std::move(default_text), k.doc = std::move(doc);
+  return k;
+}
+
+Key integer(std::string name, std::string unit, long lo, long hi, long fallback, std::string doc) {
+  Key k = number(std::move(name), std::move(unit), Range{double(lo), double(hi), false, false, ""}, double(fallback),
+                 std::to_string(fallback), std::move(doc));
+  k.type = Type::Integer;
+  return k;
+}
+
+Key boolean(std::string name, bool fallback, std::string doc) {
+  Key k;
+  k.name = std::move(name), k.type = Type::Boolean, k.fallback = fallback ? 1.0 : 0.0;
+  k.default_text = fallback ? "true" : "false", k.doc = std::move(doc);
+  return k;
+}
+
+Key choice(std::string name, std::vector<std::string> choices, int fallback, std::string doc) {
+  Key k;
+  k.name = std::move(name), k.type = Type::Choice, k.choices = std::move(choices), k.fallback = fallback;
+  k.default_text = k.choices.at(fallback), k.doc = std::move(doc);
+  return k;
+}
+
+const char* const kStableFraction = "fraction of the stable-step estimate";
+
+std::vector<Section> build() {
+  std::vector<Section> t;
+  t.push_back(Section{
+      "solver",
+      {
+          choice("scheme", {"ab2", "ab3", "euler", "heun", "rk2", "rk4"}, 4,
+                 "rk2 is the explicit midpoint method; heun an Euler predictor with a trapezoidal corrector; ab2/ab3 are "
+                 "Adams-Bashforth started with RK4 steps"),
+          number("dt", "s", Range{1e-9, 1e3, false, false, "s"}, 0.0, "(from cfl)",
+                 "time step; give either dt or cfl"),
+          number("cfl", "-", Range{0.0, 10.0, true, false, kStableFraction}, 0.5, "0.5",
+                 "dt = cfl x the scheme's stable step for the scene, when dt is not given"),
+          number("dt_margin", "-", Range{0.0, kInf, true, false, "-"}, 1.0, "1",
+                 "a dt above dt_margin x the scheme's stable step is refused (unless `--force`). A step the farm "
+                 "did not fix (from `cfl` or `accuracy`) is instead shortened when a failure or a seabed contact "
+                 "lowers the limit during the run: divided by the smallest whole number that the new limit allows "
+                 "(records stay on the interval), logged and kept in the result's `dt_changes` attribute"),
+          number("duration", "s", Range{0.0, 1e9, false, false, "s"}, 60.0, "60",
+                 "simulated time; 0 means statics only; at most 1e11 steps of the step used (refused before "
+                 "anything runs)"),
+          number("accuracy", "-", Range{1e-6, 0.5, false, false, "relative error of line-end tensions"}, 0.0, "(none)",
+                 "the relative error of line-end tensions the run may have (the largest over the lines of the "
+                 "relative L2 error of its end tensions over the run); the scheme and step are then chosen by a "
+                 "pilot run ([tests/README.md](../tests/README.md), \"Speed or accuracy by a number\"); with "
+                 "`scheme` given only that scheme is tried; not with `dt` or `cfl`"),
+          number("accuracy_window", "s", Range{1e-3, 1e9, false, false, "s"}, 0.0,
+                 "max(8, duration / 75), at most the run", "with `accuracy`: the pilot's window from the start of the run"),
+          number("accuracy_checks", "-", Range{0.0, 1.0, false, false, "share of the run's evaluations"}, 0.1, "0.1",
+                 "with `accuracy`: the share of the run's evaluations its in-run checks may use (spans of a quarter "
+                 "of the window run again at half the step, after every failure and periodically; "
+                 "[tests/README.md](../tests/README.md), \"Speed or accuracy by a number\"); 0: none"),
+      }});
+  t.push_back(Section{
+      "statics",
+      {
+          boolean("enabled", true,
+                  "relax to static equilibrium before the dynamic run; a scene where something free has nothing to "
+                  "hold it (no line, no hydrostatic stiffness: no equilibrium exists) is refused with a message "
+                  "saying to set this false"),
+          number("tolerance", "m/s^2", Range{0.0, kInf, true, false, "m/s^2"}, 1e-4, "1e-4",
+                 "converged when every node's residual acceleration (velocities zero) is below this"),
+          integer("max_iterations", "-", 1, 2000000000, 500000, "pseudo-time steps before giving up with an error"),
+          number("cfl", "-", Range{0.0, 0.41, true, false, kStableFraction}, 0.3, "0.3",
+                 "pseudo-time step as a fraction of the estimate (0.41 is the stability limit of the relaxation "
+                 "scheme for critically damped modes)"),
+          boolean("relax_masses", true,
+                  "bodies relax with their mass matrix scaled down (never up) until their modes on their lines and "
+                  "hydrostatics, and the damping their lines give them, are as fast as the pseudo-time step "
+                  "allows: the same equilibrium in far fewer steps (the residual is always measured with the real "
+                  "masses)"),
+      }});
+  t.push_back(Section{
+      "output",
+      {
+          number("interval", "s", Range{0.0, kInf, true, false, "s"}, 1.0, "1",
+                 "time between records (rounded to a whole number of steps)"),
+          boolean("points", true, "write `/points/position` and `/points/force`"),
+          boolean("node_positions", false,
+                  "write `/lines/node_position` (and the lines in the XDMF for ParaView: "
+                  "[postproc/README.md](../postproc/README.md))"),
+          boolean("segment_tensions", false, "write `/lines/segment_tension` (the lines' `tension` field in the XDMF)"),
+      }});
+  t.push_back(Section{
+      "breaking",
+      {
+          boolean("enabled", false,
+                  "lines whose type gives `breaking_strength` break where their tension first exceeds scale x "
+                  "breaking_strength"),
+          number("scale", "-", Range{0.0, kInf, true, false, "-"}, 1.0, "1",
+                 "multiplies every breaking strength (a load-case study can vary it)"),
+      }});
+  return t;
+}
+
+}  // namespace
+
+std::string num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
+
+namespace {
+
+std::string json(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+}  // namespace
+
+std::string Key::allowedText() const {
+  switch (type) {
+    case Type::Boolean:
+      return "true, false";
+    case Type::Choice: {
+      std::string s;
+      for (const std::string& c : choices) s += (s.empty() ? "" : ", ") + c;
+      return s;
+    }
+    case Type::Number:
+    case Type::Integer:
+      break;
+  }
+  const bool lo = std::isfinite(range.lo), hi = std::isfinite(range.hi);
+  auto num = [&](double v) { return type == Type::Integer ? std::to_string(static_cast<long>(v)) : keys::num(v); };
+  if (lo && hi) {
+    if (!range.lo_open && !range.hi_open) return num(range.lo) + " .. " + num(range.hi);
+    return (range.lo_open ? "(" : "[") + num(range.lo) + ", " + num(range.hi) + (range.hi_open ? ")" : "]");
+  }
+  if (lo) return (range.lo_open ? "> " : ">= ") + num(range.lo);
+  if (hi) return (range.hi_open ? "< " : "<= ") + num(range.hi);
+  return "any";
+}
+
+const Key& Section::operator[](const std::string& name) const {
+  for (const Key& k : keys)
+    if (k.name == name) return k;
+  throw std::logic_error("key table: " + path + " has no key " + name);
+}
+
+std::set<std::string> Section::names() const {
+  std::set<std::string> n;
+  for (const Key& k : keys) n.insert(k.name);
+  return n;
+}
+
+const std::vector<std::pair<std::string, std::string>>& topLevel() {
+  static const std::vector<std::pair<std::string, std::string>> keys = {
+      {"include", "files (relative to this one) that may hold line_types, rod_types and templates only"},
+      {"environment", "water, seabed, current, waves and wind"},
+      {"line_types", "map name -> line type"},
+      {"rod_types", "map name -> rod type"},
+      {"templates", "map name -> template: a platform type, a mooring pattern, or both"},
+      {"layout", "list of placements of templates; each placed template is a platform"},
+      {"bodies", "map name -> rigid 6-DOF body"},
+      {"rods", "map name -> farm-level rod"},
+      {"points", "map name -> farm-level point"},
+      {"shared_lines", "map name -> a line built of sections with what they meet between them"},
+      {"lines", "map name -> farm-level line"},
+      {"failures", "list of line failures"},
+      {"breaking", "lines breaking at their breaking strength"},
+      {"solver", "the time integration"},
+      {"statics", "the static equilibrium before the run"},
+      {"output", "what the result file records"},
+  };
+  return keys;
+}
+
+const std::vector<Section>& table() {
+  static const std::vector<Section> t = build();
+  return t;
+}
+
+const Section& section(const std::string& path) {
+  for (const Section& s : table())
+    if (s.path == path) return s;
+  throw std::logic_error("key table: no section " + path);
+}
+
+std::string markdown(const std::vector<std::string>& paths) {
+  std::ostringstream m;
+  m << "| key | unit | default | allowed | meaning |\n| --- | --- | --- | --- | --- |\n";
+  for (const std::string& p : paths)
+    for (const Key& k : section(p).keys)
+      m << "| `" << p << "." << k.name << "` | " << k.unit << " | " << k.default_text << " | " << k.allowedText()
+        << " | " << k.doc << " |\n";
+  return m.str();
+}
+
+std::string jsonSchema() {
+  std::ostringstream j;
+  j << "{\n  \"$schema\": \"https://json-schema.org/draft/2020-12/schema\",\n"
+    << "  \"title\": \"moorfarm farm file\",\n"
+    << "  \"description\": \"Generated by `moorfarm keys --schema` from the key table (src/io/Keys.cpp); the "
+       "sections not yet in the table are accepted as written.\",\n"
+    << "  \"type\": \"object\",\n  \"additionalProperties\": false,\n  \"properties\": {\n";
+  const auto& t = table();
+  for (const auto& [name, doc] : topLevel()) {
+    bool tabled = false;
+    for (const Section& s : t) tabled |= s.path == name;
+    if (!tabled) j << "    " << json(name) << ": {\"description\": " << json(doc) << "},\n";
+  }
+  for (std::size_t s = 0; s < t.size(); ++s) {
+    std::string doc;
+    for (const auto& [name, d] : topLevel())
+      if (name == t[s].path) doc = d;
+    j << "    " << json(t[s].path) << ": {\n      \"description\": " << json(doc)
+      << ",\n      \"type\": \"object\",\n      \"additionalProperties\": false,\n"
+      << "      \"properties\": {\n";
+    for (std::size_t i = 0; i < t[s].keys.size(); ++i) {
+      const Key& k = t[s].keys[i];
+      std::string description = k.doc + (k.unit.empty() || k.unit == "-" ? "" : " [" + k.unit + "]") +
+                                ". Default: " + k.default_text + ".";
+      j << "        " << json(k.name) << ": {";
+      switch (k.type) {
+        case Type::Boolean:
+          j << "\"type\": \"boolean\", \"default\": " << (k.fallback != 0.0 ? "true" : "false");
+          break;
+        case Type::Choice: {
+          j << "\"enum\": [";
+          for (std::size_t c = 0; c < k.choices.size(); ++c) j << (c ? ", " : "") << json(k.choices[c]);
+          j << "], \"default\": " << json(k.default_text);
+          break;
+        }
+        case Type::Number:
+        case Type::Integer:
+          j << "\"type\": " << (k.type == Type::Integer ? "\"integer\"" : "\"number\"");
+          if (std::isfinite(k.range.lo))
+            j << ", \"" << (k.range.lo_open ? "exclusiveMinimum" : "minimum") << "\": " << num(k.range.lo);
+          if (std::isfinite(k.range.hi))
+            j << ", \"" << (k.range.hi_open ? "exclusiveMaximum" : "maximum") << "\": " << num(k.range.hi);
+          if (std::isfinite(k.fallback) && k.range.contains(k.fallback)) j << ", \"default\": " << num(k.fallback);
+          break;
+      }
+      j << ", \"description\": " << json(description) << "}" << (i + 1 < t[s].keys.size() ? "," : "") << "\n";
+    }
+    j << "      }\n    }" << (s + 1 < t.size() ? "," : "") << "\n";
+  }
+  j << "  }\n}\n";
+  return j.str();
+}
+
+}  // namespace moorfarm::io::keys

@@ -1,0 +1,63 @@
+#pragma once
+// The farm file's keys, one table per section: name, type, unit, allowed values, default and a
+// one-line description. The reader validates against it (the allowed keys, each number's
+// range), `moorfarm keys` prints it as the farm YAML reference's tables (farm/README.md, between
+// its `keys:` markers; a test fails when they are stale) and as a JSON Schema that editors use
+// to complete and check keys (farm/moorfarm.schema.json). A new key goes here first.
+//
+// The sections in the table so far: solver, statics, output, breaking. The others are still
+// validated by their readers' own lists (io/FarmEnvironment.cpp, io/FarmObjects.cpp,
+// io/FarmBuilder.cpp) and described by hand in farm/README.md.
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "io/YamlField.hpp"
+
+namespace moorfarm::io::keys {
+
+enum class Type { Number, Integer, Boolean, Choice };
+
+struct Key {
+  std::string name;
+  Type type = Type::Number;
+  std::string unit;  ///< as the reference shows it: "s", "-" (dimensionless), "" (none)
+  /// Numbers and integers: the allowed interval; its unit is the one error messages name.
+  Range range;
+  std::vector<std::string> choices;  ///< Choice: the allowed values
+  /// The default the reader falls back to (booleans 0 or 1, a choice's index); NaN where the
+  /// default is not a value (derived from other keys, or none).
+  double fallback = 0.0;
+  std::string default_text;  ///< the default as the reference shows it
+  std::string doc;           ///< markdown, one line
+
+  /// The allowed values as the reference shows them: "> 0", "(0, 10]", "1e-09 .. 1000", a list.
+  std::string allowedText() const;
+};
+
+struct Section {
+  std::string path;  ///< dotted, from the root: "solver"
+  std::vector<Key> keys;
+  const Key& operator[](const std::string& name) const;
+  std::set<std::string> names() const;
+};
+
+/// The farm file's top-level keys with a one-line description each (the reader's allowed keys,
+/// the schema's properties).
+const std::vector<std::pair<std::string, std::string>>& topLevel();
+
+/// Every section in the table, in the reference's order.
+const std::vector<Section>& table();
+/// The section at `path` (std::logic_error when the table has none: a reader's bug).
+const Section& section(const std::string& path);
+
+/// The reference's rows for the sections whose paths are given, as one markdown table with
+/// the columns key, unit, default, allowed, meaning (keys as `section.key`).
+std::string markdown(const std::vector<std::string>& paths);
+/// A number as the reference and the schema write it (%g).
+std::string num(double v);
+/// A JSON Schema (draft 2020-12) of the farm file: the sections in the table in full (unknown
+/// keys refused, numbers bounded, choices listed), every other top-level key allowed.
+std::string jsonSchema();
+
+}  // namespace moorfarm::io::keys
