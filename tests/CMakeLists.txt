@@ -52,6 +52,15 @@ gtest_discover_tests(moorfarm_tests
   PROPERTIES ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_pml=ob1;OMPI_MCA_btl=self,vader;OMPI_MCA_osc=^ucx"
   DISCOVERY_TIMEOUT 60 DISCOVERY_MODE ${MOORFARM_DISCOVERY})
 
+# Stored regression references of the example farms (tests/regression/FARM.txt: tensions, body
+# poses and events of a short run, each farm with its tolerance; tests/scripts/regression.py
+# says how they were measured and regenerates them with --write).
+foreach(farm oc4_semi oc4_semi_jonswap oc4_array_2x2 oc4_array_4x4_failures oc4_floating oc4_floating_row oc4_floating_wind oc4_members_waves buoy_assembly array_2x2_cascade array_8x8 shared_mooring_demo)
+  add_test(NAME regression.${farm}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/regression.py $<TARGET_FILE:moorfarm> ${farm})
+  set_tests_properties(regression.${farm} PROPERTIES TIMEOUT 120)
+endforeach()
+
 # The shipped examples must stay valid and runnable.
 # check reaches each one's static equilibrium and holds its dt to the guard there; array_8x8's
 # statics takes a minute, so it is checked on its first-guess shapes (--quick).
