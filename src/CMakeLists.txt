@@ -35,6 +35,8 @@ add_library(moorfarm_core
   io/ResultWriter.cpp
   io/Xdmf.cpp
   io/MoorDynDeck.cpp
+  io/MoorDynDeckSections.cpp
+  io/MoorDynDeckYaml.cpp
   parallel/Partition.cpp
   parallel/MpiExchange.cpp
   parallel/WorkQueue.cpp

@@ -1,0 +1,173 @@
+#pragma once
+// The MoorDyn v2 deck importer's internal parts (io/MoorDynDeck.hpp is its interface): the deck
+// as rows of fields, what it describes as checked definitions, and the reader that turns one
+// into the other. MoorDynDeck.cpp splits a deck into its sections and reads fields;
+// MoorDynDeckSections.cpp checks each section's rows into definitions; MoorDynDeckYaml.cpp
+// writes what the deck describes as a farm file.
+#include <initializer_list>
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/Error.hpp"
+#include "io/MoorDynDeck.hpp"
+
+namespace moorfarm::io::deck {
+
+// ---------------------------------------------------------------------------------------------
+// The deck as rows of fields, each field with its column, grouped by section.
+
+struct Token {
+  std::string text;
+  int col = 1;  ///< 1-based column of its first character
+};
+
+struct Row {
+  int line = 0;  ///< 1-based line in the deck
+  std::vector<Token> fields;
+  int end_col = 1;  ///< the column after the last field (where a missing one would be)
+};
+
+enum class Sec { LineTypes, RodTypes, Bodies, Rods, Points, Lines, Failure, Options, Outputs };
+
+struct SectionKind {
+  Sec sec;
+  const char* title;                ///< how messages name it
+  std::vector<const char*> names;   ///< headings MoorDyn accepts for it (upper case)
+  bool table;                       ///< two lines of column names and units follow the heading
+  const char* columns;              ///< for messages about the field count
+};
+
+/// The sections of the format: their headings, titles and columns.
+const std::vector<SectionKind>& sectionKinds();
+
+/// Fields of one line: separated by spaces or tabs, `#` to the end of the line a comment.
+Row splitRow(const std::string& text, int line);
+/// The shortest decimal text that reads back as `v`.
+std::string shortest(double v);
+std::string upper(std::string s);
+std::string lower(std::string s);
+
+// ---------------------------------------------------------------------------------------------
+// What the deck describes, checked, before any YAML is written.
+
+struct Curve {  ///< a number, or a table read from a file
+  std::string number;                        ///< the deck's text, when a number
+  std::vector<std::pair<double, double>> rows;  ///< x, y when a table
+};
+
+struct LineTypeDef {
+  std::string name;
+  std::string d, w, EI, Cd, Ca, CdAx, CaAx;
+  Curve EA, BA;
+};
+
+struct RodTypeDef {
+  std::string name, d, w, Cd, Ca, CdEnd, CaEnd;
+};
+
+struct BodyDef {
+  enum Kind { kFree, kFixed, kCoupled } kind = kFree;
+  std::string pos[3], rot[3], mass, volume;
+  std::string cg[3] = {"0", "0", "0"}, inertia[3];
+  std::string CdA[6], Ca[3];
+};
+
+struct RodDef {
+  enum Kind { kFixed, kFree, kPinned, kBody, kBodyPinned, kCoupled, kCoupledPinned } kind = kFixed;
+  std::string type;
+  int body = 0;
+  std::string ends[6];
+  std::string segments;
+};
+
+struct PointDef {
+  enum Kind { kFixed, kFree, kCoupled, kBody } kind = kFixed;
+  int body = 0;
+  std::string pos[3], mass, volume, CdA, Ca;
+};
+
+struct LineDef {
+  std::string type, length, segments;
+  std::string end[2];  ///< moorfarm point names
+};
+
+struct FailureDef {
+  std::string point;
+  std::vector<std::string> lines;
+  std::string time, tension;  ///< empty when the deck gives 0 (not used)
+};
+
+class DeckReader {
+ public:
+  DeckReader(std::string name, std::string base_dir) : name_(std::move(name)), base_dir_(std::move(base_dir)) {}
+
+  DeckImport read(const std::string& text);
+
+ private:
+  [[noreturn]] void fail(int line, int col, const std::string& what) const {
+    throw InputError(name_ + ":" + std::to_string(line) + ":" + std::to_string(col) + ": " + what);
+  }
+  [[noreturn]] void fail(const Row& r, std::size_t field, const std::string& what) const {
+    fail(r.line, field < r.fields.size() ? r.fields[field].col : r.end_col, what);
+  }
+
+  void splitSections(const std::string& text);
+  const std::vector<Row>& rows(Sec s) const {
+    static const std::vector<Row> none;
+    const auto it = rows_.find(s);
+    return it == rows_.end() ? none : it->second;
+  }
+  const char* title(Sec s) const {
+    for (const auto& k : sectionKinds())
+      if (k.sec == s) return k.title;
+    return "";
+  }
+  void expectFields(const Row& r, Sec s, std::initializer_list<std::size_t> allowed) const;
+  std::string number(const Row& r, std::size_t i, const char* column, bool non_negative = false) const;
+  std::string count(const Row& r, std::size_t i, const char* column) const;
+  void expectId(const Row& r, std::size_t id_so_far, const char* what) const;
+  std::string objectName(const Row& r, std::size_t i, const char* what) const;
+  Curve curve(const Row& r, std::size_t i, const char* column) const;
+  std::vector<std::string> barList(const Row& r, std::size_t i, const char* column,
+                                   std::initializer_list<std::size_t> counts) const;
+  std::string pointRef(const Row& r, std::size_t i, const char* column, bool point_prefix) const;
+
+  void readLineTypes();
+  void readRodTypes();
+  void readBodies();
+  void readRods();
+  void readPoints();
+  void readLines();
+  void readFailures();
+  void readOptions();
+  void readOutputs();
+  std::string emit() const;
+
+  std::string name_, base_dir_;
+  std::map<Sec, std::vector<Row>> rows_;
+  std::map<Sec, int> heading_line_;
+  std::vector<std::string> front_matter_;
+  int last_line_ = 0;
+
+  std::vector<LineTypeDef> line_types_;
+  std::vector<RodTypeDef> rod_types_;
+  std::vector<BodyDef> bodies_;
+  std::vector<RodDef> rods_;
+  std::vector<PointDef> points_;
+  std::vector<LineDef> lines_;
+  std::vector<FailureDef> failures_;
+  std::vector<std::string> warnings_;
+  bool node_outputs_ = false;
+  bool no_statics_ = false;  // TmaxIC 0
+
+  // Options, in moorfarm's terms.
+  std::string depth_, rho_ = "1025", g_ = "9.80665", kbot_ = "3.0e6", cbot_ = "3.0e5", friction_ = "0",
+              scheme_ = "rk2", dt_, dt_out_;
+  std::optional<double> cfl_;
+  double depth_value_ = 0.0;
+};
+
+}  // namespace moorfarm::io::deck

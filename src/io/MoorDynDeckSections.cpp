@@ -1,0 +1,409 @@
+// The MoorDyn deck importer's section readers: line and rod types, bodies, rods, points, lines,
+// failures, options and outputs, each row checked into its definition (io/MoorDynDeckParts.hpp).
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <sstream>
+
+#include "core/Error.hpp"
+#include "core/Types.hpp"
+#include "io/InputLog.hpp"
+#include "io/MoorDynDeckParts.hpp"
+
+namespace moorfarm::io::deck {
+
+namespace {
+/// The names of line or rod types, ", "-joined, for messages.
+template <class Types>
+std::string typeNames(const Types& types) {
+  std::string names;
+  for (const auto& t : types) names += (names.empty() ? "" : ", ") + t.name;
+  return names;
+}
+
+/// "1 to N", or "none": the IDs a reference may name.
+std::string idRange(std::size_t n) { return n == 0 ? "none" : "1 to " + std::to_string(n); }
+
+/// Every heading and keyword of the format is matched in upper case, as MoorDyn does.
+bool isOneOf(const std::string& word, std::initializer_list<const char*> options) {
+  const std::string u = upper(word);
+  return std::any_of(options.begin(), options.end(), [&](const char* o) { return u == o; });
+}
+
+/// Splits "Body12Pinned" into "BODY", 12 and "PINNED"; "R3a" into "R", 3, "A". `number` is -1
+/// when there is none.
+struct Word {
+  std::string letters;  ///< upper case, before the number
+  long number = -1;
+  std::string rest;  ///< upper case, after the number
+};
+Word decompose(const std::string& text) {
+  Word w;
+  std::size_t i = 0;
+  while (i < text.size() && std::isalpha(static_cast<unsigned char>(text[i]))) ++i;
+  w.letters = upper(text.substr(0, i));
+  const std::size_t digits = i;
+  while (i < text.size() && std::isdigit(static_cast<unsigned char>(text[i]))) ++i;
+  // More digits than any id: no number (the id is then reported as unknown).
+  if (i > digits && i - digits <= 9) w.number = std::stol(text.substr(digits, i - digits));
+  w.rest = upper(text.substr(i));
+  return w;
+}
+
+}  // namespace
+
+void DeckReader::readLineTypes() {
+  for (const Row& r : rows(Sec::LineTypes)) {
+    expectFields(r, Sec::LineTypes, {10, 11, 13});
+    LineTypeDef t;
+    t.name = objectName(r, 0, "line type");
+    for (const auto& o : line_types_)
+      if (o.name == t.name) fail(r, 0, "line type '" + t.name + "' is defined twice");
+    t.d = number(r, 1, "Diam", true);
+    t.w = number(r, 2, "Mass/m", true);
+    t.EA = curve(r, 3, "EA");
+    t.BA = curve(r, 4, "BA/-zeta");
+    t.EI = number(r, 5, "EI (a bending-stiffness table is not supported: give one number)", true);
+    t.Cd = number(r, 6, "Cd", true);
+    t.Ca = number(r, 7, "Ca", true);
+    t.CdAx = number(r, 8, "CdAx", true);
+    t.CaAx = number(r, 9, "CaAx", true);
+    if (r.fields.size() > 10 && std::strtod(number(r, 10, "Cl").c_str(), nullptr) != 0.0)
+      fail(r, 10, "Cl " + r.fields[10].text + ": vortex-induced vibration (a nonzero lift coefficient) is not "
+                                              "supported by moorfarm; set Cl to 0 or drop the VIV columns");
+    line_types_.push_back(t);
+  }
+}
+
+void DeckReader::readRodTypes() {
+  for (const Row& r : rows(Sec::RodTypes)) {
+    expectFields(r, Sec::RodTypes, {7});
+    RodTypeDef t;
+    t.name = objectName(r, 0, "rod type");
+    for (const auto& o : rod_types_)
+      if (o.name == t.name) fail(r, 0, "rod type '" + t.name + "' is defined twice");
+    t.d = number(r, 1, "Diam", true);
+    t.w = number(r, 2, "Mass/m", true);
+    t.Cd = number(r, 3, "Cd", true);
+    t.Ca = number(r, 4, "Ca", true);
+    t.CdEnd = number(r, 5, "CdEnd", true);
+    t.CaEnd = number(r, 6, "CaEnd", true);
+    rod_types_.push_back(t);
+  }
+}
+
+void DeckReader::readBodies() {
+  for (const Row& r : rows(Sec::Bodies)) {
+    expectFields(r, Sec::Bodies, {14});
+    expectId(r, bodies_.size(), "body");
+    BodyDef b;
+    const std::string& kind = r.fields[1].text;
+    if (isOneOf(kind, {"FREE"})) b.kind = BodyDef::kFree;
+    else if (isOneOf(kind, {"FIXED", "FIX", "ANCHOR"})) b.kind = BodyDef::kFixed;
+    else if (isOneOf(kind, {"COUPLED", "VESSEL", "VES", "CPLD"})) b.kind = BodyDef::kCoupled;
+    else if (isOneOf(kind, {"COUPLEDPINNED", "VESSELPINNED", "VESPIN", "CPLDPIN"}))
+      fail(r, 1, "body Attachment '" + kind + "': a coupled-pinned body (position given, rotations free) is not "
+                                              "supported by moorfarm; allowed: Free, Fixed, Coupled");
+    else
+      fail(r, 1, "body Attachment '" + kind + "' is not one moorfarm knows; allowed: Free, Fixed (Anchor), Coupled (Vessel)");
+    static const char* cols[] = {"X0", "Y0", "Z0", "r0", "p0", "y0"};
+    for (int k = 0; k < 3; ++k) b.pos[k] = number(r, 2 + k, cols[k]);
+    for (int k = 0; k < 3; ++k) b.rot[k] = number(r, 5 + k, cols[3 + k]);
+    if (b.kind != BodyDef::kFree)
+      for (int k = 0; k < 2; ++k)
+        if (std::strtod(b.rot[k].c_str(), nullptr) != 0.0)
+          fail(r, 5 + k, std::string(cols[3 + k]) + " " + b.rot[k] + ": moorfarm holds or moves a body from a pose "
+                                                                     "with yaw only; roll and pitch must be 0 here");
+    b.mass = number(r, 8, "Mass", true);
+    const auto cg = barList(r, 9, "CG", {1, 3});
+    if (cg.size() == 1) b.cg[2] = cg[0];
+    else for (int k = 0; k < 3; ++k) b.cg[k] = cg[k];
+    const auto in = barList(r, 10, "I", {1, 3});
+    for (int k = 0; k < 3; ++k) b.inertia[k] = in[in.size() == 1 ? 0 : k];
+    b.volume = number(r, 11, "Volume", true);
+    const auto cda = barList(r, 12, "CdA", {1, 2, 3, 6});
+    for (int k = 0; k < 6; ++k) {
+      // 1: all six; 2: translational, rotational; 3: per axis for both; 6: each DOF.
+      const std::size_t n = cda.size();
+      b.CdA[k] = n == 1 ? cda[0] : n == 2 ? cda[k / 3] : n == 3 ? cda[k % 3] : cda[k];
+    }
+    const auto ca = barList(r, 13, "Ca", {1, 3});
+    for (int k = 0; k < 3; ++k) b.Ca[k] = ca[ca.size() == 1 ? 0 : k];
+    if (b.kind == BodyDef::kFree && std::strtod(b.mass.c_str(), nullptr) < 0.0)
+      fail(r, 8, "Mass " + b.mass + ": a body's mass must be >= 0 (0: its rods and points carry it)");
+    bodies_.push_back(b);
+  }
+}
+
+void DeckReader::readRods() {
+  for (const Row& r : rows(Sec::Rods)) {
+    expectFields(r, Sec::Rods, {11});
+    expectId(r, rods_.size(), "rod");
+    RodDef d;
+    d.type = r.fields[1].text;
+    if (std::none_of(rod_types_.begin(), rod_types_.end(), [&](const RodTypeDef& t) { return t.name == d.type; })) {
+      const std::string names = typeNames(rod_types_);
+      fail(r, 1, "RodType '" + d.type + "' is not in ROD TYPES" + (names.empty() ? " (there is none)" : " (" + names + ")"));
+    }
+    const Word w = decompose(r.fields[2].text);
+    const std::string& kind = r.fields[2].text;
+    if (isOneOf(kind, {"FIXED", "FIX", "ANCHOR"})) d.kind = RodDef::kFixed;
+    else if (isOneOf(kind, {"FREE", "POINT", "CON"})) d.kind = RodDef::kFree;
+    else if (isOneOf(kind, {"PINNED", "PIN"})) d.kind = RodDef::kPinned;
+    else if (isOneOf(kind, {"COUPLED", "VESSEL", "VES", "CPLD"})) d.kind = RodDef::kCoupled;
+    else if (isOneOf(kind, {"COUPLEDPINNED", "VESSELPINNED", "VESPIN", "CPLDPIN"})) d.kind = RodDef::kCoupledPinned;
+    else if (w.letters == "BODY" && w.number >= 0 && (w.rest.empty() || w.rest == "PINNED" || w.rest == "PIN")) {
+      if (w.number < 1 || w.number > static_cast<long>(bodies_.size()))
+        fail(r, 2, "rod Attachment '" + kind + "': there is no body " + std::to_string(w.number) + " (bodies are " +
+                       idRange(bodies_.size()) + ")");
+      d.kind = w.rest.empty() ? RodDef::kBody : RodDef::kBodyPinned;
+      d.body = static_cast<int>(w.number);
+    } else {
+      fail(r, 2, "rod Attachment '" + kind + "' is not one moorfarm knows; allowed: Fixed, Free, Pinned, Coupled, "
+                                             "CoupledPinned, Body<N>, Body<N>Pinned");
+    }
+    static const char* cols[] = {"Xa", "Ya", "Za", "Xb", "Yb", "Zb"};
+    for (int k = 0; k < 6; ++k) d.ends[k] = number(r, 3 + k, cols[k]);
+    d.segments = count(r, 9, "NumSegs");
+    rods_.push_back(d);
+  }
+}
+
+void DeckReader::readPoints() {
+  for (const Row& r : rows(Sec::Points)) {
+    expectFields(r, Sec::Points, {9, 12});
+    expectId(r, points_.size(), "point");
+    PointDef p;
+    const std::string& kind = r.fields[1].text;
+    const Word w = decompose(kind);
+    if (isOneOf(kind, {"FIXED", "FIX", "ANCHOR"})) p.kind = PointDef::kFixed;
+    else if (isOneOf(kind, {"FREE", "POINT", "CONNECT", "CON"})) p.kind = PointDef::kFree;
+    else if (isOneOf(kind, {"COUPLED", "VESSEL", "VES", "FAIRLEAD", "CPLD"})) p.kind = PointDef::kCoupled;
+    else if (w.letters == "BODY" && w.number >= 0 && w.rest.empty()) {
+      if (w.number < 1 || w.number > static_cast<long>(bodies_.size()))
+        fail(r, 1, "point Attachment '" + kind + "': there is no body " + std::to_string(w.number) + " (bodies are " +
+                       idRange(bodies_.size()) + ")");
+      p.kind = PointDef::kBody;
+      p.body = static_cast<int>(w.number);
+    } else {
+      fail(r, 1, "point Attachment '" + kind + "' is not one moorfarm knows; allowed: Fixed (Anchor), Free (Connect), "
+                                               "Coupled (Vessel, Fairlead), Body<N>");
+    }
+    static const char* cols[] = {"X", "Y", "Z"};
+    for (int k = 0; k < 3; ++k) p.pos[k] = number(r, 2 + k, cols[k]);
+    p.mass = number(r, 5, "Mass", true);
+    p.volume = number(r, 6, "Volume", true);
+    std::size_t next = 7;
+    if (r.fields.size() == 12) {
+      static const char* fcols[] = {"FX", "FY", "FZ"};
+      for (int k = 0; k < 3; ++k)
+        if (std::strtod(number(r, 7 + k, fcols[k]).c_str(), nullptr) != 0.0)
+          fail(r, 7 + k, std::string(fcols[k]) + " " + r.fields[7 + k].text + ": a steady external force on a point "
+                                                                              "is not supported by moorfarm; it must be 0");
+      next = 10;
+    }
+    p.CdA = number(r, next, "CdA", true);
+    p.Ca = number(r, next + 1, "Ca", true);
+    const double z = std::strtod(p.pos[2].c_str(), nullptr);
+    if (p.kind == PointDef::kFixed || p.kind == PointDef::kFree) depth_value_ = std::max(depth_value_, -z);
+    points_.push_back(p);
+  }
+}
+
+/// A point number or a rod end R<N>A / R<N>B, as LINES and FAILURE give them; FAILURE may
+/// also write a point as P<N>, Point<N>, C<N> or Con<N> (`point_prefix`).
+std::string DeckReader::pointRef(const Row& r, std::size_t i, const char* column, bool point_prefix) const {
+  const std::string& t = r.fields[i].text;
+  const Word w = decompose(t);
+  const bool point = w.letters.empty() || (point_prefix && (w.letters == "P" || w.letters == "POINT" ||
+                                                             w.letters == "C" || w.letters == "CON"));
+  if (point && w.number >= 0 && w.rest.empty()) {
+    if (w.number < 1 || w.number > static_cast<long>(points_.size()))
+      fail(r, i, std::string(column) + " '" + t + "': there is no point " + std::to_string(w.number) + " (points are " +
+                     idRange(points_.size()) + ")");
+    return "P" + std::to_string(w.number);
+  }
+  if ((w.letters == "R" || w.letters == "ROD") && w.number >= 0 && (w.rest == "A" || w.rest == "B")) {
+    if (w.number < 1 || w.number > static_cast<long>(rods_.size()))
+      fail(r, i, std::string(column) + " '" + t + "': there is no rod " + std::to_string(w.number) + " (rods are " +
+                     idRange(rods_.size()) + ")");
+    return "R" + std::to_string(w.number) + "." + w.rest;
+  }
+  fail(r, i, std::string(column) + " '" + t + "' is neither a point number nor a rod end (R<N>A or R<N>B)");
+}
+
+void DeckReader::readLines() {
+  // Rods and bodies may move alone (MoorDyn's rod tests have no lines); points alone may not.
+  if (rows(Sec::Lines).empty() && rods_.empty() && bodies_.empty())
+    fail(heading_line_.count(Sec::Lines) ? heading_line_.at(Sec::Lines) : last_line_ + 1, 1,
+         heading_line_.count(Sec::Lines) ? "the LINES section lists no line; a deck without rods or bodies needs one"
+                                         : "no LINES section: a deck without rods or bodies needs at least one line");
+  for (const Row& r : rows(Sec::Lines)) {
+    expectFields(r, Sec::Lines, {7});
+    expectId(r, lines_.size(), "line");
+    LineDef l;
+    l.type = r.fields[1].text;
+    if (std::none_of(line_types_.begin(), line_types_.end(), [&](const LineTypeDef& t) { return t.name == l.type; })) {
+      const std::string names = typeNames(line_types_);
+      fail(r, 1, "LineType '" + l.type + "' is not in LINE TYPES" +
+                     (names.empty() ? " (there is no LINE TYPES section)" : " (" + names + ")"));
+    }
+    l.end[0] = pointRef(r, 2, "AttachA", false);
+    l.end[1] = pointRef(r, 3, "AttachB", false);
+    l.length = number(r, 4, "UnstrLen");
+    if (std::strtod(l.length.c_str(), nullptr) <= 0.0) fail(r, 4, "UnstrLen " + l.length + " must be > 0");
+    l.segments = count(r, 5, "NumSegs");
+    lines_.push_back(l);
+  }
+}
+
+void DeckReader::readFailures() {
+  for (const Row& r : rows(Sec::Failure)) {
+    expectFields(r, Sec::Failure, {5});
+    expectId(r, failures_.size(), "failure");
+    FailureDef f;
+    const std::string& at = r.fields[1].text;
+    f.point = pointRef(r, 1, "Point", true);
+    std::stringstream ss(r.fields[2].text);
+    for (std::string id; std::getline(ss, id, ',');) {
+      const Word lw = decompose(id);
+      if (!lw.letters.empty() || lw.number < 1 || !lw.rest.empty() || lw.number > static_cast<long>(lines_.size()))
+        fail(r, 2, "Line(s) '" + r.fields[2].text + "': '" + id + "' is not a line number (lines are 1 to " +
+                       std::to_string(lines_.size()) + ")");
+      const LineDef& l = lines_[lw.number - 1];
+      if (l.end[0] != f.point && l.end[1] != f.point)
+        fail(r, 2, "Line(s): line " + id + " is not attached to " + at);
+      f.lines.push_back("L" + std::to_string(lw.number));
+    }
+    const std::string t = number(r, 3, "FailTime", true), ten = number(r, 4, "FailTen", true);
+    if (std::strtod(t.c_str(), nullptr) > 0.0) f.time = t;
+    if (std::strtod(ten.c_str(), nullptr) > 0.0) f.tension = ten;
+    if (f.time.empty() && f.tension.empty())
+      fail(r, 3, "FailTime and FailTen are both 0: the failure would never happen (0 means 'not used')");
+    failures_.push_back(f);
+  }
+}
+
+void DeckReader::readOptions() {
+  std::optional<std::string> cfl_text;
+  for (const Row& r : rows(Sec::Options)) {
+    if (r.fields.size() < 2) fail(r, 1, "OPTIONS: a row is 'value name [description]'; this one has no name");
+    const std::string value = r.fields[0].text, key = lower(r.fields[1].text);
+    auto num = [&](bool non_negative = true) { return number(r, 0, r.fields[1].text.c_str(), non_negative); };
+    auto skipped = [&](const std::string& why) {
+      warnings_.push_back(name_ + ":" + std::to_string(r.line) + ": option " + r.fields[1].text + " skipped: " + why);
+    };
+    if (key == "dtm" || key == "dt") dt_ = num();
+    else if (key == "cfl") cfl_text = num();
+    else if (key == "tscheme") {
+      static const std::map<std::string, std::string> schemes = {
+          {"EULER", "euler"}, {"HEUN", "heun"}, {"RK2", "rk2"}, {"RK4", "rk4"}, {"AB2", "ab2"}, {"AB3", "ab3"}};
+      const auto it = schemes.find(upper(value));
+      if (it == schemes.end())
+        fail(r, 0, "tScheme '" + value + "' is not one moorfarm has; allowed: Euler, Heun, RK2, RK4, AB2, AB3");
+      scheme_ = it->second;
+      if (scheme_ == "heun")
+        warnings_.push_back(name_ + ":" + std::to_string(r.line) +
+                            ": tScheme Heun imported as moorfarm's heun, the classic two-evaluation Heun "
+                            "(explicit trapezoidal rule). MoorDyn's Heun predicts with the derivative of the step "
+                            "before and corrects once: one evaluation a step, so moorfarm's costs twice the "
+                            "evaluations at the same dtM and differs from it by the schemes' error; ab2 is the "
+                            "one-evaluation second-order scheme here (solver.scheme)");
+    } else if (key == "g" || key == "gravity") g_ = num();
+    else if (key == "rho" || key == "wtrdnsty" || key == "rhow") rho_ = num();
+    else if (key == "wtrdpth") depth_ = num();
+    else if (key == "kbot" || key == "kb") kbot_ = num();
+    else if (key == "cbot" || key == "cb") cbot_ = num();
+    else if (key == "frictioncoefficient") friction_ = num();
+    else if (key == "fricdamp" || key == "cv") {
+      num();
+      skipped("MoorDyn ramps friction with a slope FricDamp x mu independent of the contact force; moorfarm's "
+              "regularised Coulomb friction ramps over seabed.friction_velocity (0.01 m/s unless set), so only "
+              "slow sliding differs");
+    }
+    else if (key == "statdynfricscale" || key == "mc") {
+      if (std::strtod(num().c_str(), nullptr) != 1.0)
+        fail(r, 0, r.fields[1].text + " " + value + ": a static friction above the dynamic one is not supported by "
+                                                    "moorfarm; it must be 1");
+    } else if (key == "dtout") dt_out_ = num();
+    else if (key == "wavekin" || key == "currents") {
+      if (value != "0")
+        fail(r, 0, r.fields[1].text + " " + value + ": MoorDyn's water-kinematics inputs are not read by moorfarm; set "
+                                                    "it to 0 and give the sea in the farm's environment.waves/current");
+    } else if (key == "waterkin" || key == "seafloorfile") {
+      fail(r, 0, r.fields[1].text + " '" + value + "': " +
+                     (key == "waterkin" ? "MoorDyn water-kinematics files" : "3D seafloor files") +
+                     " are not supported by moorfarm");
+    } else if (key == "tmaxic" || key == "ictmax") {
+      // MoorDyn relaxes to equilibrium for up to TmaxIC seconds; 0 starts the dynamics from
+      // the given positions (its catenary first guess), as statics.enabled: false does.
+      if (std::strtod(num().c_str(), nullptr) <= 0.0) no_statics_ = true;
+      else skipped("it tunes MoorDyn's initial-condition solver; moorfarm's static solve converges to statics.tolerance");
+    } else if (key == "dtic" || key == "icdt" || key == "cdscaleic" ||
+               key == "icdfac" || key == "threshic" || key == "icthresh" || key == "icgendynamic" ||
+               key == "gendynamicic") {
+      num();
+      skipped("it tunes MoorDyn's initial-condition solver; moorfarm's static solve converges to statics.tolerance");
+    } else if (key == "fileic" || key == "icfile") {
+      skipped("a saved MoorDyn state only changes where the initial solve starts, not the equilibrium it reaches");
+    } else if (key == "writelog" || key == "writeunits" || key == "disableoutput" || key == "disableouttime" ||
+               key == "outswitch" || key == "echo") {
+      skipped("it only changes MoorDyn's console and text output");
+    } else {
+      fail(r, 1, "option '" + r.fields[1].text +
+                     "' is not one moorfarm reads; known: dtM, CFL, tScheme, g, rho (WtrDnsty), WtrDpth, kBot, cBot, "
+                     "FrictionCoefficient, FricDamp, StatDynFricScale, dtOut, WaveKin, Currents (0 only), and the "
+                     "initial-condition and log options MoorDyn-only (dtIC, TmaxIC, CdScaleIC, threshIC, "
+                     "ICgenDynamic, fileIC, writeLog, WriteUnits, disableOutput, disableOutTime)");
+    }
+  }
+  if (!depth_.empty()) depth_value_ = std::max(depth_value_, std::strtod(depth_.c_str(), nullptr));
+  if (depth_value_ <= 0.0)
+    fail(heading_line_.count(Sec::Options) ? heading_line_.at(Sec::Options) : last_line_ + 1, 1,
+         "no water depth: give WtrDpth in OPTIONS (or put an anchor below the surface)");
+  if (cfl_text) cfl_ = std::strtod(cfl_text->c_str(), nullptr);
+}
+
+void DeckReader::readOutputs() {
+  // Channels are checked for the objects they name; moorfarm's result file holds every end
+  // tension and point position anyway, and node channels switch on node positions.
+  for (const Row& r : rows(Sec::Outputs)) {
+    for (std::size_t i = 0; i < r.fields.size(); ++i) {
+      const std::string c = upper(r.fields[i].text);
+      // The object number after `prefix` is checked; the rest of the channel name is returned.
+      auto object = [&](const std::string& prefix, std::size_t count, const char* what) {
+        const std::string digits = c.substr(prefix.size());
+        std::size_t k = 0;
+        while (k < digits.size() && std::isdigit(static_cast<unsigned char>(digits[k]))) ++k;
+        if (k == 0) fail(r, i, "output channel '" + r.fields[i].text + "': no " + what + " number after " + prefix);
+        const long id = k <= 9 ? std::stol(digits.substr(0, k)) : -1;
+        if (id < 1 || id > static_cast<long>(count))
+          fail(r, i, "output channel '" + r.fields[i].text + "': there is no " + what + " " + std::to_string(id));
+        return digits.substr(k);
+      };
+      if (c.rfind("FAIRTEN", 0) == 0 || c.rfind("ANCHTEN", 0) == 0) {
+        if (!object(c.substr(0, 7), lines_.size(), "line").empty())
+          fail(r, i, "output channel '" + r.fields[i].text + "': expected FairTen<N> or AnchTen<N>");
+      } else if (c.rfind("LINE", 0) == 0 || (c[0] == 'L' && c.size() > 1 && std::isdigit(static_cast<unsigned char>(c[1])))) {
+        const std::string rest = object(c.rfind("LINE", 0) == 0 ? "LINE" : "L", lines_.size(), "line");
+        if (!rest.empty() && rest[0] == 'N') node_outputs_ = true;
+      } else if (c.rfind("POINT", 0) == 0 || c.rfind("CON", 0) == 0) {
+        object(c.rfind("POINT", 0) == 0 ? "POINT" : "CON", points_.size(), "point");
+      } else if (c.rfind("BODY", 0) == 0) {
+        object("BODY", bodies_.size(), "body");
+      } else if (c.rfind("ROD", 0) == 0) {
+        object("ROD", rods_.size(), "rod");
+      } else {
+        fail(r, i, "output channel '" + r.fields[i].text + "' names no line, point, rod or body (FairTen<N>, "
+                                                            "AnchTen<N>, Line<N>..., Point<N>..., Rod<N>..., Body<N>...)");
+      }
+    }
+  }
+}
+
+}  // namespace moorfarm::io::deck

@@ -1,0 +1,284 @@
+// The MoorDyn deck importer's writer: what a deck describes, as a moorfarm farm file, through
+// yaml-cpp's emitter (io/MoorDynDeckParts.hpp).
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include <yaml-cpp/yaml.h>
+
+#include "core/Types.hpp"
+#include "io/MoorDynDeckParts.hpp"
+
+namespace moorfarm::io::deck {
+
+/// The shortest decimal text that reads back as `v`.
+std::string shortest(double v) {
+  char buf[40];
+  for (int p = 6; p <= 17; ++p) {
+    std::snprintf(buf, sizeof buf, "%.*g", p, v);
+    if (std::strtod(buf, nullptr) == v) break;
+  }
+  return buf;
+}
+
+/// n strings as a flow sequence: [a, b, c].
+void list(YAML::Emitter& y, const std::string* v, int n) {
+  y << YAML::Flow << YAML::BeginSeq;
+  for (int k = 0; k < n; ++k) y << v[k];
+  y << YAML::EndSeq;
+}
+
+/// A curve: the deck's number, or its table as [[x, y], ...].
+void emitCurve(YAML::Emitter& y, const Curve& c) {
+  if (c.rows.empty()) {
+    y << c.number;
+    return;
+  }
+  y << YAML::Flow << YAML::BeginSeq;
+  for (const auto& [x, v] : c.rows) y << YAML::Flow << YAML::BeginSeq << shortest(x) << shortest(v) << YAML::EndSeq;
+  y << YAML::EndSeq;
+}
+
+/// KEY: VALUE into the open map.
+template <class V>
+void put(YAML::Emitter& y, const char* key, const V& value) {
+  y << YAML::Key << key << YAML::Value << value;
+}
+
+std::string DeckReader::emit() const {
+  // Written through yaml-cpp's emitter (quoting, nesting), the deck's numbers as its own text.
+  YAML::Emitter y;
+  y.SetIndent(2);
+  y << YAML::Comment("Imported by moorfarm import-moordyn from the MoorDyn deck " + name_ + ".") << YAML::Newline;
+  for (const std::string& l : front_matter_) {
+    const Row r = splitRow(l, 0);
+    if (!r.fields.empty()) y << YAML::Comment("  " + l) << YAML::Newline;
+  }
+  y << YAML::Comment("Deck objects keep their numbers: line 3 is L3, point 5 is P5, rod 2 is R2 (its ends") << YAML::Newline
+    << YAML::Comment("R2.A, R2.B), body 1 is B1.") << YAML::Newline;
+  const bool vessel = std::any_of(points_.begin(), points_.end(), [](const PointDef& p) { return p.kind == PointDef::kCoupled; }) ||
+                      std::any_of(rods_.begin(), rods_.end(), [](const RodDef& r) {
+                        return r.kind == RodDef::kCoupled || r.kind == RodDef::kCoupledPinned;
+                      });
+  if (vessel)
+    y << YAML::Comment("The deck's coupled points and rods ride on the body 'vessel', held fixed at the origin;")
+      << YAML::Newline
+      << YAML::Comment("move it with, e.g., --set 'bodies.vessel.motion={type: harmonic, amplitude: [5, 0, 0, 0, 0, 0],")
+      << YAML::Newline << YAML::Comment("period: [20, 0, 0, 0, 0, 0]}'.") << YAML::Newline;
+  y << YAML::BeginMap;
+
+  y << YAML::Key << "environment" << YAML::Value << YAML::BeginMap;
+  put(y, "depth", shortest(depth_value_));
+  put(y, "water_density", rho_);
+  put(y, "gravity", g_);
+  y << YAML::Key << "seabed" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  put(y, "stiffness", kbot_);
+  put(y, "damping", cbot_);
+  put(y, "friction", friction_);
+  y << YAML::EndMap << YAML::EndMap;
+
+  if (!line_types_.empty()) y << YAML::Key << "line_types" << YAML::Value << YAML::BeginMap;
+  for (const auto& t : line_types_) {
+    y << YAML::Key << t.name << YAML::Value << YAML::Flow << YAML::BeginMap;
+    put(y, "diameter", t.d);
+    put(y, "mass_per_length", t.w);
+    y << YAML::Key << "EA" << YAML::Value;
+    emitCurve(y, t.EA);
+    y << YAML::Key << "BA" << YAML::Value;
+    emitCurve(y, t.BA);
+    put(y, "EI", t.EI);
+    put(y, "Cd", t.Cd);
+    put(y, "Ca", t.Ca);
+    put(y, "CdAx", t.CdAx);
+    put(y, "CaAx", t.CaAx);
+    y << YAML::EndMap;
+  }
+  if (!line_types_.empty()) y << YAML::EndMap;
+  if (!rod_types_.empty()) {
+    y << YAML::Key << "rod_types" << YAML::Value << YAML::BeginMap;
+    for (const auto& t : rod_types_) {
+      y << YAML::Key << t.name << YAML::Value << YAML::Flow << YAML::BeginMap;
+      put(y, "diameter", t.d);
+      put(y, "mass_per_length", t.w);
+      put(y, "Cd", t.Cd);
+      put(y, "Ca", t.Ca);
+      put(y, "CdEnd", t.CdEnd);
+      put(y, "CaEnd", t.CaEnd);
+      y << YAML::EndMap;
+    }
+    y << YAML::EndMap;
+  }
+
+  const std::string zero[3] = {"0", "0", "0"};
+  if (!bodies_.empty() || vessel) {
+    y << YAML::Key << "bodies" << YAML::Value << YAML::BeginMap;
+    if (vessel) {
+      y << YAML::Key << "vessel" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "position" << YAML::Value;
+      list(y, zero, 3);
+      y << YAML::Key << "motion" << YAML::Value << YAML::Flow << YAML::BeginMap;
+      put(y, "type", "fixed");
+      y << YAML::EndMap << YAML::EndMap;
+    }
+    const double rho = std::strtod(rho_.c_str(), nullptr);
+    for (std::size_t i = 0; i < bodies_.size(); ++i) {
+      const BodyDef& b = bodies_[i];
+      y << YAML::Key << "B" + std::to_string(i + 1) << YAML::Value << YAML::BeginMap << YAML::Key << "position"
+        << YAML::Value;
+      list(y, b.pos, 3);
+      if (b.kind != BodyDef::kFree) {
+        const std::string rot[3] = {"0", "0", b.rot[2]};
+        y << YAML::Key << "orientation" << YAML::Value;
+        list(y, rot, 3);
+        y << YAML::Key << "motion" << YAML::Value << YAML::Flow << YAML::BeginMap;
+        put(y, "type", "fixed");
+        y << YAML::EndMap;
+        if (b.kind == BodyDef::kCoupled) y << YAML::Comment("coupled in the deck: give it a motion to move it");
+        y << YAML::EndMap;
+        continue;
+      }
+      std::string rot_drag[3];
+      for (int k = 0; k < 3; ++k) rot_drag[k] = shortest(0.5 * rho * std::strtod(b.CdA[3 + k].c_str(), nullptr));
+      y << YAML::Key << "orientation" << YAML::Value;
+      list(y, b.rot, 3);
+      put(y, "mass", b.mass);
+      y << YAML::Key << "cg" << YAML::Value;
+      list(y, b.cg, 3);
+      put(y, "volume", b.volume);
+      y << YAML::Key << "inertia" << YAML::Value;
+      list(y, b.inertia, 3);
+      y << YAML::Key << "CdA" << YAML::Value;
+      list(y, b.CdA, 3);
+      y << YAML::Key << "Ca" << YAML::Value;
+      list(y, b.Ca, 3);
+      y << YAML::Key << "rotational_drag" << YAML::Value;
+      list(y, rot_drag, 3);
+      y << YAML::Comment("0.5 rho CdA of the rotational DOFs") << YAML::EndMap;
+    }
+    y << YAML::EndMap;
+  }
+
+  if (!rods_.empty()) {
+    y << YAML::Key << "rods" << YAML::Value << YAML::BeginMap;
+    for (std::size_t i = 0; i < rods_.size(); ++i) {
+      const RodDef& r = rods_[i];
+      y << YAML::Key << "R" + std::to_string(i + 1) << YAML::Value << YAML::Flow << YAML::BeginMap;
+      put(y, "type", r.type);
+      const bool pinned = r.kind == RodDef::kPinned || r.kind == RodDef::kBodyPinned || r.kind == RodDef::kCoupledPinned;
+      switch (r.kind) {
+        case RodDef::kFixed: put(y, "attachment", "fixed"); break;
+        case RodDef::kFree: put(y, "attachment", "free"); break;
+        default: put(y, "attachment", pinned ? "pinned" : "body"); break;
+      }
+      if (r.kind == RodDef::kBody || r.kind == RodDef::kBodyPinned) put(y, "body", "B" + std::to_string(r.body));
+      if (r.kind == RodDef::kCoupled || r.kind == RodDef::kCoupledPinned) put(y, "body", "vessel");
+      y << YAML::Key << "end_a" << YAML::Value;
+      list(y, r.ends, 3);
+      y << YAML::Key << "end_b" << YAML::Value;
+      list(y, r.ends + 3, 3);
+      put(y, "segments", r.segments);
+      y << YAML::EndMap;
+    }
+    y << YAML::EndMap;
+  }
+
+  if (!points_.empty()) y << YAML::Key << "points" << YAML::Value << YAML::BeginMap;
+  for (std::size_t i = 0; i < points_.size(); ++i) {
+    const PointDef& p = points_[i];
+    y << YAML::Key << "P" + std::to_string(i + 1) << YAML::Value << YAML::Flow << YAML::BeginMap;
+    switch (p.kind) {
+      case PointDef::kFixed: put(y, "type", "fixed"); break;
+      case PointDef::kFree: put(y, "type", "free"); break;
+      case PointDef::kCoupled: put(y, "type", "body"), put(y, "body", "vessel"); break;
+      case PointDef::kBody: put(y, "type", "body"), put(y, "body", "B" + std::to_string(p.body)); break;
+    }
+    y << YAML::Key << "position" << YAML::Value;
+    list(y, p.pos, 3);
+    if (p.kind == PointDef::kFree || p.kind == PointDef::kBody) {
+      put(y, "mass", p.mass);
+      put(y, "volume", p.volume);
+      put(y, "CdA", p.CdA);
+      put(y, "Ca", p.Ca);
+    }
+    y << YAML::EndMap;
+  }
+  if (!points_.empty()) y << YAML::EndMap;
+
+  if (!lines_.empty()) {
+    y << YAML::Key << "lines" << YAML::Value << YAML::BeginMap;
+    for (std::size_t i = 0; i < lines_.size(); ++i) {
+      const LineDef& l = lines_[i];
+      y << YAML::Key << "L" + std::to_string(i + 1) << YAML::Value << YAML::Flow << YAML::BeginMap;
+      put(y, "type", l.type);
+      put(y, "length", l.length);
+      put(y, "segments", l.segments);
+      put(y, "end_a", l.end[0]);
+      put(y, "end_b", l.end[1]);
+      y << YAML::EndMap;
+    }
+    y << YAML::EndMap;
+  }
+
+  if (!failures_.empty()) {
+    y << YAML::Key << "failures" << YAML::Value << YAML::BeginSeq;
+    for (const FailureDef& f : failures_) {
+      y << YAML::Flow << YAML::BeginMap;
+      put(y, "point", f.point);
+      y << YAML::Key << "lines" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+      for (const std::string& l : f.lines) y << l;
+      y << YAML::EndSeq;
+      if (!f.time.empty()) put(y, "time", f.time);
+      if (!f.tension.empty()) put(y, "tension", f.tension);
+      y << YAML::EndMap;
+    }
+    y << YAML::EndSeq;
+  }
+
+  y << YAML::Key << "solver" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  put(y, "scheme", scheme_);
+  if (!dt_.empty() || cfl_) {
+    // MoorDyn's CFL is dt over the natural period 2 pi sqrt(m / k) of a line segment (mass
+    // w l, stiffness EA / l); with both dtM and CFL the smaller step wins.
+    double dt = dt_.empty() ? std::numeric_limits<double>::infinity() : std::strtod(dt_.c_str(), nullptr);
+    if (cfl_) {
+      for (const LineDef& l : lines_) {
+        const auto& t = *std::find_if(line_types_.begin(), line_types_.end(), [&](const LineTypeDef& lt) { return lt.name == l.type; });
+        double ea = 0.0;
+        if (t.EA.rows.empty()) ea = std::strtod(t.EA.number.c_str(), nullptr);
+        else ea = t.EA.rows[1].second / t.EA.rows[1].first;  // the table's secant at its second row
+        const double seg = std::strtod(l.length.c_str(), nullptr) / std::strtod(l.segments.c_str(), nullptr);
+        const double w = std::strtod(t.w.c_str(), nullptr);
+        if (std::isfinite(ea) && ea > 0.0 && w > 0.0) dt = std::min(dt, *cfl_ * 2.0 * kPi * seg * std::sqrt(w / ea));
+      }
+    }
+    if (std::isfinite(dt)) put(y, "dt", dt_.empty() || dt < std::strtod(dt_.c_str(), nullptr) ? shortest(dt) : dt_);
+  }
+  y << YAML::EndMap;
+  if (no_statics_) {
+    y << YAML::Key << "statics" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    put(y, "enabled", false);
+    y << YAML::EndMap << YAML::Comment("TmaxIC 0: no initial-condition solve");
+  }
+  y << YAML::Key << "output" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  if (!dt_out_.empty() && std::strtod(dt_out_.c_str(), nullptr) > 0.0) put(y, "interval", dt_out_);
+  put(y, "node_positions", node_outputs_);
+  y << YAML::EndMap << YAML::EndMap;
+  if (!y.good()) throw std::logic_error("import-moordyn: the YAML emitter failed: " + y.GetLastError());
+  // A blank line before each top-level key but the first, for the reader's eye.
+  std::istringstream emitted(y.c_str());
+  std::string out, line;
+  bool first_key = true;
+  while (std::getline(emitted, line)) {
+    const bool top_key = !line.empty() && std::islower(static_cast<unsigned char>(line[0]));
+    if (top_key && !first_key) out += "\n";
+    first_key = first_key && !top_key;
+    out += line + "\n";
+  }
+  return out;
+}
+
+}  // namespace moorfarm::io::deck
