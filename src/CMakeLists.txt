@@ -9,6 +9,7 @@ add_library(moorfarm_core
   env/Waves.cpp
   env/Wind.cpp
   model/Line.cpp
+  model/LineModes.cpp
   model/Platform.cpp
   model/Catenary.cpp
   model/Body.cpp
