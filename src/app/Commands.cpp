@@ -53,10 +53,9 @@ ExistingOutput existingOutput(const std::string& output) {
   if (!std::filesystem::is_regular_file(output, ec)) return ExistingOutput::None;
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   if (H5Fis_hdf5(output.c_str()) <= 0) return ExistingOutput::Other;
-  const hid_t f = H5Fopen(output.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0) return ExistingOutput::Other;
+  const io::h5::Handle f(H5Fopen(output.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  if (!f.valid()) return ExistingOutput::Other;
   const bool result = io::h5::readStringAttribute(f, "format").rfind("moorfarm results", 0) == 0;
-  H5Fclose(f);
   return result ? ExistingOutput::Result : ExistingOutput::Other;
 }
 

@@ -83,32 +83,26 @@ std::vector<Spec> caseDatasets(int lines, int bodies, int capacity, long records
 hid_t memType(Kind k) { return k == Kind::Real ? H5T_NATIVE_DOUBLE : H5T_NATIVE_INT; }
 
 hid_t openFile(const std::string& path, MPI_Comm comm, unsigned flags) {
-  const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+  const io::h5::Handle fapl = io::h5::plist(H5Pcreate(H5P_FILE_ACCESS));
   H5Pset_fapl_mpio(fapl, comm, MPI_INFO_NULL);
-  const hid_t f = H5Fopen(path.c_str(), flags, fapl);
-  H5Pclose(fapl);
-  return f;
+  return H5Fopen(path.c_str(), flags, fapl);
 }
 
 /// A whole dataset written by the calling rank alone (a table fixed at the start).
 void writeTable(hid_t file, const char* name, hid_t type, std::vector<hsize_t> dims, const void* data, bool writer,
                 const char* description) {
-  const hid_t space = H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr);
-  const hid_t d = checkId(H5Dcreate2(file, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), name);
+  const io::h5::Handle space = io::h5::space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr));
+  const io::h5::Handle d = io::h5::dataset(H5Dcreate2(file, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), name);
   io::h5::stringAttribute(d, "description", description);
   hsize_t n = 1;
   for (auto s : dims) n *= s;
   if (writer && n > 0) check(H5Dwrite(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), name);
-  H5Dclose(d);
-  H5Sclose(space);
 }
 
 void writeStrings(hid_t file, const char* name, const std::vector<std::string>& values, bool writer, const char* description) {
   std::size_t width = 1;
   const std::vector<char> data = io::h5::packStrings(values, width);
-  const hid_t type = io::h5::stringType(width);
-  writeTable(file, name, type, {values.size()}, data.data(), writer, description);
-  H5Tclose(type);
+  writeTable(file, name, io::h5::stringType(width), {values.size()}, data.data(), writer, description);
 }
 
 std::string seriesNames(const SeriesChoice& s) {
@@ -120,23 +114,19 @@ std::string seriesNames(const SeriesChoice& s) {
 
 template <class T>
 std::vector<T> readAll(hid_t file, const char* name, hid_t type) {
-  const hid_t d = checkId(H5Dopen2(file, name, H5P_DEFAULT), name);
-  const hid_t space = H5Dget_space(d);
+  const io::h5::Handle d = io::h5::dataset(H5Dopen2(file, name, H5P_DEFAULT), name);
+  const io::h5::Handle space = io::h5::space(H5Dget_space(d), name);
   std::vector<T> v(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
   if (!v.empty()) check(H5Dread(d, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), name);
-  H5Sclose(space);
-  H5Dclose(d);
   return v;
 }
 
 /// The size of a dataset along one axis.
 hsize_t extent(hid_t file, const char* name, int axis) {
-  const hid_t d = checkId(H5Dopen2(file, name, H5P_DEFAULT), name);
-  const hid_t space = H5Dget_space(d);
+  const io::h5::Handle d = io::h5::dataset(H5Dopen2(file, name, H5P_DEFAULT), name);
+  const io::h5::Handle space = io::h5::space(H5Dget_space(d), name);
   hsize_t dims[8] = {};
   H5Sget_simple_extent_dims(space, dims, nullptr);
-  H5Sclose(space);
-  H5Dclose(d);
   return dims[axis];
 }
 
@@ -157,10 +147,9 @@ BatchFile::BatchFile(const std::string& path, MPI_Comm comm, const BatchLayout& 
   const std::string tmp = path + ".partial";
   const bool writer = rank_ == 0;
   {
-    const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+    const io::h5::Handle fapl = io::h5::plist(H5Pcreate(H5P_FILE_ACCESS));
     H5Pset_fapl_mpio(fapl, comm_, MPI_INFO_NULL);
     file_ = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
-    H5Pclose(fapl);
   }
   if (file_ < 0) throw InputError(tmp + ": cannot create the batch file (check the directory exists and is writable)");
   errno = 0;
@@ -196,7 +185,7 @@ void BatchFile::writeLayout(const BatchLayout& layout, bool writer) {
   io::h5::numberAttribute(file_, "cases", cases_);
   io::h5::numberAttribute(file_, "event_capacity", event_capacity_);
   for (const char* g : {"/cases", "/summary", "/events", "/lines", "/bodies", "/series"})
-    H5Gclose(checkId(H5Gcreate2(file_, g, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), g));
+    io::h5::group(H5Gcreate2(file_, g, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), g);
   // The tables fixed at the start, written by rank 0.
   const hsize_t n = cases_;
   writeStrings(file_, "/cases/label", layout.labels, writer, "what each case varies");
@@ -215,24 +204,20 @@ void BatchFile::writeLayout(const BatchLayout& layout, bool writer) {
   for (const Spec& s : caseDatasets(lines_, bodies_, event_capacity_, records_, series_)) {
     std::vector<hsize_t> dims{n};
     dims.insert(dims.end(), s.shape.begin(), s.shape.end());
-    const hid_t space = H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr);
-    const hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+    const io::h5::Handle space = io::h5::space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr));
+    const io::h5::Handle dcpl = io::h5::plist(H5Pcreate(H5P_DATASET_CREATE));
     H5Pset_layout(dcpl, H5D_CONTIGUOUS);
     H5Pset_alloc_time(dcpl, H5D_ALLOC_TIME_EARLY);
     H5Pset_fill_time(dcpl, H5D_FILL_TIME_ALLOC);
-    hid_t type = s.kind == Kind::Text ? io::h5::stringType(kErrorWidth) : H5Tcopy(memType(s.kind));
+    const io::h5::Handle type = s.kind == Kind::Text ? io::h5::stringType(kErrorWidth) : io::h5::type(H5Tcopy(memType(s.kind)));
     const double nan = std::numeric_limits<double>::quiet_NaN();
     const int zero = 0, minus_one = -1;
     const bool event_row = std::string(s.name).rfind("/events/", 0) == 0 && std::string(s.name) != "/events/count";
     if (s.kind == Kind::Real) H5Pset_fill_value(dcpl, type, &nan);
     if (s.kind == Kind::Integer) H5Pset_fill_value(dcpl, type, event_row ? &minus_one : &zero);
-    const hid_t d = checkId(H5Dcreate2(file_, s.name, type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), s.name);
+    const io::h5::Handle d = io::h5::dataset(H5Dcreate2(file_, s.name, type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), s.name);
     io::h5::stringAttribute(d, "units", s.units);
     io::h5::stringAttribute(d, "description", s.description);
-    H5Dclose(d);
-    H5Tclose(type);
-    H5Pclose(dcpl);
-    H5Sclose(space);
   }
   check(H5Fclose(file_), "batch file close");
   file_ = -1;
@@ -288,7 +273,7 @@ void BatchFile::writeRow(const char* name, int c, const void* data, long long me
   for (const auto& [n, id] : dsets_)
     if (n == name) d = id;
   if (d < 0) throw std::logic_error(std::string("batch file: no dataset ") + name);
-  const hid_t fspace = H5Dget_space(d);
+  const io::h5::Handle fspace = io::h5::space(H5Dget_space(d), name);
   const int rank = H5Sget_simple_extent_ndims(fspace);
   std::vector<hsize_t> dims(rank), start(rank, 0), count(rank);
   H5Sget_simple_extent_dims(fspace, dims.data(), nullptr);
@@ -298,10 +283,8 @@ void BatchFile::writeRow(const char* name, int c, const void* data, long long me
   H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start.data(), nullptr, count.data(), nullptr);
   hsize_t values = 1;
   for (int i = 1; i < rank; ++i) values *= dims[i];
-  const hid_t mspace = H5Screate_simple(1, &values, nullptr);
+  const io::h5::Handle mspace = io::h5::space(H5Screate_simple(1, &values, nullptr), name);
   check(H5Dwrite(d, memtype, mspace, fspace, H5P_DEFAULT, data), name);
-  H5Sclose(mspace);
-  H5Sclose(fspace);
 }
 
 void BatchFile::write(int c, const CaseOutcome& o, const CaseSummary* s) {
@@ -338,9 +321,7 @@ void BatchFile::write(int c, const CaseOutcome& o, const CaseSummary* s) {
   }
   char error[kErrorWidth] = {};
   o.error.copy(error, kErrorWidth);
-  const hid_t text = io::h5::stringType(kErrorWidth);
-  writeRow("/cases/error", c, error, text);
-  H5Tclose(text);
+  writeRow("/cases/error", c, error, io::h5::stringType(kErrorWidth));
   const long long steps = o.steps;
   const int steps_int = static_cast<int>(std::min<long long>(steps, std::numeric_limits<int>::max()));
   writeRow("/cases/wall_time", c, &o.wall_time, H5T_NATIVE_DOUBLE);
@@ -375,7 +356,7 @@ std::pair<int, int> BatchFile::finish() {
       const auto failed = readAll<int>(f, "/summary/line_failed", H5T_NATIVE_INT);
       const BatchStatistics st = computeStatistics(status, lines_, tmax, failed);
       if (H5Lexists(f, "/statistics", H5P_DEFAULT) > 0) H5Ldelete(f, "/statistics", H5P_DEFAULT);
-      const hid_t g = checkId(H5Gcreate2(f, "/statistics", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "statistics group");
+      io::h5::Handle g = io::h5::group(H5Gcreate2(f, "/statistics", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "statistics group");
       io::h5::numberAttribute(g, "cases_done", st.done);
       io::h5::numberAttribute(g, "cases_failed", st.failed);
       const hsize_t m = st.done, L = lines_;
@@ -392,7 +373,7 @@ std::pair<int, int> BatchFile::finish() {
                  "among cases where a line failed, probability that k more lines failed after the first, k = 0..lines-1");
       writeTable(f, "/statistics/line_failure_probability", H5T_NATIVE_DOUBLE, {L}, st.line_failure_probability.data(), true,
                  "probability that each line failed");
-      H5Gclose(g);
+      g.reset();
       const int pending = static_cast<int>(status.size()) - st.done - st.failed;
       io::h5::stringAttribute(f, "status", pending == 0 ? "complete" : "incomplete: " + std::to_string(pending) + " cases pending");
       io::h5::numberAttribute(f, "cases_done", st.done);

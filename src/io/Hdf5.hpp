@@ -22,9 +22,48 @@ inline hid_t checkId(hid_t id, const char* what) {
   return id;
 }
 
-/// A fixed-length, null-padded string type of `width` bytes (at least 1). Caller closes it.
-inline hid_t stringType(std::size_t width) {
-  const hid_t type = H5Tcopy(H5T_C_S1);
+/// An HDF5 identifier that closes itself (with the close call of its kind) when it goes out of
+/// scope, also when a check throws on the way. Move-only; `get()` or the conversion passes it
+/// to the C API. The long-lived handles of a file whose writes may fail (ResultWriter's and
+/// BatchFile's file and datasets) are closed by their owners instead, which may have to leave
+/// such a file unclosed.
+class Handle {
+ public:
+  using Closer = herr_t (*)(hid_t);
+  Handle() = default;
+  Handle(hid_t id, Closer close) : id_(id), close_(close) {}
+  ~Handle() { reset(); }
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  Handle(Handle&& o) noexcept : id_(o.id_), close_(o.close_) { o.id_ = -1; }
+  Handle& operator=(Handle&& o) noexcept {
+    if (this != &o) reset(), id_ = o.id_, close_ = o.close_, o.id_ = -1;
+    return *this;
+  }
+  hid_t get() const { return id_; }
+  operator hid_t() const { return id_; }  // NOLINT: passed to the C API as it is
+  bool valid() const { return id_ >= 0; }
+  void reset() {
+    if (id_ >= 0 && close_) close_(id_);
+    id_ = -1;
+  }
+
+ private:
+  hid_t id_ = -1;
+  Closer close_ = nullptr;
+};
+
+/// Owning handles of each kind; `what` names the call in the exception when the id is invalid.
+inline Handle space(hid_t id, const char* what = "dataspace") { return Handle(checkId(id, what), H5Sclose); }
+inline Handle type(hid_t id, const char* what = "datatype") { return Handle(checkId(id, what), H5Tclose); }
+inline Handle attribute(hid_t id, const char* what = "attribute") { return Handle(checkId(id, what), H5Aclose); }
+inline Handle dataset(hid_t id, const char* what = "dataset") { return Handle(checkId(id, what), H5Dclose); }
+inline Handle group(hid_t id, const char* what = "group") { return Handle(checkId(id, what), H5Gclose); }
+inline Handle plist(hid_t id, const char* what = "property list") { return Handle(checkId(id, what), H5Pclose); }
+
+/// A fixed-length, null-padded string type of `width` bytes (at least 1).
+inline Handle stringType(std::size_t width) {
+  Handle type = h5::type(H5Tcopy(H5T_C_S1), "string type");
   H5Tset_size(type, std::max<std::size_t>(width, 1));
   H5Tset_strpad(type, H5T_STR_NULLPAD);
   return type;
@@ -32,14 +71,11 @@ inline hid_t stringType(std::size_t width) {
 
 /// Set (or replace) a scalar string attribute.
 inline void stringAttribute(hid_t obj, const char* name, const std::string& value) {
-  const hid_t type = stringType(value.size());
-  const hid_t space = H5Screate(H5S_SCALAR);
+  const Handle type = stringType(value.size());
+  const Handle scalar = space(H5Screate(H5S_SCALAR));
   if (H5Aexists(obj, name) > 0) H5Adelete(obj, name);
-  const hid_t attr = checkId(H5Acreate2(obj, name, type, space, H5P_DEFAULT, H5P_DEFAULT), "attribute create");
+  const Handle attr = attribute(H5Acreate2(obj, name, type, scalar, H5P_DEFAULT, H5P_DEFAULT), "attribute create");
   check(H5Awrite(attr, type, value.empty() ? "" : value.c_str()), "attribute write");
-  H5Aclose(attr);
-  H5Sclose(space);
-  H5Tclose(type);
 }
 
 /// Set (or replace) a scalar number attribute. One that exists as a number is overwritten in
@@ -47,39 +83,29 @@ inline void stringAttribute(hid_t obj, const char* name, const std::string& valu
 /// file as one rewritten header (ResultWriter's record count relies on that).
 inline void numberAttribute(hid_t obj, const char* name, double value) {
   if (H5Aexists(obj, name) > 0) {
-    const hid_t attr = H5Aopen(obj, name, H5P_DEFAULT);
-    const hid_t type = H5Aget_type(attr), old_space = H5Aget_space(attr);
-    const bool same = H5Tget_class(type) == H5T_FLOAT && H5Tget_size(type) == sizeof(double) &&
-                      H5Sget_simple_extent_type(old_space) == H5S_SCALAR;
-    H5Tclose(type);
-    H5Sclose(old_space);
-    if (same) {
-      const herr_t written = H5Awrite(attr, H5T_NATIVE_DOUBLE, &value);
-      H5Aclose(attr);
-      check(written, "attribute write");
+    Handle attr = attribute(H5Aopen(obj, name, H5P_DEFAULT), "attribute open");
+    const Handle old_type = type(H5Aget_type(attr)), old_space = space(H5Aget_space(attr));
+    if (H5Tget_class(old_type) == H5T_FLOAT && H5Tget_size(old_type) == sizeof(double) &&
+        H5Sget_simple_extent_type(old_space) == H5S_SCALAR) {
+      check(H5Awrite(attr, H5T_NATIVE_DOUBLE, &value), "attribute write");
       return;
     }
-    H5Aclose(attr);
+    attr.reset();
     H5Adelete(obj, name);
   }
-  const hid_t space = H5Screate(H5S_SCALAR);
-  const hid_t attr = checkId(H5Acreate2(obj, name, H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, H5P_DEFAULT), "attribute create");
+  const Handle scalar = space(H5Screate(H5S_SCALAR));
+  const Handle attr = attribute(H5Acreate2(obj, name, H5T_NATIVE_DOUBLE, scalar, H5P_DEFAULT, H5P_DEFAULT), "attribute create");
   check(H5Awrite(attr, H5T_NATIVE_DOUBLE, &value), "attribute write");
-  H5Aclose(attr);
-  H5Sclose(space);
 }
 
 /// Read a scalar string attribute ("" when it does not exist).
 inline std::string readStringAttribute(hid_t obj, const char* name) {
   if (H5Aexists(obj, name) <= 0) return "";
-  const hid_t attr = H5Aopen(obj, name, H5P_DEFAULT);
-  const hid_t type = H5Aget_type(attr);
-  std::string value(H5Tget_size(type), '\0');
-  const hid_t mem = stringType(value.size());
+  const Handle attr = attribute(H5Aopen(obj, name, H5P_DEFAULT), "attribute open");
+  const Handle stored = type(H5Aget_type(attr));
+  std::string value(H5Tget_size(stored), '\0');
+  const Handle mem = stringType(value.size());
   H5Aread(attr, mem, value.data());
-  H5Tclose(mem);
-  H5Tclose(type);
-  H5Aclose(attr);
   value.resize(value.find_first_of('\0') == std::string::npos ? value.size() : value.find_first_of('\0'));
   return value;
 }

@@ -93,10 +93,11 @@ ResultWriter::ResultWriter(const std::string& path, MPI_Comm comm, const system:
   if (const std::string problem = h5::outputPathProblem(path); !problem.empty())
     throw InputError(path + ": cannot write the results there: " + problem);
   const std::string partial = path + ".partial";
-  const hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
-  H5Pset_fapl_mpio(fapl, comm, MPI_INFO_NULL);
-  file_ = H5Fcreate(partial.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
-  H5Pclose(fapl);
+  {
+    const h5::Handle fapl = h5::plist(H5Pcreate(H5P_FILE_ACCESS));
+    H5Pset_fapl_mpio(fapl, comm, MPI_INFO_NULL);
+    file_ = H5Fcreate(partial.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+  }
   if (file_ < 0) throw InputError(path + ": cannot create the result file (check the directory exists and is writable)");
   open_ = true;
   errno = 0;
@@ -136,7 +137,7 @@ void ResultWriter::layout(const system::System& sys) {
   stringAttribute(file_, "cpu", core::cpuModel());
 
   for (const char* g : {"/lines", "/points"})
-    H5Gclose(checkId(H5Gcreate2(file_, g, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "group create"));
+    h5::group(H5Gcreate2(file_, g, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "group create");
 
   const auto nl = static_cast<unsigned long long>(sys.reportedLines());
   const auto np = static_cast<unsigned long long>(sys.points().size());
@@ -161,7 +162,7 @@ void ResultWriter::layout(const system::System& sys) {
     addChannel(point_force_, "/points/force", {np, 3}, "N", "net force all attached lines exert on each point", point_rows);
   }
   if (!sys.bodies().empty()) {
-    H5Gclose(checkId(H5Gcreate2(file_, "/bodies", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "group create"));
+    h5::group(H5Gcreate2(file_, "/bodies", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "group create");
     names.clear();
     for (const auto& b : sys.bodies()) names.push_back(b.name);
     writeNames("/bodies/names", names);
@@ -178,7 +179,7 @@ void ResultWriter::layout(const system::System& sys) {
                  body_rows);
   }
   if (!sys.rods().empty()) {
-    H5Gclose(checkId(H5Gcreate2(file_, "/rods", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "group create"));
+    h5::group(H5Gcreate2(file_, "/rods", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "group create");
     names.clear();
     for (const auto& r : sys.rods()) names.push_back(r.name);
     writeNames("/rods/names", names);
@@ -200,7 +201,7 @@ void ResultWriter::layout(const system::System& sys) {
   }
   if (sys.environment().waves.active()) {
     // The sea at every platform: prescribed platforms first (rank 0 writes them), then bodies.
-    H5Gclose(checkId(H5Gcreate2(file_, "/waves", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "group create"));
+    h5::group(H5Gcreate2(file_, "/waves", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "group create");
     names.clear();
     for (const auto& p : sys.platforms()) names.push_back(p.name);
     for (const auto& b : sys.bodies()) names.push_back(b.name);
@@ -223,31 +224,20 @@ void ResultWriter::layout(const system::System& sys) {
   }
   {
     // /events: one row per failed line end, in the order applied.
-    auto str = [](std::size_t n) {
-      const hid_t t = H5Tcopy(H5T_C_S1);
-      H5Tset_size(t, n);
-      H5Tset_strpad(t, H5T_STR_NULLPAD);
-      return t;
-    };
-    const hid_t type = H5Tcreate(H5T_COMPOUND, sizeof(EventRow));
-    const hid_t s16 = str(16), s64 = str(64), s128 = str(128);
+    const hid_t type = checkId(H5Tcreate(H5T_COMPOUND, sizeof(EventRow)), "events type");
+    events_type_ = type;  // closed with the file's other handles (closeAll)
+    const h5::Handle s16 = h5::stringType(16), s64 = h5::stringType(64), s128 = h5::stringType(128);
     H5Tinsert(type, "time", HOFFSET(EventRow, time), H5T_NATIVE_DOUBLE);
     H5Tinsert(type, "cause", HOFFSET(EventRow, cause), s16);
     H5Tinsert(type, "point", HOFFSET(EventRow, point), s64);
     H5Tinsert(type, "line", HOFFSET(EventRow, line), s64);
     H5Tinsert(type, "new_point", HOFFSET(EventRow, new_point), s128);
     H5Tinsert(type, "tension", HOFFSET(EventRow, tension), H5T_NATIVE_DOUBLE);
-    H5Tclose(s16);
-    H5Tclose(s64);
-    H5Tclose(s128);
     const hsize_t dims[1] = {0}, maxdims[1] = {H5S_UNLIMITED}, chunk[1] = {16};
-    const hid_t space = H5Screate_simple(1, dims, maxdims);
-    const hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+    const h5::Handle space = h5::space(H5Screate_simple(1, dims, maxdims));
+    const h5::Handle dcpl = h5::plist(H5Pcreate(H5P_DATASET_CREATE));
     H5Pset_chunk(dcpl, 1, chunk);
     events_dset_ = checkId(H5Dcreate2(file_, "/events", type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), "events create");
-    events_type_ = type;
-    H5Pclose(dcpl);
-    H5Sclose(space);
     stringAttribute(events_dset_, "description",
                     "line failures in the order applied: time [s], cause (time, tension or "
                     "breaking), the point the line let go of (or 'node K' for a mid-line split), the "
@@ -333,12 +323,10 @@ void ResultWriter::addChannel(Channel& ch, const std::string& name,
     maxdims.push_back(s);
     chunk.push_back(std::max<hsize_t>(s, 1));
   }
-  const hid_t space = H5Screate_simple(static_cast<int>(dims.size()), dims.data(), maxdims.data());
-  const hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+  const h5::Handle space = h5::space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), maxdims.data()));
+  const h5::Handle dcpl = h5::plist(H5Pcreate(H5P_DATASET_CREATE));
   H5Pset_chunk(dcpl, static_cast<int>(chunk.size()), chunk.data());
   ch.dset = checkId(H5Dcreate2(file_, name.c_str(), H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT), "dataset create");
-  H5Pclose(dcpl);
-  H5Sclose(space);
   stringAttribute(ch.dset, "units", units);
   stringAttribute(ch.dset, "description", description);
 }
@@ -346,25 +334,20 @@ void ResultWriter::addChannel(Channel& ch, const std::string& name,
 void ResultWriter::writeNames(const std::string& name, const std::vector<std::string>& names) {
   std::size_t width = 1;
   const std::vector<char> data = h5::packStrings(names, width);
-  const hid_t type = h5::stringType(width);
+  const h5::Handle type = h5::stringType(width);
   const hsize_t dims[1] = {names.size()};
-  const hid_t space = H5Screate_simple(1, dims, nullptr);
-  const hid_t d = checkId(H5Dcreate2(file_, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "names create");
+  const h5::Handle space = h5::space(H5Screate_simple(1, dims, nullptr));
+  const h5::Handle d = h5::dataset(H5Dcreate2(file_, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "names create");
   if (!names.empty()) check(H5Dwrite(d, type, H5S_ALL, H5S_ALL, xfer_, data.data()), "names write");
-  H5Dclose(d);
-  H5Sclose(space);
-  H5Tclose(type);
 }
 
 void ResultWriter::writeIndex(const std::string& name, const std::vector<long long>& values, const char* description,
                               int columns) {
   const hsize_t dims[2] = {values.size() / static_cast<hsize_t>(columns), static_cast<hsize_t>(columns)};
-  const hid_t space = H5Screate_simple(columns > 1 ? 2 : 1, dims, nullptr);
-  const hid_t d = checkId(H5Dcreate2(file_, name.c_str(), H5T_NATIVE_LLONG, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "index create");
+  const h5::Handle space = h5::space(H5Screate_simple(columns > 1 ? 2 : 1, dims, nullptr));
+  const h5::Handle d = h5::dataset(H5Dcreate2(file_, name.c_str(), H5T_NATIVE_LLONG, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "index create");
   if (!values.empty()) check(H5Dwrite(d, H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, xfer_, values.data()), "index write");
   stringAttribute(d, "description", description);
-  H5Dclose(d);
-  H5Sclose(space);
 }
 
 void ResultWriter::record(double t, const system::System& sys) {
@@ -494,8 +477,8 @@ void ResultWriter::flush() {
     const hsize_t start[1] = {static_cast<hsize_t>(events_written_)}, count[1] = {events_.size()};
     const hsize_t dims[1] = {start[0] + count[0]};
     check(H5Dset_extent(events_dset_, dims), "events extend");
-    const hid_t fspace = H5Dget_space(events_dset_);
-    const hid_t mspace = H5Screate_simple(1, count, nullptr);
+    const h5::Handle fspace = h5::space(H5Dget_space(events_dset_));
+    const h5::Handle mspace = h5::space(H5Screate_simple(1, count, nullptr));
     if (rank_ == 0) {
       H5Sselect_hyperslab(fspace, H5S_SELECT_SET, start, nullptr, count, nullptr);
     } else {
@@ -503,8 +486,6 @@ void ResultWriter::flush() {
       H5Sselect_none(mspace);
     }
     check(H5Dwrite(events_dset_, events_type_, mspace, fspace, xfer_, events_.data()), "events write");
-    H5Sclose(mspace);
-    H5Sclose(fspace);
     events_written_ += static_cast<long>(events_.size());
     events_.clear();
   }
@@ -519,7 +500,7 @@ void ResultWriter::flush() {
       count.push_back(s);
     }
     check(H5Dset_extent(ch->dset, dims.data()), "dataset extend");
-    const hid_t fspace = H5Dget_space(ch->dset);
+    const h5::Handle fspace = h5::space(H5Dget_space(ch->dset));
     H5Sselect_none(fspace);
     hsize_t rows = 0;
     for (const auto& [first, length] : ch->runs) {
@@ -532,12 +513,10 @@ void ResultWriter::flush() {
     }
     const hsize_t values = n * rows * ch->per_row;
     const hsize_t mdims[1] = {std::max<hsize_t>(values, 1)};
-    const hid_t mspace = H5Screate_simple(1, mdims, nullptr);
+    const h5::Handle mspace = h5::space(H5Screate_simple(1, mdims, nullptr));
     if (values == 0) H5Sselect_none(mspace);
     if (ch->buffer.size() != values) throw std::logic_error("result writer: a channel's buffer does not match its rows");
     check(H5Dwrite(ch->dset, H5T_NATIVE_DOUBLE, mspace, fspace, xfer_, ch->buffer.data()), "dataset write");
-    H5Sclose(mspace);
-    H5Sclose(fspace);
     ch->buffer.clear();
   }
   written_ += static_cast<long>(n);
