@@ -9,10 +9,12 @@
 #include <optional>
 #include <set>
 #include <sstream>
+#include <utility>
 
 #include "core/Error.hpp"
 #include "io/FarmParts.hpp"
 #include "io/InputLog.hpp"
+#include "io/Keys.hpp"
 #include "solve/Integrator.hpp"
 
 namespace moorfarm::io::farm {
@@ -148,49 +150,55 @@ core::Curve readCurve(const Field& f) {
   return core::Curve(x, y);
 }
 
+namespace {
+
+/// A number key of a tabled section: required, or its default; its range from the key table.
+double tabledNumber(const Field& f, const keys::Section& section, const char* key) {
+  const keys::Key& k = section[key];
+  return k.required ? f.requiredNumber(key, k.range) : f.number(key, k.fallback, k.range);
+}
+
+}  // namespace
+
 model::LineType readLineType(const Field& f, const std::string& name) {
-  f.expectMap({"diameter", "mass_per_length", "EA", "BA", "Cd", "Ca", "CdAx", "CaAx", "EI",
-               "breaking_strength"});
+  // Keys, ranges and defaults: the key table (io/Keys.cpp).
+  const keys::Section& k = keys::section("line_types.NAME");
+  f.expectMap(k.names());
   model::LineType t;
   t.name = name;
-  t.diameter = f.requiredNumber("diameter", positive("m"));
-  t.mass_per_length = f.requiredNumber("mass_per_length", positive("kg/m"));
+  t.diameter = tabledNumber(f, k, "diameter");
+  t.mass_per_length = tabledNumber(f, k, "mass_per_length");
   const Field ea = f["EA"];
   if (ea.isSequence()) {
     t.EA_table = readCurve(ea);
     if (t.EA_table.x().front() < 0.0 || t.EA_table.maxSlope() <= 0.0)
       ea.fail("a strain->tension table needs strains >= 0 and tension rising somewhere");
   } else {
-    t.EA = ea.number(positive("N"));
+    t.EA = ea.number(k["EA"].range);
   }
   if (f.has("BA")) {
     const Field ba = f["BA"];
     if (ba.isSequence())
       t.BA_table = readCurve(ba);
     else
-      t.BA = ba.number(Range{-10.0, INFINITY, false, false, "N s, or -zeta"});
+      t.BA = ba.number(k["BA"].range);
   }
-  t.Cd = f.number("Cd", 0.0, nonNegative("-"));
-  t.Ca = f.number("Ca", 0.0, nonNegative("-"));
-  t.CdAx = f.number("CdAx", 0.0, nonNegative("-"));
-  t.CaAx = f.number("CaAx", 0.0, nonNegative("-"));
-  t.EI = f.number("EI", 0.0, nonNegative("N m^2"));
-  t.breaking_strength = f.number("breaking_strength", 0.0, nonNegative("N"));
+  for (auto [key, value] : {std::pair{"Cd", &t.Cd}, {"Ca", &t.Ca}, {"CdAx", &t.CdAx}, {"CaAx", &t.CaAx}, {"EI", &t.EI},
+                            {"breaking_strength", &t.breaking_strength}})
+    *value = tabledNumber(f, k, key);
   return t;
 }
 
 model::RodType readRodType(const Field& f, const std::string& name) {
-  f.expectMap({"diameter", "mass_per_length", "Cd", "Ca", "CdAx", "CdEnd", "CaEnd"});
+  const keys::Section& k = keys::section("rod_types.NAME");
+  f.expectMap(k.names());
   model::RodType t;
   t.name = name;
-  t.diameter = f.requiredNumber("diameter", positive("m"));
-  // 0: a member of a body or platform whose structure the body carries (a free rod needs mass).
-  t.mass_per_length = f.requiredNumber("mass_per_length", nonNegative("kg/m"));
-  t.Cd = f.number("Cd", 0.0, nonNegative("-"));
-  t.Ca = f.number("Ca", 0.0, nonNegative("-"));
-  t.CdAx = f.number("CdAx", 0.0, nonNegative("-"));
-  t.CdEnd = f.number("CdEnd", 0.0, nonNegative("-"));
-  t.CaEnd = f.number("CaEnd", 0.0, nonNegative("-"));
+  // mass_per_length 0: a member of a body or platform whose structure the body carries (a free
+  // rod needs mass).
+  for (auto [key, value] : {std::pair{"diameter", &t.diameter}, {"mass_per_length", &t.mass_per_length},
+                            {"Cd", &t.Cd}, {"Ca", &t.Ca}, {"CdAx", &t.CdAx}, {"CdEnd", &t.CdEnd}, {"CaEnd", &t.CaEnd}})
+    *value = tabledNumber(f, k, key);
   return t;
 }
 

@@ -40,10 +40,66 @@ Key choice(std::string name, std::vector<std::string> choices, int fallback, std
   return k;
 }
 
+Key required(Key k) {
+  k.required = true;
+  k.fallback = std::numeric_limits<double>::quiet_NaN();
+  k.default_text = "required";
+  return k;
+}
+
+Key table(Key k) {
+  k.type = Type::NumberOrTable;
+  return k;
+}
+
 const char* const kStableFraction = "fraction of the stable-step estimate";
 
 std::vector<Section> build() {
   std::vector<Section> t;
+  const Range non_negative = nonNegative("-");
+  t.push_back(Section{
+      "line_types.NAME",
+      {
+          required(number("diameter", "m", positive("m"), 0.0, "",
+                          "volume-equivalent diameter d: buoyancy, drag, added mass, seabed contact width")),
+          required(number("mass_per_length", "kg/m", positive("kg/m"), 0.0, "", "dry mass per unstretched length")),
+          required(table(number("EA", "N", positive("N"), 0.0, "",
+                                "axial stiffness; or `[[strain, tension], ...]` (strain >= 0, strictly increasing; "
+                                "linear in between, end slopes beyond). Tension is never compressive"))),
+          table(number("BA", "N s", Range{-10.0, kInf, false, false, "N s, or -zeta"}, 0.0, "0",
+                       "internal damping: axial force = BA x strain rate; a negative value is a damping ratio (-1 = "
+                       "critical damping of a segment's axial mode: BA = zeta l_seg sqrt(EA w)); or "
+                       "`[[strain_rate, force], ...]`. Without it the line has no internal damping, and the "
+                       "stable-step guard holds its undamped axial modes to a short step with euler/rk2/heun/ab2 "
+                       "(see the guard)")),
+          number("Cd", "-", non_negative, 0.0, "0", "transverse drag coefficient on the diameter"),
+          number("Ca", "-", non_negative, 0.0, "0", "transverse added-mass coefficient"),
+          number("CdAx", "-", non_negative, 0.0, "0", "tangential drag coefficient on the circumference pi d"),
+          number("CaAx", "-", non_negative, 0.0, "0", "tangential added-mass coefficient"),
+          number("EI", "N m^2", nonNegative("N m^2"), 0.0, "0",
+                 "bending stiffness; 0 skips bending entirely. Discrete bending energy (EI / l_seg)(1 - cos angle) "
+                 "at every internal node; line ends are pinned (no end moments) except on a rod end, where the "
+                 "line is clamped to the rod's axis (`lines.NAME.rod_ends`)"),
+          number("breaking_strength", "N", nonNegative("N"), 0.0, "0",
+                 "minimum breaking load: with `breaking.enabled`, the line breaks where its tension first exceeds "
+                 "`breaking.scale` x this (0: not given, never breaks)"),
+      }});
+  t.push_back(Section{
+      "rod_types.NAME",
+      {
+          required(number("diameter", "m", positive("m"), 0.0, "", "d")),
+          required(number("mass_per_length", "kg/m", nonNegative("kg/m"), 0.0, "",
+                          "a solid cylinder's inertia follows (axial m d^2 / 8); 0 for a member whose body carries "
+                          "the structure's mass (`attachment: body` or coupled), refused for a free or pinned rod")),
+          number("Cd", "-", non_negative, 0.0, "0", "transverse drag coefficient on d"),
+          number("Ca", "-", non_negative, 0.0, "0", "transverse added-mass coefficient on the volume"),
+          number("CdAx", "-", non_negative, 0.0, "0", "axial skin drag on the circumference pi d"),
+          number("CdEnd", "-", non_negative, 0.0, "0",
+                 "end drag on the end area pi d^2 / 4, axial, at each wet end (the waves' pressure on the end faces "
+                 "acts whatever it is)"),
+          number("CaEnd", "-", non_negative, 0.0, "0",
+                 "end added mass on a hemisphere pi d^3 / 12, axial, at each wet end"),
+      }});
   t.push_back(Section{
       "solver",
       {
@@ -126,6 +182,11 @@ std::string num(double v) {
 
 namespace {
 
+bool named(const std::string& path) { return path.size() > 5 && path.compare(path.size() - 5, 5, ".NAME") == 0; }
+
+/// The top-level key a section sits under: "line_types" for "line_types.NAME".
+std::string topOf(const std::string& path) { return named(path) ? path.substr(0, path.size() - 5) : path; }
+
 std::string json(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
@@ -148,7 +209,13 @@ std::string Key::allowedText() const {
     }
     case Type::Number:
     case Type::Integer:
+    case Type::NumberOrTable:
       break;
+  }
+  if (type == Type::NumberOrTable) {
+    Key number = *this;
+    number.type = Type::Number;
+    return number.allowedText() + ", or a table";
   }
   const bool lo = std::isfinite(range.lo), hi = std::isfinite(range.hi);
   auto num = [&](double v) { return type == Type::Integer ? std::to_string(static_cast<long>(v)) : keys::num(v); };
@@ -211,10 +278,65 @@ std::string markdown(const std::vector<std::string>& paths) {
   m << "| key | unit | default | allowed | meaning |\n| --- | --- | --- | --- | --- |\n";
   for (const std::string& p : paths)
     for (const Key& k : section(p).keys)
-      m << "| `" << p << "." << k.name << "` | " << k.unit << " | " << k.default_text << " | " << k.allowedText()
+      m << "| `" << (named(p) ? k.name : p + "." + k.name) << "` | " << k.unit << " | " << k.default_text << " | " << k.allowedText()
         << " | " << k.doc << " |\n";
   return m.str();
 }
+
+namespace {
+
+/// A number's bounds and default as JSON Schema keywords (after "type": ...).
+std::string numberKeywords(const Key& k) {
+  std::ostringstream j;
+  if (std::isfinite(k.range.lo)) j << ", \"" << (k.range.lo_open ? "exclusiveMinimum" : "minimum") << "\": " << num(k.range.lo);
+  if (std::isfinite(k.range.hi)) j << ", \"" << (k.range.hi_open ? "exclusiveMaximum" : "maximum") << "\": " << num(k.range.hi);
+  return j.str();
+}
+
+/// One section's keys as an object schema, each line indented by `pad`.
+std::string objectSchema(const Section& section, const std::string& doc, const std::string& pad) {
+  std::ostringstream j;
+  j << "{\n" << pad << "  \"description\": " << json(doc) << ",\n" << pad << "  \"type\": \"object\",\n"
+    << pad << "  \"additionalProperties\": false,\n";
+  std::string required;
+  for (const Key& k : section.keys)
+    if (k.required) required += (required.empty() ? "" : ", ") + json(k.name);
+  if (!required.empty()) j << pad << "  \"required\": [" << required << "],\n";
+  j << pad << "  \"properties\": {\n";
+  for (std::size_t i = 0; i < section.keys.size(); ++i) {
+    const Key& k = section.keys[i];
+    const std::string description =
+        k.doc + (k.unit.empty() || k.unit == "-" ? "" : " [" + k.unit + "]") + ". Default: " + k.default_text + ".";
+    const bool has_default = std::isfinite(k.fallback) && (k.type == Type::Boolean || k.type == Type::Choice ||
+                                                           k.range.contains(k.fallback));
+    j << pad << "    " << json(k.name) << ": {";
+    switch (k.type) {
+      case Type::Boolean:
+        j << "\"type\": \"boolean\", \"default\": " << (k.fallback != 0.0 ? "true" : "false");
+        break;
+      case Type::Choice:
+        j << "\"enum\": [";
+        for (std::size_t c = 0; c < k.choices.size(); ++c) j << (c ? ", " : "") << json(k.choices[c]);
+        j << "], \"default\": " << json(k.default_text);
+        break;
+      case Type::Number:
+      case Type::Integer:
+        j << "\"type\": " << (k.type == Type::Integer ? "\"integer\"" : "\"number\"") << numberKeywords(k);
+        if (has_default) j << ", \"default\": " << num(k.fallback);
+        break;
+      case Type::NumberOrTable:
+        j << "\"oneOf\": [{\"type\": \"number\"" << numberKeywords(k) << "}, {\"type\": \"array\", \"minItems\": 2, "
+          << "\"items\": {\"type\": \"array\", \"items\": {\"type\": \"number\"}, \"minItems\": 2, \"maxItems\": 2}}]";
+        if (has_default) j << ", \"default\": " << num(k.fallback);
+        break;
+    }
+    j << ", \"description\": " << json(description) << "}" << (i + 1 < section.keys.size() ? "," : "") << "\n";
+  }
+  j << pad << "  }\n" << pad << "}";
+  return j.str();
+}
+
+}  // namespace
 
 std::string jsonSchema() {
   std::ostringstream j;
@@ -223,47 +345,21 @@ std::string jsonSchema() {
     << "  \"description\": \"Generated by `moorfarm keys --schema` from the key table (src/io/Keys.cpp); the "
        "sections not yet in the table are accepted as written.\",\n"
     << "  \"type\": \"object\",\n  \"additionalProperties\": false,\n  \"properties\": {\n";
-  const auto& t = table();
-  for (const auto& [name, doc] : topLevel()) {
-    bool tabled = false;
-    for (const Section& s : t) tabled |= s.path == name;
-    if (!tabled) j << "    " << json(name) << ": {\"description\": " << json(doc) << "},\n";
-  }
-  for (std::size_t s = 0; s < t.size(); ++s) {
-    std::string doc;
-    for (const auto& [name, d] : topLevel())
-      if (name == t[s].path) doc = d;
-    j << "    " << json(t[s].path) << ": {\n      \"description\": " << json(doc)
-      << ",\n      \"type\": \"object\",\n      \"additionalProperties\": false,\n"
-      << "      \"properties\": {\n";
-    for (std::size_t i = 0; i < t[s].keys.size(); ++i) {
-      const Key& k = t[s].keys[i];
-      std::string description = k.doc + (k.unit.empty() || k.unit == "-" ? "" : " [" + k.unit + "]") +
-                                ". Default: " + k.default_text + ".";
-      j << "        " << json(k.name) << ": {";
-      switch (k.type) {
-        case Type::Boolean:
-          j << "\"type\": \"boolean\", \"default\": " << (k.fallback != 0.0 ? "true" : "false");
-          break;
-        case Type::Choice: {
-          j << "\"enum\": [";
-          for (std::size_t c = 0; c < k.choices.size(); ++c) j << (c ? ", " : "") << json(k.choices[c]);
-          j << "], \"default\": " << json(k.default_text);
-          break;
-        }
-        case Type::Number:
-        case Type::Integer:
-          j << "\"type\": " << (k.type == Type::Integer ? "\"integer\"" : "\"number\"");
-          if (std::isfinite(k.range.lo))
-            j << ", \"" << (k.range.lo_open ? "exclusiveMinimum" : "minimum") << "\": " << num(k.range.lo);
-          if (std::isfinite(k.range.hi))
-            j << ", \"" << (k.range.hi_open ? "exclusiveMaximum" : "maximum") << "\": " << num(k.range.hi);
-          if (std::isfinite(k.fallback) && k.range.contains(k.fallback)) j << ", \"default\": " << num(k.fallback);
-          break;
-      }
-      j << ", \"description\": " << json(description) << "}" << (i + 1 < t[s].keys.size() ? "," : "") << "\n";
-    }
-    j << "      }\n    }" << (s + 1 < t.size() ? "," : "") << "\n";
+  const auto& top = topLevel();
+  for (std::size_t i = 0; i < top.size(); ++i) {
+    const auto& [name, doc] = top[i];
+    const Section* section = nullptr;
+    for (const Section& s : table())
+      if (topOf(s.path) == name) section = &s;
+    j << "    " << json(name) << ": ";
+    if (!section)
+      j << "{\"description\": " << json(doc) << "}";
+    else if (named(section->path))
+      j << "{\n      \"description\": " << json(doc) << ",\n      \"type\": \"object\",\n      \"additionalProperties\": "
+        << objectSchema(*section, "one " + name.substr(0, name.size() - 1) + ", by name", "      ") << "\n    }";
+    else
+      j << objectSchema(*section, doc, "    ");
+    j << (i + 1 < top.size() ? "," : "") << "\n";
   }
   j << "  }\n}\n";
   return j.str();

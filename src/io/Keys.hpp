@@ -5,7 +5,8 @@
 // its `keys:` markers; a test fails when they are stale) and as a JSON Schema that editors use
 // to complete and check keys (farm/moorfarm.schema.json). A new key goes here first.
 //
-// The sections in the table so far: solver, statics, output, breaking. The others are still
+// The sections in the table so far: line_types, rod_types, solver, statics, output, breaking
+// and the top-level keys. The others are still
 // validated by their readers' own lists (io/FarmEnvironment.cpp, io/FarmObjects.cpp,
 // io/FarmBuilder.cpp) and described by hand in farm/README.md.
 #include <string>
@@ -16,7 +17,13 @@
 
 namespace moorfarm::io::keys {
 
-enum class Type { Number, Integer, Boolean, Choice };
+enum class Type {
+  Number,
+  Integer,
+  Boolean,
+  Choice,
+  NumberOrTable,  ///< a number in `range`, or a table [[x, y], ...] of at least two rows
+};
 
 struct Key {
   std::string name;
@@ -28,7 +35,8 @@ struct Key {
   /// The default the reader falls back to (booleans 0 or 1, a choice's index); NaN where the
   /// default is not a value (derived from other keys, or none).
   double fallback = 0.0;
-  std::string default_text;  ///< the default as the reference shows it
+  std::string default_text;  ///< the default as the reference shows it ("required" when required)
+  bool required = false;
   std::string doc;           ///< markdown, one line
 
   /// The allowed values as the reference shows them: "> 0", "(0, 10]", "1e-09 .. 1000", a list.
@@ -36,7 +44,8 @@ struct Key {
 };
 
 struct Section {
-  std::string path;  ///< dotted, from the root: "solver"
+  /// Dotted, from the root: "solver"; a map of named objects ends in ".NAME": "line_types.NAME".
+  std::string path;
   std::vector<Key> keys;
   const Key& operator[](const std::string& name) const;
   std::set<std::string> names() const;
@@ -52,7 +61,8 @@ const std::vector<Section>& table();
 const Section& section(const std::string& path);
 
 /// The reference's rows for the sections whose paths are given, as one markdown table with
-/// the columns key, unit, default, allowed, meaning (keys as `section.key`).
+/// the columns key, unit, default, allowed, meaning (keys as `section.key`; a named object's
+/// keys, "line_types.NAME", as `key`).
 std::string markdown(const std::vector<std::string>& paths);
 /// A number as the reference and the schema write it (%g).
 std::string num(double v);

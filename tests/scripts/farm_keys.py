@@ -18,7 +18,7 @@ import sys
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
 README = os.path.join(ROOT, "farm", "README.md")
 SCHEMA = os.path.join(ROOT, "farm", "moorfarm.schema.json")
-REGION = re.compile(r"(<!-- keys: ([a-z_ ]+) -->\n)(.*?)(<!-- /keys -->)", re.S)
+REGION = re.compile(r"(<!-- keys: ([a-zA-Z_. ]+) -->\n)(.*?)(<!-- /keys -->)", re.S)
 
 
 def keys(exe, *args):
@@ -35,15 +35,27 @@ def validate(schema):
     except ImportError as e:
         print(f"schema not checked against the farm files ({e}: apt-get install python3-jsonschema python3-yaml)")
         return 0
+    class Yaml12(yaml.SafeLoader):
+        """YAML 1.2's numbers (7.536e8 and 1e6 are floats, as yaml-cpp and editors read them;
+        PyYAML's YAML 1.1 reads them as strings)."""
+
+    Yaml12.add_implicit_resolver(
+        "tag:yaml.org,2002:float",
+        re.compile(r"^[-+]?(?:[0-9][0-9_]*\.[0-9_]*(?:[eE][-+]?[0-9]+)?|[0-9][0-9_]*[eE][-+]?[0-9]+|\.[0-9_]+(?:[eE][-+]?[0-9]+)?)$"),
+        list("-+0123456789."))
     jsonschema.Draft202012Validator.check_schema(schema)
     validator = jsonschema.Draft202012Validator(schema)
     files = sorted(glob.glob(os.path.join(ROOT, "farm", "*.yaml")) + glob.glob(os.path.join(ROOT, "configs", "*.yaml")))
     for path in files:
-        errors = list(validator.iter_errors(yaml.safe_load(open(path))))
+        errors = list(validator.iter_errors(yaml.load(open(path), Loader=Yaml12)))
         if errors:
             sys.exit(f"{os.path.relpath(path, ROOT)}: the schema refuses it: {errors[0].message}")
     for bad in ({"solver": {"cfl": 20}}, {"solver": {"bogus": 1}}, {"bogus": 1}, {"solver": {"scheme": "rk5"}},
-                {"statics": {"max_iterations": 0.5}}, {"output": {"points": "yes"}}, {"breaking": {"scale": 0}}):
+                {"statics": {"max_iterations": 0.5}}, {"output": {"points": "yes"}}, {"breaking": {"scale": 0}},
+                {"line_types": {"c": {"diameter": 0.1, "mass_per_length": 10}}},  # no EA
+                {"line_types": {"c": {"diameter": 0.1, "mass_per_length": 10, "EA": [[0, 0]]}}},  # one row
+                {"line_types": {"c": {"diameter": 0.1, "mass_per_length": 10, "EA": 1e8, "Cd": -1}}},
+                {"rod_types": {"r": {"diameter": 1, "mass_per_length": 10, "CdX": 1}}}):
         if validator.is_valid(bad):
             sys.exit(f"the schema accepts {bad}, which the reader refuses")
     return len(files)

@@ -667,6 +667,22 @@ TEST(KeyTable, DefaultsAreTheSpecsDefaultsAndSchemesAreTheIntegrators) {
   EXPECT_EQ(fallback("output", "segment_tensions"), output.segment_tensions ? 1.0 : 0.0);
   EXPECT_EQ(fallback("breaking", "enabled"), breaking.enabled ? 1.0 : 0.0);
   EXPECT_EQ(fallback("breaking", "scale"), breaking.scale);
+  const model::LineType line;
+  const model::RodType rod;
+  for (const char* key : {"diameter", "mass_per_length", "EA"}) EXPECT_TRUE(io::keys::section("line_types.NAME")[key].required);
+  EXPECT_EQ(fallback("line_types.NAME", "BA"), line.BA);
+  EXPECT_EQ(fallback("line_types.NAME", "Cd"), line.Cd);
+  EXPECT_EQ(fallback("line_types.NAME", "Ca"), line.Ca);
+  EXPECT_EQ(fallback("line_types.NAME", "CdAx"), line.CdAx);
+  EXPECT_EQ(fallback("line_types.NAME", "CaAx"), line.CaAx);
+  EXPECT_EQ(fallback("line_types.NAME", "EI"), line.EI);
+  EXPECT_EQ(fallback("line_types.NAME", "breaking_strength"), line.breaking_strength);
+  for (const char* key : {"diameter", "mass_per_length"}) EXPECT_TRUE(io::keys::section("rod_types.NAME")[key].required);
+  EXPECT_EQ(fallback("rod_types.NAME", "Cd"), rod.Cd);
+  EXPECT_EQ(fallback("rod_types.NAME", "Ca"), rod.Ca);
+  EXPECT_EQ(fallback("rod_types.NAME", "CdAx"), rod.CdAx);
+  EXPECT_EQ(fallback("rod_types.NAME", "CdEnd"), rod.CdEnd);
+  EXPECT_EQ(fallback("rod_types.NAME", "CaEnd"), rod.CaEnd);
 }
 
 TEST(KeyTable, TheReaderHoldsEveryNumberToItsRangeAndEverySectionToItsKeys) {
@@ -674,14 +690,22 @@ TEST(KeyTable, TheReaderHoldsEveryNumberToItsRangeAndEverySectionToItsKeys) {
   // the end itself), is refused naming the dotted key; at the range's closed end, or just
   // inside an open one, it reads. An unknown key in each section is refused listing the
   // table's keys.
+  // A named object's section ("line_types.NAME") is tried on one object of the base farm.
+  const std::string base_farm = std::string(kBase) + "rod_types:\n  tube: {diameter: 1.0, mass_per_length: 10}\n";
+  auto object = [](const std::string& path) {
+    return path == "line_types.NAME" ? std::string("line_types.chain")
+                                     : path == "rod_types.NAME" ? std::string("rod_types.tube") : path;
+  };
   for (const io::keys::Section& section : io::keys::table()) {
     for (const io::keys::Key& key : section.keys) {
-      if (key.type != io::keys::Type::Number && key.type != io::keys::Type::Integer) continue;
-      const std::string dotted = section.path + "." + key.name;
+      if (key.type != io::keys::Type::Number && key.type != io::keys::Type::Integer &&
+          key.type != io::keys::Type::NumberOrTable)
+        continue;
+      const std::string dotted = object(section.path) + "." + key.name;
       std::vector<std::string> extra;
       if (section.path == "solver" && key.name.rfind("accuracy_", 0) == 0) extra.push_back("solver.accuracy=1.0e-3");
       // kBase gives solver.dt, which cfl and accuracy may not be given with.
-      std::string base = kBase;
+      std::string base = base_farm;
       if (section.path == "solver") base = std::regex_replace(base, std::regex("dt: 0.002, "), "");
       for (bool low : {true, false}) {
         const double end = low ? key.range.lo : key.range.hi;
@@ -705,7 +729,7 @@ TEST(KeyTable, TheReaderHoldsEveryNumberToItsRangeAndEverySectionToItsKeys) {
             << dotted << " = " << inside;
       }
     }
-    const std::string unknown = errorOf(kBase, {section.path + ".no_such_key=1"});
+    const std::string unknown = errorOf(base_farm, {object(section.path) + ".no_such_key=1"});
     for (const io::keys::Key& key : section.keys)
       EXPECT_NE(unknown.find(key.name), std::string::npos) << section.path << ": " << unknown;
   }
