@@ -97,19 +97,21 @@ env::WindSpec readWind(const Field& f) {
 }
 
 env::Environment readEnvironment(const Field& f, const std::string& base_dir) {
-  f.expectMap({"depth", "water_density", "gravity", "seabed", "current", "current_scale", "waves", "wind"});
+  // Keys, ranges and defaults: the key table (io/Keys.cpp).
+  const keys::Section& k = keys::section("environment");
+  f.expectMap(k.names());
   env::Environment e;
-  e.depth = f.requiredNumber("depth", positive("m"));
-  e.water_density = f.number("water_density", e.water_density, nonNegative("kg/m^3"));
-  e.gravity = f.number("gravity", e.gravity, nonNegative("m/s^2"));
+  e.depth = f.requiredNumber("depth", k["depth"].range);
+  e.water_density = f.number("water_density", e.water_density, k["water_density"].range);
+  e.gravity = f.number("gravity", e.gravity, k["gravity"].range);
   if (f.has("seabed")) {
     const Field s = f["seabed"];
-    s.expectMap({"stiffness", "damping", "friction", "friction_velocity"});
-    e.seabed.stiffness = s.number("stiffness", e.seabed.stiffness, nonNegative("Pa/m"));
-    e.seabed.damping = s.number("damping", e.seabed.damping, nonNegative("Pa s/m"));
-    e.seabed.friction = s.number("friction", e.seabed.friction, nonNegative("-"));
-    e.seabed.friction_velocity =
-        s.number("friction_velocity", e.seabed.friction_velocity, positive("m/s"));
+    const keys::Section& b = keys::section("environment.seabed");
+    s.expectMap(b.names());
+    e.seabed.stiffness = s.number("stiffness", e.seabed.stiffness, b["stiffness"].range);
+    e.seabed.damping = s.number("damping", e.seabed.damping, b["damping"].range);
+    e.seabed.friction = s.number("friction", e.seabed.friction, b["friction"].range);
+    e.seabed.friction_velocity = s.number("friction_velocity", e.seabed.friction_velocity, b["friction_velocity"].range);
   }
   if (f.has("current")) {
     std::vector<double> z;

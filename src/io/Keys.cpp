@@ -47,8 +47,15 @@ Key required(Key k) {
   return k;
 }
 
-Key table(Key k) {
+Key orTable(Key k) {
   k.type = Type::NumberOrTable;
+  return k;
+}
+
+Key sub(std::string name, Type type, std::string default_text, std::string allowed, std::string doc) {
+  Key k;
+  k.name = std::move(name), k.type = type, k.fallback = std::numeric_limits<double>::quiet_NaN();
+  k.default_text = std::move(default_text), k.allowed = std::move(allowed), k.doc = std::move(doc);
   return k;
 }
 
@@ -58,15 +65,43 @@ std::vector<Section> build() {
   std::vector<Section> t;
   const Range non_negative = nonNegative("-");
   t.push_back(Section{
+      "environment",
+      {
+          required(number("depth", "m", positive("m"), 0.0, "",
+                          "water depth; the seabed is the plane z = -depth (z is up, 0 at the mean water line)")),
+          number("water_density", "kg/m^3", nonNegative("kg/m^3"), 1025.0, "1025",
+                 "0 puts the scene in air (no buoyancy, drag or added mass)"),
+          number("gravity", "m/s^2", nonNegative("m/s^2"), 9.80665, "9.80665", ""),
+          sub("seabed", Type::Map, "below", "map", "the seabed's contact and friction (`environment.seabed.*`)"),
+          sub("current", Type::List, "none", "list",
+              "`[{z: 0, velocity: [u, v, w]}, {z: -100, velocity: [...]}]`: z strictly decreasing, in [-depth, 0]; "
+              "linear in between, constant beyond the ends; m and m/s"),
+          sub("current_scale", Type::Map, "steady", "`{rows: [[t, factor], ...]}` or `{file: PATH}`",
+              "the current profile times a factor that varies in time (s; -): piecewise linear, held beyond the "
+              "table"),
+          sub("waves", Type::Map, "still water", "map", "one linear wave field for the whole farm, below"),
+          sub("wind", Type::Map, "none", "map", "a mean wind with turbulence over the farm's rotors, below"),
+      }});
+  t.push_back(Section{
+      "environment.seabed",
+      {
+          number("stiffness", "Pa/m", nonNegative("Pa/m"), 3.0e6, "3.0e6",
+                 "kbot: vertical contact stiffness per unit contact area (diameter x node length)"),
+          number("damping", "Pa s/m", nonNegative("Pa s/m"), 3.0e5, "3.0e5", "cbot: vertical contact damping per unit area"),
+          number("friction", "-", non_negative, 0.0, "0", "Coulomb coefficient of the horizontal friction on grounded nodes"),
+          number("friction_velocity", "m/s", positive("m/s"), 0.01, "0.01",
+                 "below this sliding speed friction grows linearly from 0 (regularised Coulomb)"),
+      }});
+  t.push_back(Section{
       "line_types.NAME",
       {
           required(number("diameter", "m", positive("m"), 0.0, "",
                           "volume-equivalent diameter d: buoyancy, drag, added mass, seabed contact width")),
           required(number("mass_per_length", "kg/m", positive("kg/m"), 0.0, "", "dry mass per unstretched length")),
-          required(table(number("EA", "N", positive("N"), 0.0, "",
+          required(orTable(number("EA", "N", positive("N"), 0.0, "",
                                 "axial stiffness; or `[[strain, tension], ...]` (strain >= 0, strictly increasing; "
                                 "linear in between, end slopes beyond). Tension is never compressive"))),
-          table(number("BA", "N s", Range{-10.0, kInf, false, false, "N s, or -zeta"}, 0.0, "0",
+          orTable(number("BA", "N s", Range{-10.0, kInf, false, false, "N s, or -zeta"}, 0.0, "0",
                        "internal damping: axial force = BA x strain rate; a negative value is a damping ratio (-1 = "
                        "critical damping of a segment's axial mode: BA = zeta l_seg sqrt(EA w)); or "
                        "`[[strain_rate, force], ...]`. Without it the line has no internal damping, and the "
@@ -199,7 +234,12 @@ std::string json(const std::string& s) {
 }  // namespace
 
 std::string Key::allowedText() const {
+  if (!allowed.empty()) return allowed;
   switch (type) {
+    case Type::Map:
+      return "map";
+    case Type::List:
+      return "list";
     case Type::Boolean:
       return "true, false";
     case Type::Choice: {
@@ -305,8 +345,9 @@ std::string objectSchema(const Section& section, const std::string& doc, const s
   j << pad << "  \"properties\": {\n";
   for (std::size_t i = 0; i < section.keys.size(); ++i) {
     const Key& k = section.keys[i];
-    const std::string description =
-        k.doc + (k.unit.empty() || k.unit == "-" ? "" : " [" + k.unit + "]") + ". Default: " + k.default_text + ".";
+    const std::string unit = k.unit.empty() || k.unit == "-" ? "" : "[" + k.unit + "]";
+    const std::string description = k.doc + (k.doc.empty() || unit.empty() ? "" : " ") + unit +
+                                    (k.doc.empty() && unit.empty() ? "" : ". ") + "Default: " + k.default_text + ".";
     const bool has_default = std::isfinite(k.fallback) && (k.type == Type::Boolean || k.type == Type::Choice ||
                                                            k.range.contains(k.fallback));
     j << pad << "    " << json(k.name) << ": {";
@@ -323,6 +364,21 @@ std::string objectSchema(const Section& section, const std::string& doc, const s
       case Type::Integer:
         j << "\"type\": " << (k.type == Type::Integer ? "\"integer\"" : "\"number\"") << numberKeywords(k);
         if (has_default) j << ", \"default\": " << num(k.fallback);
+        break;
+      case Type::Map: {
+        const Section* inner = nullptr;
+        for (const Section& s : table())
+          if (s.path == section.path + "." + k.name) inner = &s;
+        if (inner) {
+          j << objectSchema(*inner, description, pad + "    ").substr(1);  // its own object, opened above
+          j << (i + 1 < section.keys.size() ? "," : "") << "\n";
+          continue;
+        }
+        j << "\"type\": \"object\"";
+        break;
+      }
+      case Type::List:
+        j << "\"type\": \"array\"";
         break;
       case Type::NumberOrTable:
         j << "\"oneOf\": [{\"type\": \"number\"" << numberKeywords(k) << "}, {\"type\": \"array\", \"minItems\": 2, "

@@ -5,8 +5,8 @@
 // its `keys:` markers; a test fails when they are stale) and as a JSON Schema that editors use
 // to complete and check keys (farm/moorfarm.schema.json). A new key goes here first.
 //
-// The sections in the table so far: line_types, rod_types, solver, statics, output, breaking
-// and the top-level keys. The others are still
+// The sections in the table so far: environment (and its seabed), line_types, rod_types,
+// solver, statics, output, breaking and the top-level keys. The others are still
 // validated by their readers' own lists (io/FarmEnvironment.cpp, io/FarmObjects.cpp,
 // io/FarmBuilder.cpp) and described by hand in farm/README.md.
 #include <string>
@@ -23,6 +23,8 @@ enum class Type {
   Boolean,
   Choice,
   NumberOrTable,  ///< a number in `range`, or a table [[x, y], ...] of at least two rows
+  Map,            ///< a sub-section: its own section "PATH.KEY" when the table has it
+  List,           ///< a list, read by its reader
 };
 
 struct Key {
@@ -38,6 +40,7 @@ struct Key {
   std::string default_text;  ///< the default as the reference shows it ("required" when required)
   bool required = false;
   std::string doc;           ///< markdown, one line
+  std::string allowed;       ///< the allowed values as the reference shows them, where the type cannot say
 
   /// The allowed values as the reference shows them: "> 0", "(0, 10]", "1e-09 .. 1000", a list.
   std::string allowedText() const;

@@ -667,6 +667,14 @@ TEST(KeyTable, DefaultsAreTheSpecsDefaultsAndSchemesAreTheIntegrators) {
   EXPECT_EQ(fallback("output", "segment_tensions"), output.segment_tensions ? 1.0 : 0.0);
   EXPECT_EQ(fallback("breaking", "enabled"), breaking.enabled ? 1.0 : 0.0);
   EXPECT_EQ(fallback("breaking", "scale"), breaking.scale);
+  const env::Environment environment;
+  EXPECT_TRUE(io::keys::section("environment")["depth"].required);
+  EXPECT_EQ(fallback("environment", "water_density"), environment.water_density);
+  EXPECT_EQ(fallback("environment", "gravity"), environment.gravity);
+  EXPECT_EQ(fallback("environment.seabed", "stiffness"), environment.seabed.stiffness);
+  EXPECT_EQ(fallback("environment.seabed", "damping"), environment.seabed.damping);
+  EXPECT_EQ(fallback("environment.seabed", "friction"), environment.seabed.friction);
+  EXPECT_EQ(fallback("environment.seabed", "friction_velocity"), environment.seabed.friction_velocity);
   const model::LineType line;
   const model::RodType rod;
   for (const char* key : {"diameter", "mass_per_length", "EA"}) EXPECT_TRUE(io::keys::section("line_types.NAME")[key].required);
