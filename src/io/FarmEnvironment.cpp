@@ -34,65 +34,71 @@ std::string objectName(const Field& key_owner, const std::string& name) {
 
 
 env::WaveSpec readWaves(const Field& f) {
+  // Keys (those of the sea's type), ranges and defaults: the key table (io/Keys.cpp).
+  const keys::Section& k = keys::section("environment.waves");
   env::WaveSpec w;
   using Kind = env::WaveSpec::Kind;
-  const std::string type = f.choice("type", "", {"still", "regular", "jonswap", "pierson-moskowitz"});
+  const std::string type = f.choice("type", "", k["type"].choices);
   if (type == "still") {
     f.expectMap({"type"});
     return w;
   }
   if (type == "regular") {
-    f.expectMap({"type", "height", "period", "heading", "phase", "stretching", "cutoff", "kinematics",
-                 "cache_step", "cache_distance", "ramp"});
+    f.expectMap(k.names({"regular"}));
     w.kind = Kind::Regular;
-    w.height = f.requiredNumber("height", positive("m"));
-    w.period = f.requiredNumber("period", positive("s"));
-    w.phase = deg2rad(f.number("phase", 0.0, any("deg")));
+    w.height = f.requiredNumber("height", k["height"].range);
+    w.period = f.requiredNumber("period", k["period"].range);
+    w.phase = deg2rad(f.number("phase", 0.0, k["phase"].range));
   } else {
-    f.expectMap({"type", "hs", "tp", "gamma", "heading", "components", "seed", "spreading", "directions",
-                 "w_min", "w_max", "stretching", "cutoff", "kinematics", "cache_step", "cache_distance", "ramp"});
+    f.expectMap(k.names({"irregular", "jonswap"}));  // gamma for pierson-moskowitz: refused below, by name
     w.kind = type == "jonswap" ? Kind::Jonswap : Kind::PiersonMoskowitz;
-    w.hs = f.requiredNumber("hs", positive("m"));
-    w.tp = f.requiredNumber("tp", positive("s"));
-    if (type == "jonswap") w.gamma = f.number("gamma", w.gamma, Range{1.0, 20.0, false, false, "-"});
+    w.hs = f.requiredNumber("hs", k["hs"].range);
+    w.tp = f.requiredNumber("tp", k["tp"].range);
+    if (type == "jonswap") w.gamma = f.number("gamma", w.gamma, k["gamma"].range);
     else if (f.has("gamma")) f["gamma"].fail("gamma applies to type jonswap only");
-    w.components = f.integer("components", w.components, 1, 100000);
-    w.seed = static_cast<std::uint64_t>(f.integer("seed", 1, 0, 2000000000));
-    w.spreading = f.number("spreading", 0.0, nonNegative("-"));
-    w.directions = f.integer("directions", w.spreading > 0.0 ? 9 : 1, 1, 1000);
+    auto integer = [&](const char* key, int fallback) {
+      const Range& r = k[key].range;
+      return f.integer(key, fallback, static_cast<int>(r.lo), static_cast<int>(r.hi));
+    };
+    w.components = integer("components", w.components);
+    w.seed = static_cast<std::uint64_t>(integer("seed", 1));
+    w.spreading = f.number("spreading", 0.0, k["spreading"].range);
+    w.directions = integer("directions", w.spreading > 0.0 ? 9 : 1);
     if (static_cast<long long>(w.components) * w.directions > kMaxWaveComponents)
       f.fail("components x directions = " + std::to_string(static_cast<long long>(w.components) * w.directions) +
              " wave components; at most " + std::to_string(kMaxWaveComponents) + " in all");
-    w.w_min_factor = f.number("w_min", w.w_min_factor, positive("x 2 pi / Tp"));
-    w.w_max_factor = f.number("w_max", w.w_max_factor, positive("x 2 pi / Tp"));
+    w.w_min_factor = f.number("w_min", w.w_min_factor, k["w_min"].range);
+    w.w_max_factor = f.number("w_max", w.w_max_factor, k["w_max"].range);
     if (!(w.w_max_factor > w.w_min_factor)) f["w_max"].fail("w_max must exceed w_min");
   }
-  w.heading = deg2rad(f.number("heading", 0.0, any("deg")));
-  w.cutoff = f.number("cutoff", w.cutoff, Range{0.0, 1.0, false, true, "fraction of a component's surface motion"});
-  const std::string st = f.choice("stretching", "none", {"none", "wheeler"});
+  w.heading = deg2rad(f.number("heading", 0.0, k["heading"].range));
+  w.cutoff = f.number("cutoff", w.cutoff, k["cutoff"].range);
+  const std::string st = f.choice("stretching", "none", k["stretching"].choices);
   w.stretching = st == "wheeler" ? env::WaveSpec::Stretching::Wheeler : env::WaveSpec::Stretching::None;
-  const std::string kin = f.choice("kinematics", "cached", {"cached", "exact"});
+  const std::string kin = f.choice("kinematics", "cached", k["kinematics"].choices);
   w.kinematics = kin == "exact" ? env::WaveSpec::Kinematics::Exact : env::WaveSpec::Kinematics::Cached;
-  w.cache_step = f.number("cache_step", 0.0, nonNegative("s"));
-  w.cache_distance = f.number("cache_distance", 0.0, nonNegative("m"));
+  w.cache_step = f.number("cache_step", 0.0, k["cache_step"].range);
+  w.cache_distance = f.number("cache_distance", 0.0, k["cache_distance"].range);
   const double period = w.kind == Kind::Regular ? w.period : w.tp;
-  w.ramp = f.number("ramp", 2.0 * period, Range{0.0, 1e6, false, false, "s"});
+  w.ramp = f.number("ramp", 2.0 * period, k["ramp"].range);
   return w;
 }
 
 env::WindSpec readWind(const Field& f) {
-  f.expectMap({"speed", "heading", "turbulence", "length_scale", "cutoff", "period", "ramp", "seed"});
+  const keys::Section& k = keys::section("environment.wind");
+  f.expectMap(k.names());
   env::WindSpec w;
-  w.speed = f.requiredNumber("speed", Range{0.0, 100.0, true, false, "m/s"});
-  w.heading = deg2rad(f.number("heading", 0.0, any("deg")));
-  w.turbulence = f.number("turbulence", 0.0, Range{0.0, 1.0, false, false, "sigma / mean speed"});
-  w.length_scale = f.number("length_scale", 0.0, Range{0.0, 1e5, false, false, "m; 0: IEC 61400-1's from the hub height"});
-  w.cutoff = f.number("cutoff", w.cutoff, Range{0.01, 10.0, false, false, "Hz"});
-  w.period = f.number("period", 0.0, Range{0.0, 1e6, false, false, "s; 0: max(600 s, the run)"});
+  w.speed = f.requiredNumber("speed", k["speed"].range);
+  w.heading = deg2rad(f.number("heading", 0.0, k["heading"].range));
+  w.turbulence = f.number("turbulence", 0.0, k["turbulence"].range);
+  w.length_scale = f.number("length_scale", 0.0, k["length_scale"].range);
+  w.cutoff = f.number("cutoff", w.cutoff, k["cutoff"].range);
+  w.period = f.number("period", 0.0, k["period"].range);
   if (w.period > 0.0 && w.period * w.cutoff < 1.0)
     f["period"].fail("period x cutoff must be >= 1 (the series needs at least one harmonic); give a longer period");
-  w.ramp = f.number("ramp", w.ramp, Range{0.0, 1e6, false, false, "s"});
-  w.seed = static_cast<std::uint64_t>(f.integer("seed", 1, 0, 2000000000));
+  w.ramp = f.number("ramp", w.ramp, k["ramp"].range);
+  const Range& seed = k["seed"].range;
+  w.seed = static_cast<std::uint64_t>(f.integer("seed", 1, static_cast<int>(seed.lo), static_cast<int>(seed.hi)));
   return w;
 }
 

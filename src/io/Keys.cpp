@@ -1,5 +1,6 @@
 #include "io/Keys.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -81,6 +82,102 @@ std::vector<Section> build() {
               "table"),
           sub("waves", Type::Map, "still water", "map", "one linear wave field for the whole farm, below"),
           sub("wind", Type::Map, "none", "map", "a mean wind with turbulence over the farm's rotors, below"),
+      }});
+  auto applies = [](Key k, std::string kinds) {
+    k.applies = std::move(kinds);
+    return k;
+  };
+  const Range any_angle = any("deg");
+  t.push_back(Section{
+      "environment.waves",
+      {
+          [] {
+            Key k = choice("type", {"still", "regular", "jonswap", "pierson-moskowitz"}, 0, "the sea: still water, one "
+                           "regular wave, or an irregular sea from a spectrum");
+            k.required = true, k.default_text = "required";
+            return k;
+          }(),
+          applies(required(number("height", "m", positive("m"), 0.0, "", "wave height H (amplitude H/2)")), "regular"),
+          applies(required(number("period", "s", positive("s"), 0.0, "", "wave period")), "regular"),
+          applies(number("phase", "deg", any_angle, 0.0, "0", "eta = H/2 cos(k x' - w t + phase), x' along the heading"),
+                  "regular"),
+          applies(required(number("hs", "m", positive("m"), 0.0, "", "significant wave height")), "irregular"),
+          applies(required(number("tp", "s", positive("s"), 0.0, "", "peak period")), "irregular"),
+          applies(number("gamma", "-", Range{1.0, 20.0, false, false, "-"}, 3.3, "3.3", "JONSWAP peak enhancement"),
+                  "jonswap"),
+          number("heading", "deg", any_angle, 0.0, "0", "direction the waves travel to, from +x towards +y"),
+          applies(integer("components", "-", 1, 100000, 200,
+                          "frequencies, equally spaced over [w_min, w_max] x 2 pi / Tp (bin centres); amplitudes "
+                          "sqrt(2 S(w) dw), the discrete spectrum scaled to Hs exactly"),
+                  "irregular"),
+          applies(integer("seed", "-", 0, 2000000000, 1,
+                          "fixes the random phases (the same sea, to the bit, for the same seed, on any machine)"),
+                  "irregular"),
+          applies(number("spreading", "-", non_negative, 0.0, "0",
+                         "cos^(2s) directional spreading with exponent s over `directions` headings per frequency; "
+                         "0: long-crested"),
+                  "irregular"),
+          applies([] {
+            Key k = integer("directions", "-", 1, 1000, 1, "headings per frequency with `spreading`");
+            k.fallback = std::numeric_limits<double>::quiet_NaN(), k.default_text = "9 with spreading, else 1";
+            return k;
+          }(), "irregular"),
+          applies(number("w_min", "-", positive("x 2 pi / Tp"), 0.5, "0.5",
+                         "the lowest frequency, in multiples of 2 pi / Tp"), "irregular"),
+          applies(number("w_max", "-", positive("x 2 pi / Tp"), 3.0, "3.0",
+                         "the highest frequency, in multiples of 2 pi / Tp (above `w_min`)"), "irregular"),
+          choice("stretching", {"none", "wheeler"}, 0,
+                 "above the mean water level: `none` (kinematics of z = 0 up to the surface) or `wheeler` ([-h, eta] "
+                 "stretched onto [-h, 0])"),
+          number("cutoff", "-", Range{0.0, 1.0, false, true, "fraction of a component's surface motion"}, 1e-6, "1e-6",
+                 "a component whose motion has decayed below this fraction of its surface value at a node's depth "
+                 "(e^(k z) < cutoff) is left out of that node's sum; 0 sums every component everywhere"),
+          choice("kinematics", {"cached", "exact"}, 0,
+                 "`cached`: each site (line node, rod slice, point, body) samples the field once per cache step and "
+                 "interpolates (below); `exact`: the sum over every component at every evaluation, the reference. "
+                 "Wheeler stretching always sums exactly"),
+          number("cache_step", "s", nonNegative("s"), 0.0, "0.5 / w_max",
+                 "with `cached`: the samples' spacing in time; 0: the fastest component turns 0.5 rad over it (0.27 s "
+                 "for Tp 10 s, w_max = 3 x 2 pi / Tp)"),
+          number("cache_distance", "m", nonNegative("m"), 0.0, "0.05 / k_max",
+                 "with `cached`: a site that moves farther than this from where it was sampled is sampled again; 0: "
+                 "0.05 rad of the shortest wave (0.14 m for Tp 10 s)"),
+          [] {
+            Key k = number("ramp", "s", Range{0.0, 1e6, false, false, "s"}, 0.0, "2 x `tp` (or `period`)",
+                           "start-up ramp: the whole field (elevation, velocity, acceleration) is multiplied by r(t) = "
+                           "(1 - cos(pi t / ramp)) / 2 until t = ramp, its acceleration by the product rule (r a + r' "
+                           "u), so a sea starts from still water instead of at full amplitude and the start-up "
+                           "transient (a platform, line or body thrown at t = 0) stays out of the results; 0 switches "
+                           "it off. The result file records it as attribute `wave_ramp`");
+            k.fallback = std::numeric_limits<double>::quiet_NaN();
+            return k;
+          }(),
+      }});
+  t.push_back(Section{
+      "environment.wind",
+      {
+          required(number("speed", "m/s", Range{0.0, 100.0, true, false, "m/s"}, 0.0, "", "mean wind speed at hub height")),
+          number("heading", "deg", any_angle, 0.0, "0",
+                 "direction the wind blows to, from +x towards +y (the waves' convention); the thrust acts along it"),
+          number("turbulence", "-", Range{0.0, 1.0, false, false, "sigma / mean speed"}, 0.0, "0 (steady)",
+                 "intensity sigma / U of the longitudinal fluctuation (IEC 61400-1 class B near rated: about 0.17 at "
+                 "11.4 m/s)"),
+          number("length_scale", "m", Range{0.0, 1e5, false, false, "m; 0: IEC 61400-1's from the hub height"}, 0.0,
+                 "8.1 x 0.7 min(z_hub, 60 m)",
+                 "Kaimal integral length scale L (IEC 61400-1 ed. 3, annex B: 340.2 m at hub heights of 60 m and "
+                 "more); 0: that default"),
+          number("cutoff", "Hz", Range{0.01, 10.0, false, false, "Hz"}, 0.5, "0.5",
+                 "highest frequency of the series (a rotor averages out faster gusts; platforms respond below 0.1 Hz)"),
+          number("period", "s", Range{0.0, 1e6, false, false, "s; 0: max(600 s, the run)"}, 0.0,
+                 "max(600, the run's duration)",
+                 "the series repeats after this; its lowest frequency is 1 / period; period x cutoff >= 1; 0: that "
+                 "default"),
+          number("ramp", "s", Range{0.0, 1e6, false, false, "s"}, 60.0, "60",
+                 "the fluctuation fades in from the mean by (1 - cos(pi t / ramp)) / 2, so the run starts at the "
+                 "equilibrium the static solve found with the mean thrust; 0: from t = 0"),
+          integer("seed", "-", 0, 2000000000, 1,
+                  "the phases: rotor k (bodies with a rotor, in farm order, from 0) draws its own from the seed and "
+                  "k, the same on every rank and machine"),
       }});
   t.push_back(Section{
       "environment.seabed",
@@ -280,6 +377,13 @@ std::set<std::string> Section::names() const {
   return n;
 }
 
+std::set<std::string> Section::names(const std::vector<std::string>& kinds) const {
+  std::set<std::string> n;
+  for (const Key& k : keys)
+    if (k.applies.empty() || std::find(kinds.begin(), kinds.end(), k.applies) != kinds.end()) n.insert(k.name);
+  return n;
+}
+
 const std::vector<std::pair<std::string, std::string>>& topLevel() {
   static const std::vector<std::pair<std::string, std::string>> keys = {
       {"include", "files (relative to this one) that may hold line_types, rod_types and templates only"},
@@ -314,12 +418,19 @@ const Section& section(const std::string& path) {
 }
 
 std::string markdown(const std::vector<std::string>& paths) {
-  std::ostringstream m;
-  m << "| key | unit | default | allowed | meaning |\n| --- | --- | --- | --- | --- |\n";
+  bool kinds = false;
   for (const std::string& p : paths)
-    for (const Key& k : section(p).keys)
-      m << "| `" << (named(p) ? k.name : p + "." + k.name) << "` | " << k.unit << " | " << k.default_text << " | " << k.allowedText()
-        << " | " << k.doc << " |\n";
+    for (const Key& k : section(p).keys) kinds |= !k.applies.empty();
+  std::ostringstream m;
+  m << "| key | unit | default | allowed | " << (kinds ? "applies to | " : "") << "meaning |\n| --- | --- | --- | --- | "
+    << (kinds ? "--- | " : "") << "--- |\n";
+  for (const std::string& p : paths)
+    for (const Key& k : section(p).keys) {
+      m << "| `" << (named(p) ? k.name : p + "." + k.name) << "` | " << k.unit << " | " << k.default_text << " | "
+        << k.allowedText() << " | ";
+      if (kinds) m << (k.applies.empty() ? "all" : k.applies) << " | ";
+      m << k.doc << " |\n";
+    }
   return m.str();
 }
 
@@ -340,7 +451,7 @@ std::string objectSchema(const Section& section, const std::string& doc, const s
     << pad << "  \"additionalProperties\": false,\n";
   std::string required;
   for (const Key& k : section.keys)
-    if (k.required) required += (required.empty() ? "" : ", ") + json(k.name);
+    if (k.required && k.applies.empty()) required += (required.empty() ? "" : ", ") + json(k.name);  // by kind: not checked
   if (!required.empty()) j << pad << "  \"required\": [" << required << "],\n";
   j << pad << "  \"properties\": {\n";
   for (std::size_t i = 0; i < section.keys.size(); ++i) {
@@ -358,7 +469,8 @@ std::string objectSchema(const Section& section, const std::string& doc, const s
       case Type::Choice:
         j << "\"enum\": [";
         for (std::size_t c = 0; c < k.choices.size(); ++c) j << (c ? ", " : "") << json(k.choices[c]);
-        j << "], \"default\": " << json(k.default_text);
+        j << "]";
+        if (!k.required) j << ", \"default\": " << json(k.default_text);
         break;
       case Type::Number:
       case Type::Integer:

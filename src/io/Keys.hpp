@@ -5,7 +5,7 @@
 // its `keys:` markers; a test fails when they are stale) and as a JSON Schema that editors use
 // to complete and check keys (farm/moorfarm.schema.json). A new key goes here first.
 //
-// The sections in the table so far: environment (and its seabed), line_types, rod_types,
+// The sections in the table so far: environment (its seabed, waves, wind), line_types, rod_types,
 // solver, statics, output, breaking and the top-level keys. The others are still
 // validated by their readers' own lists (io/FarmEnvironment.cpp, io/FarmObjects.cpp,
 // io/FarmBuilder.cpp) and described by hand in farm/README.md.
@@ -41,6 +41,9 @@ struct Key {
   bool required = false;
   std::string doc;           ///< markdown, one line
   std::string allowed;       ///< the allowed values as the reference shows them, where the type cannot say
+  /// Which kinds of the section's `type` the key belongs to ("regular", "irregular", "jonswap",
+  /// "cached"; "" for all): the reader allows a key only for those.
+  std::string applies;
 
   /// The allowed values as the reference shows them: "> 0", "(0, 10]", "1e-09 .. 1000", a list.
   std::string allowedText() const;
@@ -52,6 +55,9 @@ struct Section {
   std::vector<Key> keys;
   const Key& operator[](const std::string& name) const;
   std::set<std::string> names() const;
+  /// The keys that apply to `kind` (those with no `applies`, and those whose `applies` is one
+  /// of `kinds`).
+  std::set<std::string> names(const std::vector<std::string>& kinds) const;
 };
 
 /// The farm file's top-level keys with a one-line description each (the reader's allowed keys,

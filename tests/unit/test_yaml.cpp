@@ -675,6 +675,23 @@ TEST(KeyTable, DefaultsAreTheSpecsDefaultsAndSchemesAreTheIntegrators) {
   EXPECT_EQ(fallback("environment.seabed", "damping"), environment.seabed.damping);
   EXPECT_EQ(fallback("environment.seabed", "friction"), environment.seabed.friction);
   EXPECT_EQ(fallback("environment.seabed", "friction_velocity"), environment.seabed.friction_velocity);
+  const env::WaveSpec waves;
+  for (const char* key : {"type", "height", "period", "hs", "tp"}) EXPECT_TRUE(io::keys::section("environment.waves")[key].required);
+  EXPECT_EQ(fallback("environment.waves", "gamma"), waves.gamma);
+  EXPECT_EQ(fallback("environment.waves", "components"), waves.components);
+  EXPECT_EQ(fallback("environment.waves", "seed"), static_cast<double>(waves.seed));
+  EXPECT_EQ(fallback("environment.waves", "w_min"), waves.w_min_factor);
+  EXPECT_EQ(fallback("environment.waves", "w_max"), waves.w_max_factor);
+  EXPECT_EQ(fallback("environment.waves", "cutoff"), waves.cutoff);
+  EXPECT_EQ(fallback("environment.waves", "spreading"), waves.spreading);
+  EXPECT_EQ(fallback("environment.waves", "cache_step"), waves.cache_step);
+  EXPECT_EQ(fallback("environment.waves", "cache_distance"), waves.cache_distance);
+  const env::WindSpec wind;
+  EXPECT_TRUE(io::keys::section("environment.wind")["speed"].required);
+  EXPECT_EQ(fallback("environment.wind", "cutoff"), wind.cutoff);
+  EXPECT_EQ(fallback("environment.wind", "ramp"), wind.ramp);
+  EXPECT_EQ(fallback("environment.wind", "turbulence"), wind.turbulence);
+  EXPECT_EQ(fallback("environment.wind", "seed"), static_cast<double>(wind.seed));
   const model::LineType line;
   const model::RodType rod;
   for (const char* key : {"diameter", "mass_per_length", "EA"}) EXPECT_TRUE(io::keys::section("line_types.NAME")[key].required);
@@ -712,6 +729,15 @@ TEST(KeyTable, TheReaderHoldsEveryNumberToItsRangeAndEverySectionToItsKeys) {
       const std::string dotted = object(section.path) + "." + key.name;
       std::vector<std::string> extra;
       if (section.path == "solver" && key.name.rfind("accuracy_", 0) == 0) extra.push_back("solver.accuracy=1.0e-3");
+      // A sea of the key's kind, a wind to set a key of.
+      if (section.path == "environment.waves")
+        extra.push_back(key.applies.empty() || key.applies == "regular"
+                            ? "environment.waves={type: regular, height: 2, period: 10}"
+                            : "environment.waves={type: jonswap, hs: 2, tp: 10}");
+      if (section.path == "environment.wind") extra.push_back("environment.wind={speed: 10}");
+      // Keys the reader holds against another: few components for many directions, w_max above w_min.
+      if (dotted == "environment.waves.directions") extra.push_back("environment.waves.components=10");
+      if (dotted == "environment.waves.w_max") extra.push_back("environment.waves.w_min=1e-30");
       // kBase gives solver.dt, which cfl and accuracy may not be given with.
       std::string base = base_farm;
       if (section.path == "solver") base = std::regex_replace(base, std::regex("dt: 0.002, "), "");
@@ -737,8 +763,12 @@ TEST(KeyTable, TheReaderHoldsEveryNumberToItsRangeAndEverySectionToItsKeys) {
             << dotted << " = " << inside;
       }
     }
-    const std::string unknown = errorOf(base_farm, {object(section.path) + ".no_such_key=1"});
-    for (const io::keys::Key& key : section.keys)
-      EXPECT_NE(unknown.find(key.name), std::string::npos) << section.path << ": " << unknown;
+    std::vector<std::string> with_unknown;
+    if (section.path == "environment.waves") with_unknown.push_back("environment.waves={type: regular, height: 2, period: 10}");
+    if (section.path == "environment.wind") with_unknown.push_back("environment.wind={speed: 10}");
+    with_unknown.push_back(object(section.path) + ".no_such_key=1");
+    const std::string unknown = errorOf(base_farm, with_unknown);
+    for (const std::string& name : section.path == "environment.waves" ? section.names({"regular"}) : section.names())
+      EXPECT_NE(unknown.find(name), std::string::npos) << section.path << ": " << unknown;
   }
 }
