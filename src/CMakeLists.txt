@@ -29,6 +29,7 @@ add_library(moorfarm_core
   io/InputLog.cpp
   io/YamlField.cpp
   io/Keys.cpp
+  io/KeyTable.cpp
   io/FarmReader.cpp
   io/FarmEnvironment.cpp
   io/FarmObjects.cpp

@@ -3,7 +3,8 @@
 // one-line description. The reader validates against it (the allowed keys, each number's
 // range), `moorfarm keys` prints it as the farm YAML reference's tables (farm/README.md, between
 // its `keys:` markers; a test fails when they are stale) and as a JSON Schema that editors use
-// to complete and check keys (farm/moorfarm.schema.json). A new key goes here first.
+// to complete and check keys (farm/moorfarm.schema.json). A new key goes into its row
+// (io/KeyTable.cpp) first.
 //
 // The sections in the table so far: environment (its seabed, waves, wind), line_types, rod_types,
 // solver, statics, output, breaking and the top-level keys. The others are still
@@ -64,6 +65,8 @@ struct Section {
 /// the schema's properties).
 const std::vector<std::pair<std::string, std::string>>& topLevel();
 
+/// The table's rows, built once (io/KeyTable.cpp); table() holds them.
+std::vector<Section> rows();
 /// Every section in the table, in the reference's order.
 const std::vector<Section>& table();
 /// The section at `path` (std::logic_error when the table has none: a reader's bug).

@@ -1,0 +1,333 @@
+// The key table's rows (io/Keys.hpp): every tabled section's keys with their type, unit,
+// range, default and description, and the top-level keys. Keys.cpp reads them out (the
+// reference's tables, the JSON Schema).
+#include <cmath>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "io/Keys.hpp"
+
+namespace moorfarm::io::keys {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+Key number(std::string name, std::string unit, Range range, double fallback, std::string default_text, std::string doc) {
+  Key k;
+  k.name = std::move(name), k.type = Type::Number, k.unit = std::move(unit), k.range = range;
+  k.fallback = fallback, k.default_text = std::move(default_text), k.doc = std::move(doc);
+  return k;
+}
+
+Key integer(std::string name, std::string unit, long lo, long hi, long fallback, std::string doc) {
+  Key k = number(std::move(name), std::move(unit), Range{double(lo), double(hi), false, false, ""}, double(fallback),
+                 std::to_string(fallback), std::move(doc));
+  k.type = Type::Integer;
+  return k;
+}
+
+Key boolean(std::string name, bool fallback, std::string doc) {
+  Key k;
+  k.name = std::move(name), k.type = Type::Boolean, k.fallback = fallback ? 1.0 : 0.0;
+  k.default_text = fallback ? "true" : "false", k.doc = std::move(doc);
+  return k;
+}
+
+Key choice(std::string name, std::vector<std::string> choices, int fallback, std::string doc) {
+  Key k;
+  k.name = std::move(name), k.type = Type::Choice, k.choices = std::move(choices), k.fallback = fallback;
+  k.default_text = k.choices.at(fallback), k.doc = std::move(doc);
+  return k;
+}
+
+Key required(Key k) {
+  k.required = true;
+  k.fallback = std::numeric_limits<double>::quiet_NaN();
+  k.default_text = "required";
+  return k;
+}
+
+Key orTable(Key k) {
+  k.type = Type::NumberOrTable;
+  return k;
+}
+
+Key sub(std::string name, Type type, std::string default_text, std::string allowed, std::string doc) {
+  Key k;
+  k.name = std::move(name), k.type = type, k.fallback = std::numeric_limits<double>::quiet_NaN();
+  k.default_text = std::move(default_text), k.allowed = std::move(allowed), k.doc = std::move(doc);
+  return k;
+}
+
+const char* const kStableFraction = "fraction of the stable-step estimate";
+
+}  // namespace
+
+std::vector<Section> rows() {
+  std::vector<Section> t;
+  const Range non_negative = nonNegative("-");
+  t.push_back(Section{
+      "environment",
+      {
+          required(number("depth", "m", positive("m"), 0.0, "",
+                          "water depth; the seabed is the plane z = -depth (z is up, 0 at the mean water line)")),
+          number("water_density", "kg/m^3", nonNegative("kg/m^3"), 1025.0, "1025",
+                 "0 puts the scene in air (no buoyancy, drag or added mass)"),
+          number("gravity", "m/s^2", nonNegative("m/s^2"), 9.80665, "9.80665", ""),
+          sub("seabed", Type::Map, "below", "map", "the seabed's contact and friction (`environment.seabed.*`)"),
+          sub("current", Type::List, "none", "list",
+              "`[{z: 0, velocity: [u, v, w]}, {z: -100, velocity: [...]}]`: z strictly decreasing, in [-depth, 0]; "
+              "linear in between, constant beyond the ends; m and m/s"),
+          sub("current_scale", Type::Map, "steady", "`{rows: [[t, factor], ...]}` or `{file: PATH}`",
+              "the current profile times a factor that varies in time (s; -): piecewise linear, held beyond the "
+              "table"),
+          sub("waves", Type::Map, "still water", "map", "one linear wave field for the whole farm, below"),
+          sub("wind", Type::Map, "none", "map", "a mean wind with turbulence over the farm's rotors, below"),
+      }});
+  auto applies = [](Key k, std::string kinds) {
+    k.applies = std::move(kinds);
+    return k;
+  };
+  const Range any_angle = any("deg");
+  t.push_back(Section{
+      "environment.waves",
+      {
+          [] {
+            Key k = choice("type", {"still", "regular", "jonswap", "pierson-moskowitz"}, 0, "the sea: still water, one "
+                           "regular wave, or an irregular sea from a spectrum");
+            k.required = true, k.default_text = "required";
+            return k;
+          }(),
+          applies(required(number("height", "m", positive("m"), 0.0, "", "wave height H (amplitude H/2)")), "regular"),
+          applies(required(number("period", "s", positive("s"), 0.0, "", "wave period")), "regular"),
+          applies(number("phase", "deg", any_angle, 0.0, "0", "eta = H/2 cos(k x' - w t + phase), x' along the heading"),
+                  "regular"),
+          applies(required(number("hs", "m", positive("m"), 0.0, "", "significant wave height")), "irregular"),
+          applies(required(number("tp", "s", positive("s"), 0.0, "", "peak period")), "irregular"),
+          applies(number("gamma", "-", Range{1.0, 20.0, false, false, "-"}, 3.3, "3.3", "JONSWAP peak enhancement"),
+                  "jonswap"),
+          number("heading", "deg", any_angle, 0.0, "0", "direction the waves travel to, from +x towards +y"),
+          applies(integer("components", "-", 1, 100000, 200,
+                          "frequencies, equally spaced over [w_min, w_max] x 2 pi / Tp (bin centres); amplitudes "
+                          "sqrt(2 S(w) dw), the discrete spectrum scaled to Hs exactly"),
+                  "irregular"),
+          applies(integer("seed", "-", 0, 2000000000, 1,
+                          "fixes the random phases (the same sea, to the bit, for the same seed, on any machine)"),
+                  "irregular"),
+          applies(number("spreading", "-", non_negative, 0.0, "0",
+                         "cos^(2s) directional spreading with exponent s over `directions` headings per frequency; "
+                         "0: long-crested"),
+                  "irregular"),
+          applies([] {
+            Key k = integer("directions", "-", 1, 1000, 1, "headings per frequency with `spreading`");
+            k.fallback = std::numeric_limits<double>::quiet_NaN(), k.default_text = "9 with spreading, else 1";
+            return k;
+          }(), "irregular"),
+          applies(number("w_min", "-", positive("x 2 pi / Tp"), 0.5, "0.5",
+                         "the lowest frequency, in multiples of 2 pi / Tp"), "irregular"),
+          applies(number("w_max", "-", positive("x 2 pi / Tp"), 3.0, "3.0",
+                         "the highest frequency, in multiples of 2 pi / Tp (above `w_min`)"), "irregular"),
+          choice("stretching", {"none", "wheeler"}, 0,
+                 "above the mean water level: `none` (kinematics of z = 0 up to the surface) or `wheeler` ([-h, eta] "
+                 "stretched onto [-h, 0])"),
+          number("cutoff", "-", Range{0.0, 1.0, false, true, "fraction of a component's surface motion"}, 1e-6, "1e-6",
+                 "a component whose motion has decayed below this fraction of its surface value at a node's depth "
+                 "(e^(k z) < cutoff) is left out of that node's sum; 0 sums every component everywhere"),
+          choice("kinematics", {"cached", "exact"}, 0,
+                 "`cached`: each site (line node, rod slice, point, body) samples the field once per cache step and "
+                 "interpolates (below); `exact`: the sum over every component at every evaluation, the reference. "
+                 "Wheeler stretching always sums exactly"),
+          number("cache_step", "s", nonNegative("s"), 0.0, "0.5 / w_max",
+                 "with `cached`: the samples' spacing in time; 0: the fastest component turns 0.5 rad over it (0.27 s "
+                 "for Tp 10 s, w_max = 3 x 2 pi / Tp)"),
+          number("cache_distance", "m", nonNegative("m"), 0.0, "0.05 / k_max",
+                 "with `cached`: a site that moves farther than this from where it was sampled is sampled again; 0: "
+                 "0.05 rad of the shortest wave (0.14 m for Tp 10 s)"),
+          [] {
+            Key k = number("ramp", "s", Range{0.0, 1e6, false, false, "s"}, 0.0, "2 x `tp` (or `period`)",
+                           "start-up ramp: the whole field (elevation, velocity, acceleration) is multiplied by r(t) = "
+                           "(1 - cos(pi t / ramp)) / 2 until t = ramp, its acceleration by the product rule (r a + r' "
+                           "u), so a sea starts from still water instead of at full amplitude and the start-up "
+                           "transient (a platform, line or body thrown at t = 0) stays out of the results; 0 switches "
+                           "it off. The result file records it as attribute `wave_ramp`");
+            k.fallback = std::numeric_limits<double>::quiet_NaN();
+            return k;
+          }(),
+      }});
+  t.push_back(Section{
+      "environment.wind",
+      {
+          required(number("speed", "m/s", Range{0.0, 100.0, true, false, "m/s"}, 0.0, "", "mean wind speed at hub height")),
+          number("heading", "deg", any_angle, 0.0, "0",
+                 "direction the wind blows to, from +x towards +y (the waves' convention); the thrust acts along it"),
+          number("turbulence", "-", Range{0.0, 1.0, false, false, "sigma / mean speed"}, 0.0, "0 (steady)",
+                 "intensity sigma / U of the longitudinal fluctuation (IEC 61400-1 class B near rated: about 0.17 at "
+                 "11.4 m/s)"),
+          number("length_scale", "m", Range{0.0, 1e5, false, false, "m; 0: IEC 61400-1's from the hub height"}, 0.0,
+                 "8.1 x 0.7 min(z_hub, 60 m)",
+                 "Kaimal integral length scale L (IEC 61400-1 ed. 3, annex B: 340.2 m at hub heights of 60 m and "
+                 "more); 0: that default"),
+          number("cutoff", "Hz", Range{0.01, 10.0, false, false, "Hz"}, 0.5, "0.5",
+                 "highest frequency of the series (a rotor averages out faster gusts; platforms respond below 0.1 Hz)"),
+          number("period", "s", Range{0.0, 1e6, false, false, "s; 0: max(600 s, the run)"}, 0.0,
+                 "max(600, the run's duration)",
+                 "the series repeats after this; its lowest frequency is 1 / period; period x cutoff >= 1; 0: that "
+                 "default"),
+          number("ramp", "s", Range{0.0, 1e6, false, false, "s"}, 60.0, "60",
+                 "the fluctuation fades in from the mean by (1 - cos(pi t / ramp)) / 2, so the run starts at the "
+                 "equilibrium the static solve found with the mean thrust; 0: from t = 0"),
+          integer("seed", "-", 0, 2000000000, 1,
+                  "the phases: rotor k (bodies with a rotor, in farm order, from 0) draws its own from the seed and "
+                  "k, the same on every rank and machine"),
+      }});
+  t.push_back(Section{
+      "environment.seabed",
+      {
+          number("stiffness", "Pa/m", nonNegative("Pa/m"), 3.0e6, "3.0e6",
+                 "kbot: vertical contact stiffness per unit contact area (diameter x node length)"),
+          number("damping", "Pa s/m", nonNegative("Pa s/m"), 3.0e5, "3.0e5", "cbot: vertical contact damping per unit area"),
+          number("friction", "-", non_negative, 0.0, "0", "Coulomb coefficient of the horizontal friction on grounded nodes"),
+          number("friction_velocity", "m/s", positive("m/s"), 0.01, "0.01",
+                 "below this sliding speed friction grows linearly from 0 (regularised Coulomb)"),
+      }});
+  t.push_back(Section{
+      "line_types.NAME",
+      {
+          required(number("diameter", "m", positive("m"), 0.0, "",
+                          "volume-equivalent diameter d: buoyancy, drag, added mass, seabed contact width")),
+          required(number("mass_per_length", "kg/m", positive("kg/m"), 0.0, "", "dry mass per unstretched length")),
+          required(orTable(number("EA", "N", positive("N"), 0.0, "",
+                                "axial stiffness; or `[[strain, tension], ...]` (strain >= 0, strictly increasing; "
+                                "linear in between, end slopes beyond). Tension is never compressive"))),
+          orTable(number("BA", "N s", Range{-10.0, kInf, false, false, "N s, or -zeta"}, 0.0, "0",
+                       "internal damping: axial force = BA x strain rate; a negative value is a damping ratio (-1 = "
+                       "critical damping of a segment's axial mode: BA = zeta l_seg sqrt(EA w)); or "
+                       "`[[strain_rate, force], ...]`. Without it the line has no internal damping, and the "
+                       "stable-step guard holds its undamped axial modes to a short step with euler/rk2/heun/ab2 "
+                       "(see the guard)")),
+          number("Cd", "-", non_negative, 0.0, "0", "transverse drag coefficient on the diameter"),
+          number("Ca", "-", non_negative, 0.0, "0", "transverse added-mass coefficient"),
+          number("CdAx", "-", non_negative, 0.0, "0", "tangential drag coefficient on the circumference pi d"),
+          number("CaAx", "-", non_negative, 0.0, "0", "tangential added-mass coefficient"),
+          number("EI", "N m^2", nonNegative("N m^2"), 0.0, "0",
+                 "bending stiffness; 0 skips bending entirely. Discrete bending energy (EI / l_seg)(1 - cos angle) "
+                 "at every internal node; line ends are pinned (no end moments) except on a rod end, where the "
+                 "line is clamped to the rod's axis (`lines.NAME.rod_ends`)"),
+          number("breaking_strength", "N", nonNegative("N"), 0.0, "0",
+                 "minimum breaking load: with `breaking.enabled`, the line breaks where its tension first exceeds "
+                 "`breaking.scale` x this (0: not given, never breaks)"),
+      }});
+  t.push_back(Section{
+      "rod_types.NAME",
+      {
+          required(number("diameter", "m", positive("m"), 0.0, "", "d")),
+          required(number("mass_per_length", "kg/m", nonNegative("kg/m"), 0.0, "",
+                          "a solid cylinder's inertia follows (axial m d^2 / 8); 0 for a member whose body carries "
+                          "the structure's mass (`attachment: body` or coupled), refused for a free or pinned rod")),
+          number("Cd", "-", non_negative, 0.0, "0", "transverse drag coefficient on d"),
+          number("Ca", "-", non_negative, 0.0, "0", "transverse added-mass coefficient on the volume"),
+          number("CdAx", "-", non_negative, 0.0, "0", "axial skin drag on the circumference pi d"),
+          number("CdEnd", "-", non_negative, 0.0, "0",
+                 "end drag on the end area pi d^2 / 4, axial, at each wet end (the waves' pressure on the end faces "
+                 "acts whatever it is)"),
+          number("CaEnd", "-", non_negative, 0.0, "0",
+                 "end added mass on a hemisphere pi d^3 / 12, axial, at each wet end"),
+      }});
+  t.push_back(Section{
+      "solver",
+      {
+          choice("scheme", {"ab2", "ab3", "euler", "heun", "rk2", "rk4"}, 4,
+                 "rk2 is the explicit midpoint method; heun an Euler predictor with a trapezoidal corrector; ab2/ab3 are "
+                 "Adams-Bashforth started with RK4 steps"),
+          number("dt", "s", Range{1e-9, 1e3, false, false, "s"}, 0.0, "(from cfl)",
+                 "time step; give either dt or cfl"),
+          number("cfl", "-", Range{0.0, 10.0, true, false, kStableFraction}, 0.5, "0.5",
+                 "dt = cfl x the scheme's stable step for the scene, when dt is not given"),
+          number("dt_margin", "-", Range{0.0, kInf, true, false, "-"}, 1.0, "1",
+                 "a dt above dt_margin x the scheme's stable step is refused (unless `--force`). A step the farm "
+                 "did not fix (from `cfl` or `accuracy`) is instead shortened when a failure or a seabed contact "
+                 "lowers the limit during the run: divided by the smallest whole number that the new limit allows "
+                 "(records stay on the interval), logged and kept in the result's `dt_changes` attribute"),
+          number("duration", "s", Range{0.0, 1e9, false, false, "s"}, 60.0, "60",
+                 "simulated time; 0 means statics only; at most 1e11 steps of the step used (refused before "
+                 "anything runs)"),
+          number("accuracy", "-", Range{1e-6, 0.5, false, false, "relative error of line-end tensions"}, 0.0, "(none)",
+                 "the relative error of line-end tensions the run may have (the largest over the lines of the "
+                 "relative L2 error of its end tensions over the run); the scheme and step are then chosen by a "
+                 "pilot run ([tests/README.md](../tests/README.md), \"Speed or accuracy by a number\"); with "
+                 "`scheme` given only that scheme is tried; not with `dt` or `cfl`"),
+          number("accuracy_window", "s", Range{1e-3, 1e9, false, false, "s"}, 0.0,
+                 "max(8, duration / 75), at most the run", "with `accuracy`: the pilot's window from the start of the run"),
+          number("accuracy_checks", "-", Range{0.0, 1.0, false, false, "share of the run's evaluations"}, 0.1, "0.1",
+                 "with `accuracy`: the share of the run's evaluations its in-run checks may use (spans of a quarter "
+                 "of the window run again at half the step, after every failure and periodically; "
+                 "[tests/README.md](../tests/README.md), \"Speed or accuracy by a number\"); 0: none"),
+      }});
+  t.push_back(Section{
+      "statics",
+      {
+          boolean("enabled", true,
+                  "relax to static equilibrium before the dynamic run; a scene where something free has nothing to "
+                  "hold it (no line, no hydrostatic stiffness: no equilibrium exists) is refused with a message "
+                  "saying to set this false"),
+          number("tolerance", "m/s^2", Range{0.0, kInf, true, false, "m/s^2"}, 1e-4, "1e-4",
+                 "converged when every node's residual acceleration (velocities zero) is below this"),
+          integer("max_iterations", "-", 1, 2000000000, 500000, "pseudo-time steps before giving up with an error"),
+          number("cfl", "-", Range{0.0, 0.41, true, false, kStableFraction}, 0.3, "0.3",
+                 "pseudo-time step as a fraction of the estimate (0.41 is the stability limit of the relaxation "
+                 "scheme for critically damped modes)"),
+          boolean("relax_masses", true,
+                  "bodies relax with their mass matrix scaled down (never up) until their modes on their lines and "
+                  "hydrostatics, and the damping their lines give them, are as fast as the pseudo-time step "
+                  "allows: the same equilibrium in far fewer steps (the residual is always measured with the real "
+                  "masses)"),
+      }});
+  t.push_back(Section{
+      "output",
+      {
+          number("interval", "s", Range{0.0, kInf, true, false, "s"}, 1.0, "1",
+                 "time between records (rounded to a whole number of steps)"),
+          boolean("points", true, "write `/points/position` and `/points/force`"),
+          boolean("node_positions", false,
+                  "write `/lines/node_position` (and the lines in the XDMF for ParaView: "
+                  "[postproc/README.md](../postproc/README.md))"),
+          boolean("segment_tensions", false, "write `/lines/segment_tension` (the lines' `tension` field in the XDMF)"),
+      }});
+  t.push_back(Section{
+      "breaking",
+      {
+          boolean("enabled", false,
+                  "lines whose type gives `breaking_strength` break where their tension first exceeds scale x "
+                  "breaking_strength"),
+          number("scale", "-", Range{0.0, kInf, true, false, "-"}, 1.0, "1",
+                 "multiplies every breaking strength (a load-case study can vary it)"),
+      }});
+  return t;
+}
+
+const std::vector<std::pair<std::string, std::string>>& topLevel() {
+  static const std::vector<std::pair<std::string, std::string>> keys = {
+      {"include", "files (relative to this one) that may hold line_types, rod_types and templates only"},
+      {"environment", "water, seabed, current, waves and wind"},
+      {"line_types", "map name -> line type"},
+      {"rod_types", "map name -> rod type"},
+      {"templates", "map name -> template: a platform type, a mooring pattern, or both"},
+      {"layout", "list of placements of templates; each placed template is a platform"},
+      {"bodies", "map name -> rigid 6-DOF body"},
+      {"rods", "map name -> farm-level rod"},
+      {"points", "map name -> farm-level point"},
+      {"shared_lines", "map name -> a line built of sections with what they meet between them"},
+      {"lines", "map name -> farm-level line"},
+      {"failures", "list of line failures"},
+      {"breaking", "lines breaking at their breaking strength"},
+      {"solver", "the time integration"},
+      {"statics", "the static equilibrium before the run"},
+      {"output", "what the result file records"},
+  };
+  return keys;
+}
+
+}  // namespace moorfarm::io::keys
