@@ -72,15 +72,19 @@ PointDef readPoint(const Field& f, const std::string& name, bool in_template) {
 }
 
 LineDef readLine(const Field& f, const std::string& name) {
-  f.expectMap({"type", "length", "segments", "end_a", "end_b", "rod_ends"});
+  // Keys, ranges and defaults: the key table (io/Keys.cpp), the same in a template.
+  const keys::Section& k = keys::section("lines.NAME");
+  f.expectMap(k.names());
+  const keys::Key& segments = k["segments"];
   return {name,
           f["type"].text(),
           f["end_a"].text(),
           f["end_b"].text(),
-          f.requiredNumber("length", positive("m")),
-          f.integer("segments", 20, 1, 100000),
+          f.requiredNumber("length", k["length"].range),
+          f.integer("segments", static_cast<int>(segments.fallback), static_cast<int>(segments.range.lo),
+                    static_cast<int>(segments.range.hi)),
           f,
-          f.choice("rod_ends", "clamped", {"clamped", "pinned"}) == "pinned"};
+          f.choice("rod_ends", k["rod_ends"].default_text, k["rod_ends"].choices) == "pinned"};
 }
 
 

@@ -220,6 +220,26 @@ std::vector<Section> rows() {
                  "minimum breaking load: with `breaking.enabled`, the line breaks where its tension first exceeds "
                  "`breaking.scale` x this (0: not given, never breaks)"),
       }});
+  auto text = [](std::string name, std::string allowed, std::string doc) {
+    Key k;
+    k.name = std::move(name), k.type = Type::Text, k.allowed = std::move(allowed), k.doc = std::move(doc);
+    return required(k);
+  };
+  t.push_back(Section{
+      "lines.NAME",
+      {
+          text("type", "a line type", "the line's type (`line_types`)"),
+          required(number("length", "m", positive("m"), 0.0, "", "unstretched length")),
+          integer("segments", "-", 1, 100000, 20, "number of segments N (N + 1 nodes)"),
+          text("end_a", "a point name", "end A, node 0 (conventionally the anchor): a point, a rod end (`R.A`, `R.B`), "
+                                        "or a placed template's (`T3.F1`)"),
+          text("end_b", "a point name", "end B, node N"),
+          choice("rod_ends", {"clamped", "pinned"}, 0,
+                 "for a line with EI, how an end on a rod end (`R.A`, `R.B`) is held: clamped to the rod's axis, as "
+                 "MoorDyn does (the end's half node holds the energy (2 EI / l_seg)(1 - cos angle) of the angle "
+                 "between the end segment and the axis, and its moment (2 EI / l_seg) d x q passes into the rod), or "
+                 "pinned like every other end"),
+      }});
   t.push_back(Section{
       "rod_types.NAME",
       {

@@ -38,6 +38,8 @@ std::string json(const std::string& s) {
 std::string Key::allowedText() const {
   if (!allowed.empty()) return allowed;
   switch (type) {
+    case Type::Text:
+      return "a name";
     case Type::Map:
       return "map";
     case Type::List:
@@ -175,6 +177,9 @@ std::string objectSchema(const Section& section, const std::string& doc, const s
       }
       case Type::List:
         j << "\"type\": \"array\"";
+        break;
+      case Type::Text:
+        j << "\"type\": \"string\"";
         break;
       case Type::NumberOrTable:
         j << "\"oneOf\": [{\"type\": \"number\"" << numberKeywords(k) << "}, {\"type\": \"array\", \"minItems\": 2, "

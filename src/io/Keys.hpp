@@ -7,6 +7,7 @@
 // (io/KeyTable.cpp) first.
 //
 // The sections in the table so far: environment (its seabed, waves, wind), line_types, rod_types,
+// lines (at the farm level and in templates),
 // solver, statics, output, breaking and the top-level keys. The others are still
 // validated by their readers' own lists (io/FarmEnvironment.cpp, io/FarmObjects.cpp,
 // io/FarmBuilder.cpp) and described by hand in farm/README.md.
@@ -26,6 +27,7 @@ enum class Type {
   NumberOrTable,  ///< a number in `range`, or a table [[x, y], ...] of at least two rows
   Map,            ///< a sub-section: its own section "PATH.KEY" when the table has it
   List,           ///< a list, read by its reader
+  Text,           ///< a name (of a type, a point ...), checked by its reader
 };
 
 struct Key {

@@ -718,8 +718,10 @@ TEST(KeyTable, TheReaderHoldsEveryNumberToItsRangeAndEverySectionToItsKeys) {
   // A named object's section ("line_types.NAME") is tried on one object of the base farm.
   const std::string base_farm = std::string(kBase) + "rod_types:\n  tube: {diameter: 1.0, mass_per_length: 10}\n";
   auto object = [](const std::string& path) {
-    return path == "line_types.NAME" ? std::string("line_types.chain")
-                                     : path == "rod_types.NAME" ? std::string("rod_types.tube") : path;
+    if (path == "line_types.NAME") return std::string("line_types.chain");
+    if (path == "rod_types.NAME") return std::string("rod_types.tube");
+    if (path == "lines.NAME") return std::string("lines.S1");
+    return path;
   };
   for (const io::keys::Section& section : io::keys::table()) {
     for (const io::keys::Key& key : section.keys) {
