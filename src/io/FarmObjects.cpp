@@ -49,22 +49,21 @@ RodDef readRod(const Field& f, const std::string& name, bool in_template) {
 }
 
 PointDef readPoint(const Field& f, const std::string& name, bool in_template) {
+  // Keys (those of the point's type), ranges and defaults: the key table (io/Keys.cpp). A
+  // template's points may be coupled to its platform, a farm's may ride a body.
+  const keys::Section& k = keys::section("points.NAME");
   model::Point p;
   p.name = name;
-  const std::vector<std::string> kinds =
-      in_template ? std::vector<std::string>{"fixed", "coupled", "free"}
-                  : std::vector<std::string>{"fixed", "free", "body"};
+  std::vector<std::string> kinds;
+  for (const std::string& kind : k["type"].choices)
+    if (kind != (in_template ? "body" : "coupled")) kinds.push_back(kind);
   const std::string kind = f.choice("type", "", kinds);
+  f.expectMap(k.names({kind}));
   if (kind == "free" || kind == "body") {
-    f.expectMap(kind == "free" ? std::set<std::string>{"type", "position", "mass", "volume", "CdA", "Ca"}
-                               : std::set<std::string>{"type", "body", "position", "mass", "volume", "CdA", "Ca"});
     p.kind = kind == "free" ? PointKind::Free : PointKind::Body;
-    p.mass = f.number("mass", 0.0, nonNegative("kg"));
-    p.volume = f.number("volume", 0.0, nonNegative("m^3"));
-    p.CdA = f.number("CdA", 0.0, nonNegative("m^2"));
-    p.Ca = f.number("Ca", 0.0, nonNegative("-"));
+    for (auto [key, value] : {std::pair{"mass", &p.mass}, {"volume", &p.volume}, {"CdA", &p.CdA}, {"Ca", &p.Ca}})
+      *value = f.number(key, k[key].fallback, k[key].range);
   } else {
-    f.expectMap({"type", "position"});
     p.kind = kind == "fixed" ? PointKind::Fixed : PointKind::Coupled;
   }
   p.position = f["position"].vec3("m");

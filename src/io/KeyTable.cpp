@@ -240,6 +240,37 @@ std::vector<Section> rows() {
                  "between the end segment and the axis, and its moment (2 EI / l_seg) d x q passes into the rod), or "
                  "pinned like every other end"),
       }});
+  auto vector3 = [](std::string name, std::string unit, std::string doc) {
+    Key k;
+    k.name = std::move(name), k.type = Type::Vector3, k.unit = std::move(unit), k.doc = std::move(doc);
+    return required(k);
+  };
+  auto on = [](Key k, std::string kinds) {
+    k.applies = std::move(kinds);
+    return k;
+  };
+  t.push_back(Section{
+      "points.NAME",
+      {
+          [] {
+            Key k = choice("type", {"fixed", "coupled", "free", "body"}, 0,
+                           "`fixed` (an anchor), `coupled` (in a template: moves with the platform), `free` (a 3-DOF "
+                           "mass), `body` (at the farm level: rigidly on `body`)");
+            k.required = true, k.default_text = "required";
+            return k;
+          }(),
+          on(text("body", "a body name", "the body the point rides (its mass, volume, drag and its lines' loads are "
+                                         "lumped onto the body)"), "body"),
+          vector3("position", "m",
+                  "in a template: coupled, in the platform frame about its reference point; fixed and free, x, y "
+                  "relative to the placement (turned with its heading), z absolute. At the farm level: global, or in "
+                  "the body's frame for `body`"),
+          on(number("mass", "kg", nonNegative("kg"), 0.0, "0",
+                    "a massless free point joins lines and carries their end nodes' mass"), "free, body"),
+          on(number("volume", "m^3", nonNegative("m^3"), 0.0, "0", "displaced volume (buoyancy)"), "free, body"),
+          on(number("CdA", "m^2", nonNegative("m^2"), 0.0, "0", "drag coefficient x area"), "free, body"),
+          on(number("Ca", "-", non_negative, 0.0, "0", "added-mass coefficient on the volume"), "free, body"),
+      }});
   t.push_back(Section{
       "rod_types.NAME",
       {

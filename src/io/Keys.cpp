@@ -40,6 +40,8 @@ std::string Key::allowedText() const {
   switch (type) {
     case Type::Text:
       return "a name";
+    case Type::Vector3:
+      return "[x, y, z]";
     case Type::Map:
       return "map";
     case Type::List:
@@ -86,8 +88,14 @@ std::set<std::string> Section::names() const {
 
 std::set<std::string> Section::names(const std::vector<std::string>& kinds) const {
   std::set<std::string> n;
-  for (const Key& k : keys)
-    if (k.applies.empty() || std::find(kinds.begin(), kinds.end(), k.applies) != kinds.end()) n.insert(k.name);
+  for (const Key& k : keys) {
+    bool in = k.applies.empty();
+    for (const std::string& kind : kinds) {
+      const std::string list = ", " + k.applies + ",";
+      in = in || list.find(" " + kind + ",") != std::string::npos;
+    }
+    if (in) n.insert(k.name);
+  }
   return n;
 }
 
@@ -180,6 +188,9 @@ std::string objectSchema(const Section& section, const std::string& doc, const s
         break;
       case Type::Text:
         j << "\"type\": \"string\"";
+        break;
+      case Type::Vector3:
+        j << "\"type\": \"array\", \"items\": {\"type\": \"number\"}, \"minItems\": 3, \"maxItems\": 3";
         break;
       case Type::NumberOrTable:
         j << "\"oneOf\": [{\"type\": \"number\"" << numberKeywords(k) << "}, {\"type\": \"array\", \"minItems\": 2, "

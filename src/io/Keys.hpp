@@ -7,7 +7,7 @@
 // (io/KeyTable.cpp) first.
 //
 // The sections in the table so far: environment (its seabed, waves, wind), line_types, rod_types,
-// lines (at the farm level and in templates),
+// lines and points (at the farm level and in templates),
 // solver, statics, output, breaking and the top-level keys. The others are still
 // validated by their readers' own lists (io/FarmEnvironment.cpp, io/FarmObjects.cpp,
 // io/FarmBuilder.cpp) and described by hand in farm/README.md.
@@ -28,6 +28,7 @@ enum class Type {
   Map,            ///< a sub-section: its own section "PATH.KEY" when the table has it
   List,           ///< a list, read by its reader
   Text,           ///< a name (of a type, a point ...), checked by its reader
+  Vector3,        ///< three numbers [x, y, z]
 };
 
 struct Key {
@@ -44,8 +45,8 @@ struct Key {
   bool required = false;
   std::string doc;           ///< markdown, one line
   std::string allowed;       ///< the allowed values as the reference shows them, where the type cannot say
-  /// Which kinds of the section's `type` the key belongs to ("regular", "irregular", "jonswap",
-  /// "cached"; "" for all): the reader allows a key only for those.
+  /// Which kinds of the section's `type` the key belongs to, ", "-separated ("regular",
+  /// "free, body"; "" for all): the reader allows a key only for those.
   std::string applies;
 
   /// The allowed values as the reference shows them: "> 0", "(0, 10]", "1e-09 .. 1000", a list.

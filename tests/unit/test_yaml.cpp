@@ -716,11 +716,13 @@ TEST(KeyTable, TheReaderHoldsEveryNumberToItsRangeAndEverySectionToItsKeys) {
   // inside an open one, it reads. An unknown key in each section is refused listing the
   // table's keys.
   // A named object's section ("line_types.NAME") is tried on one object of the base farm.
-  const std::string base_farm = std::string(kBase) + "rod_types:\n  tube: {diameter: 1.0, mass_per_length: 10}\n";
+  const std::string base_farm = std::string(kBase) + "rod_types:\n  tube: {diameter: 1.0, mass_per_length: 10}\n" +
+                                "points:\n  P9: {type: free, position: [0, 0, -50], mass: 1}\n";
   auto object = [](const std::string& path) {
     if (path == "line_types.NAME") return std::string("line_types.chain");
     if (path == "rod_types.NAME") return std::string("rod_types.tube");
     if (path == "lines.NAME") return std::string("lines.S1");
+    if (path == "points.NAME") return std::string("points.P9");
     return path;
   };
   for (const io::keys::Section& section : io::keys::table()) {
@@ -770,7 +772,10 @@ TEST(KeyTable, TheReaderHoldsEveryNumberToItsRangeAndEverySectionToItsKeys) {
     if (section.path == "environment.wind") with_unknown.push_back("environment.wind={speed: 10}");
     with_unknown.push_back(object(section.path) + ".no_such_key=1");
     const std::string unknown = errorOf(base_farm, with_unknown);
-    for (const std::string& name : section.path == "environment.waves" ? section.names({"regular"}) : section.names())
+    const std::set<std::string> names = section.path == "environment.waves" ? section.names({"regular"})
+                                        : section.path == "points.NAME"     ? section.names({"free"})
+                                                                            : section.names();
+    for (const std::string& name : names)
       EXPECT_NE(unknown.find(name), std::string::npos) << section.path << ": " << unknown;
   }
 }
