@@ -24,13 +24,17 @@ using system::FarmSpec;
 using system::LineSpec;
 
 RodDef readRod(const Field& f, const std::string& name, bool in_template) {
-  f.expectMap(in_template ? std::set<std::string>{"type", "attachment", "end_a", "end_b", "segments"}
-                          : std::set<std::string>{"type", "attachment", "body", "end_a", "end_b", "segments"});
+  // Keys, attachments and ranges: the key table (io/Keys.cpp). A template's rods may be
+  // coupled to its platform (and name no body), a farm's may ride a body.
+  const keys::Section& k = keys::section("rods.NAME");
+  std::set<std::string> allowed = k.names();
+  if (in_template) allowed.erase("body");
+  f.expectMap(allowed);
   RodDef d{{}, f["type"].text(), "", f};
   d.rod.name = name;
-  const std::vector<std::string> kinds = in_template
-                                             ? std::vector<std::string>{"fixed", "coupled", "pinned", "free"}
-                                             : std::vector<std::string>{"fixed", "body", "pinned", "free"};
+  std::vector<std::string> kinds;
+  for (const std::string& kind : k["attachment"].choices)
+    if (kind != (in_template ? "body" : "coupled")) kinds.push_back(kind);
   const std::string kind = f.choice("attachment", "", kinds);
   using model::RodKind;
   d.rod.kind = kind == "fixed" ? RodKind::Fixed : kind == "coupled" ? RodKind::Coupled
@@ -44,7 +48,9 @@ RodDef readRod(const Field& f, const std::string& name, bool in_template) {
   d.rod.end_a = f["end_a"].vec3("m");
   d.rod.end_b = f["end_b"].vec3("m");
   if (!((d.rod.end_b - d.rod.end_a).norm() > 0.0)) f["end_b"].fail("a rod needs end_b apart from end_a");
-  d.rod.segments = f.integer("segments", 1, 1, 10000);
+  const keys::Key& segments = k["segments"];
+  d.rod.segments = f.integer("segments", static_cast<int>(segments.fallback), static_cast<int>(segments.range.lo),
+                             static_cast<int>(segments.range.hi));
   return d;
 }
 

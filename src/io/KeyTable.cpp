@@ -272,6 +272,32 @@ std::vector<Section> rows() {
           on(number("Ca", "-", non_negative, 0.0, "0", "added-mass coefficient on the volume"), "free, body"),
       }});
   t.push_back(Section{
+      "rods.NAME",
+      {
+          text("type", "a rod type", "the rod's type (`rod_types`)"),
+          [] {
+            Key k = choice("attachment", {"fixed", "coupled", "body", "pinned", "free"}, 0,
+                           "farm level: `fixed`, `free` (6 DOFs), `body` (rigidly on `body`), `pinned` (end A on "
+                           "`body`, or at a fixed place without one; 3 rotational DOFs). In a template: `fixed`, "
+                           "`free`, `coupled` (rigidly on the platform, or on its body if it floats), `pinned` (end A "
+                           "on the platform or its body)");
+            k.required = true, k.default_text = "required";
+            return k;
+          }(),
+          [] {
+            Key k;
+            k.name = "body", k.type = Type::Text, k.allowed = "a body name", k.default_text = "(none)";
+            k.fallback = std::numeric_limits<double>::quiet_NaN();
+            k.doc = "farm level, with `body` or `pinned`: the body's name";
+            return k;
+          }(),
+          vector3("end_a", "m",
+                  "end A: global for `fixed` and `free` (in a template: x, y relative to the placement, z absolute); "
+                  "in the platform's or body's frame otherwise"),
+          vector3("end_b", "m", "end B, as end A"),
+          integer("segments", "-", 1, 10000, 1, "slices of the rod (nodes: segments + 1)"),
+      }});
+  t.push_back(Section{
       "rod_types.NAME",
       {
           required(number("diameter", "m", positive("m"), 0.0, "", "d")),

@@ -717,12 +717,14 @@ TEST(KeyTable, TheReaderHoldsEveryNumberToItsRangeAndEverySectionToItsKeys) {
   // table's keys.
   // A named object's section ("line_types.NAME") is tried on one object of the base farm.
   const std::string base_farm = std::string(kBase) + "rod_types:\n  tube: {diameter: 1.0, mass_per_length: 10}\n" +
-                                "points:\n  P9: {type: free, position: [0, 0, -50], mass: 1}\n";
+                                "points:\n  P9: {type: free, position: [0, 0, -50], mass: 1}\n" +
+                                "rods:\n  R9: {type: tube, attachment: free, end_a: [0, 0, -50], end_b: [0, 0, -40]}\n";
   auto object = [](const std::string& path) {
     if (path == "line_types.NAME") return std::string("line_types.chain");
     if (path == "rod_types.NAME") return std::string("rod_types.tube");
     if (path == "lines.NAME") return std::string("lines.S1");
     if (path == "points.NAME") return std::string("points.P9");
+    if (path == "rods.NAME") return std::string("rods.R9");
     return path;
   };
   for (const io::keys::Section& section : io::keys::table()) {
