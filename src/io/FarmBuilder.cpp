@@ -426,14 +426,16 @@ class FarmBuilder {
 
   /// A failure definition; `prefix` is "T3." inside a placed template, "" at the farm level.
   void addFailure(const Field& f, const std::string& prefix) {
-    f.expectMap({"point", "lines", "time", "tension", "joined"});
+    // Keys and ranges: the key table (io/Keys.cpp).
+    const keys::Section& failure_keys = keys::section("failures[]");
+    f.expectMap(failure_keys.names());
     system::FailureSpec fs;
     fs.point = resolve(f["point"], f["point"].text(), prefix + f["point"].text());
     if (!f.has("time") && !f.has("tension"))
       f.fail("a failure needs a trigger: 'time' [s], 'tension' [N], or both (whichever comes first)");
-    fs.time = f.number("time", fs.time, nonNegative("s"));
-    fs.tension = f.number("tension", fs.tension, positive("N"));
-    fs.joined = f.boolean("joined", true);
+    fs.time = f.number("time", fs.time, failure_keys["time"].range);
+    fs.tension = f.number("tension", fs.tension, failure_keys["tension"].range);
+    fs.joined = f.boolean("joined", failure_keys["joined"].fallback != 0.0);
     for (const Field& lf : f["lines"].items()) {
       const std::string name = prefix + lf.text();
       const auto it = line_index_.find(name);

@@ -298,6 +298,28 @@ std::vector<Section> rows() {
           integer("segments", "-", 1, 10000, 1, "slices of the rod (nodes: segments + 1)"),
       }});
   t.push_back(Section{
+      "failures[]",
+      {
+          text("point", "a point name", "where the lines let go (in a template, one of its points)"),
+          [] {
+            Key k;
+            k.name = "lines", k.type = Type::List, k.allowed = "line names", k.required = true;
+            k.default_text = "required", k.fallback = std::numeric_limits<double>::quiet_NaN();
+            k.doc = "lines attached to `point` that fail together";
+            return k;
+          }(),
+          number("time", "s", nonNegative("s"), kInf, "never",
+                 "fail at this time: the step it falls in is taken up to that instant, the lines let go there, and "
+                 "the rest of the step after it"),
+          number("tension", "N", positive("N"), kInf, "never",
+                 "fail when the force any listed line exerts on `point` first exceeds this: the crossing is located "
+                 "within the step (interpolated between its two evaluations) and the failure applied there; with "
+                 "`time` too, whichever comes first"),
+          boolean("joined", true,
+                  "lines failing together stay joined by one new free point (true) or part, one new point each "
+                  "(false)"),
+      }});
+  t.push_back(Section{
       "rod_types.NAME",
       {
           required(number("diameter", "m", positive("m"), 0.0, "", "d")),

@@ -20,9 +20,14 @@ std::string num(double v) {
 namespace {
 
 bool named(const std::string& path) { return path.size() > 5 && path.compare(path.size() - 5, 5, ".NAME") == 0; }
+/// A list of objects: "failures[]".
+bool listed(const std::string& path) { return path.size() > 2 && path.compare(path.size() - 2, 2, "[]") == 0; }
 
-/// The top-level key a section sits under: "line_types" for "line_types.NAME".
-std::string topOf(const std::string& path) { return named(path) ? path.substr(0, path.size() - 5) : path; }
+/// The top-level key a section sits under: "line_types" for "line_types.NAME", "failures" for
+/// "failures[]".
+std::string topOf(const std::string& path) {
+  return named(path) ? path.substr(0, path.size() - 5) : listed(path) ? path.substr(0, path.size() - 2) : path;
+}
 
 std::string json(const std::string& s) {
   std::string out = "\"";
@@ -120,7 +125,7 @@ std::string markdown(const std::vector<std::string>& paths) {
     << (kinds ? "--- | " : "") << "--- |\n";
   for (const std::string& p : paths)
     for (const Key& k : section(p).keys) {
-      m << "| `" << (named(p) ? k.name : p + "." + k.name) << "` | " << k.unit << " | " << k.default_text << " | "
+      m << "| `" << (named(p) || listed(p) ? k.name : p + "." + k.name) << "` | " << k.unit << " | " << k.default_text << " | "
         << k.allowedText() << " | ";
       if (kinds) m << (k.applies.empty() ? "all" : k.applies) << " | ";
       m << k.doc << " |\n";
@@ -225,6 +230,9 @@ std::string jsonSchema() {
     else if (named(section->path))
       j << "{\n      \"description\": " << json(doc) << ",\n      \"type\": \"object\",\n      \"additionalProperties\": "
         << objectSchema(*section, "one " + name.substr(0, name.size() - 1) + ", by name", "      ") << "\n    }";
+    else if (listed(section->path))
+      j << "{\n      \"description\": " << json(doc) << ",\n      \"type\": \"array\",\n      \"items\": "
+        << objectSchema(*section, "one of the " + name, "      ") << "\n    }";
     else
       j << objectSchema(*section, doc, "    ");
     j << (i + 1 < top.size() ? "," : "") << "\n";

@@ -18,7 +18,7 @@ import sys
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
 README = os.path.join(ROOT, "farm", "README.md")
 SCHEMA = os.path.join(ROOT, "farm", "moorfarm.schema.json")
-REGION = re.compile(r"(<!-- keys: ([a-zA-Z_. ]+) -->\n)(.*?)(<!-- /keys -->)", re.S)
+REGION = re.compile(r"(<!-- keys: ([a-zA-Z_. \[\]]+) -->\n)(.*?)(<!-- /keys -->)", re.S)
 
 
 def keys(exe, *args):

@@ -692,6 +692,10 @@ TEST(KeyTable, DefaultsAreTheSpecsDefaultsAndSchemesAreTheIntegrators) {
   EXPECT_EQ(fallback("environment.wind", "ramp"), wind.ramp);
   EXPECT_EQ(fallback("environment.wind", "turbulence"), wind.turbulence);
   EXPECT_EQ(fallback("environment.wind", "seed"), static_cast<double>(wind.seed));
+  const system::FailureSpec failure;
+  EXPECT_EQ(fallback("failures[]", "time"), failure.time);
+  EXPECT_EQ(fallback("failures[]", "tension"), failure.tension);
+  EXPECT_EQ(fallback("failures[]", "joined"), failure.joined ? 1.0 : 0.0);
   const model::LineType line;
   const model::RodType rod;
   for (const char* key : {"diameter", "mass_per_length", "EA"}) EXPECT_TRUE(io::keys::section("line_types.NAME")[key].required);
@@ -718,13 +722,15 @@ TEST(KeyTable, TheReaderHoldsEveryNumberToItsRangeAndEverySectionToItsKeys) {
   // A named object's section ("line_types.NAME") is tried on one object of the base farm.
   const std::string base_farm = std::string(kBase) + "rod_types:\n  tube: {diameter: 1.0, mass_per_length: 10}\n" +
                                 "points:\n  P9: {type: free, position: [0, 0, -50], mass: 1}\n" +
-                                "rods:\n  R9: {type: tube, attachment: free, end_a: [0, 0, -50], end_b: [0, 0, -40]}\n";
+                                "rods:\n  R9: {type: tube, attachment: free, end_a: [0, 0, -50], end_b: [0, 0, -40]}\n" +
+                                "failures:\n  - {point: T1.F1, lines: [T1.L1], time: 100}\n";
   auto object = [](const std::string& path) {
     if (path == "line_types.NAME") return std::string("line_types.chain");
     if (path == "rod_types.NAME") return std::string("rod_types.tube");
     if (path == "lines.NAME") return std::string("lines.S1");
     if (path == "points.NAME") return std::string("points.P9");
     if (path == "rods.NAME") return std::string("rods.R9");
+    if (path == "failures[]") return std::string("failures.0");
     return path;
   };
   for (const io::keys::Section& section : io::keys::table()) {
