@@ -12,7 +12,9 @@ rm -f "$dir/$name.h5" "$dir/$name.xdmf" "$dir/$name.png"
 "$exe" run "$farm" -o "$dir/$name.h5" -q "$@"
 # One virtual X server per attempt. Under load the server sometimes turns pvpython's first
 # connection away although it has said it is ready ("bad X server connection", one run in
-# three here); that, and only that, is tried again on a fresh server, up to three times.
+# three here), and once (a CI run beside a compile, 2026-12-24) the software renderer crashed
+# inside the render after the data had been checked (SIGSEGV in vtkSMViewProxy::StillRender);
+# those two, and only those, are tried again on a fresh server, up to three times.
 render() {
   local x xpid out rc
   x=$(mktemp -d)
@@ -28,12 +30,15 @@ render() {
   rm -rf "$x"
   echo "$out" | grep -v "no caching possible"  # the XDMF reader's note on hyperslabs, for every grid
   if [ $rc -ne 0 ] && echo "$out" | grep -q "bad X server connection"; then return 2; fi
+  if [ $rc -ne 0 ] && echo "$out" | grep -q "caught a signal: SIGSEGV" && echo "$out" | grep -q "StillRender"; then
+    return 2
+  fi
   return $rc
 }
 for attempt in 1 2 3; do
   rc=0
   render || rc=$?
   [ $rc -ne 2 ] && exit $rc
-  echo "paraview_xdmf.sh: attempt $attempt lost its X server; again on a fresh one"
+  echo "paraview_xdmf.sh: attempt $attempt lost its X server or its renderer; again on a fresh one"
 done
 exit 1
