@@ -51,12 +51,26 @@ WetPart wetPart(double a, double b, double zA, double qz, double sin_tilt, doubl
   // of chord distance, x = h / R.
   const double h0 = -zA / sin_tilt, k = -qz / sin_tilt;
   const double xa = (h0 + k * a) / R, xb = (h0 + k * b) / R;
-  if (std::abs(xb - xa) < 1e-6) {
-    // (Nearly) level: the same disk along the slice, taken at its middle (error ~ (xb-xa)^2).
+  // Wholly wet or wholly dry: exact. (The closed form below is a difference of primitives
+  // divided by k^2; for a nearly level slice well under the surface it lost every digit: a
+  // brace at 17 m depth tilted by 1e-7 rad had its buoyancy's moment wrong by up to 1e5 N m,
+  // changing from one evaluation to the next.)
+  if (std::min(xa, xb) >= 1.0) {
+    w.volume = area * (b - a);
+    w.axial = 0.5 * area * (b * b - a * a);
+    return w;
+  }
+  if (std::max(xa, xb) <= -1.0) return w;
+  if (std::abs(xb - xa) < 1e-4) {
+    // (Nearly) level: the disk at the slice's middle (relative error ~ (xb-xa)^2, below 1e-8
+    // here; the closed form's rounding, ~1e-16 / (xb-xa)^2, is below that beyond this bound).
     const double x = std::clamp(0.5 * (xa + xb), -1.0, 1.0), r = std::sqrt(1.0 - x * x);
     const double wet_area = R * R * (std::acos(-x) + x * r);
     w.volume = wet_area * (b - a);
-    w.axial = 0.5 * wet_area * (b * b - a * a);
+    // The first moment keeps the wet area's slope along the slice (d area / dx = 2 R^2 r): the
+    // midpoint disk alone is wrong to first order in it (7e-6 of the moment at xb - xa = 1e-4).
+    const double slope = 2.0 * R * R * r * (xb - xa) / (b - a);
+    w.axial = 0.5 * wet_area * (b * b - a * a) + slope * (b - a) * (b - a) * (b - a) / 12.0;
     w.lateral = -(2.0 / 3.0) * R * R * R * r * r * r * (b - a);
     return w;
   }

@@ -16,9 +16,9 @@ tension, body positions within 10 t m, angles within t rad (modulo 2 pi), event 
 1e-6 s. Measured (session of 2026-12-24, AMD EPYC, README build): a change of the order in which
 an end node's terms are summed moved every farm's tensions by at most 2.6e-11 of the line's
 scale and poses by 2e-11 m over these runs, failures included; t = 1e-7 leaves a margin of over
-1000 for other CPUs and compilers. The members-built OC4 (oc4_members_waves) moved by 4.3e-6 and
-3e-6 m under the same change (its rod loads are that sensitive to rounding; a 1e-16 change of
-gravity does the same): t = 1e-4.
+1000 for other CPUs and compilers. (The members-built OC4 once moved by 4.3e-6 under such a
+change: its level braces' buoyancy moment was a closed form that lost every digit for a slice
+nearly level, fixed since; a 1e-16 change of gravity now moves it by 2e-12.)
 """
 import math
 import os
@@ -40,7 +40,7 @@ RUNS = {
     "oc4_floating": (20, 1.0, 1e-7),
     "oc4_floating_row": (45, 1.0, 1e-7),
     "oc4_floating_wind": (20, 1.0, 1e-7),
-    "oc4_members_waves": (10, 0.5, 1e-4),
+    "oc4_members_waves": (10, 0.5, 1e-7),
     "buoy_assembly": (20, 1.0, 1e-7),
     "array_2x2_cascade": (30, 1.0, 1e-7),
     "array_8x8": (3, 0.5, 1e-7),

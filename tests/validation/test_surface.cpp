@@ -146,3 +146,45 @@ TEST(Surface, FloatingHoseRidesALongWave) {
   solve::runDynamics(sys, x, *integ, step.dt, 60.0, std::max(1L, std::lround(0.1 / step.dt)), heave);
   EXPECT_NEAR(0.5 * (heave.hi - heave.lo), 0.5, 0.05 * 0.5);
 }
+
+TEST(Cylinder, ANearlyLevelSliceHasItsExactWetPartAtAnyTilt) {
+  // A brace 17 m under water, tilted by 1e-9 to 1e-3 rad: wholly wet, its wet volume and the
+  // volume's first moment along the axis are those of the whole slice, whatever the tilt. The
+  // closed form for a cut slice divides a difference of primitives by the tilt squared and,
+  // used here, lost every digit (1e5 N m of a brace's buoyancy moment, changing from one
+  // evaluation to the next); the wholly wet slice is now exact.
+  const double R = 0.8, a = 3.0, b = 10.5, area = kPi * R * R;
+  for (double tilt : {1e-9, 1e-7, 1.33e-7, 1e-6, 1e-5, 1e-3}) {
+    for (double sign : {-1.0, 1.0}) {
+      const double qz = sign * std::sin(tilt);
+      const model::WetPart w = model::wetPart(a, b, -17.0, qz, std::cos(tilt), R);
+      EXPECT_NEAR(w.volume, area * (b - a), 1e-12 * area * (b - a)) << tilt;
+      EXPECT_NEAR(w.axial, 0.5 * area * (b * b - a * a), 1e-12 * 0.5 * area * (b * b - a * a)) << tilt;
+      EXPECT_EQ(w.lateral, 0.0) << tilt;
+    }
+  }
+  // Cut by the surface and nearly level, on either side of where the level approximation hands
+  // over to the closed form (the chord depth changing by 1e-4 R along the slice), and at tilts
+  // where each is used: against the same slice cut into 2000 pieces, each so level (1e-7 R or
+  // less along it) that its midpoint disk is exact to 1e-14, summed.
+  const double zA = -0.3;  // end A's axis 0.3 m under the surface
+  for (double dx : {1e-6, 0.999e-4, 1.001e-4, 1e-3, 1e-2}) {
+    const double qz = -dx * R / (b - a);  // xb - xa = dx for k = -qz
+    const double st = std::sqrt(1.0 - qz * qz);
+    const model::WetPart w = model::wetPart(a, b, zA, qz, st, R);
+    model::WetPart sum;
+    const int pieces = 2000;
+    for (int i = 0; i < pieces; ++i) {
+      const double lo = a + (b - a) * i / pieces, hi = a + (b - a) * (i + 1) / pieces;
+      const model::WetPart p = model::wetPart(lo, hi, zA, qz, st, R);
+      sum.volume += p.volume, sum.axial += p.axial, sum.lateral += p.lateral;
+    }
+    // The pieces' sum is exact to (dx / pieces)^2; the level approximation's error is ~dx^2
+    // (1e-8 at the handover), the closed form's rounding ~1e-16 / dx^2 (measured 1.8e-9 of the
+    // moment at dx = 1e-4): 2e-8 holds both.
+    const double tol = 2e-8;
+    EXPECT_NEAR(w.volume, sum.volume, tol * sum.volume) << dx;
+    EXPECT_NEAR(w.axial, sum.axial, tol * sum.axial) << dx;
+    EXPECT_NEAR(w.lateral, sum.lateral, tol * std::abs(sum.lateral)) << dx;
+  }
+}
