@@ -553,23 +553,29 @@ void buildFarm(const Field& root, const std::vector<Field>& sources, const std::
   };
 
   if (root.has("layout")) {
+    // Keys and ranges: the key table (io/Keys.cpp), a placement's and a grid's.
+    const keys::Section& placement_keys = keys::section("layout[]");
+    const keys::Section& grid_keys = keys::section("layout[].grid");
+    auto integer = [](const Field& f, const keys::Key& k) {
+      return f.integer(k.name, static_cast<int>(k.fallback), static_cast<int>(k.range.lo), static_cast<int>(k.range.hi));
+    };
     for (const Field& entry : root["layout"].items()) {
       if (entry.has("grid")) {
         entry.expectMap({"grid"});
         const Field g = entry["grid"];
-        g.expectMap({"template", "rows", "columns", "spacing", "origin", "heading", "prefix", "motion"});
+        g.expectMap(grid_keys.names());
         std::string owner;
         const auto ts = findTemplates(g["template"], &owner);
-        const int rows = g.integer("rows", 1, 1, 100000);
-        const int cols = g.integer("columns", 1, 1, 100000);
+        const int rows = integer(g, grid_keys["rows"]);
+        const int cols = integer(g, grid_keys["columns"]);
         if (static_cast<long long>(rows) * cols > kMaxPlatforms)
           g.fail("rows x columns = " + std::to_string(static_cast<long long>(rows) * cols) + " platforms; a farm holds at most " +
                  std::to_string(kMaxPlatforms));
         const auto spacing = g["spacing"].numbers(2, positive("m"));
         std::vector<double> grid_origin{0.0, 0.0};
         if (g.has("origin")) grid_origin = g["origin"].numbers(2, any("m"));
-        const double heading = deg2rad(g.number("heading", 0.0, any("deg")));
-        const std::string prefix = objectName(g, g.text("prefix", "T"));
+        const double heading = deg2rad(g.number("heading", 0.0, grid_keys["heading"].range));
+        const std::string prefix = objectName(g, g.text("prefix", grid_keys["prefix"].default_text));
         const model::Motion motion = motionOf(g, ts);
         int n = 0;
         for (int r = 0; r < rows; ++r)
@@ -578,13 +584,13 @@ void buildFarm(const Field& root, const std::vector<Field>& sources, const std::
                      Vec3(grid_origin[0] + c * spacing[0], grid_origin[1] + r * spacing[1], 0.0), heading,
                      motion, g.has("motion")});
       } else {
-        entry.expectMap({"name", "template", "position", "heading", "motion"});
+        entry.expectMap(placement_keys.names());
         std::string owner;
         const auto ts = findTemplates(entry["template"], &owner);
         const std::string name = objectName(entry["name"], entry["name"].text());
         const auto pos = entry.has("position") ? entry["position"].numbers(2, any("m"))
                                                : std::vector<double>{0.0, 0.0};
-        const double heading = deg2rad(entry.number("heading", 0.0, any("deg")));
+        const double heading = deg2rad(entry.number("heading", 0.0, placement_keys["heading"].range));
         b.place({name, ts, Vec3(pos[0], pos[1], 0.0), heading, motionOf(entry, ts), entry.has("motion")});
       }
     }

@@ -319,6 +319,33 @@ std::vector<Section> rows() {
                   "lines failing together stay joined by one new free point (true) or part, one new point each "
                   "(false)"),
       }});
+  auto keyOf = [](std::string name, Type type, std::string unit, std::string default_text, std::string doc) {
+    Key k;
+    k.name = std::move(name), k.type = type, k.unit = std::move(unit), k.default_text = std::move(default_text);
+    k.fallback = std::numeric_limits<double>::quiet_NaN(), k.doc = std::move(doc);
+    return k;
+  };
+  t.push_back(Section{
+      "layout[]",
+      {
+          text("name", "a name", "the platform's name (the prefix of its objects: `T12.L3`)"),
+          required(keyOf("template", Type::NameOrList, "", "", "a template, or a list of templates placed together")),
+          keyOf("position", Type::Vector2, "m", "[0, 0]", "x, y of the reference point"),
+          number("heading", "deg", any_angle, 0.0, "0", "rotation about z of the whole template (fairleads and anchors)"),
+          keyOf("motion", Type::Map, "", "the template's", "the platform's motion (below), instead of its template's"),
+      }});
+  t.push_back(Section{
+      "layout[].grid",
+      {
+          required(keyOf("template", Type::NameOrList, "", "", "a template, or a list of templates placed together")),
+          integer("rows", "-", 1, 100000, 1, "rows of platforms (along y)"),
+          integer("columns", "-", 1, 100000, 1, "columns of platforms (along x)"),
+          required(keyOf("spacing", Type::Vector2, "m", "", "[dx, dy] between columns and between rows (each > 0)")),
+          keyOf("origin", Type::Vector2, "m", "[0, 0]", "position of the first platform"),
+          number("heading", "deg", any_angle, 0.0, "0", "rotation about z of every platform"),
+          keyOf("prefix", Type::Text, "", "T", "platforms are named prefix1, prefix2, ... row by row"),
+          keyOf("motion", Type::Map, "", "the template's", "every platform's motion (below), instead of its template's"),
+      }});
   t.push_back(Section{
       "rod_types.NAME",
       {

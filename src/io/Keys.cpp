@@ -47,6 +47,10 @@ std::string Key::allowedText() const {
       return "a name";
     case Type::Vector3:
       return "[x, y, z]";
+    case Type::Vector2:
+      return "[x, y]";
+    case Type::NameOrList:
+      return "a name, or a list of names";
     case Type::Map:
       return "map";
     case Type::List:
@@ -125,7 +129,7 @@ std::string markdown(const std::vector<std::string>& paths) {
     << (kinds ? "--- | " : "") << "--- |\n";
   for (const std::string& p : paths)
     for (const Key& k : section(p).keys) {
-      m << "| `" << (named(p) || listed(p) ? k.name : p + "." + k.name) << "` | " << k.unit << " | " << k.default_text << " | "
+      m << "| `" << (named(p) || p.find("[]") != std::string::npos ? k.name : p + "." + k.name) << "` | " << k.unit << " | " << k.default_text << " | "
         << k.allowedText() << " | ";
       if (kinds) m << (k.applies.empty() ? "all" : k.applies) << " | ";
       m << k.doc << " |\n";
@@ -195,7 +199,13 @@ std::string objectSchema(const Section& section, const std::string& doc, const s
         j << "\"type\": \"string\"";
         break;
       case Type::Vector3:
-        j << "\"type\": \"array\", \"items\": {\"type\": \"number\"}, \"minItems\": 3, \"maxItems\": 3";
+      case Type::Vector2: {
+        const int n = k.type == Type::Vector3 ? 3 : 2;
+        j << "\"type\": \"array\", \"items\": {\"type\": \"number\"}, \"minItems\": " << n << ", \"maxItems\": " << n;
+        break;
+      }
+      case Type::NameOrList:
+        j << "\"oneOf\": [{\"type\": \"string\"}, {\"type\": \"array\", \"items\": {\"type\": \"string\"}, \"minItems\": 1}]";
         break;
       case Type::NumberOrTable:
         j << "\"oneOf\": [{\"type\": \"number\"" << numberKeywords(k) << "}, {\"type\": \"array\", \"minItems\": 2, "
@@ -230,9 +240,23 @@ std::string jsonSchema() {
     else if (named(section->path))
       j << "{\n      \"description\": " << json(doc) << ",\n      \"type\": \"object\",\n      \"additionalProperties\": "
         << objectSchema(*section, "one " + name.substr(0, name.size() - 1) + ", by name", "      ") << "\n    }";
-    else if (listed(section->path))
-      j << "{\n      \"description\": " << json(doc) << ",\n      \"type\": \"array\",\n      \"items\": "
-        << objectSchema(*section, "one of the " + name, "      ") << "\n    }";
+    else if (listed(section->path)) {
+      // A list whose entries may instead be one named alternative ("layout[].grid": an entry
+      // {grid: {...}}): one of the two.
+      const Section* alternative = nullptr;
+      for (const Section& s : table())
+        if (s.path.rfind(section->path + ".", 0) == 0) alternative = &s;
+      j << "{\n      \"description\": " << json(doc) << ",\n      \"type\": \"array\",\n      \"items\": ";
+      if (!alternative) {
+        j << objectSchema(*section, "one of the " + name, "      ");
+      } else {
+        const std::string key = alternative->path.substr(section->path.size() + 1);
+        j << "{\"oneOf\": [\n      " << objectSchema(*section, "one of the " + name, "      ") << ",\n      {\"type\": "
+          << "\"object\", \"additionalProperties\": false, \"required\": [" << json(key) << "], \"properties\": {"
+          << json(key) << ": " << objectSchema(*alternative, "one " + key + " of the " + name, "        ") << "}}]}";
+      }
+      j << "\n    }";
+    }
     else
       j << objectSchema(*section, doc, "    ");
     j << (i + 1 < top.size() ? "," : "") << "\n";

@@ -7,7 +7,7 @@
 // (io/KeyTable.cpp) first.
 //
 // The sections in the table so far: environment (its seabed, waves, wind), line_types, rod_types,
-// lines and points (at the farm level and in templates),
+// lines and points (at the farm level and in templates), layout (placements and grids),
 // solver, statics, output, breaking and the top-level keys. The others are still
 // validated by their readers' own lists (io/FarmEnvironment.cpp, io/FarmObjects.cpp,
 // io/FarmBuilder.cpp) and described by hand in farm/README.md.
@@ -29,6 +29,8 @@ enum class Type {
   List,           ///< a list, read by its reader
   Text,           ///< a name (of a type, a point ...), checked by its reader
   Vector3,        ///< three numbers [x, y, z]
+  Vector2,        ///< two numbers [x, y]
+  NameOrList,     ///< a name, or a list of names
 };
 
 struct Key {

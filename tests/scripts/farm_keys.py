@@ -55,7 +55,10 @@ def validate(schema):
                 {"line_types": {"c": {"diameter": 0.1, "mass_per_length": 10}}},  # no EA
                 {"line_types": {"c": {"diameter": 0.1, "mass_per_length": 10, "EA": [[0, 0]]}}},  # one row
                 {"line_types": {"c": {"diameter": 0.1, "mass_per_length": 10, "EA": 1e8, "Cd": -1}}},
-                {"rod_types": {"r": {"diameter": 1, "mass_per_length": 10, "CdX": 1}}}):
+                {"rod_types": {"r": {"diameter": 1, "mass_per_length": 10, "CdX": 1}}},
+                {"layout": [{"grid": {"template": "t", "spacing": [1, 1], "rows": 0}}]},
+                {"layout": [{"name": "P1"}]},  # no template
+                {"layout": [{"name": "P1", "template": "t", "grid": {"template": "t", "spacing": [1, 1]}}]}):
         if validator.is_valid(bad):
             sys.exit(f"the schema accepts {bad}, which the reader refuses")
     return len(files)

@@ -720,7 +720,8 @@ TEST(KeyTable, TheReaderHoldsEveryNumberToItsRangeAndEverySectionToItsKeys) {
   // inside an open one, it reads. An unknown key in each section is refused listing the
   // table's keys.
   // A named object's section ("line_types.NAME") is tried on one object of the base farm.
-  const std::string base_farm = std::string(kBase) + "rod_types:\n  tube: {diameter: 1.0, mass_per_length: 10}\n" +
+  const std::string base_farm = std::regex_replace(std::string(kBase), std::regex("origin: \\[0, 0\\]\\}\n"),
+                                                   "origin: [0, 0]}\n  - {name: P1, template: oc4, position: [9000, 9000]}\n") + "rod_types:\n  tube: {diameter: 1.0, mass_per_length: 10}\n" +
                                 "points:\n  P9: {type: free, position: [0, 0, -50], mass: 1}\n" +
                                 "rods:\n  R9: {type: tube, attachment: free, end_a: [0, 0, -50], end_b: [0, 0, -40]}\n" +
                                 "failures:\n  - {point: T1.F1, lines: [T1.L1], time: 100}\n";
@@ -731,6 +732,8 @@ TEST(KeyTable, TheReaderHoldsEveryNumberToItsRangeAndEverySectionToItsKeys) {
     if (path == "points.NAME") return std::string("points.P9");
     if (path == "rods.NAME") return std::string("rods.R9");
     if (path == "failures[]") return std::string("failures.0");
+    if (path == "layout[]") return std::string("layout.1");  // the placement after the grid
+    if (path == "layout[].grid") return std::string("layout.0.grid");
     return path;
   };
   for (const io::keys::Section& section : io::keys::table()) {
@@ -771,6 +774,9 @@ TEST(KeyTable, TheReaderHoldsEveryNumberToItsRangeAndEverySectionToItsKeys) {
         };
         const std::string refused = errorOf(base, with(outside));
         EXPECT_NE(refused.find(dotted), std::string::npos) << dotted << " = " << outside << ": " << refused;
+        // A grid of 100000 rows (or columns) takes too long to build here; its bound's refusal
+        // above is the check.
+        if (section.path == "layout[].grid" && !low) continue;
         EXPECT_NO_THROW(io::readFarm(testfarms::writeTmp("yaml_case.yaml", base), with(inside)))
             << dotted << " = " << inside;
       }
