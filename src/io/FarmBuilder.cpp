@@ -556,9 +556,6 @@ void buildFarm(const Field& root, const std::vector<Field>& sources, const std::
     // Keys and ranges: the key table (io/Keys.cpp), a placement's and a grid's.
     const keys::Section& placement_keys = keys::section("layout[]");
     const keys::Section& grid_keys = keys::section("layout[].grid");
-    auto integer = [](const Field& f, const keys::Key& k) {
-      return f.integer(k.name, static_cast<int>(k.fallback), static_cast<int>(k.range.lo), static_cast<int>(k.range.hi));
-    };
     for (const Field& entry : root["layout"].items()) {
       if (entry.has("grid")) {
         entry.expectMap({"grid"});
@@ -566,8 +563,8 @@ void buildFarm(const Field& root, const std::vector<Field>& sources, const std::
         g.expectMap(grid_keys.names());
         std::string owner;
         const auto ts = findTemplates(g["template"], &owner);
-        const int rows = integer(g, grid_keys["rows"]);
-        const int cols = integer(g, grid_keys["columns"]);
+        const int rows = keys::readInteger(g, grid_keys["rows"], static_cast<int>(grid_keys["rows"].fallback));
+        const int cols = keys::readInteger(g, grid_keys["columns"], static_cast<int>(grid_keys["columns"].fallback));
         if (static_cast<long long>(rows) * cols > kMaxPlatforms)
           g.fail("rows x columns = " + std::to_string(static_cast<long long>(rows) * cols) + " platforms; a farm holds at most " +
                  std::to_string(kMaxPlatforms));

@@ -56,14 +56,10 @@ env::WaveSpec readWaves(const Field& f) {
     w.tp = f.requiredNumber("tp", k["tp"].range);
     if (type == "jonswap") w.gamma = f.number("gamma", w.gamma, k["gamma"].range);
     else if (f.has("gamma")) f["gamma"].fail("gamma applies to type jonswap only");
-    auto integer = [&](const char* key, int fallback) {
-      const Range& r = k[key].range;
-      return f.integer(key, fallback, static_cast<int>(r.lo), static_cast<int>(r.hi));
-    };
-    w.components = integer("components", w.components);
-    w.seed = static_cast<std::uint64_t>(integer("seed", 1));
+    w.components = keys::readInteger(f, k["components"], w.components);
+    w.seed = static_cast<std::uint64_t>(keys::readInteger(f, k["seed"], 1));
     w.spreading = f.number("spreading", 0.0, k["spreading"].range);
-    w.directions = integer("directions", w.spreading > 0.0 ? 9 : 1);
+    w.directions = keys::readInteger(f, k["directions"], w.spreading > 0.0 ? 9 : 1);
     if (static_cast<long long>(w.components) * w.directions > kMaxWaveComponents)
       f.fail("components x directions = " + std::to_string(static_cast<long long>(w.components) * w.directions) +
              " wave components; at most " + std::to_string(kMaxWaveComponents) + " in all");
@@ -97,8 +93,7 @@ env::WindSpec readWind(const Field& f) {
   if (w.period > 0.0 && w.period * w.cutoff < 1.0)
     f["period"].fail("period x cutoff must be >= 1 (the series needs at least one harmonic); give a longer period");
   w.ramp = f.number("ramp", w.ramp, k["ramp"].range);
-  const Range& seed = k["seed"].range;
-  w.seed = static_cast<std::uint64_t>(f.integer("seed", 1, static_cast<int>(seed.lo), static_cast<int>(seed.hi)));
+  w.seed = static_cast<std::uint64_t>(keys::readInteger(f, k["seed"], 1));
   return w;
 }
 
@@ -158,24 +153,14 @@ core::Curve readCurve(const Field& f) {
   return core::Curve(x, y);
 }
 
-namespace {
-
-/// A number key of a tabled section: required, or its default; its range from the key table.
-double tabledNumber(const Field& f, const keys::Section& section, const char* key) {
-  const keys::Key& k = section[key];
-  return k.required ? f.requiredNumber(key, k.range) : f.number(key, k.fallback, k.range);
-}
-
-}  // namespace
-
 model::LineType readLineType(const Field& f, const std::string& name) {
   // Keys, ranges and defaults: the key table (io/Keys.cpp).
   const keys::Section& k = keys::section("line_types.NAME");
   f.expectMap(k.names());
   model::LineType t;
   t.name = name;
-  t.diameter = tabledNumber(f, k, "diameter");
-  t.mass_per_length = tabledNumber(f, k, "mass_per_length");
+  t.diameter = keys::read(f, k["diameter"], 0.0);
+  t.mass_per_length = keys::read(f, k["mass_per_length"], 0.0);
   const Field ea = f["EA"];
   if (ea.isSequence()) {
     t.EA_table = readCurve(ea);
@@ -193,7 +178,7 @@ model::LineType readLineType(const Field& f, const std::string& name) {
   }
   for (auto [key, value] : {std::pair{"Cd", &t.Cd}, {"Ca", &t.Ca}, {"CdAx", &t.CdAx}, {"CaAx", &t.CaAx}, {"EI", &t.EI},
                             {"breaking_strength", &t.breaking_strength}})
-    *value = tabledNumber(f, k, key);
+    *value = keys::read(f, k[key], k[key].fallback);
   return t;
 }
 
@@ -206,7 +191,7 @@ model::RodType readRodType(const Field& f, const std::string& name) {
   // rod needs mass).
   for (auto [key, value] : {std::pair{"diameter", &t.diameter}, {"mass_per_length", &t.mass_per_length},
                             {"Cd", &t.Cd}, {"Ca", &t.Ca}, {"CdAx", &t.CdAx}, {"CdEnd", &t.CdEnd}, {"CaEnd", &t.CaEnd}})
-    *value = tabledNumber(f, k, key);
+    *value = keys::read(f, k[key], k[key].fallback);
   return t;
 }
 

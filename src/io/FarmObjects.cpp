@@ -48,9 +48,7 @@ RodDef readRod(const Field& f, const std::string& name, bool in_template) {
   d.rod.end_a = f["end_a"].vec3("m");
   d.rod.end_b = f["end_b"].vec3("m");
   if (!((d.rod.end_b - d.rod.end_a).norm() > 0.0)) f["end_b"].fail("a rod needs end_b apart from end_a");
-  const keys::Key& segments = k["segments"];
-  d.rod.segments = f.integer("segments", static_cast<int>(segments.fallback), static_cast<int>(segments.range.lo),
-                             static_cast<int>(segments.range.hi));
+  d.rod.segments = keys::readInteger(f, k["segments"], static_cast<int>(k["segments"].fallback));
   return d;
 }
 
@@ -68,7 +66,7 @@ PointDef readPoint(const Field& f, const std::string& name, bool in_template) {
   if (kind == "free" || kind == "body") {
     p.kind = kind == "free" ? PointKind::Free : PointKind::Body;
     for (auto [key, value] : {std::pair{"mass", &p.mass}, {"volume", &p.volume}, {"CdA", &p.CdA}, {"Ca", &p.Ca}})
-      *value = f.number(key, k[key].fallback, k[key].range);
+      *value = keys::read(f, k[key], k[key].fallback);
   } else {
     p.kind = kind == "fixed" ? PointKind::Fixed : PointKind::Coupled;
   }
@@ -80,14 +78,12 @@ LineDef readLine(const Field& f, const std::string& name) {
   // Keys, ranges and defaults: the key table (io/Keys.cpp), the same in a template.
   const keys::Section& k = keys::section("lines.NAME");
   f.expectMap(k.names());
-  const keys::Key& segments = k["segments"];
   return {name,
           f["type"].text(),
           f["end_a"].text(),
           f["end_b"].text(),
           f.requiredNumber("length", k["length"].range),
-          f.integer("segments", static_cast<int>(segments.fallback), static_cast<int>(segments.range.lo),
-                    static_cast<int>(segments.range.hi)),
+          keys::readInteger(f, k["segments"], static_cast<int>(k["segments"].fallback)),
           f,
           f.choice("rod_ends", k["rod_ends"].default_text, k["rod_ends"].choices) == "pinned"};
 }
@@ -382,8 +378,7 @@ void readStatics(const Field& f, system::StaticsSpec& s) {
   s.enabled = f.boolean("enabled", s.enabled);
   s.relax_masses = f.boolean("relax_masses", s.relax_masses);
   s.tolerance = f.number("tolerance", s.tolerance, k["tolerance"].range);
-  const Range& iterations = k["max_iterations"].range;
-  s.max_iterations = f.integer("max_iterations", s.max_iterations, static_cast<int>(iterations.lo), static_cast<int>(iterations.hi));
+  s.max_iterations = keys::readInteger(f, k["max_iterations"], s.max_iterations);
   s.cfl = f.number("cfl", s.cfl, k["cfl"].range);
 }
 

@@ -55,10 +55,35 @@ Key orTable(Key k) {
   return k;
 }
 
-Key sub(std::string name, Type type, std::string default_text, std::string allowed, std::string doc) {
+/// A key whose value is not a number (a map, a list, a name, a vector): no fallback the table
+/// keeps, its default as the reference shows it, and `allowed` where the type cannot say.
+Key typed(std::string name, Type type, std::string unit, std::string default_text, std::string allowed, std::string doc) {
   Key k;
-  k.name = std::move(name), k.type = type, k.fallback = std::numeric_limits<double>::quiet_NaN();
+  k.name = std::move(name), k.type = type, k.unit = std::move(unit), k.fallback = std::numeric_limits<double>::quiet_NaN();
   k.default_text = std::move(default_text), k.allowed = std::move(allowed), k.doc = std::move(doc);
+  return k;
+}
+
+/// A required name: of a type, a point, a body.
+Key text(std::string name, std::string allowed, std::string doc) {
+  return required(typed(std::move(name), Type::Text, "", "", std::move(allowed), std::move(doc)));
+}
+
+/// A required [x, y, z].
+Key vector3(std::string name, std::string unit, std::string doc) {
+  return required(typed(std::move(name), Type::Vector3, std::move(unit), "", "", std::move(doc)));
+}
+
+/// The key belongs to these kinds of its section's type only (", "-separated).
+Key applies(Key k, std::string kinds) {
+  k.applies = std::move(kinds);
+  return k;
+}
+
+/// A default the reader derives (from other keys): none the table keeps, shown as `text`.
+Key derived(Key k, std::string text) {
+  k.fallback = std::numeric_limits<double>::quiet_NaN();
+  k.default_text = std::move(text);
   return k;
 }
 
@@ -77,30 +102,22 @@ std::vector<Section> rows() {
           number("water_density", "kg/m^3", nonNegative("kg/m^3"), 1025.0, "1025",
                  "0 puts the scene in air (no buoyancy, drag or added mass)"),
           number("gravity", "m/s^2", nonNegative("m/s^2"), 9.80665, "9.80665", ""),
-          sub("seabed", Type::Map, "below", "map", "the seabed's contact and friction (`environment.seabed.*`)"),
-          sub("current", Type::List, "none", "list",
+          typed("seabed", Type::Map, "", "below", "map", "the seabed's contact and friction (`environment.seabed.*`)"),
+          typed("current", Type::List, "", "none", "list",
               "`[{z: 0, velocity: [u, v, w]}, {z: -100, velocity: [...]}]`: z strictly decreasing, in [-depth, 0]; "
               "linear in between, constant beyond the ends; m and m/s"),
-          sub("current_scale", Type::Map, "steady", "`{rows: [[t, factor], ...]}` or `{file: PATH}`",
+          typed("current_scale", Type::Map, "", "steady", "`{rows: [[t, factor], ...]}` or `{file: PATH}`",
               "the current profile times a factor that varies in time (s; -): piecewise linear, held beyond the "
               "table"),
-          sub("waves", Type::Map, "still water", "map", "one linear wave field for the whole farm, below"),
-          sub("wind", Type::Map, "none", "map", "a mean wind with turbulence over the farm's rotors, below"),
+          typed("waves", Type::Map, "", "still water", "map", "one linear wave field for the whole farm, below"),
+          typed("wind", Type::Map, "", "none", "map", "a mean wind with turbulence over the farm's rotors, below"),
       }});
-  auto applies = [](Key k, std::string kinds) {
-    k.applies = std::move(kinds);
-    return k;
-  };
   const Range any_angle = any("deg");
   t.push_back(Section{
       "environment.waves",
       {
-          [] {
-            Key k = choice("type", {"still", "regular", "jonswap", "pierson-moskowitz"}, 0, "the sea: still water, one "
-                           "regular wave, or an irregular sea from a spectrum");
-            k.required = true, k.default_text = "required";
-            return k;
-          }(),
+          required(choice("type", {"still", "regular", "jonswap", "pierson-moskowitz"}, 0,
+                          "the sea: still water, one regular wave, or an irregular sea from a spectrum")),
           applies(required(number("height", "m", positive("m"), 0.0, "", "wave height H (amplitude H/2)")), "regular"),
           applies(required(number("period", "s", positive("s"), 0.0, "", "wave period")), "regular"),
           applies(number("phase", "deg", any_angle, 0.0, "0", "eta = H/2 cos(k x' - w t + phase), x' along the heading"),
@@ -121,11 +138,9 @@ std::vector<Section> rows() {
                          "cos^(2s) directional spreading with exponent s over `directions` headings per frequency; "
                          "0: long-crested"),
                   "irregular"),
-          applies([] {
-            Key k = integer("directions", "-", 1, 1000, 1, "headings per frequency with `spreading`");
-            k.fallback = std::numeric_limits<double>::quiet_NaN(), k.default_text = "9 with spreading, else 1";
-            return k;
-          }(), "irregular"),
+          applies(derived(integer("directions", "-", 1, 1000, 1, "headings per frequency with `spreading`"),
+                          "9 with spreading, else 1"),
+                  "irregular"),
           applies(number("w_min", "-", positive("x 2 pi / Tp"), 0.5, "0.5",
                          "the lowest frequency, in multiples of 2 pi / Tp"), "irregular"),
           applies(number("w_max", "-", positive("x 2 pi / Tp"), 3.0, "3.0",
@@ -146,16 +161,13 @@ std::vector<Section> rows() {
           number("cache_distance", "m", nonNegative("m"), 0.0, "0.05 / k_max",
                  "with `cached`: a site that moves farther than this from where it was sampled is sampled again; 0: "
                  "0.05 rad of the shortest wave (0.14 m for Tp 10 s)"),
-          [] {
-            Key k = number("ramp", "s", Range{0.0, 1e6, false, false, "s"}, 0.0, "2 x `tp` (or `period`)",
-                           "start-up ramp: the whole field (elevation, velocity, acceleration) is multiplied by r(t) = "
-                           "(1 - cos(pi t / ramp)) / 2 until t = ramp, its acceleration by the product rule (r a + r' "
-                           "u), so a sea starts from still water instead of at full amplitude and the start-up "
-                           "transient (a platform, line or body thrown at t = 0) stays out of the results; 0 switches "
-                           "it off. The result file records it as attribute `wave_ramp`");
-            k.fallback = std::numeric_limits<double>::quiet_NaN();
-            return k;
-          }(),
+          derived(number("ramp", "s", Range{0.0, 1e6, false, false, "s"}, 0.0, "",
+                         "start-up ramp: the whole field (elevation, velocity, acceleration) is multiplied by r(t) = "
+                         "(1 - cos(pi t / ramp)) / 2 until t = ramp, its acceleration by the product rule (r a + r' "
+                         "u), so a sea starts from still water instead of at full amplitude and the start-up "
+                         "transient (a platform, line or body thrown at t = 0) stays out of the results; 0 switches "
+                         "it off. The result file records it as attribute `wave_ramp`"),
+                  "2 x `tp` (or `period`)"),
       }});
   t.push_back(Section{
       "environment.wind",
@@ -220,11 +232,6 @@ std::vector<Section> rows() {
                  "minimum breaking load: with `breaking.enabled`, the line breaks where its tension first exceeds "
                  "`breaking.scale` x this (0: not given, never breaks)"),
       }});
-  auto text = [](std::string name, std::string allowed, std::string doc) {
-    Key k;
-    k.name = std::move(name), k.type = Type::Text, k.allowed = std::move(allowed), k.doc = std::move(doc);
-    return required(k);
-  };
   t.push_back(Section{
       "lines.NAME",
       {
@@ -240,57 +247,34 @@ std::vector<Section> rows() {
                  "between the end segment and the axis, and its moment (2 EI / l_seg) d x q passes into the rod), or "
                  "pinned like every other end"),
       }});
-  auto vector3 = [](std::string name, std::string unit, std::string doc) {
-    Key k;
-    k.name = std::move(name), k.type = Type::Vector3, k.unit = std::move(unit), k.doc = std::move(doc);
-    return required(k);
-  };
-  auto on = [](Key k, std::string kinds) {
-    k.applies = std::move(kinds);
-    return k;
-  };
   t.push_back(Section{
       "points.NAME",
       {
-          [] {
-            Key k = choice("type", {"fixed", "coupled", "free", "body"}, 0,
-                           "`fixed` (an anchor), `coupled` (in a template: moves with the platform), `free` (a 3-DOF "
-                           "mass), `body` (at the farm level: rigidly on `body`)");
-            k.required = true, k.default_text = "required";
-            return k;
-          }(),
-          on(text("body", "a body name", "the body the point rides (its mass, volume, drag and its lines' loads are "
+          required(choice("type", {"fixed", "coupled", "free", "body"}, 0,
+                          "`fixed` (an anchor), `coupled` (in a template: moves with the platform), `free` (a 3-DOF "
+                          "mass), `body` (at the farm level: rigidly on `body`)")),
+          applies(text("body", "a body name", "the body the point rides (its mass, volume, drag and its lines' loads are "
                                          "lumped onto the body)"), "body"),
           vector3("position", "m",
                   "in a template: coupled, in the platform frame about its reference point; fixed and free, x, y "
                   "relative to the placement (turned with its heading), z absolute. At the farm level: global, or in "
                   "the body's frame for `body`"),
-          on(number("mass", "kg", nonNegative("kg"), 0.0, "0",
+          applies(number("mass", "kg", nonNegative("kg"), 0.0, "0",
                     "a massless free point joins lines and carries their end nodes' mass"), "free, body"),
-          on(number("volume", "m^3", nonNegative("m^3"), 0.0, "0", "displaced volume (buoyancy)"), "free, body"),
-          on(number("CdA", "m^2", nonNegative("m^2"), 0.0, "0", "drag coefficient x area"), "free, body"),
-          on(number("Ca", "-", non_negative, 0.0, "0", "added-mass coefficient on the volume"), "free, body"),
+          applies(number("volume", "m^3", nonNegative("m^3"), 0.0, "0", "displaced volume (buoyancy)"), "free, body"),
+          applies(number("CdA", "m^2", nonNegative("m^2"), 0.0, "0", "drag coefficient x area"), "free, body"),
+          applies(number("Ca", "-", non_negative, 0.0, "0", "added-mass coefficient on the volume"), "free, body"),
       }});
   t.push_back(Section{
       "rods.NAME",
       {
           text("type", "a rod type", "the rod's type (`rod_types`)"),
-          [] {
-            Key k = choice("attachment", {"fixed", "coupled", "body", "pinned", "free"}, 0,
-                           "farm level: `fixed`, `free` (6 DOFs), `body` (rigidly on `body`), `pinned` (end A on "
-                           "`body`, or at a fixed place without one; 3 rotational DOFs). In a template: `fixed`, "
-                           "`free`, `coupled` (rigidly on the platform, or on its body if it floats), `pinned` (end A "
-                           "on the platform or its body)");
-            k.required = true, k.default_text = "required";
-            return k;
-          }(),
-          [] {
-            Key k;
-            k.name = "body", k.type = Type::Text, k.allowed = "a body name", k.default_text = "(none)";
-            k.fallback = std::numeric_limits<double>::quiet_NaN();
-            k.doc = "farm level, with `body` or `pinned`: the body's name";
-            return k;
-          }(),
+          required(choice("attachment", {"fixed", "coupled", "body", "pinned", "free"}, 0,
+                          "farm level: `fixed`, `free` (6 DOFs), `body` (rigidly on `body`), `pinned` (end A on "
+                          "`body`, or at a fixed place without one; 3 rotational DOFs). In a template: `fixed`, "
+                          "`free`, `coupled` (rigidly on the platform, or on its body if it floats), `pinned` (end "
+                          "A on the platform or its body)")),
+          typed("body", Type::Text, "", "(none)", "a body name", "farm level, with `body` or `pinned`: the body's name"),
           vector3("end_a", "m",
                   "end A: global for `fixed` and `free` (in a template: x, y relative to the placement, z absolute); "
                   "in the platform's or body's frame otherwise"),
@@ -301,13 +285,7 @@ std::vector<Section> rows() {
       "failures[]",
       {
           text("point", "a point name", "where the lines let go (in a template, one of its points)"),
-          [] {
-            Key k;
-            k.name = "lines", k.type = Type::List, k.allowed = "line names", k.required = true;
-            k.default_text = "required", k.fallback = std::numeric_limits<double>::quiet_NaN();
-            k.doc = "lines attached to `point` that fail together";
-            return k;
-          }(),
+          required(typed("lines", Type::List, "", "", "line names", "lines attached to `point` that fail together")),
           number("time", "s", nonNegative("s"), kInf, "never",
                  "fail at this time: the step it falls in is taken up to that instant, the lines let go there, and "
                  "the rest of the step after it"),
@@ -319,32 +297,26 @@ std::vector<Section> rows() {
                   "lines failing together stay joined by one new free point (true) or part, one new point each "
                   "(false)"),
       }});
-  auto keyOf = [](std::string name, Type type, std::string unit, std::string default_text, std::string doc) {
-    Key k;
-    k.name = std::move(name), k.type = type, k.unit = std::move(unit), k.default_text = std::move(default_text);
-    k.fallback = std::numeric_limits<double>::quiet_NaN(), k.doc = std::move(doc);
-    return k;
-  };
   t.push_back(Section{
       "layout[]",
       {
           text("name", "a name", "the platform's name (the prefix of its objects: `T12.L3`)"),
-          required(keyOf("template", Type::NameOrList, "", "", "a template, or a list of templates placed together")),
-          keyOf("position", Type::Vector2, "m", "[0, 0]", "x, y of the reference point"),
+          required(typed("template", Type::NameOrList, "", "", "", "a template, or a list of templates placed together")),
+          typed("position", Type::Vector2, "m", "[0, 0]", "", "x, y of the reference point"),
           number("heading", "deg", any_angle, 0.0, "0", "rotation about z of the whole template (fairleads and anchors)"),
-          keyOf("motion", Type::Map, "", "the template's", "the platform's motion (below), instead of its template's"),
+          typed("motion", Type::Map, "", "the template's", "", "the platform's motion (below), instead of its template's"),
       }});
   t.push_back(Section{
       "layout[].grid",
       {
-          required(keyOf("template", Type::NameOrList, "", "", "a template, or a list of templates placed together")),
+          required(typed("template", Type::NameOrList, "", "", "", "a template, or a list of templates placed together")),
           integer("rows", "-", 1, 100000, 1, "rows of platforms (along y)"),
           integer("columns", "-", 1, 100000, 1, "columns of platforms (along x)"),
-          required(keyOf("spacing", Type::Vector2, "m", "", "[dx, dy] between columns and between rows (each > 0)")),
-          keyOf("origin", Type::Vector2, "m", "[0, 0]", "position of the first platform"),
+          required(typed("spacing", Type::Vector2, "m", "", "", "[dx, dy] between columns and between rows (each > 0)")),
+          typed("origin", Type::Vector2, "m", "[0, 0]", "", "position of the first platform"),
           number("heading", "deg", any_angle, 0.0, "0", "rotation about z of every platform"),
-          keyOf("prefix", Type::Text, "", "T", "platforms are named prefix1, prefix2, ... row by row"),
-          keyOf("motion", Type::Map, "", "the template's", "every platform's motion (below), instead of its template's"),
+          typed("prefix", Type::Text, "", "T", "", "platforms are named prefix1, prefix2, ... row by row"),
+          typed("motion", Type::Map, "", "the template's", "", "every platform's motion (below), instead of its template's"),
       }});
   t.push_back(Section{
       "rod_types.NAME",

@@ -109,6 +109,14 @@ std::set<std::string> Section::names(const std::vector<std::string>& kinds) cons
 }
 
 
+double read(const Field& f, const Key& k, double fallback) {
+  return k.required ? f.requiredNumber(k.name, k.range) : f.number(k.name, fallback, k.range);
+}
+
+int readInteger(const Field& f, const Key& k, int fallback) {
+  return f.integer(k.name, fallback, static_cast<int>(k.range.lo), static_cast<int>(k.range.hi));
+}
+
 const std::vector<Section>& table() {
   static const std::vector<Section> t = rows();
   return t;

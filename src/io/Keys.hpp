@@ -77,6 +77,12 @@ const std::vector<Section>& table();
 /// The section at `path` (std::logic_error when the table has none: a reader's bug).
 const Section& section(const std::string& path);
 
+/// A number key read from `f` as the table says: required, or `fallback` when absent (the
+/// reader's, which KeyTable.* holds equal to the table's); within its range.
+double read(const Field& f, const Key& k, double fallback);
+/// The same for an integer key, within its bounds.
+int readInteger(const Field& f, const Key& k, int fallback);
+
 /// The reference's rows for the sections whose paths are given, as one markdown table with
 /// the columns key, unit, default, allowed, meaning (keys as `section.key`; a named object's
 /// keys, "line_types.NAME", as `key`).

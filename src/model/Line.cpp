@@ -31,8 +31,8 @@ struct NodeCoefficients {
 /// The internal nodes' SIMD loop and the end nodes both call it: each term switched off at
 /// compile time is one the scene does not have (a run-time condition in the loop keeps GCC
 /// from vectorising it). Scalar and branch-free, so it inlines into the loop's lanes; forced
-/// to (GCC 12 left the OC4 line's evaluation 4-6 % slower at 20 and 40 segments otherwise,
-/// tests/bench/bench_line_kernel).
+/// to (GCC 12 left the OC4 line's evaluation 4-6 % slower at 20 and 40 segments otherwise:
+/// tests/bench/bench_line_kernel, AMD EPYC, the README's build, 2026-12-24).
 template <bool Drag, bool Grounded, bool Surface, bool Current, bool Inertia>
 [[gnu::always_inline]] inline void addNodeLoad(const NodeCoefficients& k, double share, double wet, double tx, double ty, double tz,
                         double z, double vx, double vy, double vz, double cx, double cy, double cz, double wax,
