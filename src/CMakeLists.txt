@@ -30,6 +30,7 @@ add_library(moorfarm_core
   io/YamlField.cpp
   io/Keys.cpp
   io/KeyTable.cpp
+  io/KeyTableObjects.cpp
   io/FarmReader.cpp
   io/FarmEnvironment.cpp
   io/FarmObjects.cpp

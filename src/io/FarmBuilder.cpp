@@ -81,12 +81,18 @@ class FarmBuilder {
     if (body_index_.count(name) || prescribed_index_.count(name))
       f.fail("a body named '" + name + "' exists already");
     if (f.has("motion") && f["motion"].text("type", "") != "free") {
-      f.expectMap({"position", "orientation", "motion"});
+      // Held, moved or coupled: a platform its points and rods ride, of the farm-level keys
+      // alone (the key table's "farm level" rows: pose and motion).
+      const keys::Section& k = keys::section("bodies.NAME");
+      std::set<std::string> pose;
+      for (const keys::Key& key : k.keys)
+        if (key.applies == "farm level") pose.insert(key.name);
+      f.expectMap(pose);
       model::Platform pf;
       pf.name = name;
-      pf.origin = f["position"].vec3("m");
+      pf.origin = keys::readVector3(f, k["position"]);
       if (f.has("orientation")) {
-        const Vec3 rpy = f["orientation"].vec3("deg");
+        const Vec3 rpy = keys::readVector3(f, k["orientation"]);
         if (rpy.x() != 0.0 || rpy.y() != 0.0)
           f["orientation"].fail("a body on a prescribed motion starts level: give its yaw only, [0, 0, yaw]");
         pf.heading = deg2rad(rpy.z());
@@ -96,7 +102,7 @@ class FarmBuilder {
       spec_.platforms.push_back(pf);
       return;
     }
-    if (f.has("motion")) f["motion"].expectMap({"type"});
+    if (f.has("motion")) f["motion"].expectMap({"type"});  // free: nothing but its type
     addBody(readBody(f, name, true, base_dir));
   }
 
@@ -281,12 +287,15 @@ class FarmBuilder {
   /// (at its own `z` if given); the static solve finds where it hangs.
   void addSharedLine(const Field& f, const std::string& name,
                      const std::function<const TemplateDef*(const Field&)>& findTemplate) {
-    f.expectMap({"from", "to", "type", "segment_length", "along"});
+    // Keys, each entry's by its kind, ranges and defaults: the key table (io/Keys.cpp).
+    const keys::Section& line_keys = keys::section("shared_lines.NAME");
+    const keys::Section& entry_keys = keys::section("shared_lines.NAME.along[]");
+    f.expectMap(line_keys.names());
     const int from = resolve(f["from"], f["from"].text(), f["from"].text());
     const int to = resolve(f["to"], f["to"].text(), f["to"].text());
     if (from == to) f["to"].fail("a shared line needs 'to' apart from 'from'");
     const std::string shared_type = f.text("type", "");
-    const double segment_length = f.number("segment_length", 0.0, positive("m"));
+    const double segment_length = f.number("segment_length", line_keys["segment_length"].fallback, line_keys["segment_length"].range);
     const Field along = f["along"];
     const std::vector<Field> items = along.items();
     if (items.size() % 2 == 0)
@@ -298,8 +307,8 @@ class FarmBuilder {
     for (std::size_t i = 0; i < items.size(); ++i) {
       const Field& it = items[i];
       if (i % 2 == 0) {
-        it.expectMap({"length", "segments", "type", "name"});
-        lengths[i] = it.requiredNumber("length", positive("m"));
+        it.expectMap(entry_keys.names({"section"}));
+        lengths[i] = keys::read(it, entry_keys["length"], 0.0);
         if (!it.has("type") && shared_type.empty())
           it.fail("a section needs its line 'type', or give 'type' for the whole shared line");
       } else {
@@ -308,12 +317,9 @@ class FarmBuilder {
         if (kinds != 1)
           it.fail("between two sections give one of 'point: NAME' (a free connection or buoy), "
                   "'template: NAME' (a body from a template) or 'rod: ROD_TYPE' (a free rod)");
-        if (it.has("point")) it.expectMap({"point", "z", "mass", "volume", "CdA", "Ca"});
-        if (it.has("template")) it.expectMap({"template", "name", "z", "attach"});
-        if (it.has("rod")) {
-          it.expectMap({"rod", "name", "z", "length", "segments"});
-          lengths[i] = it.requiredNumber("length", positive("m"));
-        }
+        for (const char* kind : {"point", "template", "rod"})
+          if (it.has(kind)) it.expectMap(entry_keys.names({kind}));
+        if (it.has("rod")) lengths[i] = keys::read(it, entry_keys["length"], 0.0);
       }
       total += lengths[i];
     }
@@ -329,16 +335,14 @@ class FarmBuilder {
       const Field& it = items[i];
       const double share = (run + 0.5 * lengths[i]) / total;
       Vec3 at = ra + share * (rb - ra);
-      if (it.has("z")) at.z() = it.number("z", 0.0, any("m"));
+      if (it.has("z")) at.z() = it.number("z", 0.0, entry_keys["z"].range);
       if (it.has("point")) {
         model::Point p;
         p.name = objectName(it["point"], it["point"].text());
         p.kind = PointKind::Free;
         p.position = at;
-        p.mass = it.number("mass", 0.0, nonNegative("kg"));
-        p.volume = it.number("volume", 0.0, nonNegative("m^3"));
-        p.CdA = it.number("CdA", 0.0, nonNegative("m^2"));
-        p.Ca = it.number("Ca", 0.0, nonNegative("-"));
+        for (auto [key, value] : {std::pair{"mass", &p.mass}, {"volume", &p.volume}, {"CdA", &p.CdA}, {"Ca", &p.Ca}})
+          *value = keys::read(it, entry_keys[key], entry_keys[key].fallback);
         addPoint(p, it["point"]);
         in_point[i] = out_point[i] = p.name;
       } else if (it.has("rod")) {
@@ -353,7 +357,7 @@ class FarmBuilder {
         d.rod.kind = model::RodKind::Free;
         d.rod.end_a = at - 0.5 * lengths[i] * dir;  // along the line: the section before holds A
         d.rod.end_b = at + 0.5 * lengths[i] * dir;
-        d.rod.segments = it.integer("segments", 1, 1, 10000);
+        d.rod.segments = keys::readInteger(it, keys::section("rods.NAME")["segments"], 1);  // a rod's bounds
         addRod(d, rod_name);
         in_point[i] = rod_name + ".A", out_point[i] = rod_name + ".B";
       } else {
@@ -391,8 +395,8 @@ class FarmBuilder {
       ++section;
       const std::string line_name =
           it.has("name") ? objectName(it["name"], it["name"].text()) : name + ".L" + std::to_string(section);
-      int segments = 20;
-      if (it.has("segments")) segments = it.integer("segments", 20, 1, 100000);
+      int segments = static_cast<int>(entry_keys["segments"].fallback);
+      if (it.has("segments")) segments = keys::readInteger(it, entry_keys["segments"], segments);
       else if (segment_length > 0.0) segments = static_cast<int>(std::ceil(lengths[i] / segment_length - 1e-9));
       LineDef d{line_name,
                 it.text("type", shared_type),

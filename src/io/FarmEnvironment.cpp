@@ -117,14 +117,17 @@ env::Environment readEnvironment(const Field& f, const std::string& base_dir) {
   if (f.has("current")) {
     std::vector<double> z;
     std::vector<Vec3> u;
+    const keys::Section& c = keys::section("environment.current[]");
+    Range z_range = c["z"].range;
+    z_range.lo = -e.depth;  // the table's "[-depth, 0]"
     for (const Field& row : f["current"].items()) {
-      row.expectMap({"z", "velocity"});
-      const double zi = row.requiredNumber("z", Range{-e.depth, 0.0, false, false, "m"});
+      row.expectMap(c.names());
+      const double zi = row.requiredNumber("z", z_range);
       if (!z.empty() && !(zi < z.back()))
         row["z"].fail("current entries must go strictly downwards (decreasing z); " +
                       std::to_string(zi) + " follows " + std::to_string(z.back()));
       z.push_back(zi);
-      u.push_back(row["velocity"].vec3("m/s"));
+      u.push_back(keys::readVector3(row, c["velocity"]));
     }
     if (z.empty()) f["current"].fail("an empty current profile; give at least one {z, velocity}");
     e.current = env::CurrentProfile(z, u);
@@ -232,38 +235,37 @@ std::vector<std::vector<double>> readTimeTable(const Field& f, int columns, cons
 }
 
 model::Motion readMotion(const Field& f, const std::string& base_dir) {
+  // Kinds, their keys, ranges and units: the key table's "templates.NAME.motion" (io/Keys.cpp);
+  // `free` is the template's or the body's to handle (it floats on its own dynamics).
+  const keys::Section& k = keys::section("templates.NAME.motion");
+  std::vector<std::string> kinds = k["type"].choices;
+  kinds.erase(std::find(kinds.begin(), kinds.end(), "free"));
   model::Motion m;
-  const std::string type = f.choice("type", "", {"fixed", "harmonic", "table", "tow", "coupled"});
-  if (type == "fixed") {
-    f.expectMap({"type"});
-  } else if (type == "coupled") {
-    f.expectMap({"type"});
+  const std::string type = f.choice("type", "", kinds);
+  f.expectMap(k.names({type}));
+  auto dof = [](int i, double v) { return i < 3 ? v : deg2rad(v); };  // m or m/s, or deg -> rad
+  if (type == "coupled") {
     m.kind = model::Motion::Kind::External;  // at its placement until a coupled code moves it
   } else if (type == "harmonic") {
-    f.expectMap({"type", "amplitude", "period", "phase", "ramp"});
     m.kind = model::Motion::Kind::Harmonic;
-    m.ramp = f.number("ramp", 0.0, Range{0.0, 1e6, false, false, "s; 0: none"});
-    const auto amp = f["amplitude"].numbers(6, any("m, m, m, deg, deg, deg"));
-    const auto per = f["period"].numbers(6, nonNegative("s; 0 switches a DOF off"));
-    std::vector<double> ph(6, 0.0);
-    if (f.has("phase")) ph = f["phase"].numbers(6, any("deg"));
-    for (int k = 0; k < 6; ++k) {
-      m.amplitude[k] = k < 3 ? amp[k] : deg2rad(amp[k]);
-      m.period[k] = per[k];
-      m.phase[k] = deg2rad(ph[k]);
+    m.ramp = f.number("ramp", 0.0, k["ramp"].range);
+    const auto amp = keys::readVector6(f, k["amplitude"]);
+    const auto per = keys::readVector6(f, k["period"]);
+    const auto ph = f.has("phase") ? keys::readVector6(f, k["phase"]) : std::vector<double>(6, 0.0);
+    for (int i = 0; i < 6; ++i) {
+      m.amplitude[i] = dof(i, amp[i]);
+      m.period[i] = per[i];
+      m.phase[i] = deg2rad(ph[i]);
     }
   } else if (type == "tow") {
-    f.expectMap({"type", "velocity", "acceleration"});
     m.kind = model::Motion::Kind::Tow;
-    std::vector<double> v(6, 0.0), a(6, 0.0);
-    if (f.has("velocity")) v = f["velocity"].numbers(6, any("m/s, m/s, m/s, deg/s, deg/s, deg/s"));
-    if (f.has("acceleration")) a = f["acceleration"].numbers(6, any("m/s^2, m/s^2, m/s^2, deg/s^2, deg/s^2, deg/s^2"));
-    for (int k = 0; k < 6; ++k) {
-      m.velocity[k] = k < 3 ? v[k] : deg2rad(v[k]);
-      m.acceleration[k] = k < 3 ? a[k] : deg2rad(a[k]);
+    const auto v = f.has("velocity") ? keys::readVector6(f, k["velocity"]) : std::vector<double>(6, 0.0);
+    const auto a = f.has("acceleration") ? keys::readVector6(f, k["acceleration"]) : std::vector<double>(6, 0.0);
+    for (int i = 0; i < 6; ++i) {
+      m.velocity[i] = dof(i, v[i]);
+      m.acceleration[i] = dof(i, a[i]);
     }
-  } else {
-    f.expectMap({"type", "rows", "file"});
+  } else if (type == "table") {
     m.kind = model::Motion::Kind::Table;
     const auto rows = readTimeTable(f, 7, base_dir, "motion table", "t, surge, sway, heave, roll, pitch, yaw");
     for (const auto& r : rows) {

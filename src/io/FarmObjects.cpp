@@ -89,25 +89,25 @@ LineDef readLine(const Field& f, const std::string& name) {
 }
 
 
-/// A 6x6 matrix given as 6 numbers (its diagonal) or 6 rows of 6.
-core::Mat6 readMatrix6(const Field& f, const char* unit) {
+/// A 6x6 matrix given as 6 numbers (its diagonal) or 6 rows of 6, each number within `r`.
+core::Mat6 readMatrix6(const Field& f, const Range& r) {
   core::Mat6 m = core::Mat6::Zero();
   const auto items = f.items();
   if (items.size() != 6) f.fail("expected 6 numbers (a diagonal) or 6 rows of 6 numbers");
   if (items[0].isSequence()) {
     for (int i = 0; i < 6; ++i) {
-      const auto row = items[i].numbers(6, any(unit));
+      const auto row = items[i].numbers(6, r);
       for (int j = 0; j < 6; ++j) m(i, j) = row[j];
     }
   } else {
-    const auto d = f.numbers(6, any(unit));
+    const auto d = f.numbers(6, r);
     for (int i = 0; i < 6; ++i) m(i, i) = d[i];
   }
   return m;
 }
 
-core::Vec6 readVec6(const Field& f, const Range& r) {
-  const auto v = f.numbers(6, r);
+core::Vec6 readVec6(const Field& f, const keys::Key& k) {
+  const auto v = keys::readVector6(f, k);
   core::Vec6 out;
   for (int i = 0; i < 6; ++i) out[i] = v[i];
   return out;
@@ -116,46 +116,37 @@ core::Vec6 readVec6(const Field& f, const Range& r) {
 /// A body's properties; `placed` bodies (farm level) also give their position and orientation.
 model::Body readBody(const Field& f, const std::string& name, bool placed, const std::string& base_dir,
                      const model::Body* base) {
-  std::set<std::string> keys{"mass", "cg", "volume", "cb", "inertia", "CdA", "Ca", "rotational_drag",
-                             "added_inertia", "hydrostatic", "added_mass", "damping_linear",
-                             "damping_quadratic", "external", "external_loads", "waterplane", "rotor", "excitation"};
-  if (placed) keys.insert({"position", "orientation", "motion"});
-  f.expectMap(keys);
+  // Keys (a farm-level body's pose and motion too), ranges and units: the key table
+  // (io/Keys.cpp).
+  const keys::Section& k = keys::section("bodies.NAME");
+  const std::vector<std::string> kinds = placed ? std::vector<std::string>{"farm level"} : std::vector<std::string>{};
+  f.expectMap(k.names(kinds));
   // A template that extends another starts from its body: every key given overrides.
   model::Body b = base != nullptr ? *base : model::Body{};
   b.name = name;
   if (placed) {
-    b.position = f["position"].vec3("m");
+    b.position = keys::readVector3(f, k["position"]);
     if (f.has("orientation")) {
-      const Vec3 rpy = f["orientation"].vec3("deg");
+      const Vec3 rpy = keys::readVector3(f, k["orientation"]);
       b.orientation = Vec3(deg2rad(rpy.x()), deg2rad(rpy.y()), deg2rad(rpy.z()));
     }
     b.rest_position = b.position;
     b.rest_orientation = b.orientation;
   }
   // 0 (mass, inertia): carried by the rods fixed to the body (checked when the system is built).
-  if (base == nullptr || f.has("mass")) b.mass = f.requiredNumber("mass", nonNegative("kg"));
-  if (f.has("cg")) b.cg = f["cg"].vec3("m");
-  b.volume = f.number("volume", b.volume, nonNegative("m^3"));
-  if (base == nullptr || f.has("inertia")) {
-    const auto inertia = f["inertia"].numbers(3, nonNegative("kg m^2"));
-    b.inertia = Vec3(inertia[0], inertia[1], inertia[2]);
-  }
-  auto vec3 = [&](const char* key, const char* unit) {
-    const auto v = f[key].numbers(3, nonNegative(unit));
-    return Vec3(v[0], v[1], v[2]);
-  };
-  if (f.has("cb")) b.cb = f["cb"].vec3("m");
-  if (f.has("CdA")) b.CdA = vec3("CdA", "m^2");
-  if (f.has("Ca")) b.Ca = vec3("Ca", "-");
-  if (f.has("rotational_drag")) b.rotational_drag = vec3("rotational_drag", "N m s^2/rad^2");
-  if (f.has("added_inertia")) b.added_inertia = vec3("added_inertia", "kg m^2");
+  if (base == nullptr || f.has("mass")) b.mass = f.requiredNumber("mass", k["mass"].range);
+  if (base == nullptr || f.has("inertia")) b.inertia = keys::readVector3(f, k["inertia"]);
+  b.volume = f.number("volume", b.volume, k["volume"].range);
+  for (auto [key, value] : {std::pair{"cg", &b.cg}, {"cb", &b.cb}, {"CdA", &b.CdA}, {"Ca", &b.Ca},
+                            {"rotational_drag", &b.rotational_drag}, {"added_inertia", &b.added_inertia}})
+    if (f.has(key)) *value = keys::readVector3(f, k[key]);
   if (f.has("external_loads")) {
     b.external_loads.clear();  // given: they replace an extended template's
     for (const Field& e : f["external_loads"].items()) {
-      e.expectMap({"at", "force", "moment", "rows", "file"});
+      const keys::Section& lk = keys::section("bodies.NAME.external_loads[]");
+      e.expectMap(lk.names());
       model::ExternalLoad load;
-      if (e.has("at")) load.at = e["at"].vec3("m");
+      if (e.has("at")) load.at = keys::readVector3(e, lk["at"]);
       if (e.has("rows") || e.has("file")) {
         if (e.has("force") || e.has("moment"))
           e.fail("an external load is either constant ('force', 'moment') or a table ('rows' or 'file'), not both");
@@ -167,8 +158,8 @@ model::Body readBody(const Field& f, const std::string& name, bool placed, const
         }
       } else {
         if (!e.has("force") && !e.has("moment")) e.fail("an external load needs 'force', 'moment', 'rows' or 'file'");
-        if (e.has("force")) load.constant.head<3>() = e["force"].vec3("N");
-        if (e.has("moment")) load.constant.tail<3>() = e["moment"].vec3("N m");
+        if (e.has("force")) load.constant.head<3>() = keys::readVector3(e, lk["force"]);
+        if (e.has("moment")) load.constant.tail<3>() = keys::readVector3(e, lk["moment"]);
       }
       b.external_loads.push_back(load);
     }
@@ -178,9 +169,10 @@ model::Body readBody(const Field& f, const std::string& name, bool placed, const
     b.rotors.clear();
     const Field r = f["rotor"];
     if (!(r.isScalar() && r.text() == "none")) {
-      r.expectMap({"hub", "thrust", "relative_velocity"});
+      const keys::Section& rk = keys::section("bodies.NAME.rotor");
+      r.expectMap(rk.names());
       model::Rotor rotor;
-      rotor.hub = r["hub"].vec3("m");
+      rotor.hub = keys::readVector3(r, rk["hub"]);
       const Field t = r["thrust"];
       t.expectMap({"rows", "file"});
       std::vector<double> speeds, thrusts;
@@ -191,7 +183,7 @@ model::Body readBody(const Field& f, const std::string& name, bool placed, const
         thrusts.push_back(row[1]);
       }
       rotor.curve = core::Curve(std::move(speeds), std::move(thrusts));
-      rotor.relative = r.boolean("relative_velocity", true);
+      rotor.relative = r.boolean("relative_velocity", rk["relative_velocity"].fallback != 0.0);
       b.rotors.push_back(rotor);
     }
   }
@@ -217,12 +209,12 @@ model::Body readBody(const Field& f, const std::string& name, bool placed, const
       }
     }
   }
-  if (f.has("hydrostatic")) b.hydrostatic = readMatrix6(f["hydrostatic"], "N/m, N/rad, N m/m, N m/rad");
-  if (f.has("added_mass")) b.added_mass = readMatrix6(f["added_mass"], "kg, kg m, kg m^2");
+  if (f.has("hydrostatic")) b.hydrostatic = readMatrix6(f["hydrostatic"], k["hydrostatic"].range);
+  if (f.has("added_mass")) b.added_mass = readMatrix6(f["added_mass"], k["added_mass"].range);
   if (f.has("damping_linear")) {
     // A diagonal or a full matrix (radiation damping couples surge and pitch, say): it may
     // not add energy, so its symmetric part has no negative eigenvalue.
-    b.damping_linear = readMatrix6(f["damping_linear"], "N s/m, N s/rad, N m s/m, N m s/rad");
+    b.damping_linear = readMatrix6(f["damping_linear"], k["damping_linear"].range);
     const core::Mat6 sym = 0.5 * (b.damping_linear + b.damping_linear.transpose());
     const double scale = std::max(sym.cwiseAbs().maxCoeff(), 1e-300);
     const double lowest = Eigen::SelfAdjointEigenSolver<core::Mat6>(sym).eigenvalues().minCoeff();
@@ -230,9 +222,8 @@ model::Body readBody(const Field& f, const std::string& name, bool placed, const
       f["damping_linear"].fail("a damping matrix must not add energy: its symmetric part has the eigenvalue " +
                                std::to_string(lowest) + " < 0");
   }
-  if (f.has("damping_quadratic"))
-    b.damping_quadratic = readVec6(f["damping_quadratic"], nonNegative("N s^2/m^2, N m s^2/rad^2"));
-  if (f.has("external")) b.external = readVec6(f["external"], any("N, N m"));
+  if (f.has("damping_quadratic")) b.damping_quadratic = readVec6(f, k["damping_quadratic"]);
+  if (f.has("external")) b.external = readVec6(f, k["external"]);
   if (f.has("waterplane")) {
     b.waterplane.clear();
     const auto patches = f["waterplane"].items();
@@ -252,7 +243,8 @@ model::Body readBody(const Field& f, const std::string& name, bool placed, const
 /// the base's of the same name and add the others; failures, given, replace the base's.
 TemplateDef readTemplate(const Field& f, const std::string& name, const std::string& base_dir,
                          const TemplateDef* base) {
-  f.expectMap({"extends", "motion", "body", "points", "rods", "lines", "radial", "failures"});
+  // Keys, and those of its motion and radial pattern: the key table (io/Keys.cpp).
+  f.expectMap(keys::section("templates.NAME").names());
   TemplateDef t = base != nullptr ? *base : TemplateDef{name, {}, false, false, {}, {}, {}, {}, {}, f};
   t.name = name, t.where = f;
   if (f.has("failures")) t.failures = f["failures"].items();
@@ -260,7 +252,7 @@ TemplateDef readTemplate(const Field& f, const std::string& name, const std::str
     t.has_motion = true;
     const Field m = f["motion"];
     if (m.text("type", "") == "free") {
-      m.expectMap({"type"});
+      m.expectMap({"type"});  // nothing but its type: it floats on its body's dynamics
       t.floating = true;
       if (!f.has("body") && !(base != nullptr && base->floating))
         f.fail("a template with motion type 'free' needs a 'body' with its mass, inertia and hydrodynamics");
@@ -303,28 +295,36 @@ TemplateDef readTemplate(const Field& f, const std::string& name, const std::str
     // count degrees, from anchor A<i> at the anchor radius to fairlead F<i> (at the fairlead
     // radius, or the point of that name the platform template placed with it gives).
     const Field r = f["radial"];
-    r.expectMap({"count", "first_angle", "anchor", "fairlead", "line", "names"});
-    const int count = r.integer("count", 0, 1, 1000);
-    const double first = deg2rad(r.number("first_angle", 0.0, any("deg")));
+    const std::string at = "templates.NAME.radial";
+    const keys::Section& k = keys::section(at);
+    r.expectMap(k.names());
+    const int count = keys::readInteger(r, k["count"], 0);
+    const double first = deg2rad(r.number("first_angle", 0.0, k["first_angle"].range));
     const Field anchor = r["anchor"], line = r["line"];
-    anchor.expectMap({"radius", "z"});
-    line.expectMap({"type", "length", "segments"});
-    const double anchor_radius = anchor.requiredNumber("radius", positive("m")), anchor_z = anchor.requiredNumber("z", any("m"));
+    const keys::Section& ak = keys::section(at + ".anchor");
+    const keys::Section& lk = keys::section(at + ".line");
+    anchor.expectMap(ak.names());
+    line.expectMap(lk.names());
+    const double anchor_radius = keys::read(anchor, ak["radius"], 0.0), anchor_z = keys::read(anchor, ak["z"], 0.0);
     std::string fairlead_name = "F", anchor_name = "A", line_name = "L";
     if (r.has("names")) {
       const Field n = r["names"];
-      n.expectMap({"fairlead", "anchor", "line"});
-      fairlead_name = n.text("fairlead", "F"), anchor_name = n.text("anchor", "A"), line_name = n.text("line", "L");
+      const keys::Section& nk = keys::section(at + ".names");
+      n.expectMap(nk.names());
+      fairlead_name = n.text("fairlead", nk["fairlead"].default_text);
+      anchor_name = n.text("anchor", nk["anchor"].default_text);
+      line_name = n.text("line", nk["line"].default_text);
     }
     std::optional<std::pair<double, double>> fairlead;  // radius, z; none: the platform's points
     if (r.has("fairlead")) {
       const Field fl = r["fairlead"];
-      fl.expectMap({"radius", "z"});
-      fairlead = std::pair{fl.requiredNumber("radius", nonNegative("m")), fl.requiredNumber("z", any("m"))};
+      const keys::Section& fk = keys::section(at + ".fairlead");
+      fl.expectMap(fk.names());
+      fairlead = std::pair{keys::read(fl, fk["radius"], 0.0), keys::read(fl, fk["z"], 0.0)};
     }
     const std::string type = line["type"].text();
-    const double length = line.requiredNumber("length", positive("m"));
-    const int segments = line.integer("segments", 20, 1, 100000);
+    const double length = keys::read(line, lk["length"], 0.0);
+    const int segments = keys::readInteger(line, lk["segments"], static_cast<int>(lk["segments"].fallback));
     for (int i = 1; i <= count; ++i) {
       const double angle = first + 2.0 * kPi * (i - 1) / count;
       const Vec3 dir(std::cos(angle), std::sin(angle), 0.0);

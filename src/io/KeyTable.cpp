@@ -7,85 +7,13 @@
 #include <utility>
 #include <vector>
 
-#include "io/Keys.hpp"
+#include "io/KeyRows.hpp"
 
 namespace moorfarm::io::keys {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-Key number(std::string name, std::string unit, Range range, double fallback, std::string default_text, std::string doc) {
-  Key k;
-  k.name = std::move(name), k.type = Type::Number, k.unit = std::move(unit), k.range = range;
-  k.fallback = fallback, k.default_text = std::move(default_text), k.doc = std::move(doc);
-  return k;
-}
-
-Key integer(std::string name, std::string unit, long lo, long hi, long fallback, std::string doc) {
-  Key k = number(std::move(name), std::move(unit), Range{double(lo), double(hi), false, false, ""}, double(fallback),
-                 std::to_string(fallback), std::move(doc));
-  k.type = Type::Integer;
-  return k;
-}
-
-Key boolean(std::string name, bool fallback, std::string doc) {
-  Key k;
-  k.name = std::move(name), k.type = Type::Boolean, k.fallback = fallback ? 1.0 : 0.0;
-  k.default_text = fallback ? "true" : "false", k.doc = std::move(doc);
-  return k;
-}
-
-Key choice(std::string name, std::vector<std::string> choices, int fallback, std::string doc) {
-  Key k;
-  k.name = std::move(name), k.type = Type::Choice, k.choices = std::move(choices), k.fallback = fallback;
-  k.default_text = k.choices.at(fallback), k.doc = std::move(doc);
-  return k;
-}
-
-Key required(Key k) {
-  k.required = true;
-  k.fallback = std::numeric_limits<double>::quiet_NaN();
-  k.default_text = "required";
-  return k;
-}
-
-Key orTable(Key k) {
-  k.type = Type::NumberOrTable;
-  return k;
-}
-
-/// A key whose value is not a number (a map, a list, a name, a vector): no fallback the table
-/// keeps, its default as the reference shows it, and `allowed` where the type cannot say.
-Key typed(std::string name, Type type, std::string unit, std::string default_text, std::string allowed, std::string doc) {
-  Key k;
-  k.name = std::move(name), k.type = type, k.unit = std::move(unit), k.fallback = std::numeric_limits<double>::quiet_NaN();
-  k.default_text = std::move(default_text), k.allowed = std::move(allowed), k.doc = std::move(doc);
-  return k;
-}
-
-/// A required name: of a type, a point, a body.
-Key text(std::string name, std::string allowed, std::string doc) {
-  return required(typed(std::move(name), Type::Text, "", "", std::move(allowed), std::move(doc)));
-}
-
-/// A required [x, y, z].
-Key vector3(std::string name, std::string unit, std::string doc) {
-  return required(typed(std::move(name), Type::Vector3, std::move(unit), "", "", std::move(doc)));
-}
-
-/// The key belongs to these kinds of its section's type only (", "-separated).
-Key applies(Key k, std::string kinds) {
-  k.applies = std::move(kinds);
-  return k;
-}
-
-/// A default the reader derives (from other keys): none the table keeps, shown as `text`.
-Key derived(Key k, std::string text) {
-  k.fallback = std::numeric_limits<double>::quiet_NaN();
-  k.default_text = std::move(text);
-  return k;
-}
+using namespace row;
 
 const char* const kStableFraction = "fraction of the stable-step estimate";
 
@@ -206,6 +134,15 @@ std::vector<Section> rows() {
                  "below this sliding speed friction grows linearly from 0 (regularised Coulomb)"),
       }});
   t.push_back(Section{
+      "environment.current[]",
+      {
+          // Its lower bound is the depth, which the reader holds it to.
+          required(within(typed("z", Type::Number, "m", "", "[-depth, 0]",
+                                "height of this point of the profile (strictly decreasing down the list)"),
+                          Range{-kInf, 0.0, false, false, "m"})),
+          vector3("velocity", "m/s", "the current's velocity there"),
+      }});
+  t.push_back(Section{
       "line_types.NAME",
       {
           required(number("diameter", "m", positive("m"), 0.0, "",
@@ -231,92 +168,6 @@ std::vector<Section> rows() {
           number("breaking_strength", "N", nonNegative("N"), 0.0, "0",
                  "minimum breaking load: with `breaking.enabled`, the line breaks where its tension first exceeds "
                  "`breaking.scale` x this (0: not given, never breaks)"),
-      }});
-  t.push_back(Section{
-      "lines.NAME",
-      {
-          text("type", "a line type", "the line's type (`line_types`)"),
-          required(number("length", "m", positive("m"), 0.0, "", "unstretched length")),
-          integer("segments", "-", 1, 100000, 20, "number of segments N (N + 1 nodes)"),
-          text("end_a", "a point name", "end A, node 0 (conventionally the anchor): a point, a rod end (`R.A`, `R.B`), "
-                                        "or a placed template's (`T3.F1`)"),
-          text("end_b", "a point name", "end B, node N"),
-          choice("rod_ends", {"clamped", "pinned"}, 0,
-                 "for a line with EI, how an end on a rod end (`R.A`, `R.B`) is held: clamped to the rod's axis, as "
-                 "MoorDyn does (the end's half node holds the energy (2 EI / l_seg)(1 - cos angle) of the angle "
-                 "between the end segment and the axis, and its moment (2 EI / l_seg) d x q passes into the rod), or "
-                 "pinned like every other end"),
-      }});
-  t.push_back(Section{
-      "points.NAME",
-      {
-          required(choice("type", {"fixed", "coupled", "free", "body"}, 0,
-                          "`fixed` (an anchor), `coupled` (in a template: moves with the platform), `free` (a 3-DOF "
-                          "mass), `body` (at the farm level: rigidly on `body`)")),
-          applies(text("body", "a body name", "the body the point rides (its mass, volume, drag and its lines' loads are "
-                                         "lumped onto the body)"), "body"),
-          vector3("position", "m",
-                  "in a template: coupled, in the platform frame about its reference point; fixed and free, x, y "
-                  "relative to the placement (turned with its heading), z absolute. At the farm level: global, or in "
-                  "the body's frame for `body`"),
-          applies(number("mass", "kg", nonNegative("kg"), 0.0, "0",
-                    "a massless free point joins lines and carries their end nodes' mass"), "free, body"),
-          applies(number("volume", "m^3", nonNegative("m^3"), 0.0, "0", "displaced volume (buoyancy)"), "free, body"),
-          applies(number("CdA", "m^2", nonNegative("m^2"), 0.0, "0", "drag coefficient x area"), "free, body"),
-          applies(number("Ca", "-", non_negative, 0.0, "0", "added-mass coefficient on the volume"), "free, body"),
-      }});
-  t.push_back(Section{
-      "rods.NAME",
-      {
-          text("type", "a rod type", "the rod's type (`rod_types`)"),
-          required(choice("attachment", {"fixed", "coupled", "body", "pinned", "free"}, 0,
-                          "farm level: `fixed`, `free` (6 DOFs), `body` (rigidly on `body`), `pinned` (end A on "
-                          "`body`, or at a fixed place without one; 3 rotational DOFs). In a template: `fixed`, "
-                          "`free`, `coupled` (rigidly on the platform, or on its body if it floats), `pinned` (end "
-                          "A on the platform or its body)")),
-          typed("body", Type::Text, "", "(none)", "a body name", "farm level, with `body` or `pinned`: the body's name"),
-          vector3("end_a", "m",
-                  "end A: global for `fixed` and `free` (in a template: x, y relative to the placement, z absolute); "
-                  "in the platform's or body's frame otherwise"),
-          vector3("end_b", "m", "end B, as end A"),
-          integer("segments", "-", 1, 10000, 1, "slices of the rod (nodes: segments + 1)"),
-      }});
-  t.push_back(Section{
-      "failures[]",
-      {
-          text("point", "a point name", "where the lines let go (in a template, one of its points)"),
-          required(typed("lines", Type::List, "", "", "line names", "lines attached to `point` that fail together")),
-          number("time", "s", nonNegative("s"), kInf, "never",
-                 "fail at this time: the step it falls in is taken up to that instant, the lines let go there, and "
-                 "the rest of the step after it"),
-          number("tension", "N", positive("N"), kInf, "never",
-                 "fail when the force any listed line exerts on `point` first exceeds this: the crossing is located "
-                 "within the step (interpolated between its two evaluations) and the failure applied there; with "
-                 "`time` too, whichever comes first"),
-          boolean("joined", true,
-                  "lines failing together stay joined by one new free point (true) or part, one new point each "
-                  "(false)"),
-      }});
-  t.push_back(Section{
-      "layout[]",
-      {
-          text("name", "a name", "the platform's name (the prefix of its objects: `T12.L3`)"),
-          required(typed("template", Type::NameOrList, "", "", "", "a template, or a list of templates placed together")),
-          typed("position", Type::Vector2, "m", "[0, 0]", "", "x, y of the reference point"),
-          number("heading", "deg", any_angle, 0.0, "0", "rotation about z of the whole template (fairleads and anchors)"),
-          typed("motion", Type::Map, "", "the template's", "", "the platform's motion (below), instead of its template's"),
-      }});
-  t.push_back(Section{
-      "layout[].grid",
-      {
-          required(typed("template", Type::NameOrList, "", "", "", "a template, or a list of templates placed together")),
-          integer("rows", "-", 1, 100000, 1, "rows of platforms (along y)"),
-          integer("columns", "-", 1, 100000, 1, "columns of platforms (along x)"),
-          required(typed("spacing", Type::Vector2, "m", "", "", "[dx, dy] between columns and between rows (each > 0)")),
-          typed("origin", Type::Vector2, "m", "[0, 0]", "", "position of the first platform"),
-          number("heading", "deg", any_angle, 0.0, "0", "rotation about z of every platform"),
-          typed("prefix", Type::Text, "", "T", "", "platforms are named prefix1, prefix2, ... row by row"),
-          typed("motion", Type::Map, "", "the template's", "", "every platform's motion (below), instead of its template's"),
       }});
   t.push_back(Section{
       "rod_types.NAME",
@@ -403,6 +254,7 @@ std::vector<Section> rows() {
           number("scale", "-", Range{0.0, kInf, true, false, "-"}, 1.0, "1",
                  "multiplies every breaking strength (a load-case study can vary it)"),
       }});
+  objectSections(t);
   return t;
 }
 

@@ -46,7 +46,14 @@ std::string Key::allowedText() const {
     case Type::Text:
       return "a name";
     case Type::Vector3:
-      return "[x, y, z]";
+    case Type::Vector6: {
+      Key each = *this;
+      each.type = Type::Number;
+      const std::string bound = each.allowedText();
+      return std::string(type == Type::Vector3 ? "[x, y, z]" : "6 numbers") + (bound == "any" ? "" : ", each " + bound);
+    }
+    case Type::Matrix6:
+      return "6 numbers (a diagonal) or 6 rows of 6";
     case Type::Vector2:
       return "[x, y]";
     case Type::NameOrList:
@@ -55,6 +62,8 @@ std::string Key::allowedText() const {
       return "map";
     case Type::List:
       return "list";
+    case Type::Objects:
+      return "map name -> object";
     case Type::Boolean:
       return "true, false";
     case Type::Choice: {
@@ -114,8 +123,16 @@ double read(const Field& f, const Key& k, double fallback) {
 }
 
 int readInteger(const Field& f, const Key& k, int fallback) {
+  if (k.required) f[k.name];  // "missing required key" when absent
   return f.integer(k.name, fallback, static_cast<int>(k.range.lo), static_cast<int>(k.range.hi));
 }
+
+Vec3 readVector3(const Field& f, const Key& k) {
+  const auto v = f[k.name].numbers(3, k.range);
+  return Vec3(v[0], v[1], v[2]);
+}
+
+std::vector<double> readVector6(const Field& f, const Key& k) { return f[k.name].numbers(6, k.range); }
 
 const std::vector<Section>& table() {
   static const std::vector<Section> t = rows();
@@ -135,17 +152,29 @@ std::string markdown(const std::vector<std::string>& paths) {
   std::ostringstream m;
   m << "| key | unit | default | allowed | " << (kinds ? "applies to | " : "") << "meaning |\n| --- | --- | --- | --- | "
     << (kinds ? "--- | " : "") << "--- |\n";
-  for (const std::string& p : paths)
+  for (const std::string& p : paths) {
+    // A named object's or a list entry's keys bare, or after the sub-section's path within
+    // the first section given; other sections' keys dotted from the root.
+    std::string prefix = p + ".";
+    if (p.find(".NAME") != std::string::npos || p.find("[]") != std::string::npos)
+      prefix = p.rfind(paths.front() + ".", 0) == 0 ? p.substr(paths.front().size() + 1) + "." : "";
     for (const Key& k : section(p).keys) {
-      m << "| `" << (named(p) || p.find("[]") != std::string::npos ? k.name : p + "." + k.name) << "` | " << k.unit << " | " << k.default_text << " | "
-        << k.allowedText() << " | ";
+      m << "| `" << prefix << k.name << "` | " << k.unit << " | " << k.default_text << " | " << k.allowedText() << " | ";
       if (kinds) m << (k.applies.empty() ? "all" : k.applies) << " | ";
       m << k.doc << " |\n";
     }
+  }
   return m.str();
 }
 
 namespace {
+
+/// The section at `path`, or none.
+const Section* find(const std::string& path) {
+  for (const Section& s : table())
+    if (s.path == path) return &s;
+  return nullptr;
+}
 
 /// A number's bounds and default as JSON Schema keywords (after "type": ...).
 std::string numberKeywords(const Key& k) {
@@ -188,30 +217,42 @@ std::string objectSchema(const Section& section, const std::string& doc, const s
         j << "\"type\": " << (k.type == Type::Integer ? "\"integer\"" : "\"number\"") << numberKeywords(k);
         if (has_default) j << ", \"default\": " << num(k.fallback);
         break;
-      case Type::Map: {
-        const Section* inner = nullptr;
-        for (const Section& s : table())
-          if (s.path == section.path + "." + k.name) inner = &s;
-        if (inner) {
+      case Type::Map:
+        if (const Section* inner = find(k.of.empty() ? section.path + "." + k.name : k.of)) {
+          if (k.or_none) {
+            j << "\"oneOf\": [{\"const\": \"none\"}, " << objectSchema(*inner, "", pad + "    ") << "]";
+            break;
+          }
           j << objectSchema(*inner, description, pad + "    ").substr(1);  // its own object, opened above
           j << (i + 1 < section.keys.size() ? "," : "") << "\n";
           continue;
         }
-        j << "\"type\": \"object\"";
+        j << (k.or_none ? "\"oneOf\": [{\"const\": \"none\"}, {\"type\": \"object\"}]" : "\"type\": \"object\"");
         break;
-      }
       case Type::List:
         j << "\"type\": \"array\"";
+        if (const Section* entry = find(k.of.empty() ? section.path + "." + k.name + "[]" : k.of))
+          j << ", \"items\": " << objectSchema(*entry, "one entry", pad + "    ");
+        break;
+      case Type::Objects:
+        j << "\"type\": \"object\", \"additionalProperties\": " << objectSchema(keys::section(k.of), "one, by name", pad + "    ");
         break;
       case Type::Text:
         j << "\"type\": \"string\"";
         break;
       case Type::Vector3:
-      case Type::Vector2: {
-        const int n = k.type == Type::Vector3 ? 3 : 2;
-        j << "\"type\": \"array\", \"items\": {\"type\": \"number\"}, \"minItems\": " << n << ", \"maxItems\": " << n;
+      case Type::Vector2:
+      case Type::Vector6: {
+        const int n = k.type == Type::Vector3 ? 3 : k.type == Type::Vector2 ? 2 : 6;
+        j << "\"type\": \"array\", \"items\": {\"type\": \"number\"" << numberKeywords(k) << "}, \"minItems\": " << n
+          << ", \"maxItems\": " << n;
         break;
       }
+      case Type::Matrix6:
+        j << "\"oneOf\": [{\"type\": \"array\", \"items\": {\"type\": \"number\"}, \"minItems\": 6, \"maxItems\": 6}, "
+          << "{\"type\": \"array\", \"minItems\": 6, \"maxItems\": 6, \"items\": {\"type\": \"array\", \"items\": "
+          << "{\"type\": \"number\"}, \"minItems\": 6, \"maxItems\": 6}}]";
+        break;
       case Type::NameOrList:
         j << "\"oneOf\": [{\"type\": \"string\"}, {\"type\": \"array\", \"items\": {\"type\": \"string\"}, \"minItems\": 1}]";
         break;
@@ -233,8 +274,8 @@ std::string jsonSchema() {
   std::ostringstream j;
   j << "{\n  \"$schema\": \"https://json-schema.org/draft/2020-12/schema\",\n"
     << "  \"title\": \"moorfarm farm file\",\n"
-    << "  \"description\": \"Generated by `moorfarm keys --schema` from the key table (src/io/Keys.cpp); the "
-       "sections not yet in the table are accepted as written.\",\n"
+    << "  \"description\": \"Generated by `moorfarm keys --schema` from the key table (src/io/KeyTable.cpp, "
+       "src/io/KeyTableObjects.cpp).\",\n"
     << "  \"type\": \"object\",\n  \"additionalProperties\": false,\n  \"properties\": {\n";
   const auto& top = topLevel();
   for (std::size_t i = 0; i < top.size(); ++i) {

@@ -6,11 +6,13 @@
 // to complete and check keys (farm/moorfarm.schema.json). A new key goes into its row
 // (io/KeyTable.cpp) first.
 //
-// The sections in the table so far: environment (its seabed, waves, wind), line_types, rod_types,
-// lines and points (at the farm level and in templates), layout (placements and grids),
-// solver, statics, output, breaking and the top-level keys. The others are still
-// validated by their readers' own lists (io/FarmEnvironment.cpp, io/FarmObjects.cpp,
-// io/FarmBuilder.cpp) and described by hand in farm/README.md.
+// Every section is in the table: environment (its seabed, current, waves, wind), line_types,
+// rod_types, bodies (their rotor and external loads), templates (their motion and radial
+// pattern), rods, points, lines, shared_lines (their entries), layout (placements and grids),
+// failures, solver, statics, output, breaking and the top-level keys. The readers
+// (io/FarmEnvironment.cpp, io/FarmObjects.cpp, io/FarmBuilder.cpp) take the allowed keys,
+// ranges and defaults from it; what a row cannot say (a value checked against another key, a
+// table file's columns) stays in the reader, and the row's `allowed` says it.
 #include <string>
 #include <utility>
 #include <vector>
@@ -28,16 +30,20 @@ enum class Type {
   Map,            ///< a sub-section: its own section "PATH.KEY" when the table has it
   List,           ///< a list, read by its reader
   Text,           ///< a name (of a type, a point ...), checked by its reader
-  Vector3,        ///< three numbers [x, y, z]
+  Vector3,        ///< three numbers [x, y, z], each in `range`
   Vector2,        ///< two numbers [x, y]
+  Vector6,        ///< six numbers, one per DOF (surge, sway, heave, roll, pitch, yaw), each in `range`
+  Matrix6,        ///< a 6x6 matrix: 6 numbers (its diagonal) or 6 rows of 6
   NameOrList,     ///< a name, or a list of names
+  Objects,        ///< a map name -> object, each with the keys of section `of`
 };
 
 struct Key {
   std::string name;
   Type type = Type::Number;
   std::string unit;  ///< as the reference shows it: "s", "-" (dimensionless), "" (none)
-  /// Numbers and integers: the allowed interval; its unit is the one error messages name.
+  /// Numbers and integers (and each number of a vector): the allowed interval; its unit is the
+  /// one error messages name.
   Range range;
   std::vector<std::string> choices;  ///< Choice: the allowed values
   /// The default the reader falls back to (booleans 0 or 1, a choice's index); NaN where the
@@ -50,6 +56,11 @@ struct Key {
   /// Which kinds of the section's `type` the key belongs to, ", "-separated ("regular",
   /// "free, body"; "" for all): the reader allows a key only for those.
   std::string applies;
+  /// Map, List and Objects: the section that describes the value's keys (a list's entries, a
+  /// map's objects) when it is not "PATH.KEY" (a map) or "PATH.KEY[]" (a list): a template's
+  /// `body` has the keys of "bodies.NAME".
+  std::string of;
+  bool or_none = false;  ///< a Map that may be the word `none` instead
 
   /// The allowed values as the reference shows them: "> 0", "(0, 10]", "1e-09 .. 1000", a list.
   std::string allowedText() const;
@@ -80,17 +91,23 @@ const Section& section(const std::string& path);
 /// A number key read from `f` as the table says: required, or `fallback` when absent (the
 /// reader's, which KeyTable.* holds equal to the table's); within its range.
 double read(const Field& f, const Key& k, double fallback);
-/// The same for an integer key, within its bounds.
+/// The same for an integer key (required, or `fallback` when absent), within its bounds.
 int readInteger(const Field& f, const Key& k, int fallback);
+/// A Vector3 key's value (which must be there), each number within the key's range.
+Vec3 readVector3(const Field& f, const Key& k);
+/// A Vector6 key's six numbers, each within the key's range.
+std::vector<double> readVector6(const Field& f, const Key& k);
 
 /// The reference's rows for the sections whose paths are given, as one markdown table with
-/// the columns key, unit, default, allowed, meaning (keys as `section.key`; a named object's
-/// keys, "line_types.NAME", as `key`).
+/// the columns key, unit, default, allowed, meaning (keys as `section.key`; a named object's or
+/// a list entry's keys, "line_types.NAME", "failures[]", as `key`, and those of a section
+/// within the first one given as `sub.key`: "templates.NAME.radial.anchor"'s as
+/// `anchor.radius` after "templates.NAME.radial").
 std::string markdown(const std::vector<std::string>& paths);
 /// A number as the reference and the schema write it (%g).
 std::string num(double v);
-/// A JSON Schema (draft 2020-12) of the farm file: the sections in the table in full (unknown
-/// keys refused, numbers bounded, choices listed), every other top-level key allowed.
+/// A JSON Schema (draft 2020-12) of the farm file: every section in full (unknown keys refused,
+/// numbers bounded, choices listed; a key's kinds are not told apart), `include` as any value.
 std::string jsonSchema();
 
 }  // namespace moorfarm::io::keys

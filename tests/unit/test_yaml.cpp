@@ -724,8 +724,25 @@ TEST(KeyTable, TheReaderHoldsEveryNumberToItsRangeAndEverySectionToItsKeys) {
                                                    "origin: [0, 0]}\n  - {name: P1, template: oc4, position: [9000, 9000]}\n") + "rod_types:\n  tube: {diameter: 1.0, mass_per_length: 10}\n" +
                                 "points:\n  P9: {type: free, position: [0, 0, -50], mass: 1}\n" +
                                 "rods:\n  R9: {type: tube, attachment: free, end_a: [0, 0, -50], end_b: [0, 0, -40]}\n" +
-                                "failures:\n  - {point: T1.F1, lines: [T1.L1], time: 100}\n";
-  auto object = [](const std::string& path) {
+                                "failures:\n  - {point: T1.F1, lines: [T1.L1], time: 100}\n" +
+                                // A farm-level body with a rotor and a load, a shared line with
+                                // a point; below, a current profile, a radial pattern placed and
+                                // the template oc4 on a harmonic motion.
+                                "bodies:\n  B9: {position: [0, 5000, -50], mass: 1000, inertia: [1, 1, 1], volume: 0.5, "
+                                "rotor: {hub: [0, 0, 1], thrust: {rows: [[0, 0], [10, 1]]}}, "
+                                "external_loads: [{at: [0, 0, 0], force: [1, 0, 0]}]}\n" +
+                                "shared_lines:\n  SL: {from: P1.F1, to: P1.F2, type: chain, along: [{length: 700, "
+                                "segments: 5}, {point: X, mass: 10}, {length: 700, segments: 5}]}\n";
+  std::string with_objects = replaced(base_farm, "environment:\n  depth: 200\n",
+                                      "environment:\n  depth: 200\n  current: [{z: 0, velocity: [0.5, 0, 0]}]\n");
+  with_objects = replaced(with_objects, "templates:\n  oc4:\n",
+                          "templates:\n  spread:\n    radial: {count: 3, anchor: {radius: 800, z: -200}, fairlead: "
+                          "{radius: 40, z: -14}, line: {type: chain, length: 790, segments: 5}, names: {anchor: AA}}\n"
+                          "  oc4:\n    motion: {type: harmonic, amplitude: [1, 0, 0, 0, 0, 0], period: [100, 0, 0, 0, 0, 0]}\n");
+  with_objects = replaced(with_objects, "  - {name: P1, template: oc4, position: [9000, 9000]}\n",
+                          "  - {name: P1, template: oc4, position: [9000, 9000]}\n"
+                          "  - {name: P2, template: spread, position: [20000, 20000]}\n");
+  auto object = [](const std::string& path, const io::keys::Key* key = nullptr) {
     if (path == "line_types.NAME") return std::string("line_types.chain");
     if (path == "rod_types.NAME") return std::string("rod_types.tube");
     if (path == "lines.NAME") return std::string("lines.S1");
@@ -734,6 +751,15 @@ TEST(KeyTable, TheReaderHoldsEveryNumberToItsRangeAndEverySectionToItsKeys) {
     if (path == "failures[]") return std::string("failures.0");
     if (path == "layout[]") return std::string("layout.1");  // the placement after the grid
     if (path == "layout[].grid") return std::string("layout.0.grid");
+    if (path == "environment.current[]") return std::string("environment.current.0");
+    if (path == "bodies.NAME.external_loads[]") return std::string("bodies.B9.external_loads.0");
+    if (path.rfind("bodies.NAME", 0) == 0) return "bodies.B9" + path.substr(11);
+    if (path.rfind("templates.NAME.radial", 0) == 0) return "templates.spread" + path.substr(14);
+    if (path.rfind("templates.NAME", 0) == 0) return "templates.oc4" + path.substr(14);
+    if (path == "shared_lines.NAME") return std::string("shared_lines.SL");
+    // A section entry, or the point between the two (its keys).
+    if (path == "shared_lines.NAME.along[]")
+      return std::string(key != nullptr && key->applies == "point" ? "shared_lines.SL.along.1" : "shared_lines.SL.along.0");
     return path;
   };
   for (const io::keys::Section& section : io::keys::table()) {
@@ -741,7 +767,7 @@ TEST(KeyTable, TheReaderHoldsEveryNumberToItsRangeAndEverySectionToItsKeys) {
       if (key.type != io::keys::Type::Number && key.type != io::keys::Type::Integer &&
           key.type != io::keys::Type::NumberOrTable)
         continue;
-      const std::string dotted = object(section.path) + "." + key.name;
+      const std::string dotted = object(section.path, &key) + "." + key.name;
       std::vector<std::string> extra;
       if (section.path == "solver" && key.name.rfind("accuracy_", 0) == 0) extra.push_back("solver.accuracy=1.0e-3");
       // A sea of the key's kind, a wind to set a key of.
@@ -754,7 +780,7 @@ TEST(KeyTable, TheReaderHoldsEveryNumberToItsRangeAndEverySectionToItsKeys) {
       if (dotted == "environment.waves.directions") extra.push_back("environment.waves.components=10");
       if (dotted == "environment.waves.w_max") extra.push_back("environment.waves.w_min=1e-30");
       // kBase gives solver.dt, which cfl and accuracy may not be given with.
-      std::string base = base_farm;
+      std::string base = with_objects;
       if (section.path == "solver") base = std::regex_replace(base, std::regex("dt: 0.002, "), "");
       for (bool low : {true, false}) {
         const double end = low ? key.range.lo : key.range.hi;
@@ -785,10 +811,13 @@ TEST(KeyTable, TheReaderHoldsEveryNumberToItsRangeAndEverySectionToItsKeys) {
     if (section.path == "environment.waves") with_unknown.push_back("environment.waves={type: regular, height: 2, period: 10}");
     if (section.path == "environment.wind") with_unknown.push_back("environment.wind={speed: 10}");
     with_unknown.push_back(object(section.path) + ".no_such_key=1");
-    const std::string unknown = errorOf(base_farm, with_unknown);
-    const std::set<std::string> names = section.path == "environment.waves" ? section.names({"regular"})
-                                        : section.path == "points.NAME"     ? section.names({"free"})
-                                                                            : section.names();
+    const std::string unknown = errorOf(with_objects, with_unknown);
+    const std::set<std::string> names = section.path == "environment.waves"           ? section.names({"regular"})
+                                        : section.path == "points.NAME"               ? section.names({"free"})
+                                        : section.path == "bodies.NAME"               ? section.names({"farm level"})
+                                        : section.path == "templates.NAME.motion"     ? section.names({"harmonic"})
+                                        : section.path == "shared_lines.NAME.along[]" ? section.names({"section"})
+                                                                                      : section.names();
     for (const std::string& name : names)
       EXPECT_NE(unknown.find(name), std::string::npos) << section.path << ": " << unknown;
   }
