@@ -7,6 +7,7 @@ add_library(moorfarm_core
   core/RigidBody.cpp
   env/Environment.cpp
   env/Waves.cpp
+  env/WaveCache.cpp
   env/Wind.cpp
   model/Line.cpp
   model/LineModes.cpp
@@ -103,10 +104,12 @@ if(MOORFARM_FORTRAN)
 endif()
 
 # The wave sums over components (env/Waves.cpp) vectorise sin, cos and exp only with
-# -ffast-math; it is confined to that file, whose results are the same on every rank of a run
-# (the file holds no NaN or infinity logic). Measured in tests/README.md, "Waves".
-# -Wno-psabi: its block vectors are passed between inline helpers only, never across an ABI.
-set_source_files_properties(env/Waves.cpp PROPERTIES COMPILE_OPTIONS "-ffast-math;-Wno-psabi")
+# -ffast-math; it is confined to the waves' two files, Waves.cpp and its caches' interpolation
+# (env/WaveCache.cpp, split from it: the same options, or its results change), whose results
+# are the same on every rank of a run (they hold no NaN or infinity logic). Measured in
+# tests/README.md, "Waves".
+# -Wno-psabi: their block vectors are passed between inline helpers only, never across an ABI.
+set_source_files_properties(env/Waves.cpp env/WaveCache.cpp PROPERTIES COMPILE_OPTIONS "-ffast-math;-Wno-psabi")
 
 # cmake --install: the program, the shared library, its two public headers, the CMake package
 # (moorfarmConfig.cmake, target moorfarm::moorfarm) and moorfarm.pc. tests/install/ builds an

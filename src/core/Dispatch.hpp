@@ -10,7 +10,8 @@
 // architectures differ), so such helpers are marked MOORFARM_INLINE (always_inline).
 //
 // Marked: the per-segment and per-node loops of a line (model/Line.cpp) and the wave-kinematics
-// sums and interpolation (env/Waves.cpp), which are where the stepping spends its time.
+// sums and interpolation (env/Waves.cpp, env/WaveCache.cpp), which are where the stepping
+// spends its time.
 #if defined(MOORFARM_DISPATCH) && defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
 #define MOORFARM_HOT __attribute__((target_clones("arch=x86-64-v3", "default")))
 #define MOORFARM_HAS_CLONES 1

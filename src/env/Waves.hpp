@@ -216,8 +216,8 @@ class WaveField {
   WaveSpec spec_;
   double depth_ = 0.0, gravity_ = 9.80665, quiet_below_ = 0.0, norm_ = 1.0, amp_sum_ = 0.0;
   // Structure of arrays over components (headings folded into kx, ky): the sums over
-  // components run as whole-array operations, which vectorise (Waves.cpp is built with
-  // -ffast-math for that: vector sin, cos and exp).
+  // components run as whole-array operations, which vectorise (Waves.cpp and WaveCache.cpp
+  // are built with -ffast-math for that: vector sin, cos and exp).
   std::vector<double> amp_, omega_, k_, heading_, phase_;
   Eigen::ArrayXd a_, w_, kk_, kx_, ky_, cos_h_, sin_h_, ph_, aw_, aw2_, pa_, inv_1m_e2kh_;
   Eigen::ArrayXd cos_wT_, sin_wT_;  // each component's turn over one cache step
