@@ -16,6 +16,21 @@
 #include "io/ResultWriter.hpp"
 #include "batch/BatchFile.hpp"
 
+namespace {
+/// How a command's error is reported: the message's prefix and the exit code (bad input 2, a
+/// diverged run 3, a result not written 4, anything else 1).
+struct Failure {
+  const char* prefix;
+  int code;
+};
+Failure failureOf(const std::exception& e) {
+  if (dynamic_cast<const moorfarm::InputError*>(&e)) return {"error", 2};
+  if (dynamic_cast<const moorfarm::NumericalError*>(&e)) return {"numerical error", 3};
+  if (dynamic_cast<const moorfarm::OutputError*>(&e)) return {"error", 4};
+  return {"error", 1};
+}
+}  // namespace
+
 int main(int argc, char** argv) {
   // A file-size limit (ulimit -f) reached makes a write fail with EFBIG, reported as such
   // (OutputError), instead of killing the process with the file half written.
@@ -139,18 +154,10 @@ int main(int argc, char** argv) {
       opt.statics_only = statics->parsed();
       moorfarm::app::runFarm(opt, MPI_COMM_WORLD, std::cerr);
     }
-  } catch (const moorfarm::InputError& e) {
-    if (rank == 0) std::cerr << "moorfarm: error: " << e.what() << "\n";
-    code = 2;
-  } catch (const moorfarm::NumericalError& e) {
-    if (rank == 0) std::cerr << "moorfarm: numerical error: " << e.what() << "\n";
-    code = 3;
-  } catch (const moorfarm::OutputError& e) {
-    if (rank == 0) std::cerr << "moorfarm: error: " << e.what() << "\n";
-    code = 4;
   } catch (const std::exception& e) {
-    if (rank == 0) std::cerr << "moorfarm: error: " << e.what() << "\n";
-    code = 1;
+    const Failure failure = failureOf(e);
+    if (rank == 0) std::cerr << "moorfarm: " << failure.prefix << ": " << e.what() << "\n";
+    code = failure.code;
   }
   if (moorfarm::io::ResultWriter::abandonedFile() || moorfarm::batch::BatchFile::abandonedFile()) {
     // HDF5 (1.10) cannot close a file whose writes failed (no space): its shutdown in
