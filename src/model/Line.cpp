@@ -98,28 +98,16 @@ struct NodeKernel {
 template <bool Drag, bool Grounded, bool Surface, bool Current, bool Inertia>
 MOORFARM_HOT void runNodeKernel(const NodeKernel& k) {
   const int m = k.m;
-  const double* __restrict sx = k.sx;
-  const double* __restrict sy = k.sy;
-  const double* __restrict sz = k.sz;
+  const double *__restrict sx = k.sx, *__restrict sy = k.sy, *__restrict sz = k.sz;
   const double* __restrict ten = k.ten;
-  const double* __restrict vx = k.vx;
-  const double* __restrict vy = k.vy;
-  const double* __restrict vz = k.vz;
+  const double *__restrict vx = k.vx, *__restrict vy = k.vy, *__restrict vz = k.vz;
   const double* __restrict pz = k.pz;
-  double* __restrict ax = k.ax;
-  double* __restrict ay = k.ay;
-  double* __restrict az = k.az;
+  double *__restrict ax = k.ax, *__restrict ay = k.ay, *__restrict az = k.az;
   const NodeCoefficients load = k.load;
   const double frac = k.axial_fraction, inv_mass = k.inv_mass;
-  const double* __restrict cx = k.cx;
-  const double* __restrict cy = k.cy;
-  const double* __restrict cz = k.cz;
-  const double* __restrict bx = k.bx;  // never null: zeros without bending
-  const double* __restrict by = k.by;
-  const double* __restrict bz = k.bz;
-  const double* __restrict wax = k.wx;
-  const double* __restrict way = k.wy;
-  const double* __restrict waz = k.wz;
+  const double *__restrict cx = k.cx, *__restrict cy = k.cy, *__restrict cz = k.cz;
+  const double *__restrict bx = k.bx, *__restrict by = k.by, *__restrict bz = k.bz;  // never null: zeros without bending
+  const double *__restrict wax = k.wx, *__restrict way = k.wy, *__restrict waz = k.wz;
   const double* __restrict wet = k.wet;
   const double m_dry = k.dry_mass, m_add = k.added_iso, m_ax = k.added_axial;
 #pragma omp simd
