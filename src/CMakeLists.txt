@@ -36,6 +36,7 @@ add_library(moorfarm_core
   io/FarmEnvironment.cpp
   io/FarmObjects.cpp
   io/FarmBuilder.cpp
+  io/FarmPlacement.cpp
   io/ResultWriter.cpp
   io/Xdmf.cpp
   io/MoorDynDeck.cpp
