@@ -21,6 +21,8 @@
 
 namespace moorfarm::app {
 
+class FarmRun;
+
 class Coupling {
  public:
   /// On `comm` (collective): the farm split by mooring cluster over its ranks as a run is, every
@@ -28,10 +30,11 @@ class Coupling {
   /// calling process alone without MPI (no MPI_Init needed).
   explicit Coupling(const std::string& farm_file, const std::vector<std::string>& overrides = {},
                     MPI_Comm comm = MPI_COMM_NULL);
+  ~Coupling();
 
   /// The coupled platforms, numbered 0 .. platforms()-1 in farm order.
   int platforms() const { return static_cast<int>(coupled_.size()); }
-  const std::string& platformName(int k) const { return spec_.platforms[coupled_[k]].name; }
+  const std::string& platformName(int k) const;
   /// Place every platform at its pose and solve the static equilibrium (if the farm asks for it).
   void init(const double* poses);
   /// Advance by dt (a whole number of the farm's solver.dt) while the platforms move linearly
@@ -49,12 +52,10 @@ class Coupling {
   /// changes what the state holds, which a restore cannot undo).
   void restore();
   double time() const { return t_; }
-  const system::System& system() const { return *sys_; }
+  const system::System& system() const;
 
  private:
-  system::FarmSpec spec_;
-  std::unique_ptr<system::Exchange> exchange_;  // across ranks (null alone); outlives sys_
-  std::unique_ptr<system::System> sys_;
+  std::unique_ptr<FarmRun> run_;  // the farm's driver: its split, system, step and statics
   std::vector<char> owns_;  // per coupled platform: this rank integrates what hangs from it
   std::unique_ptr<solve::Integrator> integrator_;
   std::vector<int> coupled_;  // platform indices the coupler drives
@@ -62,7 +63,6 @@ class Coupling {
   std::vector<model::Motion> motion_;  // each coupled platform's motion over the last step
   VecX x_;
   double t_ = 0.0;
-  double dt_ = 0.0;
   struct Saved {
     VecX x;
     double t = 0.0;

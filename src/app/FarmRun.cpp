@@ -13,6 +13,7 @@ namespace moorfarm::app {
 
 FarmSplit splitFarm(const system::FarmSpec& spec, MPI_Comm comm) {
   FarmSplit s;
+  if (comm == MPI_COMM_NULL) return s;  // alone, without MPI: everything rank 0's
   const parallel::Comm ranks(comm);
   s.own.rank = ranks.rank();
   const int size = ranks.size();
@@ -29,7 +30,8 @@ FarmSplit splitFarm(const system::FarmSpec& spec, MPI_Comm comm) {
   return s;
 }
 
-FarmRun::FarmRun(const system::FarmSpec& spec, MPI_Comm comm, bool force) : spec_(spec), force_(force) {
+FarmRun::FarmRun(const system::FarmSpec& spec, MPI_Comm comm, FarmRunOptions options)
+    : spec_(spec), force_(options.force), coupled_(options.coupled) {
   FarmSplit split = splitFarm(spec_, comm);
   own_ = std::move(split.own);
   part_ = std::move(split.part);
@@ -44,7 +46,7 @@ FarmRun::FarmRun(const system::FarmSpec& spec, MPI_Comm comm, bool force) : spec
   // is never refused for a shape the run never has.
   const VecX x0 = sys_->initialState();
   sys_->setGuardProvisional(spec_.statics.enabled);
-  step_ = solve::chooseTimeStep(spec_.solver, *sys_, force || !hasDynamics() || spec_.statics.enabled, &x0);
+  step_ = solve::chooseTimeStep(spec_.solver, *sys_, force_ || !hasDynamics() || spec_.statics.enabled, &x0);
   sys_->setGuardProvisional(false);
   roundToRecords();
   checkStepCount();
@@ -66,8 +68,8 @@ void FarmRun::checkStepCount() const {
 
 void FarmRun::roundToRecords() {
   // A step of solver.cfl x the limit is shortened to a whole fraction of output.interval, so
-  // that records fall on the interval exactly.
-  if (spec_.solver.dt > 0.0 || !(step_.dt > 0.0)) return;
+  // that records fall on the interval exactly (a coupled code records at its own steps).
+  if (coupled_ || spec_.solver.dt > 0.0 || !(step_.dt > 0.0)) return;
   const double n = std::ceil(spec_.output.interval / step_.dt * (1.0 - 1e-12));
   step_.dt = spec_.output.interval / n;
 }
@@ -83,7 +85,9 @@ long FarmRun::recordCount() const {
 solve::StaticsResult FarmRun::statics(VecX& x, solve::Observer* observer) {
   solve::StaticsResult r;
   if (!spec_.statics.enabled) {
-    if (hasDynamics() && spec_.solver.accuracy > 0.0) chooseByAccuracy(x, observer);
+    // A coupled farm starts where the coupler's first poses put it: the guard looks there.
+    if (coupled_) checkEquilibrium(x, observer);
+    else if (hasDynamics() && spec_.solver.accuracy > 0.0) chooseByAccuracy(x, observer);
     return r;
   }
   r = solve::solveStatics(*sys_, x, spec_.statics, observer);
@@ -194,6 +198,17 @@ solve::RunResult FarmRun::dynamics(VecX& x, solve::Observer& observer) {
   } unhook{checks_};
   return solve::runDynamics(*sys_, x, *integrator, step_.dt, spec_.solver.duration, recordEvery(), observer, 0.0,
                             guard);
+}
+
+void FarmRun::advance(VecX& x, double t, double span, solve::Integrator& integrator) {
+  struct Quiet final : solve::Observer {
+    void record(double, const system::System&) override {}
+  } quiet;
+  solve::GuardOptions guard;
+  guard.refuse = !force_;
+  guard.dt_margin = spec_.solver.dt_margin;
+  guard.run_duration = spec_.solver.duration;
+  solve::runDynamics(*sys_, x, integrator, step_.dt, span, 1L << 40, quiet, t, guard);
 }
 
 }  // namespace moorfarm::app

@@ -1,7 +1,9 @@
 #pragma once
-// One farm on the ranks of a communicator: what `moorfarm run` and every case of a batch do.
-// The farm is split by mooring cluster when there are several ranks, the system built, and the
-// time step chosen (an unstable dt refused) before anything runs.
+// One farm on the ranks of a communicator: the driver of `moorfarm run`, of every case of a
+// batch and of the coupling API (app/Coupling.hpp). The farm is split by mooring cluster when
+// there are several ranks, the system built, and the time step chosen (an unstable dt
+// refused) before anything runs; then the static equilibrium and the guard on it, and the
+// dynamics: the whole run with its records, or a coupled code's steps one by one.
 #include <mpi.h>
 
 #include <iosfwd>
@@ -19,8 +21,9 @@ namespace moorfarm::app {
 
 /// A farm split over the ranks of comm (collective): the partition by mooring cluster, each
 /// object's rank, and the exchange that links the parts; on one rank everything is its own and
-/// there is no exchange. Throws InputError, alike on every rank, for a partition that cannot be
-/// made (more ranks than clusters).
+/// there is no exchange, and MPI_COMM_NULL is one rank without MPI (no MPI call is made).
+/// Throws InputError, alike on every rank, for a partition that cannot be made (more ranks
+/// than clusters).
 struct FarmSplit {
   system::Ownership own;
   parallel::Partition part;
@@ -28,20 +31,34 @@ struct FarmSplit {
 };
 FarmSplit splitFarm(const system::FarmSpec& spec, MPI_Comm comm);
 
+struct FarmRunOptions {
+  bool force = false;  ///< run a dt above the stable estimate instead of refusing it
+  /// The steps are a coupled code's (app/Coupling.hpp), taken with advance(): a step chosen by
+  /// solver.cfl is not shortened to fall on output.interval (the coupler's step must be a
+  /// whole number of it), and the guard chooses it again at the equilibrium whatever
+  /// solver.duration says.
+  bool coupled = false;
+};
+
 class FarmRun {
  public:
-  /// Collective over comm. Throws InputError (the same on every rank) for a partition that
-  /// cannot be made or a dt above the stable estimate without `force`.
-  FarmRun(const system::FarmSpec& spec, MPI_Comm comm, bool force);
+  /// Collective over comm (MPI_COMM_NULL: this process alone, without MPI). Throws
+  /// InputError (the same on every rank) for a partition that cannot be made or a dt above
+  /// the stable estimate without `force`.
+  FarmRun(const system::FarmSpec& spec, MPI_Comm comm, FarmRunOptions options);
+  FarmRun(const system::FarmSpec& spec, MPI_Comm comm, bool force) : FarmRun(spec, comm, FarmRunOptions{force, false}) {}
 
   system::System& system() { return *sys_; }
+  const system::System& system() const { return *sys_; }
+  /// This process's rank in the communicator (0 alone).
+  int rank() const { return own_.rank; }
   const system::FarmSpec& spec() const { return spec_; }
   const solve::TimeStepChoice& step() const { return step_; }
   /// The partition (empty on one rank).
   const parallel::Partition& partition() const { return part_; }
   /// The exchange between ranks (null on one rank).
   parallel::MpiExchange* exchange() { return exchange_.get(); }
-  bool hasDynamics() const { return spec_.solver.duration > 0.0; }
+  bool hasDynamics() const { return coupled_ || spec_.solver.duration > 0.0; }
   /// Steps between records: output.interval / dt, rounded (at least 1).
   long recordEvery() const;
   /// Records the result file will hold: one every output.interval, t = 0 included (1 for statics only).
@@ -52,6 +69,7 @@ class FarmRun {
   /// a step chosen by solver.cfl follows it, a given solver.dt it no longer allows is refused
   /// (InputError) unless forced. With solver.accuracy the pilot then chooses scheme and step
   /// from the equilibrium (or from x, statics disabled): accuracy().
+  /// A coupled farm (FarmRunOptions::coupled) without statics: the guard looks at x as it is.
   /// `observer` hears progress (statics, the pilot).
   solve::StaticsResult statics(VecX& x, solve::Observer* observer);
   /// Take x as the equilibrium without solving: one that statics() found for a farm differing
@@ -67,6 +85,11 @@ class FarmRun {
   /// The in-run accuracy checks of the last dynamics() (null without solver.accuracy or with
   /// solver.accuracy_checks 0).
   const solve::AccuracyCheck* accuracyChecks() const { return checks_.get(); }
+  /// A coupled code's step: x from time t over `span` (a whole number of step()) with
+  /// `integrator` (the coupling's own, whose history a restore returns to), no records; the
+  /// guard refuses a step that has become unstable (a failure, new seabed contact) unless
+  /// forced.
+  void advance(VecX& x, double t, double span, solve::Integrator& integrator);
 
  private:
   system::FarmSpec spec_;
@@ -75,6 +98,7 @@ class FarmRun {
   std::unique_ptr<system::System> sys_;
   solve::TimeStepChoice step_{0.0, {}};
   bool force_ = false;
+  bool coupled_ = false;
   system::Ownership own_;
   std::unique_ptr<system::System> pilot_sys_;  // the system of the pilot run under way
   std::optional<solve::AccuracyChoice> accuracy_;
