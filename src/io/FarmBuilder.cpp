@@ -377,7 +377,7 @@ void buildFarm(const Field& root, const std::vector<Field>& sources, const std::
     const keys::Section& k = keys::section("breaking");
     br.expectMap(k.names());
     spec.breaking.enabled = br.boolean("enabled", spec.breaking.enabled);
-    spec.breaking.scale = br.number("scale", spec.breaking.scale, k["scale"].range);
+    keys::readBound(br, k, spec.breaking);  // scale
   }
   if (spec.breaking.enabled) b.addBreakPoints();
   if (spec.platforms.size() + spec.bodies.size() > static_cast<std::size_t>(kMaxPlatforms))

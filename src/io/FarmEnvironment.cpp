@@ -109,10 +109,7 @@ env::Environment readEnvironment(const Field& f, const std::string& base_dir) {
     const Field s = f["seabed"];
     const keys::Section& b = keys::section("environment.seabed");
     s.expectMap(b.names());
-    e.seabed.stiffness = s.number("stiffness", e.seabed.stiffness, b["stiffness"].range);
-    e.seabed.damping = s.number("damping", e.seabed.damping, b["damping"].range);
-    e.seabed.friction = s.number("friction", e.seabed.friction, b["friction"].range);
-    e.seabed.friction_velocity = s.number("friction_velocity", e.seabed.friction_velocity, b["friction_velocity"].range);
+    keys::readBound(s, b, e.seabed);
   }
   if (f.has("current")) {
     std::vector<double> z;
@@ -162,8 +159,7 @@ model::LineType readLineType(const Field& f, const std::string& name) {
   f.expectMap(k.names());
   model::LineType t;
   t.name = name;
-  t.diameter = keys::read(f, k["diameter"], 0.0);
-  t.mass_per_length = keys::read(f, k["mass_per_length"], 0.0);
+  keys::readBound(f, k, t);  // the plain numbers; EA and BA may be tables
   const Field ea = f["EA"];
   if (ea.isSequence()) {
     t.EA_table = readCurve(ea);
@@ -179,9 +175,6 @@ model::LineType readLineType(const Field& f, const std::string& name) {
     else
       t.BA = ba.number(k["BA"].range);
   }
-  for (auto [key, value] : {std::pair{"Cd", &t.Cd}, {"Ca", &t.Ca}, {"CdAx", &t.CdAx}, {"CaAx", &t.CaAx}, {"EI", &t.EI},
-                            {"breaking_strength", &t.breaking_strength}})
-    *value = keys::read(f, k[key], k[key].fallback);
   return t;
 }
 
@@ -192,9 +185,7 @@ model::RodType readRodType(const Field& f, const std::string& name) {
   t.name = name;
   // mass_per_length 0: a member of a body or platform whose structure the body carries (a free
   // rod needs mass).
-  for (auto [key, value] : {std::pair{"diameter", &t.diameter}, {"mass_per_length", &t.mass_per_length},
-                            {"Cd", &t.Cd}, {"Ca", &t.Ca}, {"CdAx", &t.CdAx}, {"CdEnd", &t.CdEnd}, {"CaEnd", &t.CaEnd}})
-    *value = keys::read(f, k[key], k[key].fallback);
+  keys::readBound(f, k, t);
   return t;
 }
 

@@ -65,8 +65,7 @@ PointDef readPoint(const Field& f, const std::string& name, bool in_template) {
   f.expectMap(k.names({kind}));
   if (kind == "free" || kind == "body") {
     p.kind = kind == "free" ? PointKind::Free : PointKind::Body;
-    for (auto [key, value] : {std::pair{"mass", &p.mass}, {"volume", &p.volume}, {"CdA", &p.CdA}, {"Ca", &p.Ca}})
-      *value = keys::read(f, k[key], k[key].fallback);
+    keys::readBound(f, k, p);
   } else {
     p.kind = kind == "fixed" ? PointKind::Fixed : PointKind::Coupled;
   }
@@ -377,15 +376,14 @@ void readStatics(const Field& f, system::StaticsSpec& s) {
   f.expectMap(k.names());
   s.enabled = f.boolean("enabled", s.enabled);
   s.relax_masses = f.boolean("relax_masses", s.relax_masses);
-  s.tolerance = f.number("tolerance", s.tolerance, k["tolerance"].range);
+  keys::readBound(f, k, s);  // tolerance, cfl
   s.max_iterations = keys::readInteger(f, k["max_iterations"], s.max_iterations);
-  s.cfl = f.number("cfl", s.cfl, k["cfl"].range);
 }
 
 void readOutput(const Field& f, system::OutputSpec& o) {
   const keys::Section& k = keys::section("output");
   f.expectMap(k.names());
-  o.interval = f.number("interval", o.interval, k["interval"].range);
+  keys::readBound(f, k, o);  // interval
   o.points = f.boolean("points", o.points);
   o.node_positions = f.boolean("node_positions", o.node_positions);
   o.segment_tensions = f.boolean("segment_tensions", o.segment_tensions);

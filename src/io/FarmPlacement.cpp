@@ -181,8 +181,7 @@ void FarmBuilder::addSharedLine(const Field& f, const std::string& name,
       p.name = objectName(it["point"], it["point"].text());
       p.kind = PointKind::Free;
       p.position = at;
-      for (auto [key, value] : {std::pair{"mass", &p.mass}, {"volume", &p.volume}, {"CdA", &p.CdA}, {"Ca", &p.Ca}})
-        *value = keys::read(it, entry_keys[key], entry_keys[key].fallback);
+      keys::readBound(it, entry_keys, p);  // mass, volume, CdA, Ca
       addPoint(p, it["point"]);
       in_point[i] = out_point[i] = p.name;
     } else if (it.has("rod")) {

@@ -94,6 +94,15 @@ inline Key within(Key k, Range r) {
   return k;
 }
 
+/// A number key read into `member` of its section's struct T (keys::readBound).
+template <class T>
+Key bound(Key k, double T::*member) {
+  k.member = [member](void* into) -> double& { return static_cast<T*>(into)->*member; };
+  k.owner = std::type_index(typeid(T));
+  k.initial = [member] { return T{}.*member; };
+  return k;
+}
+
 /// A map that may instead be the word `none` (it then removes an extended template's).
 inline Key orNone(Key k) {
   k.or_none = true;

@@ -7,7 +7,11 @@
 #include <utility>
 #include <vector>
 
+#include "env/Environment.hpp"
 #include "io/KeyRows.hpp"
+#include "model/LineType.hpp"
+#include "model/Rod.hpp"
+#include "system/FarmSpec.hpp"
 
 namespace moorfarm::io::keys {
 
@@ -126,12 +130,12 @@ std::vector<Section> rows() {
   t.push_back(Section{
       "environment.seabed",
       {
-          number("stiffness", "Pa/m", nonNegative("Pa/m"), 3.0e6, "3.0e6",
-                 "kbot: vertical contact stiffness per unit contact area (diameter x node length)"),
-          number("damping", "Pa s/m", nonNegative("Pa s/m"), 3.0e5, "3.0e5", "cbot: vertical contact damping per unit area"),
-          number("friction", "-", non_negative, 0.0, "0", "Coulomb coefficient of the horizontal friction on grounded nodes"),
-          number("friction_velocity", "m/s", positive("m/s"), 0.01, "0.01",
-                 "below this sliding speed friction grows linearly from 0 (regularised Coulomb)"),
+          bound(number("stiffness", "Pa/m", nonNegative("Pa/m"), 3.0e6, "3.0e6",
+                 "kbot: vertical contact stiffness per unit contact area (diameter x node length)"), &env::Seabed::stiffness),
+          bound(number("damping", "Pa s/m", nonNegative("Pa s/m"), 3.0e5, "3.0e5", "cbot: vertical contact damping per unit area"), &env::Seabed::damping),
+          bound(number("friction", "-", non_negative, 0.0, "0", "Coulomb coefficient of the horizontal friction on grounded nodes"), &env::Seabed::friction),
+          bound(number("friction_velocity", "m/s", positive("m/s"), 0.01, "0.01",
+                 "below this sliding speed friction grows linearly from 0 (regularised Coulomb)"), &env::Seabed::friction_velocity),
       }});
   t.push_back(Section{
       "environment.current[]",
@@ -145,9 +149,9 @@ std::vector<Section> rows() {
   t.push_back(Section{
       "line_types.NAME",
       {
-          required(number("diameter", "m", positive("m"), 0.0, "",
-                          "volume-equivalent diameter d: buoyancy, drag, added mass, seabed contact width")),
-          required(number("mass_per_length", "kg/m", positive("kg/m"), 0.0, "", "dry mass per unstretched length")),
+          bound(required(number("diameter", "m", positive("m"), 0.0, "",
+                          "volume-equivalent diameter d: buoyancy, drag, added mass, seabed contact width")), &model::LineType::diameter),
+          bound(required(number("mass_per_length", "kg/m", positive("kg/m"), 0.0, "", "dry mass per unstretched length")), &model::LineType::mass_per_length),
           required(orTable(number("EA", "N", positive("N"), 0.0, "",
                                 "axial stiffness; or `[[strain, tension], ...]` (strain >= 0, strictly increasing; "
                                 "linear in between, end slopes beyond). Tension is never compressive"))),
@@ -157,33 +161,33 @@ std::vector<Section> rows() {
                        "`[[strain_rate, force], ...]`. Without it the line has no internal damping, and the "
                        "stable-step guard holds its undamped axial modes to a short step with euler/rk2/heun/ab2 "
                        "(see the guard)")),
-          number("Cd", "-", non_negative, 0.0, "0", "transverse drag coefficient on the diameter"),
-          number("Ca", "-", non_negative, 0.0, "0", "transverse added-mass coefficient"),
-          number("CdAx", "-", non_negative, 0.0, "0", "tangential drag coefficient on the circumference pi d"),
-          number("CaAx", "-", non_negative, 0.0, "0", "tangential added-mass coefficient"),
-          number("EI", "N m^2", nonNegative("N m^2"), 0.0, "0",
+          bound(number("Cd", "-", non_negative, 0.0, "0", "transverse drag coefficient on the diameter"), &model::LineType::Cd),
+          bound(number("Ca", "-", non_negative, 0.0, "0", "transverse added-mass coefficient"), &model::LineType::Ca),
+          bound(number("CdAx", "-", non_negative, 0.0, "0", "tangential drag coefficient on the circumference pi d"), &model::LineType::CdAx),
+          bound(number("CaAx", "-", non_negative, 0.0, "0", "tangential added-mass coefficient"), &model::LineType::CaAx),
+          bound(number("EI", "N m^2", nonNegative("N m^2"), 0.0, "0",
                  "bending stiffness; 0 skips bending entirely. Discrete bending energy (EI / l_seg)(1 - cos angle) "
                  "at every internal node; line ends are pinned (no end moments) except on a rod end, where the "
-                 "line is clamped to the rod's axis (`lines.NAME.rod_ends`)"),
-          number("breaking_strength", "N", nonNegative("N"), 0.0, "0",
+                 "line is clamped to the rod's axis (`lines.NAME.rod_ends`)"), &model::LineType::EI),
+          bound(number("breaking_strength", "N", nonNegative("N"), 0.0, "0",
                  "minimum breaking load: with `breaking.enabled`, the line breaks where its tension first exceeds "
-                 "`breaking.scale` x this (0: not given, never breaks)"),
+                 "`breaking.scale` x this (0: not given, never breaks)"), &model::LineType::breaking_strength),
       }});
   t.push_back(Section{
       "rod_types.NAME",
       {
-          required(number("diameter", "m", positive("m"), 0.0, "", "d")),
-          required(number("mass_per_length", "kg/m", nonNegative("kg/m"), 0.0, "",
+          bound(required(number("diameter", "m", positive("m"), 0.0, "", "d")), &model::RodType::diameter),
+          bound(required(number("mass_per_length", "kg/m", nonNegative("kg/m"), 0.0, "",
                           "a solid cylinder's inertia follows (axial m d^2 / 8); 0 for a member whose body carries "
-                          "the structure's mass (`attachment: body` or coupled), refused for a free or pinned rod")),
-          number("Cd", "-", non_negative, 0.0, "0", "transverse drag coefficient on d"),
-          number("Ca", "-", non_negative, 0.0, "0", "transverse added-mass coefficient on the volume"),
-          number("CdAx", "-", non_negative, 0.0, "0", "axial skin drag on the circumference pi d"),
-          number("CdEnd", "-", non_negative, 0.0, "0",
+                          "the structure's mass (`attachment: body` or coupled), refused for a free or pinned rod")), &model::RodType::mass_per_length),
+          bound(number("Cd", "-", non_negative, 0.0, "0", "transverse drag coefficient on d"), &model::RodType::Cd),
+          bound(number("Ca", "-", non_negative, 0.0, "0", "transverse added-mass coefficient on the volume"), &model::RodType::Ca),
+          bound(number("CdAx", "-", non_negative, 0.0, "0", "axial skin drag on the circumference pi d"), &model::RodType::CdAx),
+          bound(number("CdEnd", "-", non_negative, 0.0, "0",
                  "end drag on the end area pi d^2 / 4, axial, at each wet end (the waves' pressure on the end faces "
-                 "acts whatever it is)"),
-          number("CaEnd", "-", non_negative, 0.0, "0",
-                 "end added mass on a hemisphere pi d^3 / 12, axial, at each wet end"),
+                 "acts whatever it is)"), &model::RodType::CdEnd),
+          bound(number("CaEnd", "-", non_negative, 0.0, "0",
+                 "end added mass on a hemisphere pi d^3 / 12, axial, at each wet end"), &model::RodType::CaEnd),
       }});
   t.push_back(Section{
       "solver",
@@ -222,12 +226,12 @@ std::vector<Section> rows() {
                   "relax to static equilibrium before the dynamic run; a scene where something free has nothing to "
                   "hold it (no line, no hydrostatic stiffness: no equilibrium exists) is refused with a message "
                   "saying to set this false"),
-          number("tolerance", "m/s^2", Range{0.0, kInf, true, false, "m/s^2"}, 1e-4, "1e-4",
-                 "converged when every node's residual acceleration (velocities zero) is below this"),
+          bound(number("tolerance", "m/s^2", Range{0.0, kInf, true, false, "m/s^2"}, 1e-4, "1e-4",
+                 "converged when every node's residual acceleration (velocities zero) is below this"), &system::StaticsSpec::tolerance),
           integer("max_iterations", "-", 1, 2000000000, 500000, "pseudo-time steps before giving up with an error"),
-          number("cfl", "-", Range{0.0, 0.41, true, false, kStableFraction}, 0.3, "0.3",
+          bound(number("cfl", "-", Range{0.0, 0.41, true, false, kStableFraction}, 0.3, "0.3",
                  "pseudo-time step as a fraction of the estimate (0.41 is the stability limit of the relaxation "
-                 "scheme for critically damped modes)"),
+                 "scheme for critically damped modes)"), &system::StaticsSpec::cfl),
           boolean("relax_masses", true,
                   "bodies relax with their mass matrix scaled down (never up) until their modes on their lines and "
                   "hydrostatics, and the damping their lines give them, are as fast as the pseudo-time step "
@@ -237,8 +241,8 @@ std::vector<Section> rows() {
   t.push_back(Section{
       "output",
       {
-          number("interval", "s", Range{0.0, kInf, true, false, "s"}, 1.0, "1",
-                 "time between records (rounded to a whole number of steps)"),
+          bound(number("interval", "s", Range{0.0, kInf, true, false, "s"}, 1.0, "1",
+                 "time between records (rounded to a whole number of steps)"), &system::OutputSpec::interval),
           boolean("points", true, "write `/points/position` and `/points/force`"),
           boolean("node_positions", false,
                   "write `/lines/node_position` (and the lines in the XDMF for ParaView: "
@@ -251,8 +255,8 @@ std::vector<Section> rows() {
           boolean("enabled", false,
                   "lines whose type gives `breaking_strength` break where their tension first exceeds scale x "
                   "breaking_strength"),
-          number("scale", "-", Range{0.0, kInf, true, false, "-"}, 1.0, "1",
-                 "multiplies every breaking strength (a load-case study can vary it)"),
+          bound(number("scale", "-", Range{0.0, kInf, true, false, "-"}, 1.0, "1",
+                 "multiplies every breaking strength (a load-case study can vary it)"), &system::BreakingSpec::scale),
       }});
   objectSections(t);
   return t;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "io/KeyRows.hpp"
+#include "model/Point.hpp"
 
 namespace moorfarm::io::keys::row {
 
@@ -268,10 +269,12 @@ void sharedLineSections(std::vector<Section>& t) {
                          "the piece's height; it is laid on the straight line from `from` to `to` at its share of the "
                          "length"),
                   kPieces),
-          applies(number("mass", "kg", nonNegative("kg"), 0.0, "0", "a clump's mass"), "point"),
-          applies(number("volume", "m^3", nonNegative("m^3"), 0.0, "0", "a buoy's displaced volume"), "point"),
-          applies(number("CdA", "m^2", nonNegative("m^2"), 0.0, "0", "drag coefficient x area"), "point"),
-          applies(number("Ca", "-", nonNegative("-"), 0.0, "0", "added-mass coefficient on the volume"), "point"),
+          applies(bound(number("mass", "kg", nonNegative("kg"), 0.0, "0", "a clump's mass"), &model::Point::mass), "point"),
+          applies(bound(number("volume", "m^3", nonNegative("m^3"), 0.0, "0", "a buoy's displaced volume"), &model::Point::volume),
+                  "point"),
+          applies(bound(number("CdA", "m^2", nonNegative("m^2"), 0.0, "0", "drag coefficient x area"), &model::Point::CdA), "point"),
+          applies(bound(number("Ca", "-", nonNegative("-"), 0.0, "0", "added-mass coefficient on the volume"), &model::Point::Ca),
+                  "point"),
           applies(typed("attach", Type::NameOrList, "", "the template's one point", "",
                         "the template's point the sections end at, or `[POINT_BEFORE, POINT_AFTER]`"),
                   "template"),
@@ -310,11 +313,16 @@ void objectSections(std::vector<Section>& t) {
                   "in a template: coupled, in the platform frame about its reference point; fixed and free, x, y "
                   "relative to the placement (turned with its heading), z absolute. At the farm level: global, or in "
                   "the body's frame for `body`"),
-          applies(number("mass", "kg", nonNegative("kg"), 0.0, "0",
-                    "a massless free point joins lines and carries their end nodes' mass"), "free, body"),
-          applies(number("volume", "m^3", nonNegative("m^3"), 0.0, "0", "displaced volume (buoyancy)"), "free, body"),
-          applies(number("CdA", "m^2", nonNegative("m^2"), 0.0, "0", "drag coefficient x area"), "free, body"),
-          applies(number("Ca", "-", non_negative, 0.0, "0", "added-mass coefficient on the volume"), "free, body"),
+          applies(bound(number("mass", "kg", nonNegative("kg"), 0.0, "0",
+                                 "a massless free point joins lines and carries their end nodes' mass"),
+                          &model::Point::mass),
+                    "free, body"),
+          applies(bound(number("volume", "m^3", nonNegative("m^3"), 0.0, "0", "displaced volume (buoyancy)"), &model::Point::volume),
+                  "free, body"),
+          applies(bound(number("CdA", "m^2", nonNegative("m^2"), 0.0, "0", "drag coefficient x area"), &model::Point::CdA),
+                  "free, body"),
+          applies(bound(number("Ca", "-", non_negative, 0.0, "0", "added-mass coefficient on the volume"), &model::Point::Ca),
+                  "free, body"),
       }});
   t.push_back(Section{
       "rods.NAME",

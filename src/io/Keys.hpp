@@ -13,7 +13,10 @@
 // (io/FarmEnvironment.cpp, io/FarmObjects.cpp, io/FarmBuilder.cpp) take the allowed keys,
 // ranges and defaults from it; what a row cannot say (a value checked against another key, a
 // table file's columns) stays in the reader, and the row's `allowed` says it.
+#include <cmath>
+#include <functional>
 #include <string>
+#include <typeindex>
 #include <utility>
 #include <vector>
 
@@ -61,6 +64,13 @@ struct Key {
   /// `body` has the keys of "bodies.NAME".
   std::string of;
   bool or_none = false;  ///< a Map that may be the word `none` instead
+  /// A number key bound to the member of its section's struct that holds it (`row::bound`):
+  /// readBound() reads every bound key of a section into the struct, so the row is the key's
+  /// one place in the reader. `owner` is the struct's type; `initial` the member's value in a
+  /// default-made struct (KeyTable.* holds it to `fallback`).
+  std::function<double&(void*)> member;
+  std::type_index owner = typeid(void);
+  std::function<double()> initial;
 
   /// The allowed values as the reference shows them: "> 0", "(0, 10]", "1e-09 .. 1000", a list.
   std::string allowedText() const;
@@ -93,6 +103,17 @@ const Section& section(const std::string& path);
 double read(const Field& f, const Key& k, double fallback);
 /// The same for an integer key (required, or `fallback` when absent), within its bounds.
 int readInteger(const Field& f, const Key& k, int fallback);
+/// Every key of `s` bound to a member of T (`Key::member`), in the table's order: a required
+/// one read, another read when given (else the member keeps its value, the default), each
+/// within its range.
+template <class T>
+void readBound(const Field& f, const Section& s, T& into) {
+  for (const Key& k : s.keys)
+    if (k.member && k.owner == std::type_index(typeid(T))) {
+      double& v = k.member(&into);
+      v = read(f, k, v);
+    }
+}
 /// A Vector3 key's value (which must be there), each number within the key's range.
 Vec3 readVector3(const Field& f, const Key& k);
 /// A Vector6 key's six numbers, each within the key's range.

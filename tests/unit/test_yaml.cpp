@@ -714,6 +714,43 @@ TEST(KeyTable, DefaultsAreTheSpecsDefaultsAndSchemesAreTheIntegrators) {
   EXPECT_EQ(fallback("rod_types.NAME", "CaEnd"), rod.CaEnd);
 }
 
+TEST(KeyTable, EveryBoundKeysDefaultIsItsStructsAndReadsIntoItsMember) {
+  // A key bound to a struct's member (readBound) has the member's default-made value as its
+  // table default (both "derived", NaN, for a default the reader works out), and a farm
+  // that sets it changes that member and no other bound one.
+  int bound = 0;
+  for (const io::keys::Section& section : io::keys::table())
+    for (const io::keys::Key& key : section.keys) {
+      if (!key.member) continue;
+      ++bound;
+      ASSERT_TRUE(key.initial) << section.path << "." << key.name;
+      const double initial = key.initial();
+      if (key.required) continue;
+      if (std::isnan(key.fallback)) EXPECT_TRUE(std::isnan(initial)) << section.path << "." << key.name;
+      else EXPECT_EQ(key.fallback, initial) << section.path << "." << key.name;
+    }
+  EXPECT_GE(bound, 27);  // seabed 4, line types 8, rod types 7, points 4, shared-line points 4, ...
+  // Read into its own member: each bound number of a line type, set to a value in its range
+  // that no default has, lands there.
+  const std::string farm = std::string(kBase);
+  const io::keys::Section& lt = io::keys::section("line_types.NAME");
+  for (const io::keys::Key& key : lt.keys) {
+    if (!key.member) continue;
+    const double v = key.name == "diameter" ? 0.0777 : 0.123456;
+    const auto spec = io::readFarm(testfarms::writeTmp("yaml_case.yaml", farm),
+                                   {"line_types.chain." + key.name + "=" + std::to_string(v)});
+    model::LineType t = spec.line_types.at(0);
+    EXPECT_EQ(key.member(&t), std::stod(std::to_string(v))) << key.name;
+    // Every other bound member keeps the file's value.
+    const auto base = io::readFarm(testfarms::writeTmp("yaml_case.yaml", farm)).line_types.at(0);
+    for (const io::keys::Key& other : lt.keys)
+      if (other.member && other.name != key.name) {
+        model::LineType b = base;
+        EXPECT_EQ(other.member(&t), other.member(&b)) << key.name << " moved " << other.name;
+      }
+  }
+}
+
 TEST(KeyTable, TheReaderHoldsEveryNumberToItsRangeAndEverySectionToItsKeys) {
   // Every number of every section in the table, set just outside its range (at an open end,
   // the end itself), is refused naming the dotted key; at the range's closed end, or just
