@@ -1,6 +1,8 @@
 #pragma once
 // Water, seabed and current: what every object needs to know about its surroundings.
 // This layer answers "what is the water doing at (x, t)".
+#include <cmath>
+#include <limits>
 #include <vector>
 
 #include "core/Types.hpp"
@@ -14,8 +16,11 @@ namespace moorfarm::env {
 struct Seabed {
   double stiffness = 3.0e6;         ///< kbot [Pa/m]
   double damping = 3.0e5;           ///< cbot [Pa s/m]
-  double friction = 0.0;            ///< Coulomb coefficient mu [-]
+  double friction = 0.0;            ///< Coulomb coefficient mu [-] (across a line)
   double friction_velocity = 0.01;  ///< sliding speed at which full friction develops [m/s]
+  /// Coulomb coefficient along a line's axis [-]; NaN: `friction` (isotropic).
+  double friction_axial = std::numeric_limits<double>::quiet_NaN();
+  double axialFriction() const { return std::isnan(friction_axial) ? friction : friction_axial; }
 };
 
 /// A current given as velocity at a list of depths, linear in between and constant beyond.

@@ -133,7 +133,16 @@ std::vector<Section> rows() {
           bound(number("stiffness", "Pa/m", nonNegative("Pa/m"), 3.0e6, "3.0e6",
                  "kbot: vertical contact stiffness per unit contact area (diameter x node length)"), &env::Seabed::stiffness),
           bound(number("damping", "Pa s/m", nonNegative("Pa s/m"), 3.0e5, "3.0e5", "cbot: vertical contact damping per unit area"), &env::Seabed::damping),
-          bound(number("friction", "-", non_negative, 0.0, "0", "Coulomb coefficient of the horizontal friction on grounded nodes"), &env::Seabed::friction),
+          bound(number("friction", "-", non_negative, 0.0, "0",
+                       "Coulomb coefficient of the horizontal friction on grounded nodes (across the line, and along "
+                       "it without `friction_axial`)"),
+                &env::Seabed::friction),
+          bound(derived(number("friction_axial", "-", non_negative, 0.0, "",
+                               "Coulomb coefficient of the friction along the line's axis (a chain slides more easily "
+                               "along its length than across it): on the part of a grounded node's velocity along the "
+                               "line's horizontal direction"),
+                        "`friction`"),
+                &env::Seabed::friction_axial),
           bound(number("friction_velocity", "m/s", positive("m/s"), 0.01, "0.01",
                  "below this sliding speed friction grows linearly from 0 (regularised Coulomb)"), &env::Seabed::friction_velocity),
       }});

@@ -20,12 +20,13 @@ struct NodeCoefficients {
   double inertia_n = 0.0, inertia_t = 0.0;      // rho V (1 + Ca), rho V (1 + CaAx) [kg]
   double z_bed = 0.0, bed_k = 0.0, bed_c = 0.0;  // seabed height [m], contact stiffness, damping
   double mu = 0.0, v_slip = 1.0;                 // friction coefficient, friction velocity [m/s]
+  double mu_axial = 0.0;                         // the axial coefficient's excess over mu [-]
 };
 
 /// The one definition of a node's load (paper eqs. 3-4 and the seabed), added to f, which
 /// holds the segments' axial forces: weight and buoyancy, Morison drag on the water's velocity
 /// relative to the node split along and across the unit tangent t, seabed contact with
-/// regularised Coulomb friction, and the Morison inertia of the accelerating water. `share` is
+/// regularised Coulomb friction (mu across the line, mu + mu_axial along it), and the Morison inertia of the accelerating water. `share` is
 /// the node's part of a segment's length (1 inside, 1/2 at an end), `wet` the wet part of it,
 /// which carries buoyancy, drag and the water's inertia (the node's own weight stays whole).
 /// The internal nodes' SIMD loop and the end nodes both call it: each term switched off at
@@ -33,7 +34,7 @@ struct NodeCoefficients {
 /// from vectorising it). Scalar and branch-free, so it inlines into the loop's lanes; forced
 /// to (GCC 12 left the OC4 line's evaluation 4-6 % slower at 20 and 40 segments otherwise:
 /// tests/bench/bench_line_kernel, AMD EPYC, the README's build, 2026-12-24).
-template <bool Drag, bool Grounded, bool Surface, bool Current, bool Inertia>
+template <bool Drag, bool Grounded, bool Axial, bool Surface, bool Current, bool Inertia>
 [[gnu::always_inline]] inline void addNodeLoad(const NodeCoefficients& k, double share, double wet, double tx, double ty, double tz,
                         double z, double vx, double vy, double vz, double cx, double cy, double cz, double wax,
                         double way, double waz, double& fx, double& fy, double& fz) {
@@ -60,10 +61,18 @@ template <bool Drag, bool Grounded, bool Surface, bool Current, bool Inertia>
     const double spring = k.bed_k * pen - k.bed_c * vz;
     const double normal = pen > 0.0 && spring > 0.0 ? share * spring : 0.0;
     fz += normal;
-    const double vh = std::sqrt(vx * vx + vy * vy);
-    const double c = k.mu * normal / (vh > k.v_slip ? vh : k.v_slip);
+    const double vh = std::sqrt(vx * vx + vy * vy), slip = vh > k.v_slip ? vh : k.v_slip;
+    const double c = k.mu * normal / slip;
     fx -= c * vx;
     fy -= c * vy;
+    if constexpr (Axial) {
+      // Along the line: mu_axial more on the velocity's part along the tangent's horizontal
+      // direction h, (v . h) h = (v . t_h) t_h / |t_h|^2 (bounded for a tangent near vertical).
+      const double th2 = tx * tx + ty * ty;
+      const double ca = k.mu_axial * normal / slip * (vx * tx + vy * ty) / (th2 > 1e-12 ? th2 : 1e-12);
+      fx -= ca * tx;
+      fy -= ca * ty;
+    }
   }
   if constexpr (Inertia) {
     // Froude-Krylov plus added mass, across and along the tangent.
@@ -95,7 +104,7 @@ struct NodeKernel {
 };
 
 // One loop per combination of terms, each compiled without the others.
-template <bool Drag, bool Grounded, bool Surface, bool Current, bool Inertia>
+template <bool Drag, bool Grounded, bool Axial, bool Surface, bool Current, bool Inertia>
 MOORFARM_HOT void runNodeKernel(const NodeKernel& k) {
   const int m = k.m;
   const double *__restrict sx = k.sx, *__restrict sy = k.sy, *__restrict sz = k.sz;
@@ -128,7 +137,7 @@ MOORFARM_HOT void runNodeKernel(const NodeKernel& k) {
     double fx = ten[i] * sx[i] - ten[j] * sx[j];
     double fy = ten[i] * sy[i] - ten[j] * sy[j];
     double fz = ten[i] * sz[i] - ten[j] * sz[j];
-    addNodeLoad<Drag, Grounded, Surface, Current, Inertia>(
+    addNodeLoad<Drag, Grounded, Axial, Surface, Current, Inertia>(
         load, 1.0, f, tx, ty, tz, pz[i], vx[i], vy[i], vz[i], Current ? cx[j] : 0.0, Current ? cy[j] : 0.0,
         Current ? cz[j] : 0.0, Inertia ? wax[j] : 0.0, Inertia ? way[j] : 0.0, Inertia ? waz[j] : 0.0, fx, fy, fz);
     fx += bx[i], fy += by[i], fz += bz[i];  // zero without bending stiffness
@@ -389,17 +398,19 @@ void Line::evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& 
   load.inertia_n = inertia_n_, load.inertia_t = inertia_t_;
   load.z_bed = -env_->depth, load.bed_k = bed_k_, load.bed_c = bed_c_;
   load.mu = env_->seabed.friction, load.v_slip = env_->seabed.friction_velocity;
+  load.mu_axial = env_->seabed.axialFriction() - env_->seabed.friction;
   const bool surface = surfaced_;
   if (m > 0) {
     bool grounded = false;
     if (has_seabed_)
       for (int i = 1; i < n; ++i) grounded |= pz[i] < load.z_bed;  // contact only where it happens
     grounded_ = grounded;
-    const bool friction = grounded && load.mu > 0.0;
+    const bool friction = grounded && (load.mu > 0.0 || load.mu_axial != 0.0);
     NodeKernel k;
     k.m = m;
     k.load = load;
     k.load.mu = friction ? load.mu : 0.0;
+    k.load.mu_axial = friction ? load.mu_axial : 0.0;
     k.wet = surface ? wet_.data() : nullptr;
     k.dry_mass = dry_mass_, k.added_iso = mass_iso_ - dry_mass_, k.added_axial = mass_axial_;
     k.sx = sx, k.sy = sy, k.sz = sz, k.ten = ten;
@@ -411,14 +422,18 @@ void Line::evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& 
     k.axial_fraction = added_axial ? mass_axial_ / (mass_iso_ + mass_axial_) : 0.0;
     k.inv_mass = 1.0 / mass_iso_;
     // Only the terms the scene needs: each switch picks a kernel compiled without the others.
+    // Friction along the line unlike across it only where the line touches the seabed.
+    const bool axial = friction && load.mu_axial != 0.0;
     withFlag(drag, [&](auto D) {
-      withFlag(grounded, [&](auto G) {
+      auto onBed = [&](auto G, auto A) {
         withFlag(surface, [&](auto S) {
           withFlag(current, [&](auto C) {
-            withFlag(waves, [&](auto I) { runNodeKernel<D(), G(), S(), C(), I()>(k); });
+            withFlag(waves, [&](auto I) { runNodeKernel<D(), G(), A(), S(), C(), I()>(k); });
           });
         });
-      });
+      };
+      if (grounded) withFlag(axial, [&](auto A) { onBed(std::true_type{}, A); });
+      else onBed(std::false_type{}, std::false_type{});
     });
     StridedOut(acc, m) = fx_;
     StridedOut(acc + 1, m) = fy_;
@@ -432,15 +447,18 @@ void Line::evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& 
   const double wet_a = surfaced_ ? wet_[0] : 1.0, wet_b = surfaced_ ? wet_[n] : 1.0;
   // An end node's load is the internal nodes' (addNodeLoad) over half a segment, with its one
   // segment's direction as the tangent; every term is on (those the scene lacks add zero: no
-  // drag coefficient, no contact above the seabed, still water) but the free surface's.
+  // drag coefficient, no contact above the seabed, still water) but the free surface's and
+  // friction along the line unlike across it, each on only where the scene has it.
   auto endForce = [&](int i, const Vec3& r, const Vec3& v, const Vec3& q, const Vec3& axial) {
     const Vec3 u = current ? Vec3(ux_[i], uy_[i], uz_[i]) : Vec3::Zero();
     const Vec3 a = waves ? Vec3(wx_[i], wy_[i], wz_[i]) : Vec3::Zero();
     Vec3 f = axial;
-    withFlag(surface, [&](auto S) {
-      addNodeLoad<true, true, S(), true, true>(load, 0.5, surface ? wet_[i] : 1.0, q.x(), q.y(), q.z(), r.z(), v.x(),
-                                               v.y(), v.z(), u.x(), u.y(), u.z(), a.x(), a.y(), a.z(), f.x(),
-                                               f.y(), f.z());
+    withFlag(load.mu_axial != 0.0, [&](auto A) {
+      withFlag(surface, [&](auto S) {
+        addNodeLoad<true, true, A(), S(), true, true>(load, 0.5, surface ? wet_[i] : 1.0, q.x(), q.y(), q.z(), r.z(),
+                                                      v.x(), v.y(), v.z(), u.x(), u.y(), u.z(), a.x(), a.y(), a.z(),
+                                                      f.x(), f.y(), f.z());
+      });
     });
     return f;
   };

@@ -241,10 +241,13 @@ bool Line::canReachSeabed() const {
 
 double Line::frictionDamping() const {
   // The regularised Coulomb friction of a node resting on the seabed with its wet weight:
-  // mu N / friction_velocity for sliding slower than friction_velocity.
-  if (!has_seabed_ || env_->seabed.friction <= 0.0) return 0.0;
+  // mu N / friction_velocity for sliding slower than friction_velocity; with friction along
+  // the line unlike across it, the larger of the two (a damper the stable step must allow,
+  // whichever way the node slides).
+  const double mu = std::max(env_->seabed.friction, env_->seabed.axialFriction());
+  if (!has_seabed_ || mu <= 0.0) return 0.0;
   const double wet = -weight_z_;  // of a node's length l0
-  return wet > 0.0 ? env_->seabed.friction * wet / env_->seabed.friction_velocity : 0.0;
+  return wet > 0.0 ? mu * wet / env_->seabed.friction_velocity : 0.0;
 }
 
 }  // namespace moorfarm::model

@@ -226,6 +226,50 @@ TEST(Line, BuoyantLineStartsFromItsUpsideDownCatenary) {
   }
 }
 
+TEST(Line, SeabedFrictionAlongTheLineIsItsAxialCoefficient) {
+  // A slack straight line lying on the seabed along y in still water, without drag, every
+  // node sliding alike at 0.5 m/s (above friction_velocity) 30 degrees off the line's
+  // direction: each node's horizontal load is the friction alone, -N (mu v_across +
+  // mu_axial v_along) / |v|, N the seabed's push (its vertical load less its weight). With
+  // friction_axial unset the friction opposes the velocity (mu both ways), with it the part
+  // along the line takes mu_axial. The end nodes carry half a node's (one definition).
+  model::LineType type;
+  type.diameter = 0.2;
+  type.mass_per_length = 60.0;
+  type.EA = 1.0e8;
+  type.Ca = type.CaAx = 1.0;  // an isotropic added mass: the node's mass is a number
+  const int segments = 5;
+  const double l0 = 10.0 / segments, angle = deg2rad(30.0), speed = 0.5;
+  const Vec3 v(speed * std::sin(angle), speed * std::cos(angle), 0.0);  // the line runs along y
+  for (const double axial : {std::numeric_limits<double>::quiet_NaN(), 1.1, 0.2}) {
+    env::Environment env;
+    env.depth = 100.0;
+    env.seabed.friction = 0.6;
+    env.seabed.friction_axial = axial;
+    const double mu_along = std::isnan(axial) ? 0.6 : axial;
+    model::Line line("L", type, 10.0, segments, env);
+    auto node = [&](int i) { return Vec3(2.0, 9.9 * i / segments, -100.02); };  // 2 cm into the seabed, slack
+    std::vector<double> pos, vel, acc(3 * (segments - 1));
+    for (int i = 1; i < segments; ++i)
+      for (int c = 0; c < 3; ++c) pos.push_back(node(i)[c]), vel.push_back(v[c]);
+    line.setClock(0.0, true);
+    line.evaluate(node(0), v, node(segments), v, pos.data(), vel.data(), acc.data());
+    const double mass = 2.0 * line.endA().mass_iso;  // an internal node's
+    const double weight = (env.water_density * kPi * 0.25 * type.diameter * type.diameter - type.mass_per_length) *
+                          env.gravity * l0;  // buoyancy less weight [N]
+    for (int j = 0; j < segments - 1; ++j) {
+      const Vec3 f = mass * Vec3(acc[3 * j], acc[3 * j + 1], acc[3 * j + 2]);
+      const double normal = f.z() - weight;
+      ASSERT_GT(normal, 0.0) << "the seabed does not hold the line";
+      const Vec3 expected(-normal * 0.6 * v.x() / speed, -normal * mu_along * v.y() / speed, 0.0);
+      // Rounding of a few terms (1e-12 of the friction).
+      EXPECT_LT(std::hypot(f.x() - expected.x(), f.y() - expected.y()), 1e-12 * normal) << "axial " << axial << ", node " << j + 1;
+    }
+    const Vec3 a0(acc[0], acc[1], acc[2]);
+    EXPECT_LT((line.endA().force - line.endA().mass_iso * a0).norm(), 1e-12 * mass * a0.norm()) << "axial " << axial;
+  }
+}
+
 TEST(Line, EndAndInternalNodesCarryOneLoadDefinition) {
   // An internal node's load and an end node's come from one definition (addNodeLoad in
   // Line.cpp) over their share of a segment (1 and 1/2). A slack straight line laid across the

@@ -94,8 +94,10 @@ namespace {
 
 /// The largest change of the anchor tension from its static value over a 2 s RK2 run at `dt`,
 /// relative to the static value. The chain is in equilibrium, so a stable step keeps it still.
-double anchorDrift(double dt) {
-  const auto spec = chainSpec(ChainCase{"WD0050", 50.0, 400.0, 410.0, 41, 0.0, 0.0});
+/// `friction_axial`: the seabed's friction along the chain (NaN: the same as across, 0.5).
+double anchorDrift(double dt, double friction_axial = std::numeric_limits<double>::quiet_NaN()) {
+  auto spec = chainSpec(ChainCase{"WD0050", 50.0, 400.0, 410.0, 41, 0.0, 0.0});
+  spec.environment.seabed.friction_axial = friction_axial;
   system::System sys(spec);
   VecX x = sys.initialState();
   system::StaticsSpec st;
@@ -143,10 +145,21 @@ TEST(QuasiStaticChain, SeabedFrictionEntersTheStableStep) {
   auto frictionless = spec;
   frictionless.environment.seabed.friction = 0.0;
   EXPECT_LT(est.dt, 0.5 * limitFor(frictionless).dt);
+  // Friction along the line twice that across it: the damper is the larger one's, so the
+  // limit falls (about in proportion, friction's damping being what sets it).
+  auto rough_along = spec;
+  rough_along.environment.seabed.friction_axial = 1.0;
+  const auto rough = limitFor(rough_along);
+  EXPECT_LT(rough.dt, 0.7 * est.dt);
   // Stable: the chain creeps by about 1e-5 in 2 s (the statics tolerance's residual), so 1e-4
   // leaves room; unstable: at 1.05 x the limit the fast mode grows until friction saturates
   // and locks the chain 0.23 % off (measured before the monitor), or the monitor stops it:
   // 1e-3 (0.1 %) separates the two.
   EXPECT_LT(anchorDrift(0.9 * est.dt), 1e-4);
   EXPECT_GT(anchorDrift(1.05 * est.dt), 1e-3);
+  // The same about the limit with the rougher friction along the chain, which is the one
+  // that damps its axial mode: the isotropic limit (est) would run it unstable.
+  EXPECT_LT(anchorDrift(0.9 * rough.dt, 1.0), 1e-4);
+  EXPECT_GT(anchorDrift(1.05 * rough.dt, 1.0), 1e-3);
+  EXPECT_GT(anchorDrift(0.9 * est.dt, 1.0), 1e-3);
 }
