@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -42,39 +43,22 @@ std::string json(const std::string& s) {
 
 std::string Key::allowedText() const {
   if (!allowed.empty()) return allowed;
-  switch (type) {
-    case Type::Text:
-      return "a name";
-    case Type::Vector3:
-    case Type::Vector6: {
-      Key each = *this;
-      each.type = Type::Number;
-      const std::string bound = each.allowedText();
-      return std::string(type == Type::Vector3 ? "[x, y, z]" : "6 numbers") + (bound == "any" ? "" : ", each " + bound);
-    }
-    case Type::Matrix6:
-      return "6 numbers (a diagonal) or 6 rows of 6";
-    case Type::Vector2:
-      return "[x, y]";
-    case Type::NameOrList:
-      return "a name, or a list of names";
-    case Type::Map:
-      return "map";
-    case Type::List:
-      return "list";
-    case Type::Objects:
-      return "map name -> object";
-    case Type::Boolean:
-      return "true, false";
-    case Type::Choice: {
-      std::string s;
-      for (const std::string& c : choices) s += (s.empty() ? "" : ", ") + c;
-      return s;
-    }
-    case Type::Number:
-    case Type::Integer:
-    case Type::NumberOrTable:
-      break;
+  // What the type alone says, for the types whose values are not bounded numbers or choices.
+  static const std::map<Type, const char*> by_type = {
+      {Type::Text, "a name"}, {Type::Matrix6, "6 numbers (a diagonal) or 6 rows of 6"}, {Type::Vector2, "[x, y]"},
+      {Type::NameOrList, "a name, or a list of names"}, {Type::Map, "map"}, {Type::List, "list"},
+      {Type::Objects, "map name -> object"}, {Type::Boolean, "true, false"}};
+  if (const auto it = by_type.find(type); it != by_type.end()) return it->second;
+  if (type == Type::Choice) {
+    std::string s;
+    for (const std::string& c : choices) s += (s.empty() ? "" : ", ") + c;
+    return s;
+  }
+  if (type == Type::Vector3 || type == Type::Vector6) {
+    Key each = *this;
+    each.type = Type::Number;
+    const std::string bound = each.allowedText();
+    return std::string(type == Type::Vector3 ? "[x, y, z]" : "6 numbers") + (bound == "any" ? "" : ", each " + bound);
   }
   if (type == Type::NumberOrTable) {
     Key number = *this;

@@ -204,6 +204,26 @@ void DeckReader::expectId(const Row& r, std::size_t id_so_far, const char* what)
     fail(r, 0, std::string(what) + " ID '" + t + "': IDs must run 1, 2, 3, ... in order; this row should be " + want);
 }
 
+const std::vector<Row>& DeckReader::numberedRows(Sec s, std::initializer_list<std::size_t> allowed, const char* what) const {
+  const std::vector<Row>& all = rows(s);
+  for (std::size_t k = 0; k < all.size(); ++k) {
+    expectFields(all[k], s, allowed);
+    expectId(all[k], k, what);
+  }
+  return all;
+}
+
+const std::vector<Row>& DeckReader::namedRows(Sec s, std::initializer_list<std::size_t> allowed, const char* what) const {
+  const std::vector<Row>& all = rows(s);
+  std::set<std::string> seen;
+  for (const Row& r : all) {
+    expectFields(r, s, allowed);
+    const std::string name = objectName(r, 0, what);
+    if (!seen.insert(name).second) fail(r, 0, std::string(what) + " '" + name + "' is defined twice");
+  }
+  return all;
+}
+
 std::string DeckReader::objectName(const Row& r, std::size_t i, const char* what) const {
   const std::string& t = r.fields[i].text;
   if (!std::all_of(t.begin(), t.end(),

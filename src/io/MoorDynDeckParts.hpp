@@ -129,6 +129,12 @@ class DeckReader {
   std::string number(const Row& r, std::size_t i, const char* column, bool non_negative = false) const;
   std::string count(const Row& r, std::size_t i, const char* column) const;
   void expectId(const Row& r, std::size_t id_so_far, const char* what) const;
+  /// The rows of a section of numbered objects (bodies, rods, points, lines, failures), each
+  /// checked to have one of the `allowed` field counts and the ID 1, 2, 3, ... of its place.
+  const std::vector<Row>& numberedRows(Sec s, std::initializer_list<std::size_t> allowed, const char* what) const;
+  /// The rows of a section of named types (line and rod types), each checked to have one of
+  /// the `allowed` field counts and a name (its first field) no row before it has.
+  const std::vector<Row>& namedRows(Sec s, std::initializer_list<std::size_t> allowed, const char* what) const;
   std::string objectName(const Row& r, std::size_t i, const char* what) const;
   Curve curve(const Row& r, std::size_t i, const char* column) const;
   std::vector<std::string> barList(const Row& r, std::size_t i, const char* column,

@@ -9,6 +9,7 @@
 #include <limits>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "core/Error.hpp"
 #include "core/Types.hpp"
@@ -58,21 +59,16 @@ Word decompose(const std::string& text) {
 }  // namespace
 
 void DeckReader::readLineTypes() {
-  for (const Row& r : rows(Sec::LineTypes)) {
-    expectFields(r, Sec::LineTypes, {10, 11, 13});
+  for (const Row& r : namedRows(Sec::LineTypes, {10, 11, 13}, "line type")) {
     LineTypeDef t;
     t.name = objectName(r, 0, "line type");
-    for (const auto& o : line_types_)
-      if (o.name == t.name) fail(r, 0, "line type '" + t.name + "' is defined twice");
-    t.d = number(r, 1, "Diam", true);
-    t.w = number(r, 2, "Mass/m", true);
     t.EA = curve(r, 3, "EA");
     t.BA = curve(r, 4, "BA/-zeta");
-    t.EI = number(r, 5, "EI (a bending-stiffness table is not supported: give one number)", true);
-    t.Cd = number(r, 6, "Cd", true);
-    t.Ca = number(r, 7, "Ca", true);
-    t.CdAx = number(r, 8, "CdAx", true);
-    t.CaAx = number(r, 9, "CaAx", true);
+    // The numbers, by column (each >= 0).
+    for (auto [value, column, name] : {std::tuple{&t.d, 1, "Diam"}, {&t.w, 2, "Mass/m"},
+                                       {&t.EI, 5, "EI (a bending-stiffness table is not supported: give one number)"},
+                                       {&t.Cd, 6, "Cd"}, {&t.Ca, 7, "Ca"}, {&t.CdAx, 8, "CdAx"}, {&t.CaAx, 9, "CaAx"}})
+      *value = number(r, column, name, true);
     if (r.fields.size() > 10 && std::strtod(number(r, 10, "Cl").c_str(), nullptr) != 0.0)
       fail(r, 10, "Cl " + r.fields[10].text + ": vortex-induced vibration (a nonzero lift coefficient) is not "
                                               "supported by moorfarm; set Cl to 0 or drop the VIV columns");
@@ -81,26 +77,18 @@ void DeckReader::readLineTypes() {
 }
 
 void DeckReader::readRodTypes() {
-  for (const Row& r : rows(Sec::RodTypes)) {
-    expectFields(r, Sec::RodTypes, {7});
+  for (const Row& r : namedRows(Sec::RodTypes, {7}, "rod type")) {
     RodTypeDef t;
     t.name = objectName(r, 0, "rod type");
-    for (const auto& o : rod_types_)
-      if (o.name == t.name) fail(r, 0, "rod type '" + t.name + "' is defined twice");
-    t.d = number(r, 1, "Diam", true);
-    t.w = number(r, 2, "Mass/m", true);
-    t.Cd = number(r, 3, "Cd", true);
-    t.Ca = number(r, 4, "Ca", true);
-    t.CdEnd = number(r, 5, "CdEnd", true);
-    t.CaEnd = number(r, 6, "CaEnd", true);
+    for (auto [value, column, name] : {std::tuple{&t.d, 1, "Diam"}, {&t.w, 2, "Mass/m"}, {&t.Cd, 3, "Cd"},
+                                       {&t.Ca, 4, "Ca"}, {&t.CdEnd, 5, "CdEnd"}, {&t.CaEnd, 6, "CaEnd"}})
+      *value = number(r, column, name, true);  // by column, each >= 0
     rod_types_.push_back(t);
   }
 }
 
 void DeckReader::readBodies() {
-  for (const Row& r : rows(Sec::Bodies)) {
-    expectFields(r, Sec::Bodies, {14});
-    expectId(r, bodies_.size(), "body");
+  for (const Row& r : numberedRows(Sec::Bodies, {14}, "body")) {
     BodyDef b;
     const std::string& kind = r.fields[1].text;
     if (isOneOf(kind, {"FREE"})) b.kind = BodyDef::kFree;
@@ -141,9 +129,7 @@ void DeckReader::readBodies() {
 }
 
 void DeckReader::readRods() {
-  for (const Row& r : rows(Sec::Rods)) {
-    expectFields(r, Sec::Rods, {11});
-    expectId(r, rods_.size(), "rod");
+  for (const Row& r : numberedRows(Sec::Rods, {11}, "rod")) {
     RodDef d;
     d.type = r.fields[1].text;
     if (std::none_of(rod_types_.begin(), rod_types_.end(), [&](const RodTypeDef& t) { return t.name == d.type; })) {
@@ -175,9 +161,7 @@ void DeckReader::readRods() {
 }
 
 void DeckReader::readPoints() {
-  for (const Row& r : rows(Sec::Points)) {
-    expectFields(r, Sec::Points, {9, 12});
-    expectId(r, points_.size(), "point");
+  for (const Row& r : numberedRows(Sec::Points, {9, 12}, "point")) {
     PointDef p;
     const std::string& kind = r.fields[1].text;
     const Word w = decompose(kind);
@@ -243,9 +227,7 @@ void DeckReader::readLines() {
     fail(heading_line_.count(Sec::Lines) ? heading_line_.at(Sec::Lines) : last_line_ + 1, 1,
          heading_line_.count(Sec::Lines) ? "the LINES section lists no line; a deck without rods or bodies needs one"
                                          : "no LINES section: a deck without rods or bodies needs at least one line");
-  for (const Row& r : rows(Sec::Lines)) {
-    expectFields(r, Sec::Lines, {7});
-    expectId(r, lines_.size(), "line");
+  for (const Row& r : numberedRows(Sec::Lines, {7}, "line")) {
     LineDef l;
     l.type = r.fields[1].text;
     if (std::none_of(line_types_.begin(), line_types_.end(), [&](const LineTypeDef& t) { return t.name == l.type; })) {
@@ -263,9 +245,7 @@ void DeckReader::readLines() {
 }
 
 void DeckReader::readFailures() {
-  for (const Row& r : rows(Sec::Failure)) {
-    expectFields(r, Sec::Failure, {5});
-    expectId(r, failures_.size(), "failure");
+  for (const Row& r : numberedRows(Sec::Failure, {5}, "failure")) {
     FailureDef f;
     const std::string& at = r.fields[1].text;
     f.point = pointRef(r, 1, "Point", true);

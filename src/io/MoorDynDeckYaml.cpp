@@ -50,6 +50,30 @@ void put(YAML::Emitter& y, const char* key, const V& value) {
   y << YAML::Key << key << YAML::Value << value;
 }
 
+/// KEY: {  (a flow map, opened; the caller writes its keys and closes it)
+void openFlowMap(YAML::Emitter& y, const std::string& key) {
+  y << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginMap;
+}
+
+/// KEY: {PREFIX1: {...}, PREFIX2: {...}, ...}, a flow map for each object of `objects` with
+/// the keys `keys` writes; nothing without objects.
+template <class T, class F>
+void emitNumbered(YAML::Emitter& y, const char* key, const char* prefix, const std::vector<T>& objects, F&& keys) {
+  if (objects.empty()) return;
+  y << YAML::Key << key << YAML::Value << YAML::BeginMap;
+  for (std::size_t i = 0; i < objects.size(); ++i) {
+    openFlowMap(y, prefix + std::to_string(i + 1));
+    keys(objects[i]);
+    y << YAML::EndMap;
+  }
+  y << YAML::EndMap;
+}
+
+/// KEY: VALUE for each of `items` (the deck's numbers as its text) into the open map.
+void putAll(YAML::Emitter& y, std::initializer_list<std::pair<const char*, const std::string&>> items) {
+  for (const auto& [key, value] : items) put(y, key, value);
+}
+
 std::string DeckReader::emit() const {
   // Written through yaml-cpp's emitter (quoting, nesting), the deck's numbers as its own text.
   YAML::Emitter y;
@@ -76,7 +100,7 @@ std::string DeckReader::emit() const {
   put(y, "depth", shortest(depth_value_));
   put(y, "water_density", rho_);
   put(y, "gravity", g_);
-  y << YAML::Key << "seabed" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  openFlowMap(y, "seabed");
   put(y, "stiffness", kbot_);
   put(y, "damping", cbot_);
   put(y, "friction", friction_);
@@ -84,31 +108,23 @@ std::string DeckReader::emit() const {
 
   if (!line_types_.empty()) y << YAML::Key << "line_types" << YAML::Value << YAML::BeginMap;
   for (const auto& t : line_types_) {
-    y << YAML::Key << t.name << YAML::Value << YAML::Flow << YAML::BeginMap;
+    openFlowMap(y, t.name);
     put(y, "diameter", t.d);
     put(y, "mass_per_length", t.w);
     y << YAML::Key << "EA" << YAML::Value;
     emitCurve(y, t.EA);
     y << YAML::Key << "BA" << YAML::Value;
     emitCurve(y, t.BA);
-    put(y, "EI", t.EI);
-    put(y, "Cd", t.Cd);
-    put(y, "Ca", t.Ca);
-    put(y, "CdAx", t.CdAx);
-    put(y, "CaAx", t.CaAx);
+    putAll(y, {{"EI", t.EI}, {"Cd", t.Cd}, {"Ca", t.Ca}, {"CdAx", t.CdAx}, {"CaAx", t.CaAx}});
     y << YAML::EndMap;
   }
   if (!line_types_.empty()) y << YAML::EndMap;
   if (!rod_types_.empty()) {
     y << YAML::Key << "rod_types" << YAML::Value << YAML::BeginMap;
     for (const auto& t : rod_types_) {
-      y << YAML::Key << t.name << YAML::Value << YAML::Flow << YAML::BeginMap;
-      put(y, "diameter", t.d);
-      put(y, "mass_per_length", t.w);
-      put(y, "Cd", t.Cd);
-      put(y, "Ca", t.Ca);
-      put(y, "CdEnd", t.CdEnd);
-      put(y, "CaEnd", t.CaEnd);
+      openFlowMap(y, t.name);
+      putAll(y, {{"diameter", t.d}, {"mass_per_length", t.w}, {"Cd", t.Cd}, {"Ca", t.Ca}, {"CdEnd", t.CdEnd},
+                 {"CaEnd", t.CaEnd}});
       y << YAML::EndMap;
     }
     y << YAML::EndMap;
@@ -120,7 +136,7 @@ std::string DeckReader::emit() const {
     if (vessel) {
       y << YAML::Key << "vessel" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "position" << YAML::Value;
       list(y, zero, 3);
-      y << YAML::Key << "motion" << YAML::Value << YAML::Flow << YAML::BeginMap;
+      openFlowMap(y, "motion");
       put(y, "type", "fixed");
       y << YAML::EndMap << YAML::EndMap;
     }
@@ -134,7 +150,7 @@ std::string DeckReader::emit() const {
         const std::string rot[3] = {"0", "0", b.rot[2]};
         y << YAML::Key << "orientation" << YAML::Value;
         list(y, rot, 3);
-        y << YAML::Key << "motion" << YAML::Value << YAML::Flow << YAML::BeginMap;
+        openFlowMap(y, "motion");
         put(y, "type", "fixed");
         y << YAML::EndMap;
         if (b.kind == BodyDef::kCoupled) y << YAML::Comment("coupled in the deck: give it a motion to move it");
@@ -162,34 +178,24 @@ std::string DeckReader::emit() const {
     y << YAML::EndMap;
   }
 
-  if (!rods_.empty()) {
-    y << YAML::Key << "rods" << YAML::Value << YAML::BeginMap;
-    for (std::size_t i = 0; i < rods_.size(); ++i) {
-      const RodDef& r = rods_[i];
-      y << YAML::Key << "R" + std::to_string(i + 1) << YAML::Value << YAML::Flow << YAML::BeginMap;
-      put(y, "type", r.type);
-      const bool pinned = r.kind == RodDef::kPinned || r.kind == RodDef::kBodyPinned || r.kind == RodDef::kCoupledPinned;
-      switch (r.kind) {
-        case RodDef::kFixed: put(y, "attachment", "fixed"); break;
-        case RodDef::kFree: put(y, "attachment", "free"); break;
-        default: put(y, "attachment", pinned ? "pinned" : "body"); break;
-      }
-      if (r.kind == RodDef::kBody || r.kind == RodDef::kBodyPinned) put(y, "body", "B" + std::to_string(r.body));
-      if (r.kind == RodDef::kCoupled || r.kind == RodDef::kCoupledPinned) put(y, "body", "vessel");
-      y << YAML::Key << "end_a" << YAML::Value;
-      list(y, r.ends, 3);
-      y << YAML::Key << "end_b" << YAML::Value;
-      list(y, r.ends + 3, 3);
-      put(y, "segments", r.segments);
-      y << YAML::EndMap;
+  emitNumbered(y, "rods", "R", rods_, [&](const RodDef& r) {
+    put(y, "type", r.type);
+    const bool pinned = r.kind == RodDef::kPinned || r.kind == RodDef::kBodyPinned || r.kind == RodDef::kCoupledPinned;
+    switch (r.kind) {
+      case RodDef::kFixed: put(y, "attachment", "fixed"); break;
+      case RodDef::kFree: put(y, "attachment", "free"); break;
+      default: put(y, "attachment", pinned ? "pinned" : "body"); break;
     }
-    y << YAML::EndMap;
-  }
+    if (r.kind == RodDef::kBody || r.kind == RodDef::kBodyPinned) put(y, "body", "B" + std::to_string(r.body));
+    if (r.kind == RodDef::kCoupled || r.kind == RodDef::kCoupledPinned) put(y, "body", "vessel");
+    y << YAML::Key << "end_a" << YAML::Value;
+    list(y, r.ends, 3);
+    y << YAML::Key << "end_b" << YAML::Value;
+    list(y, r.ends + 3, 3);
+    put(y, "segments", r.segments);
+  });
 
-  if (!points_.empty()) y << YAML::Key << "points" << YAML::Value << YAML::BeginMap;
-  for (std::size_t i = 0; i < points_.size(); ++i) {
-    const PointDef& p = points_[i];
-    y << YAML::Key << "P" + std::to_string(i + 1) << YAML::Value << YAML::Flow << YAML::BeginMap;
+  emitNumbered(y, "points", "P", points_, [&](const PointDef& p) {
     switch (p.kind) {
       case PointDef::kFixed: put(y, "type", "fixed"); break;
       case PointDef::kFree: put(y, "type", "free"); break;
@@ -198,30 +204,14 @@ std::string DeckReader::emit() const {
     }
     y << YAML::Key << "position" << YAML::Value;
     list(y, p.pos, 3);
-    if (p.kind == PointDef::kFree || p.kind == PointDef::kBody) {
-      put(y, "mass", p.mass);
-      put(y, "volume", p.volume);
-      put(y, "CdA", p.CdA);
-      put(y, "Ca", p.Ca);
-    }
-    y << YAML::EndMap;
-  }
-  if (!points_.empty()) y << YAML::EndMap;
+    if (p.kind == PointDef::kFree || p.kind == PointDef::kBody)
+      putAll(y, {{"mass", p.mass}, {"volume", p.volume}, {"CdA", p.CdA}, {"Ca", p.Ca}});
+  });
 
-  if (!lines_.empty()) {
-    y << YAML::Key << "lines" << YAML::Value << YAML::BeginMap;
-    for (std::size_t i = 0; i < lines_.size(); ++i) {
-      const LineDef& l = lines_[i];
-      y << YAML::Key << "L" + std::to_string(i + 1) << YAML::Value << YAML::Flow << YAML::BeginMap;
-      put(y, "type", l.type);
-      put(y, "length", l.length);
-      put(y, "segments", l.segments);
-      put(y, "end_a", l.end[0]);
-      put(y, "end_b", l.end[1]);
-      y << YAML::EndMap;
-    }
-    y << YAML::EndMap;
-  }
+  emitNumbered(y, "lines", "L", lines_, [&](const LineDef& l) {
+    putAll(y, {{"type", l.type}, {"length", l.length}, {"segments", l.segments}, {"end_a", l.end[0]},
+               {"end_b", l.end[1]}});
+  });
 
   if (!failures_.empty()) {
     y << YAML::Key << "failures" << YAML::Value << YAML::BeginSeq;
@@ -238,7 +228,7 @@ std::string DeckReader::emit() const {
     y << YAML::EndSeq;
   }
 
-  y << YAML::Key << "solver" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  openFlowMap(y, "solver");
   put(y, "scheme", scheme_);
   if (!dt_.empty() || cfl_) {
     // MoorDyn's CFL is dt over the natural period 2 pi sqrt(m / k) of a line segment (mass
@@ -259,11 +249,11 @@ std::string DeckReader::emit() const {
   }
   y << YAML::EndMap;
   if (no_statics_) {
-    y << YAML::Key << "statics" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    openFlowMap(y, "statics");
     put(y, "enabled", false);
     y << YAML::EndMap << YAML::Comment("TmaxIC 0: no initial-condition solve");
   }
-  y << YAML::Key << "output" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  openFlowMap(y, "output");
   if (!dt_out_.empty() && std::strtod(dt_out_.c_str(), nullptr) > 0.0) put(y, "interval", dt_out_);
   put(y, "node_positions", node_outputs_);
   y << YAML::EndMap << YAML::EndMap;

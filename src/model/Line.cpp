@@ -325,15 +325,9 @@ MOORFARM_HOT void Line::evaluateSegments(const Vec3& rA, const Vec3& vA, const V
   // Segments (paper eq. 1): unit direction s, tension-only elasticity plus internal damping on
   // the strain rate s . (v_{i+1} - v_i) / l0. Plain loops over arrays, which the compiler
   // vectorises (square roots and divisions included); loop-invariant switches are hoisted.
-  const double* __restrict px = px_.data();
-  const double* __restrict py = py_.data();
-  const double* __restrict pz = pz_.data();
-  const double* __restrict vx = vx_.data();
-  const double* __restrict vy = vy_.data();
-  const double* __restrict vz = vz_.data();
-  double* __restrict sx = sx_.data();
-  double* __restrict sy = sy_.data();
-  double* __restrict sz = sz_.data();
+  const double *__restrict px = px_.data(), *__restrict py = py_.data(), *__restrict pz = pz_.data();
+  const double *__restrict vx = vx_.data(), *__restrict vy = vy_.data(), *__restrict vz = vz_.data();
+  double *__restrict sx = sx_.data(), *__restrict sy = sy_.data(), *__restrict sz = sz_.data();
   double* __restrict strain = len_.data();
   double* __restrict rate = rate_.data();
   double* __restrict ten = ten_.data();
@@ -369,12 +363,8 @@ void Line::evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& 
   if (has_bending_) addBendingForces();
   const int n = n_, m = n_ - 1;  // segments, internal nodes
   const double* __restrict pz = pz_.data();
-  const double* __restrict vx = vx_.data();
-  const double* __restrict vy = vy_.data();
-  const double* __restrict vz = vz_.data();
-  const double* __restrict sx = sx_.data();
-  const double* __restrict sy = sy_.data();
-  const double* __restrict sz = sz_.data();
+  const double *__restrict vx = vx_.data(), *__restrict vy = vy_.data(), *__restrict vz = vz_.data();
+  const double *__restrict sx = sx_.data(), *__restrict sy = sy_.data(), *__restrict sz = sz_.data();
   const double* __restrict ten = ten_.data();
 
   // The water's motion at every node, ends included (one batch through the wave cache: nodes
