@@ -173,6 +173,9 @@ class DeckReader {
   std::string depth_, rho_ = "1025", g_ = "9.80665", kbot_ = "3.0e6", cbot_ = "3.0e5", friction_ = "0",
               scheme_ = "rk2", dt_, dt_out_;
   std::optional<double> cfl_;
+  /// A local-timestep scheme (LEuler, LAB2-4): the deck's dtM and CFL are its stiffest line's
+  /// step only; moorfarm takes its own stable step instead.
+  bool local_steps_ = false;
   double depth_value_ = 0.0;
 };
 

@@ -269,6 +269,50 @@ void DeckReader::readFailures() {
   }
 }
 
+namespace {
+
+/// The moorfarm scheme a MoorDyn tScheme is imported as, and what the user should know when it
+/// is not the same algorithm (empty: the same); no scheme: not one moorfarm imports. moorfarm's
+/// schemes are explicit, each with its stability region in the stable-step guard; MoorDyn's
+/// implicit ones (N fixed-point iterations a step) become the explicit scheme of their order.
+std::pair<std::string, std::string> importedScheme(const std::string& value) {
+  const std::string v = upper(value);
+  auto iterated = [&](const std::string& prefix) {  // PREFIX followed by a whole number of iterations
+    return v.size() > prefix.size() && v.compare(0, prefix.size(), prefix) == 0 &&
+           v.find_first_not_of("0123456789", prefix.size()) == std::string::npos;
+  };
+  const std::string implicit =
+      " iterations of an implicit rule a step, N evaluations) becomes the explicit scheme of its order at the "
+      "same dtM: the two agree to that order's error where the explicit scheme is stable, and the guard refuses "
+      "a dtM where it is not";
+  if (v == "EULER" || v == "RK2" || v == "RK4" || v == "AB2" || v == "AB3") return {lower(v), ""};
+  if (v == "HEUN")
+    return {"heun",
+            "the classic two-evaluation Heun (explicit trapezoidal rule). MoorDyn's Heun predicts with the "
+            "derivative of the step before and corrects once: one evaluation a step, so moorfarm's costs twice the "
+            "evaluations at the same dtM and differs from it by the schemes' error; ab2 is the one-evaluation "
+            "second-order scheme here"};
+  const std::string local =
+      "MoorDyn's local-timestep scheme evaluates each line only every ceil(its own CFL step / dt) steps and holds "
+      "its derivative in between, so the deck's dtM or CFL is the step of its stiffest line alone; moorfarm "
+      "evaluates every line at every step, at the stable step its guard gives the scene (solver.cfl), the deck's "
+      "step left out";
+  if (v == "LEULER") return {"euler", local};
+  if (v == "AB4") return {"ab3", "moorfarm's Adams-Bashforth goes to third order; ab3 at the same dtM (its stability "
+                                  "region is larger than AB4's)"};
+  if (v == "LAB4") return {"ab3", "moorfarm's Adams-Bashforth goes to third order; " + local};
+  if (v == "LAB2" || v == "LAB3") return {lower(v.substr(1)), local};
+  if (iterated("MIDPOINT")) return {"rk2", "MoorDyn's implicit midpoint (" + v.substr(8) + implicit};
+  if (iterated("ACA")) return {"rk2", "MoorDyn's average-acceleration Newmark (" + v.substr(3) + implicit};
+  if (iterated("WILSON")) return {"rk2", "MoorDyn's Wilson-theta (" + v.substr(6) + implicit};
+  if (iterated("BEULER"))
+    return {"euler", "MoorDyn's backward Euler (" + v.substr(6) + implicit +
+                         "; backward Euler's numerical damping of fast modes is not in it"};
+  return {"", ""};
+}
+
+}  // namespace
+
 void DeckReader::readOptions() {
   std::optional<std::string> cfl_text;
   for (const Row& r : rows(Sec::Options)) {
@@ -281,19 +325,15 @@ void DeckReader::readOptions() {
     if (key == "dtm" || key == "dt") dt_ = num();
     else if (key == "cfl") cfl_text = num();
     else if (key == "tscheme") {
-      static const std::map<std::string, std::string> schemes = {
-          {"EULER", "euler"}, {"HEUN", "heun"}, {"RK2", "rk2"}, {"RK4", "rk4"}, {"AB2", "ab2"}, {"AB3", "ab3"}};
-      const auto it = schemes.find(upper(value));
-      if (it == schemes.end())
-        fail(r, 0, "tScheme '" + value + "' is not one moorfarm has; allowed: Euler, Heun, RK2, RK4, AB2, AB3");
-      scheme_ = it->second;
-      if (scheme_ == "heun")
-        warnings_.push_back(name_ + ":" + std::to_string(r.line) +
-                            ": tScheme Heun imported as moorfarm's heun, the classic two-evaluation Heun "
-                            "(explicit trapezoidal rule). MoorDyn's Heun predicts with the derivative of the step "
-                            "before and corrects once: one evaluation a step, so moorfarm's costs twice the "
-                            "evaluations at the same dtM and differs from it by the schemes' error; ab2 is the "
-                            "one-evaluation second-order scheme here (solver.scheme)");
+      const auto [scheme, note] = importedScheme(value);
+      if (scheme.empty())
+        fail(r, 0, "tScheme '" + value + "' is not one moorfarm has or imports; allowed: Euler, LEuler, Heun, RK2, "
+                   "RK4, AB2, AB3, AB4, LAB2, LAB3, LAB4, BEulerN, MidpointN, ACAN, WilsonN (N iterations)");
+      scheme_ = scheme;
+      local_steps_ = upper(value) == "LEULER" || upper(value).rfind("LAB", 0) == 0;
+      if (!note.empty())
+        warnings_.push_back(name_ + ":" + std::to_string(r.line) + ": tScheme " + value + " imported as moorfarm's " +
+                            scheme + ": " + note + " (solver.scheme; farm/README.md, \"MoorDyn decks\")");
     } else if (key == "g" || key == "gravity") g_ = num();
     else if (key == "rho" || key == "wtrdnsty" || key == "rhow") rho_ = num();
     else if (key == "wtrdpth") depth_ = num();

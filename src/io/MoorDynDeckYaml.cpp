@@ -230,7 +230,7 @@ std::string DeckReader::emit() const {
 
   openFlowMap(y, "solver");
   put(y, "scheme", scheme_);
-  if (!dt_.empty() || cfl_) {
+  if (!local_steps_ && (!dt_.empty() || cfl_)) {
     // MoorDyn's CFL is dt over the natural period 2 pi sqrt(m / k) of a line segment (mass
     // w l, stiffness EA / l); with both dtM and CFL the smaller step wins.
     double dt = dt_.empty() ? std::numeric_limits<double>::infinity() : std::strtod(dt_.c_str(), nullptr);

@@ -65,6 +65,11 @@ run_case chain_600m WD0600_Chain.txt 60 0.5 "" "--set solver.dt=0.001"
 # The OC3-Hywind chains, fairleads held and surging 5 m over 20 s (from rest: phase -90 deg).
 run_case oc3_fixed lines.txt 60 0.5 "" ""
 run_case oc3_surge lines.txt 60 0.5 "--surge 5 20 -90" "--surge 5 20 -90"
+# MoorDyn's local-timestep Euler (tScheme LEuler): imported as euler at moorfarm's own stable
+# step. Two copies of a chain to a held fairlead; a chain hanging in two halves from two held
+# points (MoorDyn's initial solve does not converge on it: tests/README.md).
+run_case local_euler_duplicated local_euler/duplicated.txt 20 0.5 "" ""
+run_case local_euler_hanging local_euler/hanging.txt 20 0.5 "" ""
 # Rods. A free rod hanging level from two 450 m ropes: the initial solve and 60 s at rest.
 run_case rod_hanging RodHanging.txt 60 0.5 "" ""
 # A buoyant rod released 10 m down, with added mass and no drag, rising: compared until its

@@ -221,8 +221,9 @@ TEST(MoorDynDeckError, UnsupportedFeaturesAreNamedNotDropped) {
            5, 42, "Cl 0.8: vortex-induced vibration");
   expectAt(errorOf(replaced(kDeck, "chain 0.1 100.0 1e9", "chain 0.1 100.0 1e9|2e9")), 5, 17,
            "EA '1e9|2e9': viscoelastic ('|'-separated) and Syrope line models are not supported by moorfarm");
-  expectAt(errorOf(replaced(kDeck, "RK4 tScheme", "BEuler5 tScheme")), 20, 1,
-           "tScheme 'BEuler5' is not one moorfarm has; allowed: Euler, Heun, RK2, RK4, AB2, AB3");
+  expectAt(errorOf(replaced(kDeck, "RK4 tScheme", "BEulerX tScheme")), 20, 1,
+           "tScheme 'BEulerX' is not one moorfarm has or imports; allowed: Euler, LEuler, Heun, RK2, RK4, AB2, AB3, "
+           "AB4, LAB2, LAB3, LAB4, BEulerN, MidpointN, ACAN, WilsonN (N iterations)");
   expectAt(errorOf(replaced(kDeck, "RK4 tScheme", "7 WaveKin")), 20, 1, "WaveKin 7: MoorDyn's water-kinematics inputs");
   expectAt(errorOf(replaced(kDeck, "---------------- need this line", "------ EXTERNAL LOADS ------\n-----")), 23, 1,
            "the EXTERNAL LOADS section is not supported by moorfarm");
@@ -293,6 +294,37 @@ TEST(MoorDynDeck, HeunIsImportedAsTheClassicHeunWithAWarningNamingTheLine) {
   EXPECT_NE(imported.warnings[0].find("deck.dat:20: tScheme Heun imported as moorfarm's heun"), std::string::npos)
       << imported.warnings[0];
   EXPECT_NE(imported.warnings[0].find("one evaluation a step"), std::string::npos) << imported.warnings[0];
+}
+
+TEST(MoorDynDeck, EveryMoorDynSchemeIsImportedAsOneOfMoorfarmsSayingWhereItDiffers) {
+  // MoorDyn's own explicit schemes come across as they are; the others (its local-timestep,
+  // implicit and fourth-order Adams-Bashforth schemes) as the explicit scheme of their order,
+  // with a warning naming the deck line and the algorithm's difference.
+  struct Case {
+    const char* deck;
+    const char* scheme;
+    const char* warning;  // "" for none
+  };
+  for (const Case& c : {Case{"Euler", "euler", ""}, Case{"rk2", "rk2", ""}, Case{"AB3", "ab3", ""},
+                        Case{"LEuler", "euler", "the deck's step left out"}, Case{"Midpoint5", "rk2", "implicit midpoint (5 iterations"},
+                        Case{"BEuler3", "euler", "numerical damping"}, Case{"ACA7", "rk2", "Newmark (7 iterations"},
+                        Case{"Wilson2", "rk2", "Wilson-theta"}, Case{"AB4", "ab3", "third order"},
+                        Case{"LAB2", "ab2", "local-timestep"}}) {
+    // A local-timestep scheme's dtM is its stiffest line's alone: moorfarm's own step instead.
+    const bool local = c.deck[0] == 'L';
+    const io::DeckImport imported = importDeck(replaced(kDeck, "RK4 tScheme", std::string(c.deck) + " tScheme"));
+    EXPECT_EQ(YAML::Load(imported.yaml)["solver"]["scheme"].as<std::string>(), c.scheme) << c.deck;
+    EXPECT_EQ(YAML::Load(imported.yaml)["solver"]["dt"].IsDefined(), !local) << c.deck;
+    bool warned = false;
+    for (const std::string& w : imported.warnings)
+      if (w.find("deck.dat:20: tScheme " + std::string(c.deck) + " imported as moorfarm's " + c.scheme) != std::string::npos) {
+        warned = true;
+        EXPECT_NE(w.find(c.warning), std::string::npos) << w;
+      }
+    EXPECT_EQ(warned, *c.warning != '\0') << c.deck;
+  }
+  // A number of iterations is a whole number.
+  EXPECT_NE(errorOf(replaced(kDeck, "RK4 tScheme", "Midpoint tScheme")).find("tScheme 'Midpoint'"), std::string::npos);
 }
 
 }  // namespace moorfarm
