@@ -27,6 +27,7 @@ add_executable(moorfarm_tests
   validation/test_oc4.cpp
   validation/test_dynamics.cpp
   validation/test_chains.cpp
+  validation/test_jumper.cpp
   validation/test_failures.cpp
   validation/test_bodies.cpp
   validation/test_rods.cpp

@@ -351,7 +351,13 @@ void DeckReader::readOptions() {
         fail(r, 0, r.fields[1].text + " " + value + ": a static friction above the dynamic one is not supported by "
                                                     "moorfarm; it must be 1");
     } else if (key == "dtout") dt_out_ = num();
-    else if (key == "wavekin" || key == "currents") {
+    else if (key == "wavekin" && value == "1") {
+      // Waves driven through MoorDyn's API by its host: none unless the host sets them.
+      warnings_.push_back(name_ + ":" + std::to_string(r.line) +
+                          ": WaveKin 1 (the wave kinematics given by the host through MoorDyn's API) imported as "
+                          "still water: moorfarm's sea is its own (environment.waves, environment.current), which "
+                          "a coupled code does not set");
+    } else if (key == "wavekin" || key == "currents") {
       if (value != "0")
         fail(r, 0, r.fields[1].text + " " + value + ": MoorDyn's water-kinematics inputs are not read by moorfarm; set "
                                                     "it to 0 and give the sea in the farm's environment.waves/current");
@@ -377,7 +383,7 @@ void DeckReader::readOptions() {
     } else {
       fail(r, 1, "option '" + r.fields[1].text +
                      "' is not one moorfarm reads; known: dtM, CFL, tScheme, g, rho (WtrDnsty), WtrDpth, kBot, cBot, "
-                     "FrictionCoefficient, FricDamp, StatDynFricScale, dtOut, WaveKin, Currents (0 only), and the "
+                     "FrictionCoefficient, FricDamp, StatDynFricScale, dtOut, WaveKin (0, or 1: still water), Currents (0 only), and the "
                      "initial-condition and log options MoorDyn-only (dtIC, TmaxIC, CdScaleIC, threshIC, "
                      "ICgenDynamic, fileIC, writeLog, WriteUnits, disableOutput, disableOutTime)");
     }

@@ -70,6 +70,13 @@ run_case oc3_surge lines.txt 60 0.5 "--surge 5 20 -90" "--surge 5 20 -90"
 # points (MoorDyn's initial solve does not converge on it: tests/README.md).
 run_case local_euler_duplicated local_euler/duplicated.txt 20 0.5 "" ""
 run_case local_euler_hanging local_euler/hanging.txt 20 0.5 "" ""
+# WaveKin 1 (waves a host would give through MoorDyn's API; none here): still water in both.
+# The coupling step is the decks' dtM (a 10 ms step of the held fairlead's interpolation gave a
+# false 1.4 % on the jumper). Lowe and Langley's flexible jumper (tScheme midpoint5, imported
+# as rk2), and the chain MoorDyn's wave and current tests drive.
+run_case lowe_langley_jumper lowe_and_langley_2006/line.txt 20 0.5 "--dt 0.001" ""
+run_case wavekin_wave_1 wavekin_wave_1.txt 20 0.5 "--dt 0.001" ""
+run_case wavekin_current_1 wavekin_current_1.txt 20 0.5 "--dt 0.001" ""
 # Rods. A free rod hanging level from two 450 m ropes: the initial solve and 60 s at rest.
 run_case rod_hanging RodHanging.txt 60 0.5 "" ""
 # A buoyant rod released 10 m down, with added mass and no drag, rising: compared until its

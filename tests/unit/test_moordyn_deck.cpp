@@ -327,4 +327,15 @@ TEST(MoorDynDeck, EveryMoorDynSchemeIsImportedAsOneOfMoorfarmsSayingWhereItDiffe
   EXPECT_NE(errorOf(replaced(kDeck, "RK4 tScheme", "Midpoint tScheme")).find("tScheme 'Midpoint'"), std::string::npos);
 }
 
+TEST(MoorDynDeck, WaveKin1IsStillWaterWithAWarning) {
+  // WaveKin 1: the host gives the waves through MoorDyn's API. moorfarm's sea is its own, so
+  // the deck imports in still water and says so; the other water-kinematics modes are refused.
+  const io::DeckImport imported = importDeck(replaced(kDeck, "RK4 tScheme", "1 WaveKin"));
+  EXPECT_FALSE(YAML::Load(imported.yaml)["environment"]["waves"].IsDefined());
+  bool warned = false;
+  for (const std::string& w : imported.warnings) warned |= w.find("deck.dat:20: WaveKin 1") != std::string::npos;
+  EXPECT_TRUE(warned);
+  expectAt(errorOf(replaced(kDeck, "RK4 tScheme", "2 WaveKin")), 20, 1, "WaveKin 2: MoorDyn's water-kinematics inputs");
+}
+
 }  // namespace moorfarm
