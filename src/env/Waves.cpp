@@ -36,6 +36,9 @@ WaveField::WaveField(const WaveSpec& spec, double depth, double gravity)
   if (spec.kind == Kind::None) return;
   if (spec.kind == Kind::Regular) {
     add(0.5 * spec.height, 2.0 * kPi / spec.period, spec.heading, spec.phase);
+  } else if (spec.kind == Kind::Listed) {
+    if (spec.listed.empty()) throw InputError("a listed sea (environment.waves type listed) needs a component");
+    for (const WaveComponent& c : spec.listed) add(c.amplitude, c.omega, spec.heading + c.heading, c.phase);
   } else {
     // Equally spaced frequencies over [w_min, w_max]; each one's energy S(w) dw split over
     // the spreading directions; random phases from the seed alone (the top 53 bits of a
@@ -81,7 +84,9 @@ WaveField::WaveField(const WaveSpec& spec, double depth, double gravity)
   inv_cache_step_ = 1.0 / cache_step_;
   cache_distance_ = spec.cache_distance > 0.0 ? spec.cache_distance : 0.05 / k_max;
   cos_wT_ = (w_ * cache_step_).cos(), sin_wT_ = (w_ * cache_step_).sin();
-  ramp_ = spec.ramp >= 0.0 ? spec.ramp : 2.0 * (spec.kind == Kind::Regular ? spec.period : spec.tp);
+  const double w_min = *std::min_element(omega_.begin(), omega_.end());
+  const double peak = spec.kind == Kind::Regular ? spec.period : spec.kind == Kind::Listed ? 2.0 * kPi / w_min : spec.tp;
+  ramp_ = spec.ramp >= 0.0 ? spec.ramp : 2.0 * peak;
 }
 
 WaveField::Ramp WaveField::rampAt(double t) const {

@@ -23,9 +23,19 @@ namespace moorfarm::env {
 /// k with w^2 = g k tanh(k h) (Newton, to round-off); h <= 0 or infinite means deep water.
 double waveNumber(double omega, double depth, double gravity);
 
+/// One linear wave component of a listed sea: eta = amplitude cos(k x' - omega t + phase),
+/// x' along its heading.
+struct WaveComponent {
+  double omega = 0.0;      ///< [rad/s]
+  double amplitude = 0.0;  ///< [m]
+  double phase = 0.0;      ///< [rad]
+  double heading = 0.0;    ///< direction it travels to, from +x towards +y [rad]
+};
+
 struct WaveSpec {
-  enum class Kind { None, Regular, Jonswap, PiersonMoskowitz };
+  enum class Kind { None, Regular, Jonswap, PiersonMoskowitz, Listed };
   Kind kind = Kind::None;
+  std::vector<WaveComponent> listed;  ///< Listed: the components, as given
   double height = 0.0;   ///< regular: wave height H [m]
   double period = 0.0;   ///< regular: period T [s]
   double phase = 0.0;    ///< regular: phase [rad]
@@ -49,7 +59,8 @@ struct WaveSpec {
   Kinematics kinematics = Kinematics::Cached;
   /// The start-up ramp [s]: the whole field (elevation, velocity, acceleration) is multiplied by
   /// r(t) = (1 - cos(pi t / ramp)) / 2 until t = ramp, so a sea starts from still water instead
-  /// of at full amplitude; -1: two peak periods (Tp, or the regular wave's period); 0: none.
+  /// of at full amplitude; -1: two peak periods (Tp, the regular wave's period, or a listed
+  /// sea's longest); 0: none.
   double ramp = -1.0;
   double cache_step = 0.0;      ///< [s]; 0: 0.5 / w_max (the highest component turns 0.5 rad)
   double cache_distance = 0.0;  ///< [m]; 0: 0.05 / k_max (0.05 rad of the shortest wave)

@@ -33,7 +33,7 @@ std::string objectName(const Field& key_owner, const std::string& name) {
 }
 
 
-env::WaveSpec readWaves(const Field& f) {
+env::WaveSpec readWaves(const Field& f, const std::string& base_dir) {
   // Keys (those of the sea's type), ranges and defaults: the key table (io/Keys.cpp).
   const keys::Section& k = keys::section("environment.waves");
   env::WaveSpec w;
@@ -49,6 +49,17 @@ env::WaveSpec readWaves(const Field& f) {
     w.height = f.requiredNumber("height", k["height"].range);
     w.period = f.requiredNumber("period", k["period"].range);
     w.phase = deg2rad(f.number("phase", 0.0, k["phase"].range));
+  } else if (type == "listed") {
+    f.expectMap(k.names({"listed"}));
+    w.kind = Kind::Listed;
+    for (const auto& row : readTimeTable(f, 4, base_dir, "wave component table",
+                                         "omega [rad/s], amplitude [m], phase [deg], heading [deg]")) {
+      if (!(row[0] > 0.0)) f.fail("a wave component's omega must be > 0 rad/s; found " + std::to_string(row[0]));
+      if (!(row[1] >= 0.0)) f.fail("a wave component's amplitude must be >= 0 m; found " + std::to_string(row[1]));
+      w.listed.push_back({row[0], row[1], deg2rad(row[2]), deg2rad(row[3])});
+    }
+    if (w.listed.size() > static_cast<std::size_t>(kMaxWaveComponents))
+      f.fail(std::to_string(w.listed.size()) + " wave components; at most " + std::to_string(kMaxWaveComponents));
   } else {
     f.expectMap(k.names({"irregular", "jonswap"}));  // gamma for pierson-moskowitz: refused below, by name
     w.kind = type == "jonswap" ? Kind::Jonswap : Kind::PiersonMoskowitz;
@@ -75,7 +86,8 @@ env::WaveSpec readWaves(const Field& f) {
   w.kinematics = kin == "exact" ? env::WaveSpec::Kinematics::Exact : env::WaveSpec::Kinematics::Cached;
   w.cache_step = f.number("cache_step", 0.0, k["cache_step"].range);
   w.cache_distance = f.number("cache_distance", 0.0, k["cache_distance"].range);
-  const double period = w.kind == Kind::Regular ? w.period : w.tp;
+  double period = w.kind == Kind::Regular ? w.period : w.tp;
+  if (w.kind == Kind::Listed) period = 2.0 * kPi / w.listed.front().omega;  // the longest (omega increasing)
   w.ramp = f.number("ramp", 2.0 * period, k["ramp"].range);
   return w;
 }
@@ -138,7 +150,7 @@ env::Environment readEnvironment(const Field& f, const std::string& base_dir) {
       e.current_factors.push_back(row[1]);
     }
   }
-  if (f.has("waves")) e.waves = env::WaveField(readWaves(f["waves"]), e.depth, e.gravity);
+  if (f.has("waves")) e.waves = env::WaveField(readWaves(f["waves"], base_dir), e.depth, e.gravity);
   if (f.has("wind")) e.wind = readWind(f["wind"]);
   return e;
 }

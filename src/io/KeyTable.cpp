@@ -48,8 +48,9 @@ std::vector<Section> rows() {
   t.push_back(Section{
       "environment.waves",
       {
-          required(choice("type", {"still", "regular", "jonswap", "pierson-moskowitz"}, 0,
-                          "the sea: still water, one regular wave, or an irregular sea from a spectrum")),
+          required(choice("type", {"still", "regular", "jonswap", "pierson-moskowitz", "listed"}, 0,
+                          "the sea: still water, one regular wave, an irregular sea from a spectrum, or listed "
+                          "components")),
           applies(required(number("height", "m", positive("m"), 0.0, "", "wave height H (amplitude H/2)")), "regular"),
           applies(required(number("period", "s", positive("s"), 0.0, "", "wave period")), "regular"),
           applies(number("phase", "deg", any_angle, 0.0, "0", "eta = H/2 cos(k x' - w t + phase), x' along the heading"),
@@ -58,6 +59,15 @@ std::vector<Section> rows() {
           applies(required(number("tp", "s", positive("s"), 0.0, "", "peak period")), "irregular"),
           applies(number("gamma", "-", Range{1.0, 20.0, false, false, "-"}, 3.3, "3.3", "JONSWAP peak enhancement"),
                   "jonswap"),
+          applies(typed("rows", Type::List, "rad/s, m, deg, deg", "", "`[[omega, amplitude, phase, heading], ...]`",
+                        "the components, eta = amplitude cos(k x' - omega t + phase) each, x' along its heading "
+                        "(added to `heading`); omega > 0 strictly increasing, amplitude >= 0, at least two rows; "
+                        "or `file`"),
+                  "listed"),
+          applies(typed("file", Type::Text, "", "", "a file name",
+                        "the same table in a text file (relative to this one; 4 numbers a line, commas or spaces, "
+                        "`#` comments)"),
+                  "listed"),
           number("heading", "deg", any_angle, 0.0, "0", "direction the waves travel to, from +x towards +y"),
           applies(integer("components", "-", 1, 100000, 200,
                           "frequencies, equally spaced over [w_min, w_max] x 2 pi / Tp (bin centres); amplitudes "
@@ -99,7 +109,7 @@ std::vector<Section> rows() {
                          "u), so a sea starts from still water instead of at full amplitude and the start-up "
                          "transient (a platform, line or body thrown at t = 0) stays out of the results; 0 switches "
                          "it off. The result file records it as attribute `wave_ramp`"),
-                  "2 x `tp` (or `period`)"),
+                  "2 x `tp` (`period`; a listed sea's longest period)"),
       }});
   t.push_back(Section{
       "environment.wind",

@@ -5,6 +5,7 @@
 // MoorDynDeckSections.cpp checks each section's rows into definitions; MoorDynDeckYaml.cpp
 // writes what the deck describes as a farm file.
 #include <initializer_list>
+#include <array>
 #include <map>
 #include <optional>
 #include <string>
@@ -176,6 +177,10 @@ class DeckReader {
   /// A local-timestep scheme (LEuler, LAB2-4): the deck's dtM and CFL are its stiffest line's
   /// step only; moorfarm takes its own stable step instead.
   bool local_steps_ = false;
+  /// WaveKin 7: the deck folder's wave_frequencies.txt as moorfarm's listed components, each
+  /// row omega [rad/s], amplitude [m], phase [deg], heading [deg] (empty: still water).
+  std::vector<std::array<double, 4>> wave_components_;
+  void readWaveFrequencies(const Row& r);
   double depth_value_ = 0.0;
 };
 

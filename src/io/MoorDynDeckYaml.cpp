@@ -69,7 +69,8 @@ void emitNumbered(YAML::Emitter& y, const char* key, const char* prefix, const s
   y << YAML::EndMap;
 }
 
-/// KEY: VALUE for each of `items` (the deck's numbers as its text) into the open map.
+/// KEY: VALUE for each of `items` (the deck's numbers as its text, held by the deck's
+/// objects: a temporary string would not outlive the list) into the open map.
 void putAll(YAML::Emitter& y, std::initializer_list<std::pair<const char*, const std::string&>> items) {
   for (const auto& [key, value] : items) put(y, key, value);
 }
@@ -104,7 +105,23 @@ std::string DeckReader::emit() const {
   put(y, "stiffness", kbot_);
   put(y, "damping", cbot_);
   put(y, "friction", friction_);
-  y << YAML::EndMap << YAML::EndMap;
+  y << YAML::EndMap;
+  if (!wave_components_.empty()) {
+    openFlowMap(y, "waves");
+    put(y, "type", "listed");
+    y << YAML::Key << "rows" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (const auto& c : wave_components_) {
+      y << YAML::Flow << YAML::BeginSeq;
+      for (double v : c) y << shortest(v);
+      y << YAML::EndSeq;
+    }
+    y << YAML::EndSeq;
+    put(y, "stretching", "wheeler");
+    put(y, "kinematics", "exact");
+    put(y, "ramp", 0);
+    y << YAML::EndMap;
+  }
+  y << YAML::EndMap;
 
   if (!line_types_.empty()) y << YAML::Key << "line_types" << YAML::Value << YAML::BeginMap;
   for (const auto& t : line_types_) {

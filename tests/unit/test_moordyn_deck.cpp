@@ -224,7 +224,7 @@ TEST(MoorDynDeckError, UnsupportedFeaturesAreNamedNotDropped) {
   expectAt(errorOf(replaced(kDeck, "RK4 tScheme", "BEulerX tScheme")), 20, 1,
            "tScheme 'BEulerX' is not one moorfarm has or imports; allowed: Euler, LEuler, Heun, RK2, RK4, AB2, AB3, "
            "AB4, LAB2, LAB3, LAB4, BEulerN, MidpointN, ACAN, WilsonN (N iterations)");
-  expectAt(errorOf(replaced(kDeck, "RK4 tScheme", "7 WaveKin")), 20, 1, "WaveKin 7: MoorDyn's water-kinematics inputs");
+  expectAt(errorOf(replaced(kDeck, "RK4 tScheme", "3 WaveKin")), 20, 1, "WaveKin 3: MoorDyn's water-kinematics inputs");
   expectAt(errorOf(replaced(kDeck, "---------------- need this line", "------ EXTERNAL LOADS ------\n-----")), 23, 1,
            "the EXTERNAL LOADS section is not supported by moorfarm");
 }
@@ -325,6 +325,44 @@ TEST(MoorDynDeck, EveryMoorDynSchemeIsImportedAsOneOfMoorfarmsSayingWhereItDiffe
   }
   // A number of iterations is a whole number.
   EXPECT_NE(errorOf(replaced(kDeck, "RK4 tScheme", "Midpoint tScheme")).find("tScheme 'Midpoint'"), std::string::npos);
+}
+
+TEST(MoorDynDeck, WaveKin7ComponentsAreMoorDynsSeaInMoorfarmsConvention) {
+  // WaveKin 7 sums the components of wave_frequencies.txt beside the deck: omega, the complex
+  // amplitude A, a heading beta [rad]; the elevation is sum |A| sin(omega t - k x' + arg A).
+  // Imported as listed components, the farm's sea has that elevation everywhere, at every time.
+  std::string text = replaced(kDeck, "RK4 tScheme", "7 WaveKin");
+  const std::string table = testfarms::writeTmp("rope_ea.txt", kRopeTable);
+  text.replace(text.find("rope_ea.txt"), std::string("rope_ea.txt").size(), std::filesystem::path(table).filename().string());
+  const std::string deck = testfarms::writeTmp("deck.dat", text);
+  const auto dir = std::filesystem::path(deck).parent_path();
+  {
+    std::ofstream f(dir / "wave_frequencies.txt");
+    f << "0.0 0.0 0.0\n0.35 1.0 0.0\n0.4 0.3 -0.8 1.2\n0.6 0.0 0.0\n";  // the mean level and a zero dropped
+  }
+  const io::DeckImport imported = io::importMoorDyn(deck);
+  std::filesystem::remove(dir / "wave_frequencies.txt");
+  const YAML::Node waves = YAML::Load(imported.yaml)["environment"]["waves"];
+  ASSERT_TRUE(waves.IsDefined()) << imported.yaml;
+  EXPECT_EQ(waves["type"].as<std::string>(), "listed");
+  EXPECT_EQ(waves["rows"].size(), 2u);
+  EXPECT_EQ(waves["stretching"].as<std::string>(), "wheeler");
+  const system::FarmSpec spec = io::readFarm(testfarms::writeTmp("imported.yaml", imported.yaml));
+  const env::WaveField& field = spec.environment.waves;
+  struct C {
+    double w, re, im, beta;
+  };
+  for (const Vec3 r : {Vec3(0, 0, 0), Vec3(120, -40, 0), Vec3(-300, 250, 0)})
+    for (double t : {0.0, 3.3, 17.0, 61.5}) {
+      double eta = 0.0;
+      for (const C& c : {C{0.35, 1.0, 0.0, 0.0}, C{0.4, 0.3, -0.8, 1.2}}) {
+        const double k = env::waveNumber(c.w, spec.environment.depth, spec.environment.gravity);
+        eta += std::hypot(c.re, c.im) *
+               std::sin(c.w * t - k * (r.x() * std::cos(c.beta) + r.y() * std::sin(c.beta)) + std::atan2(c.im, c.re));
+      }
+      // The deck's numbers pass through their shortest decimal text (17 digits): 1e-12 m.
+      EXPECT_NEAR(field.elevation(r.x(), r.y(), t), eta, 1e-12) << r.transpose() << " t " << t;
+    }
 }
 
 TEST(MoorDynDeck, WaveKin1IsStillWaterWithAWarning) {

@@ -71,6 +71,38 @@ TEST(Waves, RegularWaveKinematicsEqualTheClosedForm) {
   EXPECT_EQ(u.norm() + acc.norm(), 0.0);
 }
 
+TEST(Waves, ListedComponentsSumLinearWavesEachLikeARegularOne) {
+  // A listed sea is the sum of its components, each the regular wave of its amplitude,
+  // frequency, phase and heading (plus the sea's heading): one component alone is the regular
+  // wave to the bit, two are the sum of the two regular fields (to rounding: the sum's order).
+  const double h = 50.0;
+  env::WaveSpec one;
+  one.kind = env::WaveSpec::Kind::Listed;
+  one.heading = 0.25;  // exact in binary, as 0.125 and their sum are: the same heading to the bit
+  one.ramp = 0.0;
+  one.kinematics = env::WaveSpec::Kinematics::Exact;
+  one.listed = {{2.0 * M_PI / 9.0, 2.0, 1.1, 0.125}};
+  const env::WaveField listed(one, h, kG), reg = regular(4.0, 9.0, h, 0.375, 1.1);
+  env::WaveSpec two = one;
+  two.listed.push_back({0.9, 0.7, -0.4, 1.2});
+  const env::WaveField both(two, h, kG), second = regular(1.4, 2.0 * M_PI / 0.9, h, 1.45, -0.4);
+  for (const Vec3 r : {Vec3(0, 0, -1), Vec3(37, -12, -10), Vec3(-250, 80, -30)}) {
+    for (double t : {0.0, 1.3, 8.7, 100.2}) {
+      Vec3 u1, a1, u2, a2, u, a, us, as;
+      listed.kinematics(r, t, u1, a1);
+      reg.kinematics(r, t, u2, a2);
+      EXPECT_EQ(u1, u2) << r.transpose() << " t " << t;
+      EXPECT_EQ(a1, a2) << r.transpose() << " t " << t;
+      EXPECT_EQ(listed.elevation(r.x(), r.y(), t), reg.elevation(r.x(), r.y(), t));
+      both.kinematics(r, t, u, a);
+      second.kinematics(r, t, us, as);
+      EXPECT_LT((u - u2 - us).norm(), 1e-12 * (u2.norm() + us.norm() + 1e-3)) << r.transpose() << " t " << t;
+      EXPECT_LT((a - a2 - as).norm(), 1e-12 * (a2.norm() + as.norm() + 1e-3)) << r.transpose() << " t " << t;
+      EXPECT_NEAR(both.elevation(r.x(), r.y(), t), reg.elevation(r.x(), r.y(), t) + second.elevation(r.x(), r.y(), t), 1e-13);
+    }
+  }
+}
+
 TEST(Waves, DynamicPressureIsTheClosedFormAndItsGradientIsMinusTheAcceleration) {
   // Airy: p / rho = g a cosh(k(z+h)) / cosh(kh) cos(theta); linearised Euler, grad p = -rho a,
   // checked by central differences (0.01 m: the error, k^2 dx^2 / 6 of the gradient, is 1e-7

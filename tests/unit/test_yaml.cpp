@@ -614,6 +614,36 @@ TEST(FarmYamlError, WindAndRotorKeysAreChecked) {
   EXPECT_NE(m.find("command line (--set templates.oc4_turbine.body.rotor.hubb"), std::string::npos) << m;  // where it came from
 }
 
+TEST(FarmYaml, AListedSeaReadsItsComponentsInlineOrFromAFile) {
+  // environment.waves type listed: rows [omega, amplitude, phase, heading] (rad/s, m, deg, deg),
+  // or the same table in a file; a component is the regular wave of its numbers.
+  const std::string inline_sea = "environment.waves={type: listed, rows: [[0.6981317007977318, 1.5, 30, 10], "
+                                 "[1.1, 0.4, 0, 0]], ramp: 0}";
+  const auto spec = io::readFarm(testfarms::writeTmp("yaml_case.yaml", kBase), {inline_sea});
+  const std::string table = testfarms::writeTmp("components.txt", "# omega amplitude phase heading\n"
+                                                                  "0.6981317007977318, 1.5, 30, 10\n1.1 0.4 0 0\n");
+  const auto from_file = io::readFarm(testfarms::writeTmp("yaml_case.yaml", kBase),
+                                      {"environment.waves={type: listed, file: " + table + ", ramp: 0}"});
+  env::WaveSpec one;
+  one.kind = env::WaveSpec::Kind::Regular;
+  one.height = 3.0, one.period = 9.0, one.phase = deg2rad(30.0), one.heading = deg2rad(10.0), one.ramp = 0.0;
+  env::WaveSpec two = one;
+  two.height = 0.8, two.period = 2.0 * kPi / 1.1, two.phase = 0.0, two.heading = 0.0;
+  const env::WaveField a(one, 200.0, 9.80665), b(two, 200.0, 9.80665);
+  for (double t : {0.0, 4.0, 31.0})
+    for (double x : {0.0, 150.0}) {
+      const double eta = a.elevation(x, 20.0, t) + b.elevation(x, 20.0, t);
+      EXPECT_NEAR(spec.environment.waves.elevation(x, 20.0, t), eta, 1e-12);  // the same sum, in another order
+      EXPECT_EQ(from_file.environment.waves.elevation(x, 20.0, t), spec.environment.waves.elevation(x, 20.0, t));
+    }
+  std::string m = errorOf(kBase, {"environment.waves={type: listed, rows: [[0, 1, 0, 0], [1, 1, 0, 0]]}"});
+  EXPECT_NE(m.find("omega must be > 0 rad/s"), std::string::npos) << m;
+  m = errorOf(kBase, {"environment.waves={type: listed, rows: [[0.5, 1, 0], [1, 1, 0]]}"});
+  EXPECT_NE(m.find("rows[0]: expected a list of 4 numbers, found 3"), std::string::npos) << m;
+  m = errorOf(kBase, {"environment.waves={type: listed, rows: [[0.5, 1, 0, 0], [1, 1, 0, 0]], hs: 2}"});
+  EXPECT_NE(m.find("unknown key 'hs'"), std::string::npos) << m;
+}
+
 TEST(FarmYamlError, ADampingMatrixThatAddsEnergyIsRefused) {
   // damping_linear as 6 rows: a coupled matrix is read; one whose symmetric part has a
   // negative eigenvalue (here B15 larger than sqrt(B11 B55)) is refused, naming the key.
