@@ -30,25 +30,28 @@ variant() {
   sed -E "$3" "$from" > "$decks_work/$1"
 }
 
-# A converged initial solve in MoorDyn: the IC options replaced, fileIC dropped.
+# A converged initial solve in MoorDyn: the IC options replaced, fileIC dropped. The copy goes
+# to folder $2.
 tighten() {
   grep -viE '^[^ ]+[[:space:]]+(threshIC|ICthresh|TmaxIC|ICTmax|fileIC|ICfile)([[:space:]]|$)' "$decks/$1" |
-    awk '{print} /-+ *(SOLVER )?OPTIONS *-+/ {print "1.0e-9 threshIC"; print "3000 TmaxIC"}' > "$work/$(basename "$1")"
+    awk '{print} /-+ *(SOLVER )?OPTIONS *-+/ {print "1.0e-9 threshIC"; print "3000 TmaxIC"}' > "$2/$(basename "$1")"
 }
 
 # name deck duration every "driver arguments" "comparison arguments" (the motion goes to both).
 # DECK is relative to MoorDyn's folder (or a variant's name); its copy goes to the scratch folder.
 run_case() {
   local name=$1 deck=$2 duration=$3 every=$4 driver_args=$5 compare_args=$6
-  local copy
+  local copy dir=$work/$1
   copy=$(basename "$deck")
-  if [ -f "$decks_work/$deck" ]; then cp "$decks_work/$deck" "$work/$copy"; else tighten "$deck"; fi
+  mkdir -p "$dir"  # each case in a folder of its own, with the wave components its deck reads
+  if [ -f "$decks_work/$deck" ]; then cp "$decks_work/$deck" "$dir/$copy"; else tighten "$deck" "$dir"; fi
+  [ -f "$decks/$(dirname "$deck")/wave_frequencies.txt" ] && cp "$decks/$(dirname "$deck")/wave_frequencies.txt" "$dir/"
   # shellcheck disable=SC2086  # the argument strings are word lists
-  (cd "$work" && "$driver" "$copy" "$duration" "$name.md.txt" --every "$every" $driver_args > "$name.md.log" 2>&1) ||
-    { echo "$name: MoorDyn failed (see $work/$name.md.log)"; return 1; }
+  (cd "$dir" && "$driver" "$copy" "$duration" "$name.md.txt" --every "$every" $driver_args > "$name.md.log" 2>&1) ||
+    { echo "$name: MoorDyn failed (see $dir/$name.md.log)"; return 1; }
   echo "=== $name: $deck, $duration s; MoorDyn: ${driver_args:-as given}; moorfarm: ${compare_args:-as given}"
   # shellcheck disable=SC2086
-  /usr/bin/python3 "$here/compare_moordyn.py" "$work/$copy" "$work/$name.md.txt" --moorfarm "$build/src/moorfarm" $compare_args |
+  /usr/bin/python3 "$here/compare_moordyn.py" "$dir/$copy" "$dir/$name.md.txt" --moorfarm "$build/src/moorfarm" $compare_args |
     grep -vE '^(POINT[0-9]+P[XYZ]|ROD[0-9]+N[AB]PY) .* 0 +[-0-9.e+]+ +0%$'  # what does not move
 }
 
@@ -77,6 +80,9 @@ run_case local_euler_hanging local_euler/hanging.txt 20 0.5 "" ""
 run_case lowe_langley_jumper lowe_and_langley_2006/line.txt 20 0.5 "--dt 0.001" ""
 run_case wavekin_wave_1 wavekin_wave_1.txt 20 0.5 "--dt 0.001" ""
 run_case wavekin_current_1 wavekin_current_1.txt 20 0.5 "--dt 0.001" ""
+# WaveKin 7: the components of wave_frequencies.txt beside the deck (imported as a listed sea).
+run_case wavekin_7 wavekin_7/wavekin_7.txt 30 0.5 "--dt 0.001" ""
+run_case wave_surface wave_surface/wave_surface.txt 30 0.5 "--dt 0.001" ""
 # Rods. A free rod hanging level from two 450 m ropes: the initial solve and 60 s at rest.
 run_case rod_hanging RodHanging.txt 60 0.5 "" ""
 # A buoyant rod released 10 m down, with added mass and no drag, rising: compared until its
