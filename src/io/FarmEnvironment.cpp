@@ -86,9 +86,7 @@ env::WaveSpec readWaves(const Field& f, const std::string& base_dir) {
   w.kinematics = kin == "exact" ? env::WaveSpec::Kinematics::Exact : env::WaveSpec::Kinematics::Cached;
   w.cache_step = f.number("cache_step", 0.0, k["cache_step"].range);
   w.cache_distance = f.number("cache_distance", 0.0, k["cache_distance"].range);
-  double period = w.kind == Kind::Regular ? w.period : w.tp;
-  if (w.kind == Kind::Listed) period = 2.0 * kPi / w.listed.front().omega;  // the longest (omega increasing)
-  w.ramp = f.number("ramp", 2.0 * period, k["ramp"].range);
+  w.ramp = f.number("ramp", w.ramp, k["ramp"].range);  // absent: the field's, two peak periods (env/Waves.hpp)
   return w;
 }
 

@@ -69,9 +69,8 @@ void emitNumbered(YAML::Emitter& y, const char* key, const char* prefix, const s
   y << YAML::EndMap;
 }
 
-/// KEY: VALUE for each of `items` (the deck's numbers as its text, held by the deck's
-/// objects: a temporary string would not outlive the list) into the open map.
-void putAll(YAML::Emitter& y, std::initializer_list<std::pair<const char*, const std::string&>> items) {
+/// KEY: VALUE for each of `items` (the deck's numbers as its text) into the open map.
+void putAll(YAML::Emitter& y, std::initializer_list<std::pair<const char*, std::string>> items) {
   for (const auto& [key, value] : items) put(y, key, value);
 }
 
@@ -116,9 +115,7 @@ std::string DeckReader::emit() const {
       y << YAML::EndSeq;
     }
     y << YAML::EndSeq;
-    put(y, "stretching", "wheeler");
-    put(y, "kinematics", "exact");
-    put(y, "ramp", 0);
+    putAll(y, {{"stretching", "wheeler"}, {"kinematics", "exact"}, {"ramp", "0"}});
     y << YAML::EndMap;
   }
   y << YAML::EndMap;

@@ -35,7 +35,7 @@ TEST(FlexibleJumper, StaticEndForcesAreLoweAndLangleys) {
   EXPECT_NEAR(bottom.z(), -24.04, 0.05);
   EXPECT_NEAR(top.y(), 0.0, 1e-9);
   // And the balance: the two end forces carry the jumper's weight in water, w g L (1 - rho A / w).
-  const double wet_weight = 1e-3 * (165.0 - 1000.0 * 3.14159265358979 * 0.25 * 0.396 * 0.396) * 9.807 * 170.0;
+  const double wet_weight = 1e-3 * (165.0 - 1000.0 * kPi * 0.25 * 0.396 * 0.396) * 9.807 * 170.0;
   // To the statics residual: 1e-6 m/s^2 on 28 t of pipe and added mass is 0.03 N; 1e-6 of the weight is 0.07 N.
   EXPECT_NEAR(-(top.z() + bottom.z()), wet_weight, 1e-6 * wet_weight);
 }
