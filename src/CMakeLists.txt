@@ -6,6 +6,7 @@ add_library(moorfarm_core
   core/Curve.cpp
   core/RigidBody.cpp
   env/Environment.cpp
+  env/CurrentField.cpp
   env/Waves.cpp
   env/WaveCache.cpp
   env/Wind.cpp
@@ -41,6 +42,7 @@ add_library(moorfarm_core
   io/Xdmf.cpp
   io/MoorDynDeck.cpp
   io/MoorDynDeckSections.cpp
+  io/MoorDynDeckWater.cpp
   io/MoorDynDeckYaml.cpp
   parallel/Partition.cpp
   parallel/MpiExchange.cpp

@@ -393,7 +393,10 @@ void checkFarm(const RunOptions& options, std::ostream& out) {
   const bool unknown_start = spec.statics.enabled && !equilibrium && run.hasDynamics();
   const bool above = step.dt > margin * step.estimate.dt;
   out << "  solver: " << run.spec().solver.scheme << ", dt " << step.dt << " s, duration " << spec.solver.duration << " s"
-      << (!above                ? ""
+      << (spec.solver.dt > 0.0 && step.dt < spec.solver.dt
+              ? "  (solver.dt " + (std::ostringstream() << spec.solver.dt).str() +
+                    " s is above the stable step: shortened, solver.dt_above_limit: shorten)"
+          : !above              ? ""
           : unknown_start       ? "  (above the limit on the first-guess shapes: the run checks it at the static equilibrium)"
           : options.force       ? "  (dt above the limit: --force starts it anyway)"
                                 : "  (dt above the limit: run refuses it)")

@@ -69,7 +69,8 @@ void FarmRun::checkStepCount() const {
 void FarmRun::roundToRecords() {
   // A step of solver.cfl x the limit is shortened to a whole fraction of output.interval, so
   // that records fall on the interval exactly (a coupled code records at its own steps).
-  if (coupled_ || spec_.solver.dt > 0.0 || !(step_.dt > 0.0)) return;
+  if (coupled_ || !(step_.dt > 0.0)) return;
+  if (spec_.solver.dt > 0.0 && step_.dt >= spec_.solver.dt) return;  // a given dt, as given
   const double n = std::ceil(spec_.output.interval / step_.dt * (1.0 - 1e-12));
   step_.dt = spec_.output.interval / n;
 }
@@ -118,12 +119,19 @@ void FarmRun::checkEquilibrium(const VecX& x, solve::Observer* observer) {
     // A step chosen by solver.cfl follows the guard on the equilibrium (records stay on the
     // output interval: the step divides it); a given solver.dt it no longer allows is refused.
     const auto again = solve::chooseTimeStep(spec_.solver, *sys_, true, &x);
-    if (spec_.solver.dt > 0.0 && !force_ && step_.dt > spec_.solver.dt_margin * again.estimate.dt)
+    if (!spec_.solver.stepMayShorten() && !force_ && step_.dt > spec_.solver.dt_margin * again.estimate.dt)
       solve::chooseTimeStep(spec_.solver, *sys_, false);  // throws the guard's refusal
-    if (spec_.solver.dt <= 0.0) {
+    if (spec_.solver.stepMayShorten()) {
       step_.dt = again.dt;
       roundToRecords();
       checkStepCount();
+      if (spec_.solver.dt > 0.0 && step_.dt < spec_.solver.dt && observer) {
+        std::ostringstream why;
+        why << "solver.dt " << spec_.solver.dt << " s is above the stable step of this scene with "
+            << spec_.solver.scheme << ", " << again.estimate.dt << " s (" << again.estimate.what
+            << "); solver.dt_above_limit: shorten";
+        observer->stepChanged(0.0, step_.dt, why.str());
+      }
     }
     step_.estimate = again.estimate;
     if (spec_.solver.accuracy > 0.0) chooseByAccuracy(x, observer);
@@ -173,7 +181,7 @@ solve::RunResult FarmRun::dynamics(VecX& x, solve::Observer& observer) {
   auto integrator = solve::makeIntegrator(spec_.solver.scheme);
   solve::GuardOptions guard;
   guard.refuse = !force_;
-  guard.adapt = !(spec_.solver.dt > 0.0);  // a step the guard or the pilot chose may shorten
+  guard.adapt = spec_.solver.stepMayShorten();  // a step the guard or the pilot chose, or a largest step
   guard.dt_margin = spec_.solver.dt_margin;
   checks_.reset();
   if (accuracy_ && spec_.solver.accuracy_checks > 0.0) {

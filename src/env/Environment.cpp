@@ -1,6 +1,7 @@
 #include "env/Environment.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include <cassert>
 
@@ -20,7 +21,8 @@ Vec3 CurrentProfile::at(double z) const {
   return u_[k] + s * (u_[k + 1] - u_[k]);
 }
 
-Vec3 Environment::currentAt(double z, double t) const {
+Vec3 Environment::currentAt(double x, double y, double z, double t) const {
+  if (current_field.active()) return current_field.at(x, y, z, t);
   if (!current.active()) return Vec3::Zero();
   const Vec3 u = current.at(z);
   if (current_times.empty()) return u;
@@ -32,4 +34,16 @@ Vec3 Environment::currentAt(double z, double t) const {
   return (current_factors[k] + s * (current_factors[k + 1] - current_factors[k])) * u;
 }
 
+double Environment::maxCurrentSpeedAt(double x, double y, double z) const {
+  if (current_field.active()) return current_field.maxSpeedAt(x, y, z);
+  if (!current.active()) return 0.0;
+  double factor = 1.0;  // the scale's largest magnitude; it is linear between its rows
+  if (!current_times.empty()) {
+    factor = 0.0;
+    for (double f : current_factors) factor = std::max(factor, std::abs(f));
+  }
+  return factor * current.at(z).norm();
+}
+
 }  // namespace moorfarm::env
+

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/Types.hpp"
+#include "env/CurrentField.hpp"
 #include "env/Waves.hpp"
 #include "env/Wind.hpp"
 
@@ -18,6 +19,9 @@ struct Seabed {
   double damping = 3.0e5;           ///< cbot [Pa s/m]
   double friction = 0.0;            ///< Coulomb coefficient mu [-] (across a line)
   double friction_velocity = 0.01;  ///< sliding speed at which full friction develops [m/s]
+  /// The friction's slope below full sliding per node [N s/m]: mu min(c |v|, N) (MoorDyn's
+  /// FricDamp), so full friction develops at |v| = N / c; 0: over friction_velocity instead.
+  double friction_damping = 0.0;
   /// Coulomb coefficient along a line's axis [-]; NaN: `friction` (isotropic).
   double friction_axial = std::numeric_limits<double>::quiet_NaN();
   double axialFriction() const { return std::isnan(friction_axial) ? friction : friction_axial; }
@@ -46,11 +50,18 @@ struct Environment {
   /// The current's profile scaled in time: factor against time [s], piecewise linear, held
   /// beyond the ends; empty: steady.
   std::vector<double> current_times, current_factors;
+  /// A current on a grid in x, y, z and t instead (environment.current_field; the two exclude
+  /// each other).
+  CurrentField current_field;
   WaveField waves;  ///< still water unless environment.waves says otherwise
   WindSpec wind;    ///< no wind unless environment.wind says otherwise (the rotors' series: System)
 
-  /// Current velocity at depth z and time t [m/s].
-  Vec3 currentAt(double z, double t) const;
+  bool hasCurrent() const { return current.active() || current_field.active(); }
+  /// Current velocity at (x, y, z) and time t [m/s].
+  Vec3 currentAt(double x, double y, double z, double t) const;
+  /// The largest current speed at (x, y, z) over the whole run [m/s] (what bounds a drag
+  /// rate for the stability guard).
+  double maxCurrentSpeedAt(double x, double y, double z) const;
 };
 
 }  // namespace moorfarm::env

@@ -30,6 +30,39 @@ double waveNumber(double omega, double depth, double g) {
   return k;
 }
 
+std::vector<WaveComponent> recordComponents(const std::vector<double>& t, const std::vector<double>& eta,
+                                            double step, int count, double max_omega, double heading, double* mean) {
+  std::vector<double> x(static_cast<std::size_t>(count));
+  std::size_t j = 0;
+  for (int n = 0; n < count; ++n) {  // the record at the sample times, linear between its rows
+    const double tn = t.front() + n * step;
+    while (j + 1 < t.size() && t[j + 1] <= tn) ++j;
+    x[n] = j + 1 < t.size() ? eta[j] + (tn - t[j]) / (t[j + 1] - t[j]) * (eta[j + 1] - eta[j]) : eta.back();
+  }
+  double sum = 0.0;
+  for (double v : x) sum += v;
+  if (mean) *mean = sum / count;
+  double swing = 0.0;  // the samples' largest deviation from their mean
+  for (double v : x) swing = std::max(swing, std::abs(v - sum / count));
+  std::vector<WaveComponent> out;
+  if (swing == 0.0) return out;  // a constant record: still water at its mean level
+  const double dw = 2.0 * kPi / (count * step);
+  for (int k = 1; 2 * k <= count && k * dw <= max_omega; ++k) {
+    // X_k = sum_n x_n e^{-i 2 pi k n / count}: a direct sum over the bins kept, which a cut
+    // far below the record's Nyquist frequency keeps few of. The angle's index is reduced
+    // modulo count so that it stays exact for long records.
+    double re = 0.0, im = 0.0;
+    for (int n = 0; n < count; ++n) {
+      const double angle = 2.0 * kPi * static_cast<double>((static_cast<long long>(k) * n) % count) / count;
+      re += x[n] * std::cos(angle), im -= x[n] * std::sin(angle);
+    }
+    const double a = (2 * k == count ? 1.0 : 2.0) * std::hypot(re, im) / count;
+    if (a <= 1e-12 * swing) continue;  // round-off: a constant record's bins are 1e-17, not 0
+    out.push_back({k * dw, a, k * dw * t.front() - std::atan2(im, re), heading});
+  }
+  return out;
+}
+
 WaveField::WaveField(const WaveSpec& spec, double depth, double gravity)
     : spec_(spec), depth_(depth), gravity_(gravity) {
   using Kind = WaveSpec::Kind;

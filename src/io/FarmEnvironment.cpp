@@ -1,10 +1,12 @@
 // The farm file's environment (water, seabed, current, waves, wind), line and rod types, time
 // tables and prescribed motions (io/FarmParts.hpp).
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <map>
 #include <optional>
 #include <set>
@@ -53,13 +55,41 @@ env::WaveSpec readWaves(const Field& f, const std::string& base_dir) {
     f.expectMap(k.names({"listed"}));
     w.kind = Kind::Listed;
     for (const auto& row : readTimeTable(f, 4, base_dir, "wave component table",
-                                         "omega [rad/s], amplitude [m], phase [deg], heading [deg]")) {
+                                         "omega [rad/s], amplitude [m], phase [deg], heading [deg]", 1)) {
       if (!(row[0] > 0.0)) f.fail("a wave component's omega must be > 0 rad/s; found " + std::to_string(row[0]));
       if (!(row[1] >= 0.0)) f.fail("a wave component's amplitude must be >= 0 m; found " + std::to_string(row[1]));
       w.listed.push_back({row[0], row[1], deg2rad(row[2]), deg2rad(row[3])});
     }
     if (w.listed.size() > static_cast<std::size_t>(kMaxWaveComponents))
       f.fail(std::to_string(w.listed.size()) + " wave components; at most " + std::to_string(kMaxWaveComponents));
+  } else if (type == "elevation") {
+    f.expectMap(k.names({"elevation"}));
+    w.kind = Kind::Listed;  // the record's Fourier series: listed components
+    std::vector<double> t, eta;
+    for (const auto& row : readTimeTable(f, 2, base_dir, "elevation record", "t [s], eta [m]")) {
+      t.push_back(row[0]);
+      eta.push_back(row[1]);
+    }
+    double shortest = t[1] - t[0];
+    for (std::size_t i = 2; i < t.size(); ++i) shortest = std::min(shortest, t[i] - t[i - 1]);
+    const double step = f.number("step", shortest, k["step"].range);
+    // The samples t0 + n step that fit in the record (a rounding's worth of tolerance, so a
+    // record of 15 s sampled every 0.15 s has 100, not 99).
+    const double fit = (t.back() - t.front()) / step;
+    const auto count = static_cast<long long>(std::floor(fit * (1.0 + 1e-12)));
+    if (count < 2) f["step"].fail("the record holds fewer than two samples " + std::to_string(step) + " s apart");
+    if (count > 10000000) f["step"].fail(std::to_string(count) + " samples; at most 10000000");
+    const double max_omega = f.number("max_omega", std::numeric_limits<double>::infinity(), k["max_omega"].range);
+    w.listed = env::recordComponents(t, eta, step, static_cast<int>(count), max_omega, 0.0);
+    if (w.listed.empty()) f.fail("the elevation record has no wave component (it is constant, or max_omega is below its lowest frequency)");
+    if (w.listed.size() > static_cast<std::size_t>(kMaxWaveComponents))
+      f.fail(std::to_string(w.listed.size()) + " wave components; at most " + std::to_string(kMaxWaveComponents) +
+             ": give a max_omega");
+    // Unless given, the ramp lasts two periods of the record's largest component (a listed
+    // sea's default, two of its longest, would here be two record lengths).
+    const auto peak = std::max_element(w.listed.begin(), w.listed.end(),
+                                       [](const auto& a, const auto& b) { return a.amplitude < b.amplitude; });
+    w.ramp = 2.0 * 2.0 * kPi / peak->omega;
   } else {
     f.expectMap(k.names({"irregular", "jonswap"}));  // gamma for pierson-moskowitz: refused below, by name
     w.kind = type == "jonswap" ? Kind::Jonswap : Kind::PiersonMoskowitz;
@@ -107,6 +137,80 @@ env::WindSpec readWind(const Field& f) {
   return w;
 }
 
+namespace {
+
+/// environment.current_field: rows of grid coordinates and the velocity there, in the order
+/// `columns` names them; each coordinate's distinct values are the grid's axis along it (one
+/// value, 0, where a coordinate is not a column: uniform along it), and every grid point must be
+/// given once.
+env::CurrentField readCurrentField(const Field& f, const std::string& base_dir) {
+  const keys::Section& k = keys::section("environment.current_field");
+  f.expectMap(k.names());
+  const std::vector<std::string> allowed = {"x", "y", "z", "t", "ux", "uy", "uz"};
+  std::vector<std::string> columns = allowed;
+  if (f.has("columns")) {
+    columns.clear();
+    for (const Field& c : f["columns"].items()) {
+      const std::string name = c.text();
+      if (std::find(allowed.begin(), allowed.end(), name) == allowed.end())
+        c.fail("'" + name + "' is not a column of a current field; allowed: x, y, z, t, ux, uy, uz");
+      if (std::find(columns.begin(), columns.end(), name) != columns.end()) c.fail("column '" + name + "' given twice");
+      columns.push_back(name);
+    }
+    if (std::none_of(columns.begin(), columns.end(), [](const std::string& c) { return c[0] == 'u'; }))
+      f["columns"].fail("no velocity column: give at least one of ux, uy, uz");
+  }
+  std::string header;
+  for (const auto& c : columns) header += (header.empty() ? "" : ", ") + c;
+  const auto rows = readTimeTable(f, static_cast<int>(columns.size()), base_dir, "current field table", header, 1, false);
+  auto column = [&](const std::string& name) {
+    const auto it = std::find(columns.begin(), columns.end(), name);
+    return it == columns.end() ? -1 : static_cast<int>(it - columns.begin());
+  };
+  const Field where = f.has("rows") ? f["rows"] : f["file"];
+  std::array<std::vector<double>, 4> axes;
+  const char* const coords[4] = {"x", "y", "z", "t"};
+  for (int a = 0; a < 4; ++a) {
+    const int c = column(coords[a]);
+    if (c < 0) {
+      axes[a] = {0.0};
+      continue;
+    }
+    std::set<double> values;
+    for (const auto& r : rows) values.insert(r[c]);
+    axes[a].assign(values.begin(), values.end());
+  }
+  std::size_t points = 1;
+  for (const auto& a : axes) points *= a.size();
+  if (rows.size() != points)
+    where.fail(std::to_string(rows.size()) + " rows for a grid of " + std::to_string(axes[0].size()) + " x " +
+               std::to_string(axes[1].size()) + " x " + std::to_string(axes[2].size()) + " x " +
+               std::to_string(axes[3].size()) + " = " + std::to_string(points) +
+               " points (x, y, z, t): every combination of the coordinates given must have one row");
+  std::vector<Vec3> u(points, Vec3::Zero());
+  std::vector<char> given(points, 0);
+  env::CurrentField shape(axes, u);
+  for (std::size_t n = 0; n < rows.size(); ++n) {
+    std::size_t i[4];
+    for (int a = 0; a < 4; ++a) {
+      const int c = column(coords[a]);
+      i[a] = c < 0 ? 0 : static_cast<std::size_t>(std::lower_bound(axes[a].begin(), axes[a].end(), rows[n][c]) -
+                                                   axes[a].begin());
+    }
+    const std::size_t j = shape.index(i[0], i[1], i[2], i[3]);
+    if (given[j])
+      where.fail("row " + std::to_string(n + 1) + " gives a grid point (x, y, z, t) another row gave already");
+    given[j] = 1;
+    for (int d = 0; d < 3; ++d) {
+      const int c = column(allowed[4 + d]);
+      if (c >= 0) u[j][d] = rows[n][c];
+    }
+  }
+  return env::CurrentField(axes, u);
+}
+
+}  // namespace
+
 env::Environment readEnvironment(const Field& f, const std::string& base_dir) {
   // Keys, ranges and defaults: the key table (io/Keys.cpp).
   const keys::Section& k = keys::section("environment");
@@ -147,6 +251,10 @@ env::Environment readEnvironment(const Field& f, const std::string& base_dir) {
       e.current_times.push_back(row[0]);
       e.current_factors.push_back(row[1]);
     }
+  }
+  if (f.has("current_field")) {
+    e.current_field = readCurrentField(f["current_field"], base_dir);
+    if (f.has("current")) f["current_field"].fail("give environment.current or environment.current_field, not both");
   }
   if (f.has("waves")) e.waves = env::WaveField(readWaves(f["waves"], base_dir), e.depth, e.gravity);
   if (f.has("wind")) e.wind = readWind(f["wind"]);
@@ -201,12 +309,14 @@ model::RodType readRodType(const Field& f, const std::string& name) {
 
 /// A time table given inline (`rows: [[t, v1, ...], ...]`) or as a text file (`file: PATH`,
 /// whitespace or comma separated, '#' comments): `columns` numbers a row, times strictly
-/// increasing, at least two rows. `what` names the table in messages.
+/// increasing (unless `increasing` is false), at least `min_rows` rows. `what` names the table
+/// in messages.
 std::vector<std::vector<double>> readTimeTable(const Field& f, int columns, const std::string& base_dir,
-                                               const std::string& what, const std::string& header) {
+                                               const std::string& what, const std::string& header,
+                                               std::size_t min_rows, bool increasing) {
   std::vector<std::vector<double>> rows;
   if (f.has("rows") == f.has("file")) f.fail("a " + what + " needs exactly one of 'rows' or 'file'");
-  if (f.has("rows")) return f["rows"].table(columns, 2);
+  if (f.has("rows")) return f["rows"].table(columns, min_rows, increasing);
   const Field ff = f["file"];
   const std::string path = (std::filesystem::path(base_dir) / ff.text()).string();
   if (const std::string problem = inputFileProblem(path); !problem.empty()) ff.fail(what + " '" + path + "': " + problem);
@@ -226,12 +336,13 @@ std::vector<std::vector<double>> readTimeTable(const Field& f, int columns, cons
     if (static_cast<int>(row.size()) != columns)
       ff.fail(path + ":" + std::to_string(lineno) + ": expected " + std::to_string(columns) + " columns (" +
               header + "), found " + std::to_string(row.size()));
-    if (!rows.empty() && !(row[0] > rows.back()[0]))
+    if (increasing && !rows.empty() && !(row[0] > rows.back()[0]))
       ff.fail(path + ":" + std::to_string(lineno) + ": the first column (" + header.substr(0, header.find(',')) +
               ") must increase strictly from row to row");
     rows.push_back(row);
   }
-  if (rows.size() < 2) ff.fail("a " + what + " needs at least 2 rows");
+  if (rows.size() < min_rows)
+    ff.fail("a " + what + " needs at least " + std::to_string(min_rows) + " row" + (min_rows == 1 ? "" : "s"));
   return rows;
 }
 

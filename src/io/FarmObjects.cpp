@@ -368,6 +368,9 @@ void readSolver(const Field& f, system::SolverSpec& s) {
   s.dt = f.number("dt", 0.0, k["dt"].range);
   s.cfl = f.number("cfl", s.cfl, k["cfl"].range);
   s.dt_margin = f.number("dt_margin", s.dt_margin, k["dt_margin"].range);
+  s.shorten_above_limit = f.choice("dt_above_limit", "refuse", k["dt_above_limit"].choices) == "shorten";
+  if (f.has("dt_above_limit") && !f.has("dt"))
+    f["dt_above_limit"].fail("solver.dt_above_limit is what a given solver.dt above the stable step does: give solver.dt too");
   s.duration = f.number("duration", s.duration, k["duration"].range);
 }
 

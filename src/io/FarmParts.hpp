@@ -22,9 +22,11 @@ constexpr long long kMaxWaveComponents = 100000;  // components x directions
 /// User-given names become parts of dotted names (T12.L3), so they may not contain dots.
 std::string objectName(const Field& key_owner, const std::string& name);
 /// A time table given inline (`rows: [[t, v1, ...], ...]`) or as a text file (`file: PATH`):
-/// `columns` numbers a row, the first column strictly increasing, at least two rows.
+/// `columns` numbers a row, the first column strictly increasing (unless `increasing` is
+/// false), at least `min_rows` rows.
 std::vector<std::vector<double>> readTimeTable(const Field& f, int columns, const std::string& base_dir,
-                                               const std::string& what, const std::string& header);
+                                               const std::string& what, const std::string& header,
+                                               std::size_t min_rows = 2, bool increasing = true);
 env::Environment readEnvironment(const Field& f, const std::string& base_dir);
 model::LineType readLineType(const Field& f, const std::string& name);
 model::RodType readRodType(const Field& f, const std::string& name);

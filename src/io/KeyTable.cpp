@@ -41,6 +41,8 @@ std::vector<Section> rows() {
           typed("current_scale", Type::Map, "", "steady", "`{rows: [[t, factor], ...]}` or `{file: PATH}`",
               "the current profile times a factor that varies in time (s; -): piecewise linear, held beyond the "
               "table"),
+          typed("current_field", Type::Map, "", "none", "map",
+              "a current on a grid in x, y, z and time, below (instead of `current`)"),
           typed("waves", Type::Map, "", "still water", "map", "one linear wave field for the whole farm, below"),
           typed("wind", Type::Map, "", "none", "map", "a mean wind with turbulence over the farm's rotors, below"),
       }});
@@ -48,9 +50,9 @@ std::vector<Section> rows() {
   t.push_back(Section{
       "environment.waves",
       {
-          required(choice("type", {"still", "regular", "jonswap", "pierson-moskowitz", "listed"}, 0,
-                          "the sea: still water, one regular wave, an irregular sea from a spectrum, or listed "
-                          "components")),
+          required(choice("type", {"still", "regular", "jonswap", "pierson-moskowitz", "listed", "elevation"}, 0,
+                          "the sea: still water, one regular wave, an irregular sea from a spectrum, listed "
+                          "components, or the sea of an elevation record")),
           applies(required(number("height", "m", positive("m"), 0.0, "", "wave height H (amplitude H/2)")), "regular"),
           applies(required(number("period", "s", positive("s"), 0.0, "", "wave period")), "regular"),
           applies(number("phase", "deg", any_angle, 0.0, "0", "eta = H/2 cos(k x' - w t + phase), x' along the heading"),
@@ -59,15 +61,28 @@ std::vector<Section> rows() {
           applies(required(number("tp", "s", positive("s"), 0.0, "", "peak period")), "irregular"),
           applies(number("gamma", "-", Range{1.0, 20.0, false, false, "-"}, 3.3, "3.3", "JONSWAP peak enhancement"),
                   "jonswap"),
-          applies(typed("rows", Type::List, "rad/s, m, deg, deg", "", "`[[omega, amplitude, phase, heading], ...]`",
-                        "the components, eta = amplitude cos(k x' - omega t + phase) each, x' along its heading "
-                        "(added to `heading`); omega > 0 strictly increasing, amplitude >= 0, at least two rows; "
-                        "or `file`"),
-                  "listed"),
+          applies(typed("rows", Type::List, "rad/s, m, deg, deg; or s, m", "",
+                        "`[[omega, amplitude, phase, heading], ...]`; or `[[t, eta], ...]`",
+                        "listed: the components, eta = amplitude cos(k x' - omega t + phase) each, x' along its "
+                        "heading (added to `heading`); omega > 0 strictly increasing, amplitude >= 0. elevation: the "
+                        "record of the elevation at x = y = 0, t strictly increasing, at least two rows; or `file`"),
+                  "listed, elevation"),
           applies(typed("file", Type::Text, "", "", "a file name",
-                        "the same table in a text file (relative to this one; 4 numbers a line, commas or spaces, "
-                        "`#` comments)"),
-                  "listed"),
+                        "the same table in a text file (relative to this one; 4 numbers a line for listed, 2 for "
+                        "elevation, commas or spaces, `#` comments)"),
+                  "listed, elevation"),
+          applies(derived(number("step", "s", positive("s"), 0.0,
+                                 "the record's shortest spacing",
+                                 "elevation: the record is sampled every `step` from its first time over its length "
+                                 "(linear between rows), floor(length / step) samples taken as one period of the sea: "
+                                 "their Fourier series, each term a linear wave travelling along `heading` (the "
+                                 "record's mean, the mean water level, left out)"),
+                          "the record's shortest spacing"),
+                  "elevation"),
+          applies(number("max_omega", "rad/s", positive("rad/s"), kInf, "none",
+                         "elevation: the series' terms above this frequency are left out (measurement noise that "
+                         "would otherwise travel as short waves)"),
+                  "elevation"),
           number("heading", "deg", any_angle, 0.0, "0", "direction the waves travel to, from +x towards +y"),
           applies(integer("components", "-", 1, 100000, 200,
                           "frequencies, equally spaced over [w_min, w_max] x 2 pi / Tp (bin centres); amplitudes "
@@ -109,7 +124,7 @@ std::vector<Section> rows() {
                          "u), so a sea starts from still water instead of at full amplitude and the start-up "
                          "transient (a platform, line or body thrown at t = 0) stays out of the results; 0 switches "
                          "it off. The result file records it as attribute `wave_ramp`"),
-                  "2 x `tp` (`period`; a listed sea's longest period)"),
+                  "2 x `tp` (`period`; a listed sea's longest period; an elevation record's largest component's)"),
       }});
   t.push_back(Section{
       "environment.wind",
@@ -155,6 +170,11 @@ std::vector<Section> rows() {
                 &env::Seabed::friction_axial),
           bound(number("friction_velocity", "m/s", positive("m/s"), 0.01, "0.01",
                  "below this sliding speed friction grows linearly from 0 (regularised Coulomb)"), &env::Seabed::friction_velocity),
+          bound(number("friction_damping", "N s/m", nonNegative("N s/m"), 0.0, "0 (none)",
+                       "instead of `friction_velocity`: the friction on a node grows as mu x this x its sliding speed "
+                       "up to mu N, so full friction develops at N / friction_damping (MoorDyn's FricDamp: for a "
+                       "heavy chain that is metres a second, and friction is a weak damper below)"),
+                &env::Seabed::friction_damping),
       }});
   t.push_back(Section{
       "environment.current[]",
@@ -164,6 +184,19 @@ std::vector<Section> rows() {
                                 "height of this point of the profile (strictly decreasing down the list)"),
                           Range{-kInf, 0.0, false, false, "m"})),
           vector3("velocity", "m/s", "the current's velocity there"),
+      }});
+  t.push_back(Section{
+      "environment.current_field",
+      {
+          typed("columns", Type::List, "", "[x, y, z, t, ux, uy, uz]", "names from x, y, z, t, ux, uy, uz",
+                "what each row's numbers are, in order: grid coordinates (m, m, m, s) and velocity components (m/s). "
+                "A coordinate left out makes the current uniform along it (z: the same at every depth, t: steady); "
+                "a velocity component left out is 0"),
+          typed("rows", Type::List, "m, s, m/s", "", "`[[x, y, z, t, ux, uy, uz], ...]`",
+                "one row for every point of the grid the coordinates' distinct values span, in any order; the "
+                "current is multilinear in between and held beyond the grid's ends (m, s, m/s); or `file`"),
+          typed("file", Type::Text, "", "", "a file name",
+                "the same rows in a text file (relative to this one; commas or spaces, `#` comments)"),
       }});
   t.push_back(Section{
       "line_types.NAME",
@@ -223,6 +256,11 @@ std::vector<Section> rows() {
                  "did not fix (from `cfl` or `accuracy`) is instead shortened when a failure or a seabed contact "
                  "lowers the limit during the run: divided by the smallest whole number that the new limit allows "
                  "(records stay on the interval), logged and kept in the result's `dt_changes` attribute"),
+          choice("dt_above_limit", {"refuse", "shorten"}, 0,
+                 "what a given `dt` above dt_margin x the scheme's stable step does: `refuse` the run (the farm asked "
+                 "for that step), or `shorten` it to that limit at the start (logged, in `dt_changes`) and, as a "
+                 "step the farm did not fix, whenever the limit falls during the run. An imported MoorDyn deck's dtM, "
+                 "the largest step MoorDyn takes, comes with `shorten`"),
           number("duration", "s", Range{0.0, 1e9, false, false, "s"}, 60.0, "60",
                  "simulated time; 0 means statics only; at most 1e11 steps of the step used (refused before "
                  "anything runs)"),

@@ -171,16 +171,32 @@ class DeckReader {
   bool no_statics_ = false;  // TmaxIC 0
 
   // Options, in moorfarm's terms.
-  std::string depth_, rho_ = "1025", g_ = "9.80665", kbot_ = "3.0e6", cbot_ = "3.0e5", friction_ = "0",
+  /// fric_damp_: MoorDyn's FricDamp (its default 200 N s/m), the friction's slope below full sliding.
+  std::string depth_, rho_ = "1025", g_ = "9.80665", kbot_ = "3.0e6", cbot_ = "3.0e5", friction_ = "0", fric_damp_ = "200",
               scheme_ = "rk2", dt_, dt_out_;
   std::optional<double> cfl_;
   /// A local-timestep scheme (LEuler, LAB2-4): the deck's dtM and CFL are its stiffest line's
   /// step only; moorfarm takes its own stable step instead.
   bool local_steps_ = false;
-  /// WaveKin 7: the deck folder's wave_frequencies.txt as moorfarm's listed components, each
-  /// row omega [rad/s], amplitude [m], phase [deg], heading [deg] (empty: still water).
+  /// WaveKin 2, 3, 7: the deck folder's wave files as moorfarm's listed components, each row
+  /// omega [rad/s], amplitude [m], phase [deg], heading [deg] (empty: still water).
   std::vector<std::array<double, 4>> wave_components_;
-  void readWaveFrequencies(const Row& r);
+  /// Currents 1-5: the deck folder's current file as environment.current_field: its column
+  /// names (of x, y, z, t, ux, uy, uz) and rows.
+  std::vector<std::string> current_columns_;
+  std::vector<std::vector<double>> current_rows_;
+  // The water kinematics' options (io/MoorDynDeckWater.cpp), read once OPTIONS is (dtWave may
+  // follow WaveKin).
+  std::optional<Row> wave_kin_row_, currents_row_;
+  double dt_wave_ = 0.25;  ///< MoorDyn's default dtWave [s]
+  void readWaterKinematics();
+  void readWaveFrequencies(const Row& r, int mode);
+  void readWaveElevation(const Row& r);
+  void readCurrents(const Row& r, int mode);
+  /// The numbers of a file beside the deck, a vector a line (empty for a blank one), named in
+  /// messages with the deck row that reads it.
+  std::vector<std::vector<double>> sideFile(const Row& r, const std::string& file, const std::string& option,
+                                            std::size_t skip, std::string& path) const;
   double depth_value_ = 0.0;
 };
 

@@ -314,48 +314,6 @@ std::pair<std::string, std::string> importedScheme(const std::string& value) {
 
 }  // namespace
 
-void DeckReader::readWaveFrequencies(const Row& r) {
-  // MoorDyn's WaveKin 7 sums the components of wave_frequencies.txt beside the deck: rows of
-  // omega [rad/s], the complex amplitude A (real, imaginary part) [m] and an optional heading
-  // beta [rad], the elevation sum |A| sin(omega t - k x' + arg A), the first row omega 0. As
-  // moorfarm's listed components (eta = a cos(k x' - omega t + phase)): a = |A|, phase =
-  // pi/2 - arg A; its kinematics with Wheeler stretching, as MoorDyn's.
-  const std::string path = (std::filesystem::path(base_dir_) / "wave_frequencies.txt").string();
-  if (const std::string problem = inputFileProblem(path); !problem.empty())
-    fail(r, 0, "WaveKin 7 reads the wave components from " + path + ": " + problem);
-  std::ifstream in(path);
-  InputLog::record(path);
-  std::string line;
-  for (int n = 1; std::getline(in, line); ++n) {
-    const Row row = splitRow(line, n);
-    if (row.fields.empty()) continue;
-    auto where = [&](const std::string& what) {
-      throw InputError(path + ":" + std::to_string(n) + ": " + what + " (WaveKin 7, " + name_ + ":" +
-                       std::to_string(r.line) + ")");
-    };
-    if (row.fields.size() != 3 && row.fields.size() != 4)
-      where("expected 3 or 4 numbers: omega [rad/s], the amplitude's real and imaginary parts [m], heading [rad]");
-    double v[4] = {0.0, 0.0, 0.0, 0.0};
-    for (std::size_t k = 0; k < row.fields.size(); ++k) {
-      char* end = nullptr;
-      v[k] = std::strtod(row.fields[k].text.c_str(), &end);
-      if (*end != '\0' || !std::isfinite(v[k])) where("'" + row.fields[k].text + "' is not a number");
-    }
-    if (v[0] < 0.0) where("omega must be >= 0 rad/s");
-    const double amplitude = std::hypot(v[1], v[2]);
-    if (v[0] == 0.0 || amplitude == 0.0) continue;  // the mean level, or nothing
-    if (!wave_components_.empty() && !(v[0] > wave_components_.back()[0]))
-      where("the frequencies must increase from row to row");
-    constexpr double kDeg = 180.0 / kPi;
-    wave_components_.push_back({v[0], amplitude, (0.5 * kPi - std::atan2(v[2], v[1])) * kDeg, v[3] * kDeg});
-  }
-  if (wave_components_.empty()) fail(r, 0, "WaveKin 7: " + path + " lists no wave component with an amplitude");
-  if (wave_components_.size() < 2) wave_components_.push_back({2.0 * wave_components_[0][0], 0.0, 0.0, 0.0});
-  warnings_.push_back(name_ + ":" + std::to_string(r.line) + ": WaveKin 7 imported as environment.waves type listed: " +
-                      std::to_string(wave_components_.size()) + " components from " + path +
-                      ", Wheeler-stretched and summed exactly at every node as MoorDyn does, without a start-up ramp");
-}
-
 void DeckReader::readOptions() {
   std::optional<std::string> cfl_text;
   for (const Row& r : rows(Sec::Options)) {
@@ -384,10 +342,8 @@ void DeckReader::readOptions() {
     else if (key == "cbot" || key == "cb") cbot_ = num();
     else if (key == "frictioncoefficient") friction_ = num();
     else if (key == "fricdamp" || key == "cv") {
-      num();
-      skipped("MoorDyn ramps friction with a slope FricDamp x mu independent of the contact force; moorfarm's "
-              "regularised Coulomb friction ramps over seabed.friction_velocity (0.01 m/s unless set), so only "
-              "slow sliding differs");
+      fric_damp_ = num();  // MoorDyn's ramp of friction: environment.seabed.friction_damping
+      if (!(std::strtod(fric_damp_.c_str(), nullptr) > 0.0)) fail(r, 0, r.fields[1].text + " must be > 0 N s/m");
     }
     else if (key == "statdynfricscale" || key == "mc") {
       if (std::strtod(num().c_str(), nullptr) != 1.0)
@@ -400,12 +356,10 @@ void DeckReader::readOptions() {
                           ": WaveKin 1 (the wave kinematics given by the host through MoorDyn's API) imported as "
                           "still water: moorfarm's sea is its own (environment.waves, environment.current), which "
                           "a coupled code does not set");
-    } else if (key == "wavekin" && value == "7") {
-      readWaveFrequencies(r);
-    } else if (key == "wavekin" || key == "currents") {
-      if (value != "0")
-        fail(r, 0, r.fields[1].text + " " + value + ": MoorDyn's water-kinematics inputs are not read by moorfarm; set "
-                                                    "it to 0 and give the sea in the farm's environment.waves/current");
+    } else if (key == "wavekin") {
+      if (value != "0") wave_kin_row_ = r;
+    } else if (key == "currents") {
+      if (value != "0") currents_row_ = r;
     } else if (key == "waterkin" || key == "seafloorfile") {
       fail(r, 0, r.fields[1].text + " '" + value + "': " +
                      (key == "waterkin" ? "MoorDyn water-kinematics files" : "3D seafloor files") +
@@ -423,17 +377,20 @@ void DeckReader::readOptions() {
     } else if (key == "fileic" || key == "icfile") {
       skipped("a saved MoorDyn state only changes where the initial solve starts, not the equilibrium it reaches");
     } else if (key == "dtwave") {
-      num();
-      skipped("it is the time step of MoorDyn's wave grid and wave output; moorfarm's listed components are summed "
-              "exactly at every node");
+      dt_wave_ = std::strtod(num().c_str(), nullptr);
+      if (!(dt_wave_ > 0.0)) fail(r, 0, "dtWave must be > 0 s");
+    } else if (key == "unifycurrentgrid") {
+      skipped("MoorDyn interpolates a grid current onto its wave grid with it; moorfarm keeps the current on its own "
+              "grid (environment.current_field)");
     } else if (key == "writelog" || key == "writeunits" || key == "disableoutput" || key == "disableouttime" ||
                key == "outswitch" || key == "echo") {
       skipped("it only changes MoorDyn's console and text output");
     } else {
       fail(r, 1, "option '" + r.fields[1].text +
                      "' is not one moorfarm reads; known: dtM, CFL, tScheme, g, rho (WtrDnsty), WtrDpth, kBot, cBot, "
-                     "FrictionCoefficient, FricDamp, StatDynFricScale, dtOut, WaveKin (0, 1: still water, 7: listed components), "
-                     "dtWave, Currents (0 only), and the "
+                     "FrictionCoefficient, FricDamp, StatDynFricScale, dtOut, WaveKin (0-3, 7), dtWave, Currents (0-5), "
+                     "UnifyCurrentGrid, "
+                     "and the "
                      "initial-condition and log options MoorDyn-only (dtIC, TmaxIC, CdScaleIC, threshIC, "
                      "ICgenDynamic, fileIC, writeLog, WriteUnits, disableOutput, disableOutTime)");
     }
@@ -443,6 +400,7 @@ void DeckReader::readOptions() {
     fail(heading_line_.count(Sec::Options) ? heading_line_.at(Sec::Options) : last_line_ + 1, 1,
          "no water depth: give WtrDpth in OPTIONS (or put an anchor below the surface)");
   if (cfl_text) cfl_ = std::strtod(cfl_text->c_str(), nullptr);
+  readWaterKinematics();
 }
 
 void DeckReader::readOutputs() {

@@ -104,6 +104,8 @@ std::string DeckReader::emit() const {
   put(y, "stiffness", kbot_);
   put(y, "damping", cbot_);
   put(y, "friction", friction_);
+  // MoorDyn's friction mu min(FricDamp |v|, N): moorfarm's with friction_damping.
+  if (std::strtod(friction_.c_str(), nullptr) > 0.0) put(y, "friction_damping", fric_damp_);
   y << YAML::EndMap;
   if (!wave_components_.empty()) {
     openFlowMap(y, "waves");
@@ -117,6 +119,17 @@ std::string DeckReader::emit() const {
     y << YAML::EndSeq;
     putAll(y, {{"stretching", "wheeler"}, {"kinematics", "exact"}, {"ramp", "0"}});
     y << YAML::EndMap;
+  }
+  if (!current_rows_.empty()) {
+    y << YAML::Key << "current_field" << YAML::Value << YAML::BeginMap;
+    y << YAML::Key << "columns" << YAML::Value << YAML::Flow << current_columns_;
+    y << YAML::Key << "rows" << YAML::Value << YAML::BeginSeq;
+    for (const auto& row : current_rows_) {
+      y << YAML::Flow << YAML::BeginSeq;
+      for (double v : row) y << shortest(v);
+      y << YAML::EndSeq;
+    }
+    y << YAML::EndSeq << YAML::EndMap;
   }
   y << YAML::EndMap;
 
@@ -259,7 +272,12 @@ std::string DeckReader::emit() const {
         if (std::isfinite(ea) && ea > 0.0 && w > 0.0) dt = std::min(dt, *cfl_ * 2.0 * kPi * seg * std::sqrt(w / ea));
       }
     }
-    if (std::isfinite(dt)) put(y, "dt", dt_.empty() || dt < std::strtod(dt_.c_str(), nullptr) ? shortest(dt) : dt_);
+    if (std::isfinite(dt)) {
+      // MoorDyn's dtM (or CFL step) is the largest step it takes: where moorfarm's guard finds
+      // it unstable for the scene, the run takes the guard's stable step instead and says so.
+      put(y, "dt", dt_.empty() || dt < std::strtod(dt_.c_str(), nullptr) ? shortest(dt) : dt_);
+      put(y, "dt_above_limit", "shorten");
+    }
   }
   y << YAML::EndMap;
   if (no_statics_) {

@@ -208,7 +208,7 @@ Vec3 Field::vec3(const char* unit) const {
   return Vec3(v[0], v[1], v[2]);
 }
 
-std::vector<std::vector<double>> Field::table(std::size_t columns, std::size_t min_rows) const {
+std::vector<std::vector<double>> Field::table(std::size_t columns, std::size_t min_rows, bool increasing) const {
   const auto rows = items();
   if (rows.size() < min_rows)
     fail("a table needs at least " + std::to_string(min_rows) + " rows, found " +
@@ -216,7 +216,7 @@ std::vector<std::vector<double>> Field::table(std::size_t columns, std::size_t m
   std::vector<std::vector<double>> out;
   for (const auto& row : rows) {
     out.push_back(row.numbers(columns, any("")));
-    if (out.size() > 1 && !(out.back()[0] > out[out.size() - 2][0]))
+    if (increasing && out.size() > 1 && !(out.back()[0] > out[out.size() - 2][0]))
       row.fail("the first column must increase strictly from row to row; " +
                fmt(out.back()[0]) + " follows " + fmt(out[out.size() - 2][0]));
   }

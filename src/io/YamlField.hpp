@@ -72,8 +72,9 @@ class Field {
   /// A sequence of exactly n numbers.
   std::vector<double> numbers(std::size_t n, const Range& r) const;
   Vec3 vec3(const char* unit) const;
-  /// Rows of `columns` numbers, at least `min_rows`, first column strictly increasing.
-  std::vector<std::vector<double>> table(std::size_t columns, std::size_t min_rows) const;
+  /// Rows of `columns` numbers, at least `min_rows`, first column strictly increasing unless
+  /// `increasing` is false.
+  std::vector<std::vector<double>> table(std::size_t columns, std::size_t min_rows, bool increasing = true) const;
 
  private:
   YAML::Node node_;

@@ -20,6 +20,7 @@ struct NodeCoefficients {
   double inertia_n = 0.0, inertia_t = 0.0;      // rho V (1 + Ca), rho V (1 + CaAx) [kg]
   double z_bed = 0.0, bed_k = 0.0, bed_c = 0.0;  // seabed height [m], contact stiffness, damping
   double mu = 0.0, v_slip = 1.0;                 // friction coefficient, friction velocity [m/s]
+  double slip_per_normal = 0.0;                  // with friction_damping: 1 / it [m/(N s)], added to v_slip per N
   double mu_axial = 0.0;                         // the axial coefficient's excess over mu [-]
 };
 
@@ -61,7 +62,9 @@ template <bool Drag, bool Grounded, bool Axial, bool Surface, bool Current, bool
     const double spring = k.bed_k * pen - k.bed_c * vz;
     const double normal = pen > 0.0 && spring > 0.0 ? share * spring : 0.0;
     fz += normal;
-    const double vh = std::sqrt(vx * vx + vy * vy), slip = vh > k.v_slip ? vh : k.v_slip;
+    // Full friction from the friction velocity on, or (friction_damping c) from N / c on.
+    const double v_full = k.v_slip + normal * k.slip_per_normal;
+    const double vh = std::sqrt(vx * vx + vy * vy), slip = vh > v_full ? vh : v_full;
     const double c = k.mu * normal / slip;
     fx -= c * vx;
     fy -= c * vy;
@@ -209,7 +212,7 @@ Line::Line(std::string name, const LineType& type, double unstretched_length, in
   has_drag_ = rho > 0.0 && (type.Cd > 0.0 || type.CdAx > 0.0);
   has_added_axial_ = mass_axial_ != 0.0;
   has_seabed_ = env.seabed.stiffness > 0.0 || env.seabed.damping > 0.0;
-  has_current_ = env.current.active() && has_drag_;
+  has_current_ = env.hasCurrent() && has_drag_;
   has_bending_ = type.EI > 0.0;
   bend_x_.setZero(segments + 1);  // zeros for the node kernel when there is no bending
   bend_y_.setZero(segments + 1);
@@ -374,7 +377,7 @@ void Line::evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& 
   const bool current = has_current_ || (waves && drag);  // the water moves: fill its velocity
   if (current) {
     for (int i = 0; i <= n; ++i) {
-      const Vec3 u = has_current_ ? env_->currentAt(pz[i], time_) : Vec3::Zero();
+      const Vec3 u = has_current_ ? env_->currentAt(px_[i], py_[i], pz[i], time_) : Vec3::Zero();
       ux_[i] = u.x(), uy_[i] = u.y(), uz_[i] = u.z();
     }
   }
@@ -388,6 +391,8 @@ void Line::evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& 
   load.inertia_n = inertia_n_, load.inertia_t = inertia_t_;
   load.z_bed = -env_->depth, load.bed_k = bed_k_, load.bed_c = bed_c_;
   load.mu = env_->seabed.friction, load.v_slip = env_->seabed.friction_velocity;
+  if (env_->seabed.friction_damping > 0.0)  // a floor of 1e-12 m/s keeps 0 / 0 out where N = 0
+    load.v_slip = 1e-12, load.slip_per_normal = 1.0 / env_->seabed.friction_damping;
   load.mu_axial = env_->seabed.axialFriction() - env_->seabed.friction;
   const bool surface = surfaced_;
   if (m > 0) {

@@ -130,8 +130,8 @@ void Line::appendModes(std::vector<Mode>& out, bool seabed, bool provisional, do
     if (evaluated_)
       for (int i = 0; i <= n_; ++i) speed = std::max(speed, std::sqrt(vx_[i] * vx_[i] + vy_[i] * vy_[i] + vz_[i] * vz_[i]));
     if (has_current_ && evaluated_) {
-      double current = 0.0;  // the current at the line's nodes, bounding the relative speed
-      for (int i = 0; i <= n_; ++i) current = std::max(current, env_->currentAt(pz_[i], time_).norm());
+      double current = 0.0;  // the strongest current at the line's nodes over the run, bounding the relative speed
+      for (int i = 0; i <= n_; ++i) current = std::max(current, env_->maxCurrentSpeedAt(px_[i], py_[i], pz_[i]));
       speed += current;
     }
     const bool recoil = recoil_speed > speed;
@@ -247,7 +247,9 @@ double Line::frictionDamping() const {
   const double mu = std::max(env_->seabed.friction, env_->seabed.axialFriction());
   if (!has_seabed_ || mu <= 0.0) return 0.0;
   const double wet = -weight_z_;  // of a node's length l0
-  return wet > 0.0 ? mu * wet / env_->seabed.friction_velocity : 0.0;
+  if (!(wet > 0.0)) return 0.0;    // a buoyant line does not press on the seabed
+  if (env_->seabed.friction_damping > 0.0) return mu * env_->seabed.friction_damping;  // its slope below N / c
+  return mu * wet / env_->seabed.friction_velocity;
 }
 
 }  // namespace moorfarm::model

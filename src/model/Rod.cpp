@@ -67,7 +67,7 @@ void Rod::loads(const Vec3& rA, const Vec3& q, const Vec3& vA, const Vec3& w, co
     const bool wet = node.z() < eta;
     const bool end = i == 0 || i == segments;
     if (!(ls > 0.0 && (drag || waves)) && !(end && wet)) continue;
-    Vec3 u = env.currentAt(std::min(node.z(), 0.0), t);
+    Vec3 u = env.currentAt(node.x(), node.y(), std::min(node.z(), 0.0), t);
     Vec3 fn = Vec3::Zero();
     if (waves) {
       // Morison inertia across the axis on the wet slice, along it on a wet end.

@@ -32,6 +32,7 @@ TimeStepChoice chooseTimeStep(const system::SolverSpec& solver, system::System& 
   const auto scheme = makeIntegrator(solver.scheme);
   TimeStepChoice c{0.0, guardLimit(sys, *scheme, solver.duration)};
   c.dt = solver.dt > 0.0 ? solver.dt : solver.cfl * c.estimate.dt;
+  if (solver.dt > 0.0 && solver.shorten_above_limit) c.dt = std::min(c.dt, solver.dt_margin * c.estimate.dt);
   if (c.dt > solver.dt_margin * c.estimate.dt && !force) throw InputError(stepRefusal(solver, c));
   return c;
 }

@@ -55,6 +55,12 @@ struct SolverSpec {
   double dt = 0.0;          ///< [s]; 0 means "cfl times the estimated stable step"
   double cfl = 0.5;         ///< fraction of the estimated stable step, used when dt is 0
   double dt_margin = 1.0;   ///< a dt above dt_margin x estimate is refused (unless forced)
+  /// A given dt above dt_margin x estimate: refused (false), or shortened to it (true; an
+  /// imported MoorDyn deck's dtM, the largest step MoorDyn takes).
+  bool shorten_above_limit = false;
+  /// The step may shorten during the run (when a failure or a new seabed contact lowers the
+  /// limit): one the farm did not fix, from cfl or accuracy, or a dt given as a largest step.
+  bool stepMayShorten() const { return !(dt > 0.0) || shorten_above_limit; }
   double duration = 60.0;   ///< simulated time [s]
   /// Relative L2 error in line-end tensions the run may have; 0: none asked, scheme and dt as
   /// given. With it the pilot (solve/Accuracy.hpp) chooses the scheme (among all, or only

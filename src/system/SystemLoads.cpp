@@ -71,7 +71,7 @@ void System::rodLoads(int r) {
 
 Vec3 System::waterVelocity(const Vec3& r, env::WaveProbe& probe) const {
   // Current plus (outside the static solve) the waves' orbital velocity at r.
-  Vec3 u = env_->currentAt(std::min(r.z(), 0.0), static_ ? 0.0 : time_);
+  Vec3 u = env_->currentAt(r.x(), r.y(), std::min(r.z(), 0.0), static_ ? 0.0 : time_);
   if (!static_ && env_->waves.active()) {
     Vec3 wu, wa;
     env_->waves.kinematics(r, time_, wu, wa, probe);

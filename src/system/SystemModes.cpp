@@ -10,7 +10,7 @@ namespace moorfarm::system {
 using model::PointKind;
 
 bool System::unforced() const {
-  if (env_->waves.active() || env_->current.active() || !moving_platforms_.empty() || !bodies_.empty()) return false;
+  if (env_->waves.active() || env_->hasCurrent() || !moving_platforms_.empty() || !bodies_.empty()) return false;
   for (const model::Rod& r : rods_)
     if (rodStateSize(r) > 0 || r.kind != model::RodKind::Fixed) return false;
   return true;

@@ -27,7 +27,15 @@ export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 variant() {
   local from=$decks/$2
   [ -f "$decks_work/$2" ] && from=$decks_work/$2  # a variant of a variant
+  mkdir -p "$decks_work/$(dirname "$1")"
   sed -E "$3" "$from" > "$decks_work/$1"
+}
+
+# A variant of a file a deck reads beside it (its water kinematics): side DIR/FILE SED-SCRIPT.
+# Every deck of DIR then reads the variant.
+side() {
+  mkdir -p "$decks_work/$(dirname "$1")"
+  sed -E "$2" "$decks/$1" > "$decks_work/$1"
 }
 
 # A converged initial solve in MoorDyn: the IC options replaced, fileIC dropped. The copy goes
@@ -45,7 +53,12 @@ run_case() {
   copy=$(basename "$deck")
   mkdir -p "$dir"  # each case in a folder of its own, with the wave components its deck reads
   if [ -f "$decks_work/$deck" ]; then cp "$decks_work/$deck" "$dir/$copy"; else tighten "$deck" "$dir"; fi
-  [ -f "$decks/$(dirname "$deck")/wave_frequencies.txt" ] && cp "$decks/$(dirname "$deck")/wave_frequencies.txt" "$dir/"
+  local side
+  for side in wave_frequencies.txt wave_elevation.txt water_grid.txt current_profile.txt current_profile_dynamic.txt \
+    current_profile_4d.txt; do
+    if [ -f "$decks_work/$(dirname "$deck")/$side" ]; then cp "$decks_work/$(dirname "$deck")/$side" "$dir/"
+    elif [ -f "$decks/$(dirname "$deck")/$side" ]; then cp "$decks/$(dirname "$deck")/$side" "$dir/"; fi
+  done
   # shellcheck disable=SC2086  # the argument strings are word lists
   (cd "$dir" && "$driver" "$copy" "$duration" "$name.md.txt" --every "$every" $driver_args > "$name.md.log" 2>&1) ||
     { echo "$name: MoorDyn failed (see $dir/$name.md.log)"; return 1; }
@@ -59,12 +72,12 @@ run_case() {
 # 8.9 m (it does not converge for this deck), so both codes start from the deck's positions
 # and swing it.
 run_case pendulum pendulum.txt 20 0.5 "--no-ic" "--no-ic"
-# The quasi-static chains, fairlead held. They lie on a seabed with friction 0.5: moorfarm's
-# regularised friction limits its explicit step to 1.8 ms here, below the decks' dt (3.0 ms
-# from CFL 0.1), so moorfarm runs them at 1 ms.
-run_case chain_50m WD0050_Chain.txt 60 0.5 "" "--set solver.dt=0.001"
-run_case chain_200m WD0200_Chain.txt 60 0.5 "" "--set solver.dt=0.001"
-run_case chain_600m WD0600_Chain.txt 60 0.5 "" "--set solver.dt=0.001"
+# The quasi-static chains, fairlead held. They lie on a seabed with friction 0.5, imported as
+# MoorDyn's (friction_damping, 100 N s/m a node here): a weak damper, and the decks' dt (3.0 ms
+# from CFL 0.1) is stable (with moorfarm's own 0.01 m/s ramp its explicit step would be 1.8 ms).
+run_case chain_50m WD0050_Chain.txt 60 0.5 "" ""
+run_case chain_200m WD0200_Chain.txt 60 0.5 "" ""
+run_case chain_600m WD0600_Chain.txt 60 0.5 "" ""
 # The OC3-Hywind chains, fairleads held and surging 5 m over 20 s (from rest: phase -90 deg).
 run_case oc3_fixed lines.txt 60 0.5 "" ""
 run_case oc3_surge lines.txt 60 0.5 "--surge 5 20 -90" "--surge 5 20 -90"
@@ -83,6 +96,27 @@ run_case wavekin_current_1 wavekin_current_1.txt 20 0.5 "--dt 0.001" ""
 # WaveKin 7: the components of wave_frequencies.txt beside the deck (imported as a listed sea).
 run_case wavekin_7 wavekin_7/wavekin_7.txt 30 0.5 "--dt 0.001" ""
 run_case wave_surface wave_surface/wave_surface.txt 30 0.5 "--dt 0.001" ""
+# Water kinematics from files: MoorDyn precomputes them on water_grid.txt and interpolates
+# linearly; moorfarm sums the same components at the nodes and interpolates the current on the
+# file's own points (WaveKin 2: the spectrum, 3: the FFT of an elevation record; Currents 1: a
+# steady profile, 2: a profile in time, 5: a grid in x, y, z, t). The 4D current repeats after
+# its last time (15 s) in MoorDyn and is held in moorfarm: compared to 14 s.
+run_case wavekin_2 wavekin_2/wavekin_2.txt 20 0.5 "--dt 0.001" ""
+run_case wavekin_2_curr2 wavekin_2/wavekin_2_curr2.txt 20 0.5 "--dt 0.001" ""
+# MoorDyn v2.7.1 skips the first row of current_profile_4d.txt (its line 6), so its current there
+# is 0 where the file says -5 m/s: the curr5 cases give that row 0 for both codes (with the row
+# as given moorfarm's chain feels 2x MoorDyn's drag below z = -30 m: FAIRTEN 120 % apart).
+side wavekin_2/current_profile_4d.txt '6s/^(-50.0 -2.0 -30.0 0.0) -5 /\1 0 /'
+run_case wavekin_2_curr5 wavekin_2/wavekin_2_curr5.txt 14 0.5 "--dt 0.0009" "--set solver.dt=0.0009 --set statics.max_iterations=3000000"
+run_case wavekin_3 wavekin_2/wavekin_3.txt 20 0.5 "--dt 0.001" ""
+run_case wavekin_3_curr2 wavekin_2/wavekin_3_curr2.txt 20 0.5 "--dt 0.001" ""
+# MoorDyn adds a grid current to its wave grid (UnifyCurrentGrid 1, its default): there the
+# current is resampled at the waves' times and Wheeler-stretched with them; with 0 it is not.
+variant wavekin_2/wavekin_2_curr2_apart.txt wavekin_2/wavekin_2_curr2.txt 's/^(2 +Currents .*)$/\1\n0 UnifyCurrentGrid/'
+run_case wavekin_2_curr2_apart wavekin_2/wavekin_2_curr2_apart.txt 20 0.5 "--dt 0.001" ""
+run_case wavekin_3_curr5 wavekin_2/wavekin_3_curr5.txt 14 0.5 "--dt 0.0009" "--set solver.dt=0.0009 --set statics.max_iterations=3000000"
+run_case dynamic_currents wavekin_3/test_dynamic_currents.txt 20 0.5 "--dt 0.0001" ""
+run_case currents_4d wavekin_4/hanging_lines.txt 14 0.5 "--dt 0.0004" "--set solver.dt=0.0004"
 # Rods. A free rod hanging level from two 450 m ropes: the initial solve and 60 s at rest.
 run_case rod_hanging RodHanging.txt 60 0.5 "" ""
 # A buoyant rod released 10 m down, with added mass and no drag, rising: compared until its

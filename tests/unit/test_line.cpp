@@ -270,6 +270,45 @@ TEST(Line, SeabedFrictionAlongTheLineIsItsAxialCoefficient) {
   }
 }
 
+TEST(Line, SeabedFrictionWithADampingIsMuTimesTheLesserOfCVAndN) {
+  // environment.seabed.friction_damping c (MoorDyn's FricDamp): a sliding node's friction is
+  // mu min(c |v|, N) against its velocity, so full friction from |v| = N / c on. The same slack
+  // line on the seabed as above, sliding at speeds below, near and above N / c.
+  model::LineType type;
+  type.diameter = 0.2;
+  type.mass_per_length = 60.0;
+  type.EA = 1.0e8;
+  type.Ca = type.CaAx = 1.0;
+  const int segments = 5;
+  const double mu = 0.6, c = 2000.0;
+  for (const double speed : {0.05, 0.3, 2.0}) {
+    env::Environment env;
+    env.depth = 100.0;
+    env.seabed.friction = mu;
+    env.seabed.friction_damping = c;
+    const Vec3 v(0.6 * speed, 0.8 * speed, 0.0);
+    model::Line line("L", type, 10.0, segments, env);
+    auto node = [&](int i) { return Vec3(2.0, 9.9 * i / segments, -100.02); };
+    std::vector<double> pos, vel, acc(3 * (segments - 1));
+    for (int i = 1; i < segments; ++i)
+      for (int k = 0; k < 3; ++k) pos.push_back(node(i)[k]), vel.push_back(v[k]);
+    line.setClock(0.0, true);
+    line.evaluate(node(0), v, node(segments), v, pos.data(), vel.data(), acc.data());
+    const double mass = 2.0 * line.endA().mass_iso;
+    const double weight = (env.water_density * kPi * 0.25 * type.diameter * type.diameter - type.mass_per_length) *
+                          env.gravity * 10.0 / segments;
+    for (int j = 0; j < segments - 1; ++j) {
+      const Vec3 f = mass * Vec3(acc[3 * j], acc[3 * j + 1], acc[3 * j + 2]);
+      const double normal = f.z() - weight;  // about 900 N: full friction from 0.45 m/s on
+      ASSERT_GT(normal, 0.0);
+      const double friction = mu * std::min(c * speed, normal);
+      // The 1e-12 m/s floor of the ramp and rounding: 1e-12 of the friction.
+      EXPECT_NEAR(f.x(), -friction * 0.6, 1e-12 * normal) << "speed " << speed << ", node " << j + 1;
+      EXPECT_NEAR(f.y(), -friction * 0.8, 1e-12 * normal) << "speed " << speed << ", node " << j + 1;
+    }
+  }
+}
+
 TEST(Line, EndAndInternalNodesCarryOneLoadDefinition) {
   // An internal node's load and an end node's come from one definition (addNodeLoad in
   // Line.cpp) over their share of a segment (1 and 1/2). A slack straight line laid across the

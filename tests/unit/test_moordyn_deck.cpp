@@ -4,9 +4,13 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <complex>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "TestFarms.hpp"
 #include "app/FarmRun.hpp"
@@ -224,7 +228,9 @@ TEST(MoorDynDeckError, UnsupportedFeaturesAreNamedNotDropped) {
   expectAt(errorOf(replaced(kDeck, "RK4 tScheme", "BEulerX tScheme")), 20, 1,
            "tScheme 'BEulerX' is not one moorfarm has or imports; allowed: Euler, LEuler, Heun, RK2, RK4, AB2, AB3, "
            "AB4, LAB2, LAB3, LAB4, BEulerN, MidpointN, ACAN, WilsonN (N iterations)");
-  expectAt(errorOf(replaced(kDeck, "RK4 tScheme", "3 WaveKin")), 20, 1, "WaveKin 3: MoorDyn's water-kinematics inputs");
+  // A file the option reads that is not beside the deck: the option's row, and the file.
+  expectAt(errorOf(replaced(kDeck, "RK4 tScheme", "3 WaveKin")), 20, 1, "WaveKin 3 reads ");
+  EXPECT_NE(errorOf(replaced(kDeck, "RK4 tScheme", "3 WaveKin")).find("wave_elevation.txt: no such file"), std::string::npos);
   expectAt(errorOf(replaced(kDeck, "---------------- need this line", "------ EXTERNAL LOADS ------\n-----")), 23, 1,
            "the EXTERNAL LOADS section is not supported by moorfarm");
 }
@@ -373,7 +379,111 @@ TEST(MoorDynDeck, WaveKin1IsStillWaterWithAWarning) {
   bool warned = false;
   for (const std::string& w : imported.warnings) warned |= w.find("deck.dat:20: WaveKin 1") != std::string::npos;
   EXPECT_TRUE(warned);
-  expectAt(errorOf(replaced(kDeck, "RK4 tScheme", "2 WaveKin")), 20, 1, "WaveKin 2: MoorDyn's water-kinematics inputs");
+  expectAt(errorOf(replaced(kDeck, "RK4 tScheme", "5 WaveKin")), 20, 1, "WaveKin 5: allowed: 0 (still water)");
+  expectAt(errorOf(replaced(kDeck, "RK4 tScheme", "6 Currents")), 20, 1, "Currents 6: allowed: 0 (none)");
+}
+
+/// Imports kDeck with `option` in place of its tScheme row and `files` (name, text) beside it.
+io::DeckImport importWithFiles(const std::string& option, const std::vector<std::pair<std::string, std::string>>& files) {
+  std::string text = replaced(kDeck, "RK4 tScheme", option);
+  const std::string table = testfarms::writeTmp("rope_ea.txt", kRopeTable);
+  text.replace(text.find("rope_ea.txt"), std::string("rope_ea.txt").size(), std::filesystem::path(table).filename().string());
+  const std::string deck = testfarms::writeTmp("deck.dat", text);
+  const auto dir = std::filesystem::path(deck).parent_path();
+  for (const auto& [name, body] : files) std::ofstream(dir / name) << body;
+  const io::DeckImport imported = io::importMoorDyn(deck);
+  for (const auto& file : files) std::filesystem::remove(dir / file.first);
+  return imported;
+}
+
+TEST(MoorDynDeck, WaveKin2IsTheSeaMoorDynsGridHoldsAtItsPoints) {
+  // WaveKin 2 interpolates wave_frequencies.txt's complex amplitudes A onto frequencies i dw
+  // (dw its smallest spacing) and fills its grid at times n dt (dt = 2 pi / dw / N, N = 2 (nw -
+  // 1)) by an inverse real FFT of X_i = A_i (nw - 1) e^{-i k_i x'}. That sum, written out here
+  // at grid points and times, is the imported sea's elevation there.
+  const std::string freqs = "0.0 0.0 0.0\n0.2 0.5 0.0\n0.3 0.0 0.4 0.5\n0.5 0.0 0.0\n";
+  const io::DeckImport imported = importWithFiles("2 WaveKin", {{"wave_frequencies.txt", freqs}});
+  const system::FarmSpec spec = io::readFarm(testfarms::writeTmp("imported.yaml", imported.yaml));
+  const env::WaveField& field = spec.environment.waves;
+  // dw 0.1: frequencies 0, 0.1, ..., 0.5 (nw 6), A interpolated: 0.25, 0.5, 0.4i (heading 0.5),
+  // 0.2i (heading 0.25, half way to the last row's 0), 0.
+  struct C {
+    double w;
+    std::complex<double> a;
+    double beta;
+  };
+  const std::vector<C> spectrum = {{0.0, 0.0, 0.0}, {0.1, 0.25, 0.0}, {0.2, 0.5, 0.0}, {0.3, {0.0, 0.4}, 0.5},
+                                   {0.4, {0.0, 0.2}, 0.25}, {0.5, 0.0, 0.0}};
+  const int nw = 6, N = 2 * (nw - 1);
+  const double dt = 2 * kPi / 0.1 / N;
+  for (const Vec3 r : {Vec3(0, 0, 0), Vec3(-150, 20, 0)})
+    for (int n : {0, 3, 7}) {
+      double x = 0.0;  // (1/N) (X_0 + X_{N/2} (-1)^n + 2 sum_{0<i<N/2} Re X_i e^{2 pi i i n / N})
+      for (int i = 1; i < nw - 1; ++i) {
+        const C& c = spectrum[i];
+        const double k = env::waveNumber(c.w, spec.environment.depth, spec.environment.gravity);
+        const std::complex<double> X =
+            c.a * double(nw - 1) * std::exp(std::complex<double>(0.0, -k * (r.x() * std::cos(c.beta) + r.y() * std::sin(c.beta))));
+        x += 2.0 * std::real(X * std::exp(std::complex<double>(0.0, 2 * kPi * i * n / N))) / N;
+      }
+      // The frequencies i dw round differently from the rows' (0.1 x 3 against 0.3): 1e-12 m.
+      EXPECT_NEAR(field.elevation(r.x(), r.y(), n * dt), x, 1e-12) << r.transpose() << " n " << n;
+    }
+  EXPECT_EQ(YAML::Load(imported.yaml)["environment"]["waves"]["rows"].size(), 4u);
+}
+
+TEST(MoorDynDeck, WaveKin3IsTheFourierSeriesOfTheRecordAtDtWave) {
+  // WaveKin 3 samples wave_elevation.txt every dtWave from 0 to its last time (an odd count
+  // loses its last), FFTs the samples and keeps the frequencies up to 0.5 Hz. A 6 s record of
+  // two harmonics and a mean, sampled every 0.1 s: the imported sea repeats the samples.
+  const double w1 = 2 * kPi / 6.0;
+  auto record = [&](double t) { return 0.25 + 0.4 * std::sin(w1 * t) + 0.1 * std::cos(2 * w1 * t - 1.0); };
+  std::ostringstream text;
+  text.precision(17);
+  for (int n = 0; n <= 120; ++n) text << 0.05 * n << " " << record(0.05 * n) << "\n";
+  const io::DeckImport imported =
+      importWithFiles("3 WaveKin\n0.1 dtWave", {{"wave_elevation.txt", text.str()}});
+  const system::FarmSpec spec = io::readFarm(testfarms::writeTmp("imported.yaml", imported.yaml));
+  for (int n = 0; n < 60; n += 5)  // 61 samples, 60 kept: 6 s, one period
+    // A 60-term series of the 17-digit samples, through degrees and back: 1e-12 m.
+    EXPECT_NEAR(spec.environment.waves.elevation(0, 0, 0.1 * n), record(0.1 * n) - 0.25, 1e-12) << n;
+  bool mean_warned = false;
+  for (const std::string& w : imported.warnings) mean_warned |= w.find("the record's mean, 0.25") != std::string::npos;
+  EXPECT_TRUE(mean_warned);
+}
+
+TEST(MoorDynDeck, CurrentsFilesBecomeACurrentField) {
+  // Currents 1: current_profile.txt (three heading lines, rows z, ux, uy, uz); 2: the
+  // profile in time (four heading lines, the depths, a line, rows t, ux at each depth, uy at
+  // each); 5: the 4D grid (sizes, four axes, rows x, y, z, t, ux, uy, uz). At the files'
+  // points the imported current is the files' value, the 4D file's first row included.
+  const io::DeckImport steady = importWithFiles(
+      "1 Currents", {{"current_profile.txt", "steady\nz ux uy uz\n(m) (m/s)\n-100 0.1 0 0\n0 1.1 0.2 0.05\n"}});
+  const auto s1 = io::readFarm(testfarms::writeTmp("imported.yaml", steady.yaml));
+  EXPECT_NEAR((s1.environment.currentAt(3, 4, -50, 9) - Vec3(0.6, 0.1, 0.025)).norm(), 0.0, 1e-15);
+  const io::DeckImport dynamic = importWithFiles(
+      "2 Currents", {{"current_profile_dynamic.txt", "dynamic\nprofile\n2\n3\n-50 0\n\n0 0.1 0.2 0 0\n10 0.3 0.6 0 -0.2\n"}});
+  const auto s2 = io::readFarm(testfarms::writeTmp("imported.yaml", dynamic.yaml));
+  EXPECT_NEAR((s2.environment.currentAt(0, 0, 0, 10) - Vec3(0.6, -0.2, 0)).norm(), 0.0, 1e-15);
+  EXPECT_NEAR((s2.environment.currentAt(0, 0, -25, 5) - Vec3(0.3, -0.05, 0)).norm(), 0.0, 1e-15);
+  std::string grid = "2 1 2 1\n-10 10\n0\n-20 0\n0\n";
+  for (double x : {-10.0, 10.0})
+    for (double z : {-20.0, 0.0})
+      grid += std::to_string(x) + " 0 " + std::to_string(z) + " 0 " + std::to_string(0.01 * x - 0.1 * z) + " 0 0.5\n";
+  const io::DeckImport grid4d = importWithFiles("5 Currents", {{"current_profile_4d.txt", grid}});
+  const auto s5 = io::readFarm(testfarms::writeTmp("imported.yaml", grid4d.yaml));
+  EXPECT_NEAR(s5.environment.currentAt(-10, 0, -20, 0).x(), 1.9, 1e-12);  // the file's first row
+  EXPECT_NEAR(s5.environment.currentAt(0, 0, -10, 0).x(), 1.0, 1e-12);
+  EXPECT_NEAR(s5.environment.currentAt(0, 0, -10, 0).z(), 0.5, 1e-12);
+  const std::string m = [&] {
+    try {
+      importWithFiles("2 Currents", {{"current_profile_dynamic.txt", "a\nb\n2\n3\n-50 0\n\n0 0.1\n"}});
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  }();
+  EXPECT_NE(m.find("current_profile_dynamic.txt:7: expected t [s] and ux at each of the 2 depths"), std::string::npos) << m;
 }
 
 }  // namespace moorfarm

@@ -6,6 +6,11 @@
 #include <cstdio>
 #include <complex>
 
+#include <algorithm>
+#include <stdexcept>
+#include <vector>
+
+#include "env/CurrentField.hpp"
 #include "env/Waves.hpp"
 
 using namespace moorfarm;
@@ -589,3 +594,64 @@ TEST(Waves, StartUpRampScalesTheFieldAndKeepsItsAccelerationTheRateOfItsVelocity
     EXPECT_EQ(ramped.elevation(r.x(), r.y(), t), plain.elevation(r.x(), r.y(), t)) << t;
   }
 }
+
+namespace moorfarm {
+
+TEST(CurrentField, MultilinearOnItsGridHeldBeyondIt) {
+  // A field linear in each coordinate separately (a product of linear factors, which
+  // multilinear interpolation reproduces exactly on any grid) on an uneven grid: the value
+  // anywhere inside, the grid's edge value outside, and a single-valued axis uniform.
+  auto f = [](double x, double y, double z, double t) {
+    return Vec3((1 + 0.01 * x) * (2 - 0.1 * y) * (1 + 0.002 * z) * (1 + 0.05 * t), 0.3 * x - z, 1e-3 * t);
+  };
+  const std::vector<double> xs = {-50, -10, 35}, ys = {0}, zs = {-100, -60, -5, 0}, ts = {0, 3, 10};
+  std::vector<Vec3> u;
+  for (double x : xs)
+    for (double y : ys)
+      for (double z : zs)
+        for (double t : ts) u.push_back(f(x, y, z, t));
+  const env::CurrentField field({xs, ys, zs, ts}, u);
+  for (double x : {-50.0, -31.0, 0.0, 35.0})
+    for (double z : {-100.0, -77.0, -2.0})
+      for (double t : {0.0, 1.0, 9.5}) {
+        const Vec3 expected = f(x, 0.0, z, t);
+        EXPECT_NEAR((field.at(x, 123.0, z, t) - expected).norm(), 0.0, 1e-12 * expected.norm()) << x << " " << z << " " << t;
+      }
+  EXPECT_EQ(field.at(-80, 0, -150, -1), f(-50, 0, -100, 0));  // held below every axis
+  EXPECT_EQ(field.at(90, 0, 3, 20), f(35, 0, 0, 10));          // and above
+  // The largest speed over time at a point is at one of the grid's times.
+  double largest = 0.0;
+  for (double t : ts) largest = std::max(largest, f(12, 0, -30, t).norm());
+  EXPECT_NEAR(field.maxSpeedAt(12, 0, -30), largest, 1e-12 * largest);
+  EXPECT_THROW(env::CurrentField({xs, ys, zs, ts}, std::vector<Vec3>(3)), std::invalid_argument);
+  EXPECT_THROW(env::CurrentField({std::vector<double>{1, 1}, ys, zs, ts}, std::vector<Vec3>(24)), std::invalid_argument);
+}
+
+TEST(Waves, RecordComponentsAreTheSamplesFourierSeries) {
+  // A record of 40 samples (even: the alternating Nyquist term has half weight) starting at
+  // t0 = 5 s: the components, summed, give back every sample less the mean, at t0 + n step.
+  const double step = 0.25, t0 = 5.0;
+  const int count = 40;
+  std::vector<double> t, eta;
+  for (int n = 0; n <= count; ++n) {
+    t.push_back(t0 + n * step);
+    eta.push_back(0.1 + std::sin(0.7 * n) + 0.3 * ((n % 2) ? -1.0 : 1.0) + 0.2 * std::cos(0.05 * n * n));
+  }
+  double mean = 0.0;
+  const auto comps = env::recordComponents(t, eta, step, count, 1e9, 0.3, &mean);
+  double sum = 0.0;
+  for (int n = 0; n < count; ++n) sum += eta[n];
+  EXPECT_NEAR(mean, sum / count, 1e-14);
+  EXPECT_EQ(comps.size(), static_cast<std::size_t>(count / 2));  // every bin has an amplitude here
+  for (int n = 0; n < count; ++n) {
+    double series = mean;
+    for (const auto& c : comps) series += c.amplitude * std::cos(-c.omega * t[n] + c.phase);  // at x' = 0
+    // A sum of 20 terms of order 1 each rounded at 1e-16: 1e-12.
+    EXPECT_NEAR(series, eta[n], 1e-12) << n;
+  }
+  for (const auto& c : comps) EXPECT_EQ(c.heading, 0.3);
+  // max_omega keeps the bins at or below it: omega_k = 2 pi k / (count step) = 0.628 k rad/s.
+  EXPECT_EQ(env::recordComponents(t, eta, step, count, 2.0 * kPi * 5 / (count * step), 0.0).size(), 5u);
+}
+
+}  // namespace moorfarm

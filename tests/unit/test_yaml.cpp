@@ -168,7 +168,7 @@ TEST(FarmYamlError, UnknownKeyNamesKeyAndAllowedKeys) {
   EXPECT_NE(m.find("yaml_case.yaml:19:"), std::string::npos) << m;  // the solver line
   EXPECT_NE(m.find("solver.dtt"), std::string::npos) << m;
   EXPECT_NE(m.find("unknown key 'dtt'"), std::string::npos) << m;
-  EXPECT_NE(m.find("allowed keys here: accuracy, accuracy_checks, accuracy_window, cfl, dt, dt_margin, duration, scheme"), std::string::npos) << m;
+  EXPECT_NE(m.find("allowed keys here: accuracy, accuracy_checks, accuracy_window, cfl, dt, dt_above_limit, dt_margin, duration, scheme"), std::string::npos) << m;
 }
 
 TEST(FarmYamlError, WrongTypeNamesValueAndExpectation) {
@@ -404,10 +404,99 @@ TEST(FarmYaml, CurrentScaledInTimeByATable) {
                                     "  current_scale: {rows: [[0, 0.0], [100, 1.0], [200, 0.5]]}\n");
   const auto spec = io::readFarm(testfarms::writeTmp("yaml_case.yaml", text));
   const auto& e = spec.environment;
-  EXPECT_DOUBLE_EQ(e.currentAt(0.0, -5.0).x(), 0.0);            // held before the table
-  EXPECT_DOUBLE_EQ(e.currentAt(0.0, 50.0).x(), 0.75);           // half way up the ramp
-  EXPECT_DOUBLE_EQ(e.currentAt(-100.0, 150.0).x(), 0.75 * 1.0);  // profile 1.0 at -100 m, factor 0.75
-  EXPECT_DOUBLE_EQ(e.currentAt(0.0, 1e6).x(), 0.75);            // held after it
+  EXPECT_DOUBLE_EQ(e.currentAt(0.0, 0.0, 0.0, -5.0).x(), 0.0);            // held before the table
+  EXPECT_DOUBLE_EQ(e.currentAt(0.0, 0.0, 0.0, 50.0).x(), 0.75);           // half way up the ramp
+  EXPECT_DOUBLE_EQ(e.currentAt(0.0, 0.0, -100.0, 150.0).x(), 0.75 * 1.0);  // profile 1.0 at -100 m, factor 0.75
+  EXPECT_DOUBLE_EQ(e.currentAt(0.0, 0.0, 0.0, 1e6).x(), 0.75);            // held after it
+}
+
+TEST(FarmYaml, ACurrentFieldIsItsRowsOnTheirGrid) {
+  // environment.current_field: rows of (x, z, t, ux, uz) on a 2 x 3 x 2 grid, in any order; at
+  // a grid point the current is its row, between points multilinear (here the rows are a field
+  // linear in x, z and t, which multilinear interpolation reproduces exactly), beyond the grid
+  // held, and y (not a column) uniform.
+  auto u = [](double x, double z, double t) { return Vec3(0.5 + 0.001 * x - 0.01 * z + 0.02 * t, 0.0, 0.003 * z); };
+  std::string rows;
+  for (double t : {10.0, 0.0})
+    for (double z : {-200.0, 0.0, -50.0})
+      for (double x : {100.0, -100.0}) {
+        const Vec3 v = u(x, z, t);
+        rows += std::string(rows.empty() ? "" : ", ") + "[" + std::to_string(x) + ", " + std::to_string(z) + ", " +
+                std::to_string(t) + ", " + std::to_string(v.x()) + ", " + std::to_string(v.z()) + "]";
+      }
+  const std::string field = "environment.current_field={columns: [x, z, t, ux, uz], rows: [" + rows + "]}";
+  const auto spec = io::readFarm(testfarms::writeTmp("yaml_case.yaml", kBase), {field});
+  const auto& e = spec.environment;
+  ASSERT_TRUE(e.current_field.active());
+  EXPECT_TRUE(e.hasCurrent());
+  for (double y : {-1e3, 0.0, 7.0})
+    for (const Vec3& p : {Vec3(-100, y, -200), Vec3(30, y, -120), Vec3(99, y, -1)})
+      for (double t : {0.0, 2.5, 9.0}) {
+        // std::to_string keeps 6 decimals: the rows are u to 5e-7 m/s, interpolated as such.
+        EXPECT_NEAR((e.currentAt(p.x(), p.y(), p.z(), t) - u(p.x(), p.z(), t)).norm(), 0.0, 1e-6) << p.transpose() << " " << t;
+      }
+  // Held beyond the grid in every coordinate.
+  EXPECT_NEAR((e.currentAt(500, 0, 20, 50) - u(100, 0, 10)).norm(), 0.0, 1e-6);
+  EXPECT_NEAR((e.currentAt(-500, 0, -300, -5) - u(-100, -200, 0)).norm(), 0.0, 1e-6);
+  // The guard's bound at a point is the largest speed there over the whole run.
+  EXPECT_NEAR(e.maxCurrentSpeedAt(30, 0, -120), u(30, -120, 10).norm(), 1e-6);
+  EXPECT_GE(e.maxCurrentSpeedAt(30, 0, -120), e.currentAt(30, 0, -120, 3.7).norm());
+
+  // The same rows in a file, the default columns: x, y, z, t, ux, uy, uz.
+  const std::string file = testfarms::writeTmp("current_rows.txt", "# x y z t ux uy uz\n0 0 0 0 1.0 0 0\n0 0 -200 0 0.2 0 0\n");
+  const auto from_file = io::readFarm(testfarms::writeTmp("yaml_case.yaml", kBase),
+                                      {"environment.current_field={file: " + file + "}"});
+  EXPECT_DOUBLE_EQ(from_file.environment.currentAt(55, -3, -100, 17).x(), 0.6);
+}
+
+TEST(FarmYamlError, ACurrentFieldMustFillItsGrid) {
+  const std::string two = "environment.current_field={columns: [z, t, ux], rows: [[0, 0, 1], [-10, 0, 1], [0, 5, 1]";
+  std::string m = errorOf(kBase, {two + "]}"});
+  EXPECT_NE(m.find("3 rows for a grid of 1 x 1 x 2 x 2 = 4 points"), std::string::npos) << m;
+  m = errorOf(kBase, {two + ", [0, 5, 2]]}"});
+  EXPECT_NE(m.find("row 4 gives a grid point (x, y, z, t) another row gave already"), std::string::npos) << m;
+  m = errorOf(kBase, {"environment.current_field={columns: [z, w], rows: [[0, 1]]}"});
+  EXPECT_NE(m.find("'w' is not a column of a current field; allowed: x, y, z, t, ux, uy, uz"), std::string::npos) << m;
+  m = errorOf(kBase, {"environment.current_field={columns: [z, t], rows: [[0, 1]]}"});
+  EXPECT_NE(m.find("no velocity column"), std::string::npos) << m;
+  m = errorOf(kBase, {"environment.current_field={rows: [[0, 0, 0, 0, 1, 0, 0]]}",
+                      "environment.current=[{z: 0, velocity: [1, 0, 0]}]"});
+  EXPECT_NE(m.find("give environment.current or environment.current_field, not both"), std::string::npos) << m;
+}
+
+TEST(FarmYaml, AnElevationRecordIsTheSeaOfItsFourierSeries) {
+  // environment.waves type elevation: a record of the elevation at the origin, sampled every
+  // `step` over its length and taken as one period. A record of a mean level plus two harmonics
+  // of its 12 s length and one above max_omega: the sea's elevation at the origin is the record
+  // at every sample without the mean and the cut term, and each term travels as a linear wave.
+  const double T = 12.0, w1 = 2 * kPi / T, w3 = 3 * w1, w_hi = 25 * w1;
+  auto record = [&](double t) {
+    return 0.3 + 0.5 * std::sin(w1 * t) + 0.2 * std::cos(w3 * t + 0.4) + 0.05 * std::sin(w_hi * t);
+  };
+  std::string text;
+  for (int n = 0; n <= 120; ++n) text += std::to_string(0.1 * n) + " " + std::to_string(record(0.1 * n)) + "\n";
+  const std::string file = testfarms::writeTmp("record.txt", text);
+  const auto spec = io::readFarm(testfarms::writeTmp("yaml_case.yaml", kBase),
+                                 {"environment.waves={type: elevation, file: " + file + ", step: 0.1, max_omega: 5, ramp: 0}"});
+  const env::WaveField& sea = spec.environment.waves;
+  const double depth = spec.environment.depth, g = spec.environment.gravity;
+  const double k1 = env::waveNumber(w1, depth, g), k3 = env::waveNumber(w3, depth, g);
+  for (int n = 0; n < 120; n += 7)
+    for (double x : {0.0, 80.0}) {
+      const double t = 0.1 * n;
+      // std::to_string rounds the record to 5e-7 m; the series of those samples holds the
+      // rounding as tiny terms of every frequency: 1e-5 m covers their sum.
+      const double expected = 0.5 * std::sin(w1 * t - k1 * x) + 0.2 * std::cos(w3 * t - k3 * x + 0.4);
+      EXPECT_NEAR(sea.elevation(x, 0.0, t), expected, 1e-5) << "t " << t << " x " << x;
+    }
+  // The default ramp: two periods of the largest component (the 12 s one).
+  const auto ramped = io::readFarm(testfarms::writeTmp("yaml_case.yaml", kBase),
+                                   {"environment.waves={type: elevation, file: " + file + ", max_omega: 5}"});
+  EXPECT_NEAR(ramped.environment.waves.rampDuration(), 2 * T, 1e-9);
+  std::string m = errorOf(kBase, {"environment.waves={type: elevation, rows: [[0, 1], [1, 2]], step: 5}"});
+  EXPECT_NE(m.find("fewer than two samples"), std::string::npos) << m;
+  m = errorOf(kBase, {"environment.waves={type: elevation, rows: [[0, 1], [1, 1], [2, 1]]}"});
+  EXPECT_NE(m.find("has no wave component"), std::string::npos) << m;
 }
 
 TEST(FarmYamlError, CurrentScaleWithoutACurrent) {
@@ -841,7 +930,8 @@ TEST(KeyTable, TheReaderHoldsEveryNumberToItsRangeAndEverySectionToItsKeys) {
       if (section.path == "environment.waves")
         extra.push_back(key.applies.empty() || key.applies == "regular"
                             ? "environment.waves={type: regular, height: 2, period: 10}"
-                            : "environment.waves={type: jonswap, hs: 2, tp: 10}");
+                        : key.applies == "elevation" ? "environment.waves={type: elevation, rows: [[0, 0], [1, 1], [2, 0]]}"
+                                                     : "environment.waves={type: jonswap, hs: 2, tp: 10}");
       if (section.path == "environment.wind") extra.push_back("environment.wind={speed: 10}");
       // Keys the reader holds against another: few components for many directions, w_max above w_min.
       if (dotted == "environment.waves.directions") extra.push_back("environment.waves.components=10");
@@ -870,6 +960,9 @@ TEST(KeyTable, TheReaderHoldsEveryNumberToItsRangeAndEverySectionToItsKeys) {
         // A grid of 100000 rows (or columns) takes too long to build here; its bound's refusal
         // above is the check.
         if (section.path == "layout[].grid" && !low) continue;
+        // An elevation record's step and cut the reader holds against the record: at most 1e7
+        // samples, and a cut above its lowest frequency (both refused, naming the key, below).
+        if ((dotted == "environment.waves.step" || dotted == "environment.waves.max_omega") && low) continue;
         EXPECT_NO_THROW(io::readFarm(testfarms::writeTmp("yaml_case.yaml", base), with(inside)))
             << dotted << " = " << inside;
       }

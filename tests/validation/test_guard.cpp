@@ -5,9 +5,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "TestFarms.hpp"
+#include "app/FarmRun.hpp"
 #include "core/Error.hpp"
 #include "io/FarmReader.hpp"
 #include "solve/Monitor.hpp"
@@ -102,6 +105,51 @@ TEST(Guard, UndampedChainWithRk4RunsAtItsOwnLimit) {
   EXPECT_FALSE(lim.undamped) << lim.what;
   EXPECT_GT(lim.dt, 10.0 * s.limit("rk2", 20.0).dt);
   EXPECT_LT(s.run("rk4", lim.dt, 20.0), 0.01);
+}
+
+TEST(Guard, AGivenStepAboveTheLimitIsRefusedOrShortenedAsTheFarmSays) {
+  // A solver.dt three times the chain's limit: refused by default (the farm asked for that
+  // step); with solver.dt_above_limit: shorten (what an imported MoorDyn deck's dtM comes
+  // with) the run takes the limit instead, on the output interval, says so, and the chain stays
+  // at rest. A dt below the limit is kept as given.
+  Scene s(kUndampedChain);
+  const double limit = s.limit("rk2", 20.0).dt;
+  auto farm = [&](double dt, bool shorten) {
+    std::ostringstream v;
+    v.precision(17);
+    v << dt;
+    std::vector<std::string> o = {"solver.dt=" + v.str()};
+    if (shorten) o.push_back("solver.dt_above_limit=shorten");
+    return io::readFarm(testfarms::writeTmp("scene.yaml", kUndampedChain), o);
+  };
+  const auto refused = farm(3.0 * limit, false);
+  EXPECT_THROW(
+      {
+        app::FarmRun run(refused, MPI_COMM_SELF, false);
+        VecX x = run.system().initialState();
+        run.statics(x, nullptr);
+      },
+      InputError);
+  struct Log : RestWatch {
+    std::vector<std::string> changes;
+    void stepChanged(double, double, const std::string& why) override { changes.push_back(why); }
+  } log;
+  app::FarmRun run(farm(3.0 * limit, true), MPI_COMM_SELF, false);
+  VecX x = run.system().initialState();
+  run.statics(x, &log);
+  const double dt = run.step().dt, interval = run.spec().output.interval;
+  EXPECT_LE(dt, limit);
+  EXPECT_GT(dt, 0.99 * limit);  // the limit, shortened to a whole fraction of the 1 s interval
+  EXPECT_NEAR(interval / dt, std::round(interval / dt), 1e-9);
+  ASSERT_EQ(log.changes.size(), 1u);
+  EXPECT_NE(log.changes[0].find("above the stable step"), std::string::npos) << log.changes[0];
+  EXPECT_NE(log.changes[0].find("axial"), std::string::npos) << log.changes[0];
+  run.dynamics(x, log);
+  EXPECT_LT(log.worst, 0.01);  // as at the limit itself (the first test)
+  app::FarmRun kept(farm(0.5 * limit, true), MPI_COMM_SELF, false);
+  VecX y = kept.system().initialState();
+  kept.statics(y, nullptr);
+  EXPECT_EQ(kept.step().dt, 0.5 * limit);
 }
 
 TEST(Guard, SeabedFarBelowDoesNotSetTheStep) {
