@@ -231,7 +231,8 @@ RunSummary runFarm(const RunOptions& options, MPI_Comm comm, std::ostream& rank0
       std::ostringstream m;
       m << "statics: residual " << summary.statics.residual << " m/s^2 after "
         << summary.statics.iterations << " iterations";
-      log << "moorfarm: " << m.str() << " (converged)\n";
+      if (!summary.statics.converged) m << ", not converged: the dynamics start from there, at rest";
+      log << "moorfarm: " << m.str() << (summary.statics.converged ? " (converged)\n" : "\n");
       writer.setAttribute("statics", m.str());
       writer.checkpoint();
     } else if (run.hasDynamics() && spec.solver.accuracy > 0.0) {
@@ -347,11 +348,18 @@ void checkFarm(const RunOptions& options, std::ostream& out) {
         << " s (" << limit.what << ")" << where << "\n";
   };
   const bool equilibrium = !options.quick && spec.statics.enabled && run.hasDynamics();
+  bool converged = true;  // or the dynamics start from an unconverged solve (statics.unconverged)
   if (equilibrium) {
     VecX x = run.system().initialState();
     try {
       const auto r = run.statics(x, nullptr);
-      out << "  static equilibrium: reached in " << r.iterations << " iterations (residual " << r.residual << " m/s^2)\n";
+      converged = r.converged;
+      if (r.converged)
+        out << "  static equilibrium: reached in " << r.iterations << " iterations (residual " << r.residual << " m/s^2)\n";
+      else
+        out << "  static equilibrium: not reached in " << r.iterations << " iterations (residual " << r.residual
+            << " m/s^2" << (r.where.empty() ? "" : ", " + r.where)
+            << "): the dynamics start from there, at rest (statics.unconverged: start_there)\n";
     } catch (const NumericalError&) {
       // What is known without it, then the reason (exit 3, as the run would).
       stableStep(first.estimate, " on the first-guess shapes");
@@ -379,7 +387,8 @@ void checkFarm(const RunOptions& options, std::ostream& out) {
     }
   }
   const solve::TimeStepChoice& step = run.step();
-  stableStep(step.estimate, equilibrium            ? " at the static equilibrium"
+  stableStep(step.estimate, equilibrium && !converged ? " on the static solve's last shapes"
+                            : equilibrium            ? " at the static equilibrium"
                             : spec.statics.enabled ? " on the first-guess shapes (--quick)"
                                                    : "");
   if (equilibrium && first.estimate.dt != step.estimate.dt && !run.accuracy())  // first: the provisional scheme's

@@ -92,6 +92,19 @@ solve::StaticsResult FarmRun::statics(VecX& x, solve::Observer* observer) {
     return r;
   }
   r = solve::solveStatics(*sys_, x, spec_.statics, observer);
+  if (!r.converged && spec_.statics.start_unconverged) {
+    // The dynamics start from the solve's last shapes, at rest (statics.unconverged).
+    sys_->zeroVelocities(x);
+    if (observer) {
+      std::ostringstream w;
+      w << "static equilibrium not reached: residual " << r.residual << " m/s^2"
+        << (r.where.empty() ? "" : " (" + r.where + ")") << " after " << r.iterations
+        << " iterations; the dynamics start from there, at rest (statics.unconverged: start_there)";
+      observer->warning(0.0, w.str());
+    }
+    checkEquilibrium(x, observer);
+    return r;
+  }
   if (!r.converged) {
     std::ostringstream e;
     e << "static equilibrium not reached: the largest residual node acceleration is " << r.residual << " m/s^2"

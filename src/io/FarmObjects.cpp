@@ -379,6 +379,7 @@ void readStatics(const Field& f, system::StaticsSpec& s) {
   f.expectMap(k.names());
   s.enabled = f.boolean("enabled", s.enabled);
   s.relax_masses = f.boolean("relax_masses", s.relax_masses);
+  s.start_unconverged = f.choice("unconverged", "refuse", k["unconverged"].choices) == "start_there";
   keys::readBound(f, k, s);  // tolerance, cfl
   s.max_iterations = keys::readInteger(f, k["max_iterations"], s.max_iterations);
 }

@@ -285,7 +285,12 @@ std::vector<Section> rows() {
                   "saying to set this false"),
           bound(number("tolerance", "m/s^2", Range{0.0, kInf, true, false, "m/s^2"}, 1e-4, "1e-4",
                  "converged when every node's residual acceleration (velocities zero) is below this"), &system::StaticsSpec::tolerance),
-          integer("max_iterations", "-", 1, 2000000000, 500000, "pseudo-time steps before giving up with an error"),
+          integer("max_iterations", "-", 1, 2000000000, 500000, "pseudo-time steps before giving up (below)"),
+          choice("unconverged", {"refuse", "start_there"}, 0,
+                 "a solve not converged in max_iterations: `refuse` the run (an error naming the object and node "
+                 "with the largest residual), or `start_there`: the dynamics start from its last shapes at rest, "
+                 "the log and the result's `statics` attribute saying it did not converge, with its residual. "
+                 "An imported MoorDyn deck comes with `start_there`, as MoorDyn goes on after TmaxIC"),
           bound(number("cfl", "-", Range{0.0, 0.41, true, false, kStableFraction}, 0.3, "0.3",
                  "pseudo-time step as a fraction of the estimate (0.41 is the stability limit of the relaxation "
                  "scheme for critically damped modes)"), &system::StaticsSpec::cfl),

@@ -368,7 +368,8 @@ void DeckReader::readOptions() {
       // MoorDyn relaxes to equilibrium for up to TmaxIC seconds; 0 starts the dynamics from
       // the given positions (its catenary first guess), as statics.enabled: false does.
       if (std::strtod(num().c_str(), nullptr) <= 0.0) no_statics_ = true;
-      else skipped("it tunes MoorDyn's initial-condition solver; moorfarm's static solve converges to statics.tolerance");
+      else skipped("it tunes MoorDyn's initial-condition solver; moorfarm's static solve converges to statics.tolerance "
+                   "or, after statics.max_iterations, the dynamics start where it stopped, as MoorDyn's after TmaxIC");
     } else if (key == "dtic" || key == "icdt" || key == "cdscaleic" ||
                key == "icdfac" || key == "threshic" || key == "icthresh" || key == "icgendynamic" ||
                key == "gendynamicic") {

@@ -280,10 +280,13 @@ std::string DeckReader::emit() const {
     }
   }
   y << YAML::EndMap;
+  openFlowMap(y, "statics");
   if (no_statics_) {
-    openFlowMap(y, "statics");
     put(y, "enabled", false);
     y << YAML::EndMap << YAML::Comment("TmaxIC 0: no initial-condition solve");
+  } else {
+    put(y, "unconverged", "start_there");
+    y << YAML::EndMap << YAML::Comment("MoorDyn goes on from its initial solve after TmaxIC, converged or not");
   }
   openFlowMap(y, "output");
   if (!dt_out_.empty() && std::strtod(dt_out_.c_str(), nullptr) > 0.0) put(y, "interval", dt_out_);

@@ -79,6 +79,10 @@ struct StaticsSpec {
   int max_iterations = 500000; ///< pseudo-time steps before giving up
   double cfl = 0.3;            ///< pseudo-time step as a fraction of the estimated stable step
   bool relax_masses = true;    ///< bodies relax with scaled-down masses (System::setRelaxedMasses)
+  /// Not converged in max_iterations: an error (false), or the dynamics start from the
+  /// solve's last shapes at rest, said in the log and the result (true; an imported MoorDyn
+  /// deck, whose initial solve stops after TmaxIC and goes on).
+  bool start_unconverged = false;
 };
 
 struct OutputSpec {

@@ -523,3 +523,40 @@ solver: {duration: 1}
       EXPECT_NEAR(sig.held[0], sig.high[0], 1e-12 * sig.high[0]) << "taut: every node's zig-zag is along the line";
   }
 }
+
+TEST(Guard, StaticsNotConvergedIsRefusedOrStartsThereAsTheFarmSays) {
+  // The undamped chain's static solve cut off after 40 pseudo-time steps, far from converged:
+  // by default the run is refused with the residual and where it is; with statics.unconverged:
+  // start_there (an imported MoorDyn deck's) the dynamics start from the solve's last shapes at
+  // rest, the observer is told, and the step is chosen on those shapes.
+  const std::vector<std::string> cut = {"statics.max_iterations=40"};
+  const auto refused = io::readFarm(testfarms::writeTmp("scene.yaml", kUndampedChain), cut);
+  {
+    app::FarmRun run(refused, MPI_COMM_SELF, false);
+    VecX x = run.system().initialState();
+    try {
+      run.statics(x, nullptr);
+      ADD_FAILURE() << "an unconverged static solve was not refused";
+    } catch (const NumericalError& e) {
+      EXPECT_NE(std::string(e.what()).find("static equilibrium not reached"), std::string::npos) << e.what();
+    }
+  }
+  std::vector<std::string> there = cut;
+  there.push_back("statics.unconverged=start_there");
+  struct Log : solve::Observer {
+    std::vector<std::string> warnings;
+    void record(double, const system::System&) override {}
+    void warning(double, const std::string& w) override { warnings.push_back(w); }
+  } log;
+  app::FarmRun run(io::readFarm(testfarms::writeTmp("scene.yaml", kUndampedChain), there), MPI_COMM_SELF, false);
+  VecX x = run.system().initialState();
+  const auto r = run.statics(x, &log);
+  EXPECT_FALSE(r.converged);
+  EXPECT_GT(r.residual, run.spec().statics.tolerance);
+  ASSERT_EQ(log.warnings.size(), 1u);
+  EXPECT_NE(log.warnings[0].find("the dynamics start from there, at rest"), std::string::npos) << log.warnings[0];
+  VecX at_rest = x;
+  run.system().zeroVelocities(at_rest);
+  EXPECT_EQ(x, at_rest);  // every velocity 0
+  EXPECT_GT(run.step().dt, 0.0);
+}
