@@ -138,15 +138,9 @@ void FarmRun::checkEquilibrium(const VecX& x, solve::Observer* observer) {
       step_.dt = again.dt;
       roundToRecords();
       checkStepCount();
-      if (spec_.solver.dt > 0.0 && step_.dt < spec_.solver.dt && observer) {
-        std::ostringstream why;
-        why << "solver.dt " << spec_.solver.dt << " s is above the stable step of this scene with "
-            << spec_.solver.scheme << ", " << again.estimate.dt << " s (" << again.estimate.what
-            << "); solver.dt_above_limit: shorten";
-        observer->stepChanged(0.0, step_.dt, why.str());
-      }
     }
     step_.estimate = again.estimate;
+    if (observer) tellShortening(*observer);
     if (spec_.solver.accuracy > 0.0) chooseByAccuracy(x, observer);
   }
 }
@@ -190,7 +184,19 @@ void FarmRun::chooseByAccuracy(const VecX& x, solve::Observer* observer) {
   checkStepCount();
 }
 
+void FarmRun::tellShortening(solve::Observer& observer) {
+  // A given dt above the limit, shortened (solver.dt_above_limit: shorten): said once, where the
+  // step is known (after statics, or as the dynamics start without them).
+  if (shortening_told_ || !(spec_.solver.dt > 0.0) || !(step_.dt < spec_.solver.dt)) return;
+  std::ostringstream why;
+  why << "solver.dt " << spec_.solver.dt << " s is above the stable step of this scene with " << spec_.solver.scheme
+      << ", " << step_.estimate.dt << " s (" << step_.estimate.what << "); solver.dt_above_limit: shorten";
+  observer.stepChanged(0.0, step_.dt, why.str());
+  shortening_told_ = true;
+}
+
 solve::RunResult FarmRun::dynamics(VecX& x, solve::Observer& observer) {
+  tellShortening(observer);
   auto integrator = solve::makeIntegrator(spec_.solver.scheme);
   solve::GuardOptions guard;
   guard.refuse = !force_;

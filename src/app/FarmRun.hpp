@@ -106,6 +106,9 @@ class FarmRun {
   /// solver.accuracy: the pilot from x (the run's starting state), then scheme and step.
   void chooseByAccuracy(const VecX& x, solve::Observer* observer);
   void roundToRecords();
+  /// Says once that a given dt above the limit was shortened (solver.dt_above_limit).
+  void tellShortening(solve::Observer& observer);
+  bool shortening_told_ = false;
   /// InputError when solver.duration at the chosen step is more steps than can be run.
   void checkStepCount() const;
   /// After an equilibrium is reached: the guard on it (see statics()).

@@ -725,6 +725,10 @@ TEST(FarmYaml, AListedSeaReadsItsComponentsInlineOrFromAFile) {
       EXPECT_NEAR(spec.environment.waves.elevation(x, 20.0, t), eta, 1e-12);  // the same sum, in another order
       EXPECT_EQ(from_file.environment.waves.elevation(x, 20.0, t), spec.environment.waves.elevation(x, 20.0, t));
     }
+  // One component is a sea too: the regular wave of its numbers.
+  const auto one_row = io::readFarm(testfarms::writeTmp("yaml_case.yaml", kBase),
+                                    {"environment.waves={type: listed, rows: [[0.6981317007977318, 1.5, 30, 10]], ramp: 0}"});
+  for (double t : {0.0, 4.0, 31.0}) EXPECT_NEAR(one_row.environment.waves.elevation(150.0, 20.0, t), a.elevation(150.0, 20.0, t), 1e-12);
   std::string m = errorOf(kBase, {"environment.waves={type: listed, rows: [[0, 1, 0, 0], [1, 1, 0, 0]]}"});
   EXPECT_NE(m.find("omega must be > 0 rad/s"), std::string::npos) << m;
   m = errorOf(kBase, {"environment.waves={type: listed, rows: [[0.5, 1, 0], [1, 1, 0]]}"});
