@@ -45,6 +45,23 @@ void FarmBuilder::addRod(RodDef d, const std::string& name) {
   }
   d.rod.type = rod_types_[t->second];
   d.rod.name = name;
+  if (d.rod.segments == 0) {
+    // A joint: one free point NAME, which NAME.A and NAME.B both name (the side each line
+    // attaches on sets how it bends through it). Its mass is its lines' end nodes'.
+    model::Point p;
+    p.name = name;
+    p.kind = PointKind::Free;
+    p.position = d.rod.end_a;
+    p.joint = true;
+    const int j = addPoint(p, d.where);
+    for (const bool end_b : {false, true}) {
+      const std::string end = name + (end_b ? ".B" : ".A");
+      if (point_index_.count(end)) d.where.fail("a point named '" + end + "' exists already");
+      point_index_[end] = j;
+      joint_side_[end] = end_b ? 1 : -1;
+    }
+    return;
+  }
   const int r = static_cast<int>(spec_.rods.size());
   spec_.rods.push_back(d.rod);
   for (const bool end_b : {false, true}) {
@@ -141,6 +158,10 @@ void FarmBuilder::addLine(LineDef d, const std::string& prefix) {
   ls.type = t->second;
   ls.end_a = resolve(d.at("end_a"), d.end_a, prefix + d.end_a);
   ls.end_b = resolve(d.at("end_b"), d.end_b, prefix + d.end_b);
+  for (const bool b : {false, true}) {  // at a joint: which of its ends (FarmBuilder::addRod)
+    const auto side = joint_side_.find(prefix + (b ? d.end_b : d.end_a));
+    if (side != joint_side_.end()) (b ? ls.joint_side_b : ls.joint_side_a) = side->second;
+  }
   if (ls.end_a == ls.end_b) d.at("end_b").fail("end_a and end_b are the same point");
   ls.rod_ends_pinned = d.rod_ends_pinned;
   spec_.lines.push_back(ls);

@@ -76,6 +76,7 @@ class FarmBuilder {
  private:
   system::FarmSpec& spec_;
   std::map<std::string, int> type_index_, point_index_, body_index_;
+  std::map<std::string, int> joint_side_;  ///< NAME.A -> -1, NAME.B -> +1 of a joint (a rod of 0 segments)
   std::map<std::string, int> line_index_, rod_type_index_;
   std::map<std::string, int> prescribed_index_;  // farm-level bodies on a prescribed motion -> platform
   std::vector<model::RodType> rod_types_;

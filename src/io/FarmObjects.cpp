@@ -47,8 +47,13 @@ RodDef readRod(const Field& f, const std::string& name, bool in_template) {
   }
   d.rod.end_a = f["end_a"].vec3("m");
   d.rod.end_b = f["end_b"].vec3("m");
-  if (!((d.rod.end_b - d.rod.end_a).norm() > 0.0)) f["end_b"].fail("a rod needs end_b apart from end_a");
   d.rod.segments = keys::readInteger(f, k["segments"], static_cast<int>(k["segments"].fallback));
+  if (d.rod.segments == 0) {  // a joint: FarmBuilder::addRod
+    if (d.rod.end_b != d.rod.end_a) f["end_b"].fail("a rod of 0 segments is a joint: end_b must be end_a");
+    if (kind != "free") f["attachment"].fail("a rod of 0 segments is a joint between lines: its attachment must be free");
+  } else if (!((d.rod.end_b - d.rod.end_a).norm() > 0.0)) {
+    f["end_b"].fail("a rod needs end_b apart from end_a");
+  }
   return d;
 }
 

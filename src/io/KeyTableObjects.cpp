@@ -338,7 +338,10 @@ void objectSections(std::vector<Section>& t) {
                   "end A: global for `fixed` and `free` (in a template: x, y relative to the placement, z absolute); "
                   "in the platform's or body's frame otherwise"),
           vector3("end_b", "m", "end B, as end A"),
-          integer("segments", "-", 1, 10000, 1, "slices of the rod (nodes: segments + 1)"),
+          integer("segments", "-", 0, 10000, 1,
+                  "slices of the rod (nodes: segments + 1); 0 (end_b = end_a, attachment free): a joint, MoorDyn's "
+                  "zero-length rod, a free point where the lines with bending stiffness at NAME.A and NAME.B are "
+                  "clamped to one axis, the one about which their clamps' moments balance"),
       }});
   bodySections(t);
   templateSections(t);

@@ -189,11 +189,12 @@ std::string DeckReader::number(const Row& r, std::size_t i, const char* column, 
   return t;
 }
 
-std::string DeckReader::count(const Row& r, std::size_t i, const char* column) const {
+std::string DeckReader::count(const Row& r, std::size_t i, const char* column, int lowest) const {
   const std::string& t = r.fields[i].text;
   if (t.empty() || !std::all_of(t.begin(), t.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); }) ||
-      t.size() > 9 || std::stol(t) < 1)
-    fail(r, i, std::string(column) + " '" + t + "' must be a whole number from 1 to 999999999");
+      t.size() > 9 || std::stol(t) < lowest)
+    fail(r, i, std::string(column) + " '" + t + "' must be a whole number from " + std::to_string(lowest) +
+                   " to 999999999");
   return t;
 }
 

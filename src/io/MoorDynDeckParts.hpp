@@ -128,7 +128,7 @@ class DeckReader {
   }
   void expectFields(const Row& r, Sec s, std::initializer_list<std::size_t> allowed) const;
   std::string number(const Row& r, std::size_t i, const char* column, bool non_negative = false) const;
-  std::string count(const Row& r, std::size_t i, const char* column) const;
+  std::string count(const Row& r, std::size_t i, const char* column, int lowest = 1) const;
   void expectId(const Row& r, std::size_t id_so_far, const char* what) const;
   /// The rows of a section of numbered objects (bodies, rods, points, lines, failures), each
   /// checked to have one of the `allowed` field counts and the ID 1, 2, 3, ... of its place.

@@ -156,7 +156,7 @@ void DeckReader::readRods() {
     }
     static const char* cols[] = {"Xa", "Ya", "Za", "Xb", "Yb", "Zb"};
     for (int k = 0; k < 6; ++k) d.ends[k] = number(r, 3 + k, cols[k]);
-    d.segments = count(r, 9, "NumSegs");
+    d.segments = count(r, 9, "NumSegs", 0);  // 0: a zero-length rod, a joint (rods.NAME.segments)
     rods_.push_back(d);
   }
 }

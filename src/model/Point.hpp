@@ -28,6 +28,10 @@ struct Point {
   double Ca = 0.0;       ///< added-mass coefficient on the displaced volume [-]
   /// A free point that exists only once a failure creates it (no state, no lines until then).
   bool dormant = false;
+  /// A free point that is a zero-length rod (rods.NAME with segments 0): the lines with bending
+  /// stiffness at its two ends are clamped to one axis through it, the one their clamps' moments
+  /// balance about (System::jointAxes), so bending passes through it as through a rod.
+  bool joint = false;
 
   /// The point's own loads at velocity `v`: weight, buoyancy, and drag against the current `u`.
   Vec3 ownForce(const Vec3& v, const Vec3& u, const env::Environment& env) const {

@@ -27,6 +27,9 @@ struct LineSpec {
   /// With EI, an end on a rod end is clamped to the rod's axis (the bending moment passes into
   /// the rod) unless this is set: then it is pinned like every other end.
   bool rod_ends_pinned = false;
+  /// At a joint (a zero-length rod; Point::joint): +1 where the line is at the rod's end B (it
+  /// leaves the joint along the joint's axis), -1 at its end A (against it), 0 elsewhere.
+  int joint_side_a = 0, joint_side_b = 0;
 };
 
 /// Failures from the line types' breaking strengths: a line breaks where its tension first

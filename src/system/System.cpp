@@ -52,6 +52,8 @@ System::System(const FarmSpec& spec, const Ownership& own, Exchange* exchange)
     pieces_.push_back({k});
     reported_of_.push_back(k);
     rod_ends_pinned_.push_back(ls.rod_ends_pinned);
+    joint_side_a_.push_back(static_cast<signed char>(ls.joint_side_a));
+    joint_side_b_.push_back(static_cast<signed char>(ls.joint_side_b));
     break_points_.push_back(ls.break_points);
     if (breaking_.enabled && spec.line_types.at(ls.type).breaking_strength > 0.0 &&
         ls.break_points.size() == 2) {
@@ -169,6 +171,7 @@ System::System(const FarmSpec& spec, const Ownership& own, Exchange* exchange)
       point_offset_[p] = state_size_;
       state_size_ += 6;
       free_points_.push_back(p);
+      if (points_[p].joint) joint_points_.push_back(p);
     } else if (points_[p].kind == PointKind::Coupled) {
       platform_used.at(points_[p].platform) = true;
     }

@@ -322,6 +322,12 @@ class System {
   /// The pose of the parent a rod's end A rides on (platform, body, or the fixed world).
   model::Pose rodParentPose(int r) const;
   void rodKinematics(int r, const VecX& x);
+  /// Each joint's axis (a zero-length rod, Point::joint), into point_axis_: q = normalise(sum
+  /// over the lines with bending stiffness at it of s (EI / l0) u), u a line's end segment
+  /// leaving the joint, s its side (+1 at the rod's end B, -1 at A). The lines are clamped to
+  /// s q (their clamp energy (2 EI / l0)(1 - s q . u) is least there), so the clamps' moments
+  /// about the joint cancel and the joint needs no rotation of its own.
+  void jointAxes(const VecX& x);
   void rodLoads(int r);
   void pinnedRodAcceleration(int r, const VecX& x, VecX& dxdt);
   void pointLoadOnRigid(int p, const model::Pose& pose, core::Vec6& f, core::Mat6& m,
@@ -392,6 +398,8 @@ class System {
   // Scratch per point.
   std::vector<Vec3> point_r_, point_v_, point_a_, point_axis_;
   std::vector<char> rod_ends_pinned_;  // per reported line
+  std::vector<signed char> joint_side_a_, joint_side_b_;  // per line piece: LineSpec::joint_side_*
+  std::vector<int> joint_points_;                          // points that are joints
   std::vector<model::Pose> poses_;
 };
 

@@ -247,6 +247,9 @@ void System::splitLine(int k, int s, VecX& x) {
   line_end_a_.push_back(pb);
   line_end_b_.push_back(end_b);
   line_end_b_[k] = pa;
+  joint_side_a_.push_back(0);  // the new piece starts at the split; it keeps k's end B
+  joint_side_b_.push_back(joint_side_b_[k]);
+  joint_side_b_[k] = 0;
   for (Attachment& at : point_lines_[end_b])
     if (at.line == k && at.end_b) at.line = kb;
   std::sort(point_lines_[end_b].begin(), point_lines_[end_b].end(),

@@ -69,6 +69,27 @@ void System::rodLoads(int r) {
   rod_mass_[r] = m;
 }
 
+void System::jointAxes(const VecX& x) {
+  for (int p : joint_points_) {
+    Vec3 sum = Vec3::Zero();
+    for (const Attachment& at : point_lines_[p]) {
+      const int k = at.line;
+      const model::Line& line = lines_[k];
+      const int side = at.end_b ? joint_side_b_[k] : joint_side_a_[k];
+      if (side == 0 || !(line.type().EI > 0.0) || rod_ends_pinned_[reported_of_[k]] || line_offset_[k] < 0) continue;
+      // The end segment, leaving the joint: to the next node inward (an internal node, or the
+      // other end of a one-segment line).
+      const int n = line.segments(), o = line_offset_[k];
+      Vec3 next;
+      if (n == 1) next = point_r_[at.end_b ? line_end_a_[k] : line_end_b_[k]];
+      else next = x.segment<3>(o + 3 * (at.end_b ? n - 2 : 0));
+      const Vec3 u = (next - point_r_[p]).normalized();
+      sum += side * (line.type().EI / line.segmentLength()) * u;
+    }
+    point_axis_[p] = sum.squaredNorm() > 0.0 ? Vec3(sum.normalized()) : Vec3::Zero();
+  }
+}
+
 Vec3 System::waterVelocity(const Vec3& r, env::WaveProbe& probe) const {
   // Current plus (outside the static solve) the waves' orbital velocity at r.
   Vec3 u = env_->currentAt(r.x(), r.y(), std::min(r.z(), 0.0), static_ ? 0.0 : time_);
@@ -150,6 +171,7 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
     }
   }
   exchange_->kinematics(*this);
+  if (!joint_points_.empty()) jointAxes(x);
   // 2. Lines: internal-node accelerations and end loads.
   for (int k : my_lines_) {
     model::Line& line = lines_[k];
@@ -160,10 +182,13 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
     if (line.type().EI > 0.0) {
       // Ends on rod ends are clamped along the rod's axis, leaving it outwards (end A) or
       // arriving into it (end B), unless the line asks for pinned ends.
+      // Ends at a joint likewise, along its axis by the side they are on (jointAxes).
       const bool held = !rod_ends_pinned_[reported_of_[k]];
-      const Vec3 dir_b = -point_axis_[b];
-      line.setClamps(held && points_[a].kind == PointKind::Rod ? &point_axis_[a] : nullptr,
-                     held && points_[b].kind == PointKind::Rod ? &dir_b : nullptr);
+      const bool joint_a = points_[a].joint && joint_side_a_[k] != 0, joint_b = points_[b].joint && joint_side_b_[k] != 0;
+      const Vec3 dir_a = joint_a ? Vec3(joint_side_a_[k] * point_axis_[a]) : point_axis_[a];
+      const Vec3 dir_b = joint_b ? Vec3(-joint_side_b_[k] * point_axis_[b]) : Vec3(-point_axis_[b]);
+      line.setClamps(held && (points_[a].kind == PointKind::Rod || (joint_a && dir_a.squaredNorm() > 0.0)) ? &dir_a : nullptr,
+                     held && (points_[b].kind == PointKind::Rod || (joint_b && dir_b.squaredNorm() > 0.0)) ? &dir_b : nullptr);
     }
     line.evaluate(point_r_[a], point_v_[a], point_r_[b], point_v_[b], x.data() + o,
                   x.data() + o + half, dxdt.data() + o + half);

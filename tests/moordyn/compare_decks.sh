@@ -86,6 +86,14 @@ run_case oc3_surge lines.txt 60 0.5 "--surge 5 20 -90" "--surge 5 20 -90"
 # points (MoorDyn's initial solve does not converge on it: tests/README.md).
 run_case local_euler_duplicated local_euler/duplicated.txt 20 0.5 "" ""
 run_case local_euler_hanging local_euler/hanging.txt 20 0.5 "" ""
+# Zero-length rods (NumSegs 0) as joints between lines with bending stiffness (moorfarm: rods of
+# 0 segments). The riser: a cable from an anchor through two joints, a buoyancy section and a
+# stiffener up to a held vessel point, and a nylon tether to a small free body with a clamp rod;
+# complex_system the same with four joints and the stiffeners as lines, in LEuler. The riser
+# decks' CFL step (5.8 ms) is above moorfarm's stable step for the seabed contact, 1.447 ms:
+# both codes run at that.
+run_case riser riser/riser.txt 20 0.5 "--dt 0.00144718" ""
+run_case local_euler_complex local_euler/complex_system.txt 20 0.5 "" ""
 # WaveKin 1 (waves a host would give through MoorDyn's API; none here): still water in both.
 # The coupling step is the decks' dtM (a 10 ms step of the held fairlead's interpolation gave a
 # false 1.4 % on the jumper). Lowe and Langley's flexible jumper (tScheme midpoint5, imported

@@ -967,6 +967,9 @@ TEST(KeyTable, TheReaderHoldsEveryNumberToItsRangeAndEverySectionToItsKeys) {
         // An elevation record's step and cut the reader holds against the record: at most 1e7
         // samples, and a cut above its lowest frequency (both refused, naming the key, below).
         if ((dotted == "environment.waves.step" || dotted == "environment.waves.max_omega") && low) continue;
+        // A rod of 0 segments is a joint, which the reader holds to equal ends and a free
+        // attachment (Rod.AJointOfZeroLengthCarriesBendingAsTheLineWould has one).
+        if (dotted.rfind("rods.", 0) == 0 && key.name == "segments" && low) continue;
         EXPECT_NO_THROW(io::readFarm(testfarms::writeTmp("yaml_case.yaml", base), with(inside)))
             << dotted << " = " << inside;
       }

@@ -651,3 +651,86 @@ TEST(Rod, ClampedBeamPutsItsWeightAndMomentOnTheRod) {
   const double expected_my = W * (1.0 + 5.0) + own * 0.5;  // -z force at +x arms: +y moment
   EXPECT_NEAR(load[4], expected_my, 0.01 * expected_my);
 }
+
+namespace {
+
+// A simply supported 10 m beam (EI 1e7 N m^2, 100 kg/m, in air, pinned at both ends at the same
+// height), as one line of 20 segments, or as two of 10 joined at mid-span by a joint: a rod of
+// 0 segments (MoorDyn's zero-length rod).
+const char* kJointBeam = R"(
+environment: {depth: 50.0, water_density: 0}
+rod_types: {conn: {diameter: 0.1, mass_per_length: 1.0}}
+line_types: {beam: {diameter: 0.05, mass_per_length: 100.0, EA: 1.0e8, EI: 1.0e7, BA: -1.0}}
+points: {P1: {type: fixed, position: [0, 0, 0]}, P2: {type: fixed, position: [10, 0, 0]}}
+rods: {J: {type: conn, attachment: free, end_a: [5, 0, 0], end_b: [5, 0, 0], segments: 0}}
+lines:
+  L1: {type: beam, length: 5.0, segments: 10, end_a: P1, end_b: J.A}
+  L2: {type: beam, length: 5.0, segments: 10, end_a: J.B, end_b: P2}
+solver: {duration: 0}
+statics: {tolerance: 1.0e-6, max_iterations: 4000000}
+)";
+
+const char* kWholeBeam = R"(
+environment: {depth: 50.0, water_density: 0}
+line_types: {beam: {diameter: 0.05, mass_per_length: 100.0, EA: 1.0e8, EI: 1.0e7, BA: -1.0}}
+points: {P1: {type: fixed, position: [0, 0, 0]}, P2: {type: fixed, position: [10, 0, 0]}}
+lines: {L: {type: beam, length: 10.0, segments: 20, end_a: P1, end_b: P2}}
+solver: {duration: 0}
+statics: {tolerance: 1.0e-6, max_iterations: 4000000}
+)";
+
+/// The beam at rest: its node positions, ends included, in order along it (the joint once).
+std::vector<Vec3> beamAtRest(const char* yaml, const std::vector<std::string>& overrides = {}) {
+  const auto spec = io::readFarm(testfarms::writeTmp("beam.yaml", yaml), overrides);
+  system::System sys(spec);
+  VecX x = sys.initialState();
+  EXPECT_TRUE(solve::solveStatics(sys, x, spec.statics, nullptr).converged);
+  VecX d(x.size());
+  sys.rhs(0.0, x, d);
+  std::vector<Vec3> nodes;  // as the last evaluation left them
+  for (std::size_t k = 0; k < sys.lines().size(); ++k)
+    for (int i = k > 0 ? 1 : 0; i <= sys.lines()[k].segments(); ++i) nodes.push_back(sys.lines()[k].nodePosition(i));
+  return nodes;
+}
+
+}  // namespace
+
+TEST(Rod, AJointOfZeroLengthCarriesBendingAsTheLineWould) {
+  // The joint's axis balances the clamps of the two halves at it, so the bending passes
+  // through: the beam sags as the whole line does (both 21 nodes along it, at the same places),
+  // to the difference of the discrete bending energy at the middle node, (EI / l0)(1 - cos phi)
+  // against two clamps (2 EI / l0)(1 - cos phi / 2), equal to order phi^4: at a 13 mm sag
+  // over 0.5 m segments, 1e-6 of the sag is the test (measured: within it). Pinned at the joint
+  // (rod_ends: pinned), the halves meet at a hinge held up only by their stretch: the middle
+  // sinks 14 times as far (0.18 m).
+  const auto joined = beamAtRest(kJointBeam), whole = beamAtRest(kWholeBeam);
+  ASSERT_EQ(joined.size(), whole.size());
+  const double sag = -whole[10].z();
+  // The closed form 5 w L^4 / (384 EI) = 12.77 mm, less what the line's stretch carries as a
+  // string between the pins (EA 1e8: a few per cent).
+  const double closed = 5.0 * 100.0 * 9.80665 * std::pow(10.0, 4) / (384.0 * 1.0e7);
+  EXPECT_GT(sag, 0.8 * closed);
+  EXPECT_LT(sag, 1.01 * closed);
+  for (std::size_t i = 0; i < whole.size(); ++i)
+    EXPECT_NEAR((joined[i] - whole[i]).norm(), 0.0, 1e-6 * sag) << "node " << i;
+  const auto folded = beamAtRest(kJointBeam, {"lines.L1.rod_ends=pinned", "lines.L2.rod_ends=pinned"});
+  EXPECT_GT(-folded[10].z(), 10.0 * sag);
+}
+
+TEST(RodError, AJointHasItsEndsAtOnePlaceAndIsFree) {
+  auto error = [](const std::vector<std::string>& o) {
+    try {
+      io::readFarm(testfarms::writeTmp("beam.yaml", kJointBeam), o);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  std::string m = error({"rods.J.end_b=[5, 0, 1]"});
+  EXPECT_NE(m.find("rods.J.end_b: a rod of 0 segments is a joint: end_b must be end_a"), std::string::npos) << m;
+  m = error({"rods.J.attachment=fixed"});
+  EXPECT_NE(m.find("rods.J.attachment: a rod of 0 segments is a joint between lines: its attachment must be free"),
+            std::string::npos) << m;
+  m = error({"points.J={type: free, position: [0, 0, -1]}"});
+  EXPECT_NE(m.find("a point named 'J' exists already"), std::string::npos) << m;
+}
