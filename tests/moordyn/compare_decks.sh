@@ -91,9 +91,10 @@ run_case local_euler_hanging local_euler/hanging.txt 20 0.5 "" ""
 # stiffener up to a held vessel point, and a nylon tether to a small free body with a clamp rod;
 # complex_system the same with four joints and the stiffeners as lines, in LEuler. The riser
 # decks' CFL step (5.8 ms) is above moorfarm's stable step for the seabed contact, 1.447 ms:
-# both codes run at that.
-run_case riser riser/riser.txt 20 0.5 "--dt 0.00144718" ""
-run_case local_euler_complex local_euler/complex_system.txt 20 0.5 "" ""
+# both codes run at that. MoorDyn's initial solve does not converge on these decks (0.70 m/s^2
+# left on the riser): run on, its riser settles onto moorfarm's rest, compared over 100-120 s.
+run_case riser riser/riser.txt 120 0.5 "--dt 0.00144718" "--from 100"
+run_case local_euler_complex local_euler/complex_system.txt 120 0.5 "" "--from 100"
 # WaveKin 1 (waves a host would give through MoorDyn's API; none here): still water in both.
 # The coupling step is the decks' dtM (a 10 ms step of the held fairlead's interpolation gave a
 # false 1.4 % on the jumper). Lowe and Langley's flexible jumper (tScheme midpoint5, imported
