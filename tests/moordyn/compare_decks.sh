@@ -116,14 +116,14 @@ run_case wavekin_2_curr2 wavekin_2/wavekin_2_curr2.txt 20 0.5 "--dt 0.001" ""
 # is 0 where the file says -5 m/s: the curr5 cases give that row 0 for both codes (with the row
 # as given moorfarm's chain feels 2x MoorDyn's drag below z = -30 m: FAIRTEN 120 % apart).
 side wavekin_2/current_profile_4d.txt '6s/^(-50.0 -2.0 -30.0 0.0) -5 /\1 0 /'
-run_case wavekin_2_curr5 wavekin_2/wavekin_2_curr5.txt 14 0.5 "--dt 0.0009" "--set solver.dt=0.0009 --set statics.max_iterations=3000000"
+run_case wavekin_2_curr5 wavekin_2/wavekin_2_curr5.txt 14 0.5 "--dt 0.0009" "--set solver.dt=0.0009"
 run_case wavekin_3 wavekin_2/wavekin_3.txt 20 0.5 "--dt 0.001" ""
 run_case wavekin_3_curr2 wavekin_2/wavekin_3_curr2.txt 20 0.5 "--dt 0.001" ""
 # MoorDyn adds a grid current to its wave grid (UnifyCurrentGrid 1, its default): there the
 # current is resampled at the waves' times and Wheeler-stretched with them; with 0 it is not.
 variant wavekin_2/wavekin_2_curr2_apart.txt wavekin_2/wavekin_2_curr2.txt 's/^(2 +Currents .*)$/\1\n0 UnifyCurrentGrid/'
 run_case wavekin_2_curr2_apart wavekin_2/wavekin_2_curr2_apart.txt 20 0.5 "--dt 0.001" ""
-run_case wavekin_3_curr5 wavekin_2/wavekin_3_curr5.txt 14 0.5 "--dt 0.0009" "--set solver.dt=0.0009 --set statics.max_iterations=3000000"
+run_case wavekin_3_curr5 wavekin_2/wavekin_3_curr5.txt 14 0.5 "--dt 0.0009" "--set solver.dt=0.0009"
 run_case dynamic_currents wavekin_3/test_dynamic_currents.txt 20 0.5 "--dt 0.0001" ""
 run_case currents_4d wavekin_4/hanging_lines.txt 14 0.5 "--dt 0.0004" "--set solver.dt=0.0004"
 # Rods. A free rod hanging level from two 450 m ropes: the initial solve and 60 s at rest.
