@@ -30,14 +30,16 @@ double waveNumber(double omega, double depth, double g) {
   return k;
 }
 
-std::vector<WaveComponent> recordComponents(const std::vector<double>& t, const std::vector<double>& eta,
+std::vector<WaveComponent> recordComponents(const std::vector<double>& t, const std::vector<double>& eta, double start,
                                             double step, int count, double max_omega, double heading, double* mean) {
   std::vector<double> x(static_cast<std::size_t>(count));
   std::size_t j = 0;
-  for (int n = 0; n < count; ++n) {  // the record at the sample times, linear between its rows
-    const double tn = t.front() + n * step;
+  for (int n = 0; n < count; ++n) {  // the record at the sample times, linear between its rows, held beyond
+    const double tn = start + n * step;
     while (j + 1 < t.size() && t[j + 1] <= tn) ++j;
-    x[n] = j + 1 < t.size() ? eta[j] + (tn - t[j]) / (t[j + 1] - t[j]) * (eta[j + 1] - eta[j]) : eta.back();
+    x[n] = tn <= t.front()     ? eta.front()
+           : j + 1 < t.size() ? eta[j] + (tn - t[j]) / (t[j + 1] - t[j]) * (eta[j + 1] - eta[j])
+                              : eta.back();
   }
   double sum = 0.0;
   for (double v : x) sum += v;
@@ -58,7 +60,7 @@ std::vector<WaveComponent> recordComponents(const std::vector<double>& t, const 
     }
     const double a = (2 * k == count ? 1.0 : 2.0) * std::hypot(re, im) / count;
     if (a <= 1e-12 * swing) continue;  // round-off: a constant record's bins are 1e-17, not 0
-    out.push_back({k * dw, a, k * dw * t.front() - std::atan2(im, re), heading});
+    out.push_back({k * dw, a, k * dw * start - std::atan2(im, re), heading});
   }
   return out;
 }

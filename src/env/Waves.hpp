@@ -33,15 +33,15 @@ struct WaveComponent {
 };
 
 /// The sea whose elevation at the origin repeats a record every `count` x `step` seconds: the
-/// record (times t strictly increasing, elevations eta) sampled at t[0] + n step for n < count,
-/// linear between its rows and held past its end, and the discrete Fourier series of those
-/// samples, eta_n = mean + sum_k a_k cos(omega_k (t_n - t[0]) + arg X_k), omega_k = 2 pi k /
-/// (count step) for 0 < k <= count / 2, a_k = 2 |X_k| / count (|X_k| / count for k = count / 2 of
-/// an even count, the alternating term). As moorfarm's components travelling along `heading`,
-/// a = a_k, phase = omega_k t[0] - arg X_k; those with omega above max_omega and those of an
+/// record (times t strictly increasing, elevations eta) sampled at start + n step for n < count,
+/// linear between its rows and held before and after them, and the discrete Fourier series of
+/// those samples, eta_n = mean + sum_k a_k cos(omega_k (t_n - start) + arg X_k), omega_k = 2 pi k
+/// / (count step) for 0 < k <= count / 2, a_k = 2 |X_k| / count (|X_k| / count for k = count / 2
+/// of an even count, the alternating term). As moorfarm's components travelling along `heading`,
+/// a = a_k, phase = omega_k start - arg X_k; those with omega above max_omega and those of an
 /// amplitude below 1e-12 of the samples' largest deviation from their mean (round-off) are left
 /// out, and `mean` returns the samples' mean (which no component holds).
-std::vector<WaveComponent> recordComponents(const std::vector<double>& t, const std::vector<double>& eta,
+std::vector<WaveComponent> recordComponents(const std::vector<double>& t, const std::vector<double>& eta, double start,
                                             double step, int count, double max_omega, double heading,
                                             double* mean = nullptr);
 

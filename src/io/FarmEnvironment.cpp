@@ -80,7 +80,7 @@ env::WaveSpec readWaves(const Field& f, const std::string& base_dir) {
     if (count < 2) f["step"].fail("the record holds fewer than two samples " + std::to_string(step) + " s apart");
     if (count > 10000000) f["step"].fail(std::to_string(count) + " samples; at most 10000000");
     const double max_omega = f.number("max_omega", std::numeric_limits<double>::infinity(), k["max_omega"].range);
-    w.listed = env::recordComponents(t, eta, step, static_cast<int>(count), max_omega, 0.0);
+    w.listed = env::recordComponents(t, eta, t.front(), step, static_cast<int>(count), max_omega, 0.0);
     if (w.listed.empty()) f.fail("the elevation record has no wave component (it is constant, or max_omega is below its lowest frequency)");
     if (w.listed.size() > static_cast<std::size_t>(kMaxWaveComponents))
       f.fail(std::to_string(w.listed.size()) + " wave components; at most " + std::to_string(kMaxWaveComponents) +
@@ -189,15 +189,13 @@ env::CurrentField readCurrentField(const Field& f, const std::string& base_dir) 
                " points (x, y, z, t): every combination of the coordinates given must have one row");
   std::vector<Vec3> u(points, Vec3::Zero());
   std::vector<char> given(points, 0);
-  env::CurrentField shape(axes, u);
   for (std::size_t n = 0; n < rows.size(); ++n) {
-    std::size_t i[4];
+    std::size_t j = 0;  // the row's grid point, in CurrentField::index's order (x slowest, t fastest)
     for (int a = 0; a < 4; ++a) {
       const int c = column(coords[a]);
-      i[a] = c < 0 ? 0 : static_cast<std::size_t>(std::lower_bound(axes[a].begin(), axes[a].end(), rows[n][c]) -
-                                                   axes[a].begin());
+      const auto i = c < 0 ? 0 : std::lower_bound(axes[a].begin(), axes[a].end(), rows[n][c]) - axes[a].begin();
+      j = j * axes[a].size() + static_cast<std::size_t>(i);
     }
-    const std::size_t j = shape.index(i[0], i[1], i[2], i[3]);
     if (given[j])
       where.fail("row " + std::to_string(n + 1) + " gives a grid point (x, y, z, t) another row gave already");
     given[j] = 1;

@@ -197,6 +197,12 @@ class DeckReader {
   /// messages with the deck row that reads it.
   std::vector<std::vector<double>> sideFile(const Row& r, const std::string& file, const std::string& option,
                                             std::size_t skip, std::string& path) const;
+  /// "PATH:LINE: what (OPTION, DECK:ROW)": an error in a file beside the deck (line 1-based).
+  [[noreturn]] void sideFail(const std::string& path, std::size_t line, const std::string& option, const Row& r,
+                             const std::string& what) const {
+    throw InputError(path + ":" + std::to_string(line) + ": " + what + " (" + option + ", " + name_ + ":" +
+                     std::to_string(r.line) + ")");
+  }
   double depth_value_ = 0.0;
 };
 

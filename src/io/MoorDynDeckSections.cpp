@@ -350,13 +350,7 @@ void DeckReader::readOptions() {
         fail(r, 0, r.fields[1].text + " " + value + ": a static friction above the dynamic one is not supported by "
                                                     "moorfarm; it must be 1");
     } else if (key == "dtout") dt_out_ = num();
-    else if (key == "wavekin" && value == "1") {
-      // Waves driven through MoorDyn's API by its host: none unless the host sets them.
-      warnings_.push_back(name_ + ":" + std::to_string(r.line) +
-                          ": WaveKin 1 (the wave kinematics given by the host through MoorDyn's API) imported as "
-                          "still water: moorfarm's sea is its own (environment.waves, environment.current), which "
-                          "a coupled code does not set");
-    } else if (key == "wavekin") {
+    else if (key == "wavekin") {  // read with the files it names, after OPTIONS (readWaterKinematics)
       if (value != "0") wave_kin_row_ = r;
     } else if (key == "currents") {
       if (value != "0") currents_row_ = r;

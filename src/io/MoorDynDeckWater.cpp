@@ -41,9 +41,7 @@ std::vector<std::vector<double>> DeckReader::sideFile(const Row& r, const std::s
       while (ls >> word) {
         char* end = nullptr;
         const double x = std::strtod(word.c_str(), &end);
-        if (*end != '\0' || !std::isfinite(x))
-          throw InputError(path + ":" + std::to_string(n) + ": '" + word + "' is not a number (" + option + ", " +
-                           name_ + ":" + std::to_string(r.line) + ")");
+        if (*end != '\0' || !std::isfinite(x)) sideFail(path, n, option, r, "'" + word + "' is not a number");
         v.push_back(x);
       }
     }
@@ -99,10 +97,7 @@ void DeckReader::readWaveFrequencies(const Row& r, int mode) {
   for (std::size_t n = 0; n < lines.size(); ++n) {
     const auto& v = lines[n];
     if (v.empty()) continue;
-    auto where = [&](const std::string& what) {
-      throw InputError(path + ":" + std::to_string(n + 1) + ": " + what + " (" + option + ", " + name_ + ":" +
-                       std::to_string(r.line) + ")");
-    };
+    auto where = [&](const std::string& what) { sideFail(path, n + 1, option, r, what); };
     if (v.size() != 3 && v.size() != 4)
       where("expected 3 or 4 numbers: omega [rad/s], the amplitude's real and imaginary parts [m], heading [rad]");
     if (v[0] < 0.0) where("omega must be >= 0 rad/s");
@@ -171,30 +166,19 @@ void DeckReader::readWaveElevation(const Row& r) {
   for (std::size_t n = 0; n < lines.size(); ++n) {
     const auto& v = lines[n];
     if (v.empty()) continue;
-    auto where = [&](const std::string& what) {
-      throw InputError(path + ":" + std::to_string(n + 1) + ": " + what + " (WaveKin 3, " + name_ + ":" +
-                       std::to_string(r.line) + ")");
-    };
+    auto where = [&](const std::string& what) { sideFail(path, n + 1, "WaveKin 3", r, what); };
     if (v.size() < 2) where("expected 2 numbers: t [s], elevation [m]");
     if (!t.empty() && !(v[0] > t.back())) where("the times must increase from row to row");
     t.push_back(v[0]);
     eta.push_back(v[1]);
   }
   if (t.size() < 2 || !(t.back() > 0.0)) fail(r, 0, "WaveKin 3: " + path + " needs at least two rows reaching past t = 0");
-  if (t.front() != 0.0) {  // MoorDyn's samples start at t = 0, the record held before its first row
-    std::size_t k = 0;
-    while (t[k + 1] <= 0.0) ++k;
-    const double e0 = t.front() > 0.0 ? eta.front() : eta[k] + (0.0 - t[k]) / (t[k + 1] - t[k]) * (eta[k + 1] - eta[k]);
-    t.erase(t.begin(), t.begin() + static_cast<long>(t.front() > 0.0 ? 0 : k + 1));
-    eta.erase(eta.begin(), eta.begin() + static_cast<long>(eta.size() - t.size()));
-    t.insert(t.begin(), 0.0);
-    eta.insert(eta.begin(), e0);
-  }
+  // MoorDyn's samples start at t = 0 (the record held before its first row).
   long long count = static_cast<long long>(std::floor(t.back() / dt_wave_)) + 1;
   if (count % 2 != 0) --count;
   if (count < 2) fail(r, 0, "WaveKin 3: " + path + " is shorter than two dtWave steps (" + shortest(dt_wave_) + " s)");
   double mean = 0.0;
-  for (const auto& c : env::recordComponents(t, eta, dt_wave_, static_cast<int>(count), kPi, 0.0, &mean))
+  for (const auto& c : env::recordComponents(t, eta, 0.0, dt_wave_, static_cast<int>(count), kPi, 0.0, &mean))
     wave_components_.push_back({c.omega, c.amplitude, c.phase * kDeg, c.heading * kDeg});
   if (wave_components_.empty()) fail(r, 0, "WaveKin 3: " + path + " has no wave component up to 0.5 Hz");
   const std::string start = name_ + ":" + std::to_string(r.line) + ": WaveKin 3";
@@ -212,10 +196,7 @@ void DeckReader::readCurrents(const Row& r, int mode) {
   const std::string option = "Currents " + std::to_string(mode);
   std::string path;
   const std::string start = name_ + ":" + std::to_string(r.line) + ": " + option;
-  auto at = [&](std::size_t n, const std::string& what) {
-    throw InputError(path + ":" + std::to_string(n + 1) + ": " + what + " (" + option + ", " + name_ + ":" +
-                     std::to_string(r.line) + ")");
-  };
+  auto at = [&](std::size_t n, const std::string& what) { sideFail(path, n + 1, option, r, what); };
   std::string note;
   if (mode == 1 || mode == 3) {
     // current_profile.txt: three heading lines, then rows z, ux [, uy [, uz]].

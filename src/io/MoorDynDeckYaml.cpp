@@ -69,6 +69,21 @@ void emitNumbered(YAML::Emitter& y, const char* key, const char* prefix, const s
   y << YAML::EndMap;
 }
 
+/// rows: [[...], ...], each row a flow list of its numbers' shortest text; the whole list in
+/// flow style too (a few rows) or a row a line (many).
+template <class Rows>
+void emitRows(YAML::Emitter& y, const Rows& rows, bool flow) {
+  y << YAML::Key << "rows" << YAML::Value;
+  if (flow) y << YAML::Flow;
+  y << YAML::BeginSeq;
+  for (const auto& row : rows) {
+    y << YAML::Flow << YAML::BeginSeq;
+    for (double v : row) y << shortest(v);
+    y << YAML::EndSeq;
+  }
+  y << YAML::EndSeq;
+}
+
 /// KEY: VALUE for each of `items` (the deck's numbers as its text) into the open map.
 void putAll(YAML::Emitter& y, std::initializer_list<std::pair<const char*, std::string>> items) {
   for (const auto& [key, value] : items) put(y, key, value);
@@ -110,26 +125,15 @@ std::string DeckReader::emit() const {
   if (!wave_components_.empty()) {
     openFlowMap(y, "waves");
     put(y, "type", "listed");
-    y << YAML::Key << "rows" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-    for (const auto& c : wave_components_) {
-      y << YAML::Flow << YAML::BeginSeq;
-      for (double v : c) y << shortest(v);
-      y << YAML::EndSeq;
-    }
-    y << YAML::EndSeq;
+    emitRows(y, wave_components_, true);
     putAll(y, {{"stretching", "wheeler"}, {"kinematics", "exact"}, {"ramp", "0"}});
     y << YAML::EndMap;
   }
   if (!current_rows_.empty()) {
     y << YAML::Key << "current_field" << YAML::Value << YAML::BeginMap;
     y << YAML::Key << "columns" << YAML::Value << YAML::Flow << current_columns_;
-    y << YAML::Key << "rows" << YAML::Value << YAML::BeginSeq;
-    for (const auto& row : current_rows_) {
-      y << YAML::Flow << YAML::BeginSeq;
-      for (double v : row) y << shortest(v);
-      y << YAML::EndSeq;
-    }
-    y << YAML::EndSeq << YAML::EndMap;
+    emitRows(y, current_rows_, false);
+    y << YAML::EndMap;
   }
   y << YAML::EndMap;
 

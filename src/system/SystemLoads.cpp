@@ -181,14 +181,20 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
     const int a = line_end_a_[k], b = line_end_b_[k];
     if (line.type().EI > 0.0) {
       // Ends on rod ends are clamped along the rod's axis, leaving it outwards (end A) or
-      // arriving into it (end B), unless the line asks for pinned ends.
-      // Ends at a joint likewise, along its axis by the side they are on (jointAxes).
+      // arriving into it (end B), unless the line asks for pinned ends; ends at a joint
+      // likewise, along its axis by the side they are on (jointAxes).
       const bool held = !rod_ends_pinned_[reported_of_[k]];
-      const bool joint_a = points_[a].joint && joint_side_a_[k] != 0, joint_b = points_[b].joint && joint_side_b_[k] != 0;
-      const Vec3 dir_a = joint_a ? Vec3(joint_side_a_[k] * point_axis_[a]) : point_axis_[a];
-      const Vec3 dir_b = joint_b ? Vec3(-joint_side_b_[k] * point_axis_[b]) : Vec3(-point_axis_[b]);
-      line.setClamps(held && (points_[a].kind == PointKind::Rod || (joint_a && dir_a.squaredNorm() > 0.0)) ? &dir_a : nullptr,
-                     held && (points_[b].kind == PointKind::Rod || (joint_b && dir_b.squaredNorm() > 0.0)) ? &dir_b : nullptr);
+      Vec3 dir_a, dir_b;
+      auto clamped = [&](int p, int side, bool end_b, Vec3& dir) {
+        if (!held) return false;
+        const double sign = end_b ? -1.0 : 1.0;  // end B's clamp is the direction arriving
+        if (points_[p].kind == PointKind::Rod) dir = sign * point_axis_[p];
+        else if (points_[p].joint && side != 0 && point_axis_[p].squaredNorm() > 0.0) dir = sign * side * point_axis_[p];
+        else return false;
+        return true;
+      };
+      const bool ca = clamped(a, joint_side_a_[k], false, dir_a), cb = clamped(b, joint_side_b_[k], true, dir_b);
+      line.setClamps(ca ? &dir_a : nullptr, cb ? &dir_b : nullptr);
     }
     line.evaluate(point_r_[a], point_v_[a], point_r_[b], point_v_[b], x.data() + o,
                   x.data() + o + half, dxdt.data() + o + half);

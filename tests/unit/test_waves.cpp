@@ -638,7 +638,7 @@ TEST(Waves, RecordComponentsAreTheSamplesFourierSeries) {
     eta.push_back(0.1 + std::sin(0.7 * n) + 0.3 * ((n % 2) ? -1.0 : 1.0) + 0.2 * std::cos(0.05 * n * n));
   }
   double mean = 0.0;
-  const auto comps = env::recordComponents(t, eta, step, count, 1e9, 0.3, &mean);
+  const auto comps = env::recordComponents(t, eta, t0, step, count, 1e9, 0.3, &mean);
   double sum = 0.0;
   for (int n = 0; n < count; ++n) sum += eta[n];
   EXPECT_NEAR(mean, sum / count, 1e-14);
@@ -651,7 +651,7 @@ TEST(Waves, RecordComponentsAreTheSamplesFourierSeries) {
   }
   for (const auto& c : comps) EXPECT_EQ(c.heading, 0.3);
   // max_omega keeps the bins at or below it: omega_k = 2 pi k / (count step) = 0.628 k rad/s.
-  EXPECT_EQ(env::recordComponents(t, eta, step, count, 2.0 * kPi * 5 / (count * step), 0.0).size(), 5u);
+  EXPECT_EQ(env::recordComponents(t, eta, t0, step, count, 2.0 * kPi * 5 / (count * step), 0.0).size(), 5u);
 }
 
 }  // namespace moorfarm
