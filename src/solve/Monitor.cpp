@@ -51,8 +51,14 @@ std::string InstabilityMonitor::judge(const system::System& sys, int k, const Hi
   // Growth only: a plateau (below) is a zig-zag the scheme holds at a steady level, and such a
   // state can change slowly (nodes chattering against seabed friction at 1.18x the step's
   // limit held a pace of 5.6e-3), so it is judged without it.
+  // A point's velocity (or a short line's) is judged on the span's later half: from rest a
+  // smooth motion has |a| / |v| far above its frequency while |v| is small (a free point at the
+  // end of a hanging chain, the sea switched on at full height: 1e-4 m/s against 0.5 m/s^2, a
+  // pace of 1.8 at 0.36 ms, so its wave-driven swing, growing from rest as a resonant pendulum's
+  // does, was stopped at 1.8 s; MoorDyn's 3D_seafloor/hanging_lines.txt), while the mode of an
+  // instability dominates the motion it has grown, so its pace is there at the end.
   auto paced = [&](int span) {
-    for (int i = std::max(0, n - span); i < n; ++i)
+    for (int i = std::max(0, n - (zigzag ? span : span / 2)); i < n; ++i)
       if (h[i].pace < 0.0 || h[i].pace >= min_pace_) return true;
     return false;
   };

@@ -449,6 +449,57 @@ TEST(Monitor, AStiffShortLineIsStopped) {
   EXPECT_NE(v.find("numerically unstable"), std::string::npos) << v;
 }
 
+TEST(Monitor, AMasslessEndSwingingUpFromRestInWavesIsNotStopped) {
+  // A 10 m chain hanging from a fixed point to a free, massless one in a steep sea switched on
+  // at full height (the record's eight components of MoorDyn's 3D_seafloor/hanging_lines deck):
+  // the free end swings up from rest, its velocity growing steadily for seconds. At the
+  // guard's step it is smooth physical motion, the same as at a quarter of the step; the
+  // monitor once called it an instability at 1.87 s (|a| / |v| from rest is no frequency).
+  const char* farm = R"(environment:
+  depth: 30
+  waves: {type: listed, stretching: wheeler, kinematics: exact, ramp: 0, rows: [[0.3927, 0.1066, 78.75, 0], [0.7854, 0.2925, 67.5, 0], [1.1781, 0.7056, 56.25, 0], [1.5708, 4.1848, 45, 0], [1.9635, 1.8507, -146.25, 0], [2.3562, 0.9564, -157.5, 0], [2.7489, 0.7326, -168.75, 0], [3.1416, 0.3429, 180, 0]]}
+line_types:
+  chain: {diameter: 0.013332, mass_per_length: 1.1, EA: 7.51e6, BA: -0.5, CaAx: 1.0}
+points:
+  top: {type: fixed, position: [-50, 0, -6.6]}
+  end: {type: free, position: [-50, 0, -16.6]}
+lines:
+  L: {type: chain, length: 10, segments: 10, end_a: top, end_b: end}
+solver: {scheme: rk2, duration: 4}
+statics: {enabled: false}
+)";
+  const auto spec = io::readFarm(testfarms::writeTmp("swinging_end.yaml", farm));
+  struct EndPath : solve::Observer {
+    std::vector<Vec3> r;
+    void record(double, const system::System& sys) override { r.push_back(sys.pointPosition(1)); }
+  };
+  auto run = [&](double dt, long every) {
+    system::System sys(spec);
+    VecX x = sys.initialState();
+    EndPath path;
+    auto rk2 = solve::makeIntegrator("rk2");
+    solve::runDynamics(sys, x, *rk2, dt, 4.0, every, path);
+    return path.r;
+  };
+  system::System sys(spec);
+  VecX x = sys.initialState();
+  const double limit = solve::chooseTimeStep(spec.solver, sys, true, &x).estimate.dt;
+  const double dt = 4.0 / std::ceil(4.0 / limit / 64.0) / 64.0;  // at most the limit; a record every 64 steps
+  ASSERT_LE(dt, limit);
+  ASSERT_GT(dt, 0.97 * limit);
+  std::vector<Vec3> at_limit, fine;
+  ASSERT_NO_THROW(at_limit = run(dt, 64));
+  fine = run(dt / 4.0, 256);
+  ASSERT_EQ(at_limit.size(), fine.size());
+  double swing = 0.0, apart = 0.0;
+  for (std::size_t i = 0; i < fine.size(); ++i) {
+    swing = std::max(swing, (fine[i] - fine[0]).norm());
+    apart = std::max(apart, (at_limit[i] - fine[i]).norm());
+  }
+  EXPECT_GT(swing, 0.05);  // it swings by centimetres...
+  EXPECT_LT(apart, 1e-3 * swing);  // ...the same at the guard's step (rk2 there: 1.3e-5 of it, 2.2 um)
+}
+
 TEST(Monitor, ItsPaceGateFollowsTheScheme) {
   // The smallest w dt at which the scheme grows an undamped oscillation 1e3-fold in energy
   // within 2e6 steps (ln|R| = ln(1e3) / 4e6 a step): RK2 (|R|^2 = 1 + y^4 / 4) at y = 0.061,
