@@ -6,6 +6,7 @@ add_library(moorfarm_core
   core/Curve.cpp
   core/RigidBody.cpp
   env/Environment.cpp
+  env/Bathymetry.cpp
   env/CurrentField.cpp
   env/Waves.cpp
   env/WaveCache.cpp

@@ -139,6 +139,48 @@ env::WindSpec readWind(const Field& f) {
 
 namespace {
 
+/// The rectilinear grid that table rows span: along each coordinate (its column in the rows,
+/// or -1 where the table leaves it out: one value, 0) the distinct values the rows give, and
+/// each row's grid point (the first coordinate slowest). Every grid point must be given once;
+/// `where` names the table in the errors, `names` the coordinates.
+struct RowGrid {
+  std::vector<std::vector<double>> axes;
+  std::vector<std::size_t> point;  // per row
+};
+RowGrid rowGrid(const std::vector<std::vector<double>>& rows, const std::vector<int>& columns,
+                const std::vector<std::string>& names, const Field& where) {
+  RowGrid g;
+  std::string coords, sizes;
+  std::size_t points = 1;
+  for (std::size_t a = 0; a < columns.size(); ++a) {
+    std::set<double> values;
+    if (columns[a] < 0) values.insert(0.0);
+    for (const auto& r : rows)
+      if (columns[a] >= 0) values.insert(r[columns[a]]);
+    g.axes.emplace_back(values.begin(), values.end());
+    points *= values.size();
+    coords += (a ? ", " : "") + names[a];
+    sizes += (a ? " x " : "") + std::to_string(values.size());
+  }
+  if (rows.size() != points)
+    where.fail(std::to_string(rows.size()) + " rows for a grid of " + sizes + " = " + std::to_string(points) +
+               " points (" + coords + "): every combination of the coordinates given must have one row");
+  std::vector<char> given(points, 0);
+  for (std::size_t n = 0; n < rows.size(); ++n) {
+    std::size_t j = 0;
+    for (std::size_t a = 0; a < columns.size(); ++a) {
+      const auto& axis = g.axes[a];
+      const auto i = columns[a] < 0 ? 0 : std::lower_bound(axis.begin(), axis.end(), rows[n][columns[a]]) - axis.begin();
+      j = j * axis.size() + static_cast<std::size_t>(i);
+    }
+    if (given[j])
+      where.fail("row " + std::to_string(n + 1) + " gives a grid point (" + coords + ") another row gave already");
+    given[j] = 1;
+    g.point.push_back(j);
+  }
+  return g;
+}
+
 /// environment.current_field: rows of grid coordinates and the velocity there, in the order
 /// `columns` names them; each coordinate's distinct values are the grid's axis along it (one
 /// value, 0, where a coordinate is not a column: uniform along it), and every grid point must be
@@ -167,44 +209,26 @@ env::CurrentField readCurrentField(const Field& f, const std::string& base_dir) 
     const auto it = std::find(columns.begin(), columns.end(), name);
     return it == columns.end() ? -1 : static_cast<int>(it - columns.begin());
   };
-  const Field where = f.has("rows") ? f["rows"] : f["file"];
-  std::array<std::vector<double>, 4> axes;
-  const char* const coords[4] = {"x", "y", "z", "t"};
-  for (int a = 0; a < 4; ++a) {
-    const int c = column(coords[a]);
-    if (c < 0) {
-      axes[a] = {0.0};
-      continue;
-    }
-    std::set<double> values;
-    for (const auto& r : rows) values.insert(r[c]);
-    axes[a].assign(values.begin(), values.end());
-  }
-  std::size_t points = 1;
-  for (const auto& a : axes) points *= a.size();
-  if (rows.size() != points)
-    where.fail(std::to_string(rows.size()) + " rows for a grid of " + std::to_string(axes[0].size()) + " x " +
-               std::to_string(axes[1].size()) + " x " + std::to_string(axes[2].size()) + " x " +
-               std::to_string(axes[3].size()) + " = " + std::to_string(points) +
-               " points (x, y, z, t): every combination of the coordinates given must have one row");
-  std::vector<Vec3> u(points, Vec3::Zero());
-  std::vector<char> given(points, 0);
-  for (std::size_t n = 0; n < rows.size(); ++n) {
-    std::size_t j = 0;  // the row's grid point, in CurrentField::index's order (x slowest, t fastest)
-    for (int a = 0; a < 4; ++a) {
-      const int c = column(coords[a]);
-      const auto i = c < 0 ? 0 : std::lower_bound(axes[a].begin(), axes[a].end(), rows[n][c]) - axes[a].begin();
-      j = j * axes[a].size() + static_cast<std::size_t>(i);
-    }
-    if (given[j])
-      where.fail("row " + std::to_string(n + 1) + " gives a grid point (x, y, z, t) another row gave already");
-    given[j] = 1;
+  const RowGrid g = rowGrid(rows, {column("x"), column("y"), column("z"), column("t")}, {"x", "y", "z", "t"},
+                            f.has("rows") ? f["rows"] : f["file"]);
+  std::vector<Vec3> u(g.point.size(), Vec3::Zero());
+  for (std::size_t n = 0; n < rows.size(); ++n)
     for (int d = 0; d < 3; ++d) {
       const int c = column(allowed[4 + d]);
-      if (c >= 0) u[j][d] = rows[n][c];
+      if (c >= 0) u[g.point[n]][d] = rows[n][c];
     }
-  }
-  return env::CurrentField(axes, u);
+  return env::CurrentField({g.axes[0], g.axes[1], g.axes[2], g.axes[3]}, u);
+}
+
+/// environment.seabed.bathymetry: rows [x, y, z], the seabed's height at every point of the grid
+/// the rows' x and y values span (any order).
+env::Bathymetry readBathymetry(const Field& f, const std::string& base_dir) {
+  f.expectMap(keys::section("environment.seabed.bathymetry").names());
+  const auto rows = readTimeTable(f, 3, base_dir, "bathymetry table", "x, y, z", 1, false);
+  const RowGrid g = rowGrid(rows, {0, 1}, {"x", "y"}, f.has("rows") ? f["rows"] : f["file"]);
+  std::vector<double> z(rows.size());
+  for (std::size_t n = 0; n < rows.size(); ++n) z[g.point[n]] = rows[n][2];
+  return env::Bathymetry(g.axes[0], g.axes[1], z);
 }
 
 }  // namespace
@@ -222,6 +246,10 @@ env::Environment readEnvironment(const Field& f, const std::string& base_dir) {
     const keys::Section& b = keys::section("environment.seabed");
     s.expectMap(b.names());
     keys::readBound(s, b, e.seabed);
+    if (s.has("bathymetry")) e.bathymetry = readBathymetry(s["bathymetry"], base_dir);
+    e.seabed.vertical_contact = s.choice("contact", "normal", b["contact"].choices) == "vertical";
+    if (s.has("contact") && !s.has("bathymetry"))
+      s["contact"].fail("contact chooses how a bathymetry's slope acts; a level seabed's contact is vertical either way");
   }
   if (f.has("current")) {
     std::vector<double> z;

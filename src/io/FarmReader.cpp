@@ -108,6 +108,17 @@ FarmSpec readFarmUnguarded(const std::string& file, const std::vector<std::strin
   }
   sources.push_back(root);
   farm::buildFarm(root, sources, base_dir, spec);
+  // A fixed or free point below the seabed starts its lines inside it, where the contact spring
+  // pushes their nodes out: said, not refused (an embedded anchor is below it).
+  for (const model::Point& p : spec.points) {
+    if (p.kind != model::PointKind::Fixed && p.kind != model::PointKind::Free) continue;
+    const double bed = spec.environment.seabedAt(p.position.x(), p.position.y()), below = bed - p.position.z();
+    if (below > 0.01)
+      spec.warnings.push_back("point " + p.name + " at z = " + keys::num(p.position.z()) + " m is " + keys::num(below) +
+                              " m below the seabed there (z = " + keys::num(bed) + " m at x = " +
+                              keys::num(p.position.x()) + ", y = " + keys::num(p.position.y()) +
+                              " m): its lines start inside it, where the seabed's contact pushes their nodes out");
+  }
 
   if (root.has("solver")) farm::readSolver(root["solver"], spec.solver);
   if (root.has("statics")) farm::readStatics(root["statics"], spec.statics);

@@ -30,7 +30,8 @@ std::vector<Section> rows() {
       "environment",
       {
           required(number("depth", "m", positive("m"), 0.0, "",
-                          "water depth; the seabed is the plane z = -depth (z is up, 0 at the mean water line)")),
+                          "water depth: the waves' (z is up, 0 at the mean water line), and the seabed's, the plane "
+                          "z = -depth, unless `seabed.bathymetry` gives its shape")),
           number("water_density", "kg/m^3", nonNegative("kg/m^3"), 1025.0, "1025",
                  "0 puts the scene in air (no buoyancy, drag or added mass)"),
           number("gravity", "m/s^2", nonNegative("m/s^2"), 9.80665, "9.80665", ""),
@@ -156,8 +157,9 @@ std::vector<Section> rows() {
       "environment.seabed",
       {
           bound(number("stiffness", "Pa/m", nonNegative("Pa/m"), 3.0e6, "3.0e6",
-                 "kbot: vertical contact stiffness per unit contact area (diameter x node length)"), &env::Seabed::stiffness),
-          bound(number("damping", "Pa s/m", nonNegative("Pa s/m"), 3.0e5, "3.0e5", "cbot: vertical contact damping per unit area"), &env::Seabed::damping),
+                 "kbot: contact stiffness per unit contact area (diameter x node length), along the seabed's normal "
+                 "(vertical on a level seabed)"), &env::Seabed::stiffness),
+          bound(number("damping", "Pa s/m", nonNegative("Pa s/m"), 3.0e5, "3.0e5", "cbot: contact damping per unit area, along the normal"), &env::Seabed::damping),
           bound(number("friction", "-", non_negative, 0.0, "0",
                        "Coulomb coefficient of the horizontal friction on grounded nodes (across the line, and along "
                        "it without `friction_axial`)"),
@@ -165,7 +167,7 @@ std::vector<Section> rows() {
           bound(derived(number("friction_axial", "-", non_negative, 0.0, "",
                                "Coulomb coefficient of the friction along the line's axis (a chain slides more easily "
                                "along its length than across it): on the part of a grounded node's velocity along the "
-                               "line's horizontal direction"),
+                               "line's horizontal direction (its direction in the seabed's plane on a bathymetry)"),
                         "`friction`"),
                 &env::Seabed::friction_axial),
           bound(number("friction_velocity", "m/s", positive("m/s"), 0.01, "0.01",
@@ -175,6 +177,22 @@ std::vector<Section> rows() {
                        "up to mu N, so full friction develops at N / friction_damping (MoorDyn's FricDamp: for a "
                        "heavy chain that is metres a second, and friction is a weak damper below)"),
                 &env::Seabed::friction_damping),
+          typed("bathymetry", Type::Map, "", "level at -depth", "map",
+                "the seabed's height over a grid in x and y, below; contact acts along the normal of the seabed's "
+                "local plane, friction in that plane"),
+          choice("contact", {"normal", "vertical"}, 0,
+                 "on a bathymetry: contact along the seabed's normal, friction in its plane (a node on a frictionless "
+                 "slope slides down it); or vertical, the seabed taken as level under each node at its height, "
+                 "friction horizontal (MoorDyn's model: a slope holds a node without friction)"),
+      }});
+  t.push_back(Section{
+      "environment.seabed.bathymetry",
+      {
+          typed("rows", Type::List, "m", "", "`[[x, y, z], ...]`",
+                "the seabed's height z (negative below the still surface) at every point of the grid the rows' x "
+                "and y values span, in any order; bilinear in between and held beyond the grid's edges; or `file`"),
+          typed("file", Type::Text, "", "", "a file name",
+                "the same rows in a text file (relative to this one; commas or spaces, `#` comments)"),
       }});
   t.push_back(Section{
       "environment.current[]",

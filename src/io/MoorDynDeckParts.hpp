@@ -187,7 +187,10 @@ class DeckReader {
   std::vector<std::vector<double>> current_rows_;
   // The water kinematics' options (io/MoorDynDeckWater.cpp), read once OPTIONS is (dtWave may
   // follow WaveKin).
-  std::optional<Row> wave_kin_row_, currents_row_;
+  std::optional<Row> wave_kin_row_, currents_row_, seafloor_row_;
+  /// SeafloorFile: the seabed's rows x, y, z as environment.seabed.bathymetry (empty: level).
+  std::vector<std::vector<double>> seafloor_rows_;
+  void readSeafloor(const Row& r);
   double dt_wave_ = 0.25;  ///< MoorDyn's default dtWave [s]
   void readWaterKinematics();
   void readWaveFrequencies(const Row& r, int mode);

@@ -354,10 +354,10 @@ void DeckReader::readOptions() {
       if (value != "0") wave_kin_row_ = r;
     } else if (key == "currents") {
       if (value != "0") currents_row_ = r;
-    } else if (key == "waterkin" || key == "seafloorfile") {
-      fail(r, 0, r.fields[1].text + " '" + value + "': " +
-                     (key == "waterkin" ? "MoorDyn water-kinematics files" : "3D seafloor files") +
-                     " are not supported by moorfarm");
+    } else if (key == "seafloorfile") {
+      seafloor_row_ = r;  // read once OPTIONS is (readSeafloor)
+    } else if (key == "waterkin") {
+      fail(r, 0, r.fields[1].text + " '" + value + "': MoorDyn water-kinematics files are not supported by moorfarm");
     } else if (key == "tmaxic" || key == "ictmax") {
       // MoorDyn relaxes to equilibrium for up to TmaxIC seconds; 0 starts the dynamics from
       // the given positions (its catenary first guess), as statics.enabled: false does.
@@ -395,6 +395,7 @@ void DeckReader::readOptions() {
     fail(heading_line_.count(Sec::Options) ? heading_line_.at(Sec::Options) : last_line_ + 1, 1,
          "no water depth: give WtrDpth in OPTIONS (or put an anchor below the surface)");
   if (cfl_text) cfl_ = std::strtod(cfl_text->c_str(), nullptr);
+  if (seafloor_row_) readSeafloor(*seafloor_row_);
   readWaterKinematics();
 }
 

@@ -1,6 +1,6 @@
-// The MoorDyn deck importer's water kinematics: the WaveKin and Currents options and the files
-// beside the deck they read, as moorfarm's environment.waves (listed components) and
-// environment.current_field. MoorDyn precomputes these on a grid (water_grid.txt) and
+// The MoorDyn deck importer's water kinematics and seabed: the WaveKin, Currents and SeafloorFile
+// options and the files they read, as moorfarm's environment.waves (listed components),
+// environment.current_field and environment.seabed.bathymetry. MoorDyn precomputes these on a grid (water_grid.txt) and
 // interpolates it linearly; moorfarm evaluates the same sea at every node (its wave cache, or
 // the exact sum) and the same current on the file's own grid, so the grid file is not read.
 #include <algorithm>
@@ -244,6 +244,60 @@ void DeckReader::readCurrents(const Row& r, int mode) {
   if (current_rows_.empty()) fail(r, 0, option + ": " + path + " has no rows");
   warnings_.push_back(start + " imported as environment.current_field: " + note +
                       ", multilinear between its points as MoorDyn's grid is");
+}
+
+void DeckReader::readSeafloor(const Row& r) {
+  // SeafloorFile PATH: line 1 the grid's sizes nx, ny; line 2 its nx x values, line 3 its ny y
+  // values; then rows x, y, z, the seabed's height at a grid point. MoorDyn opens PATH from
+  // where it runs, which a deck's PATH assumes (MoorDyn's tests name 'Mooring/3D_seafloor/...'
+  // from the folder above their decks), so PATH is looked for from the deck's folder and each
+  // folder above it, then from the working folder, then by its file name beside the deck.
+  const std::string given = r.fields[0].text, option = "SeafloorFile";
+  const std::filesystem::path name(given), deck_dir = std::filesystem::absolute(base_dir_.empty() ? "." : base_dir_);
+  std::vector<std::filesystem::path> candidates;
+  for (std::filesystem::path d = deck_dir; !d.empty(); d = d.parent_path()) {
+    candidates.push_back(d / name);
+    if (d == d.parent_path()) break;
+  }
+  candidates.push_back(std::filesystem::absolute(name));
+  candidates.push_back(deck_dir / name.filename());
+  std::string file = given;
+  for (const auto& c : candidates)
+    if (std::filesystem::is_regular_file(c)) {
+      file = c.lexically_normal().string();
+      break;
+    }
+  std::string path;
+  const auto lines = sideFile(r, file, option, 0, path);
+  auto at = [&](std::size_t n, const std::string& what) { sideFail(path, n + 1, option, r, what); };
+  if (lines.size() < 4 || lines[0].size() != 2)
+    fail(r, 0, option + ": " + path + " needs the grid's sizes nx ny on line 1, its x and y values on lines 2 and 3, "
+                                      "then rows x y z");
+  const auto nx = static_cast<std::size_t>(lines[0][0]), ny = static_cast<std::size_t>(lines[0][1]);
+  if (lines[1].size() != nx) at(1, "expected the " + std::to_string(nx) + " x values line 1 announces");
+  if (lines[2].size() != ny) at(2, "expected the " + std::to_string(ny) + " y values line 1 announces");
+  for (std::size_t n = 3; n < lines.size(); ++n) {
+    const auto& v = lines[n];
+    if (v.empty()) continue;
+    if (v.size() != 3) at(n, "expected 3 numbers: x, y [m] and the seabed's height z [m]");
+    seafloor_rows_.push_back(v);
+  }
+  // MoorDyn's waves take the grid's mean depth; so does the farm's depth here.
+  double mean = 0.0;
+  for (const auto& v : seafloor_rows_) mean += v[2];
+  mean /= static_cast<double>(nx * ny);
+  depth_value_ = -mean;
+  warnings_.push_back(name_ + ":" + std::to_string(r.line) + ": " + option + " imported as "
+                      "environment.seabed.bathymetry, the rows of " + path + " (bilinear between them, held beyond, as "
+                      "MoorDyn's), and environment.depth " + shortest(-mean) + " m, their mean depth (MoorDyn's "
+                      "waves take it too), with environment.seabed.contact: vertical, MoorDyn's contact: the seabed "
+                      "level under each node, so a slope holds a node without friction; moorfarm's own, normal, acts "
+                      "along the slope's normal, and a node on a frictionless slope slides down it");
+  if (wave_kin_row_ && wave_kin_row_->fields[0].text != "0" && wave_kin_row_->fields[0].text != "1")
+    warnings_.push_back(name_ + ":" + std::to_string(r.line) + ": " + option + ": MoorDyn maps each water column, "
+                        "from the seabed below it to the surface, onto the mean depth's column for its wave "
+                        "kinematics; moorfarm's waves are those of environment.depth at every (x, y) (Wheeler-"
+                        "stretched to the surface only): over a seabed away from the mean depth the two seas differ");
 }
 
 }  // namespace moorfarm::io::deck

@@ -115,12 +115,19 @@ std::string DeckReader::emit() const {
   put(y, "depth", shortest(depth_value_));
   put(y, "water_density", rho_);
   put(y, "gravity", g_);
-  openFlowMap(y, "seabed");
+  if (seafloor_rows_.empty()) openFlowMap(y, "seabed");
+  else y << YAML::Key << "seabed" << YAML::Value << YAML::BeginMap;
   put(y, "stiffness", kbot_);
   put(y, "damping", cbot_);
   put(y, "friction", friction_);
   // MoorDyn's friction mu min(FricDamp |v|, N): moorfarm's with friction_damping.
   if (std::strtod(friction_.c_str(), nullptr) > 0.0) put(y, "friction_damping", fric_damp_);
+  if (!seafloor_rows_.empty()) {
+    put(y, "contact", "vertical");
+    y << YAML::Key << "bathymetry" << YAML::Value << YAML::BeginMap;
+    emitRows(y, seafloor_rows_, false);
+    y << YAML::EndMap;
+  }
   y << YAML::EndMap;
   if (!wave_components_.empty()) {
     openFlowMap(y, "waves");

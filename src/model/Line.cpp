@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 #include <type_traits>
 
 namespace moorfarm::model {
@@ -159,6 +160,51 @@ MOORFARM_HOT void runNodeKernel(const NodeKernel& k) {
   }
 }
 
+/// Seabed contact on a bathymetry's surface for nodes 0..n, into gx, gy, gz: addNodeLoad's
+/// seabed term with the local tangent plane of the seabed in place of the plane z = z_bed.
+/// With the plane's unit normal n (along (-dz/dx, -dz/dy, 1)), a node's depth below it is its
+/// depth below the seabed times n_z; the spring-damper acts along n (bed_k depth n_z -
+/// bed_c v.n, never pulling), friction against the velocity's part in the plane, and mu_axial
+/// more against its part along the tangent's projection on the plane. On a level seabed all of
+/// it is addNodeLoad's; `vertical` takes the seabed as level under each node (its height, not
+/// its slope: MoorDyn's contact). Returns whether an internal node touches.
+bool bathymetryContact(const env::Bathymetry& bed, bool vertical, const NodeCoefficients& k, int n, const double* px,
+                       const double* py, const double* pz, const double* vx, const double* vy, const double* vz,
+                       const double* sx, const double* sy, const double* sz, double* gx, double* gy, double* gz) {
+  bool grounded = false;
+  for (int i = 0; i <= n; ++i) {
+    gx[i] = gy[i] = gz[i] = 0.0;
+    double dzdx, dzdy;
+    const double depth = bed.height(px[i], py[i], dzdx, dzdy) - pz[i];
+    if (!(depth > 0.0)) continue;
+    if (vertical) dzdx = dzdy = 0.0;
+    const double inv = 1.0 / std::sqrt(1.0 + dzdx * dzdx + dzdy * dzdy);
+    const Vec3 nrm(-dzdx * inv, -dzdy * inv, inv), v(vx[i], vy[i], vz[i]);
+    const double share = (i == 0 || i == n) ? 0.5 : 1.0;
+    const double vn = v.dot(nrm);
+    const double spring = k.bed_k * depth * nrm.z() - k.bed_c * vn;
+    if (!(spring > 0.0)) continue;
+    const double normal = share * spring;
+    if (i > 0 && i < n) grounded = true;
+    Vec3 f = normal * nrm;
+    const Vec3 vt = v - vn * nrm;  // the velocity in the seabed's plane
+    const double v_full = k.v_slip + normal * k.slip_per_normal, vs = vt.norm();
+    const double slip = vs > v_full ? vs : v_full;
+    f -= (k.mu * normal / slip) * vt;
+    if (k.mu_axial != 0.0) {
+      // The tangent as the node kernel takes it (an end's: its segment's), on the plane.
+      const int a = i == 0 ? 0 : i - 1, b = i == n ? n - 1 : i;
+      Vec3 t(sx[a] + (a != b ? sx[b] : 0.0), sy[a] + (a != b ? sy[b] : 0.0), sz[a] + (a != b ? sz[b] : 0.0));
+      t = t.squaredNorm() > 1e-24 ? t.normalized() : Vec3(sx[b], sy[b], sz[b]);
+      const Vec3 h = t - t.dot(nrm) * nrm;
+      const double h2 = h.squaredNorm();
+      f -= (k.mu_axial * normal / slip * vt.dot(h) / (h2 > 1e-12 ? h2 : 1e-12)) * h;
+    }
+    gx[i] = f.x(), gy[i] = f.y(), gz[i] = f.z();
+  }
+  return grounded;
+}
+
 /// f(std::true_type) or f(std::false_type): a run-time switch turned into a template argument.
 template <class F>
 void withFlag(bool flag, F&& f) {
@@ -217,6 +263,8 @@ Line::Line(std::string name, const LineType& type, double unstretched_length, in
   bend_x_.setZero(segments + 1);  // zeros for the node kernel when there is no bending
   bend_y_.setZero(segments + 1);
   bend_z_.setZero(segments + 1);
+  on_bathymetry_ = has_seabed_ && env.bathymetry.active();
+  if (on_bathymetry_) bed_x_.setZero(segments + 1), bed_y_.setZero(segments + 1), bed_z_.setZero(segments + 1);
 }
 
 double Line::axialTension(double strain) const {
@@ -395,11 +443,22 @@ void Line::evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& 
     load.v_slip = 1e-12, load.slip_per_normal = 1.0 / env_->seabed.friction_damping;
   load.mu_axial = env_->seabed.axialFriction() - env_->seabed.friction;
   const bool surface = surfaced_;
+  // On a bathymetry the contact forces (and bending) go in as the node kernel's given forces,
+  // and its level-seabed term is off.
+  const double *node_fx = bend_x_.data(), *node_fy = bend_y_.data(), *node_fz = bend_z_.data();
+  bool bed_grounded = false;
+  if (on_bathymetry_) {
+    bed_grounded = bathymetryContact(env_->bathymetry, env_->seabed.vertical_contact, load, n, px_.data(), py_.data(), pz, vx, vy, vz, sx, sy, sz,
+                                     bed_x_.data(), bed_y_.data(), bed_z_.data());
+    if (has_bending_) bed_x_ += bend_x_, bed_y_ += bend_y_, bed_z_ += bend_z_;
+    node_fx = bed_x_.data(), node_fy = bed_y_.data(), node_fz = bed_z_.data();
+    load.z_bed = -std::numeric_limits<double>::infinity();
+  }
   if (m > 0) {
     bool grounded = false;
-    if (has_seabed_)
+    if (has_seabed_ && !on_bathymetry_)
       for (int i = 1; i < n; ++i) grounded |= pz[i] < load.z_bed;  // contact only where it happens
-    grounded_ = grounded;
+    grounded_ = grounded || bed_grounded;
     const bool friction = grounded && (load.mu > 0.0 || load.mu_axial != 0.0);
     NodeKernel k;
     k.m = m;
@@ -410,7 +469,7 @@ void Line::evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& 
     k.dry_mass = dry_mass_, k.added_iso = mass_iso_ - dry_mass_, k.added_axial = mass_axial_;
     k.sx = sx, k.sy = sy, k.sz = sz, k.ten = ten;
     k.vx = vx, k.vy = vy, k.vz = vz, k.pz = pz;
-    k.bx = bend_x_.data(), k.by = bend_y_.data(), k.bz = bend_z_.data();
+    k.bx = node_fx, k.by = node_fy, k.bz = node_fz;
     k.cx = ux_.data() + 1, k.cy = uy_.data() + 1, k.cz = uz_.data() + 1;  // the internal nodes'
     k.wx = wx_.data() + 1, k.wy = wy_.data() + 1, k.wz = wz_.data() + 1;
     k.ax = fx_.data(), k.ay = fy_.data(), k.az = fz_.data();
@@ -458,12 +517,12 @@ void Line::evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& 
     return f;
   };
   end_a_.force = endForce(0, rA, vA, q0, ten_[0] * q0);
-  if (has_bending_) end_a_.force += Vec3(bend_x_[0], bend_y_[0], bend_z_[0]);
+  if (has_bending_ || on_bathymetry_) end_a_.force += Vec3(node_fx[0], node_fy[0], node_fz[0]);
   end_a_.mass_iso = 0.5 * (wet_a == 1.0 ? mass_iso_ : dry_mass_ + wet_a * (mass_iso_ - dry_mass_));
   end_a_.mass_axial = 0.5 * wet_a * mass_axial_;
   end_b_.tangent = qn;
   end_b_.force = endForce(n, rB, vB, qn, -ten_[n - 1] * qn);
-  if (has_bending_) end_b_.force += Vec3(bend_x_[n], bend_y_[n], bend_z_[n]);
+  if (has_bending_ || on_bathymetry_) end_b_.force += Vec3(node_fx[n], node_fy[n], node_fz[n]);
   end_b_.mass_iso = 0.5 * (wet_b == 1.0 ? mass_iso_ : dry_mass_ + wet_b * (mass_iso_ - dry_mass_));
   end_b_.mass_axial = 0.5 * wet_b * mass_axial_;
 }

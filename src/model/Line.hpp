@@ -175,6 +175,7 @@ class Line {
   double time_ = 0.0;
   bool waves_on_ = true;
   bool has_drag_, has_added_axial_, has_seabed_, has_current_, has_bending_;
+  bool on_bathymetry_ = false;  // the seabed is a bathymetry's surface: contact in addBathymetryContact
   bool evaluated_ = false, grounded_ = false;
   bool surfaced_ = false;  // some node was not wholly wet in the last evaluation
   double min_wet_ = 1.0;   // the smallest node wet fraction then
@@ -189,6 +190,7 @@ class Line {
   Eigen::ArrayXd fx_, fy_, fz_, ux_, uy_, uz_;
   Eigen::ArrayXd wx_, wy_, wz_;  // the water's velocity (ux_, with current) and acceleration per node (0..N)
   Eigen::ArrayXd bend_x_, bend_y_, bend_z_;  // bending forces per node, only when EI > 0
+  Eigen::ArrayXd bed_x_, bed_y_, bed_z_;     // on a bathymetry: contact (and bending) forces per node
   Eigen::ArrayXd wet_;  // wet fraction per node (0..N), valid while surfaced_
   env::WaveSites waves_;  // each node's cached wave kinematics (0..N)
   EndLoad end_a_, end_b_;

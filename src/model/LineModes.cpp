@@ -153,11 +153,18 @@ void Line::appendModes(std::vector<Mode>& out, bool seabed, bool provisional, do
 
 double Line::energy() const {
   double e = kineticEnergy();
-  const double z_bed = -env_->depth;
   for (int i = 0; i <= n_; ++i) {
     const double share = (i == 0 || i == n_) ? 0.5 : 1.0;
     e -= share * weight_z_ * pz_[i];
-    if (has_seabed_ && pz_[i] < z_bed) e += 0.5 * share * bed_k_ * (z_bed - pz_[i]) * (z_bed - pz_[i]);
+    if (!has_seabed_) continue;
+    // The contact spring's energy over the node's distance below the seabed's (tangent) plane.
+    double dzdx = 0.0, dzdy = 0.0;
+    const double z_bed = on_bathymetry_ ? env_->bathymetry.height(px_[i], py_[i], dzdx, dzdy) : -env_->depth;
+    if (env_->seabed.vertical_contact) dzdx = dzdy = 0.0;
+    if (pz_[i] < z_bed) {
+      const double below = (z_bed - pz_[i]) / std::sqrt(1.0 + dzdx * dzdx + dzdy * dzdy);
+      e += 0.5 * share * bed_k_ * below * below;
+    }
   }
   for (int i = 0; i < n_; ++i) {
     // The axial added mass's share of the kinetic energy: along each segment, half to each node.
@@ -202,10 +209,9 @@ void Line::noteRelease(double tension) { recoil_speed_ = std::max(recoil_speed_,
 bool Line::canReachSeabed() const {
   if (!has_seabed_) return false;
   if (!evaluated_) return true;
-  const double z_bed = -env_->depth;
   double strain = 0.0;
   for (int i = 1; i < n_; ++i)  // the ends move with their attachments, never on their own
-    if (pz_[i] <= z_bed) return true;
+    if (pz_[i] <= env_->seabedAt(px_[i], py_[i])) return true;
   // A line lighter than the water it displaces floats up from its ends: it reaches the
   // seabed only where a node is there already (and the run re-checks if one gets there).
   if (wetWeightPerLength() <= 0.0) return false;
@@ -217,7 +223,7 @@ bool Line::canReachSeabed() const {
   const double bed_tol = 1e-3 * l0_, weight = wetWeightPerLength() * length_;
   bool anchored = false, pulled_up = true;
   for (const int end : {0, n_}) {
-    if (pz_[end] > z_bed + bed_tol) continue;
+    if (pz_[end] > env_->seabedAt(px_[end], py_[end]) + bed_tol) continue;
     anchored = true;
     const int seg = end == 0 ? 0 : n_ - 1;
     const double up = end == 0 ? sz_[seg] : -sz_[seg];  // the end segment's rise, away from the end
@@ -232,7 +238,12 @@ bool Line::canReachSeabed() const {
   const double l_max = length_ * (1.0 + std::max(0.01, 2.0 * strain));
   const double d = (b_end - a_end).norm();
   const double a = 0.5 * l_max;
-  if (d >= l_max) return std::min(a_end.z(), b_end.z()) <= z_bed;
+  // The seabed's highest under the ellipsoid (within a of its centre horizontally), or under
+  // the straight line between the ends.
+  const Vec3 c = 0.5 * (a_end + b_end);
+  if (d >= l_max)
+    return std::min(a_end.z(), b_end.z()) <= env_->highestSeabedIn(a_end.x(), b_end.x(), a_end.y(), b_end.y());
+  const double z_bed = env_->highestSeabedIn(c.x() - a, c.x() + a, c.y() - a, c.y() + a);
   const double b2 = a * a - 0.25 * d * d;
   const double uz = d > 0.0 ? (b_end.z() - a_end.z()) / d : 0.0;
   const double lowest = 0.5 * (a_end.z() + b_end.z()) - std::sqrt(a * a * uz * uz + b2 * (1.0 - uz * uz));

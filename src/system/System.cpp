@@ -273,7 +273,7 @@ VecX System::initialState() const {
     cp.length = line.unstretchedLength();
     cp.weight = std::abs(w);
     cp.EA = std::max(line.type().maxAxialStiffness(), 1.0);
-    cp.seabed = w > 0.0 && std::abs(first.z() + env_->depth) < bed_tol;
+    cp.seabed = w > 0.0 && std::abs(first.z() - env_->seabedAt(first.x(), first.y())) < bed_tol;
     model::CatenarySolution sol;
     if (cp.span_x > 1e-6 * cp.length) sol = model::solveCatenary(cp);
     if (sol.converged) horiz /= cp.span_x;

@@ -85,7 +85,7 @@ void System::monitorSignals(const VecX& x, MonitorSignals& out) const {
     // neighbours take them. The paper's demonstration's C1a, slack and kinked after its
     // failure, was stopped at 488 s at its step and at half of it for such a zig-zag.
     const double* r = x.data() + line_offset_[k];
-    const double near_bed = -env_->depth + lines_[k].type().diameter;
+    const double diameter = lines_[k].type().diameter;
     const double l0 = lines_[k].segmentLength();
     auto taut = [&](int a, int b) {
       const Vec3 s(r[3 * b] - r[3 * a], r[3 * b + 1] - r[3 * a + 1], r[3 * b + 2] - r[3 * a + 2]);
@@ -98,7 +98,7 @@ void System::monitorSignals(const VecX& x, MonitorSignals& out) const {
                    v[3 * (i + 1) + 2] - 2.0 * v[3 * i + 2] + v[3 * (i - 1) + 2]);
       const double d2 = d.squaredNorm();
       h += d2;
-      if (r[3 * i + 2] < near_bed) {
+      if (r[3 * i + 2] < env_->seabedAt(r[3 * i], r[3 * i + 1]) + diameter) {
         held += d2;
       } else if (taut(i - 1, i) || taut(i, i + 1)) {
         const Vec3 t(r[3 * (i + 1)] - r[3 * (i - 1)], r[3 * (i + 1) + 1] - r[3 * (i - 1) + 1],

@@ -59,6 +59,16 @@ run_case() {
     if [ -f "$decks_work/$(dirname "$deck")/$side" ]; then cp "$decks_work/$(dirname "$deck")/$side" "$dir/"
     elif [ -f "$decks/$(dirname "$deck")/$side" ]; then cp "$decks/$(dirname "$deck")/$side" "$dir/"; fi
   done
+  # A seabed file (SeafloorFile PATH) is opened by MoorDyn from where it runs: PATH is as seen
+  # from the folder above the decks' (MoorDyn's tests run there), 'Mooring/...'; a variant made
+  # by `side` (its path without that first folder) is taken instead.
+  local seafloor
+  seafloor=$(awk 'tolower($2) == "seafloorfile" {print $1}' "$dir/$copy")
+  if [ -n "$seafloor" ]; then
+    mkdir -p "$dir/$(dirname "$seafloor")"
+    if [ -f "$decks_work/${seafloor#*/}" ]; then cp "$decks_work/${seafloor#*/}" "$dir/$seafloor"
+    else cp "$decks/../$seafloor" "$dir/$seafloor"; fi
+  fi
   # shellcheck disable=SC2086  # the argument strings are word lists
   (cd "$dir" && "$driver" "$copy" "$duration" "$name.md.txt" --every "$every" $driver_args > "$name.md.log" 2>&1) ||
     { echo "$name: MoorDyn failed (see $dir/$name.md.log)"; return 1; }
@@ -126,6 +136,22 @@ run_case wavekin_2_curr2_apart wavekin_2/wavekin_2_curr2_apart.txt 20 0.5 "--dt 
 run_case wavekin_3_curr5 wavekin_2/wavekin_3_curr5.txt 14 0.5 "--dt 0.0009" "--set solver.dt=0.0009"
 run_case dynamic_currents wavekin_3/test_dynamic_currents.txt 20 0.5 "--dt 0.0001" ""
 run_case currents_4d wavekin_4/hanging_lines.txt 14 0.5 "--dt 0.0004" "--set solver.dt=0.0004"
+# A seabed from a file (SeafloorFile: a plane rising 0.2 m a metre in x, imported with
+# contact: vertical, MoorDyn's). The pendulum deck's 10 kg mass starts on the slope at the end
+# of a slack, neutrally buoyant line and rests there on its end node's contact; with
+# moorfarm's own contact along the slope's normal (the second case) it slides down the
+# frictionless slope instead. Ten chains hanging from fixed points above the slope in a 5 m
+# WaveKin 3 wave of 3.75 s, not touching it: MoorDyn interpolates its wave grid linearly in
+# time at the deck's dtWave of 1 s (3.75 samples a period), and maps each water column from
+# the seabed below it onto the mean depth's; the variants take those apart (at dtWave 0.15 s,
+# the record's own spacing, and over a level seabed at the mean depth).
+run_case seafloor_pendulum seafloor.txt 10 0.1 "--no-ic" "--no-ic"
+run_case seafloor_pendulum_normal seafloor.txt 10 0.1 "--no-ic" "--no-ic --set environment.seabed.contact=normal"
+run_case seafloor_hanging 3D_seafloor/hanging_lines.txt 20 0.5 "--dt 0.000398406" "--set solver.dt=0.000398406"
+variant 3D_seafloor/hanging_dtwave.txt 3D_seafloor/hanging_lines.txt 's/^1\.0( +dtWave)/0.15\1/'
+run_case seafloor_hanging_dtwave 3D_seafloor/hanging_dtwave.txt 20 0.5 "--dt 0.000398406" "--set solver.dt=0.000398406"
+side 3D_seafloor/seafloor_profile_3d.txt '4,$ s/^([^ ]+ [^ ]+) [^ ]+/\1 -30.0/'
+run_case seafloor_hanging_level_dtwave 3D_seafloor/hanging_dtwave.txt 20 0.5 "--dt 0.000398406" "--set solver.dt=0.000398406"
 # Rods. A free rod hanging level from two 450 m ropes: the initial solve and 60 s at rest.
 run_case rod_hanging RodHanging.txt 60 0.5 "" ""
 # A buoyant rod released 10 m down, with added mass and no drag, rising: compared until its

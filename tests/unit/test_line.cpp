@@ -309,6 +309,119 @@ TEST(Line, SeabedFrictionWithADampingIsMuTimesTheLesserOfCVAndN) {
   }
 }
 
+TEST(Line, OnASlopingSeabedALineSlidesWithGravityAlongTheSlopeLessFriction) {
+  // environment.seabed.bathymetry: the seabed the plane z = -50 + x tan(theta), tilted by
+  // theta = atan 0.3. A slack line rests on it with every node as deep below it as the contact
+  // spring needs for the normal part of its wet weight W (kbot d l0 depth cos(theta) =
+  // W cos(theta)) and slides straight downhill at 1 m/s (full friction): each internal node's
+  // load is then W (sin(theta) - mu cos(theta)) downhill and nothing across the plane. Laid
+  // along the contour it slides across itself (friction mu); laid down the slope it slides
+  // along itself (friction_axial). Contact taken vertical holds it on the slope. A level
+  // bathymetry is the level seabed's contact.
+  model::LineType type;
+  type.diameter = 0.2;
+  type.mass_per_length = 60.0;
+  type.EA = 1.0e8;
+  type.Ca = type.CaAx = 1.0;  // isotropic added mass: a node's mass is a number
+  const int segments = 5;
+  const double slope = 0.3, theta = std::atan(slope), mu = 0.4, mu_axial = 0.15;
+  const Vec3 downhill(-std::cos(theta), 0.0, -std::sin(theta)), across(0.0, 1.0, 0.0);
+  env::Environment env;
+  env.depth = 60.0;
+  env.seabed.friction = mu;
+  env.seabed.friction_axial = mu_axial;
+  env.bathymetry = env::Bathymetry({-100.0, 100.0}, {0.0}, {-50.0 - 100.0 * slope, -50.0 + 100.0 * slope});
+  const double l0 = 2.0, weight = (env.water_density * kPi * 0.25 * type.diameter * type.diameter - type.mass_per_length) *
+                                     env.gravity * l0;
+  ASSERT_LT(weight, 0.0);  // sinks
+  const double depth = -weight / (env.seabed.stiffness * type.diameter * l0);
+  // The line laid along `lay` from (2, 0) on the slope, every node moving at v: each internal
+  // node's load (mass times acceleration) against `expected`.
+  auto slides = [&](const env::Environment& e, const Vec3& lay, const Vec3& v, const Vec3& expected, const char* what) {
+    model::Line line("L", type, l0 * segments, segments, e);
+    auto node = [&](int i) {
+      const Vec3 p = Vec3(2.0, 0.0, 0.0) + 0.999 * l0 * i * lay;  // slack: no axial force
+      return Vec3(p.x(), p.y(), -50.0 + slope * p.x() - depth);
+    };
+    std::vector<double> pos, vel, acc(3 * (segments - 1));
+    for (int i = 1; i < segments; ++i)
+      for (int k = 0; k < 3; ++k) pos.push_back(node(i)[k]), vel.push_back(v[k]);
+    line.setClock(0.0, true);
+    line.evaluate(node(0), v, node(segments), v, pos.data(), vel.data(), acc.data());
+    EXPECT_TRUE(line.touchedSeabed()) << what;
+    const double mass = 2.0 * line.endA().mass_iso;
+    for (int j = 0; j < segments - 1; ++j) {
+      const Vec3 f = mass * Vec3(acc[3 * j], acc[3 * j + 1], acc[3 * j + 2]);
+      // Rounding of the spring's 1e3 N against the weight's: 1e-9 of the weight.
+      EXPECT_NEAR((f - expected).norm(), 0.0, 1e-9 * -weight)
+          << what << ", node " << j + 1 << ": " << f.transpose() << " against " << expected.transpose();
+    }
+  };
+  slides(env, across, downhill, -weight * (std::sin(theta) - mu * std::cos(theta)) * downhill, "along the contour");
+  slides(env, downhill, downhill, -weight * (std::sin(theta) - mu_axial * std::cos(theta)) * downhill, "down the slope");
+  // The same line down the slope sliding along the contour (across itself, friction mu), with
+  // contact along the normal and vertical (environment.seabed.contact: vertical, MoorDyn's):
+  // there the slope holds the line (the spring carries W upwards), and friction is horizontal.
+  slides(env, downhill, across, -weight * std::sin(theta) * downhill + weight * mu * std::cos(theta) * across,
+         "normal, sliding across");
+  env::Environment vertical = env;
+  vertical.seabed.vertical_contact = true;
+  slides(vertical, downhill, across, weight * mu * across, "vertical, sliding across");
+  // Level: the bathymetry at -100 m everywhere against the plane z = -100, a chain sliding with
+  // friction across and along it, nodes half a diameter deep or a little above.
+  env::Environment level = env, plane = env;
+  level.bathymetry = env::Bathymetry({-10.0, 10.0}, {-10.0, 30.0}, {-100.0, -100.0, -100.0, -100.0});
+  plane.bathymetry = env::Bathymetry();
+  plane.depth = 100.0;
+  std::vector<double> acc_level(3 * (segments - 1)), acc_plane(acc_level.size()), pos, vel;
+  auto node = [&](int i) { return Vec3(2.0 + 0.3 * i, 1.9 * i, -100.0 + (i % 2 ? -0.1 : 0.01)); };
+  for (int i = 1; i < segments; ++i)
+    for (int k = 0; k < 3; ++k) pos.push_back(node(i)[k]), vel.push_back(Vec3(0.2, -0.1 * i, 0.05)[k]);
+  model::Line on_level("L", type, 10.0, segments, level), on_plane("L", type, 10.0, segments, plane);
+  const Vec3 va(0.1, 0.0, 0.0), vb(0.0, 0.1, -0.02);
+  on_level.setClock(0.0, true);
+  on_plane.setClock(0.0, true);
+  on_level.evaluate(node(0), va, node(segments), vb, pos.data(), vel.data(), acc_level.data());
+  on_plane.evaluate(node(0), va, node(segments), vb, pos.data(), vel.data(), acc_plane.data());
+  for (std::size_t j = 0; j < acc_level.size(); ++j) EXPECT_NEAR(acc_level[j], acc_plane[j], 1e-12 * 10.0) << j;
+  EXPECT_NEAR((on_level.endA().force - on_plane.endA().force).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((on_level.endB().force - on_plane.endB().force).norm(), 0.0, 1e-9);
+  EXPECT_NEAR(on_level.energy(), on_plane.energy(), 1e-12 * std::abs(on_plane.energy()));
+}
+
+TEST(Line, TheGuardCountsContactWhereTheSeabedRisesWithinTheLinesReach) {
+  // Line::canReachSeabed on a bathymetry: a 20 m chain hanging 10 m across between two points
+  // at -40 m can reach down to about -48.7 m. Over a seabed at -100 m it cannot touch; where the
+  // seabed rises to -45 m within its reach (a cell whose corners go up to -45 m under it) the
+  // guard must count contact; beyond its reach it must not.
+  model::LineType type;
+  type.diameter = 0.1;
+  type.mass_per_length = 20.0;
+  type.EA = 1.0e8;
+  const int segments = 10;
+  env::Environment env;
+  env.depth = 100.0;
+  env.bathymetry = env::Bathymetry({-100.0, 20.0, 60.0, 200.0}, {0.0}, {-100.0, -100.0, -45.0, -45.0});
+  auto reaches = [&](double x0) {
+    model::Line line("L", type, 20.0, segments, env);
+    std::vector<double> pos, vel(3 * (segments - 1), 0.0), acc(vel.size());
+    for (int i = 1; i < segments; ++i) {
+      const double s = double(i) / segments;
+      for (const double v : {x0 + 10.0 * s, 0.0, -40.0 - 5.0 * std::sin(kPi * s)}) pos.push_back(v);  // slack
+    }
+    line.setClock(0.0, true);
+    line.evaluate(Vec3(x0, 0, -40), Vec3::Zero(), Vec3(x0 + 10.0, 0, -40), Vec3::Zero(), pos.data(), vel.data(), acc.data());
+    return line.canReachSeabed();
+  };
+  EXPECT_FALSE(reaches(-60.0));  // over the deep part, cell [-100, 20] (its reach: x -65.1..-44.9)
+  EXPECT_TRUE(reaches(30.0));    // over the cell [20, 60] that rises to -45 m
+  EXPECT_TRUE(reaches(100.0));   // over the shelf at -45 m
+  env.bathymetry = env::Bathymetry({-100.0, 200.0}, {0.0}, {-49.0, -49.0});
+  EXPECT_FALSE(reaches(30.0));  // a level seabed at -49 m: just below its reach
+  env.bathymetry = env::Bathymetry({-100.0, 200.0}, {0.0}, {-48.0, -48.0});
+  EXPECT_TRUE(reaches(30.0));   // at -48 m: within it
+}
+
 TEST(Line, EndAndInternalNodesCarryOneLoadDefinition) {
   // An internal node's load and an end node's come from one definition (addNodeLoad in
   // Line.cpp) over their share of a segment (1 and 1/2). A slack straight line laid across the

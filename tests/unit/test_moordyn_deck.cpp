@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <complex>
 #include <filesystem>
 #include <fstream>
@@ -394,6 +395,46 @@ io::DeckImport importWithFiles(const std::string& option, const std::vector<std:
   const io::DeckImport imported = io::importMoorDyn(deck);
   for (const auto& file : files) std::filesystem::remove(dir / file.first);
   return imported;
+}
+
+TEST(MoorDynDeck, ASeafloorFileIsTheBathymetryWithMoorDynsContact) {
+  // SeafloorFile: the grid's sizes, its x and y values, then rows x y z (here z = -50 + 0.1 x
+  // on a 3 x 2 grid). Imported as environment.seabed.bathymetry with contact: vertical and
+  // the grid's mean depth as environment.depth. MoorDyn opens the path from where it runs: it
+  // is found from the deck's folder or one above it, or by its name beside the deck.
+  const std::string floor = "3 2\n-100 0 100\n-10 10\n-100 -10 -60\n-100 10 -60\n0 -10 -50\n0 10 -50\n100 -10 -40\n100 10 -40\n";
+  for (const bool beside : {true, false}) {
+    const std::filesystem::path above = std::filesystem::path(testfarms::tmpPath("x")).parent_path().parent_path();
+    if (!beside) {
+      std::filesystem::create_directories(above / "seafloor_test");
+      std::ofstream(above / "seafloor_test" / "floor.txt") << floor;
+    }
+    const io::DeckImport imported =
+        beside ? importWithFiles("RK4 tScheme\nMooring/3D/floor.txt SeafloorFile", {{"floor.txt", floor}})
+               : importWithFiles("RK4 tScheme\nseafloor_test/floor.txt SeafloorFile", {});
+    if (!beside) std::filesystem::remove_all(above / "seafloor_test");
+    EXPECT_NE(imported.yaml.find("contact: vertical"), std::string::npos) << imported.yaml;
+    const auto spec = io::readFarm(testfarms::writeTmp("imported.yaml", imported.yaml));
+    const auto& e = spec.environment;
+    ASSERT_TRUE(e.bathymetry.active()) << (beside ? "beside" : "above");
+    EXPECT_TRUE(e.seabed.vertical_contact);
+    EXPECT_NEAR(e.depth, 50.0, 1e-12);  // the mean of the grid's heights
+    for (const double x : {-100.0, -37.0, 0.0, 64.0}) EXPECT_NEAR(e.seabedAt(x, 3.0), -50.0 + 0.1 * x, 1e-12) << x;
+    EXPECT_NEAR(e.seabedAt(250.0, -30.0), -40.0, 1e-12);  // held beyond
+    const bool said = std::any_of(imported.warnings.begin(), imported.warnings.end(), [](const std::string& w) {
+      return w.find("SeafloorFile imported as environment.seabed.bathymetry") != std::string::npos;
+    });
+    EXPECT_TRUE(said);
+  }
+  const std::string m = [&] {
+    try {
+      importWithFiles("RK4 tScheme\nfloor.txt SeafloorFile", {{"floor.txt", "3 2\n-100 0 100\n-10 10\n-100 -10\n"}});
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  }();
+  EXPECT_NE(m.find("floor.txt:4: expected 3 numbers: x, y [m] and the seabed's height z [m] (SeafloorFile"), std::string::npos) << m;
 }
 
 TEST(MoorDynDeck, WaveKin2IsTheSeaMoorDynsGridHoldsAtItsPoints) {

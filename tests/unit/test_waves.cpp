@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <numeric>
 #include <cstdio>
 #include <complex>
 
@@ -10,6 +11,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "env/Bathymetry.hpp"
 #include "env/CurrentField.hpp"
 #include "env/Waves.hpp"
 
@@ -625,6 +627,40 @@ TEST(CurrentField, MultilinearOnItsGridHeldBeyondIt) {
   EXPECT_NEAR(field.maxSpeedAt(12, 0, -30), largest, 1e-12 * largest);
   EXPECT_THROW(env::CurrentField({xs, ys, zs, ts}, std::vector<Vec3>(3)), std::invalid_argument);
   EXPECT_THROW(env::CurrentField({std::vector<double>{1, 1}, ys, zs, ts}, std::vector<Vec3>(24)), std::invalid_argument);
+}
+
+TEST(Bathymetry, BilinearOnItsGridHeldBeyondIt) {
+  // A surface bilinear in x and y (which bilinear interpolation reproduces exactly on any
+  // grid) on an uneven grid: the height and slopes anywhere inside, the edge's outside (slope 0
+  // across a held axis), and the highest over a rectangle at or above any height sampled in it.
+  auto z = [](double x, double y) { return -40.0 + 0.2 * x - 0.05 * y + 1e-3 * x * y; };
+  const std::vector<double> xs = {-50, -20, 5, 40}, ys = {-10, 0, 30};
+  std::vector<double> zs;
+  for (double x : xs)
+    for (double y : ys) zs.push_back(z(x, y));
+  const env::Bathymetry bed(xs, ys, zs);
+  for (double x : {-50.0, -31.0, 0.0, 39.0})
+    for (double y : {-10.0, -3.0, 17.0}) {
+      double dx, dy;
+      EXPECT_NEAR(bed.height(x, y, dx, dy), z(x, y), 1e-12) << x << " " << y;
+      EXPECT_NEAR(dx, 0.2 + 1e-3 * y, 1e-12) << x << " " << y;
+      EXPECT_NEAR(dy, -0.05 + 1e-3 * x, 1e-12) << x << " " << y;
+    }
+  double dx, dy;
+  EXPECT_EQ(bed.height(-80, 50, dx, dy), z(-50, 30));  // held beyond both edges
+  EXPECT_EQ(dx, 0.0);
+  EXPECT_EQ(dy, 0.0);
+  EXPECT_NEAR(bed.height(60, 10, dx, dy), z(40, 10), 1e-12);  // held in x, bilinear in y
+  EXPECT_EQ(dx, 0.0);
+  EXPECT_NEAR(dy, -0.05 + 1e-3 * 40, 1e-12);
+  const double top = bed.highestIn(-30, -25, -5, -2);  // within the cell [-50, -20] x [-10, 0]
+  for (double x = -30; x <= -25; x += 0.25)
+    for (double y = -5; y <= -2; y += 0.25) EXPECT_GE(top, bed.height(x, y));
+  EXPECT_EQ(top, std::max({z(-50, -10), z(-50, 0), z(-20, -10), z(-20, 0)}));  // that cell's corners
+  EXPECT_EQ(bed.highestIn(60, 70, -10, 30), std::max({z(40, -10), z(40, 0), z(40, 30)}));  // beyond: the edge's
+  EXPECT_NEAR(bed.mean(), std::accumulate(zs.begin(), zs.end(), 0.0) / 12.0, 1e-12);
+  EXPECT_THROW(env::Bathymetry(xs, ys, std::vector<double>(11)), std::invalid_argument);
+  EXPECT_THROW(env::Bathymetry({0, 0}, ys, std::vector<double>(6)), std::invalid_argument);
 }
 
 TEST(Waves, RecordComponentsAreTheSamplesFourierSeries) {

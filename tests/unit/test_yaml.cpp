@@ -449,6 +449,50 @@ TEST(FarmYaml, ACurrentFieldIsItsRowsOnTheirGrid) {
   EXPECT_DOUBLE_EQ(from_file.environment.currentAt(55, -3, -100, 17).x(), 0.6);
 }
 
+TEST(FarmYaml, ABathymetryIsItsRowsOnTheirGrid) {
+  // environment.seabed.bathymetry: rows (x, y, z) on a 3 x 2 grid, in any order, in a file; the
+  // seabed's height between them bilinear (here the rows are bilinear, reproduced exactly),
+  // beyond the grid held; the waves and the depth key keep the farm's depth.
+  auto z = [](double x, double y) { return -120.0 + 0.1 * x + 0.02 * y; };
+  std::string rows;
+  for (double y : {50.0, -50.0})
+    for (double x : {0.0, 300.0, -300.0}) rows += std::to_string(x) + " " + std::to_string(y) + " " + std::to_string(z(x, y)) + "\n";
+  const std::string file = testfarms::writeTmp("yaml_bathymetry.txt", "# x y z\n" + rows);
+  const auto spec = io::readFarm(testfarms::writeTmp("yaml_case.yaml", kBase),
+                                 {"environment.seabed={friction: 0.5, bathymetry: {file: " + file + "}}"});
+  const auto& e = spec.environment;
+  ASSERT_TRUE(e.bathymetry.active());
+  EXPECT_EQ(e.seabed.friction, 0.5);
+  for (const double x : {-300.0, -20.0, 250.0})
+    for (const double y : {-50.0, 10.0}) EXPECT_NEAR(e.seabedAt(x, y), z(x, y), 1e-9) << x << " " << y;
+  EXPECT_NEAR(e.seabedAt(900, -80), z(300, -50), 1e-9);
+  const auto flat = io::readFarm(testfarms::writeTmp("yaml_case.yaml", kBase), {});
+  EXPECT_FALSE(flat.environment.bathymetry.active());
+  EXPECT_EQ(flat.environment.seabedAt(1e3, -4e2), -flat.environment.depth);
+  EXPECT_TRUE(flat.warnings.empty());
+  // Anchors below the seabed are said: the seabed here rises to -190 m at x >= 0 (T1.A1 at
+  // x = 418.8 m, and the anchors of the grid's other columns), the farm's anchors are at -200 m.
+  const auto buried = io::readFarm(testfarms::writeTmp("yaml_case.yaml", kBase),
+                                   {"environment.seabed={bathymetry: {rows: [[-10, 0, -200], [0, 0, -190]]}}"});
+  ASSERT_FALSE(buried.warnings.empty());
+  EXPECT_NE(buried.warnings[0].find("point T1.A1 at z = -200 m is 10 m below the seabed there"), std::string::npos)
+      << buried.warnings[0];
+  for (const auto& w : buried.warnings)  // the first column's A2 at x = -837.6 m: on the seabed
+    EXPECT_TRUE(w.find("T1.A2 ") == std::string::npos && w.find("T4.A2 ") == std::string::npos) << w;
+  EXPECT_EQ(buried.warnings.size(), 10u);  // A1 of all six platforms, A2 of the four at x >= 2000 - 837.6
+}
+
+TEST(FarmYamlError, ABathymetryMustFillItsGrid) {
+  std::string m = errorOf(kBase, {"environment.seabed={bathymetry: {rows: [[0, 0, -100], [10, 0, -99], [0, 5, -100]]}}"});
+  EXPECT_NE(m.find("3 rows for a grid of 2 x 2 = 4 points (x, y)"), std::string::npos) << m;
+  m = errorOf(kBase, {"environment.seabed={bathymetry: {rows: [[0, 0, -100], [10, 0, -99], [0, 5, -1], [0, 0, -2]]}}"});
+  EXPECT_NE(m.find("row 4 gives a grid point (x, y) another row gave already"), std::string::npos) << m;
+  m = errorOf(kBase, {"environment.seabed={bathymetry: {rows: [[0, 0]]}}"});
+  EXPECT_NE(m.find("bathymetry.rows[0]: expected a list of 3 numbers"), std::string::npos) << m;
+  m = errorOf(kBase, {"environment.seabed={bathymetry: {grid: 1}}"});
+  EXPECT_NE(m.find("rows"), std::string::npos) << m;
+}
+
 TEST(FarmYamlError, ACurrentFieldMustFillItsGrid) {
   const std::string two = "environment.current_field={columns: [z, t, ux], rows: [[0, 0, 1], [-10, 0, 1], [0, 5, 1]";
   std::string m = errorOf(kBase, {two + "]}"});
