@@ -409,8 +409,11 @@ void buildFarm(const Field& root, const std::vector<Field>& sources, const std::
   if (nodes > kMaxNodes)
     root.fail(std::to_string(nodes) + " line nodes in all; a farm holds at most " + std::to_string(kMaxNodes) +
               " (fewer segments, or the farm split into batch cases)");
-  if (spec.lines.empty() && spec.rods.empty() && spec.bodies.empty())
-    root.fail("the farm has no lines, rods or bodies: nothing moves; add 'lines' at the top level or in a placed template");
+  // Points alone may ride on a platform (a coupled host's geometry, its points' positions
+  // recorded); a farm without them either has nothing to model.
+  if (spec.lines.empty() && spec.rods.empty() && spec.bodies.empty() && spec.points.empty())
+    root.fail("the farm has no lines, rods, bodies or points: nothing to model; add 'lines' at the top level or in a "
+              "placed template");
 }
 
 }  // namespace moorfarm::io::farm

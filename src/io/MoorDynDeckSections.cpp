@@ -108,6 +108,25 @@ void DeckReader::readBodies() {
         if (std::strtod(b.rot[k].c_str(), nullptr) != 0.0)
           fail(r, 5 + k, std::string(cols[3 + k]) + " " + b.rot[k] + ": moorfarm holds or moves a body from a pose "
                                                                      "with yaw only; roll and pitch must be 0 here");
+    // MoorDyn turns a body by roll about x, then pitch about the turned y, then yaw about the
+    // twice-turned z (R = Rx Ry Rz); moorfarm's orientation is R = Rz(yaw) Ry(pitch) Rx(roll).
+    // The same for one angle alone; for more, the deck's attitude in moorfarm's angles.
+    int turned = 0;
+    for (int k = 0; k < 3; ++k) turned += std::strtod(b.rot[k].c_str(), nullptr) != 0.0;
+    if (turned > 1) {
+      double a[3];
+      for (int k = 0; k < 3; ++k) a[k] = std::strtod(b.rot[k].c_str(), nullptr) * kPi / 180.0;
+      const Mat3 R = (Eigen::AngleAxisd(a[0], Vec3::UnitX()) * Eigen::AngleAxisd(a[1], Vec3::UnitY()) *
+                      Eigen::AngleAxisd(a[2], Vec3::UnitZ())).toRotationMatrix();
+      const double roll = std::atan2(R(2, 1), R(2, 2)), pitch = -std::asin(std::clamp(R(2, 0), -1.0, 1.0)),
+                   yaw = std::atan2(R(1, 0), R(0, 0));
+      const std::string given = b.rot[0] + " " + b.rot[1] + " " + b.rot[2];
+      b.rot[0] = shortest(roll * 180.0 / kPi), b.rot[1] = shortest(pitch * 180.0 / kPi), b.rot[2] = shortest(yaw * 180.0 / kPi);
+      warnings_.push_back(name_ + ":" + std::to_string(r.line) + ": body B" + std::to_string(bodies_.size() + 1) + " r0 p0 y0 " + given +
+                          " deg (MoorDyn's order: roll about x, then pitch about the turned y, then yaw about the "
+                          "turned z) imported as orientation [" + b.rot[0] + ", " + b.rot[1] + ", " + b.rot[2] +
+                          "], the same attitude in moorfarm's order (yaw, pitch, roll about the fixed z, y, x)");
+    }
     b.mass = number(r, 8, "Mass", true);
     const auto cg = barList(r, 9, "CG", {1, 3});
     if (cg.size() == 1) b.cg[2] = cg[0];

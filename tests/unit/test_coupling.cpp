@@ -4,6 +4,7 @@
 
 #include <cstdio>
 
+#include <array>
 #include <cmath>
 
 #include "TestFarms.hpp"
@@ -61,6 +62,63 @@ TEST(Coupling, DrivesTheLinesAsTheSamePrescribedMotionWould) {
   for (int i = 0; i < steps; ++i)
     EXPECT_LT((coupled[i] - log.loads[i + 1]).norm(), 1e-8 * log.loads[i + 1].norm()) << "step " << i;
   EXPECT_GT(std::abs(coupled[steps - 1][0] - coupled[0][0]), 3e4);  // the drift did load it
+}
+
+TEST(Coupling, APoseTurnsTheBodyByRollPitchYawAboutXYZ) {
+  // The conventions MoorDyn's rotations test checks (its rotations/nwu.txt, a deck of our own
+  // here): x the bow, y the port side, z up; +roll puts the starboard side down, +pitch the bow
+  // down, +yaw the bow to port. A coupled body with nothing but points one metre out along its
+  // axes, no gravity: each pose the coupler gives places the points by R = Rz(yaw) Ry(pitch)
+  // Rx(roll), moorfarm's order (MoorDyn's is Rx Ry Rz: the same for one angle at a time).
+  const char* deck = R"(points on a coupled body
+---------------------- BODIES ----------------------
+ID Attachment X0 Y0 Z0 r0 p0 y0 Mass CG* I* Volume CdA* Ca
+(#) (-) (m) (m) (m) (deg) (deg) (deg) (kg) (m) (kg-m^2) (m^3) (m^2) (-)
+1 coupled 0 0 0 0 0 0 0 0 0 0 0 0
+---------------------- POINTS ----------------------
+ID Attachment X Y Z Mass Volume CdA Ca
+(#) (-) (m) (m) (m) (kg) (m^3) (m^2) (-)
+1 Body1 1 0 0 0 0 0 0
+2 Body1 0 1 0 0 0 0 0
+3 Body1 0 0 1 0 0 0 0
+---------------------- OPTIONS ----------------------
+0.0 g
+1.0 dtM
+100 WtrDpth
+0.0 TmaxIC
+euler tScheme
+------------------------- need this line --------------
+)";
+  app::Coupling c(testfarms::writeTmp("nwu.dat", deck));
+  ASSERT_EQ(c.platforms(), 1);
+  const double a = 5.0 * kPi / 180.0;
+  double pose[6] = {0, 0, 0, 0, 0, 0};
+  c.init(pose);
+  auto turnedTo = [&](double roll, double pitch, double yaw) {
+    const double next[6] = {0, 0, 0, roll, pitch, yaw};
+    c.step(next, 1.0);
+    const Mat3 R = rotationRPY(roll, pitch, yaw);
+    for (int k = 0; k < 3; ++k)
+      EXPECT_NEAR((c.system().pointPosition(k) - R.col(k)).norm(), 0.0, 1e-12)
+          << "point " << k + 1 << " at roll " << roll << ", pitch " << pitch << ", yaw " << yaw;
+    return std::array<Vec3, 3>{c.system().pointPosition(0), c.system().pointPosition(1), c.system().pointPosition(2)};
+  };
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR((c.system().pointPosition(k) - Vec3::Unit(k)).norm(), 0.0, 1e-15);
+  EXPECT_GT(turnedTo(a, 0, 0)[1].z(), 0.0);  // roll: the port side up, the starboard side down
+  EXPECT_NEAR(turnedTo(a, 0, 0)[1].z(), std::sin(a), 1e-12);
+  turnedTo(0, 0, 0);
+  EXPECT_LT(turnedTo(0, a, 0)[0].z(), 0.0);  // pitch: the bow down
+  turnedTo(0, 0, 0);
+  EXPECT_GT(turnedTo(0, 0, a)[0].y(), 0.0);  // yaw: the bow to port
+  turnedTo(0, 0, 0);
+  // All three at once, and twice as far: yaw, pitch and roll about the fixed z, y and x.
+  const auto once = turnedTo(a, a, a);
+  turnedTo(2 * a, 2 * a, 2 * a);
+  // MoorDyn's order puts the bow 11.2 mm elsewhere at 5 deg each (second order in the angles):
+  // a host that gives MoorDyn's angles for several at once must convert them.
+  const Mat3 moordyn = (Eigen::AngleAxisd(a, Vec3::UnitX()) * Eigen::AngleAxisd(a, Vec3::UnitY()) *
+                        Eigen::AngleAxisd(a, Vec3::UnitZ())).toRotationMatrix();
+  EXPECT_GT((once[0] - moordyn.col(0)).norm(), 0.01);
 }
 
 TEST(Coupling, CInterfaceReportsErrors) {

@@ -169,6 +169,46 @@ ID RodType Attachment Xa Ya Za Xb Yb Zb NumSegs RodOutputs
            12, 1, "a deck without rods or bodies needs at least one line");  // after the last line
 }
 
+TEST(MoorDynDeck, ABodyIsTurnedAsMoorDynTurnsIt) {
+  // MoorDyn turns a body by r0 about x, then p0 about the turned y, then y0 about the turned z
+  // (R = Rx Ry Rz); moorfarm's orientation is R = Rz Ry Rx. A free body at r0 10, p0 20, y0
+  // 30 deg: its point 1 m out along each body axis lands where MoorDyn's rotation puts it.
+  const char* deck = R"(a free body turned about all three axes
+---------------------- BODIES ----------------------
+ID Attachment X0 Y0 Z0 r0 p0 y0 Mass CG* I* Volume CdA* Ca
+(#) (-) (m) (m) (m) (deg) (deg) (deg) (kg) (m) (kg-m^2) (m^3) (m^2) (-)
+1 free 5 -2 -20 10 20 30 1000 0 100 0.5 0 0
+---------------------- POINTS ----------------------
+ID Attachment X Y Z Mass Volume CdA Ca
+(#) (-) (m) (m) (m) (kg) (m^3) (m^2) (-)
+1 Body1 1 0 0 0 0 0 0
+2 Body1 0 1 0 0 0 0 0
+3 Body1 0 0 1 0 0 0 0
+---------------------- OPTIONS ----------------------
+0.001 dtM
+50 WtrDpth
+------------------------- need this line --------------
+)";
+  const io::DeckImport imported = importDeck(deck);
+  const system::FarmSpec spec = io::readFarm(testfarms::tmpPath("deck.dat"));
+  ASSERT_EQ(spec.bodies.size(), 1u);
+  const double d = kPi / 180.0;
+  const Mat3 moordyn = (Eigen::AngleAxisd(10 * d, Vec3::UnitX()) * Eigen::AngleAxisd(20 * d, Vec3::UnitY()) *
+                        Eigen::AngleAxisd(30 * d, Vec3::UnitZ())).toRotationMatrix();
+  system::System sys(spec);
+  VecX x = sys.initialState(), dx(x.size());
+  sys.rhs(0.0, x, dx);  // places the body's points
+  for (int k = 0; k < 3; ++k) {
+    const Vec3 expected = Vec3(5, -2, -20) + moordyn.col(k);
+    EXPECT_NEAR((sys.pointPosition(k) - expected).norm(), 0.0, 1e-12) << "point " << k + 1;
+  }
+  // Said, with the angles it became.
+  const bool said = std::any_of(imported.warnings.begin(), imported.warnings.end(), [](const std::string& w) {
+    return w.find("body B1 r0 p0 y0 10 20 30 deg") != std::string::npos;
+  });
+  EXPECT_TRUE(said);
+}
+
 TEST(MoorDynDeckError, MissingLineTypesSection) {
   std::string deck = kDeck;
   deck.erase(deck.find("---------------- LINE TYPES"), deck.find("---------------- POINTS") - deck.find("---------------- LINE TYPES"));

@@ -33,7 +33,10 @@ MOORFARM_API moorfarm_coupling* moorfarm_create_on(const char* farm_file, int fo
 MOORFARM_API void moorfarm_destroy(moorfarm_coupling* c);
 MOORFARM_API int moorfarm_platform_count(const moorfarm_coupling* c);
 MOORFARM_API const char* moorfarm_platform_name(const moorfarm_coupling* c, int k);
-/* poses: surge, sway, heave [m], roll, pitch, yaw [rad] per platform, from its placement. */
+/* poses: surge, sway, heave [m], roll, pitch, yaw [rad] per platform, from its placement; the
+ * platform turned by R = Rz(yaw) Ry(pitch) Rx(roll): roll about the fixed x (the bow), then
+ * pitch about the fixed y, then yaw about z (MoorDyn composes its angles as Rx Ry Rz, which is
+ * the same for one angle at a time). */
 MOORFARM_API int moorfarm_init(moorfarm_coupling* c, const double* poses);
 MOORFARM_API int moorfarm_step(moorfarm_coupling* c, const double* poses, double dt);
 /* loads: force [N] and moment about the platform's reference point [N m] per platform. */
