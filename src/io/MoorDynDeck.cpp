@@ -43,8 +43,14 @@ const std::vector<SectionKind>& sectionKinds() {
 }
 
 /// Sections of the format that moorfarm does not model: an error, never skipped.
-const std::vector<const char*>& unsupportedSections() {
-  static const std::vector<const char*> s = {"EXTERNAL LOADS", "CONTROL", "MOORDYN CONTROL"};
+/// Sections moorfarm refuses, each with what it would model.
+const std::vector<std::pair<const char*, const char*>>& unsupportedSections() {
+  static const std::vector<std::pair<const char*, const char*>> s = {
+      {"EXTERNAL LOADS", "external point, rod or body loads from a deck"},
+      {"CONTROL", "line length control"},
+      {"MOORDYN CONTROL", "line length control"},
+      {"SYROPE IC", "Syrope lines (an EA of the form SYROPE:file|k|c: a rope's working curves, with a state in "
+                    "every segment), whose initial tensions this section gives"}};
   return s;
 }
 
@@ -124,11 +130,8 @@ void DeckReader::splitSections(const std::string& text) {
         known = seen_section = true;
       }
       if (!known) {
-        for (const char* u : unsupportedSections())
-          if (heading == u)
-            fail(n, 1, "the " + heading + " section is not supported by moorfarm (it models no " +
-                           (heading == "EXTERNAL LOADS" ? "external point, rod or body loads from a deck"
-                                                         : "line length control") + ")");
+        for (const auto& [u, what] : unsupportedSections())
+          if (heading == u) fail(n, 1, "the " + heading + " section is not supported by moorfarm (it models no " + what + ")");
         if (seen_section) {
           ignored = heading;
           ignored_line = n;

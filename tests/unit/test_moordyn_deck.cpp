@@ -274,6 +274,8 @@ TEST(MoorDynDeckError, UnsupportedFeaturesAreNamedNotDropped) {
   EXPECT_NE(errorOf(replaced(kDeck, "RK4 tScheme", "3 WaveKin")).find("wave_elevation.txt: no such file"), std::string::npos);
   expectAt(errorOf(replaced(kDeck, "---------------- need this line", "------ EXTERNAL LOADS ------\n-----")), 23, 1,
            "the EXTERNAL LOADS section is not supported by moorfarm");
+  expectAt(errorOf(replaced(kDeck, "---------------- need this line", "------ SYROPE IC ------\nLine(s) Tmax0 Tmean0\n(-) (N) (N)\n1 1e6 4e5\n-----")),
+           23, 1, "the SYROPE IC section is not supported by moorfarm (it models no Syrope lines");
 }
 
 TEST(MoorDynDeckError, UnknownOptionListsTheKnownOnes) {
