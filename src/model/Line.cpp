@@ -172,8 +172,14 @@ bool bathymetryContact(const env::Bathymetry& bed, bool vertical, const NodeCoef
                        const double* py, const double* pz, const double* vx, const double* vy, const double* vz,
                        const double* sx, const double* sy, const double* sz, double* gx, double* gy, double* gz) {
   bool grounded = false;
+  // The seabed's highest under the line's nodes: a node above it touches nothing (most of a
+  // hanging line), found without looking the seabed up under it.
+  double x0 = px[0], x1 = px[0], y0 = py[0], y1 = py[0];
+  for (int i = 1; i <= n; ++i) x0 = std::min(x0, px[i]), x1 = std::max(x1, px[i]), y0 = std::min(y0, py[i]), y1 = std::max(y1, py[i]);
+  const double top = bed.highestIn(x0, x1, y0, y1);
   for (int i = 0; i <= n; ++i) {
     gx[i] = gy[i] = gz[i] = 0.0;
+    if (pz[i] >= top) continue;
     double dzdx, dzdy;
     const double depth = bed.height(px[i], py[i], dzdx, dzdy) - pz[i];
     if (!(depth > 0.0)) continue;
