@@ -102,7 +102,21 @@ void FarmBuilder::addBody(const Field& f, const std::string& name, const std::st
     return;
   }
   if (f.has("motion")) f["motion"].expectMap({"type"});  // free: nothing but its type
-  addBody(readBody(f, name, true, base_dir));
+  model::Body b = readBody(f, name, true, base_dir);
+  if (f.has("pin")) {
+    const Field pin = f["pin"];
+    const auto it = prescribed_index_.find(pin.text());
+    if (it == prescribed_index_.end()) {
+      std::string list;
+      for (const auto& [n, i] : prescribed_index_) list += (list.empty() ? "" : ", ") + n;
+      pin.fail("'" + pin.text() + "' names no body on a prescribed motion defined before this one; allowed: " +
+               (list.empty() ? "(none)" : list));
+    }
+    const model::Platform& pf = spec_.platforms[it->second];
+    b.pin_platform = it->second;
+    b.pin_local = rotationRPY(0.0, 0.0, pf.heading).transpose() * (b.position - pf.origin);
+  }
+  addBody(b);
 }
 
 /// The body `where` names: a free body's index, or (in *platform) the platform a body on a

@@ -42,6 +42,10 @@ void bodySections(std::vector<Section>& t) {
                            "free (its own 6 DOFs), or held, moved or coupled: the motions of `templates.NAME.motion`"),
                      "templates.NAME.motion"),
                   "farm level"),
+          applies(typed("pin", Type::Text, "", "none", "a body on a prescribed motion",
+                        "a free body pinned: its reference point rides on that body (held, moved or coupled, defined "
+                        "before it) where it starts, and it turns freely about it (3 rotational DOFs)"),
+                  "farm level"),
           // Required but in a template that extends another (whose body it starts from): the
           // reader requires them, the schema cannot tell.
           derived(number("mass", "kg", nonNegative("kg"), 0.0, "",

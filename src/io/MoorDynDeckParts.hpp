@@ -70,7 +70,7 @@ struct RodTypeDef {
 };
 
 struct BodyDef {
-  enum Kind { kFree, kFixed, kCoupled } kind = kFree;
+  enum Kind { kFree, kFixed, kCoupled, kCoupledPinned } kind = kFree;
   std::string pos[3], rot[3], mass, volume;
   std::string cg[3] = {"0", "0", "0"}, inertia[3];
   std::string CdA[6], Ca[3];

@@ -95,15 +95,14 @@ void DeckReader::readBodies() {
     if (isOneOf(kind, {"FREE"})) b.kind = BodyDef::kFree;
     else if (isOneOf(kind, {"FIXED", "FIX", "ANCHOR"})) b.kind = BodyDef::kFixed;
     else if (isOneOf(kind, {"COUPLED", "VESSEL", "VES", "CPLD"})) b.kind = BodyDef::kCoupled;
-    else if (isOneOf(kind, {"COUPLEDPINNED", "VESSELPINNED", "VESPIN", "CPLDPIN"}))
-      fail(r, 1, "body Attachment '" + kind + "': a coupled-pinned body (position given, rotations free) is not "
-                                              "supported by moorfarm; allowed: Free, Fixed, Coupled");
+    else if (isOneOf(kind, {"COUPLEDPINNED", "VESSELPINNED", "VESPIN", "CPLDPIN"})) b.kind = BodyDef::kCoupledPinned;
     else
-      fail(r, 1, "body Attachment '" + kind + "' is not one moorfarm knows; allowed: Free, Fixed (Anchor), Coupled (Vessel)");
+      fail(r, 1, "body Attachment '" + kind + "' is not one moorfarm knows; allowed: Free, Fixed (Anchor), Coupled "
+                                              "(Vessel), CoupledPinned (VesselPinned)");
     static const char* cols[] = {"X0", "Y0", "Z0", "r0", "p0", "y0"};
     for (int k = 0; k < 3; ++k) b.pos[k] = number(r, 2 + k, cols[k]);
     for (int k = 0; k < 3; ++k) b.rot[k] = number(r, 5 + k, cols[3 + k]);
-    if (b.kind != BodyDef::kFree)
+    if (b.kind == BodyDef::kFixed || b.kind == BodyDef::kCoupled)
       for (int k = 0; k < 2; ++k)
         if (std::strtod(b.rot[k].c_str(), nullptr) != 0.0)
           fail(r, 5 + k, std::string(cols[3 + k]) + " " + b.rot[k] + ": moorfarm holds or moves a body from a pose "
@@ -142,7 +141,7 @@ void DeckReader::readBodies() {
     }
     const auto ca = barList(r, 13, "Ca", {1, 3});
     for (int k = 0; k < 3; ++k) b.Ca[k] = ca[ca.size() == 1 ? 0 : k];
-    if (b.kind == BodyDef::kFree && std::strtod(b.mass.c_str(), nullptr) < 0.0)
+    if ((b.kind == BodyDef::kFree || b.kind == BodyDef::kCoupledPinned) && std::strtod(b.mass.c_str(), nullptr) < 0.0)
       fail(r, 8, "Mass " + b.mass + ": a body's mass must be >= 0 (0: its rods and points carry it)");
     bodies_.push_back(b);
   }

@@ -181,10 +181,20 @@ std::string DeckReader::emit() const {
     const double rho = std::strtod(rho_.c_str(), nullptr);
     for (std::size_t i = 0; i < bodies_.size(); ++i) {
       const BodyDef& b = bodies_[i];
-      y << YAML::Key << "B" + std::to_string(i + 1) << YAML::Value << YAML::BeginMap << YAML::Key << "position"
-        << YAML::Value;
+      const std::string name = "B" + std::to_string(i + 1);
+      if (b.kind == BodyDef::kCoupledPinned) {
+        // Its pin: a held body where the deck puts it, which the coupled code moves.
+        y << YAML::Key << name + "_pin" << YAML::Value << YAML::BeginMap << YAML::Key << "position" << YAML::Value;
+        list(y, b.pos, 3);
+        openFlowMap(y, "motion");
+        put(y, "type", "fixed");
+        y << YAML::EndMap << YAML::Comment("the pin of " + name + ", coupled in the deck: give it a motion to move it")
+          << YAML::EndMap;
+      }
+      y << YAML::Key << name << YAML::Value << YAML::BeginMap << YAML::Key << "position" << YAML::Value;
       list(y, b.pos, 3);
-      if (b.kind != BodyDef::kFree) {
+      if (b.kind == BodyDef::kCoupledPinned) put(y, "pin", name + "_pin");
+      if (b.kind == BodyDef::kFixed || b.kind == BodyDef::kCoupled) {
         const std::string rot[3] = {"0", "0", b.rot[2]};
         y << YAML::Key << "orientation" << YAML::Value;
         list(y, rot, 3);

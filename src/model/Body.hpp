@@ -90,6 +90,11 @@ struct Body {
   Vec3 rotational_drag = Vec3::Zero();
   Vec3 added_inertia = Vec3::Zero();  ///< added moment of inertia about each body axis [kg m^2]
   std::vector<ExternalLoad> external_loads;
+  /// Pinned (bodies.NAME.pin): the reference point rides on platform `pin_platform` at
+  /// `pin_local` (the platform's frame, from its reference point) and the body turns freely
+  /// about it (3 rotational DOFs); -1: free (6 DOFs).
+  int pin_platform = -1;
+  Vec3 pin_local = Vec3::Zero();
   std::vector<Rotor> rotors;  ///< none, or the turbine's rotor (at most one: the reader's rule)
 
   // A floating platform's simplified hydrodynamics, about the reference point, in global axes,

@@ -45,7 +45,9 @@ std::vector<Cluster> findClusters(const system::FarmSpec& spec, std::vector<int>
     }
   };
   Groups g(rod0 + R);
-  // A rod held by a platform or a body belongs to it.
+  // A body pinned to a platform belongs to it; a rod held by a platform or a body too.
+  for (int b = 0; b < B; ++b)
+    if (spec.bodies[b].pin_platform >= 0) g.join(P + b, spec.bodies[b].pin_platform);
   for (int r = 0; r < R; ++r) {
     if (spec.rods[r].body >= 0) g.join(rod0 + r, P + spec.rods[r].body);
     if (spec.rods[r].platform >= 0) g.join(rod0 + r, spec.rods[r].platform);

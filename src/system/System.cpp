@@ -69,6 +69,8 @@ System::System(const FarmSpec& spec, const Ownership& own, Exchange* exchange)
   }
   body_points_.resize(bodies_.size());
   body_pose_.resize(bodies_.size());
+  pin_accel_.assign(bodies_.size(), Vec3::Zero());
+  pin_force_.assign(bodies_.size(), Vec3::Zero());
   body_probes_.resize(bodies_.size());
   buoyancy_probes_.resize(bodies_.size());
   for (auto* probes : {&body_probes_, &buoyancy_probes_})
@@ -113,6 +115,8 @@ System::System(const FarmSpec& spec, const Ownership& own, Exchange* exchange)
                                          bodies_[b].orientation.z());
   }
   std::vector<bool> platform_used(platforms_.size(), false);
+  for (const model::Body& body : bodies_)
+    if (body.pin_platform >= 0) platform_used.at(body.pin_platform) = true;
   rods_ = spec.rods;
   const int nr = static_cast<int>(rods_.size());
   rod_points_.assign(nr, {-1, -1});

@@ -145,6 +145,13 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
     pose.rotation = Eigen::Quaterniond(x[o + 3], x[o + 4], x[o + 5], x[o + 6]).normalized().toRotationMatrix();
     pose.velocity = x.segment<3>(o + 7);
     pose.omega = x.segment<3>(o + 10);
+    if (bodies_[b].pin_platform >= 0) {
+      // Pinned: the reference point where its platform carries it, whatever the state's
+      // translational part (which only follows it).
+      Vec3 a;
+      poses_[bodies_[b].pin_platform].pointKinematics(bodies_[b].pin_local, pose.position, pose.velocity, a);
+      pin_accel_[b] = a;
+    }
   }
   for (int r : my_rods_) rodKinematics(r, x);
   for (int p = 0; p < static_cast<int>(points_.size()); ++p) {
@@ -294,7 +301,18 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
       if (!(relax_scale_[b] > 0.0)) relax_scale_[b] = relaxedMassScale(b, m);
       m *= relax_scale_[b];
     }
-    const core::Vec6 acc = m.partialPivLu().solve(f);
+    core::Vec6 acc;
+    if (body.pin_platform < 0) {
+      acc = m.partialPivLu().solve(f);
+    } else {
+      // Pinned: the reference point's acceleration is its platform's there, so the rotational
+      // rows alone are equations, alpha = Mrr^-1 (tau - Mrt a_pin), and the pin puts the rest
+      // of the force on the body: F_pin = Mtt a_pin + Mtr alpha - F.
+      const Vec3 a_pin = pin_accel_[b];
+      const Vec3 alpha = m.bottomRightCorner<3, 3>().partialPivLu().solve(f.tail<3>() - m.bottomLeftCorner<3, 3>() * a_pin);
+      acc << a_pin, alpha;
+      pin_force_[b] = m.topLeftCorner<3, 3>() * a_pin + m.topRightCorner<3, 3>() * alpha - f.head<3>();
+    }
     const int o = body_offset_[b];
     dxdt.segment<3>(o) = pose.velocity;
     quaternionRate(x.data() + o + 3, pose.omega, dxdt.data() + o + 3);
@@ -369,6 +387,9 @@ core::Vec6 System::platformMooringLoad(int k, double t) const {
     f.head<3>() += rod_load_[r].head<3>();
     f.tail<3>() += rod_load_[r].tail<3>() + arm.cross(rod_load_[r].head<3>());
   }
+  // A body pinned to it pushes back on its pin (on the rank that integrates the body).
+  for (int b : my_bodies_)
+    if (bodies_[b].pin_platform == k) f += core::wrench(-pin_force_[b], body_pose_[b].position - ref);
   return f;
 }
 

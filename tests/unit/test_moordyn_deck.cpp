@@ -207,6 +207,16 @@ ID Attachment X Y Z Mass Volume CdA Ca
     return w.find("body B1 r0 p0 y0 10 20 30 deg") != std::string::npos;
   });
   EXPECT_TRUE(said);
+  // CoupledPinned: the same body turning freely about its reference point, which rides on a
+  // held body B1_pin where the deck puts it (the coupled code's to move).
+  importDeck(replaced(deck, "1 free 5 -2 -20", "1 CoupledPinned 5 -2 -20"));
+  const system::FarmSpec pinned = io::readFarm(testfarms::tmpPath("deck.dat"));
+  ASSERT_EQ(pinned.bodies.size(), 1u);
+  ASSERT_EQ(pinned.platforms.size(), 1u);
+  EXPECT_EQ(pinned.platforms[0].name, "B1_pin");
+  EXPECT_EQ(pinned.bodies[0].pin_platform, 0);
+  EXPECT_NEAR((pinned.platforms[0].origin - Vec3(5, -2, -20)).norm(), 0.0, 1e-15);
+  EXPECT_NEAR(pinned.bodies[0].pin_local.norm(), 0.0, 1e-15);
 }
 
 TEST(MoorDynDeckError, MissingLineTypesSection) {

@@ -8,6 +8,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "TestFarms.hpp"
+#include "core/Error.hpp"
 #include "io/FarmReader.hpp"
 #include "solve/Integrator.hpp"
 #include "solve/Simulation.hpp"
@@ -555,4 +556,94 @@ TEST(Rotor, ThrustOnTheRelativeWindDampsSurgeByTheCurvesSlope) {
   VecX dx(x.size());
   sys.rhs(0.0, x, dx);
   EXPECT_NEAR(dx[o + 7], 0.0, 1e-12);
+}
+
+namespace {
+
+/// A 10 m can (50 t) hanging from a massless body pinned to a cart that accelerates at a
+/// along y, in vacuum (MoorDyn's body_tests/pinnedBody.txt, as a farm of ours).
+std::string pinnedCart(double a, double roll_deg) {
+  auto text = [](double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.17g", v);
+    return std::string(b);
+  };
+  return R"(environment: {depth: 100, water_density: 0}
+rod_types:
+  can: {diameter: 2, mass_per_length: 5000}
+bodies:
+  cart: {position: [0, 0, -5], motion: {type: tow, acceleration: [0, )" +
+         text(a) + R"(, 0, 0, 0, 0]}}
+  pendulum: {position: [0, 0, -5], orientation: [)" +
+         text(roll_deg) + R"(, 0, 0], pin: cart, mass: 0, inertia: [0, 0, 0]}
+rods:
+  can: {type: can, attachment: body, body: pendulum, end_a: [0, 0, 0], end_b: [0, 0, -10], segments: 3}
+solver: {scheme: rk4, dt: 0.001, duration: 12}
+statics: {enabled: false}
+)";
+}
+
+/// The pendulum's roll [rad] and the cart's load from it at every record.
+struct PinnedPath : solve::Observer {
+  std::vector<double> roll;
+  std::vector<core::Vec6> load;
+  void record(double t, const system::System& sys) override {
+    const Mat3& R = sys.bodyPose(0).rotation;
+    roll.push_back(std::atan2(R(2, 1), R(2, 2)));
+    load.push_back(sys.platformMooringLoad(0, t));
+  }
+};
+
+PinnedPath runPinned(double a, double roll_deg) {
+  const auto spec = io::readFarm(testfarms::writeTmp("pinned_cart.yaml", pinnedCart(a, roll_deg)));
+  system::System sys(spec);
+  VecX x = sys.initialState();
+  PinnedPath path;
+  auto rk4 = solve::makeIntegrator("rk4");
+  solve::runDynamics(sys, x, *rk4, spec.solver.dt, spec.solver.duration, 10, path);
+  return path;
+}
+
+}  // namespace
+
+TEST(Body, PinnedToAnAcceleratingCartItSwingsAboutTheTiltOfGravityAndTheAcceleration) {
+  // bodies.NAME.pin: the pendulum's reference point rides on the cart, and it turns freely
+  // about it. On a cart accelerating at a = 0.5 m/s^2 it swings from hanging straight down
+  // about the tilt atan(-a / g) of the apparent gravity, between 0 and twice that (a pendulum
+  // swings symmetrically about its rest, whatever its inertia): MoorDyn's pinned-body check,
+  // the mean roll within 0.001 rad of atan(-a / g).
+  const double a = 0.5, tilt = std::atan(-a / 9.80665);
+  const PinnedPath swing = runPinned(a, 0.0);
+  const auto [lo, hi] = std::minmax_element(swing.roll.begin(), swing.roll.end());
+  EXPECT_NEAR(0.5 * (*lo + *hi), tilt, 1e-3);  // RK4 at 1 ms: the swing's two ends to 1e-6 rad
+  EXPECT_NEAR(*hi, 0.0, 1e-6);
+  EXPECT_NEAR(*lo, 2.0 * tilt, 1e-5);
+  // Started at that tilt it stays there, and the cart carries the can's weight and pushes it
+  // along: its load from the pin is -m (0, a, g), m = 50 t (the body's reference point is the
+  // pin, so no moment).
+  const PinnedPath rest = runPinned(a, tilt * 180.0 / kPi);
+  const double m = 5000.0 * 10.0;
+  for (std::size_t i = 0; i < rest.roll.size(); ++i) {
+    ASSERT_NEAR(rest.roll[i], tilt, 1e-9) << "record " << i;
+    const core::Vec6& f = rest.load[i];
+    ASSERT_NEAR(f[0], 0.0, 1e-6 * m);
+    ASSERT_NEAR(f[1], -m * a, 1e-6 * m) << "record " << i;
+    ASSERT_NEAR(f[2], -m * 9.80665, 1e-6 * m) << "record " << i;
+    ASSERT_NEAR(f.tail<3>().norm(), 0.0, 1e-6 * m);
+  }
+}
+
+TEST(BodyError, APinNamesABodyOnAPrescribedMotionDefinedBeforeIt) {
+  std::string farm = pinnedCart(0.5, 0.0);
+  farm.replace(farm.find("pin: cart"), 9, "pin: carts");
+  try {
+    io::readFarm(testfarms::writeTmp("pinned_cart.yaml", farm));
+    FAIL() << "a pin naming no body was accepted";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("bodies.pendulum.pin: 'carts' names no body on a prescribed motion defined before this one; "
+                     "allowed: cart"),
+              std::string::npos)
+        << m;
+  }
 }
