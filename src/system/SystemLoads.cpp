@@ -382,10 +382,19 @@ core::Vec6 System::platformMooringLoad(int k, double t) const {
     if (points_[p].kind == PointKind::Coupled && points_[p].platform == k)
       f += core::wrench(pointForce(p), point_r_[p] - ref);
   for (int r = 0; r < static_cast<int>(rods_.size()); ++r) {
-    if (rods_[r].kind != model::RodKind::Coupled || rods_[r].platform != k) continue;
+    if (rods_[r].platform != k) continue;
     const Vec3 arm = rod_pose_[r].position - ref;
-    f.head<3>() += rod_load_[r].head<3>();
-    f.tail<3>() += rod_load_[r].tail<3>() + arm.cross(rod_load_[r].head<3>());
+    if (rods_[r].kind == model::RodKind::Coupled) {
+      f.head<3>() += rod_load_[r].head<3>();
+      f.tail<3>() += rod_load_[r].tail<3>() + arm.cross(rod_load_[r].head<3>());
+    } else if (rods_[r].kind == model::RodKind::Pinned && ownsRod(r)) {
+      // A pinned rod pushes on its pin with what its loads do not spend on its own motion:
+      // F - Mtt a_A - Mtr alpha (and no moment).
+      const core::Mat6& M = rod_mass_[r];
+      const model::Pose& pose = rod_pose_[r];
+      f += core::wrench(rod_rhs_[r].head<3>() - M.topLeftCorner<3, 3>() * pose.accel - M.topRightCorner<3, 3>() * pose.alpha,
+                        arm);
+    }
   }
   // A body pinned to it pushes back on its pin (on the rank that integrates the body).
   for (int b : my_bodies_)

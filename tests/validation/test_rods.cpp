@@ -331,6 +331,12 @@ TEST(Rod, PinnedRodHangsAtTheAngleOfAConstantAcceleration) {
       worst = std::max(worst, std::abs(angleOf(sys) - (-theta)));
     }
     EXPECT_LT(worst, 1e-3);
+    // The tug carries the rod through its pin: -m (a, 0, g) at the pin, no moment of its own
+    // (to 1e-3 of the weight: the angle's own drift above).
+    const double m = 80.0 * L;
+    const core::Vec6 expected = core::wrench(Vec3(-m * a, 0.0, -m * kG), sys.rodPose(0).position - sys.platforms()[0].pose(t).position);
+    EXPECT_NEAR((sys.platformMooringLoad(0, t) - expected).norm(), 0.0, 1e-3 * m * kG)
+        << sys.platformMooringLoad(0, t).transpose() << " against " << expected.transpose();
   }
   {
     // Started hanging straight down it swings about the angle: the mean of its extremes is it.
