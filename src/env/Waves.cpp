@@ -4,6 +4,8 @@
 // they and it inline rampAt().
 #include "env/Waves.hpp"
 
+#include <unsupported/Eigen/FFT>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -30,6 +32,51 @@ double waveNumber(double omega, double depth, double g) {
   return k;
 }
 
+namespace {
+
+/// The largest prime factor of n > 0.
+long largestPrimeFactor(long n) {
+  long largest = 1;
+  for (long p = 2; p * p <= n; ++p)
+    while (n % p == 0) largest = p, n /= p;
+  return n > 1 ? n : largest;
+}
+
+/// X_k = sum_n x_n e^{-i 2 pi k n / N}, k = 0 .. N-1, by Eigen's FFT (kissfft): directly where N
+/// has only small prime factors (kissfft's radices), else by Bluestein's chirp transform, a
+/// convolution done with FFTs of a power of two >= 2N - 1 (kissfft on a large prime factor
+/// is quadratic: 107998 samples, 2 x 53999, took 20 s). A 3-hour record at 10 Hz takes
+/// milliseconds either way; the direct sum took minutes.
+std::vector<std::complex<double>> dft(const std::vector<double>& x) {
+  using C = std::complex<double>;
+  const long n = static_cast<long>(x.size());
+  Eigen::FFT<double> fft;
+  std::vector<C> out;
+  if (largestPrimeFactor(n) <= 7) {
+    fft.fwd(out, x);
+    return out;
+  }
+  // e^{-i pi k^2 / N}, the angle's k^2 reduced modulo 2N so that it stays exact.
+  auto chirp = [n](long k) {
+    const double angle = kPi * static_cast<double>((k * k) % (2 * n)) / static_cast<double>(n);
+    return C(std::cos(angle), -std::sin(angle));
+  };
+  long m = 1;
+  while (m < 2 * n - 1) m *= 2;
+  std::vector<C> a(static_cast<std::size_t>(m), C(0.0, 0.0)), b(a.size(), C(0.0, 0.0)), fa, fb, conv;
+  for (long k = 0; k < n; ++k) a[static_cast<std::size_t>(k)] = x[static_cast<std::size_t>(k)] * chirp(k);
+  for (long k = 0; k < n; ++k) b[static_cast<std::size_t>(k)] = b[static_cast<std::size_t>((m - k) % m)] = std::conj(chirp(k));
+  fft.fwd(fa, a);
+  fft.fwd(fb, b);
+  for (std::size_t k = 0; k < fa.size(); ++k) fa[k] *= fb[k];
+  fft.inv(conv, fa);  // scaled by 1 / m: the circular convolution itself
+  out.resize(static_cast<std::size_t>(n));
+  for (long k = 0; k < n; ++k) out[static_cast<std::size_t>(k)] = chirp(k) * conv[static_cast<std::size_t>(k)];
+  return out;
+}
+
+}  // namespace
+
 std::vector<WaveComponent> recordComponents(const std::vector<double>& t, const std::vector<double>& eta, double start,
                                             double step, int count, double max_omega, double heading, double* mean) {
   std::vector<double> x(static_cast<std::size_t>(count));
@@ -49,15 +96,9 @@ std::vector<WaveComponent> recordComponents(const std::vector<double>& t, const 
   std::vector<WaveComponent> out;
   if (swing == 0.0) return out;  // a constant record: still water at its mean level
   const double dw = 2.0 * kPi / (count * step);
+  const std::vector<std::complex<double>> X = dft(x);
   for (int k = 1; 2 * k <= count && k * dw <= max_omega; ++k) {
-    // X_k = sum_n x_n e^{-i 2 pi k n / count}: a direct sum over the bins kept, which a cut
-    // far below the record's Nyquist frequency keeps few of. The angle's index is reduced
-    // modulo count so that it stays exact for long records.
-    double re = 0.0, im = 0.0;
-    for (int n = 0; n < count; ++n) {
-      const double angle = 2.0 * kPi * static_cast<double>((static_cast<long long>(k) * n) % count) / count;
-      re += x[n] * std::cos(angle), im -= x[n] * std::sin(angle);
-    }
+    const double re = X[static_cast<std::size_t>(k)].real(), im = X[static_cast<std::size_t>(k)].imag();
     const double a = (2 * k == count ? 1.0 : 2.0) * std::hypot(re, im) / count;
     if (a <= 1e-12 * swing) continue;  // round-off: a constant record's bins are 1e-17, not 0
     out.push_back({k * dw, a, k * dw * start - std::atan2(im, re), heading});

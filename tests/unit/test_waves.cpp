@@ -664,30 +664,34 @@ TEST(Bathymetry, BilinearOnItsGridHeldBeyondIt) {
 }
 
 TEST(Waves, RecordComponentsAreTheSamplesFourierSeries) {
-  // A record of 40 samples (even: the alternating Nyquist term has half weight) starting at
+  // A record of N samples (even: the alternating Nyquist term has half weight) starting at
   // t0 = 5 s: the components, summed, give back every sample less the mean, at t0 + n step.
-  const double step = 0.25, t0 = 5.0;
-  const int count = 40;
-  std::vector<double> t, eta;
-  for (int n = 0; n <= count; ++n) {
-    t.push_back(t0 + n * step);
-    eta.push_back(0.1 + std::sin(0.7 * n) + 0.3 * ((n % 2) ? -1.0 : 1.0) + 0.2 * std::cos(0.05 * n * n));
+  // N = 40 (2^3 x 5) takes the FFT directly, N = 106 and 2 x 1009 (large prime factors) by
+  // Bluestein's transform.
+  for (const int count : {40, 106, 2018}) {
+    const double step = 0.25, t0 = 5.0;
+    std::vector<double> t, eta;
+    for (int n = 0; n <= count; ++n) {
+      t.push_back(t0 + n * step);
+      eta.push_back(0.1 + std::sin(0.7 * n) + 0.3 * ((n % 2) ? -1.0 : 1.0) + 0.2 * std::cos(0.05 * n * n));
+    }
+    double mean = 0.0;
+    const auto comps = env::recordComponents(t, eta, t0, step, count, 1e9, 0.3, &mean);
+    double sum = 0.0;
+    for (int n = 0; n < count; ++n) sum += eta[n];
+    EXPECT_NEAR(mean, sum / count, 1e-14);
+    EXPECT_EQ(comps.size(), static_cast<std::size_t>(count / 2)) << count;  // every bin has an amplitude here
+    for (int n = 0; n < count; ++n) {
+      double series = mean;
+      for (const auto& c : comps) series += c.amplitude * std::cos(-c.omega * t[n] + c.phase);  // at x' = 0
+      // A sum of N / 2 terms of order 1 each, from transforms rounded at 1e-16 a step: 1e-12.
+      EXPECT_NEAR(series, eta[n], 1e-12) << count << " samples, sample " << n;
+    }
+    for (const auto& c : comps) EXPECT_EQ(c.heading, 0.3);
+    // max_omega keeps the bins at or below it: omega_k = 2 pi k / (count step), 5 of them
+    // below 5.5 of that spacing.
+    EXPECT_EQ(env::recordComponents(t, eta, t0, step, count, 2.0 * kPi * 5.5 / (count * step), 0.0).size(), 5u);
   }
-  double mean = 0.0;
-  const auto comps = env::recordComponents(t, eta, t0, step, count, 1e9, 0.3, &mean);
-  double sum = 0.0;
-  for (int n = 0; n < count; ++n) sum += eta[n];
-  EXPECT_NEAR(mean, sum / count, 1e-14);
-  EXPECT_EQ(comps.size(), static_cast<std::size_t>(count / 2));  // every bin has an amplitude here
-  for (int n = 0; n < count; ++n) {
-    double series = mean;
-    for (const auto& c : comps) series += c.amplitude * std::cos(-c.omega * t[n] + c.phase);  // at x' = 0
-    // A sum of 20 terms of order 1 each rounded at 1e-16: 1e-12.
-    EXPECT_NEAR(series, eta[n], 1e-12) << n;
-  }
-  for (const auto& c : comps) EXPECT_EQ(c.heading, 0.3);
-  // max_omega keeps the bins at or below it: omega_k = 2 pi k / (count step) = 0.628 k rad/s.
-  EXPECT_EQ(env::recordComponents(t, eta, t0, step, count, 2.0 * kPi * 5 / (count * step), 0.0).size(), 5u);
 }
 
 }  // namespace moorfarm
