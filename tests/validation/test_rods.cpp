@@ -721,6 +721,48 @@ TEST(Rod, AJointOfZeroLengthCarriesBendingAsTheLineWould) {
     EXPECT_NEAR((joined[i] - whole[i]).norm(), 0.0, 1e-6 * sag) << "node " << i;
   const auto folded = beamAtRest(kJointBeam, {"lines.L1.rod_ends=pinned", "lines.L2.rod_ends=pinned"});
   EXPECT_GT(-folded[10].z(), 10.0 * sag);
+  // One segment a side: the joint's axis from the far ends of the two one-segment lines (no
+  // internal node), against the whole line of two segments, its one internal node bending.
+  const auto joined1 = beamAtRest(kJointBeam, {"lines.L1.segments=1", "lines.L2.segments=1"});
+  const auto whole1 = beamAtRest(kWholeBeam, {"lines.L.segments=2"});
+  ASSERT_EQ(joined1.size(), 3u);
+  ASSERT_EQ(whole1.size(), 3u);
+  const double sag1 = -whole1[1].z();
+  EXPECT_GT(sag1, 0.0);
+  // The segments meet at phi = 6.1e-3 rad here, where the two bending energies differ by
+  // phi^2 / 16 = 2.3e-6 of themselves: 1e-5 of the 15 mm sag (measured 4.8e-6).
+  EXPECT_NEAR((joined1[1] - whole1[1]).norm(), 0.0, 1e-5 * sag1);
+}
+
+TEST(Rod, AJointLeftWithOneLineAfterAFailureLetsItSwingFree) {
+  // The beam's right half lets go of the joint at 0.5 s: the left half, stiff (EI 1e7 over
+  // 5 m), is a bar pinned at P1 whose other end, the joint, is free. The joint's axis is then
+  // the left half's own end segment, so it passes no moment: the bar swings down about P1 at
+  // its length and, in vacuum with little damping, up to nearly level on the other side
+  // (a stale axis or a clamp to the lost half would hold it or twist it).
+  const auto spec = io::readFarm(testfarms::writeTmp("beam.yaml", kJointBeam),
+                                 {"failures=[{point: J, lines: [L2], time: 0.5}]", "solver.duration=3"});
+  system::System sys(spec);
+  VecX x = sys.initialState();
+  ASSERT_TRUE(solve::solveStatics(sys, x, spec.statics, nullptr).converged);
+  struct JointPath : solve::Observer {
+    double far = 0.0, lowest = 0.0, highest_far = -1e9, radius_off = 0.0;
+    void record(double, const system::System& sys) override {
+      const Vec3 j = sys.pointPosition(0);  // J, the joint (the farm's first point)
+      radius_off = std::max(radius_off, std::abs(j.norm() - 5.0));
+      lowest = std::min(lowest, j.z());
+      if (j.x() < -4.0) highest_far = std::max(highest_far, j.z());
+      far = std::min(far, j.x());
+    }
+  } path;
+  auto rk2 = solve::makeIntegrator("rk2");
+  const double dt = solve::chooseTimeStep(spec.solver, sys, false, &x).dt;
+  solve::runDynamics(sys, x, *rk2, dt, 3.0, 1000, path);
+  ASSERT_EQ(sys.points()[0].name, "J");
+  EXPECT_LT(path.radius_off, 0.01);  // the bar keeps its 5 m (its sag and stretch: millimetres)
+  EXPECT_LT(path.lowest, -4.9);      // through the bottom
+  EXPECT_LT(path.far, -4.9);         // to the far side
+  EXPECT_GT(path.highest_far, -0.5);  // nearly level there: no moment held it back
 }
 
 TEST(RodError, AJointHasItsEndsAtOnePlaceAndIsFree) {
