@@ -319,6 +319,18 @@ model::LineType readLineType(const Field& f, const std::string& name) {
     else
       t.BA = ba.number(k["BA"].range);
   }
+  if (t.viscoelastic()) {
+    if (!t.EA_table.empty()) f["EA"].fail("a viscoelastic line (EA_dynamic given) needs EA as a number, its static stiffness");
+    if (!(t.EA_dynamic > t.EA))
+      f["EA_dynamic"].fail("the dynamic stiffness must be above the static one, EA = " + keys::num(t.EA) + " N");
+    if (!t.BA_table.empty() || t.BA < 0.0)
+      f["BA"].fail("a viscoelastic line needs BA as a number >= 0 [N s] (the static branch's damping), not a table "
+                   "or a damping ratio");
+    if (!(t.BA + t.BA_dynamic > 0.0))
+      f["BA_dynamic"].fail("a viscoelastic line needs damping in a branch: BA + BA_dynamic > 0");
+  } else if (f.has("EA_dynamic_slope") || f.has("BA_dynamic")) {
+    f[f.has("BA_dynamic") ? "BA_dynamic" : "EA_dynamic_slope"].fail("only a viscoelastic line (EA_dynamic > 0) has it");
+  }
   return t;
 }
 

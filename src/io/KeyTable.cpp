@@ -242,6 +242,20 @@ std::vector<Section> rows() {
           bound(number("breaking_strength", "N", nonNegative("N"), 0.0, "0",
                  "minimum breaking load: with `breaking.enabled`, the line breaks where its tension first exceeds "
                  "`breaking.scale` x this (0: not given, never breaks)"), &model::LineType::breaking_strength),
+          bound(number("EA_dynamic", "N", nonNegative("N"), 0.0, "0 (elastic)",
+                       "viscoelastic: the dynamic stiffness of a fibre rope, above `EA` (then the static stiffness). "
+                       "Each segment is a static branch (a spring with `BA` in parallel) in series with a dynamic "
+                       "one (this spring, plus `EA_dynamic_slope` x the mean tension, with `BA_dynamic` in "
+                       "parallel), the static branch's spring set so that the two in series are `EA`: slow loads see "
+                       "`EA`, fast ones up to the dynamic stiffness. Needs `EA` and `BA` numbers"),
+                &model::LineType::EA_dynamic),
+          bound(number("EA_dynamic_slope", "-", non_negative, 0.0, "0",
+                       "viscoelastic: the dynamic stiffness gained per newton of the static branch's tension (a "
+                       "rope's mean-load dependence, EA_d = alpha MBL + beta T_mean: this is beta)"),
+                &model::LineType::EA_dynamic_slope),
+          bound(number("BA_dynamic", "N s", nonNegative("N s"), 0.0, "0",
+                       "viscoelastic: the damping in parallel with the dynamic spring; `BA` + this must be > 0"),
+                &model::LineType::BA_dynamic),
       }});
   t.push_back(Section{
       "rod_types.NAME",

@@ -266,9 +266,13 @@ Curve DeckReader::curve(const Row& r, std::size_t i, const char* column) const {
     c.number = t;
     return c;
   }
-  if (t.find('|') != std::string::npos || upper(t).rfind("SYROPE:", 0) == 0)
-    fail(r, i, std::string(column) + " '" + t + "': viscoelastic ('|'-separated) and Syrope line models are not "
-                                                "supported by moorfarm; give one number or a table file");
+  if (upper(t).rfind("SYROPE:", 0) == 0)
+    fail(r, i, std::string(column) + " '" + t + "': Syrope lines (a rope's working curves) are not supported by "
+                                                "moorfarm; give one number, a table file, or a viscoelastic "
+                                                "'static|dynamic' stiffness");
+  if (t.find('|') != std::string::npos)
+    fail(r, i, std::string(column) + " '" + t + "': '|'-separated values are a viscoelastic line's, given in EA "
+                                                "(then BA may be 'static|dynamic' too)");
   // A table file, as MoorDyn reads it: three header lines, then "x y" rows.
   const std::string path = (std::filesystem::path(base_dir_) / t).string();
   if (const std::string problem = inputFileProblem(path); !problem.empty())

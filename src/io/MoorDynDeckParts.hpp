@@ -63,6 +63,9 @@ struct LineTypeDef {
   std::string name;
   std::string d, w, EI, Cd, Ca, CdAx, CaAx;
   Curve EA, BA;
+  /// Viscoelastic (EA 'static|dynamic' or 'static|alphaMBL|beta', BA 'static|dynamic'):
+  /// EA_dynamic, EA_dynamic_slope and BA_dynamic in moorfarm's terms (empty: elastic).
+  std::string ea_dynamic, ea_slope, ba_dynamic;
 };
 
 struct RodTypeDef {

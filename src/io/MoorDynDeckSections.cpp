@@ -63,8 +63,26 @@ void DeckReader::readLineTypes() {
   for (const Row& r : namedRows(Sec::LineTypes, {10, 11, 13}, "line type")) {
     LineTypeDef t;
     t.name = objectName(r, 0, "line type");
-    t.EA = curve(r, 3, "EA");
-    t.BA = curve(r, 4, "BA/-zeta");
+    // A viscoelastic rope's EA is 'static|dynamic' (a constant dynamic stiffness) or
+    // 'static|alphaMBL|beta' (EA_d = alphaMBL + beta x the mean tension), its BA
+    // 'static|dynamic' (a single BA: the static branch's).
+    const std::string& ea_text = r.fields[3].text;
+    if (ea_text.find('|') != std::string::npos && upper(ea_text).rfind("SYROPE:", 0) != 0) {
+      const auto ea = barList(r, 3, "EA", {2, 3});
+      t.EA.number = ea[0], t.ea_dynamic = ea[1], t.ea_slope = ea.size() == 3 ? ea[2] : "0";
+      const double s = std::strtod(ea[0].c_str(), nullptr), d = std::strtod(ea[1].c_str(), nullptr);
+      if (!(s > 0.0) || !(d > s))
+        fail(r, 3, "EA '" + ea_text + "': a viscoelastic line needs its static stiffness > 0 and its dynamic one "
+                                    "(alphaMBL) above it");
+      const auto ba = barList(r, 4, "BA", {1, 2});
+      t.BA.number = ba[0], t.ba_dynamic = ba.size() == 2 ? ba[1] : "0";
+      if (std::strtod(ba[0].c_str(), nullptr) < 0.0 || std::strtod(t.ba_dynamic.c_str(), nullptr) < 0.0)
+        fail(r, 4, "BA '" + r.fields[4].text + "': a viscoelastic line's damping is given in N s (>= 0), not as a "
+                                               "damping ratio");
+    } else {
+      t.EA = curve(r, 3, "EA");
+      t.BA = curve(r, 4, "BA/-zeta");
+    }
     // The numbers, by column (each >= 0).
     for (auto [value, column, name] : {std::tuple{&t.d, 1, "Diam"}, {&t.w, 2, "Mass/m"},
                                        {&t.EI, 5, "EI (a bending-stiffness table is not supported: give one number)"},

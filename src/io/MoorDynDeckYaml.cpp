@@ -154,6 +154,8 @@ std::string DeckReader::emit() const {
     y << YAML::Key << "BA" << YAML::Value;
     emitCurve(y, t.BA);
     putAll(y, {{"EI", t.EI}, {"Cd", t.Cd}, {"Ca", t.Ca}, {"CdAx", t.CdAx}, {"CaAx", t.CaAx}});
+    if (!t.ea_dynamic.empty())
+      putAll(y, {{"EA_dynamic", t.ea_dynamic}, {"EA_dynamic_slope", t.ea_slope}, {"BA_dynamic", t.ba_dynamic}});
     y << YAML::EndMap;
   }
   if (!line_types_.empty()) y << YAML::EndMap;

@@ -389,7 +389,9 @@ MOORFARM_HOT void Line::evaluateSegments(const Vec3& rA, const Vec3& vA, const V
   double* __restrict rate = rate_.data();
   double* __restrict ten = ten_.data();
   const bool linear_ea = type_.EA_table.empty(), linear_ba = type_.BA_table.empty();
-  const double ea = linear_ea ? type_.EA : 0.0, ba = linear_ba ? damping_ba_ : 0.0;
+  // A viscoelastic line with its states: the segments' tension below (else at EA).
+  const bool visco = visco_ != nullptr;
+  const double ea = linear_ea && !visco ? type_.EA : 0.0, ba = linear_ba && !visco ? damping_ba_ : 0.0;
   const double inv_l0 = inv_l0_;
 #pragma omp simd
   for (int i = 0; i < n; ++i) {
@@ -410,6 +412,46 @@ MOORFARM_HOT void Line::evaluateSegments(const Vec3& rA, const Vec3& vA, const V
     for (int i = 0; i < n; ++i) ten[i] += axialTension(strain[i]);
   if (!linear_ba)
     for (int i = 0; i < n; ++i) ten[i] += type_.BA_table(rate[i]);
+  if (visco_ != nullptr) {
+    // Viscoelastic: the static branch (EA_1, BA in parallel) at strain e1 in series with the
+    // dynamic one (EA_2, BA_dynamic) at e - e1 carry one force, which sets the flow between
+    // them, (BA + BA_d) e1' = EA_2 e - (EA_1 + EA_2) e1 + BA_d e'; the tension is the static
+    // branch's, EA_1 e1 (none while the segment is slack) + BA e1'.
+    const double ba_s = type_.BA, ba_d = type_.BA_dynamic, inv = 1.0 / (ba_s + ba_d);
+    for (int i = 0; i < n; ++i) {
+      const double e1 = visco_[i], ea2 = dynamicEA(e1), ea1 = ea2 * type_.EA / (ea2 - type_.EA);
+      const double flow = (ea2 * strain[i] - (ea1 + ea2) * e1 + ba_d * rate[i]) * inv;
+      visco_rate_[i] = flow;
+      ten[i] = (strain[i] >= 0.0 ? ea1 * e1 : 0.0) + ba_s * flow;
+    }
+  }
+}
+
+double Line::dynamicEA(double e1) const {
+  // EA_2 = EA_d + slope T_mean with T_mean = EA_1 e1 and EA_1 = EA_2 EA / (EA_2 - EA): the
+  // larger root of EA_2^2 - (EA + EA_d + slope EA e1) EA_2 + EA_d EA = 0 (EA_d alone without a
+  // slope; a branch in compression has no mean tension).
+  const double ea = type_.EA, ead = type_.EA_dynamic;
+  if (!(type_.EA_dynamic_slope > 0.0) || e1 <= 0.0) return ead;
+  const double b = ea + ead + type_.EA_dynamic_slope * ea * e1;
+  return 0.5 * (b + std::sqrt(b * b - 4.0 * ead * ea));
+}
+
+void Line::settleVisco(double* e1) const {
+  // At rest the flow stops: e1 = EA_2 e / (EA_1 + EA_2) = (EA / EA_1) e, EA_1 and EA_2 at e1
+  // (a fixed point: with a slope they grow with the mean tension; it contracts fast, as EA_1
+  // changes little with e1).
+  for (int i = 0; i < n_; ++i) {
+    double x = len_[i];
+    for (int it = 0; it < 100; ++it) {
+      const double ea2 = dynamicEA(x), ea1 = ea2 * type_.EA / (ea2 - type_.EA);
+      const double next = ea2 * len_[i] / (ea1 + ea2);
+      const bool done = std::abs(next - x) <= 1e-15 * std::abs(next);
+      x = next;
+      if (done) break;
+    }
+    e1[i] = x;
+  }
 }
 
 void Line::evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& vB,

@@ -43,7 +43,21 @@ class Line {
   int segments() const { return n_; }
   int internalNodes() const { return n_ - 1; }
   /// Doubles this line owns in the state vector: positions then velocities of internal nodes.
-  int stateSize() const { return 6 * (n_ - 1); }
+  /// The line's states: its internal nodes' positions and velocities (nodeStateSize), then a
+  /// viscoelastic line's static-branch strain per segment (viscoStates).
+  int stateSize() const { return nodeStateSize() + viscoStates(); }
+  int nodeStateSize() const { return 6 * (n_ - 1); }
+  int viscoStates() const { return type_.viscoelastic() ? n_ : 0; }
+  /// A viscoelastic line's static-branch strains (viscoStates() of them) for the next
+  /// evaluate(), and where it writes their rates; null (the default, and the static solve):
+  /// every segment at its static stiffness EA.
+  void setViscoState(const double* strain, double* rate) { visco_ = strain, visco_rate_ = rate; }
+  /// The static-branch strains of a line at rest in the shape of the last evaluate(): the
+  /// share of each segment's strain that leaves no flow between the branches.
+  void settleVisco(double* strain) const;
+  /// The dynamic spring's stiffness EA_2 [N] with the static branch at strain e1, and the
+  /// static branch's EA_1 that puts the two in series at EA.
+  double dynamicEA(double e1) const;
   double unstretchedLength() const { return length_; }
   double segmentLength() const { return l0_; }
 
@@ -175,7 +189,9 @@ class Line {
   double time_ = 0.0;
   bool waves_on_ = true;
   bool has_drag_, has_added_axial_, has_seabed_, has_current_, has_bending_;
-  bool on_bathymetry_ = false;  // the seabed is a bathymetry's surface: contact in addBathymetryContact
+  bool on_bathymetry_ = false;
+  const double* visco_ = nullptr;  // setViscoState
+  double* visco_rate_ = nullptr;  // the seabed is a bathymetry's surface: contact in addBathymetryContact
   bool evaluated_ = false, grounded_ = false;
   bool surfaced_ = false;  // some node was not wholly wet in the last evaluation
   double min_wet_ = 1.0;   // the smallest node wet fraction then

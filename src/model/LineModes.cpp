@@ -73,13 +73,29 @@ void Line::appendModes(std::vector<Mode>& out, bool seabed, bool provisional, do
   // softer piece leaves the highest mode overdamped, and its fast real root, -omega (zeta +
   // sqrt(zeta^2 - 1)), is the faster the softer the spring (a taut polyester table at 5 %
   // strain, slope 0.74 of the steepest: unstable at 0.83 of the steepest slope's rk2 limit).
+  // A viscoelastic line: its segment's stiffness at frequency w is E1 E2 / (E1 + E2), E1 = EA_1
+  // + i w BA, E2 = EA_2 + i w BA_d: EA plus the dashpot (BA EA_2^2 + BA_d EA_1^2) / (EA_1 +
+  // EA_2)^2 at low frequencies, the spring (EA_1 BA_d^2 + EA_2 BA^2) / (BA + BA_d)^2 with the
+  // dashpots in series, BA BA_d / (BA + BA_d), at high ones, where the branch's top modes are.
+  // Both are sampled (EA_2 at its largest, at twice the line's largest strain now, for a
+  // mean-load slope; EA_1 at its largest, with EA_2 at its least), and the flow between the
+  // branches with the strain held, -(EA_1 + EA_2) / (BA + BA_d), a real mode.
   const double ea = type_.maxAxialStiffness();
-  std::vector<double> slopes{ea};
+  std::vector<std::pair<double, double>> slopes{{ea, segmentDamping()}};  // spring [N], dashpot [N s / m]
   if (!type_.EA_table.empty() && evaluated_ && n_ >= 2)
     for (const double slope : type_.EA_table.slopesOver(std::max(0.0, len_.minCoeff()), std::max(0.0, len_.maxCoeff())))
-      if (slope > 0.0 && slope < ea) slopes.push_back(slope);
+      if (slope > 0.0 && slope < ea) slopes.push_back({slope, segmentDamping()});
+  if (type_.viscoelastic()) {
+    const double ea2 = dynamicEA(evaluated_ ? 2.0 * std::max(0.0, len_.maxCoeff()) : 0.0);
+    const double ea1 = type_.EA_dynamic * type_.EA / (type_.EA_dynamic - type_.EA);
+    const double ba = type_.BA, bad = type_.BA_dynamic, sum = ba + bad;
+    const double low = (ba * ea2 * ea2 + bad * ea1 * ea1) / ((ea1 + ea2) * (ea1 + ea2));
+    const double k_high = (ea1 * bad * bad + ea2 * ba * ba) / (sum * sum), c_high = ba * bad / sum;
+    slopes = {{type_.EA, low * inv_l0_}, {k_high, c_high * inv_l0_}};
+    out.push_back({{-(ea1 + dynamicEA(0.0)) / sum, 0.0}, "viscoelastic flow"});
+  }
   if (ea > 0.0 && n_ >= 2) {
-    const double m = m_iso + m_ax, c = segmentDamping();
+    const double m = m_iso + m_ax;
     bool slack = recoil_speed > 0.0 || !evaluated_;
     if (!slack) {
       const double most = ten_.maxCoeff();
@@ -87,7 +103,7 @@ void Line::appendModes(std::vector<Mode>& out, bool seabed, bool provisional, do
         slack = (!provisional && len_[i] <= 0.0) || (most > 0.0 && ten_[i] < 0.1 * most);
     }
     const int samples = std::min(n_, 24);
-    for (const double slope : slopes) {
+    for (const auto& [slope, c] : slopes) {
       const double k = slope * inv_l0_;
       for (int j = 1; j <= samples; ++j) {
         const double s = j == samples ? 1.0 : std::sin(0.5 * kPi * j / samples);
@@ -96,6 +112,7 @@ void Line::appendModes(std::vector<Mode>& out, bool seabed, bool provisional, do
         out.push_back({oscillatorEigenvalue(omega, zeta), c_f > 0.0 ? "axial stiffness with seabed friction" : "axial stiffness"});
       }
     }
+    const double c = slopes.front().second;
     if (slack && c + c_f > 0.0) out.push_back({{-(4.0 * c + c_f) / m, 0.0}, "axial damping of slack segments"});
   }
   // Across the line: with the nodes' transverse mass (added mass included), tension T and

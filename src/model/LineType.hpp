@@ -22,6 +22,14 @@ struct LineType {
   double CaAx = 0.0;     ///< tangential added-mass coefficient [-]
   double EI = 0.0;       ///< bending stiffness [N m^2]; 0 means no bending
   double breaking_strength = 0.0;  ///< minimum breaking load [N]; 0 means not given
+  /// Viscoelastic (EA_dynamic > 0): each segment is a static branch, a spring EA_1 with BA in
+  /// parallel, in series with a dynamic one, the spring EA_2 = EA_dynamic + EA_dynamic_slope x
+  /// the static branch's tension with BA_dynamic in parallel; EA_1 makes the two springs in
+  /// series EA, the static stiffness. The static branch's stretch is a state of the segment.
+  double EA_dynamic = 0.0;        ///< [N]; 0: elastic
+  double EA_dynamic_slope = 0.0;  ///< [-]: dynamic stiffness gained per newton of mean tension
+  double BA_dynamic = 0.0;        ///< [N s]
+  bool viscoelastic() const { return EA_dynamic > 0.0; }
 
   /// Largest tangent axial stiffness the line can reach [N]: EA, or the table's steepest slope.
   double maxAxialStiffness() const { return EA_table.empty() ? EA : EA_table.maxSlope(); }

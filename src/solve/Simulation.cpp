@@ -117,6 +117,7 @@ RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, doub
                       double duration, long output_every, Observer& observer, double t_start,
                       const GuardOptions& guard) {
   RunResult r;
+  sys.settleViscoStates(x);  // a viscoelastic line starts at rest in its shape (once per System)
   // The step, and the clock and record schedule kept in whole steps of it: a change of step
   // (GuardOptions::adapt) starts a new stretch at the time it happens.
   double dt = dt0, t_stretch = t_start;

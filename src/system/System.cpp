@@ -304,7 +304,7 @@ void System::semiImplicitStep(VecX& x, const VecX& dxdt, double dt) const {
     x.segment(o + half, half) += dt * dxdt.segment(o + half, half);
     x.segment(o, half) += dt * x.segment(o + half, half);
   };
-  for (int k : my_lines_) advance(line_offset_[k], lines_[k].stateSize() / 2);
+  for (int k : my_lines_) advance(line_offset_[k], lines_[k].nodeStateSize() / 2);
   for (int p : free_points_) advance(point_offset_[p], 3);
   // A rigid object: position (if it has one) and quaternion at o, velocities after them.
   auto advanceRigid = [&](int o, bool translates) {
@@ -325,7 +325,7 @@ void System::semiImplicitStep(VecX& x, const VecX& dxdt, double dt) const {
 
 void System::zeroVelocities(VecX& x) const {
   for (int k : my_lines_) {
-    const int half = lines_[k].stateSize() / 2;
+    const int half = lines_[k].nodeStateSize() / 2;
     x.segment(line_offset_[k] + half, half).setZero();
   }
   for (int p : free_points_) x.segment<3>(point_offset_[p] + 3).setZero();
@@ -336,6 +336,21 @@ void System::zeroVelocities(VecX& x) const {
   }
 }
 
+void System::settleViscoStates(VecX& x) {
+  if (visco_settled_) return;
+  visco_settled_ = true;
+  // Every rank alike (the evaluation below is collective): any viscoelastic line in the farm.
+  if (std::none_of(lines_.begin(), lines_.end(), [](const model::Line& l) { return l.viscoStates() > 0; })) return;
+  // The lines' strains in these shapes, each segment at its static stiffness.
+  const bool was_static = static_;
+  static_ = true;
+  VecX d(x.size());
+  rhs(time_, x, d);
+  static_ = was_static;
+  for (int k : my_lines_)
+    if (lines_[k].viscoStates() > 0) lines_[k].settleVisco(x.data() + line_offset_[k] + lines_[k].nodeStateSize());
+}
+
 double System::kineticEnergy(const VecX& x) {
   // One value per object, keyed by kind and index, summed in that order on every partition.
   std::vector<long long> keys;
@@ -343,7 +358,7 @@ double System::kineticEnergy(const VecX& x) {
   const long long kind = 1LL << 40;
   for (int k : my_lines_) {
     const model::Line& line = lines_[k];
-    const int half = line.stateSize() / 2;
+    const int half = line.nodeStateSize() / 2;
     const double m = line.type().mass_per_length * line.segmentLength();
     keys.push_back(k);
     values.push_back(0.5 * m * x.segment(line_offset_[k] + half, half).squaredNorm());
@@ -394,7 +409,7 @@ double System::maxAccelerationHere(const VecX& dxdt, int* index) const {
     }
   };
   for (int k : my_lines_) {
-    const int half = lines_[k].stateSize() / 2;
+    const int half = lines_[k].nodeStateSize() / 2;
     scan(line_offset_[k] + half, half / 3);
   }
   for (int p : free_points_) scan(point_offset_[p] + 3, 1);

@@ -101,6 +101,11 @@ class System {
   void semiImplicitStep(VecX& x, const VecX& dxdt, double dt) const;
   /// Set every velocity in x to zero.
   void zeroVelocities(VecX& x) const;
+  /// Viscoelastic lines: set their static-branch strains in x to those of the lines at rest
+  /// in the shapes x holds (no flow between the branches), once per System: the dynamics start
+  /// from there (solve::runDynamics calls it; later calls, a run going on from a kept state,
+  /// leave x alone).
+  void settleViscoStates(VecX& x);
   /// Kinetic energy of the state's own DOFs with their isotropic masses [J], over all ranks
   /// (collective; summed in object order, so the same on any partition).
   double kineticEnergy(const VecX& x);
@@ -294,6 +299,7 @@ class System {
   // Pinned bodies: the pin's acceleration (its platform's motion there) and the force the pin
   // puts on the body, from the last evaluation.
   std::vector<Vec3> pin_accel_, pin_force_;
+  bool visco_settled_ = false;  // settleViscoStates has run
   std::vector<std::vector<int>> body_rods_;    // rods fixed or pinned to each body, in index order
 
   // Rods: state offset (-1 for fixed, coupled and body rods), pose of end A, the rotation of

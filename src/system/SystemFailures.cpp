@@ -232,7 +232,7 @@ void System::splitLine(int k, int s, VecX& x) {
   const int r = reported_of_[k];
   const int pa = break_points_[r][0], pb = break_points_[r][1];
   const bool mine = ownsLine(k);
-  const int o = line_offset_[k], half = old.stateSize() / 2;
+  const int o = line_offset_[k], half = old.nodeStateSize() / 2;
   Vec3 rs = Vec3::Constant(std::nan("")), vs = rs;
   if (mine) rs = x.segment<3>(o + 3 * (s - 1)), vs = x.segment<3>(o + half + 3 * (s - 1));
 
@@ -292,7 +292,7 @@ void System::splitLine(int k, int s, VecX& x) {
     if (rod_offset_[j] >= 0)
       x.segment(rod_offset_[j], rodStateSize(rods_[j])) = prev.segment(prev_rod_offset[j], rodStateSize(rods_[j]));
   auto copyNodes = [&](int dst_line, int src_first, int count) {  // internal nodes, pos and vel
-    const int dst = line_offset_[dst_line], dhalf = lines_[dst_line].stateSize() / 2;
+    const int dst = line_offset_[dst_line], dhalf = lines_[dst_line].nodeStateSize() / 2;
     x.segment(dst, 3 * count) = prev.segment(o + 3 * src_first, 3 * count);
     x.segment(dst + dhalf, 3 * count) = prev.segment(o + half + 3 * src_first, 3 * count);
   };
@@ -304,6 +304,11 @@ void System::splitLine(int k, int s, VecX& x) {
   if (mine) {
     copyNodes(k, 0, s - 1);       // old internal nodes 1 .. s-1
     copyNodes(kb, s, n - s - 1);  // old internal nodes s+1 .. N-1
+    if (old.viscoStates() > 0) {  // segments 0 .. s-1 and s .. N-1 keep their states
+      const int from = o + old.nodeStateSize();
+      x.segment(line_offset_[k] + lines_[k].nodeStateSize(), s) = prev.segment(from, s);
+      x.segment(line_offset_[kb] + lines_[kb].nodeStateSize(), n - s) = prev.segment(from + s, n - s);
+    }
   }
   for (int p : free_points_) x.segment<6>(point_offset_[p]) = prev.segment<6>(prev_point_offset[p]);
   activatePoint(pa, rs, vs, x);

@@ -184,7 +184,7 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
     model::Line& line = lines_[k];
     line.setClock(t, !static_);  // the static solve is in still water
     const int o = line_offset_[k];
-    const int half = line.stateSize() / 2;
+    const int half = line.nodeStateSize() / 2;
     const int a = line_end_a_[k], b = line_end_b_[k];
     if (line.type().EI > 0.0) {
       // Ends on rod ends are clamped along the rod's axis, leaving it outwards (end A) or
@@ -202,6 +202,12 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
       };
       const bool ca = clamped(a, joint_side_a_[k], false, dir_a), cb = clamped(b, joint_side_b_[k], true, dir_b);
       line.setClamps(ca ? &dir_a : nullptr, cb ? &dir_b : nullptr);
+    }
+    // A viscoelastic line's states follow its nodes' (the static solve: at its static EA).
+    const int visco = line.viscoStates();
+    if (visco > 0) {
+      if (static_) dxdt.segment(o + 2 * half, visco).setZero();
+      line.setViscoState(static_ ? nullptr : x.data() + o + 2 * half, static_ ? nullptr : dxdt.data() + o + 2 * half);
     }
     line.evaluate(point_r_[a], point_v_[a], point_r_[b], point_v_[b], x.data() + o,
                   x.data() + o + half, dxdt.data() + o + half);

@@ -153,9 +153,10 @@ bool System::diverged(const VecX& x, double limit, bool unstable_here) {
 
 std::string System::describeStateIndex(int i, int* node) const {
   for (int k = 0; k < static_cast<int>(lines_.size()); ++k) {
-    const int o = line_offset_[k], size = lines_[k].stateSize();
+    const int o = line_offset_[k], size = lines_[k].stateSize(), nodes = lines_[k].nodeStateSize();
     if (i >= o && i < o + size) {
-      *node = 1 + ((i - o) % (size / 2)) / 3;  // internal nodes are numbered from 1
+      // Internal nodes are numbered from 1; a viscoelastic segment's state after them: 0.
+      *node = i - o < nodes ? 1 + ((i - o) % (nodes / 2)) / 3 : 0;
       return "line " + lines_[k].name();
     }
   }

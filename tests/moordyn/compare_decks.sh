@@ -136,6 +136,11 @@ run_case wavekin_2_curr2_apart wavekin_2/wavekin_2_curr2_apart.txt 20 0.5 "--dt 
 run_case wavekin_3_curr5 wavekin_2/wavekin_3_curr5.txt 14 0.5 "--dt 0.0009" "--set solver.dt=0.0009"
 run_case dynamic_currents wavekin_3/test_dynamic_currents.txt 20 0.5 "--dt 0.0001" ""
 run_case currents_4d wavekin_4/hanging_lines.txt 14 0.5 "--dt 0.0004" "--set solver.dt=0.0004"
+# A viscoelastic rope (polyester/visco.txt: EA static|alphaMBL|beta, BA static|dynamic), one
+# segment to a coupled fairlead surging 5 cm over 10 s at a mean strain of 0.95. MoorDyn starts
+# its static branch at the whole stretch (a transient of a few of its 6 s time constants),
+# moorfarm at rest in the stretch: compared once that transient is gone, 80-120 s.
+run_case visco polyester/visco.txt 120 0.5 "--no-ic --surge 0.05 10 -90" "--no-ic --surge 0.05 10 -90 --from 80"
 # A seabed from a file (SeafloorFile: a plane rising 0.2 m a metre in x, imported with
 # contact: vertical, MoorDyn's). The pendulum deck's 10 kg mass starts on the slope at the end
 # of a slack, neutrally buoyant line and rests there on its end node's contact; with

@@ -2,8 +2,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <complex>
 
 #include "TestFarms.hpp"
+#include "io/FarmReader.hpp"
+#include "solve/Integrator.hpp"
 #include "solve/Simulation.hpp"
 #include "system/System.hpp"
 
@@ -488,4 +491,128 @@ TEST(Line, EndAndInternalNodesCarryOneLoadDefinition) {
     EXPECT_GT(std::hypot(f.x(), f.y()), 1.0) << place.name;
     if (std::string(place.name) == "seabed") EXPECT_GT(f.z(), 0.0) << "the seabed holds the line up";
   }
+}
+
+namespace {
+
+/// A one-segment viscoelastic rope (MoorDyn's polyester/visco.txt numbers, constant dynamic
+/// stiffness: EA 1.424e8 N static, 1.586e8 N dynamic, BA 4e9 N s, BA_dynamic 1.1e7 N s)
+/// from a fixed point to a ship's point 1.01 m away, stretched 1 % at rest; the ship surges
+/// by `amplitude` m over `period` s.
+std::string viscoRope(double amplitude, double period, const std::string& extra = "") {
+  return R"(environment: {depth: 100, water_density: 0}
+line_types:
+  rope: {diameter: 0.1438, mass_per_length: 22.42, EA: 1.424e8, BA: 4.0e9, EA_dynamic: 1.586e8, BA_dynamic: 1.1e7)" +
+         extra + R"(}
+bodies:
+  ship: {position: [0, 0, 0], motion: {type: harmonic, amplitude: [)" +
+         std::to_string(amplitude) + R"(, 0, 0, 0, 0, 0], period: [)" + std::to_string(period) + R"(, 0, 0, 0, 0, 0]}}
+points:
+  A: {type: fixed, position: [0, 0, -10]}
+  F: {type: body, body: ship, position: [1.01, 0, -10]}
+lines:
+  L: {type: rope, length: 1.0, segments: 1, end_a: A, end_b: F}
+statics: {enabled: false}
+)";
+}
+
+struct SegmentTension : solve::Observer {
+  std::vector<double> t, tension;
+  void record(double time, const system::System& sys) override {
+    t.push_back(time);
+    tension.push_back(sys.lines()[0].segmentTension(0));
+  }
+};
+
+SegmentTension runVisco(const std::string& farm, double duration, double dt) {
+  const auto spec = io::readFarm(testfarms::writeTmp("visco.yaml", farm));
+  system::System sys(spec);
+  VecX x = sys.initialState();
+  SegmentTension log;
+  auto rk4 = solve::makeIntegrator("rk4");
+  solve::runDynamics(sys, x, *rk4, dt, duration, 10, log);
+  return log;
+}
+
+}  // namespace
+
+TEST(Line, AViscoelasticSegmentAnswersAHarmonicStretchWithItsComplexStiffness) {
+  // The static branch (EA_1 with BA) in series with the dynamic one (EA_2 with BA_dynamic):
+  // under a strain e_m + e_a sin(w t) the tension settles (time constant (BA + BA_d) / (EA_1 +
+  // EA_2) = 2.6 s) to EA e_m + |E*| e_a sin(w t + arg E*), E* = E1 E2 / (E1 + E2) with E1 =
+  // EA_1 + i w BA, E2 = EA_2 + i w BA_d, EA_1 = EA_2 EA / (EA_2 - EA). It starts settled at e_m (at rest
+  // there, its tension EA e_m, the static stiffness's).
+  const double ea = 1.424e8, ea2 = 1.586e8, ba = 4.0e9, bad = 1.1e7, ea1 = ea2 * ea / (ea2 - ea);
+  for (const double period : {5.0, 200.0}) {
+    const double w = 2.0 * kPi / period, e_m = 0.01, e_a = 0.002;
+    const std::complex<double> E1(ea1, w * ba), E2(ea2, w * bad), E = E1 * E2 / (E1 + E2);
+    const auto log = runVisco(viscoRope(e_a, period), 60.0 + 3.0 * period, 1e-3);
+    // At t = 0 the branches are settled at e_m and the ship already moves (e' = e_a w): the
+    // two dashpots in series add BA BA_d / (BA + BA_d) e'.
+    const double start = ea * e_m + ba * bad / (ba + bad) * e_a * w;
+    EXPECT_NEAR(log.tension.front(), start, 1e-9 * start);
+    double worst = 0.0;
+    for (std::size_t i = 0; i < log.t.size(); ++i) {
+      if (log.t[i] < 60.0) continue;  // e^(-60 / 2.6): the start's transient is gone
+      const double expected = ea * e_m + std::abs(E) * e_a * std::sin(w * log.t[i] + std::arg(E));
+      worst = std::max(worst, std::abs(log.tension[i] - expected));
+    }
+    // RK4 at 1 ms against a 2.6 s time constant: 2.3e-12 of the 3e5 N swing (measured) is
+    // RK4's error and rounding; 1e-9 leaves room for another compiler's.
+    EXPECT_LT(worst, 1e-9 * std::abs(E) * e_a) << "period " << period << ": |E*| " << std::abs(E) << " N, arg "
+                                                << std::arg(E);
+  }
+  // A fast stretch sees up to the dynamic branch, a slow one the static stiffness: |E*| at 5 s
+  // is within 1 % of EA_2 (the static branch's dashpot locks it), at 200 s above EA by more.
+  const std::complex<double> fast = [&] {
+    const double w = 2.0 * kPi / 5.0;
+    const std::complex<double> E1(ea1, w * ba), E2(ea2, w * bad);
+    return E1 * E2 / (E1 + E2);
+  }();
+  EXPECT_NEAR(std::abs(fast), ea2, 0.01 * ea2);
+}
+
+TEST(Line, AViscoelasticSegmentStiffensWithItsMeanTensionAsItsEquationSays) {
+  // EA_dynamic_slope: the dynamic spring is EA_d + slope x the static branch's tension T_m =
+  // EA_1 e1, EA_1 = EA_2 EA / (EA_2 - EA) (MoorDyn's mean-load model, visco.txt's numbers:
+  // EA_d 1.586e8 N, slope 0.4). The segment's tension against the same equations integrated
+  // here on their own, EA_2 found by iterating its definition (the line solves the quadratic):
+  // (BA + BA_d) e1' = EA_2 e - (EA_1 + EA_2) e1 + BA_d e', T = EA_1 e1 + BA e1', the strain
+  // the ship's surge makes, e = 0.01 + 0.004 sin(w t) over a 5 s period.
+  const double ea = 1.424e8, ead = 1.586e8, slope = 0.4, ba = 4.0e9, bad = 1.1e7;
+  const double w = 2.0 * kPi / 5.0, e_m = 0.01, e_a = 0.004;
+  auto dynamic = [&](double e1) {
+    double ea2 = ead;
+    for (int i = 0; i < 200 && e1 > 0.0; ++i) ea2 = ead + slope * (ea2 * ea / (ea2 - ea)) * e1;
+    return ea2;
+  };
+  auto flow = [&](double t, double e1, double& tension) {
+    const double e = e_m + e_a * std::sin(w * t), de = e_a * w * std::cos(w * t);
+    const double ea2 = dynamic(e1), ea1 = ea2 * ea / (ea2 - ea);
+    const double r = (ea2 * e - (ea1 + ea2) * e1 + bad * de) / (ba + bad);
+    tension = ea1 * e1 + ba * r;
+    return r;
+  };
+  // Settled at e_m: e1 = (EA / EA_1(e1)) e_m, by iteration.
+  double e1 = e_m;
+  for (int i = 0; i < 200; ++i) e1 = ea / (dynamic(e1) * ea / (dynamic(e1) - ea)) * e_m;
+  const auto log = runVisco(viscoRope(e_a, 5.0, ", EA_dynamic_slope: 0.4"), 20.0, 1e-3);
+  const double h = 1e-4;
+  double t = 0.0, tension = 0.0, worst = 0.0, swing = 0.0;
+  flow(0.0, e1, tension);
+  for (std::size_t i = 0; i < log.t.size(); ++i) {
+    while (t < log.t[i] - 0.5 * h) {  // classic RK4 on e1
+      double dummy;
+      const double k1 = flow(t, e1, dummy), k2 = flow(t + 0.5 * h, e1 + 0.5 * h * k1, dummy);
+      const double k3 = flow(t + 0.5 * h, e1 + 0.5 * h * k2, dummy), k4 = flow(t + h, e1 + h * k3, dummy);
+      e1 += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+      t += h;
+    }
+    flow(t, e1, tension);
+    worst = std::max(worst, std::abs(log.tension[i] - tension));
+    swing = std::max(swing, std::abs(tension - ea * e_m));
+  }
+  EXPECT_GT(swing, 0.5e6);  // the tension swings by half a meganewton
+  // Both RK4, at 1 ms and 0.1 ms: 1e-9 of the swing.
+  EXPECT_LT(worst, 1e-9 * swing);
 }

@@ -169,6 +169,29 @@ ID RodType Attachment Xa Ya Za Xb Yb Zb NumSegs RodOutputs
            12, 1, "a deck without rods or bodies needs at least one line");  // after the last line
 }
 
+TEST(MoorDynDeck, AViscoelasticRopeImportsItsTwoBranches) {
+  // EA 'static|alphaMBL|beta' and BA 'static|dynamic' (MoorDyn's mean-load viscoelastic
+  // rope), and EA 'static|dynamic' with one BA (a constant dynamic stiffness).
+  auto chainOf = [](const std::string& columns) {
+    importDeck(replaced(kDeck, "chain 0.1 100.0 1e9 -1", "chain 0.1 100.0 " + columns));
+    for (const model::LineType& t : io::readFarm(testfarms::tmpPath("deck.dat")).line_types)
+      if (t.name == "chain") return t;
+    ADD_FAILURE() << "no line type chain";
+    return model::LineType{};
+  };
+  const model::LineType mean = chainOf("1.424e8|1.586e8|0.4 4e9|1.1e7");
+  EXPECT_EQ(mean.EA, 1.424e8);
+  EXPECT_EQ(mean.EA_dynamic, 1.586e8);
+  EXPECT_EQ(mean.EA_dynamic_slope, 0.4);
+  EXPECT_EQ(mean.BA, 4e9);
+  EXPECT_EQ(mean.BA_dynamic, 1.1e7);
+  const model::LineType constant = chainOf("1e9|2e9 3e8");
+  EXPECT_EQ(constant.EA_dynamic, 2e9);
+  EXPECT_EQ(constant.EA_dynamic_slope, 0.0);
+  EXPECT_EQ(constant.BA, 3e8);
+  EXPECT_EQ(constant.BA_dynamic, 0.0);
+}
+
 TEST(MoorDynDeck, ABodyIsTurnedAsMoorDynTurnsIt) {
   // MoorDyn turns a body by r0 about x, then p0 about the turned y, then y0 about the turned z
   // (R = Rx Ry Rz); moorfarm's orientation is R = Rz Ry Rx. A free body at r0 10, p0 20, y0
@@ -274,8 +297,11 @@ TEST(MoorDynDeckError, IdsOutOfOrder) {
 TEST(MoorDynDeckError, UnsupportedFeaturesAreNamedNotDropped) {
   expectAt(errorOf(replaced(kDeck, "chain 0.1 100.0 1e9 -1 0 1.2 1.0 0.2 0.0", "chain 0.1 100.0 1e9 -1 0 1.2 1.0 0.2 0.0 0.8")),
            5, 42, "Cl 0.8: vortex-induced vibration");
-  expectAt(errorOf(replaced(kDeck, "chain 0.1 100.0 1e9", "chain 0.1 100.0 1e9|2e9")), 5, 17,
-           "EA '1e9|2e9': viscoelastic ('|'-separated) and Syrope line models are not supported by moorfarm");
+  // A viscoelastic EA with a damping ratio for BA; a Syrope EA.
+  expectAt(errorOf(replaced(kDeck, "chain 0.1 100.0 1e9", "chain 0.1 100.0 1e9|2e9")), 5, 25,
+           "BA '-1': a viscoelastic line's damping is given in N s (>= 0), not as a damping ratio");
+  expectAt(errorOf(replaced(kDeck, "chain 0.1 100.0 1e9", "chain 0.1 100.0 SYROPE:owc.dat|1e8|20")), 5, 17,
+           "EA 'SYROPE:owc.dat|1e8|20': Syrope lines (a rope's working curves) are not supported by moorfarm");
   expectAt(errorOf(replaced(kDeck, "RK4 tScheme", "BEulerX tScheme")), 20, 1,
            "tScheme 'BEulerX' is not one moorfarm has or imports; allowed: Euler, LEuler, Heun, RK2, RK4, AB2, AB3, "
            "AB4, LAB2, LAB3, LAB4, BEulerN, MidpointN, ACAN, WilsonN (N iterations)");

@@ -903,13 +903,19 @@ TEST(KeyTable, EveryBoundKeysDefaultIsItsStructsAndReadsIntoItsMember) {
   const io::keys::Section& lt = io::keys::section("line_types.NAME");
   for (const io::keys::Key& key : lt.keys) {
     if (!key.member) continue;
-    const double v = key.name == "diameter" ? 0.0777 : 0.123456;
-    const auto spec = io::readFarm(testfarms::writeTmp("yaml_case.yaml", farm),
-                                   {"line_types.chain." + key.name + "=" + std::to_string(v)});
+    // A viscoelastic key needs a viscoelastic line: BA a number, a dynamic stiffness above EA.
+    const bool visco = key.name.find("_dynamic") != std::string::npos;
+    std::vector<std::string> context;
+    if (visco) context.push_back("line_types.chain.BA=1.0e6");
+    if (visco && key.name != "EA_dynamic") context.push_back("line_types.chain.EA_dynamic=1.0e9");
+    const double v = key.name == "diameter" ? 0.0777 : key.name == "EA_dynamic" ? 1.23456e9 : 0.123456;
+    std::vector<std::string> set = context;
+    set.push_back("line_types.chain." + key.name + "=" + std::to_string(v));
+    const auto spec = io::readFarm(testfarms::writeTmp("yaml_case.yaml", farm), set);
     model::LineType t = spec.line_types.at(0);
     EXPECT_EQ(key.member(&t), std::stod(std::to_string(v))) << key.name;
     // Every other bound member keeps the file's value.
-    const auto base = io::readFarm(testfarms::writeTmp("yaml_case.yaml", farm)).line_types.at(0);
+    const auto base = io::readFarm(testfarms::writeTmp("yaml_case.yaml", farm), context).line_types.at(0);
     for (const io::keys::Key& other : lt.keys)
       if (other.member && other.name != key.name) {
         model::LineType b = base;
@@ -984,6 +990,9 @@ TEST(KeyTable, TheReaderHoldsEveryNumberToItsRangeAndEverySectionToItsKeys) {
       // Keys the reader holds against another: few components for many directions, w_max above w_min.
       if (dotted == "environment.waves.directions") extra.push_back("environment.waves.components=10");
       if (dotted == "environment.waves.w_max") extra.push_back("environment.waves.w_min=1e-30");
+      // A viscoelastic line's other keys: BA a number, a dynamic stiffness above EA.
+      if (dotted == "line_types.chain.EA_dynamic_slope" || dotted == "line_types.chain.BA_dynamic")
+        extra.insert(extra.end(), {"line_types.chain.BA=1.0e6", "line_types.chain.EA_dynamic=1.0e9"});
       // kBase gives solver.dt, which cfl and accuracy may not be given with.
       std::string base = with_objects;
       if (section.path == "solver") base = std::regex_replace(base, std::regex("dt: 0.002, "), "");
