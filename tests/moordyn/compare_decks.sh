@@ -136,6 +136,10 @@ run_case wavekin_2_curr2_apart wavekin_2/wavekin_2_curr2_apart.txt 20 0.5 "--dt 
 run_case wavekin_3_curr5 wavekin_2/wavekin_3_curr5.txt 14 0.5 "--dt 0.0009" "--set solver.dt=0.0009"
 run_case dynamic_currents wavekin_3/test_dynamic_currents.txt 20 0.5 "--dt 0.0001" ""
 run_case currents_4d wavekin_4/hanging_lines.txt 14 0.5 "--dt 0.0004" "--set solver.dt=0.0004"
+# A coupled-pinned body (body_tests/pinnedBody.txt: massless, a 50 t can fixed below it, in
+# vacuum) whose pin sways 1 m over 10 s: the can swings about the pin (moorfarm: a body pinned
+# to the held B1_pin, which takes the motion).
+run_case pinned body_tests/pinnedBody.txt 30 0.1 "--no-ic --sway 1 10 -90" "--no-ic --sway 1 10 -90"
 # A viscoelastic rope (polyester/visco.txt: EA static|alphaMBL|beta, BA static|dynamic), one
 # segment to a coupled fairlead surging 5 cm over 10 s at a mean strain of 0.95. MoorDyn starts
 # its static branch at the whole stretch (a transient of a few of its 6 s time constants),

@@ -65,7 +65,14 @@ def run_moorfarm(args, duration, interval, node_outputs):
         cmd += ["--set", "output.node_positions=true"]
     if any(m[0] for m in args.motion.values()):
         amp, per, pha = ([args.motion[k][i] for k in ("surge", "sway", "heave")] + [0, 0, 0] for i in range(3))
-        cmd += ["--set", f"bodies.vessel.motion={{type: harmonic, amplitude: {amp}, period: {per}, phase: {pha}}}"]
+        # The deck's coupled objects: those riding on 'vessel', and each coupled-pinned body's
+        # pin 'B<N>_pin' (MoorDyn moves them all with the driver's motion).
+        imported = os.path.join(os.path.dirname(out), "imported.yaml")
+        subprocess.run([args.moorfarm, "import-moordyn", args.deck, "-o", imported], capture_output=True, check=True)
+        with open(imported) as f:
+            held = re.findall(r"^  (vessel|B[0-9]+_pin):", f.read(), re.MULTILINE)
+        for body in held:
+            cmd += ["--set", f"bodies.{body}.motion={{type: harmonic, amplitude: {amp}, period: {per}, phase: {pha}}}"]
     for s in args.set:
         cmd += ["--set", s]
     r = subprocess.run(cmd, capture_output=True, text=True)

@@ -132,10 +132,13 @@ int main(int argc, char** argv) {
       translated.push_back(1);
     }
   }
-  if (x0.size() != ndof) {
+  // MoorDyn v2.7.1 counts 6 DOFs for a coupled-pinned body but reads 3 of them (its
+  // position): the arrays are as long as it counts, the rest never read.
+  if (x0.size() > ndof) {
     std::fprintf(stderr, "moordyn_driver: found %zu coupled DOFs, MoorDyn reports %u\n", x0.size(), ndof);
     return 1;
   }
+  while (x0.size() < ndof) x0.push_back(0.0), translated.push_back(0);
 
   std::vector<double> x(x0), xd(ndof, 0.0), f(ndof, 0.0);
   auto kinematics = [&](double t) {
