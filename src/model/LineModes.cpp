@@ -6,6 +6,8 @@
 
 #include "model/Line.hpp"
 
+#include <Eigen/Eigenvalues>
+
 namespace moorfarm::model {
 
 Line::StepLimit Line::stableTimeStep() const {
@@ -73,27 +75,11 @@ void Line::appendModes(std::vector<Mode>& out, bool seabed, bool provisional, do
   // softer piece leaves the highest mode overdamped, and its fast real root, -omega (zeta +
   // sqrt(zeta^2 - 1)), is the faster the softer the spring (a taut polyester table at 5 %
   // strain, slope 0.74 of the steepest: unstable at 0.83 of the steepest slope's rk2 limit).
-  // A viscoelastic line: its segment's stiffness at frequency w is E1 E2 / (E1 + E2), E1 = EA_1
-  // + i w BA, E2 = EA_2 + i w BA_d: EA plus the dashpot (BA EA_2^2 + BA_d EA_1^2) / (EA_1 +
-  // EA_2)^2 at low frequencies, the spring (EA_1 BA_d^2 + EA_2 BA^2) / (BA + BA_d)^2 with the
-  // dashpots in series, BA BA_d / (BA + BA_d), at high ones, where the branch's top modes are.
-  // Both are sampled (EA_2 at its largest, at twice the line's largest strain now, for a
-  // mean-load slope; EA_1 at its largest, with EA_2 at its least), and the flow between the
-  // branches with the strain held, -(EA_1 + EA_2) / (BA + BA_d), a real mode.
   const double ea = type_.maxAxialStiffness();
   std::vector<std::pair<double, double>> slopes{{ea, segmentDamping()}};  // spring [N], dashpot [N s / m]
   if (!type_.EA_table.empty() && evaluated_ && n_ >= 2)
     for (const double slope : type_.EA_table.slopesOver(std::max(0.0, len_.minCoeff()), std::max(0.0, len_.maxCoeff())))
       if (slope > 0.0 && slope < ea) slopes.push_back({slope, segmentDamping()});
-  if (type_.viscoelastic()) {
-    const double ea2 = dynamicEA(evaluated_ ? 2.0 * std::max(0.0, len_.maxCoeff()) : 0.0);
-    const double ea1 = type_.EA_dynamic * type_.EA / (type_.EA_dynamic - type_.EA);
-    const double ba = type_.BA, bad = type_.BA_dynamic, sum = ba + bad;
-    const double low = (ba * ea2 * ea2 + bad * ea1 * ea1) / ((ea1 + ea2) * (ea1 + ea2));
-    const double k_high = (ea1 * bad * bad + ea2 * ba * ba) / (sum * sum), c_high = ba * bad / sum;
-    slopes = {{type_.EA, low * inv_l0_}, {k_high, c_high * inv_l0_}};
-    out.push_back({{-(ea1 + dynamicEA(0.0)) / sum, 0.0}, "viscoelastic flow"});
-  }
   if (ea > 0.0 && n_ >= 2) {
     const double m = m_iso + m_ax;
     bool slack = recoil_speed > 0.0 || !evaluated_;
@@ -103,16 +89,43 @@ void Line::appendModes(std::vector<Mode>& out, bool seabed, bool provisional, do
         slack = (!provisional && len_[i] <= 0.0) || (most > 0.0 && ten_[i] < 0.1 * most);
     }
     const int samples = std::min(n_, 24);
-    for (const auto& [slope, c] : slopes) {
-      const double k = slope * inv_l0_;
-      for (int j = 1; j <= samples; ++j) {
-        const double s = j == samples ? 1.0 : std::sin(0.5 * kPi * j / samples);
-        const double omega = 2.0 * std::sqrt(k / m) * s;
-        const double zeta = c * s / std::sqrt(k * m) + c_f / (2.0 * m * omega);
-        out.push_back({oscillatorEigenvalue(omega, zeta), c_f > 0.0 ? "axial stiffness with seabed friction" : "axial stiffness"});
+    auto sampleAt = [&](int j) { return j == samples ? 1.0 : std::sin(0.5 * kPi * j / samples); };
+    const char* axial = c_f > 0.0 ? "axial stiffness with seabed friction" : "axial stiffness";
+    double c = slopes.front().second;  // the slack segments' dashpot
+    if (!type_.viscoelastic()) {
+      for (const auto& [slope, cs] : slopes) {
+        const double k = slope * inv_l0_;
+        for (int j = 1; j <= samples; ++j) {
+          const double s = sampleAt(j);
+          const double omega = 2.0 * std::sqrt(k / m) * s;
+          const double zeta = cs * s / std::sqrt(k * m) + c_f / (2.0 * m * omega);
+          out.push_back({oscillatorEigenvalue(omega, zeta), axial});
+        }
+      }
+    } else {
+      // A viscoelastic segment's force is E*(lambda) strain, E* = E1 E2 / (E1 + E2), E1 = EA_1
+      // + lambda BA, E2 = EA_2 + lambda BA_d, so the chain's modes are the roots of (m lambda^2
+      // + c_f lambda)(E1 + E2) + 4 s^2 E1 E2 / l0 = 0, a cubic: two of the axial branch, and
+      // the flow between the branches. Sampled with EA_2 at its least and its largest (at
+      // twice the line's largest strain now, for a mean-load slope).
+      const double ba = type_.BA, bad = type_.BA_dynamic;
+      c = ba * bad / (ba + bad) * inv_l0_;  // the two dashpots in series
+      for (const double ea2 : {dynamicEA(0.0), dynamicEA(evaluated_ ? 2.0 * std::max(0.0, len_.maxCoeff()) : 0.0)}) {
+        const double ea1 = ea2 * type_.EA / (ea2 - type_.EA);
+        for (int j = 1; j <= samples; ++j) {
+          const double s = sampleAt(j), K = 4.0 * s * s * inv_l0_;
+          Eigen::Matrix3d companion = Eigen::Matrix3d::Zero();  // of lambda^3 + p2 lambda^2 + p1 lambda + p0
+          const double a3 = m * (ba + bad);
+          companion(0, 0) = -(m * (ea1 + ea2) + c_f * (ba + bad) + K * ba * bad) / a3;
+          companion(0, 1) = -(c_f * (ea1 + ea2) + K * (ea1 * bad + ea2 * ba)) / a3;
+          companion(0, 2) = -(K * ea1 * ea2) / a3;
+          companion(1, 0) = companion(2, 1) = 1.0;
+          const Eigen::Vector3cd roots = Eigen::EigenSolver<Eigen::Matrix3d>(companion, false).eigenvalues();
+          for (const std::complex<double>& r : roots)
+            if (r.imag() >= 0.0) out.push_back({r, r.imag() > 0.0 ? axial : "viscoelastic flow"});
+        }
       }
     }
-    const double c = slopes.front().second;
     if (slack && c + c_f > 0.0) out.push_back({{-(4.0 * c + c_f) / m, 0.0}, "axial damping of slack segments"});
   }
   // Across the line: with the nodes' transverse mass (added mass included), tension T and

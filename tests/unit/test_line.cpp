@@ -4,6 +4,8 @@
 #include <cmath>
 #include <complex>
 
+#include <Eigen/Eigenvalues>
+
 #include "TestFarms.hpp"
 #include "io/FarmReader.hpp"
 #include "solve/Integrator.hpp"
@@ -615,4 +617,52 @@ TEST(Line, AViscoelasticSegmentStiffensWithItsMeanTensionAsItsEquationSays) {
   EXPECT_GT(swing, 0.5e6);  // the tension swings by half a meganewton
   // Both RK4, at 1 ms and 0.1 ms: 1e-9 of the swing.
   EXPECT_LT(worst, 1e-9 * swing);
+}
+
+TEST(Line, TheGuardsViscoelasticModesAreTheLinearisedChains) {
+  // The guard's modes of a viscoelastic line (roots of (m l^2)(E1 + E2) + 4 s^2 E1 E2 / l0 =
+  // 0) against the eigenvalues of the lumped chain itself: the Jacobian of the right-hand side
+  // of a taut 10-segment rope (its node states and segment states), by central differences.
+  // The guard samples the branch up to s = 1, the chain's top mode is s = sin(9 pi / 20):
+  // its fastest root, here the overdamped branch's, which grows as s^2, must be at least the
+  // chain's and at most 1 / sin^2(9 pi / 20) = 1.0251 of it (measured: 1.0251).
+  const std::string farm = R"(environment: {depth: 100, water_density: 0}
+line_types:
+  rope: {diameter: 0.1438, mass_per_length: 22.42, EA: 1.424e8, BA: 4.0e7, EA_dynamic: 1.586e8, BA_dynamic: 1.1e6}
+points:
+  A: {type: fixed, position: [0, 0, -10]}
+  B: {type: fixed, position: [10.1, 0, -10]}
+lines:
+  L: {type: rope, length: 10, segments: 10, end_a: A, end_b: B}
+statics: {enabled: false}
+)";
+  const auto spec = io::readFarm(testfarms::writeTmp("visco_chain.yaml", farm));
+  system::System sys(spec);
+  VecX x = sys.initialState();
+  sys.settleViscoStates(x);
+  const int n = static_cast<int>(x.size());
+  ASSERT_EQ(n, 6 * 9 + 10);
+  Eigen::MatrixXd J(n, n);
+  VecX up(n), down(n);
+  for (int i = 0; i < n; ++i) {
+    const double h = 1e-6 * std::max(1.0, std::abs(x[i]));
+    VecX a = x, b = x;
+    a[i] += h, b[i] -= h;
+    sys.rhs(0.0, a, up);
+    sys.rhs(0.0, b, down);
+    J.col(i) = (up - down) / (2.0 * h);
+  }
+  const Eigen::VectorXcd chain = Eigen::EigenSolver<Eigen::MatrixXd>(J, false).eigenvalues();
+  double fastest_chain = 0.0;
+  for (int i = 0; i < n; ++i) fastest_chain = std::max(fastest_chain, std::abs(chain[i]));
+  VecX d(n);
+  sys.rhs(0.0, x, d);
+  std::vector<model::Mode> modes;
+  sys.lines()[0].appendModes(modes, false);
+  double fastest_guard = 0.0;
+  for (const auto& md : modes) fastest_guard = std::max(fastest_guard, std::abs(md.lambda));
+  const double top = std::sin(0.45 * kPi);
+  EXPECT_GE(fastest_guard, fastest_chain);
+  // The Jacobian's differences: 1e-6 of the root.
+  EXPECT_NEAR(fastest_guard * top * top, fastest_chain, 1e-4 * fastest_chain) << fastest_guard << " against " << fastest_chain;
 }
