@@ -1,5 +1,6 @@
 #include "core/Types.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace moorfarm {
@@ -13,6 +14,10 @@ Mat3 rotationRPY(double roll, double pitch, double yaw) {
       sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,   //
       -sp, cp * sr, cp * cr;
   return r;
+}
+
+Vec3 rollPitchYawOf(const Mat3& r) {
+  return Vec3(std::atan2(r(2, 1), r(2, 2)), -std::asin(std::clamp(r(2, 0), -1.0, 1.0)), std::atan2(r(1, 0), r(0, 0)));
 }
 
 }  // namespace moorfarm

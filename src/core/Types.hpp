@@ -12,6 +12,8 @@ using VecX = Eigen::VectorXd;
 /// Rotation matrix for roll, pitch, yaw (rad) applied about the global x, y, z axes in that
 /// order: R = Rz(yaw) * Ry(pitch) * Rx(roll).
 Mat3 rotationRPY(double roll, double pitch, double yaw);
+/// Roll, pitch and yaw of a rotation, R = Rz(yaw) Ry(pitch) Rx(roll) [rad]: rotationRPY's inverse.
+Vec3 rollPitchYawOf(const Mat3& r);
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double deg2rad(double deg) { return deg * kPi / 180.0; }

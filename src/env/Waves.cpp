@@ -45,8 +45,9 @@ long largestPrimeFactor(long n) {
 /// X_k = sum_n x_n e^{-i 2 pi k n / N}, k = 0 .. N-1, by Eigen's FFT (kissfft): directly where N
 /// has only small prime factors (kissfft's radices), else by Bluestein's chirp transform, a
 /// convolution done with FFTs of a power of two >= 2N - 1 (kissfft on a large prime factor
-/// is quadratic: 107998 samples, 2 x 53999, took 20 s). A 3-hour record at 10 Hz takes
-/// milliseconds either way; the direct sum took minutes.
+/// is quadratic: 107998 samples, 2 x 53999, took 20 s). `check` of a farm with a 3-hour record
+/// at 10 Hz and max_omega 0.5 rad/s: 0.58 s, against 1.9 s with the direct sum over the bins
+/// kept (AMD EPYC, the README's build).
 std::vector<std::complex<double>> dft(const std::vector<double>& x) {
   using C = std::complex<double>;
   const long n = static_cast<long>(x.size());

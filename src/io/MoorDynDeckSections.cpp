@@ -135,10 +135,9 @@ void DeckReader::readBodies() {
       for (int k = 0; k < 3; ++k) a[k] = std::strtod(b.rot[k].c_str(), nullptr) * kPi / 180.0;
       const Mat3 R = (Eigen::AngleAxisd(a[0], Vec3::UnitX()) * Eigen::AngleAxisd(a[1], Vec3::UnitY()) *
                       Eigen::AngleAxisd(a[2], Vec3::UnitZ())).toRotationMatrix();
-      const double roll = std::atan2(R(2, 1), R(2, 2)), pitch = -std::asin(std::clamp(R(2, 0), -1.0, 1.0)),
-                   yaw = std::atan2(R(1, 0), R(0, 0));
+      const Vec3 rpy = rollPitchYawOf(R) * (180.0 / kPi);
       const std::string given = b.rot[0] + " " + b.rot[1] + " " + b.rot[2];
-      b.rot[0] = shortest(roll * 180.0 / kPi), b.rot[1] = shortest(pitch * 180.0 / kPi), b.rot[2] = shortest(yaw * 180.0 / kPi);
+      for (int k = 0; k < 3; ++k) b.rot[k] = shortest(rpy[k]);
       warnings_.push_back(name_ + ":" + std::to_string(r.line) + ": body B" + std::to_string(bodies_.size() + 1) + " r0 p0 y0 " + given +
                           " deg (MoorDyn's order: roll about x, then pitch about the turned y, then yaw about the "
                           "turned z) imported as orientation [" + b.rot[0] + ", " + b.rot[1] + ", " + b.rot[2] +

@@ -419,7 +419,7 @@ MOORFARM_HOT void Line::evaluateSegments(const Vec3& rA, const Vec3& vA, const V
     // branch's, EA_1 e1 (none while the segment is slack) + BA e1'.
     const double ba_s = type_.BA, ba_d = type_.BA_dynamic, inv = 1.0 / (ba_s + ba_d);
     for (int i = 0; i < n; ++i) {
-      const double e1 = visco_[i], ea2 = dynamicEA(e1), ea1 = ea2 * type_.EA / (ea2 - type_.EA);
+      const double e1 = visco_[i], ea2 = dynamicEA(e1), ea1 = staticBranchEA(ea2);
       const double flow = (ea2 * strain[i] - (ea1 + ea2) * e1 + ba_d * rate[i]) * inv;
       visco_rate_[i] = flow;
       ten[i] = (strain[i] >= 0.0 ? ea1 * e1 : 0.0) + ba_s * flow;
@@ -444,7 +444,7 @@ void Line::settleVisco(double* e1) const {
   for (int i = 0; i < n_; ++i) {
     double x = len_[i];
     for (int it = 0; it < 100; ++it) {
-      const double ea2 = dynamicEA(x), ea1 = ea2 * type_.EA / (ea2 - type_.EA);
+      const double ea2 = dynamicEA(x), ea1 = staticBranchEA(ea2);
       const double next = ea2 * len_[i] / (ea1 + ea2);
       const bool done = std::abs(next - x) <= 1e-15 * std::abs(next);
       x = next;
@@ -481,7 +481,7 @@ void Line::evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& 
     // A node resting on the seabed sits a little below it (the contact spring's give): the
     // water there moves as at the seabed, so the waves are taken at z = -depth at most (the
     // field has no water below it: a node there once felt none, and the lying part of a chain
-    // no wave drag; MoorDyn's wavekin_7 anchor tension was 5.4 % apart for it, 0.01 % after).
+    // no wave drag; MoorDyn's wavekin_7 anchor tension was 5.4 % apart for it, 0.017 % after).
     const double* zw = pz;
     const double bottom = -env_->depth;
     if (has_seabed_ && (pz_ < bottom).any()) {

@@ -55,9 +55,10 @@ class Line {
   /// The static-branch strains of a line at rest in the shape of the last evaluate(): the
   /// share of each segment's strain that leaves no flow between the branches.
   void settleVisco(double* strain) const;
-  /// The dynamic spring's stiffness EA_2 [N] with the static branch at strain e1, and the
-  /// static branch's EA_1 that puts the two in series at EA.
+  /// The dynamic spring's stiffness EA_2 [N] with the static branch at strain e1.
   double dynamicEA(double e1) const;
+  /// The static branch's spring EA_1 [N] that puts it in series with EA_2 at EA.
+  double staticBranchEA(double ea2) const { return ea2 * type_.EA / (ea2 - type_.EA); }
   double unstretchedLength() const { return length_; }
   double segmentLength() const { return l0_; }
 

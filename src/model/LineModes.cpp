@@ -111,7 +111,7 @@ void Line::appendModes(std::vector<Mode>& out, bool seabed, bool provisional, do
       const double ba = type_.BA, bad = type_.BA_dynamic;
       c = ba * bad / (ba + bad) * inv_l0_;  // the two dashpots in series
       for (const double ea2 : {dynamicEA(0.0), dynamicEA(evaluated_ ? 2.0 * std::max(0.0, len_.maxCoeff()) : 0.0)}) {
-        const double ea1 = ea2 * type_.EA / (ea2 - type_.EA);
+        const double ea1 = staticBranchEA(ea2);
         for (int j = 1; j <= samples; ++j) {
           const double s = sampleAt(j), K = 4.0 * s * s * inv_l0_;
           Eigen::Matrix3d companion = Eigen::Matrix3d::Zero();  // of lambda^3 + p2 lambda^2 + p1 lambda + p0

@@ -21,10 +21,7 @@ struct Pose {
   Vec3 alpha = Vec3::Zero();  ///< angular acceleration, global frame [rad/s^2]
 
   /// Roll, pitch and yaw of the rotation, R = Rz(yaw) Ry(pitch) Rx(roll) [rad].
-  Vec3 rollPitchYaw() const {
-    const Mat3& r = rotation;
-    return Vec3(std::atan2(r(2, 1), r(2, 2)), -std::asin(std::clamp(r(2, 0), -1.0, 1.0)), std::atan2(r(1, 0), r(0, 0)));
-  }
+  Vec3 rollPitchYaw() const { return rollPitchYawOf(rotation); }
 
   /// Velocity of a point fixed in the body, `arm` from the reference point in global axes:
   /// v + omega x arm.

@@ -296,11 +296,11 @@ class System {
   std::vector<int> body_offset_;
   std::vector<std::vector<int>> body_points_;  // points fixed to each body, in index order
   std::vector<model::Pose> body_pose_;
+  std::vector<std::vector<int>> body_rods_;    // rods fixed or pinned to each body, in index order
   // Pinned bodies: the pin's acceleration (its platform's motion there) and the force the pin
   // puts on the body, from the last evaluation.
   std::vector<Vec3> pin_accel_, pin_force_;
   bool visco_settled_ = false;  // settleViscoStates has run
-  std::vector<std::vector<int>> body_rods_;    // rods fixed or pinned to each body, in index order
 
   // Rods: state offset (-1 for fixed, coupled and body rods), pose of end A, the rotation of
   // the rod in its parent's frame (rigidly held rods), its end points, and per-evaluation
