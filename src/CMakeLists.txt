@@ -13,6 +13,7 @@ add_library(moorfarm_core
   env/Wind.cpp
   model/Line.cpp
   model/LineModes.cpp
+  model/Syrope.cpp
   model/Platform.cpp
   model/Catenary.cpp
   model/Body.cpp

@@ -19,6 +19,7 @@ add_executable(moorfarm_tests
   unit/test_stability.cpp
   unit/test_platform.cpp
   unit/test_line.cpp
+  unit/test_syrope.cpp
   unit/test_yaml.cpp
   unit/test_shared_line.cpp
   unit/test_results.cpp

@@ -14,6 +14,7 @@
 #include "core/Error.hpp"
 #include "io/FarmBuilder.hpp"
 #include "io/Keys.hpp"
+#include "model/Syrope.hpp"
 #include "solve/Integrator.hpp"
 
 namespace moorfarm::io::farm {
@@ -178,6 +179,23 @@ void FarmBuilder::addLine(LineDef d, const std::string& prefix) {
   }
   if (ls.end_a == ls.end_b) d.at("end_b").fail("end_a and end_b are the same point");
   ls.rod_ends_pinned = d.rod_ends_pinned;
+  for (const char* key : {"initial_largest_mean_tension", "initial_mean_tension"})
+    if (!d.generated && d.where.has(key) && !spec_.line_types[ls.type].syrope())
+      d.at(key).fail("only a Syrope rope (a line type with `working_curve`) has a history; line type '" + d.type +
+                     "' has none");
+  ls.rope_tmax0 = d.rope_tmax0, ls.rope_tmean0 = d.rope_tmean0;
+  if (spec_.line_types[ls.type].syrope()) {
+    // Every curve the rope can be on from its history on must be softer than its dynamic branch.
+    const char* what = "";
+    const double at = model::SyropeCurves(spec_.line_types[ls.type]).firstStiffPlace(ls.rope_tmax0, &what);
+    if (at >= 0.0)
+      (d.generated || !d.where.has("initial_largest_mean_tension") ? d.at("type") : d.at("initial_largest_mean_tension"))
+          .fail("line type '" + d.type + "': " + what + " " + keys::num(at) + " N is as stiff as the dynamic "
+                "branch (EA_dynamic + EA_dynamic_slope x T) somewhere: the static branch's strain would not tell its "
+                "tension. Every curve a segment can be on, those of Tmax >= initial_largest_mean_tension (" +
+                keys::num(ls.rope_tmax0) + " N), must be softer; a larger initial_largest_mean_tension, a larger "
+                "EA_dynamic or a softer working curve (unloaded_fraction, curvature) is allowed");
+  }
   spec_.lines.push_back(ls);
 }
 

@@ -17,6 +17,7 @@
 #include "io/FarmParts.hpp"
 #include "io/InputLog.hpp"
 #include "io/Keys.hpp"
+#include "model/Syrope.hpp"
 #include "solve/Integrator.hpp"
 
 namespace moorfarm::io::farm {
@@ -297,6 +298,41 @@ core::Curve readCurve(const Field& f) {
   return core::Curve(x, y);
 }
 
+/// line_types.NAME.working_curve: a Syrope rope's working curves, checked against its table
+/// (the original curve) and its dynamic stiffness; `t` has its other keys read.
+void readWorkingCurve(const Field& f, model::LineType& t) {
+  const Field w = f["working_curve"];
+  const keys::Section& k = keys::section("line_types.NAME.working_curve");
+  w.expectMap(k.names());
+  keys::readBound(w, k, t.working_curve);
+  model::WorkingCurve& wc = t.working_curve;
+  const std::string shape = w["shape"].text();
+  if (shape == "linear") wc.shape = model::WorkingCurve::Shape::kLinear;
+  else if (shape == "quadratic") wc.shape = model::WorkingCurve::Shape::kQuadratic;
+  else if (shape == "exponential") wc.shape = model::WorkingCurve::Shape::kExponential;
+  else w["shape"].fail("'" + shape + "' is no working curve shape; allowed: linear, quadratic, exponential");
+  if (w.has("stiffness") && shape != "linear") w["stiffness"].fail("only a linear working curve is given by its stiffness");
+  if (w.has("stiffness") && w.has("unloaded_fraction"))
+    w["stiffness"].fail("give a linear working curve's `stiffness` or its `unloaded_fraction`, not both");
+  if (shape == "quadratic" && !(std::abs(wc.curvature) <= 1.0))
+    w["curvature"].fail("a quadratic working curve falls somewhere unless its curvature is in [-1, 1]");
+  if (shape == "exponential" && wc.curvature == 0.0)
+    w[w.has("curvature") ? "curvature" : "shape"].fail("an exponential working curve needs a curvature k2 != 0 (k2 = 0 "
+                                                       "is the linear curve)");
+  if (t.EA_table.empty())
+    f["EA"].fail("a Syrope rope's EA is its original working curve: a table [[strain, tension], ...]");
+  const auto& x = t.EA_table.x();
+  const auto& y = t.EA_table.y();
+  if (y.front() < 0.0) f["EA"].fail("a Syrope rope's original working curve carries no compression: its first row's tension is " + keys::num(y.front()));
+  for (std::size_t i = 1; i < y.size(); ++i)
+    if (!(y[i] > y[i - 1]))
+      f["EA"].fail("a Syrope rope's original working curve rises throughout: row " + std::to_string(i + 1) + " (strain " +
+                   keys::num(x[i]) + ") does not");
+  if (!(t.EA_dynamic > 0.0))
+    f["working_curve"].fail("a Syrope rope is viscoelastic: give its dynamic stiffness `EA_dynamic` (alpha, with "
+                            "`EA_dynamic_slope` beta: EA_d = alpha + beta T_mean)");
+}
+
 model::LineType readLineType(const Field& f, const std::string& name) {
   // Keys, ranges and defaults: the key table (io/Keys.cpp).
   const keys::Section& k = keys::section("line_types.NAME");
@@ -319,8 +355,11 @@ model::LineType readLineType(const Field& f, const std::string& name) {
     else
       t.BA = ba.number(k["BA"].range);
   }
+  if (f.has("working_curve")) readWorkingCurve(f, t);
   if (t.viscoelastic()) {
-    if (!t.EA_table.empty()) f["EA"].fail("a viscoelastic line (EA_dynamic given) needs EA as a number, its static stiffness");
+    if (!t.EA_table.empty() && !t.syrope())
+      f["EA"].fail("a viscoelastic line (EA_dynamic given) needs EA as a number, its static stiffness (a table: "
+                   "the original working curve of a Syrope rope, with `working_curve`)");
     if (!(t.EA_dynamic > t.EA))
       f["EA_dynamic"].fail("the dynamic stiffness must be above the static one, EA = " + keys::num(t.EA) + " N");
     if (!t.BA_table.empty() || t.BA < 0.0)

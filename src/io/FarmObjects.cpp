@@ -82,14 +82,17 @@ LineDef readLine(const Field& f, const std::string& name) {
   // Keys, ranges and defaults: the key table (io/Keys.cpp), the same in a template.
   const keys::Section& k = keys::section("lines.NAME");
   f.expectMap(k.names());
-  return {name,
-          f["type"].text(),
-          f["end_a"].text(),
-          f["end_b"].text(),
-          f.requiredNumber("length", k["length"].range),
-          keys::readInteger(f, k["segments"], static_cast<int>(k["segments"].fallback)),
-          f,
-          f.choice("rod_ends", k["rod_ends"].default_text, k["rod_ends"].choices) == "pinned"};
+  LineDef d{name,
+            f["type"].text(),
+            f["end_a"].text(),
+            f["end_b"].text(),
+            f.requiredNumber("length", k["length"].range),
+            keys::readInteger(f, k["segments"], static_cast<int>(k["segments"].fallback)),
+            f,
+            f.choice("rod_ends", k["rod_ends"].default_text, k["rod_ends"].choices) == "pinned"};
+  d.rope_tmax0 = keys::read(f, k["initial_largest_mean_tension"], 0.0);
+  if (f.has("initial_mean_tension")) d.rope_tmean0 = keys::read(f, k["initial_mean_tension"], 0.0);
+  return d;
 }
 
 

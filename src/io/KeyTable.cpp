@@ -256,6 +256,31 @@ std::vector<Section> rows() {
           bound(number("BA_dynamic", "N s", nonNegative("N s"), 0.0, "0",
                        "viscoelastic: the damping in parallel with the dynamic spring; `BA` + this must be > 0"),
                 &model::LineType::BA_dynamic),
+          typed("working_curve", Type::Map, "", "none", "map",
+                "a polyester rope's working curves (the Syrope model): the line is viscoelastic (`EA_dynamic` "
+                "required, `EA_dynamic_slope` its mean-load slope) and `EA` is its original working curve, a table "
+                "of tension against total strain (its first piece extends down to zero tension). Its static branch follows that curve while "
+                "loaded beyond the largest mean tension it has known, Tmax, and below Tmax the working curve of "
+                "Tmax (below); Tmax rises after every step the run accepts. Start: `lines.NAME.initial_"
+                "largest_mean_tension`"),
+      }});
+  t.push_back(Section{
+      "line_types.NAME.working_curve",
+      {
+          required(choice("shape", {"linear", "quadratic", "exponential"}, 0,
+                          "the working curve of Tmax from zero tension at strain eps_min to Tmax at eps_max (the "
+                          "original curve's strain at Tmax), with xi = (strain - eps_min) / (eps_max - eps_min): "
+                          "T / Tmax = xi, xi (k2 xi + 1 - k2) or (e^(k2 xi) - 1) / (e^k2 - 1), k2 = `curvature`")),
+          bound(number("unloaded_fraction", "-", Range{0.0, 1.0, false, true, "-"}, 0.0, "0",
+                       "k1: eps_min = eps_0 + k1 (eps_max - eps_0), eps_0 the original curve's first strain (its table's first row)"),
+                &model::WorkingCurve::unloaded_fraction),
+          bound(number("stiffness", "N", positive("N"), 0.0, "none",
+                       "a linear working curve's slope instead of `unloaded_fraction`: eps_min = eps_max - Tmax / "
+                       "stiffness"),
+                &model::WorkingCurve::stiffness),
+          bound(number("curvature", "-", any("-"), 0.0, "0",
+                       "k2: for a quadratic curve in [-1, 1] (it rises throughout), for an exponential one not 0"),
+                &model::WorkingCurve::curvature),
       }});
   t.push_back(Section{
       "rod_types.NAME",

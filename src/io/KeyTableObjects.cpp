@@ -304,6 +304,12 @@ void objectSections(std::vector<Section>& t) {
                  "MoorDyn does (the end's half node holds the energy (2 EI / l_seg)(1 - cos angle) of the angle "
                  "between the end segment and the axis, and its moment (2 EI / l_seg) d x q passes into the rod), or "
                  "pinned like every other end"),
+          number("initial_largest_mean_tension", "N", nonNegative("N"), 0.0, "0 (a new rope)",
+                 "a Syrope rope's (`line_types.NAME.working_curve`) history: the largest mean tension its segments "
+                 "have known before the run, Tmax, whose working curve they start on (0: on the original curve)"),
+          number("initial_mean_tension", "N", nonNegative("N"), 0.0, "(the static solve's)",
+                 "a Syrope rope's mean tension at the start, the same for every segment: its static branches start "
+                 "at this tension on their curves instead of at rest in the line's static shape"),
       }});
   t.push_back(Section{
       "points.NAME",

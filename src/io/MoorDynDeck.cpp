@@ -36,6 +36,7 @@ const std::vector<SectionKind>& sectionKinds() {
       {Sec::Lines, "LINES", {"LINES", "LINE LIST", "LINE PROPERTIES"}, true,
        "ID LineType AttachA AttachB UnstrLen NumSegs LineOutputs"},
       {Sec::Failure, "FAILURE", {"FAILURE", "FAILURES"}, true, "FailureID Point Line(s) FailTime FailTen"},
+      {Sec::SyropeIC, "SYROPE IC", {"SYROPE IC"}, true, "Line(s) Tmax0 Tmean0"},
       {Sec::Options, "OPTIONS", {"OPTIONS", "SOLVER OPTIONS"}, false, "value name [description]"},
       {Sec::Outputs, "OUTPUTS", {"OUTPUTS", "OUTPUT", "OUTPUT LIST"}, false, "channel names"},
   };
@@ -48,9 +49,7 @@ const std::vector<std::pair<const char*, const char*>>& unsupportedSections() {
   static const std::vector<std::pair<const char*, const char*>> s = {
       {"EXTERNAL LOADS", "external point, rod or body loads from a deck"},
       {"CONTROL", "line length control"},
-      {"MOORDYN CONTROL", "line length control"},
-      {"SYROPE IC", "Syrope lines (an EA of the form SYROPE:file|k|c: a rope's working curves, with a state in "
-                    "every segment), whose initial tensions this section gives"}};
+      {"MOORDYN CONTROL", "line length control"}};
   return s;
 }
 
@@ -267,13 +266,17 @@ Curve DeckReader::curve(const Row& r, std::size_t i, const char* column) const {
     return c;
   }
   if (upper(t).rfind("SYROPE:", 0) == 0)
-    fail(r, i, std::string(column) + " '" + t + "': Syrope lines (a rope's working curves) are not supported by "
-                                                "moorfarm; give one number, a table file, or a viscoelastic "
-                                                "'static|dynamic' stiffness");
+    fail(r, i, std::string(column) + " '" + t + "': a Syrope rope is given in EA as 'SYROPE:file|alphaMBL|beta'");
   if (t.find('|') != std::string::npos)
     fail(r, i, std::string(column) + " '" + t + "': '|'-separated values are a viscoelastic line's, given in EA "
                                                 "(then BA may be 'static|dynamic' too)");
-  // A table file, as MoorDyn reads it: three header lines, then "x y" rows.
+  return tableFile(r, i, column, t);
+}
+
+Curve DeckReader::tableFile(const Row& r, std::size_t i, const char* column, const std::string& t) const {
+  // A table file, as MoorDyn reads it: three header lines, then "x y" rows; its name relative
+  // to the deck's folder.
+  Curve c;
   const std::string path = (std::filesystem::path(base_dir_) / t).string();
   if (const std::string problem = inputFileProblem(path); !problem.empty())
     fail(r, i, std::string(column) + " '" + t + "' is neither a number nor a readable table file (" + path + ": " + problem + ")");
@@ -318,6 +321,7 @@ DeckImport DeckReader::read(const std::string& text) {
   readPoints();
   readLines();
   readFailures();
+  readSyropeIC();
   readOptions();
   readOutputs();
   return {emit(), warnings_};

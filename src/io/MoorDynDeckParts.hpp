@@ -31,7 +31,7 @@ struct Row {
   int end_col = 1;  ///< the column after the last field (where a missing one would be)
 };
 
-enum class Sec { LineTypes, RodTypes, Bodies, Rods, Points, Lines, Failure, Options, Outputs };
+enum class Sec { LineTypes, RodTypes, Bodies, Rods, Points, Lines, Failure, SyropeIC, Options, Outputs };
 
 struct SectionKind {
   Sec sec;
@@ -66,6 +66,9 @@ struct LineTypeDef {
   /// Viscoelastic (EA 'static|dynamic' or 'static|alphaMBL|beta', BA 'static|dynamic'):
   /// EA_dynamic, EA_dynamic_slope and BA_dynamic in moorfarm's terms (empty: elastic).
   std::string ea_dynamic, ea_slope, ba_dynamic;
+  /// A Syrope rope (EA 'SYROPE:file|alphaMBL|beta'): its working curve's shape (moorfarm's
+  /// name; empty: none), the key k1 is written as (unloaded_fraction or stiffness), k1, k2.
+  std::string wc_shape, wc_k1_key, wc_k1, wc_k2;
 };
 
 struct RodTypeDef {
@@ -96,6 +99,7 @@ struct PointDef {
 struct LineDef {
   std::string type, length, segments;
   std::string end[2];  ///< moorfarm point names
+  std::string tmax0, tmean0;  ///< a Syrope rope's history (SYROPE IC); empty: none
 };
 
 struct FailureDef {
@@ -141,6 +145,8 @@ class DeckReader {
   const std::vector<Row>& namedRows(Sec s, std::initializer_list<std::size_t> allowed, const char* what) const;
   std::string objectName(const Row& r, std::size_t i, const char* what) const;
   Curve curve(const Row& r, std::size_t i, const char* column) const;
+  /// A table file named `file` (relative to the deck's folder) for field i of row r.
+  Curve tableFile(const Row& r, std::size_t i, const char* column, const std::string& file) const;
   std::vector<std::string> barList(const Row& r, std::size_t i, const char* column,
                                    std::initializer_list<std::size_t> counts) const;
   std::string pointRef(const Row& r, std::size_t i, const char* column, bool point_prefix) const;
@@ -152,6 +158,9 @@ class DeckReader {
   void readPoints();
   void readLines();
   void readFailures();
+  void readSyropeIC();
+  /// A Syrope rope's EA 'SYROPE:file|alphaMBL|beta' and BA into t.
+  void readSyrope(const Row& r, LineTypeDef& t);
   void readOptions();
   void readOutputs();
   std::string emit() const;

@@ -67,7 +67,9 @@ void DeckReader::readLineTypes() {
     // 'static|alphaMBL|beta' (EA_d = alphaMBL + beta x the mean tension), its BA
     // 'static|dynamic' (a single BA: the static branch's).
     const std::string& ea_text = r.fields[3].text;
-    if (ea_text.find('|') != std::string::npos && upper(ea_text).rfind("SYROPE:", 0) != 0) {
+    if (upper(ea_text).rfind("SYROPE:", 0) == 0) {
+      readSyrope(r, t);
+    } else if (ea_text.find('|') != std::string::npos) {
       const auto ea = barList(r, 3, "EA", {2, 3});
       t.EA.number = ea[0], t.ea_dynamic = ea[1], t.ea_slope = ea.size() == 3 ? ea[2] : "0";
       const double s = std::strtod(ea[0].c_str(), nullptr), d = std::strtod(ea[1].c_str(), nullptr);
@@ -92,6 +94,106 @@ void DeckReader::readLineTypes() {
       fail(r, 10, "Cl " + r.fields[10].text + ": vortex-induced vibration (a nonzero lift coefficient) is not "
                                               "supported by moorfarm; set Cl to 0 or drop the VIV columns");
     line_types_.push_back(t);
+  }
+}
+
+void DeckReader::readSyrope(const Row& r, LineTypeDef& t) {
+  // EA 'SYROPE:file|alphaMBL|beta': the file names the original working curve (a table file,
+  // relative to the deck's folder) and the working curve (WCType, k1, k2), as "value name" lines.
+  std::vector<std::string> parts;
+  std::stringstream ss(r.fields[3].text);
+  for (std::string p; std::getline(ss, p, '|');) parts.push_back(p);
+  if (parts.size() != 3)
+    fail(r, 3, "EA '" + r.fields[3].text + "': a Syrope rope is 'SYROPE:file|alphaMBL|beta' (3 '|'-separated values)");
+  for (int k = 1; k < 3; ++k) {
+    char* end = nullptr;
+    const double v = std::strtod(parts[k].c_str(), &end);
+    if (parts[k].empty() || *end != '\0' || !(v >= 0.0) || (k == 1 && !(v > 0.0)))
+      fail(r, 3, "EA '" + r.fields[3].text + "': " + (k == 1 ? "alphaMBL '" : "beta '") + parts[k] + "' is not a number " +
+                     (k == 1 ? "> 0 (the dynamic stiffness at no mean tension, N)" : ">= 0 (its slope on the mean tension)"));
+  }
+  t.ea_dynamic = parts[1], t.ea_slope = parts[2];
+  const std::string file = parts[0].substr(7);
+  const std::string path = (std::filesystem::path(base_dir_) / file).string();
+  if (const std::string problem = inputFileProblem(path); !problem.empty())
+    fail(r, 3, "EA '" + r.fields[3].text + "': the Syrope file '" + file + "' cannot be read (" + path + ": " + problem + ")");
+  std::ifstream in(path);
+  InputLog::record(path);
+  std::map<std::string, std::pair<std::string, int>> given;  // name -> value, line
+  std::string text;
+  for (int n = 1; std::getline(in, text); ++n) {
+    const Row fr = splitRow(text, n);
+    if (fr.fields.size() >= 2) given[lower(fr.fields[1].text)] = {fr.fields[0].text, n};
+  }
+  auto setting = [&](const char* name, const char* meaning) {
+    const auto it = given.find(name);
+    if (it == given.end())
+      fail(r, 3, "EA '" + r.fields[3].text + "': the Syrope file " + path + " gives no " + meaning + " (a line '<value> " +
+                     name + "'; it needs OWC, WCType, k1 and k2)");
+    return it->second;
+  };
+  const auto [owc, owc_line] = setting("owc", "original working curve (OWC, a table file)");
+  t.EA = tableFile(r, 3, "EA (the Syrope file's OWC)", owc);
+  const auto [type, type_line] = setting("wctype", "working curve formula (WCType)");
+  const std::string shape = upper(type);
+  auto numberAt = [&](const char* name) {
+    const auto [value, line] = setting(name, name);
+    char* end = nullptr;
+    const double v = std::strtod(value.c_str(), &end);
+    if (value.empty() || *end != '\0' || !std::isfinite(v))
+      throw InputError(path + ":" + std::to_string(line) + ": " + name + " '" + value + "' is not a number (the Syrope file of " +
+                       name_ + ":" + std::to_string(r.line) + ")");
+    return std::pair{value, v};
+  };
+  const auto [k1_text, k1] = numberAt("k1");
+  const auto [k2_text, k2] = numberAt("k2");
+  auto refuse = [&](int line, const std::string& why) {
+    throw InputError(path + ":" + std::to_string(line) + ": " + why + " (the Syrope file of " + name_ + ":" +
+                     std::to_string(r.line) + ")");
+  };
+  if (shape == "LINEAR") {
+    t.wc_shape = "linear";
+    if (k1 < 0.0) refuse(given["k1"].second, "a LINEAR working curve needs k1 >= 0");
+    // k1 >= 1 is the curve's slope [N], below 1 the fraction of the way to eps_max where it starts.
+    t.wc_k1_key = k1 >= 1.0 ? "stiffness" : "unloaded_fraction";
+  } else if (shape == "QUADRATIC" || shape == "EXP") {
+    t.wc_shape = shape == "EXP" ? "exponential" : "quadratic";
+    if (!(k1 >= 0.0 && k1 < 1.0)) refuse(given["k1"].second, "a " + shape + " working curve needs 0 <= k1 < 1");
+    if (shape == "QUADRATIC" && !(std::abs(k2) <= 1.0)) refuse(given["k2"].second, "a QUADRATIC working curve needs -1 <= k2 <= 1");
+    if (shape == "EXP" && k2 == 0.0) refuse(given["k2"].second, "an EXP working curve needs k2 != 0");
+    t.wc_k1_key = "unloaded_fraction";
+    t.wc_k2 = k2_text;
+  } else {
+    refuse(type_line, "WCType '" + type + "' is no working curve formula; allowed: LINEAR, QUADRATIC, EXP");
+  }
+  t.wc_k1 = k1_text;
+  const auto ba = barList(r, 4, "BA", {1, 2});
+  t.BA.number = ba[0], t.ba_dynamic = ba.size() == 2 ? ba[1] : "0";
+  if (std::strtod(ba[0].c_str(), nullptr) < 0.0 || std::strtod(t.ba_dynamic.c_str(), nullptr) < 0.0)
+    fail(r, 4, "BA '" + r.fields[4].text + "': a Syrope rope's damping is given in N s (>= 0), not as a damping ratio");
+}
+
+void DeckReader::readSyropeIC() {
+  const bool any = std::any_of(line_types_.begin(), line_types_.end(), [](const LineTypeDef& t) { return !t.wc_shape.empty(); });
+  for (const Row& r : rows(Sec::SyropeIC)) {
+    if (!any)
+      fail(r, 0, "the SYROPE IC section gives Syrope lines' histories, and no line type is a Syrope rope (EA "
+                 "'SYROPE:file|alphaMBL|beta')");
+    if (r.fields.size() < 3) fail(r, r.fields.size(), "a SYROPE IC row is 'Line(s) Tmax0 Tmean0'");
+    const std::string tmax0 = number(r, 1, "Tmax0", true), tmean0 = number(r, 2, "Tmean0", true);
+    std::stringstream ss(r.fields[0].text);
+    for (std::string id; std::getline(ss, id, ',');) {
+      const Word lw = decompose(id);
+      if (!lw.letters.empty() || lw.number < 1 || !lw.rest.empty() || lw.number > static_cast<long>(lines_.size()))
+        fail(r, 0, "Line(s) '" + r.fields[0].text + "': '" + id + "' is not a line number (lines are " + idRange(lines_.size()) + ")");
+      LineDef& l = lines_[lw.number - 1];
+      const auto type = std::find_if(line_types_.begin(), line_types_.end(), [&](const LineTypeDef& t) { return t.name == l.type; });
+      if (type == line_types_.end() || type->wc_shape.empty()) {
+        warnings_.push_back(name_ + ":" + std::to_string(r.line) + ": line " + id + " is not a Syrope rope; its SYROPE IC row is ignored");
+        continue;
+      }
+      l.tmax0 = tmax0, l.tmean0 = tmean0;
+    }
   }
 }
 

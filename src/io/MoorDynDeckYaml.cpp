@@ -156,6 +156,12 @@ std::string DeckReader::emit() const {
     putAll(y, {{"EI", t.EI}, {"Cd", t.Cd}, {"Ca", t.Ca}, {"CdAx", t.CdAx}, {"CaAx", t.CaAx}});
     if (!t.ea_dynamic.empty())
       putAll(y, {{"EA_dynamic", t.ea_dynamic}, {"EA_dynamic_slope", t.ea_slope}, {"BA_dynamic", t.ba_dynamic}});
+    if (!t.wc_shape.empty()) {
+      openFlowMap(y, "working_curve");
+      putAll(y, {{"shape", t.wc_shape}, {t.wc_k1_key.c_str(), t.wc_k1}});
+      if (!t.wc_k2.empty()) put(y, "curvature", t.wc_k2);
+      y << YAML::EndMap;
+    }
     y << YAML::EndMap;
   }
   if (!line_types_.empty()) y << YAML::EndMap;
@@ -261,6 +267,7 @@ std::string DeckReader::emit() const {
   emitNumbered(y, "lines", "L", lines_, [&](const LineDef& l) {
     putAll(y, {{"type", l.type}, {"length", l.length}, {"segments", l.segments}, {"end_a", l.end[0]},
                {"end_b", l.end[1]}});
+    if (!l.tmax0.empty()) putAll(y, {{"initial_largest_mean_tension", l.tmax0}, {"initial_mean_tension", l.tmean0}});
   });
 
   if (!failures_.empty()) {

@@ -269,6 +269,11 @@ Line::Line(std::string name, const LineType& type, double unstretched_length, in
   bend_x_.setZero(segments + 1);  // zeros for the node kernel when there is no bending
   bend_y_.setZero(segments + 1);
   bend_z_.setZero(segments + 1);
+  if (type.syrope()) {
+    syrope_ = std::make_shared<const SyropeCurves>(type);
+    wc_memory_.assign(segments, std::numeric_limits<double>::quiet_NaN());
+    wc_.resize(segments);
+  }
   on_bathymetry_ = has_seabed_ && env.bathymetry.active();
   if (on_bathymetry_) bed_x_.setZero(segments + 1), bed_y_.setZero(segments + 1), bed_z_.setZero(segments + 1);
 }
@@ -389,8 +394,10 @@ MOORFARM_HOT void Line::evaluateSegments(const Vec3& rA, const Vec3& vA, const V
   double* __restrict rate = rate_.data();
   double* __restrict ten = ten_.data();
   const bool linear_ea = type_.EA_table.empty(), linear_ba = type_.BA_table.empty();
-  // A viscoelastic line with its states: the segments' tension below (else at EA).
-  const bool visco = visco_ != nullptr;
+  // A viscoelastic line with its states and their rates: the segments' tension below (else at
+  // EA, or a Syrope rope at rest on its curves).
+  const bool visco = visco_rate_ != nullptr;
+  const bool rope_at_rest = syrope_ && visco_ != nullptr && !visco;
   const double ea = linear_ea && !visco ? type_.EA : 0.0, ba = linear_ba && !visco ? damping_ba_ : 0.0;
   const double inv_l0 = inv_l0_;
 #pragma omp simd
@@ -408,11 +415,30 @@ MOORFARM_HOT void Line::evaluateSegments(const Vec3& rA, const Vec3& vA, const V
     rate[i] = de;
     ten[i] = ea * std::max(e, 0.0) + ba * de;
   }
-  if (!linear_ea)
+  if (rope_at_rest) {
+    // Each segment on the curve of its memory: the working curve below its largest tension.
+    for (int i = 0; i < n; ++i) ten[i] += strain[i] > 0.0 ? syrope_->restTension(strain[i], workingOf(i, visco_[n + i])) : 0.0;
+  } else if (!linear_ea) {
     for (int i = 0; i < n; ++i) ten[i] += axialTension(strain[i]);
+  }
   if (!linear_ba)
     for (int i = 0; i < n; ++i) ten[i] += type_.BA_table(rate[i]);
-  if (visco_ != nullptr) {
+  if (visco && syrope_) {
+    // Syrope: the static branch at strain z carries T_m (its curve by the memory z_max); the
+    // dynamic branch, stiffness EA_d(T_m) about it, carries T_m + EA_d (e - z - D(T_m)) + BA_d
+    // (e' - z'); the two are one force, T_m + BA z', which sets the flow z'. No tension
+    // while the segment is slack, as below.
+    const double ba_s = type_.BA, ba_d = type_.BA_dynamic, inv = 1.0 / (ba_s + ba_d);
+    for (int i = 0; i < n; ++i) {
+      const double z = visco_[i], z_max = visco_[n + i];
+      const double tm = syrope_->meanTension(z, z_max, workingOf(i, z_max));
+      const double flow =
+          (syrope_->dynamicEA(tm) * (strain[i] - z - syrope_->dynamicStrain(tm)) + ba_d * rate[i]) * inv;
+      visco_rate_[i] = flow;
+      visco_rate_[n + i] = 0.0;  // the memory changes between steps only (updateMemory)
+      ten[i] = (strain[i] >= 0.0 ? tm : 0.0) + ba_s * flow;
+    }
+  } else if (visco) {
     // Viscoelastic: the static branch (EA_1, BA in parallel) at strain e1 in series with the
     // dynamic one (EA_2, BA_dynamic) at e - e1 carry one force, which sets the flow between
     // them, (BA + BA_d) e1' = EA_2 e - (EA_1 + EA_2) e1 + BA_d e'; the tension is the static
@@ -437,7 +463,34 @@ double Line::dynamicEA(double e1) const {
   return 0.5 * (b + std::sqrt(b * b - 4.0 * ead * ea));
 }
 
+const SyropeCurves::Working& Line::workingOf(int i, double z_max) const {
+  if (!(wc_memory_[i] == z_max)) wc_memory_[i] = z_max, wc_[i] = syrope_->working(syrope_->originalTension(z_max));
+  return wc_[i];
+}
+
+void Line::initialMemory(double* state) const {
+  if (!syrope_) return;
+  const double z_max = syrope_->originalSlowStrain(std::max(rope_tmax0_, 0.0));
+  for (int i = 0; i < n_; ++i) state[i] = 0.0, state[n_ + i] = z_max;
+}
+
+void Line::updateMemory(double* state) const {
+  if (!syrope_) return;
+  for (int i = 0; i < n_; ++i) state[n_ + i] = std::max(state[n_ + i], state[i]);
+}
+
 void Line::settleVisco(double* e1) const {
+  if (syrope_) {
+    // At rest the flow stops where the static branch carries the segment's tension on its
+    // curve: z = z(T) (or the history's mean tension, as given), the memory raised to it.
+    for (int i = 0; i < n_; ++i) {
+      const SyropeCurves::Working& w = workingOf(i, e1[n_ + i]);
+      const double t = rope_tmean0_ >= 0.0 ? rope_tmean0_ : syrope_->restTension(len_[i], w);
+      e1[i] = syrope_->slowStrain(t, w);
+      e1[n_ + i] = std::max(e1[n_ + i], e1[i]);
+    }
+    return;
+  }
   // At rest the flow stops: e1 = EA_2 e / (EA_1 + EA_2) = (EA / EA_1) e, EA_1 and EA_2 at e1
   // (a fixed point: with a slope they grow with the mean tension; it contracts fast, as EA_1
   // changes little with e1).

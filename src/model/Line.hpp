@@ -5,6 +5,7 @@
 // internal nodes are the line's own degrees of freedom, whose positions and velocities the
 // integrator owns and passes in. A Line holds parameters and scratch space only: it evaluates
 // accelerations of its internal nodes and the loads its ends put on their attachments.
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include "env/Environment.hpp"
 #include "model/LineType.hpp"
 #include "model/Mode.hpp"
+#include "model/Syrope.hpp"
 
 namespace moorfarm::model {
 
@@ -44,17 +46,33 @@ class Line {
   int internalNodes() const { return n_ - 1; }
   /// Doubles this line owns in the state vector: positions then velocities of internal nodes.
   /// The line's states: its internal nodes' positions and velocities (nodeStateSize), then a
-  /// viscoelastic line's static-branch strain per segment (viscoStates).
+  /// viscoelastic line's static-branch strain per segment, and a Syrope rope's memory after
+  /// them, each segment's largest static-branch strain yet (viscoStates in all).
   int stateSize() const { return nodeStateSize() + viscoStates(); }
   int nodeStateSize() const { return 6 * (n_ - 1); }
-  int viscoStates() const { return type_.viscoelastic() ? n_ : 0; }
-  /// A viscoelastic line's static-branch strains (viscoStates() of them) for the next
-  /// evaluate(), and where it writes their rates; null (the default, and the static solve):
-  /// every segment at its static stiffness EA.
-  void setViscoState(const double* strain, double* rate) { visco_ = strain, visco_rate_ = rate; }
+  int viscoStates() const { return type_.viscoelastic() ? n_ + memoryStates() : 0; }
+  /// A Syrope rope's memory states (the last n of viscoStates): their rate is 0, and
+  /// updateMemory() raises them after each step the run accepts.
+  int memoryStates() const { return type_.syrope() ? n_ : 0; }
+  /// A viscoelastic line's states (viscoStates() of them) for the next evaluate(), and where it
+  /// writes their rates. No rates (the static solve): the line at rest, every segment on its
+  /// static curve (EA; a Syrope rope's working curve of its memory); no states either (the
+  /// default): at EA, or on a Syrope rope's original curve.
+  void setViscoState(const double* state, double* rate) { visco_ = state, visco_rate_ = rate; }
   /// The static-branch strains of a line at rest in the shape of the last evaluate(): the
-  /// share of each segment's strain that leaves no flow between the branches.
-  void settleVisco(double* strain) const;
+  /// share of each segment's strain that leaves no flow between the branches (a Syrope rope:
+  /// at its tension on its curve, or at `initial_mean_tension`; its memory raised to them).
+  void settleVisco(double* state) const;
+  /// A Syrope rope's states before its static solve: memory at `initial_largest_mean_tension`.
+  void initialMemory(double* state) const;
+  /// A Syrope rope's memory after an accepted step: each segment's largest strain yet.
+  void updateMemory(double* state) const;
+  /// A Syrope rope's history before the run: the largest mean tension its segments have known
+  /// [N] (0: none, a new rope on its original curve) and their mean tension now (< 0: the
+  /// static solve's).
+  void setRopeHistory(double largest_mean_tension, double mean_tension) {
+    rope_tmax0_ = largest_mean_tension, rope_tmean0_ = mean_tension;
+  }
   /// The dynamic spring's stiffness EA_2 [N] with the static branch at strain e1.
   double dynamicEA(double e1) const;
   /// The static branch's spring EA_1 [N] that puts it in series with EA_2 at EA.
@@ -190,9 +208,18 @@ class Line {
   double time_ = 0.0;
   bool waves_on_ = true;
   bool has_drag_, has_added_axial_, has_seabed_, has_current_, has_bending_;
-  bool on_bathymetry_ = false;
+  bool on_bathymetry_ = false;  // the seabed is a bathymetry's surface: contact in addBathymetryContact
   const double* visco_ = nullptr;  // setViscoState
-  double* visco_rate_ = nullptr;  // the seabed is a bathymetry's surface: contact in addBathymetryContact
+  double* visco_rate_ = nullptr;
+  // A Syrope rope: its curves (shared by copies), its history, and each segment's working
+  // curve for the memory it was last computed from (a cache: a function of the memory alone).
+  std::shared_ptr<const SyropeCurves> syrope_;
+  double rope_tmax0_ = 0.0, rope_tmean0_ = -1.0;
+  mutable std::vector<double> wc_memory_;
+  mutable std::vector<SyropeCurves::Working> wc_;
+  const SyropeCurves::Working& workingOf(int i, double z_max) const;
+  /// The (EA_1, EA_2) pairs of a viscoelastic line's branches the guard samples [N].
+  std::vector<std::pair<double, double>> viscoelasticPairs() const;
   bool evaluated_ = false, grounded_ = false;
   bool surfaced_ = false;  // some node was not wholly wet in the last evaluation
   double min_wet_ = 1.0;   // the smallest node wet fraction then

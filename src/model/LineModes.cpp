@@ -10,6 +10,33 @@
 
 namespace moorfarm::model {
 
+std::vector<std::pair<double, double>> Line::viscoelasticPairs() const {
+  std::vector<std::pair<double, double>> pairs;
+  if (!syrope_) {
+    // EA_2 at its least and at its largest (at twice the line's largest strain now, for a
+    // mean-load slope), EA_1 the static branch's spring in series with it.
+    for (const double ea2 : {dynamicEA(0.0), dynamicEA(evaluated_ ? 2.0 * std::max(0.0, len_.maxCoeff()) : 0.0)})
+      pairs.push_back({staticBranchEA(ea2), ea2});
+    return pairs;
+  }
+  // A Syrope rope: its static branch's stiffest tangent up to twice the line's largest tension
+  // now (the whole table before an evaluation) on the original curve beyond its segments' least
+  // memory and on the working curves of their least and largest; EA_2 at no mean tension and at
+  // that tension.
+  const double t_upper = evaluated_ ? 2.0 * std::max(0.0, ten_.maxCoeff()) : type_.EA_table.y().back();
+  SyropeCurves::Working most, least = syrope_->working(rope_tmax0_);
+  bool first = true;
+  for (std::size_t i = 0; i < wc_.size(); ++i) {
+    if (!(wc_memory_[i] == wc_memory_[i])) continue;  // not evaluated yet
+    if (first || wc_[i].tmax < least.tmax) least = wc_[i];
+    if (first || wc_[i].tmax > most.tmax) most = wc_[i];
+    first = false;
+  }
+  const double ea1 = syrope_->stiffest(least.tmax, t_upper, least, most);
+  for (const double ea2 : {syrope_->dynamicEA(0.0), syrope_->dynamicEA(t_upper)}) pairs.push_back({ea1, ea2});
+  return pairs;
+}
+
 Line::StepLimit Line::stableTimeStep() const {
   // Highest axial mode of the lumped chain: omega = 2 c / l0 with c = sqrt(EA / m'), where m'
   // is the mass per length including axial added mass. With damping ratio zeta > 1 the fast
@@ -108,10 +135,12 @@ void Line::appendModes(std::vector<Mode>& out, bool seabed, bool provisional, do
       // + c_f lambda)(E1 + E2) + 4 s^2 E1 E2 / l0 = 0, a cubic: two of the axial branch, and
       // the flow between the branches. Sampled with EA_2 at its least and its largest (at
       // twice the line's largest strain now, for a mean-load slope).
+      // A Syrope rope: EA_1 the stiffest tangent of its static branch up to twice the line's
+      // largest tension now (the whole table before an evaluation), EA_2 at no mean tension
+      // and at that tension.
       const double ba = type_.BA, bad = type_.BA_dynamic;
       c = ba * bad / (ba + bad) * inv_l0_;  // the two dashpots in series
-      for (const double ea2 : {dynamicEA(0.0), dynamicEA(evaluated_ ? 2.0 * std::max(0.0, len_.maxCoeff()) : 0.0)}) {
-        const double ea1 = staticBranchEA(ea2);
+      for (const auto& [ea1, ea2] : viscoelasticPairs()) {
         for (int j = 1; j <= samples; ++j) {
           const double s = sampleAt(j), K = 4.0 * s * s * inv_l0_;
           Eigen::Matrix3d companion = Eigen::Matrix3d::Zero();  // of lambda^3 + p2 lambda^2 + p1 lambda + p0
@@ -127,6 +156,12 @@ void Line::appendModes(std::vector<Mode>& out, bool seabed, bool provisional, do
       }
     }
     if (slack && c + c_f > 0.0) out.push_back({{-(4.0 * c + c_f) / m, 0.0}, "axial damping of slack segments"});
+  }
+  if (type_.viscoelastic() && n_ == 1) {
+    // One segment between its attachments has no node of its own, but the flow between its
+    // branches is a mode: with the ends held, (BA + BA_d) e1' = -(EA_1 + EA_2) e1 + ...
+    for (const auto& [ea1, ea2] : viscoelasticPairs())
+      out.push_back({{-(ea1 + ea2) / (type_.BA + type_.BA_dynamic), 0.0}, "viscoelastic flow"});
   }
   // Across the line: with the nodes' transverse mass (added mass included), tension T and
   // spacing l0, the zig-zag string mode omega = 2 sqrt(T / (m l0)) and, with EI, the bending

@@ -6,6 +6,23 @@
 
 namespace moorfarm::model {
 
+/// A polyester rope's working curves (the Syrope model): the static branch of a viscoelastic
+/// line (LineType::EA_dynamic) follows its original working curve, the table `EA_table` of
+/// tension against total strain, while it is loaded beyond the largest mean tension it has
+/// known, Tmax, and below Tmax a stiffer working curve from zero tension at strain eps_min to
+/// Tmax at eps_max = EA_table^-1(Tmax): with xi = (eps - eps_min) / (eps_max - eps_min),
+/// T / Tmax = xi (linear), xi (k2 xi + 1 - k2) (quadratic) or (e^(k2 xi) - 1) / (e^k2 - 1)
+/// (exponential). eps_min = eps_0 + k1 (eps_max - eps_0), eps_0 the table's first strain (its
+/// zero tension, for a table that starts there), or, for a linear curve given its stiffness,
+/// eps_max - Tmax / stiffness. The table's end pieces extend beyond it (to zero tension below).
+struct WorkingCurve {
+  enum class Shape { kNone, kLinear, kQuadratic, kExponential };
+  Shape shape = Shape::kNone;
+  double unloaded_fraction = 0.0;  ///< k1 in [0, 1): where the curve leaves zero tension [-]
+  double stiffness = 0.0;          ///< a linear curve's slope instead of k1, when > 0 [N]
+  double curvature = 0.0;          ///< k2: quadratic in [-1, 1], exponential != 0 [-]
+};
+
 struct LineType {
   std::string name;
   double diameter = 0.0;         ///< volume-equivalent diameter d [m]
@@ -30,9 +47,16 @@ struct LineType {
   double EA_dynamic_slope = 0.0;  ///< [-]: dynamic stiffness gained per newton of mean tension
   double BA_dynamic = 0.0;        ///< [N s]
   bool viscoelastic() const { return EA_dynamic > 0.0; }
+  WorkingCurve working_curve;  ///< a Syrope rope's (viscoelastic, EA_table its original curve)
+  bool syrope() const { return working_curve.shape != WorkingCurve::Shape::kNone; }
 
-  /// Largest tangent axial stiffness the line can reach [N]: EA, or the table's steepest slope.
-  double maxAxialStiffness() const { return EA_table.empty() ? EA : EA_table.maxSlope(); }
+  /// Largest tangent axial stiffness the line can reach [N]: EA, or the table's steepest slope;
+  /// a Syrope rope's dynamic stiffness at its table's largest tension, which bounds its working
+  /// curves' slopes too (the reader checks them against it).
+  double maxAxialStiffness() const {
+    if (syrope()) return EA_dynamic + EA_dynamic_slope * EA_table.y().back();
+    return EA_table.empty() ? EA : EA_table.maxSlope();
+  }
 };
 
 }  // namespace moorfarm::model

@@ -192,7 +192,10 @@ RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, doub
         x = previous;
         integrator.reset();
         double clock = t0;
-        if (h > 0.0) integrator.step(f, clock, x, h);
+        if (h > 0.0) {
+          integrator.step(f, clock, x, h);
+          sys.updateMemory(x);
+        }
         t = t0 + h;
         sys.rhs(t, x, start);
         apply(c.failure);
@@ -204,6 +207,7 @@ RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, doub
         for (long i = 1; i <= pieces; ++i) {
           clock = t;
           integrator.step(f, clock, x, rest / pieces, i == 1 ? &start : nullptr);
+          sys.updateMemory(x);
           t = i == pieces ? t_end : t + rest / pieces;
         }
         integrator.reset();
@@ -247,6 +251,7 @@ RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, doub
   while (remaining > 0) {
     if (guard.failures && sys.failuresPending()) previous = x;
     integrator.step(f, t, x, dt, &start);
+    sys.updateMemory(x);  // a Syrope rope's memory: between steps, not within them
     --remaining, ++r.steps, --to_record;
     t = t_stretch + double(++stretch_steps) * dt;  // no accumulated round-off in the clock
     const long step = r.steps;

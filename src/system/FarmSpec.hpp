@@ -30,6 +30,9 @@ struct LineSpec {
   /// At a joint (a zero-length rod; Point::joint): +1 where the line is at the rod's end B (it
   /// leaves the joint along the joint's axis), -1 at its end A (against it), 0 elsewhere.
   int joint_side_a = 0, joint_side_b = 0;
+  /// A Syrope rope's history (model::Line::setRopeHistory): its segments' largest mean tension
+  /// before the run [N], and their mean tension at the start (< 0: the static solve's).
+  double rope_tmax0 = 0.0, rope_tmean0 = -1.0;
 };
 
 /// Failures from the line types' breaking strengths: a line breaks where its tension first

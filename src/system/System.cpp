@@ -43,6 +43,7 @@ System::System(const FarmSpec& spec, const Ownership& own, Exchange* exchange)
   for (const LineSpec& ls : spec.lines) {
     const int k = static_cast<int>(lines_.size());
     lines_.emplace_back(ls.name, spec.line_types.at(ls.type), ls.length, ls.segments, *env_);
+    lines_.back().setRopeHistory(ls.rope_tmax0, ls.rope_tmean0);
     line_end_a_.push_back(ls.end_a);
     line_end_b_.push_back(ls.end_b);
     point_lines_.at(ls.end_a).push_back({k, false});
@@ -66,6 +67,7 @@ System::System(const FarmSpec& spec, const Ownership& own, Exchange* exchange)
   for (int k = 0; k < static_cast<int>(lines_.size()); ++k) {
     line_offset_.push_back(ownsLine(k) ? state_size_ : -1);
     if (ownsLine(k)) state_size_ += lines_[k].stateSize();
+    has_memory_ = has_memory_ || lines_[k].memoryStates() > 0;
   }
   body_points_.resize(bodies_.size());
   body_pose_.resize(bodies_.size());
@@ -295,8 +297,15 @@ VecX System::initialState() const {
       }
       x.segment<3>(o + 3 * (i - 1)) = pos;
     }
+    if (line.memoryStates() > 0) line.initialMemory(x.data() + o + line.nodeStateSize());
   }
   return x;
+}
+
+void System::updateMemory(VecX& x) const {
+  if (!has_memory_) return;
+  for (int k : my_lines_)
+    if (lines_[k].memoryStates() > 0) lines_[k].updateMemory(x.data() + line_offset_[k] + lines_[k].nodeStateSize());
 }
 
 void System::semiImplicitStep(VecX& x, const VecX& dxdt, double dt) const {

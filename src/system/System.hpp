@@ -106,6 +106,9 @@ class System {
   /// from there (solve::runDynamics calls it; later calls, a run going on from a kept state,
   /// leave x alone).
   void settleViscoStates(VecX& x);
+  /// After a step the run accepts: the memory of every Syrope rope raised to its segments'
+  /// static-branch strains (a discrete update; the right-hand side stays a function of x).
+  void updateMemory(VecX& x) const;
   /// Kinetic energy of the state's own DOFs with their isotropic masses [J], over all ranks
   /// (collective; summed in object order, so the same on any partition).
   double kineticEnergy(const VecX& x);
@@ -202,8 +205,8 @@ class System {
   /// Has line k internal (BA) damping, so that its zig-zag dies out unless a scheme feeds it?
   bool lineDamped(int k) const { return lines_[k].segmentDamping() > 0.0; }
   /// Is nothing driving the scene (no waves, no current, every platform fixed, no bodies, no
-  /// rod with motion of its own)? Then its mechanical energy can only fall, and the monitor
-  /// holds it to that (solve/Monitor.hpp).
+  /// rod with motion of its own) and its energy a potential (no viscoelastic line)? Then its
+  /// mechanical energy can only fall, and the monitor holds it to that (solve/Monitor.hpp).
   bool unforced() const;
   /// The scene's mechanical energy [J] from the last evaluation (collective, summed in object
   /// order: the same on every partition), and through `scale` what a real increase is measured
@@ -301,6 +304,7 @@ class System {
   // puts on the body, from the last evaluation.
   std::vector<Vec3> pin_accel_, pin_force_;
   bool visco_settled_ = false;  // settleViscoStates has run
+  bool has_memory_ = false;     // some line has memory states (a Syrope rope)
 
   // Rods: state offset (-1 for fixed, coupled and body rods), pose of end A, the rotation of
   // the rod in its parent's frame (rigidly held rods), its end points, and per-evaluation

@@ -308,6 +308,10 @@ void System::splitLine(int k, int s, VecX& x) {
       const int from = o + old.nodeStateSize();
       x.segment(line_offset_[k] + lines_[k].nodeStateSize(), s) = prev.segment(from, s);
       x.segment(line_offset_[kb] + lines_[kb].nodeStateSize(), n - s) = prev.segment(from + s, n - s);
+      if (old.memoryStates() > 0) {  // and a Syrope rope's memory after them
+        x.segment(line_offset_[k] + lines_[k].nodeStateSize() + s, s) = prev.segment(from + n, s);
+        x.segment(line_offset_[kb] + lines_[kb].nodeStateSize() + n - s, n - s) = prev.segment(from + n + s, n - s);
+      }
     }
   }
   for (int p : free_points_) x.segment<6>(point_offset_[p]) = prev.segment<6>(prev_point_offset[p]);

@@ -203,11 +203,12 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
       const bool ca = clamped(a, joint_side_a_[k], false, dir_a), cb = clamped(b, joint_side_b_[k], true, dir_b);
       line.setClamps(ca ? &dir_a : nullptr, cb ? &dir_b : nullptr);
     }
-    // A viscoelastic line's states follow its nodes' (the static solve: at its static EA).
+    // A viscoelastic line's states follow its nodes' (the static solve: the line at rest on
+    // its static curve, its states held).
     const int visco = line.viscoStates();
     if (visco > 0) {
       if (static_) dxdt.segment(o + 2 * half, visco).setZero();
-      line.setViscoState(static_ ? nullptr : x.data() + o + 2 * half, static_ ? nullptr : dxdt.data() + o + 2 * half);
+      line.setViscoState(x.data() + o + 2 * half, static_ ? nullptr : dxdt.data() + o + 2 * half);
     }
     line.evaluate(point_r_[a], point_v_[a], point_r_[b], point_v_[b], x.data() + o,
                   x.data() + o + half, dxdt.data() + o + half);

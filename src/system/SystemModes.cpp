@@ -13,6 +13,11 @@ bool System::unforced() const {
   if (env_->waves.active() || env_->hasCurrent() || !moving_platforms_.empty() || !bodies_.empty()) return false;
   for (const model::Rod& r : rods_)
     if (rodStateSize(r) > 0 || r.kind != model::RodKind::Fixed) return false;
+  // A viscoelastic line's elastic energy lies in its two branches, which Line::energy() does
+  // not split (a Syrope rope's static branch is on a curve its memory changes): no potential to
+  // hold the run to.
+  for (const model::Line& l : lines_)
+    if (l.type().viscoelastic()) return false;
   return true;
 }
 

@@ -69,6 +69,17 @@ run_case() {
     if [ -f "$decks_work/${seafloor#*/}" ]; then cp "$decks_work/${seafloor#*/}" "$dir/$seafloor"
     else cp "$decks/../$seafloor" "$dir/$seafloor"; fi
   fi
+  # A Syrope rope's files (EA 'SYROPE:FILE|...'): FILE beside the deck, and the original working
+  # curve it names (OWC, relative to the deck's folder).
+  # A variant's (made by `side`) is taken first.
+  local syrope owc
+  beside() { if [ -f "$decks_work/$1" ]; then echo "$decks_work/$1"; else realpath -m "$decks/$1"; fi; }
+  for syrope in $(grep -o 'SYROPE:[^|[:space:]]*' "$dir/$copy" | sed 's/^SYROPE://' | sort -u); do
+    cp "$(beside "$(dirname "$deck")/$syrope")" "$dir/$syrope"
+    owc=$(awk 'tolower($2) == "owc" {print $1}' "$dir/$syrope")
+    mkdir -p "$(dirname "$dir/$owc")"
+    cp "$(beside "$(dirname "$deck")/$owc")" "$dir/$owc"
+  done
   # shellcheck disable=SC2086  # the argument strings are word lists
   (cd "$dir" && "$driver" "$copy" "$duration" "$name.md.txt" --every "$every" $driver_args > "$name.md.log" 2>&1) ||
     { echo "$name: MoorDyn failed (see $dir/$name.md.log)"; return 1; }
@@ -145,6 +156,22 @@ run_case pinned body_tests/pinnedBody.txt 30 0.1 "--no-ic --sway 1 10 -90" "--no
 # its static branch at the whole stretch (a transient of a few of its 6 s time constants),
 # moorfarm at rest in the stretch: compared once that transient is gone, 80-120 s.
 run_case visco polyester/visco.txt 120 0.5 "--no-ic --surge 0.05 10 -90" "--no-ic --surge 0.05 10 -90 --from 80"
+# Polyester ropes of the Syrope model (syrope/*_wc/line.txt: EA SYROPE:syrope.dat|alphaMBL|beta,
+# the working curve LINEAR, QUADRATIC or EXP; SYROPE IC Tmax0 1.3886 MN, Tmean0 0.4339 MN), one
+# 1 m segment between a fixed point and a coupled fairlead surging 2 mm over 1800 s, 3600 s.
+# The decks list no outputs: each copy gets FairTen1 and AnchTen1. A variant starts on the
+# original curve (Tmax0 = Tmean0 = 1 MN), so that every load beyond it raises the memory; another
+# surges 4 mm, enough for the linear rope's static branch to go slack (below its working
+# curve's zero) for a while.
+syrope_outputs='/need this line/i ------------------------ OUTPUTS -----------------------\nFairTen1\nAnchTen1\nEND'
+for wc in linear quadratic exp; do
+  variant syrope/${wc}_wc/line.txt syrope/${wc}_wc/line.txt "$syrope_outputs"
+  run_case syrope_$wc syrope/${wc}_wc/line.txt 3600 10 "--surge 0.002 1800 0" "--surge 0.002 1800 0"
+done
+variant syrope/owc_start/line.txt syrope/linear_wc/line.txt 's/^1 +1.3886e6 +4.339e5/1 1.0e6 1.0e6/'  # of the copy with outputs
+cp "$decks/syrope/linear_wc/syrope.dat" "$decks_work/syrope/owc_start/"
+run_case syrope_owc_start syrope/owc_start/line.txt 3600 10 "--surge 0.002 1800 0" "--surge 0.002 1800 0"
+run_case syrope_slack syrope/linear_wc/line.txt 3600 10 "--surge 0.004 1800 0" "--surge 0.004 1800 0"
 # A seabed from a file (SeafloorFile: a plane rising 0.2 m a metre in x, imported with
 # contact: vertical, MoorDyn's). The pendulum deck's 10 kg mass starts on the slope at the end
 # of a slack, neutrally buoyant line and rests there on its end node's contact; with

@@ -297,11 +297,11 @@ TEST(MoorDynDeckError, IdsOutOfOrder) {
 TEST(MoorDynDeckError, UnsupportedFeaturesAreNamedNotDropped) {
   expectAt(errorOf(replaced(kDeck, "chain 0.1 100.0 1e9 -1 0 1.2 1.0 0.2 0.0", "chain 0.1 100.0 1e9 -1 0 1.2 1.0 0.2 0.0 0.8")),
            5, 42, "Cl 0.8: vortex-induced vibration");
-  // A viscoelastic EA with a damping ratio for BA; a Syrope EA.
+  // A viscoelastic EA with a damping ratio for BA; a Syrope EA whose file is not there.
   expectAt(errorOf(replaced(kDeck, "chain 0.1 100.0 1e9", "chain 0.1 100.0 1e9|2e9")), 5, 25,
            "BA '-1': a viscoelastic line's damping is given in N s (>= 0), not as a damping ratio");
   expectAt(errorOf(replaced(kDeck, "chain 0.1 100.0 1e9", "chain 0.1 100.0 SYROPE:owc.dat|1e8|20")), 5, 17,
-           "EA 'SYROPE:owc.dat|1e8|20': Syrope lines (a rope's working curves) are not supported by moorfarm");
+           "EA 'SYROPE:owc.dat|1e8|20': the Syrope file 'owc.dat' cannot be read (");
   expectAt(errorOf(replaced(kDeck, "RK4 tScheme", "BEulerX tScheme")), 20, 1,
            "tScheme 'BEulerX' is not one moorfarm has or imports; allowed: Euler, LEuler, Heun, RK2, RK4, AB2, AB3, "
            "AB4, LAB2, LAB3, LAB4, BEulerN, MidpointN, ACAN, WilsonN (N iterations)");
@@ -310,8 +310,9 @@ TEST(MoorDynDeckError, UnsupportedFeaturesAreNamedNotDropped) {
   EXPECT_NE(errorOf(replaced(kDeck, "RK4 tScheme", "3 WaveKin")).find("wave_elevation.txt: no such file"), std::string::npos);
   expectAt(errorOf(replaced(kDeck, "---------------- need this line", "------ EXTERNAL LOADS ------\n-----")), 23, 1,
            "the EXTERNAL LOADS section is not supported by moorfarm");
+  // A SYROPE IC section where no line type is a Syrope rope: its first row.
   expectAt(errorOf(replaced(kDeck, "---------------- need this line", "------ SYROPE IC ------\nLine(s) Tmax0 Tmean0\n(-) (N) (N)\n1 1e6 4e5\n-----")),
-           23, 1, "the SYROPE IC section is not supported by moorfarm (it models no Syrope lines");
+           26, 1, "the SYROPE IC section gives Syrope lines' histories, and no line type is a Syrope rope");
 }
 
 TEST(MoorDynDeckError, UnknownOptionListsTheKnownOnes) {
@@ -603,6 +604,51 @@ TEST(MoorDynDeck, CurrentsFilesBecomeACurrentField) {
     return std::string();
   }();
   EXPECT_NE(m.find("current_profile_dynamic.txt:7: expected t [s] and ux at each of the 2 depths"), std::string::npos) << m;
+}
+
+
+TEST(MoorDynDeck, ASyropeRopeImportsItsCurvesAndItsHistory) {
+  // EA 'SYROPE:FILE|alphaMBL|beta': FILE (beside the deck) names the original working curve,
+  // a table file read as MoorDyn reads tables (three header lines), and the working curve (a
+  // LINEAR one with k1 >= 1 is given by its stiffness); BA 'static|dynamic'. The SYROPE IC
+  // section gives each listed line its largest and its mean tension; a line that is not a Syrope
+  // rope is warned of and skipped, as MoorDyn does.
+  const std::string owc = testfarms::writeTmp("syrope_deck_owc.txt", "Strain Tension\n(-) (N)\n0 0\n0.01 8e5\n0.02 1.5e6\n0.04 3e6\n");
+  const std::string settings = std::filesystem::path(owc).filename().string() + " OWC\nLINEAR WCType\n1.25e8 k1\n0.0 k2\n";
+  const std::string file = std::filesystem::path(testfarms::writeTmp("syrope_deck.dat", settings)).filename().string();
+  const std::string ic = "---------------- SYROPE IC ----------------\nLine(s) Tmax0 Tmean0\n(-) (N) (N)\n1,2 1.3e6 4.3e5\n";
+  std::string deck = replaced(kDeck, "chain 0.1 100.0 1e9 -1", "chain 0.203 40 SYROPE:" + file + "|1.53e8|23.12 5e10|1e5");
+  deck = replaced(deck, "---------------- OPTIONS", ic + "---------------- OPTIONS");
+  const io::DeckImport imported = importDeck(deck);
+  bool warned = false;
+  for (const std::string& w : imported.warnings) warned = warned || w.find("line 2 is not a Syrope rope") != std::string::npos;
+  EXPECT_TRUE(warned);
+  const auto spec = io::readFarm(testfarms::tmpPath("deck.dat"));
+  const model::LineType* chain = nullptr;
+  for (const model::LineType& t : spec.line_types)
+    if (t.name == "chain") chain = &t;
+  ASSERT_NE(chain, nullptr);
+  EXPECT_TRUE(chain->syrope());
+  EXPECT_EQ(chain->working_curve.shape, model::WorkingCurve::Shape::kLinear);
+  EXPECT_EQ(chain->working_curve.stiffness, 1.25e8);
+  EXPECT_EQ(chain->EA_dynamic, 1.53e8);
+  EXPECT_EQ(chain->EA_dynamic_slope, 23.12);
+  EXPECT_EQ(chain->BA, 5e10);
+  EXPECT_EQ(chain->BA_dynamic, 1e5);
+  ASSERT_EQ(chain->EA_table.x().size(), 3u);  // the header's three lines hold the first row, as in MoorDyn
+  EXPECT_EQ(chain->EA_table.x().front(), 0.01);
+  ASSERT_GE(spec.lines.size(), 2u);
+  EXPECT_EQ(spec.lines[0].rope_tmax0, 1.3e6);
+  EXPECT_EQ(spec.lines[0].rope_tmean0, 4.3e5);
+  EXPECT_EQ(spec.lines[1].rope_tmean0, -1.0);  // the skipped line: none
+  // A working curve moorfarm does not know, named in the Syrope file; a SYROPE IC section with no
+  // Syrope rope, at the deck's row.
+  testfarms::writeTmp("syrope_deck.dat", replaced(settings, "LINEAR WCType", "CUBIC WCType"));
+  const std::string bad = errorOf(deck);
+  EXPECT_NE(bad.find("syrope_deck.dat:2: WCType 'CUBIC' is no working curve formula; allowed: LINEAR, QUADRATIC, EXP"),
+            std::string::npos) << bad;
+  const std::string lonely = errorOf(replaced(kDeck, "---------------- OPTIONS", ic + "---------------- OPTIONS"));
+  expectAt(lonely, 21, 1, "no line type is a Syrope rope");
 }
 
 }  // namespace moorfarm

@@ -953,7 +953,7 @@ TEST(KeyTable, TheReaderHoldsEveryNumberToItsRangeAndEverySectionToItsKeys) {
                           "  - {name: P1, template: oc4, position: [9000, 9000]}\n"
                           "  - {name: P2, template: spread, position: [20000, 20000]}\n");
   auto object = [](const std::string& path, const io::keys::Key* key = nullptr) {
-    if (path == "line_types.NAME") return std::string("line_types.chain");
+    if (path.rfind("line_types.NAME", 0) == 0) return "line_types.chain" + path.substr(15);
     if (path == "rod_types.NAME") return std::string("rod_types.tube");
     if (path == "lines.NAME") return std::string("lines.S1");
     if (path == "points.NAME") return std::string("points.P9");
@@ -993,6 +993,11 @@ TEST(KeyTable, TheReaderHoldsEveryNumberToItsRangeAndEverySectionToItsKeys) {
       // A viscoelastic line's other keys: BA a number, a dynamic stiffness above EA.
       if (dotted == "line_types.chain.EA_dynamic_slope" || dotted == "line_types.chain.BA_dynamic")
         extra.insert(extra.end(), {"line_types.chain.BA=1.0e6", "line_types.chain.EA_dynamic=1.0e9"});
+      // A Syrope rope's keys: the chain made one (its lines then have a history to give).
+      if (section.path == "line_types.NAME.working_curve" ||
+          (section.path == "lines.NAME" && key.name.rfind("initial_", 0) == 0))
+        extra.push_back("line_types.chain={diameter: 0.2, mass_per_length: 40, EA: [[0, 0], [0.01, 8.0e5], [0.02, "
+                        "1.5e6]], BA: 1.0e6, EA_dynamic: 1.53e8, working_curve: {shape: linear}}");
       // kBase gives solver.dt, which cfl and accuracy may not be given with.
       std::string base = with_objects;
       if (section.path == "solver") base = std::regex_replace(base, std::regex("dt: 0.002, "), "");
@@ -1023,6 +1028,9 @@ TEST(KeyTable, TheReaderHoldsEveryNumberToItsRangeAndEverySectionToItsKeys) {
         // A rod of 0 segments is a joint, which the reader holds to equal ends and a free
         // attachment (Rod.AJointOfZeroLengthCarriesBendingAsTheLineWould has one).
         if (dotted.rfind("rods.", 0) == 0 && key.name == "segments" && low) continue;
+        // A working curve that starts within 1e-6 of its top is steeper than any dynamic branch
+        // (refused, naming the line's type: Syrope.TheStaticBranchsTensionIsTheInverseOfItsCurves*).
+        if (key.name == "unloaded_fraction" && !low) continue;
         EXPECT_NO_THROW(io::readFarm(testfarms::writeTmp("yaml_case.yaml", base), with(inside)))
             << dotted << " = " << inside;
       }
