@@ -238,6 +238,7 @@ Line::Line(std::string name, const LineType& type, double unstretched_length, in
   ten_.setZero();
   len_.setZero();
   wet_.setOnes(segments + 1);
+  eta_.setConstant(segments + 1, std::numeric_limits<double>::infinity());
   waves_.resize(segments + 1);
   ux_.setZero(), uy_.setZero(), uz_.setZero(), wx_.setZero(), wy_.setZero(), wz_.setZero();
   assert(segments >= 1 && unstretched_length > 0.0);
@@ -311,10 +312,12 @@ void Line::updateWetFractions() {
     const bool deep = pz_[i] <= lowest_surface && pz_[std::max(i - 1, 0)] < -radius && pz_[std::min(i + 1, n)] < -radius;
     if (deep) {
       wet_[i] = 1.0;
+      eta_[i] = std::numeric_limits<double>::infinity();
       continue;
     }
     const double eta =
         waves && pz_[i] > lowest_surface ? surfaceAt(i) : 0.0;
+    eta_[i] = eta;
     const double z = pz_[i] - eta;
     // Segment directions (sx_ points from node i to i + 1) and the half lengths.
     const double before = i > 0 ? model::wetFraction(0.5 * (len_[i - 1] + 1.0) * l0_, z, -sz_[i - 1], radius) : 0.0;
@@ -535,10 +538,20 @@ void Line::evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& 
     // water there moves as at the seabed, so the waves are taken at z = -depth at most (the
     // field has no water below it: a node there once felt none, and the lying part of a chain
     // no wave drag; MoorDyn's wavekin_7 anchor tension was 5.4 % apart for it, 0.017 % after).
+    // A node above the surface is wet where its half segments dip below it (its wet fraction):
+    // that wet part moves with the water at the surface, so such a node takes the waves a
+    // nanometre below the surface over it (the cache's single-precision elevation must not
+    // find it above), not the still air above it (Waves.ALineNodesWaterLoadIsContinuous*: the
+    // node's load jumped by its wet half's drag and inertia as it crossed). MoorDyn's waves
+    // there are the surface's too: its wave_surface.txt's lines across the surface were 2.7-21 %
+    // apart from moorfarm's for it, 1.3-9.8 % after (the rest: how each code shares a segment's
+    // wet part between its nodes, tests/README.md).
     const double* zw = pz;
     const double bottom = -env_->depth;
-    if (has_seabed_ && (pz_ < bottom).any()) {
-      wz_bed_ = pz_.max(bottom);
+    const bool below_bed = has_seabed_ && (pz_ < bottom).any(), above = surfaced_ && (pz_ > eta_).any();
+    if (below_bed || above) {
+      wz_bed_ = below_bed ? pz_.max(bottom) : pz_;
+      if (above) wz_bed_ = wz_bed_.min(eta_ - 1e-9);
       zw = wz_bed_.data();
     }
     env_->waves.kinematics(waves_, n + 1, px_.data(), py_.data(), zw, time_, drag ? ux_.data() : nullptr, uy_.data(),

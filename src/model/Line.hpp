@@ -235,8 +235,9 @@ class Line {
   Eigen::ArrayXd wx_, wy_, wz_;  // the water's velocity (ux_, with current) and acceleration per node (0..N)
   Eigen::ArrayXd bend_x_, bend_y_, bend_z_;  // bending forces per node, only when EI > 0
   Eigen::ArrayXd bed_x_, bed_y_, bed_z_;     // on a bathymetry: contact (and bending) forces per node
-  Eigen::ArrayXd wz_bed_;  // node heights for the waves, none below the waves' seabed (-depth)
+  Eigen::ArrayXd wz_bed_;  // node heights for the waves: none below the waves' seabed (-depth) nor above the surface
   Eigen::ArrayXd wet_;  // wet fraction per node (0..N), valid while surfaced_
+  Eigen::ArrayXd eta_;  // the surface's height over each node (0..N; +inf: wholly wet), valid while surfaced_
   env::WaveSites waves_;  // each node's cached wave kinematics (0..N)
   EndLoad end_a_, end_b_;
 };

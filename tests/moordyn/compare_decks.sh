@@ -116,6 +116,13 @@ run_case local_euler_hanging local_euler/hanging.txt 20 0.5 "" ""
 # left on the riser): run on, its riser settles onto moorfarm's rest, compared over 100-120 s.
 run_case riser riser/riser.txt 120 0.5 "--dt 0.00144718" "--from 100"
 run_case local_euler_complex local_euler/complex_system.txt 120 0.5 "" "--from 100"
+# The same in MoorDyn's RK4 instead of its local-timestep Euler (which steps the nylon tether at
+# 3.55 ms, 18 global steps, with its derivative held: forward Euler grows the tether's undamped
+# zig-zag until drag holds it, at 8 cm, and the bent tether pulls the body 14 mm down). A variant
+# is not tightened by run_case: its converged initial solve is in its own sed script.
+variant local_euler/complex_rk4.txt local_euler/complex_system.txt \
+  's/^(2 +writeLog.*)$/1.0e-9 threshIC\n3000 TmaxIC\n\1/; /TmaxIC +- threshold/d; /threshIC +- threshold/d; s/^lEuler( +tScheme)/RK4\1/'
+run_case local_euler_complex_rk4 local_euler/complex_rk4.txt 120 0.5 "" "--from 100"
 # WaveKin 1 (waves a host would give through MoorDyn's API; none here): still water in both.
 # The coupling step is the decks' dtM (a 10 ms step of the held fairlead's interpolation gave a
 # false 1.4 % on the jumper). Lowe and Langley's flexible jumper (tScheme midpoint5, imported
@@ -126,6 +133,12 @@ run_case wavekin_current_1 wavekin_current_1.txt 20 0.5 "--dt 0.001" ""
 # WaveKin 7: the components of wave_frequencies.txt beside the deck (imported as a listed sea).
 run_case wavekin_7 wavekin_7/wavekin_7.txt 30 0.5 "--dt 0.001" ""
 run_case wave_surface wave_surface/wave_surface.txt 30 0.5 "--dt 0.001" ""
+# The same lines in 100 segments (dt halved), to see the surface crossing's discretisation
+# shrink; without their per-node output files (0.4 GB a line), and MoorDyn's initial solve
+# stopped after 30 s (3000 s take it half an hour at this step).
+variant wave_surface/wave_surface_100.txt wave_surface/wave_surface.txt \
+  's/^( *[1-5] +chain +[0-9]+ +[0-9]+ +50 +)50( +)ptDU/\1100\2-/; s/^0.0001( +dtM)/0.00005\1/; s/^10.0( +TmaxIC)/30\1/'
+run_case wave_surface_100 wave_surface/wave_surface_100.txt 30 0.5 "--dt 0.001" ""
 # Water kinematics from files: MoorDyn precomputes them on water_grid.txt and interpolates
 # linearly; moorfarm sums the same components at the nodes and interpolates the current on the
 # file's own points (WaveKin 2: the spectrum, 3: the FFT of an elevation record; Currents 1: a

@@ -171,7 +171,8 @@ def main():
             if args.no_ic:
                 statics = f"{'-':>9}"
             else:
-                d0 = diff[0] / scale
+                # At t = 0, whatever window the run is compared over (--from).
+                d0 = abs(float(np.interp(0.0, t_mf, series)) - md[0, c]) / scale
                 worst_static = max(worst_static, d0)
                 statics = f"{100 * d0:>8.2g}%"
             print(f"{name:<14} {unit:<4} {md[0, c]:>14.7g} {np.interp(0.0, t_mf, series):>14.7g} {statics} "

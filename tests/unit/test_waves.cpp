@@ -14,6 +14,7 @@
 #include "env/Bathymetry.hpp"
 #include "env/CurrentField.hpp"
 #include "env/Waves.hpp"
+#include "model/Line.hpp"
 
 using namespace moorfarm;
 
@@ -695,3 +696,50 @@ TEST(Waves, RecordComponentsAreTheSamplesFourierSeries) {
 }
 
 }  // namespace moorfarm
+
+TEST(Waves, ALineNodesWaterLoadIsContinuousAsItRisesThroughTheSurface) {
+  // A node at the surface is wet where its half segments dip below it: its buoyancy, drag and
+  // the water's inertia go with its wet fraction, which is continuous in its height. So must
+  // the water's motion it feels: just above the surface its wet part moves with the surface
+  // water, not with the still air (once a node there felt no water motion, and its load jumped
+  // by its wet half's drag and inertia as it crossed). A slack two-segment line lying along the
+  // surface of a regular wave, its middle node just below and just above the surface under it:
+  // its accelerations agree to what the wet fraction's own change gives. With the waves summed
+  // exactly, 1 um either side; through the cache, whose surface is its interpolation's, 1 mm.
+  for (const auto kinematics : {env::WaveSpec::Kinematics::Exact, env::WaveSpec::Kinematics::Cached}) {
+    const bool exact = kinematics == env::WaveSpec::Kinematics::Exact;
+    env::Environment env;
+    env.depth = 50.0;
+    env::WaveSpec ws;
+    ws.kind = env::WaveSpec::Kind::Regular;
+    ws.height = 2.0, ws.period = 8.0, ws.ramp = 0.0, ws.kinematics = kinematics;
+    env.waves = env::WaveField(ws, env.depth, kG);
+    model::LineType type;
+    type.diameter = 0.2, type.mass_per_length = 20.0, type.EA = 1e8, type.Cd = 1.2, type.Ca = 1.0, type.CdAx = 0.2;
+    model::Line line("L", type, 10.0, 2, env);
+    const double dz = exact ? 1e-6 : 1e-3;
+    // The wet fraction of a half-submerged horizontal cylinder changes by 2 / (pi r) per metre:
+    // over 2 dz, 1.3e-5 (exact) and 1.3e-2 (cached) of the node's wet loads; twice that allowed.
+    // Without the water's motion above the surface the waves' share would jump by half.
+    const double tolerance = 2.0 * 2.0 / (kPi * 0.1) * 2.0 * dz;
+    for (const double t : {0.7, 2.0, 3.3, 6.1}) {
+      const double eta = env.waves.elevation(0.0, 0.0, t);
+      const Vec3 ra(-4.9, 0.0, env.waves.elevation(-4.9, 0.0, t)), rb(4.9, 0.0, env.waves.elevation(4.9, 0.0, t));
+      const Vec3 v = Vec3::Zero();
+      auto accel = [&](double offset, bool waves) {
+        const double pos[3] = {0.0, 0.0, eta + offset}, vel[3] = {0.0, 0.0, 0.0};
+        double acc[3];
+        line.setClock(t, waves);
+        line.evaluate(ra, v, rb, v, pos, vel, acc);
+        return Vec3(acc[0], acc[1], acc[2]);
+      };
+      const Vec3 below = accel(-dz, true), above = accel(dz, true), still = accel(-dz, false);
+      // The node's wet loads: the waves' share (drag and inertia) and its buoyancy (in still
+      // water its acceleration is buoyancy's less gravity).
+      const double share = (below - still).norm(), wet = share + (still + kG * Vec3::UnitZ()).norm();
+      EXPECT_GT(share, 0.05) << "t " << t;
+      EXPECT_LT((above - below).norm(), tolerance * wet)
+          << (exact ? "exact" : "cached") << ", t " << t << ": below " << below.transpose() << ", above " << above.transpose();
+    }
+  }
+}
