@@ -10,6 +10,7 @@
 #include "io/FarmReader.hpp"
 #include "solve/Integrator.hpp"
 #include "solve/Simulation.hpp"
+#include "solve/Stability.hpp"
 #include "system/System.hpp"
 
 using namespace moorfarm;
@@ -666,3 +667,48 @@ statics: {enabled: false}
   // The Jacobian's differences: 1e-6 of the root.
   EXPECT_NEAR(fastest_guard * top * top, fastest_chain, 1e-4 * fastest_chain) << fastest_guard << " against " << fastest_chain;
 }
+
+TEST(Line, TheGuardsViscoelasticStepHoldsTheChainWithEitherDashpotAlone) {
+  // At the extremes of a viscoelastic rope's damping, no dashpot in one branch (BA 0: the
+  // static branch a bare spring, BA_d 0: the dynamic one): the guard's rk2 step for a taut
+  // 10-segment rope against the chain's own, the smallest stable rk2 step over the eigenvalues
+  // of the Jacobian of its right-hand side (central differences). Never above it, and within
+  // 10 % of it (its samples reach s = 1, the chain's top mode is s = sin(9 pi / 20); measured:
+  // 0.976, 0.983 and 0.984 of it).
+  for (const auto& [ba, bad] : std::vector<std::pair<double, double>>{{4.0e7, 1.1e6}, {0.0, 1.1e6}, {4.0e7, 0.0}}) {
+    const std::string farm = "environment: {depth: 100, water_density: 0}\nline_types:\n  rope: {diameter: 0.1438, "
+                             "mass_per_length: 22.42, EA: 1.424e8, BA: " + std::to_string(ba) +
+                             ", EA_dynamic: 1.586e8, BA_dynamic: " + std::to_string(bad) +
+                             "}\npoints:\n  A: {type: fixed, position: [0, 0, -10]}\n  B: {type: fixed, position: "
+                             "[10.1, 0, -10]}\nlines:\n  L: {type: rope, length: 10, segments: 10, end_a: A, end_b: B}\n"
+                             "statics: {enabled: false}\n";
+    system::System sys(io::readFarm(testfarms::writeTmp("visco_extremes.yaml", farm)));
+    VecX x = sys.initialState();
+    sys.settleViscoStates(x);
+    const int n = static_cast<int>(x.size());
+    Eigen::MatrixXd J(n, n);
+    VecX up(n), down(n), d(n);
+    for (int i = 0; i < n; ++i) {
+      const double h = 1e-6 * std::max(1.0, std::abs(x[i]));
+      VecX a = x, b = x;
+      a[i] += h, b[i] -= h;
+      sys.rhs(0.0, a, up);
+      sys.rhs(0.0, b, down);
+      J.col(i) = (up - down) / (2.0 * h);
+    }
+    const Eigen::VectorXcd chain = Eigen::EigenSolver<Eigen::MatrixXd>(J, false).eigenvalues();
+    auto rk2 = solve::makeIntegrator("rk2");
+    double chain_dt = 1e300;
+    // Every mode with the guard's allowance, growth by kAllowedGrowth over the 60 s run (the
+    // transverse string modes have no damping here; with BA_d 0 neither have the top axial
+    // ones, the static branch locked by its dashpot: the dynamic spring alone).
+    const double growth = std::log(solve::kAllowedGrowth) / 60.0;
+    for (int i = 0; i < n; ++i)
+      if (std::abs(chain[i]) > 1e-3) chain_dt = std::min(chain_dt, solve::stableStep(*rk2, chain[i], growth));
+    sys.rhs(0.0, x, d);
+    const solve::StepLimit guard = solve::guardLimit(sys, *rk2, 60.0);
+    EXPECT_LE(guard.dt, chain_dt * (1.0 + 1e-3)) << "BA " << ba << ", BA_d " << bad << ": " << guard.what;
+    EXPECT_GE(guard.dt, 0.9 * chain_dt) << "BA " << ba << ", BA_d " << bad << ": " << guard.what;
+  }
+}
+
