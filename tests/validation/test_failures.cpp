@@ -535,3 +535,59 @@ TEST(FailureCascade, ThreeFloatingPlatformsInARowSameEventsEveryRun) {
   }
   RecordProperty("second_failure_time", std::to_string(a.events[1].time));
 }
+
+TEST(Breaking, ASyropeRopeSplitMidLineKeepsEachSegmentsStateAndMemory) {
+  // A Syrope rope's segments carry their static branch's strain and their memory (the largest
+  // strain yet) after the nodes' states. Split at node s by a break, piece A keeps segments
+  // 0 .. s-1 and piece B s .. 9, each with its own values (all different here), and both carry
+  // on on the curves of their memories.
+  auto spec = breakableLine(0.0);
+  model::LineType& t = spec.line_types[0];
+  t.EA = 0.0;
+  t.EA_table = core::Curve({0.0, 0.01, 0.02, 0.04}, {0.0, 8.0e5, 1.5e6, 3.0e6});
+  t.EA_dynamic = 1.53e8, t.EA_dynamic_slope = 23.12, t.BA = 50.0, t.BA_dynamic = 50.0;
+  t.working_curve.shape = model::WorkingCurve::Shape::kLinear;
+  t.working_curve.unloaded_fraction = 0.25;
+  system::System probe(spec);
+  VecX x = probe.initialState();
+  const int n = 10, nodes = 6 * (n - 1);
+  ASSERT_EQ(x.size(), nodes + 2 * n);
+  for (int i = 1; i <= 4; ++i) x[3 * (i - 1)] -= 0.03;  // segment 4 the most stretched
+  for (int i = 0; i < n; ++i) x[nodes + i] = 0.004 + 1e-5 * i, x[nodes + n + i] = 0.006 + 1e-5 * i;
+  VecX d(x.size());
+  probe.rhs(0.0, x, d);
+  // A node's tension is the mean of its segments' (System::nodePeak): the break is at the
+  // tensest internal node, with the strength between it and the next.
+  std::vector<double> node(n + 1, 0.0);
+  for (int i = 1; i < n; ++i) node[i] = 0.5 * (probe.lines()[0].segmentTension(i - 1) + probe.lines()[0].segmentTension(i));
+  const int s = static_cast<int>(std::max_element(node.begin(), node.end()) - node.begin());
+  double next = 0.0;
+  for (int i = 1; i < n; ++i)
+    if (i != s) next = std::max(next, node[i]);
+  ASSERT_GT(node[s], next);
+  ASSERT_TRUE(s == 4 || s == 5) << s;
+  t.breaking_strength = 0.5 * (node[s] + next);
+  system::System sys(spec);
+  const auto events = checkAt(sys, 0.0, x);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].node, s);
+  ASSERT_EQ(sys.pieces(0).size(), 2u);
+  const int ka = sys.pieces(0)[0], kb = sys.pieces(0)[1];
+  const model::Line &a = sys.lines()[ka], &b = sys.lines()[kb];
+  ASSERT_EQ(a.segments(), s);
+  ASSERT_EQ(b.segments(), n - s);
+  const int oa = 0, ob = a.stateSize();
+  for (int i = 0; i < s; ++i) {
+    EXPECT_EQ(x[oa + a.nodeStateSize() + i], 0.004 + 1e-5 * i) << "A, segment " << i;
+    EXPECT_EQ(x[oa + a.nodeStateSize() + s + i], 0.006 + 1e-5 * i) << "A, segment " << i;
+  }
+  for (int j = 0; j < n - s; ++j) {
+    EXPECT_EQ(x[ob + b.nodeStateSize() + j], 0.004 + 1e-5 * (s + j)) << "B, segment " << j;
+    EXPECT_EQ(x[ob + b.nodeStateSize() + (n - s) + j], 0.006 + 1e-5 * (s + j)) << "B, segment " << j;
+  }
+  // On they go: the pieces' rates are finite and their memory rates zero.
+  d.resize(x.size());
+  sys.rhs(0.0, x, d);
+  EXPECT_TRUE(d.allFinite());
+  EXPECT_EQ(d.segment(ob + b.nodeStateSize() + (n - s), n - s).cwiseAbs().maxCoeff(), 0.0);
+}
