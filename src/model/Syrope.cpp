@@ -29,8 +29,8 @@ double increasingRoot(Eval eval, double lo, double hi, double x) {
 }  // namespace
 
 SyropeCurves::SyropeCurves(const LineType& type)
-    : wc_(type.working_curve), eps_(type.EA_table.x()), ten_(type.EA_table.y()), alpha_(type.EA_dynamic),
-      beta_(type.EA_dynamic_slope) {
+    : wc_(type.working_curve), strain_of_(type.EA_table.y(), type.EA_table.x()), tension_of_(type.EA_table),
+      eps_(type.EA_table.x()), ten_(type.EA_table.y()), alpha_(type.EA_dynamic), beta_(type.EA_dynamic_slope) {
   z_.resize(eps_.size());
   for (std::size_t k = 0; k < eps_.size(); ++k) z_[k] = eps_[k] - dynamicStrain(ten_[k]);
 }
@@ -40,12 +40,7 @@ double SyropeCurves::dynamicStrain(double T) const {
   return beta_ > 0.0 ? std::log1p(beta_ * T / alpha_) / beta_ : T / alpha_;
 }
 
-double SyropeCurves::originalStrain(double T) const {
-  // The table's piece that holds T (its first row is at zero tension; the last piece extends).
-  const auto it = std::upper_bound(ten_.begin(), ten_.end(), T);
-  const std::size_t k = std::min<std::size_t>(std::max<std::ptrdiff_t>(it - ten_.begin(), 1) - 1, ten_.size() - 2);
-  return eps_[k] + (T - ten_[k]) * (eps_[k + 1] - eps_[k]) / (ten_[k + 1] - ten_[k]);
-}
+double SyropeCurves::originalStrain(double T) const { return strain_of_(T); }
 
 double SyropeCurves::originalTension(double z, double* slope) const {
   if (slope) *slope = 0.0;
@@ -152,9 +147,7 @@ double SyropeCurves::slowStrain(double T, const Working& w) const {
 double SyropeCurves::restTension(double e, const Working& w) const {
   if (w.tmax > 0.0 && e < w.eps_max)
     return e <= w.eps_min ? 0.0 : w.tmax * shape((e - w.eps_min) / (w.eps_max - w.eps_min));
-  const auto it = std::upper_bound(eps_.begin(), eps_.end(), e);
-  const std::size_t k = std::min<std::size_t>(std::max<std::ptrdiff_t>(it - eps_.begin(), 1) - 1, eps_.size() - 2);
-  return std::max(0.0, ten_[k] + (e - eps_[k]) * (ten_[k + 1] - ten_[k]) / (eps_[k + 1] - eps_[k]));
+  return std::max(0.0, tension_of_(e));
 }
 
 double SyropeCurves::stiffest(double t_lower, double t_upper, const Working& low, const Working& high) const {

@@ -19,6 +19,7 @@
 // because every curve is softer than the dynamic stiffness (the reader checks it).
 #include <vector>
 
+#include "core/Curve.hpp"
 #include "model/LineType.hpp"
 
 namespace moorfarm::model {
@@ -74,6 +75,8 @@ class SyropeCurves {
   double shapeInverse(double u) const;  // xi at T / Tmax = u
 
   WorkingCurve wc_;
+  core::Curve strain_of_;  // the original curve read the other way: total strain against tension
+  core::Curve tension_of_;  // and as given (its end pieces extend beyond it)
   std::vector<double> eps_, ten_, z_;  // the original curve's rows and their static strains
   double alpha_, beta_;
 };

@@ -620,6 +620,27 @@ TEST(Line, AViscoelasticSegmentStiffensWithItsMeanTensionAsItsEquationSays) {
   EXPECT_LT(worst, 1e-9 * swing);
 }
 
+namespace {
+
+/// The eigenvalues of the Jacobian of the system's right-hand side at x (central differences,
+/// steps of 1e-6 of each state or 1e-6): the scene's own modes, for the guard's to be held to.
+Eigen::VectorXcd rhsEigenvalues(system::System& sys, const VecX& x) {
+  const int n = static_cast<int>(x.size());
+  Eigen::MatrixXd J(n, n);
+  VecX up(n), down(n);
+  for (int i = 0; i < n; ++i) {
+    const double h = 1e-6 * std::max(1.0, std::abs(x[i]));
+    VecX a = x, b = x;
+    a[i] += h, b[i] -= h;
+    sys.rhs(0.0, a, up);
+    sys.rhs(0.0, b, down);
+    J.col(i) = (up - down) / (2.0 * h);
+  }
+  return Eigen::EigenSolver<Eigen::MatrixXd>(J, false).eigenvalues();
+}
+
+}  // namespace
+
 TEST(Line, TheGuardsViscoelasticModesAreTheLinearisedChains) {
   // The guard's modes of a viscoelastic line (roots of (m l^2)(E1 + E2) + 4 s^2 E1 E2 / l0 =
   // 0) against the eigenvalues of the lumped chain itself: the Jacobian of the right-hand side
@@ -643,17 +664,7 @@ statics: {enabled: false}
   sys.settleViscoStates(x);
   const int n = static_cast<int>(x.size());
   ASSERT_EQ(n, 6 * 9 + 10);
-  Eigen::MatrixXd J(n, n);
-  VecX up(n), down(n);
-  for (int i = 0; i < n; ++i) {
-    const double h = 1e-6 * std::max(1.0, std::abs(x[i]));
-    VecX a = x, b = x;
-    a[i] += h, b[i] -= h;
-    sys.rhs(0.0, a, up);
-    sys.rhs(0.0, b, down);
-    J.col(i) = (up - down) / (2.0 * h);
-  }
-  const Eigen::VectorXcd chain = Eigen::EigenSolver<Eigen::MatrixXd>(J, false).eigenvalues();
+  const Eigen::VectorXcd chain = rhsEigenvalues(sys, x);
   double fastest_chain = 0.0;
   for (int i = 0; i < n; ++i) fastest_chain = std::max(fastest_chain, std::abs(chain[i]));
   VecX d(n);
@@ -686,17 +697,8 @@ TEST(Line, TheGuardsViscoelasticStepHoldsTheChainWithEitherDashpotAlone) {
     VecX x = sys.initialState();
     sys.settleViscoStates(x);
     const int n = static_cast<int>(x.size());
-    Eigen::MatrixXd J(n, n);
-    VecX up(n), down(n), d(n);
-    for (int i = 0; i < n; ++i) {
-      const double h = 1e-6 * std::max(1.0, std::abs(x[i]));
-      VecX a = x, b = x;
-      a[i] += h, b[i] -= h;
-      sys.rhs(0.0, a, up);
-      sys.rhs(0.0, b, down);
-      J.col(i) = (up - down) / (2.0 * h);
-    }
-    const Eigen::VectorXcd chain = Eigen::EigenSolver<Eigen::MatrixXd>(J, false).eigenvalues();
+    VecX d(n);
+    const Eigen::VectorXcd chain = rhsEigenvalues(sys, x);
     auto rk2 = solve::makeIntegrator("rk2");
     double chain_dt = 1e300;
     // Every mode with the guard's allowance, growth by kAllowedGrowth over the 60 s run (the
