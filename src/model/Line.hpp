@@ -164,6 +164,23 @@ class Line {
     }
     return h;
   }
+  /// A zig-zag across a line in water grows under a scheme that grows undamped modes until
+  /// quadratic drag holds it, at an amplitude of this share of the diameter: the guard allows
+  /// that growth (Mode::bounded_growth) and the instability monitor does not count a zig-zag
+  /// within it (harmlessZigzagSpeed). Transversely 1 % of the diameter changes a segment's
+  /// length by (0.02 d)^2 / 2 l0, a strain of 2e-4 (d / l0)^2: nothing a tension shows.
+  static constexpr double kDragHeldAmplitude = 0.01;
+  /// The fastest zig-zag frequencies across the line at its last evaluation [rad/s], on its
+  /// lightest node: the string mode 2 sqrt(T_max / (m l0)) (0 before an evaluation or without
+  /// tension) and, with EI, the bending zig-zag 4 sqrt(EI / m') / l0^2 (0 without).
+  struct AcrossZigzag {
+    double string = 0.0, bending = 0.0;
+  };
+  AcrossZigzag acrossZigzag() const;
+  /// The velocity amplitude [m/s] of the fastest zig-zag across the line at kDragHeldAmplitude
+  /// of the diameter, where quadratic drag holds what a scheme grows (0 in air or without
+  /// drag: nothing holds it there).
+  double harmlessZigzagSpeed() const;
   /// The damping [N s/m] seabed friction puts on a node resting on the seabed while it slides
   /// slower than friction_velocity (0 without friction or for a line that floats).
   double frictionDamping() const;

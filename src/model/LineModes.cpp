@@ -163,29 +163,19 @@ void Line::appendModes(std::vector<Mode>& out, bool seabed, bool provisional, do
     for (const auto& [ea1, ea2] : viscoelasticPairs())
       out.push_back({{-(ea1 + ea2) / (type_.BA + type_.BA_dynamic), 0.0}, "viscoelastic flow"});
   }
-  // Across the line: with the nodes' transverse mass (added mass included), tension T and
-  // spacing l0, the zig-zag string mode omega = 2 sqrt(T / (m l0)) and, with EI, the bending
-  // zig-zag 4 sqrt(EI / m') / l0^2 (the bending energy EI (D2 w)^2 / 2 l0^3 per node has
-  // stiffness at most 16 EI / l0^3 by Gershgorin, a clamped end's 2 EI / l0 included).
-  // Neither has linear damping; quadratic drag bounds what
-  // numerical growth can do to them: at an amplitude of 1 % of the diameter its equivalent
-  // linear damping rate is (8 / 3 pi) c_q u / (2 m) with u = amplitude x omega.
+  // Across the line the string and bending zig-zags (acrossZigzag) have no linear damping;
+  // quadratic drag bounds what numerical growth can do to them: at an amplitude of
+  // kDragHeldAmplitude of the diameter its equivalent linear damping rate is (8 / 3 pi) c_q u /
+  // (2 m) with u = amplitude x omega.
   if (n_ >= 2) {
-    double t_max = 0.0;
-    if (evaluated_)
-      for (int i = 0; i < n_; ++i) t_max = std::max(t_max, ten_[i]);
-    const double bound_amplitude = 0.01 * type_.diameter;
+    const AcrossZigzag across = acrossZigzag();
+    const double bound_amplitude = kDragHeldAmplitude * type_.diameter;
     auto bounded = [&](double omega) {
       return rho > 0.0 ? (8.0 / (3.0 * kPi)) * min_wet_ * drag_n_ * bound_amplitude * omega / (2.0 * m_iso) : 0.0;
     };
-    if (t_max > 0.0) {
-      const double omega = 2.0 * std::sqrt(t_max * inv_l0_ / m_iso);
-      out.push_back({{0.0, omega}, "transverse (string) stiffness", bounded(omega)});
-    }
-    if (has_bending_) {
-      const double omega = 4.0 * std::sqrt(type_.EI / (m_iso * inv_l0_)) * inv_l0_ * inv_l0_;
-      out.push_back({{0.0, omega}, "bending stiffness", bounded(omega)});
-    }
+    if (across.string > 0.0)
+      out.push_back({{0.0, across.string}, "transverse (string) stiffness", bounded(across.string)});
+    if (across.bending > 0.0) out.push_back({{0.0, across.bending}, "bending stiffness", bounded(across.bending)});
   }
   if (has_drag_ && rho > 0.0) {
     // Quadratic drag c |u| u damps a node moving at u with the linear rate 2 c |u| / m: at the
@@ -214,6 +204,28 @@ void Line::appendModes(std::vector<Mode>& out, bool seabed, bool provisional, do
       out.push_back({{-c / m, 0.0}, "seabed damping"});
     if (c_f > 0.0) out.push_back({{-c_f / m, 0.0}, "seabed friction"});
   }
+}
+
+Line::AcrossZigzag Line::acrossZigzag() const {
+  // With the nodes' transverse mass (added mass included; a node above the water has none),
+  // tension T and spacing l0, the zig-zag string mode 2 sqrt(T / (m l0)); with EI the bending
+  // zig-zag 4 sqrt(EI / m') / l0^2 (the bending energy EI (D2 w)^2 / 2 l0^3 per node has
+  // stiffness at most 16 EI / l0^3 by Gershgorin, a clamped end's 2 EI / l0 included).
+  AcrossZigzag out;
+  if (n_ < 2) return out;
+  const double m_iso = dry_mass_ + min_wet_ * (mass_iso_ - dry_mass_);
+  double t_max = 0.0;
+  if (evaluated_)
+    for (int i = 0; i < n_; ++i) t_max = std::max(t_max, ten_[i]);
+  if (t_max > 0.0) out.string = 2.0 * std::sqrt(t_max * inv_l0_ / m_iso);
+  if (has_bending_) out.bending = 4.0 * std::sqrt(type_.EI / (m_iso * inv_l0_)) * inv_l0_ * inv_l0_;
+  return out;
+}
+
+double Line::harmlessZigzagSpeed() const {
+  if (env_->water_density <= 0.0 || drag_n_ <= 0.0) return 0.0;
+  const AcrossZigzag across = acrossZigzag();
+  return kDragHeldAmplitude * type_.diameter * std::max(across.string, across.bending);
 }
 
 double Line::energy() const {

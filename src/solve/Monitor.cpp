@@ -13,15 +13,16 @@ namespace {
 /// load switched on) grows like a power of time, fast at first and then slower: that is not an
 /// instability. The span must start above twice the round-off floor: a jump from rest to a
 /// snap's level (a line taking up a failed neighbour's load) is no growth seen.
-template <class V>
-bool grewSteadily(const std::vector<V>& h, int k, double factor, double fraction, double floor) {
+/// `of` reads the watched quantity from a value.
+template <class V, class Of>
+bool grewSteadily(const std::vector<V>& h, Of of, int k, double factor, double fraction, double floor) {
   const int n = static_cast<int>(h.size());
   if (n < k) return false;
-  const double first = h[n - k].h, mid = h[n - k / 2 - 1].h, last = h[n - 1].h;
+  const double first = of(h[n - k]), mid = of(h[n - k / 2 - 1]), last = of(h[n - 1]);
   if (!(last > factor * first) || !(first > 2.0 * floor) || !(mid > 0.0)) return false;
   if (std::log(last / mid) < 0.5 * std::log(mid / first)) return false;
   int up = 0;
-  for (int i = n - k + 1; i < n; ++i) up += h[i].h > h[i - 1].h;
+  for (int i = n - k + 1; i < n; ++i) up += of(h[i]) > of(h[i - 1]);
   return up >= fraction * (k - 1);
 }
 
@@ -62,24 +63,34 @@ std::string InstabilityMonitor::judge(const system::System& sys, int k, const Hi
       if (h[i].pace < 0.0 || h[i].pace >= min_pace_) return true;
     return false;
   };
-  if (!zigzag || h.back().share >= kMinShare) {
+  // The free part of a zig-zag (across the line in open water, along slack segments) grows
+  // under a scheme that grows undamped modes until quadratic drag holds it, at an amplitude
+  // that changes no tension (model::Line::kDragHeldAmplitude); the guard allows that growth.
+  // While the latest free part is within that level only the held part's growth is judged:
+  // from round-off to there is a growth of far more than kSlowGrowth (a nylon tether with
+  // forward Euler at the guard's step, its tensions right to 1e-6, was stopped at 110 s for
+  // it). Beyond it the whole zig-zag is judged as ever, its history included.
+  const Value& last = h.back();
+  const bool free_held_by_drag = zigzag && last.h - last.held <= last.harmless;
+  auto watched = [&](const Value& v) { return free_held_by_drag ? std::max(v.held, floor) : v.h; };
+  if (!zigzag || last.share >= kMinShare) {
     int span = 0;
     // A point's velocity or a short line's is no zig-zag: a wave front arriving along a line
     // raises it as steeply as an instability for a few windows, so only steady growth counts.
-    if (level == 0 && zigzag && grewSteadily(h, 4, kFastGrowth, 1.0, floor) && paced(4))
+    if (level == 0 && zigzag && grewSteadily(h, watched, 4, kFastGrowth, 1.0, floor) && paced(4))
       span = 4;
     else
       for (int s : {16, 32, 64, 128})
-        if (grewSteadily(h, s, kSlowGrowth, 0.8, floor) && paced(s)) {
+        if (grewSteadily(h, watched, s, kSlowGrowth, 0.8, floor) && paced(s)) {
           span = s;
           break;
         }
     if (span > 0) {
       std::ostringstream m;
       if (zigzag)
-        m << "its zig-zag (highest-wavenumber) motion grew " << h[n - 1].h / h[n - span].h
-          << "-fold in energy over the last " << span * steps_per_value << " steps, to " << 100.0 * h.back().share
-          << " % of the line's motion";
+        m << "its zig-zag (highest-wavenumber) motion" << (free_held_by_drag ? " along the line or against the seabed" : "")
+          << " grew " << watched(h[n - 1]) / watched(h[n - span]) << "-fold in energy over the last "
+          << span * steps_per_value << " steps, to " << 100.0 * last.share << " % of the line's motion";
       else
         m << "its velocity grew " << std::sqrt(h[n - 1].h / h[n - span].h)
           << "-fold, steadily and exponentially, over the last " << span * steps_per_value << " steps";
@@ -131,7 +142,7 @@ std::string InstabilityMonitor::afterStep(const system::System& sys, const VecX&
     // the watched motion changes in one step (-1 where it is not known).
     const double share = zigzag ? value / sig.scale[k] : 1.0;
     const double pace = sig.pace[k] >= 0.0 && dt_ > 0.0 ? sig.pace[k] * dt_ : -1.0;
-    if (value >= h.window.h) h.window = {value, share, pace, sig.held[k]};
+    if (value >= h.window.h) h.window = {value, share, pace, sig.held[k], sig.harmless[k]};
     if (++h.samples < kWindow) continue;
     Value v = h.window;
     h.window = Value{};

@@ -25,7 +25,10 @@
 //    as fast as the earlier: motion from rest grows like a power of time, quickly and then
 //    ever slower), and from above twice the round-off floor (a jump from rest is no growth
 //    seen). Judged over 128 steps to two million, this catches an instability that takes
-//    the whole run to show as well as one that explodes;
+//    the whole run to show as well as one that explodes. A zig-zag's free part (across the
+//    line in open water, along slack segments) within the amplitude quadratic drag holds a
+//    scheme's growth to (1 % of the diameter, which the guard allows) is not judged: while it
+//    is, only the held part's growth is;
 //  - or a plateau: in a line with internal damping (BA), which damps its axial zig-zag within a
 //    few steps, the zig-zag's held part (along the line at every node, across it at nodes on
 //    the seabed, whose damping acts there: System::MonitorSignals::held) has held a share of at
@@ -86,6 +89,7 @@ class InstabilityMonitor {
     double h = 0.0, share = 0.0;  // the largest H over its span, and the share at it
     double pace = -1.0;           // the motion's rate x dt at it (-1: not known)
     double held = 0.0;            // the part of h the plateau watches (System::MonitorSignals)
+    double harmless = 0.0;        // the level of its free part drag holds (System::MonitorSignals)
   };
   struct History {
     Value window;                       // the window being filled

@@ -198,6 +198,10 @@ class System {
     /// a zig-zag: at low tension its kinks are free to keep their shape (a slack rope towed
     /// through the water).
     std::vector<double> held;
+    /// A line with a zig-zag: the level its free part (high - held: across the line in open
+    /// water, along slack segments) reaches at the amplitude quadratic drag holds a scheme's
+    /// growth to, which the guard allows (Line::harmlessZigzagSpeed); 0 for everything else.
+    std::vector<double> harmless;
   };
   void monitorSignals(const VecX& x, MonitorSignals& out) const;
   /// The monitored object of index k: "line L1", "point M".

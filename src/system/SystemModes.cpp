@@ -69,6 +69,7 @@ void System::monitorSignals(const VecX& x, MonitorSignals& out) const {
   out.floor.assign(n, 0.0);
   out.pace.assign(n, -1.0);
   out.held.assign(n, 0.0);
+  out.harmless.assign(n, 0.0);
   // Velocities below 1e-6 m/s (rms over the nodes) are round-off, not motion.
   constexpr double kRoundOff = 1e-6 * 1e-6;
   for (int k : my_lines_) {
@@ -114,6 +115,10 @@ void System::monitorSignals(const VecX& x, MonitorSignals& out) const {
     }
     out.high[k] = h;
     out.held[k] = held;
+    // A pure zig-zag of velocity amplitude u at every internal node has a content of
+    // 16 (m - 2) u^2.
+    const double u = lines_[k].harmlessZigzagSpeed();
+    out.harmless[k] = 16.0 * (m - 2) * u * u;
     out.scale[k] = 16.0 * (m - 2.0) / m * e + out.floor[k];
     out.pace[k] = std::sqrt(lines_[k].accelerationZigzag() / std::max(h, out.floor[k]));
   }

@@ -13,6 +13,7 @@
 #include "app/FarmRun.hpp"
 #include "core/Error.hpp"
 #include "io/FarmReader.hpp"
+#include "model/Line.hpp"
 #include "solve/Monitor.hpp"
 #include "solve/Simulation.hpp"
 #include "solve/Stability.hpp"
@@ -572,6 +573,62 @@ solver: {duration: 1}
       EXPECT_EQ(sig.held[0], 0.0) << "slack: 10 m segments of 15 m unstretched length";
     else
       EXPECT_NEAR(sig.held[0], sig.high[0], 1e-12 * sig.high[0]) << "taut: every node's zig-zag is along the line";
+  }
+}
+
+TEST(Monitor, AZigzagAcrossALineThatDragHoldsAtTheGuardsStepRunsToTheEnd) {
+  // Forward Euler grows every undamped mode; across a line in water quadratic drag holds the
+  // zig-zag at 1 % of the diameter at the guard's step (Mode::bounded_growth). A taut nylon
+  // tether (complex_system's, 7 segments) started with a zig-zag of a thousandth of that
+  // grows through the monitor's slow-growth factor on the way: the monitor once stopped such
+  // a run ("zig-zag grew 18079-fold in energy"), and complex_system's at 110 s, its tensions
+  // right to 1e-6. Here the run completes, the zig-zag grew more than the monitor's factor
+  // yet stayed within what drag holds, and the tensions stayed at rest. At three times the
+  // step drag holds it at three times the amplitude: that is stopped.
+  const char* tether = R"(
+environment: {depth: 320.0}
+line_types: {nylon: {diameter: 0.116, mass_per_length: 25.0, EA: 5.0e5, BA: -1.0, Cd: 2.0, CdAx: 0.1, Ca: 1.0, CaAx: 0.0}}
+points: {A: {type: fixed, position: [0, 0, -100]}, B: {type: fixed, position: [7.137, 0, -100]}}
+lines: {L1: {type: nylon, length: 7.0, segments: 7, end_a: A, end_b: B}}
+)";
+  const double diameter = 0.116, held = model::Line::kDragHeldAmplitude * diameter;
+  const int m = 6;  // internal nodes
+  // The largest zig-zag amplitude across the line (y and z), |D2 r| / 4, of the motion from rest.
+  auto zigzag = [&](const VecX& x, const VecX& rest) {
+    const VecX d = x - rest;
+    double z = 0.0;
+    for (int i = 1; i + 1 < m; ++i)
+      for (int c : {1, 2}) z = std::max(z, std::abs(d[3 * (i + 1) + c] - 2.0 * d[3 * i + c] + d[3 * (i - 1) + c]) / 4.0);
+    return z;
+  };
+  for (const double factor : {1.0, 3.0}) {
+    Scene s(tether);
+    const auto lim = s.limit("euler", 200.0);
+    ASSERT_NE(lim.what.find("transverse (string) stiffness, undamped"), std::string::npos) << lim.what;
+    const VecX rest = s.x;
+    const double start = 1e-3 * held;
+    for (int i = 0; i < m; ++i) s.x[3 * i + 1] += (i % 2 ? start : -start);
+    const double duration = 2.2e6 * lim.dt;  // the growth is a few e-folds per million steps
+    if (factor > 1.0) {
+      try {
+        s.run("euler", factor * lim.dt, duration);
+        ADD_FAILURE() << "three times the step came out complete";
+      } catch (const NumericalError& e) {
+        EXPECT_NE(std::string(e.what()).find("line L1 went numerically unstable"), std::string::npos) << e.what();
+      }
+      continue;
+    }
+    double worst = 1.0;
+    EXPECT_NO_THROW(worst = s.run("euler", lim.dt, duration));
+    const double z = zigzag(s.x, rest);
+    EXPECT_GT(z * z, solve::InstabilityMonitor::kSlowGrowth * start * start) << "no growth past the monitor's factor";
+    // Within twice what drag holds it to (the drag bound is set for a zig-zag of equal
+    // amplitude at every node; the mode's shape spreads it unevenly).
+    EXPECT_LT(z, 2.0 * held);
+    // A transverse zig-zag of amplitude a changes a 1.02 m segment's length by (2a)^2 / 2 l0:
+    // 2.6e-6 of it at a = 1.16 mm, 1.3 N on the line's 9.7 kN. 1e-3 is far above that and
+    // far below what an instability does to a tension.
+    EXPECT_LT(worst, 1e-3);
   }
 }
 
