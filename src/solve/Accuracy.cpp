@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <sstream>
 
 #include "core/Error.hpp"
@@ -40,6 +41,7 @@ struct Candidate {
   int evaluations = 1, order = 1;
   double dt_max = 0.0;       ///< the largest step tried: the guard's limit on the grid
   double lowest_cost = 0.0;  ///< evaluations per simulated second at dt_max
+  bool drift = false;        ///< first order where free bodies move: three runs, the drift grown
 };
 
 /// Both end tensions of every reported line, NaN for the lines another rank integrates: what
@@ -115,10 +117,15 @@ std::string AccuracyChoice::report() const {
     if (t.unstable)
       std::snprintf(line, sizeof line, "  %-6s dt %-11.5g unstable in the window\n", t.scheme.c_str(), t.dt);
     else
-      std::snprintf(line, sizeof line, "  %-6s dt %-11.5g error %-10.3g %s %.4g evaluations/s%s\n", t.scheme.c_str(),
+      std::snprintf(line, sizeof line, "  %-6s dt %-11.5g error %-10.3g %s %.4g evaluations/s%s", t.scheme.c_str(),
                     t.dt, t.error, t.error <= target ? "meets it, " : "above it, ", t.cost,
                     t.floor ? " (no better at half the step: round-off level)" : "");
     m << line;
+    if (t.drift > 0.0)
+      m << " (three runs; of it " << t.drift << " the first-order part, grown through the run: free bodies drift)";
+    else if (t.three)
+      m << " (three runs: against the finest pair's extrapolation)";
+    m << "\n";
   }
   if (!skipped.empty()) m << "  " << skipped << "\n";
   if (!excluded.empty()) m << "  " << excluded << "\n";
@@ -185,43 +192,76 @@ AccuracyChoice chooseForAccuracy(const system::SolverSpec& solver, double output
   const bool failure = split > 0.5 * window * (1.0 + 1e-12);
   struct Piece {
     double from, to, weight;  // [s] in the window, and how often it counts
+    double grow;              // a drift growing linearly from t = 0: its mean t^2 over the stretch / over the piece
   };
   std::vector<Piece> pieces;
-  auto part = [&](double from, double length, double stretch) {
+  auto meanSquare = [](double a, double b) { return b > a ? (b * b * b - a * a * a) / (3.0 * (b - a)) : a * a; };
+  // `run_from`: where in the run the stretch starts; the piece's second half stands for the
+  // rest of the stretch, [run_from + half, run_from + stretch] of the run.
+  auto part = [&](double from, double length, double stretch, double run_from) {
     const double half = 0.5 * length;
-    pieces.push_back({from, from + half, std::min(1.0, stretch / half)});
-    pieces.push_back({from + half, from + length, std::max(0.0, (stretch - half) / half)});
+    pieces.push_back({from, from + half, std::min(1.0, stretch / half), 1.0});
+    const double rest = std::max(0.0, (stretch - half) / half);
+    const double grow = rest > 1.0 ? meanSquare(run_from + half, run_from + stretch) / meanSquare(from + half, from + length) : 1.0;
+    pieces.push_back({from + half, from + length, rest, std::max(1.0, grow)});
   };
   if (failure) {
-    part(0.0, 0.5 * window, split);
-    part(0.5 * window, 0.5 * window, duration - split);
+    part(0.0, 0.5 * window, split, 0.0);
+    part(0.5 * window, 0.5 * window, duration - split, split);
   } else {
-    part(0.0, window, duration);
+    part(0.0, window, duration, 0.0);
   }
-  auto difference = [&](const PilotRun& a, const PilotRun& b) {
-    double worst = 0.0;
+  // The estimate of the error at h, the largest over the lines. Two runs (a at h, b at h / 2):
+  // their difference times Richardson's factor. Three (c at h / 4): a against the reference the
+  // finest pair extrapolates to, T* = c + (c - b) / (2^p - 1); with `drift`, the part of the
+  // scheme's order, 2^p (b - T*), counts as grown through the run (piece.grow) and the rest as
+  // it is (module comment). `*drifting` is set to the grown part's share alone.
+  auto estimate = [&](const PilotRun& a, const PilotRun& b, const PilotRun* c, int order, bool drift,
+                      double* drifting) {
+    double worst = 0.0, worst_drift = 0.0;
     const size_t n = a.tensions.size();
     const long samples = std::lround(window / ds) + 1;
     const size_t per = samples > 0 ? n / samples : 0;
-    if (per > 0 && b.tensions.size() == n && per * samples == n) {
+    const double q = std::pow(2.0, order);
+    if (per > 0 && b.tensions.size() == n && (!c || c->tensions.size() == n) && per * samples == n) {
       for (size_t l = 0; l + 1 < per; l += 2) {
-        double sum = 0.0, ref = 0.0;
+        double sum = 0.0, ref = 0.0, grown = 0.0;
         for (long j = 0; j < samples; ++j) {
           // The piece a sample is in: a sample on a boundary belongs to the earlier one.
           const double t = j * ds;
           std::size_t k = 0;
           while (k + 1 < pieces.size() && t > pieces[k].to + 1e-9 * ds) ++k;
+          const double w = pieces[k].weight;
           for (size_t e = 0; e < 2; ++e) {
             const size_t i = j * per + l + e;
-            const double d = a.tensions[i] - b.tensions[i], v = b.tensions[i];
-            sum += pieces[k].weight * d * d;
-            ref += pieces[k].weight * v * v;
+            if (!c) {
+              const double d = a.tensions[i] - b.tensions[i], v = b.tensions[i];
+              sum += w * d * d;
+              ref += w * v * v;
+              continue;
+            }
+            const double exact = c->tensions[i] + (c->tensions[i] - b.tensions[i]) / (q - 1.0);
+            const double error = a.tensions[i] - exact;
+            ref += w * exact * exact;
+            if (!drift) {
+              sum += w * error * error;
+              continue;
+            }
+            const double ordered = q * (b.tensions[i] - exact), rest = error - ordered;
+            sum += w * (rest * rest + pieces[k].grow * ordered * ordered);
+            grown += w * pieces[k].grow * ordered * ordered;
           }
         }
-        if (ref > 0.0) worst = std::max(worst, std::sqrt(sum / ref));
+        if (ref > 0.0) {
+          const double factor = c ? 1.0 : richardson(order);
+          const double e = std::sqrt(sum / ref) * factor;
+          if (e > worst) worst = e, worst_drift = std::sqrt(grown / ref);
+        }
       }
     }
-    return sys.exchange().maxOf(worst);
+    const double scene = sys.exchange().maxOf(worst);
+    if (drifting) *drifting = sys.exchange().maxOf(worst == scene ? worst_drift : 0.0);
+    return scene;
   };
 
   // Candidates by their lowest possible cost (at the guard's limit), the fewest evaluations a
@@ -230,15 +270,6 @@ AccuracyChoice chooseForAccuracy(const system::SolverSpec& solver, double output
   const std::vector<std::string> names = solver.scheme_given ? std::vector<std::string>{solver.scheme}
                                                              : integratorNames();
   for (const std::string& name : names) {
-    // Forward Euler's first-order error in the mean loads drives the slow motion of free bodies
-    // (a floating platform's surge, periods of a minute and more), which builds it up over far
-    // more than any window: on four floating platforms in a JONSWAP sea its error grew from
-    // 2e-5 in the first 8 s to 5e-3 in the last of 60 s, 5x above the pilot's estimate, where
-    // ab2's held (0.9x). With free bodies it is tried only when the farm names it.
-    if (name == "euler" && !solver.scheme_given && !sys.bodies().empty()) {
-      choice.excluded = "euler not tried: with free bodies its error grows over the run beyond what the window shows";
-      continue;
-    }
     const auto scheme = makeIntegrator(name);
     const double limit = guardLimit(sys, *scheme, duration).dt;
     if (!(limit > 0.0)) continue;
@@ -246,6 +277,10 @@ AccuracyChoice chooseForAccuracy(const system::SolverSpec& solver, double output
     c.scheme = name;
     c.evaluations = scheme->evaluationsPerStep();
     c.order = scheme->order();
+    // A first-order scheme's O(h) error in the mean loads drives the slow motion of free bodies
+    // (a floating platform's surge, periods of a minute and more), which builds it up over far
+    // more than any window (module comment): its trials take three runs and grow that part.
+    c.drift = c.order == 1 && !sys.bodies().empty();
     c.dt_max = onGrid(std::min(limit, grid));
     c.lowest_cost = c.evaluations / c.dt_max;
     candidates.push_back(c);
@@ -278,8 +313,8 @@ AccuracyChoice chooseForAccuracy(const system::SolverSpec& solver, double output
   struct Search {
     const Candidate* c = nullptr;
     double h = 0.0;
-    bool measured = false, done = false, have_coarse = false;
-    PilotRun coarse;
+    bool measured = false, done = false;
+    std::map<double, PilotRun> runs;  // by step: a halving reuses the finer runs of the trial before
     double previous = std::numeric_limits<double>::infinity();
     int unstable_in_a_row = 0;
     double cost() const { return c->evaluations / h; }
@@ -295,6 +330,20 @@ AccuracyChoice chooseForAccuracy(const system::SolverSpec& solver, double output
   double best_seconds = 0.0;  // the chosen step's own pilot run, for the predicted wall time
   AccuracyTrial closest;      // the smallest error found, for the refusal
   std::vector<std::string> unaffordable;
+  // The pilot runs a trial needs at its step h, by their steps (h, h / 2, and h / 4 with three).
+  auto cached = [](const Search& s, double h) { return s.runs.count(h) > 0; };
+  auto pilotRun = [&](Search& s, double h) -> const PilotRun& {
+    auto it = s.runs.find(h);
+    if (it == s.runs.end()) it = s.runs.emplace(h, run(s.c->scheme, h)).first;
+    return it->second;
+  };
+  // What the runs still to make for a trial at h cost [evaluations].
+  auto toRun = [&](const Search& s, double h, bool three) {
+    double e = 0.0;
+    for (double f : {1.0, 0.5, 0.25})
+      if ((f > 0.3 || three) && !cached(s, f * h)) e += window * s.c->evaluations / (f * h);
+    return e;
+  };
   while (best < 0) {
     Search* next = nullptr;
     for (Search& s : searches)
@@ -302,7 +351,7 @@ AccuracyChoice chooseForAccuracy(const system::SolverSpec& solver, double output
     if (!next) break;
     Search& s = *next;
     const double cost = s.cost();
-    const double trial = (s.have_coarse ? 2.0 : 3.0) * window * cost;
+    const double trial = toRun(s, s.h, s.c->drift);
     if (!s.measured) {
       const Search* fallback = nullptr;
       for (const Search& f : searches)
@@ -318,26 +367,37 @@ AccuracyChoice chooseForAccuracy(const system::SolverSpec& solver, double output
         }
       }
     }
-    if (!s.have_coarse) s.coarse = run(s.c->scheme, s.h);
-    PilotRun fine = run(s.c->scheme, 0.5 * s.h);
+    const PilotRun& coarse = pilotRun(s, s.h);
+    const PilotRun& fine = pilotRun(s, 0.5 * s.h);
     s.measured = true;
     AccuracyTrial t;
     t.scheme = s.c->scheme;
     t.dt = s.h;
     t.cost = cost;
-    t.unstable = s.coarse.unstable || fine.unstable;
+    t.unstable = coarse.unstable || fine.unstable;
     double d = 0.0;
     if (!t.unstable) {
-      d = difference(s.coarse, fine);
+      d = estimate(coarse, fine, nullptr, s.c->order, false, nullptr) / richardson(s.c->order);
       t.error = d * richardson(s.c->order);
       t.floor = d > s.previous / 1.5;
+      // Three runs: always for a drift, else where the factor alone decides the verdict.
+      if (s.c->drift || (d <= choice.target && t.error > choice.target && !t.floor)) {
+        const PilotRun& finest = pilotRun(s, 0.25 * s.h);
+        t.three = true;
+        if (finest.unstable) {
+          t.unstable = true;
+        } else {
+          t.error = estimate(coarse, fine, &finest, s.c->order, s.c->drift, &t.drift);
+          if (!s.c->drift) t.drift = 0.0;
+        }
+      }
     }
     choice.trials.push_back(t);
     if (progress) progress(t);
     if (!t.unstable && (closest.error < 0.0 || t.error < closest.error)) closest = t;
     if (!t.unstable && t.error <= choice.target) {
       best = static_cast<int>(choice.trials.size()) - 1;
-      best_seconds = s.coarse.seconds;
+      best_seconds = coarse.seconds;
       break;
     }
     s.unstable_in_a_row = t.unstable ? s.unstable_in_a_row + 1 : 0;
@@ -352,8 +412,8 @@ AccuracyChoice chooseForAccuracy(const system::SolverSpec& solver, double output
       h = std::clamp(s.h * std::pow(0.8 * choice.target / t.error, 1.0 / s.c->order), 0.125 * s.h, h);
     h = onGrid(h);
     s.previous = h == 0.5 * s.h && !t.unstable ? d : std::numeric_limits<double>::infinity();
-    s.have_coarse = h == 0.5 * s.h;
-    if (s.have_coarse) s.coarse = std::move(fine);
+    for (auto it = s.runs.begin(); it != s.runs.end();)  // steps above the next one are done with
+      it = it->first > h * (1.0 + 1e-12) ? s.runs.erase(it) : std::next(it);
     s.h = h;
     if (h < s.c->dt_max / 64.0 * (1.0 - 1e-9)) s.done = true;
   }

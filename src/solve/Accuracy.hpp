@@ -39,8 +39,25 @@
 // fallback stays within 5 % of the run; on a shorter one, when the trial costs less than it
 // could save against the fallback over the run.
 //
-// Not euler where there are free bodies (unless the farm names it): its first-order error in
-// the mean loads drives their slow motion and builds up over the run far beyond the window.
+// Three runs. Near a scheme's stable limit the run at h carries an error of the fast modes that
+// is not of the scheme's order (forward Euler at its limit on four floating platforms: the
+// difference from h / 2 fell 32-fold to h / 4 where the order says 2-fold), and the nominal
+// factor 2^p / (2^p - 1) then overstates it (2x there). Where the verdict hangs on that factor
+// (the difference meets the target, the factor takes it above), the pilot runs h / 4 as well and
+// measures the run at h against the reference the finest pair extrapolates to,
+//   T* = T_{h/4} + (T_{h/4} - T_{h/2}) / (2^p - 1),   e(h) = || T_h - T* || / || T* ||,
+// which is the two-run estimate where the pairs are of the scheme's order.
+//
+// A first-order scheme where free bodies move: its O(h) error in the mean loads (the drag of the
+// lines' wave-driven motion) drives the bodies' slow motion, whose error then grows through the
+// run far beyond the window (forward Euler on four floating platforms: 60 s spans of a 300 s run
+// 1.3e-3 to 3.6e-3, the window's estimate 2.2e-4). Its trial always takes the three runs, and the
+// error at h is split into the part of the scheme's order, 2^p (T_{h/2} - T*) (the error at h / 2
+// scaled to h), and the rest (what the run at h has beyond the order, near the limit: the fast
+// modes' response to the sea, which does not grow). The part of the scheme's order grows
+// linearly in time from the start of the run, the envelope of a drift driven by a steady load
+// error (conservative once the bodies' slow modes turn it back): each stretch the window's part
+// stands for counts its mean of t^2 over the stretch's mean of t^2 in the window times as much.
 //
 // Failures. A timed failure later in the run is moved into the window's second half (pilotFarm):
 // a snap excites exactly the fast modes whose error matters, and the rest of the run is motion
@@ -64,6 +81,8 @@ struct AccuracyTrial {
   double cost = 0.0;                 ///< right-hand-side evaluations per simulated second at dt
   bool unstable = false;             ///< the run at dt or dt/2 went unstable in the window
   bool floor = false;                ///< halving dt no longer reduced the difference: round-off level
+  bool three = false;                ///< measured with a third run at dt / 4 (module comment)
+  double drift = 0.0;                ///< the part of the error grown through the run (first order with free bodies), or 0
 };
 
 struct AccuracyChoice {

@@ -366,11 +366,13 @@ TEST(Accuracy, TheInRunChecksStayWithinTheirShare) {
   EXPECT_TRUE(few.results().empty()) << few.table();
 }
 
-TEST(Accuracy, EulerIsNotTriedWhereFreeBodiesMoveUnlessTheFarmNamesIt) {
-  // farm/buoy_assembly.yaml: a free body on six tethers. Forward Euler's error in the mean
-  // loads builds up through a free body's slow motion beyond any window (measured 5x above the
-  // pilot's estimate on four floating platforms), so the search leaves it out and says so; a
-  // farm that names euler gets it tried.
+TEST(Accuracy, AFirstOrderSchemeWhereFreeBodiesMoveIsMeasuredWithThreeRunsAndItsDriftGrown) {
+  // farm/buoy_assembly.yaml: a free body on six tethers. Forward Euler's O(h) error in the mean
+  // loads builds up through a free body's slow motion beyond any window (on four floating
+  // platforms in a JONSWAP sea: 60 s spans of a 300 s run 1.3e-3 to 3.6e-3 at 2.5 ms, the two-run
+  // estimate 2.2e-4), so its trials take a third run at a quarter of the step, and the part of
+  // its error of the scheme's order is grown through the run (solve/Accuracy.hpp); the report
+  // says so. Whether the farm names euler or not, it is tried.
   const std::string farm = testfarms::sourcePath("farm/buoy_assembly.yaml");
   for (const std::string solver : {"{accuracy: 1.0e-2, duration: 20}", "{scheme: euler, accuracy: 1.0e-2, duration: 20}"}) {
     const system::FarmSpec spec = io::readFarm(farm, {"solver=" + solver});
@@ -382,14 +384,18 @@ TEST(Accuracy, EulerIsNotTriedWhereFreeBodiesMoveUnlessTheFarmNamesIt) {
       ADD_FAILURE() << solver << ": " << e.what();
       continue;
     }
-    bool euler = false;
-    for (const auto& t : c.trials) euler = euler || t.scheme == "euler";
-    if (spec.solver.scheme_given) {
-      EXPECT_TRUE(euler) << c.report();
-      EXPECT_TRUE(c.excluded.empty()) << c.report();
-    } else {
-      EXPECT_FALSE(euler) << c.report();
-      EXPECT_NE(c.report().find("euler not tried: with free bodies"), std::string::npos) << c.report();
+    EXPECT_TRUE(c.excluded.empty()) << c.report();
+    int euler = 0;
+    for (const auto& t : c.trials) {
+      if (t.scheme != "euler") continue;
+      ++euler;
+      EXPECT_TRUE(t.three) << c.report();
+      if (!t.unstable && t.error > 0.0) {
+        EXPECT_GT(t.drift, 0.0) << c.report();
+        EXPECT_LE(t.drift, t.error * (1.0 + 1e-12)) << c.report();
+      }
     }
+    if (spec.solver.scheme_given) EXPECT_GT(euler, 0) << c.report();
+    if (euler > 0) EXPECT_NE(c.report().find("grown through the run"), std::string::npos) << c.report();
   }
 }
