@@ -34,6 +34,7 @@ add_executable(moorfarm_tests
   validation/test_rods.cpp
   validation/test_accuracy.cpp
   validation/test_guard.cpp
+  validation/test_viv.cpp
   validation/test_surface.cpp
   validation/test_oc4_decay.cpp
 )

@@ -356,6 +356,12 @@ model::LineType readLineType(const Field& f, const std::string& name) {
       t.BA = ba.number(k["BA"].range);
   }
   if (f.has("working_curve")) readWorkingCurve(f, t);
+  if (f.has("viv")) {
+    const Field v = f["viv"];
+    const keys::Section& kv = keys::section("line_types.NAME.viv");
+    v.expectMap(kv.names());
+    keys::readBound(v, kv, t.viv);
+  }
   if (t.viscoelastic()) {
     if (!t.EA_table.empty() && !t.syrope())
       f["EA"].fail("a viscoelastic line (EA_dynamic given) needs EA as a number, its static stiffness (a table: "

@@ -263,6 +263,11 @@ std::vector<Section> rows() {
                 "loaded beyond the largest mean tension it has known, Tmax, and below Tmax the working curve of "
                 "Tmax (below); Tmax rises after every step the run accepts. Start: `lines.NAME.initial_"
                 "largest_mean_tension`"),
+          typed("viv", Type::Map, "", "none", "map",
+                "vortex-induced vibration across the flow (the synchronisation model): every internal node's "
+                "vortex shedding, a phase that locks onto the node's own motion across the flow, pulls it across "
+                "with a lift 1/2 rho d Cl u_n^2 cos(phase) per length (u_n the speed of the flow relative to the node, normal "
+                "to the line; none in the static solve)"),
       }});
   t.push_back(Section{
       "line_types.NAME.working_curve",
@@ -281,6 +286,21 @@ std::vector<Section> rows() {
           bound(number("curvature", "-", any("-"), 0.0, "0",
                        "k2: for a quadratic curve in [-1, 1] (it rises throughout), for an exponential one not 0"),
                 &model::WorkingCurve::curvature),
+      }});
+  t.push_back(Section{
+      "line_types.NAME.viv",
+      {
+          bound(required(number("Cl", "-", positive("-"), 0.0, "", "lift coefficient on the diameter")), &model::Viv::Cl),
+          bound(number("cF", "-", positive("-"), 0.18, "0.18",
+                       "centre of the synchronisation range of the shedding frequency f d / u_n (a Strouhal "
+                       "number): the phase runs at 2 pi (cF + dF sin(phase_y - phase)) u_n / d, phase_y the "
+                       "phase of the node's motion across the flow"),
+                &model::Viv::cF),
+          bound(number("dF", "-", non_negative, 0.08, "0.08", "half-width of the synchronisation range"), &model::Viv::dF),
+          bound(number("rms_window", "s", positive("s"), 0.05, "0.05",
+                       "time constant of the running mean squares of the node's velocity and acceleration that "
+                       "normalise them in phase_y = atan2(-a / a_rms, v / v_rms) (a MoorDyn deck: 500 steps)"),
+                &model::Viv::rms_window),
       }});
   t.push_back(Section{
       "rod_types.NAME",

@@ -69,6 +69,8 @@ struct LineTypeDef {
   /// A Syrope rope (EA 'SYROPE:file|alphaMBL|beta'): its working curve's shape (moorfarm's
   /// name; empty: none), the key k1 is written as (unloaded_fraction or stiffness), k1, k2.
   std::string wc_shape, wc_k1_key, wc_k1, wc_k2;
+  /// VIV (a lift coefficient Cl != 0): Cl, dF and cF (empty: moorfarm's defaults, MoorDyn's).
+  std::string viv_cl, viv_df, viv_cf;
 };
 
 struct RodTypeDef {

@@ -90,9 +90,13 @@ void DeckReader::readLineTypes() {
                                        {&t.EI, 5, "EI (a bending-stiffness table is not supported: give one number)"},
                                        {&t.Cd, 6, "Cd"}, {&t.Ca, 7, "Ca"}, {&t.CdAx, 8, "CdAx"}, {&t.CaAx, 9, "CaAx"}})
       *value = number(r, column, name, true);
-    if (r.fields.size() > 10 && std::strtod(number(r, 10, "Cl").c_str(), nullptr) != 0.0)
-      fail(r, 10, "Cl " + r.fields[10].text + ": vortex-induced vibration (a nonzero lift coefficient) is not "
-                                              "supported by moorfarm; set Cl to 0 or drop the VIV columns");
+    // VIV: the lift coefficient Cl, then (13 columns) the synchronisation range dF and its centre cF.
+    if (r.fields.size() > 10 && std::strtod(number(r, 10, "Cl", true).c_str(), nullptr) != 0.0) {
+      t.viv_cl = number(r, 10, "Cl", true);
+      if (r.fields.size() > 12) t.viv_df = number(r, 11, "dF", true), t.viv_cf = number(r, 12, "cF", true);
+      if (!t.viv_cf.empty() && !(std::strtod(t.viv_cf.c_str(), nullptr) > 0.0))
+        fail(r, 12, "cF " + t.viv_cf + ": the centre of VIV's synchronisation range (a Strouhal number) must be > 0");
+    }
     line_types_.push_back(t);
   }
 }

@@ -162,6 +162,14 @@ std::string DeckReader::emit() const {
       if (!t.wc_k2.empty()) put(y, "curvature", t.wc_k2);
       y << YAML::EndMap;
     }
+    if (!t.viv_cl.empty()) {
+      openFlowMap(y, "viv");
+      put(y, "Cl", t.viv_cl);
+      if (!t.viv_df.empty()) putAll(y, {{"dF", t.viv_df}, {"cF", t.viv_cf}});
+      // MoorDyn's running mean squares weigh each step 1/500: a window of 500 of its steps.
+      if (!dt_.empty()) put(y, "rms_window", shortest(500.0 * std::strtod(dt_.c_str(), nullptr)));
+      y << YAML::EndMap;
+    }
     y << YAML::EndMap;
   }
   if (!line_types_.empty()) y << YAML::EndMap;

@@ -251,6 +251,7 @@ Line::Line(std::string name, const LineType& type, double unstretched_length, in
   dry_mass_ = type.mass_per_length * l0_;
   drag_n_ = 0.5 * rho * type.Cd * d * l0_;
   drag_t_ = 0.5 * rho * type.CdAx * kPi * d * l0_;
+  lift_ = 0.5 * rho * type.viv.Cl * d * l0_;
   mass_iso_ = type.mass_per_length * l0_ + rho * volume * type.Ca;
   mass_axial_ = rho * volume * (type.CaAx - type.Ca);
   inertia_n_ = rho * volume * (1.0 + type.Ca);
@@ -265,7 +266,8 @@ Line::Line(std::string name, const LineType& type, double unstretched_length, in
   has_drag_ = rho > 0.0 && (type.Cd > 0.0 || type.CdAx > 0.0);
   has_added_axial_ = mass_axial_ != 0.0;
   has_seabed_ = env.seabed.stiffness > 0.0 || env.seabed.damping > 0.0;
-  has_current_ = env.hasCurrent() && has_drag_;
+  has_current_ = env.hasCurrent() && (has_drag_ || type.hasViv());
+  if (type.hasViv()) viv_x_.setZero(segments + 1), viv_y_.setZero(segments + 1), viv_z_.setZero(segments + 1);
   has_bending_ = type.EI > 0.0;
   bend_x_.setZero(segments + 1);  // zeros for the node kernel when there is no bending
   bend_y_.setZero(segments + 1);
@@ -471,15 +473,89 @@ const SyropeCurves::Working& Line::workingOf(int i, double z_max) const {
   return wc_[i];
 }
 
-void Line::initialMemory(double* state) const {
-  if (!syrope_) return;
-  const double z_max = syrope_->originalSlowStrain(std::max(rope_tmax0_, 0.0));
-  for (int i = 0; i < n_; ++i) state[i] = 0.0, state[n_ + i] = z_max;
+void Line::initialMemory(double* line_state) const {
+  if (syrope_) {
+    double* state = line_state + nodeStateSize();
+    const double z_max = syrope_->originalSlowStrain(std::max(rope_tmax0_, 0.0));
+    for (int i = 0; i < n_; ++i) state[i] = 0.0, state[n_ + i] = z_max;
+  }
+  if (type_.hasViv()) {
+    const int m = n_ - 1;
+    double* phase = line_state + nodeStateSize() + viscoStates();
+    for (int j = 0; j < m; ++j) phase[j] = 2.0 * kPi * (j + 1) / n_;
+    std::fill(phase + m, phase + m + kVivMemory * m, 0.0);
+  }
 }
 
-void Line::updateMemory(double* state) const {
-  if (!syrope_) return;
-  for (int i = 0; i < n_; ++i) state[n_ + i] = std::max(state[n_ + i], state[i]);
+void Line::updateMemory(double* line_state, double dt) const {
+  if (syrope_) {
+    double* state = line_state + nodeStateSize();
+    for (int i = 0; i < n_; ++i) state[n_ + i] = std::max(state[n_ + i], state[i]);
+  }
+  if (type_.hasViv()) {
+    const int m = n_ - 1;
+    const double* vel = line_state + 3 * m;
+    double* phase = line_state + nodeStateSize() + viscoStates();
+    double* memory = phase + m;
+    const double w = std::min(1.0, dt / type_.viv.rms_window);
+    for (int j = 0; j < m; ++j) {
+      phase[j] -= 2.0 * kPi * std::floor(phase[j] / (2.0 * kPi));
+      double* k = memory + kVivMemory * j;  // velocity, acceleration, their second moments
+      const Vec3 v(vel[3 * j], vel[3 * j + 1], vel[3 * j + 2]);
+      const Vec3 a = dt > 0.0 ? Vec3((v - Vec3(k[0], k[1], k[2])) / dt) : Vec3::Zero();
+      for (int c = 0; c < 3; ++c) k[c] = v[c], k[3 + c] = a[c];
+      auto moments = [&](double* mm, const Vec3& u) {
+        const double now[6] = {u.x() * u.x(), u.y() * u.y(), u.z() * u.z(), u.x() * u.y(), u.x() * u.z(), u.y() * u.z()};
+        for (int c = 0; c < 6; ++c) mm[c] += w * (now[c] - mm[c]);
+      };
+      moments(k + 6, v);
+      moments(k + 12, a);
+    }
+  }
+}
+
+void Line::addVivLift(const double* gx, const double* gy, const double* gz, bool flow) {
+  // Per internal node: the flow relative to the node normal to the line, u_n; across the flow
+  // the unit c = t x u_n / |u_n|; the node's velocity and last acceleration across it, each
+  // over its RMS in that direction (from the running second moments), give the phase of its
+  // motion phi_y = atan2(-a / a_rms, v / v_rms) (unnormalised while a moment is still 0); the
+  // shedding phase runs at 2 pi (cF + dF sin(phi_y - phi)) |u_n| / d and lifts the node along
+  // c by lift_ |u_n|^2 cos(phi) (its wet share of it at the surface).
+  const Viv& viv = type_.viv;
+  const int m = n_ - 1;
+  const double* phase = viv_;
+  const double* memory = viv_ + m;
+  double* rate = viv_rate_;
+  viv_x_[0] = gx[0], viv_y_[0] = gy[0], viv_z_[0] = gz[0];
+  viv_x_[n_] = gx[n_], viv_y_[n_] = gy[n_], viv_z_[n_] = gz[n_];
+  auto rms = [](const double* mm, const Vec3& c) {
+    const double s = c.x() * c.x() * mm[0] + c.y() * c.y() * mm[1] + c.z() * c.z() * mm[2] +
+                     2.0 * (c.x() * c.y() * mm[3] + c.x() * c.z() * mm[4] + c.y() * c.z() * mm[5]);
+    return std::sqrt(std::max(s, 0.0));
+  };
+  for (int j = 0; j < m; ++j) {
+    const int i = j + 1;
+    Vec3 t(sx_[j] + sx_[i], sy_[j] + sy_[i], sz_[j] + sz_[i]);  // the node kernel's tangent
+    t = t.squaredNorm() > 1e-24 ? Vec3(t.normalized()) : Vec3(sx_[i], sy_[i], sz_[i]);
+    const Vec3 v(vx_[i], vy_[i], vz_[i]);
+    const Vec3 rel = (flow ? Vec3(ux_[i], uy_[i], uz_[i]) : Vec3::Zero()) - v;
+    const Vec3 un = rel - t * t.dot(rel);
+    const double speed = un.norm();
+    Vec3 lift = Vec3::Zero();
+    rate[j] = 0.0;
+    if (speed > 0.0) {
+      const Vec3 across = t.cross(un) / speed;
+      const double* k = memory + kVivMemory * j;
+      const double vy = v.dot(across), ay = Vec3(k[3], k[4], k[5]).dot(across);
+      const double v_rms = rms(k + 6, across), a_rms = rms(k + 12, across);
+      const double phi_y = v_rms > 0.0 && a_rms > 0.0 ? std::atan2(-ay / a_rms, vy / v_rms) : std::atan2(-ay, vy);
+      rate[j] = 2.0 * kPi * (viv.cF + viv.dF * std::sin(phi_y - phase[j])) * speed / type_.diameter;
+      const double wet = surfaced_ ? wet_[i] : 1.0;
+      lift = (lift_ * wet * speed * speed * std::cos(phase[j])) * across;
+    }
+    viv_x_[i] = gx[i] + lift.x(), viv_y_[i] = gy[i] + lift.y(), viv_z_[i] = gz[i] + lift.z();
+  }
+  std::fill(rate + m, rate + m + kVivMemory * m, 0.0);  // the memory changes between steps only
 }
 
 void Line::settleVisco(double* e1) const {
@@ -526,7 +602,8 @@ void Line::evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& 
   // below the quiet depth get zero without summing); its velocity counts only for drag.
   const bool waves = waves_on_ && env_->waves.active() && env_->water_density > 0.0;
   const bool drag = has_drag_, added_axial = has_added_axial_;
-  const bool current = has_current_ || (waves && drag);  // the water moves: fill its velocity
+  const bool viv = viv_rate_ != nullptr && lift_ > 0.0 && n >= 2;  // the lift: in the dynamics only
+  const bool current = has_current_ || (waves && (drag || viv));  // the water moves: fill its velocity
   if (current) {
     for (int i = 0; i <= n; ++i) {
       const Vec3 u = has_current_ ? env_->currentAt(px_[i], py_[i], pz[i], time_) : Vec3::Zero();
@@ -554,7 +631,7 @@ void Line::evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& 
       if (above) wz_bed_ = wz_bed_.min(eta_ - 1e-9);
       zw = wz_bed_.data();
     }
-    env_->waves.kinematics(waves_, n + 1, px_.data(), py_.data(), zw, time_, drag ? ux_.data() : nullptr, uy_.data(),
+    env_->waves.kinematics(waves_, n + 1, px_.data(), py_.data(), zw, time_, drag || viv ? ux_.data() : nullptr, uy_.data(),
                            uz_.data(), wx_.data(), wy_.data(), wz_.data());
   }
 
@@ -578,6 +655,10 @@ void Line::evaluate(const Vec3& rA, const Vec3& vA, const Vec3& rB, const Vec3& 
     if (has_bending_) bed_x_ += bend_x_, bed_y_ += bend_y_, bed_z_ += bend_z_;
     node_fx = bed_x_.data(), node_fy = bed_y_.data(), node_fz = bed_z_.data();
     load.z_bed = -std::numeric_limits<double>::infinity();
+  }
+  if (viv) {
+    addVivLift(node_fx, node_fy, node_fz, current);
+    node_fx = viv_x_.data(), node_fy = viv_y_.data(), node_fz = viv_z_.data();
   }
   if (m > 0) {
     bool grounded = false;

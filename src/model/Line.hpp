@@ -48,12 +48,25 @@ class Line {
   /// The line's states: its internal nodes' positions and velocities (nodeStateSize), then a
   /// viscoelastic line's static-branch strain per segment, and a Syrope rope's memory after
   /// them, each segment's largest static-branch strain yet (viscoStates in all).
-  int stateSize() const { return nodeStateSize() + viscoStates(); }
+  int stateSize() const { return nodeStateSize() + viscoStates() + vivStates(); }
   int nodeStateSize() const { return 6 * (n_ - 1); }
   int viscoStates() const { return type_.viscoelastic() ? n_ + memoryStates() : 0; }
   /// A Syrope rope's memory states (the last n of viscoStates): their rate is 0, and
   /// updateMemory() raises them after each step the run accepts.
   int memoryStates() const { return type_.syrope() ? n_ : 0; }
+  /// A line with vortex-induced vibration (LineType::viv), after its viscoStates: each internal
+  /// node's shedding phase [rad], then each internal node's memory, kVivMemory doubles: its
+  /// velocity and its acceleration at the last accepted step (the acceleration the velocity's
+  /// change over that step), and the running second moments of both (xx, yy, zz, xy, xz, yz),
+  /// from which the RMS across the flow in any direction follows. 0 without VIV.
+  static constexpr int kVivMemory = 18;
+  int vivStates() const { return type_.hasViv() ? (1 + kVivMemory) * (n_ - 1) : 0; }
+  /// Does the line keep states that change between steps (updateMemory): a Syrope rope's
+  /// memory, VIV's?
+  bool hasMemory() const { return type_.syrope() || type_.hasViv(); }
+  /// The VIV states (vivStates() of them) for the next evaluate(), and where it writes their
+  /// rates (the phases' rates; the memory's are 0). No rates (the static solve): no lift.
+  void setVivState(const double* state, double* rate) { viv_ = state, viv_rate_ = rate; }
   /// A viscoelastic line's states (viscoStates() of them) for the next evaluate(), and where it
   /// writes their rates. No rates (the static solve): the line at rest, every segment on its
   /// static curve (EA; a Syrope rope's working curve of its memory); no states either (the
@@ -63,10 +76,15 @@ class Line {
   /// share of each segment's strain that leaves no flow between the branches (a Syrope rope:
   /// at its tension on its curve, or at `initial_mean_tension`; its memory raised to them).
   void settleVisco(double* state) const;
-  /// A Syrope rope's states before its static solve: memory at `initial_largest_mean_tension`.
+  /// The states beyond the nodes' before the static solve (`state`: the line's first): a
+  /// Syrope rope's memory at `initial_largest_mean_tension`; VIV's phases spread over the
+  /// internal nodes, 2 pi i / N at node i, and its memory at rest.
   void initialMemory(double* state) const;
-  /// A Syrope rope's memory after an accepted step: each segment's largest strain yet.
-  void updateMemory(double* state) const;
+  /// The memory after an accepted step of `dt` [s] (`state`: the line's first): a Syrope
+  /// rope's, each segment's largest strain yet; VIV's, each node's velocity, its change over
+  /// the step, and their running second moments (each step weighs dt / rms_window), the
+  /// phases brought back to [0, 2 pi).
+  void updateMemory(double* state, double dt) const;
   /// A Syrope rope's history before the run: the largest mean tension its segments have known
   /// [N] (0: none, a new rope on its original curve) and their mean tension now (< 0: the
   /// static solve's).
@@ -228,6 +246,13 @@ class Line {
   bool on_bathymetry_ = false;  // the seabed is a bathymetry's surface: contact in addBathymetryContact
   const double* visco_ = nullptr;  // setViscoState
   double* visco_rate_ = nullptr;
+  const double* viv_ = nullptr;  // setVivState
+  double* viv_rate_ = nullptr;
+  double lift_;  // VIV: 0.5 rho Cl d l0 [kg/m]
+  /// VIV: each internal node's lift (and phase rate into viv_rate_), added to `given` (the
+  /// node's other given forces, 0..N) into viv_x_ ...: the node kernel's given forces then.
+  void addVivLift(const double* given_x, const double* given_y, const double* given_z, bool flow);
+  Eigen::ArrayXd viv_x_, viv_y_, viv_z_;  // VIV: the given forces with the lift (0..N)
   // A Syrope rope: its curves (shared by copies), its history, and each segment's working
   // curve for the memory it was last computed from (a cache: a function of the memory alone).
   std::shared_ptr<const SyropeCurves> syrope_;

@@ -177,7 +177,8 @@ void Line::appendModes(std::vector<Mode>& out, bool seabed, bool provisional, do
       out.push_back({{0.0, across.string}, "transverse (string) stiffness", bounded(across.string)});
     if (across.bending > 0.0) out.push_back({{0.0, across.bending}, "bending stiffness", bounded(across.bending)});
   }
-  if (has_drag_ && rho > 0.0) {
+  const bool viv = type_.hasViv() && n_ >= 2;
+  if ((has_drag_ || viv) && rho > 0.0) {
     // Quadratic drag c |u| u damps a node moving at u with the linear rate 2 c |u| / m: at the
     // fastest node's speed relative to the water (and the recoil speed of a released line),
     // for a light line in water a fast, real mode.
@@ -191,8 +192,13 @@ void Line::appendModes(std::vector<Mode>& out, bool seabed, bool provisional, do
     }
     const bool recoil = recoil_speed > speed;
     speed = std::max(speed, recoil_speed);
-    const double rate = 2.0 * speed * std::max(drag_n_ / mass_iso_, drag_t_ / (mass_iso_ + mass_axial_));
+    // VIV's lift, lift_ |u_n|^2 across the flow, changes with the node's velocity at most as
+    // fast as a drag of the same coefficient: it is counted with the drag.
+    const double rate = 2.0 * speed * std::max((drag_n_ + lift_) / mass_iso_, drag_t_ / (mass_iso_ + mass_axial_));
     if (rate > 0.0) out.push_back({{-rate, 0.0}, recoil ? "quadratic drag at the recoil speed" : "quadratic drag at the nodes' speed"});
+    // VIV's phase locks onto the node's motion at a rate of up to 2 pi dF |u_n| / d.
+    if (viv && speed > 0.0)
+      out.push_back({{-2.0 * kPi * type_.viv.dF * speed / type_.diameter, 0.0}, "VIV phase synchronisation"});
   }
   if (seabed && has_seabed_) {
     // A node resting on the seabed: the vertical spring kbot d l0 and damper cbot d l0 on its

@@ -23,6 +23,20 @@ struct WorkingCurve {
   double curvature = 0.0;          ///< k2: quadratic in [-1, 1], exponential != 0 [-]
 };
 
+/// Vortex-induced vibration across the flow (the synchronisation model): every internal node
+/// carries the phase phi of its vortex shedding, phi' = 2 pi (cF + dF sin(phi_y - phi)) |u_n| / d,
+/// which locks onto the phase phi_y of the node's own motion across the flow when its frequency
+/// is within the range cF +- dF (as a Strouhal number); the shedding pulls the node across the
+/// flow with the lift 1/2 rho d Cl |u_n|^2 cos(phi) per length, u_n the water's velocity
+/// relative to the node normal to the line. phi_y = atan2(-a_y / a_rms, v_y / v_rms) from the
+/// node's velocity and acceleration across the flow and their running RMS over `rms_window`.
+struct Viv {
+  double Cl = 0.0;            ///< lift coefficient on the diameter [-]; 0: no VIV
+  double cF = 0.18;           ///< centre of the synchronisation range, a Strouhal number [-]
+  double dF = 0.08;           ///< half-width of the range [-]
+  double rms_window = 0.05;   ///< time constant of the running mean squares [s]
+};
+
 struct LineType {
   std::string name;
   double diameter = 0.0;         ///< volume-equivalent diameter d [m]
@@ -49,6 +63,8 @@ struct LineType {
   bool viscoelastic() const { return EA_dynamic > 0.0; }
   WorkingCurve working_curve;  ///< a Syrope rope's (viscoelastic, EA_table its original curve)
   bool syrope() const { return working_curve.shape != WorkingCurve::Shape::kNone; }
+  Viv viv;  ///< vortex-induced vibration across the flow (Cl > 0)
+  bool hasViv() const { return viv.Cl > 0.0; }
 
   /// Largest tangent axial stiffness the line can reach [N]: EA, or the table's steepest slope;
   /// a Syrope rope's dynamic stiffness at its table's largest tension, which bounds its working

@@ -194,7 +194,7 @@ RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, doub
         double clock = t0;
         if (h > 0.0) {
           integrator.step(f, clock, x, h);
-          sys.updateMemory(x);
+          sys.updateMemory(x, h);
         }
         t = t0 + h;
         sys.rhs(t, x, start);
@@ -207,7 +207,7 @@ RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, doub
         for (long i = 1; i <= pieces; ++i) {
           clock = t;
           integrator.step(f, clock, x, rest / pieces, i == 1 ? &start : nullptr);
-          sys.updateMemory(x);
+          sys.updateMemory(x, rest / pieces);
           t = i == pieces ? t_end : t + rest / pieces;
         }
         integrator.reset();
@@ -251,7 +251,7 @@ RunResult runDynamics(system::System& sys, VecX& x, Integrator& integrator, doub
   while (remaining > 0) {
     if (guard.failures && sys.failuresPending()) previous = x;
     integrator.step(f, t, x, dt, &start);
-    sys.updateMemory(x);  // a Syrope rope's memory: between steps, not within them
+    sys.updateMemory(x, dt);  // a Syrope rope's memory, VIV's: between steps, not within them
     --remaining, ++r.steps, --to_record;
     t = t_stretch + double(++stretch_steps) * dt;  // no accumulated round-off in the clock
     const long step = r.steps;

@@ -67,7 +67,7 @@ System::System(const FarmSpec& spec, const Ownership& own, Exchange* exchange)
   for (int k = 0; k < static_cast<int>(lines_.size()); ++k) {
     line_offset_.push_back(ownsLine(k) ? state_size_ : -1);
     if (ownsLine(k)) state_size_ += lines_[k].stateSize();
-    has_memory_ = has_memory_ || lines_[k].memoryStates() > 0;
+    has_memory_ = has_memory_ || lines_[k].hasMemory();
   }
   body_points_.resize(bodies_.size());
   body_pose_.resize(bodies_.size());
@@ -297,15 +297,15 @@ VecX System::initialState() const {
       }
       x.segment<3>(o + 3 * (i - 1)) = pos;
     }
-    if (line.memoryStates() > 0) line.initialMemory(x.data() + o + line.nodeStateSize());
+    if (line.hasMemory()) line.initialMemory(x.data() + o);
   }
   return x;
 }
 
-void System::updateMemory(VecX& x) const {
+void System::updateMemory(VecX& x, double dt) const {
   if (!has_memory_) return;
   for (int k : my_lines_)
-    if (lines_[k].memoryStates() > 0) lines_[k].updateMemory(x.data() + line_offset_[k] + lines_[k].nodeStateSize());
+    if (lines_[k].hasMemory()) lines_[k].updateMemory(x.data() + line_offset_[k], dt);
 }
 
 void System::semiImplicitStep(VecX& x, const VecX& dxdt, double dt) const {

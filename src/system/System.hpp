@@ -106,9 +106,10 @@ class System {
   /// from there (solve::runDynamics calls it; later calls, a run going on from a kept state,
   /// leave x alone).
   void settleViscoStates(VecX& x);
-  /// After a step the run accepts: the memory of every Syrope rope raised to its segments'
-  /// static-branch strains (a discrete update; the right-hand side stays a function of x).
-  void updateMemory(VecX& x) const;
+  /// After a step of `dt` the run accepts: the memory of every Syrope rope raised to its
+  /// segments' static-branch strains, and every VIV line's memory of its nodes' motion
+  /// (Line::updateMemory; a discrete update: the right-hand side stays a function of x).
+  void updateMemory(VecX& x, double dt) const;
   /// Kinetic energy of the state's own DOFs with their isotropic masses [J], over all ranks
   /// (collective; summed in object order, so the same on any partition).
   double kineticEnergy(const VecX& x);

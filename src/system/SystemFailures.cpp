@@ -313,6 +313,18 @@ void System::splitLine(int k, int s, VecX& x) {
         x.segment(line_offset_[kb] + lines_[kb].nodeStateSize() + n - s, n - s) = prev.segment(from + n + s, n - s);
       }
     }
+    if (old.vivStates() > 0) {  // VIV: each internal node's phase, then its memory
+      const int from = o + old.nodeStateSize() + old.viscoStates(), om = n - 1;
+      constexpr int kMem = model::Line::kVivMemory;
+      auto copyViv = [&](int dst_line, int src_first, int count) {
+        const model::Line& l = lines_[dst_line];
+        const int dst = line_offset_[dst_line] + l.nodeStateSize() + l.viscoStates(), m = l.internalNodes();
+        x.segment(dst, count) = prev.segment(from + src_first, count);
+        x.segment(dst + m, kMem * count) = prev.segment(from + om + kMem * src_first, kMem * count);
+      };
+      copyViv(k, 0, s - 1);       // old internal nodes 1 .. s-1
+      copyViv(kb, s, n - s - 1);  // old internal nodes s+1 .. N-1
+    }
   }
   for (int p : free_points_) x.segment<6>(point_offset_[p]) = prev.segment<6>(prev_point_offset[p]);
   activatePoint(pa, rs, vs, x);

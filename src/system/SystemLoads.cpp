@@ -210,6 +210,12 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
       if (static_) dxdt.segment(o + 2 * half, visco).setZero();
       line.setViscoState(x.data() + o + 2 * half, static_ ? nullptr : dxdt.data() + o + 2 * half);
     }
+    // VIV's phases and memory after them (the static solve: no lift, the phases held).
+    if (const int viv = line.vivStates(); viv > 0) {
+      const int vo = o + 2 * half + visco;
+      if (static_) dxdt.segment(vo, viv).setZero();
+      line.setVivState(x.data() + vo, static_ ? nullptr : dxdt.data() + vo);
+    }
     line.evaluate(point_r_[a], point_v_[a], point_r_[b], point_v_[b], x.data() + o,
                   x.data() + o + half, dxdt.data() + o + half);
     dxdt.segment(o, half) = x.segment(o + half, half);

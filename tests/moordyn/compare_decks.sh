@@ -233,3 +233,12 @@ run_case bodies_rods_submerged BR_submerged.dat 20 0.1 "--no-ic" "--no-ic --unti
 #    the finer segments make small): how the codes treat a can piercing the surface.
 variant BR_piercing30.dat BodiesAndRods.dat 's/Body1Pinned/Body1      /; s/^([12] +Can .*) 3 +p(\r?)$/\1 30 p\2/'
 run_case bodies_rods_piercing30 BR_piercing30.dat 20 0.1 "--no-ic" "--no-ic"
+
+# VIV (a lift coefficient Cl): Thorsen's catenary riser in a 0.2 m/s current, 100 segments,
+# 15 s. MoorDyn at its dtM of 0.1 ms; moorfarm at its guard's step, 37 us (the seabed friction's
+# regularised damper, FricDamp 20000, is beyond its stable step at 0.1 ms; moorfarm forced to 0.1
+# ms meets MoorDyn closer, tests/README.md). The variant without the lift (Cl 0) is the
+# statics' difference alone.
+run_case viv viv/viv.txt 15 0.01 "--dt 0.0001" ""
+variant viv/viv_cl0.txt viv/viv.txt 's/ 0\.7 #$/ 0 #/; s/^0\.001( +threshIC)/1.0e-9\1/; s/^100( +TmaxIC)/3000\1/'
+run_case viv_cl0 viv/viv_cl0.txt 15 0.01 "--dt 0.0001" ""

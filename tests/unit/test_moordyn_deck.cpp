@@ -295,8 +295,8 @@ TEST(MoorDynDeckError, IdsOutOfOrder) {
 }
 
 TEST(MoorDynDeckError, UnsupportedFeaturesAreNamedNotDropped) {
-  expectAt(errorOf(replaced(kDeck, "chain 0.1 100.0 1e9 -1 0 1.2 1.0 0.2 0.0", "chain 0.1 100.0 1e9 -1 0 1.2 1.0 0.2 0.0 0.8")),
-           5, 42, "Cl 0.8: vortex-induced vibration");
+  expectAt(errorOf(replaced(kDeck, "chain 0.1 100.0 1e9 -1 0 1.2 1.0 0.2 0.0", "chain 0.1 100.0 1e9 -1 0 1.2 1.0 0.2 0.0 0.8 0.08 0")),
+           5, 51, "cF 0: the centre of VIV's synchronisation range (a Strouhal number) must be > 0");
   // A viscoelastic EA with a damping ratio for BA; a Syrope EA whose file is not there.
   expectAt(errorOf(replaced(kDeck, "chain 0.1 100.0 1e9", "chain 0.1 100.0 1e9|2e9")), 5, 25,
            "BA '-1': a viscoelastic line's damping is given in N s (>= 0), not as a damping ratio");

@@ -998,6 +998,8 @@ TEST(KeyTable, TheReaderHoldsEveryNumberToItsRangeAndEverySectionToItsKeys) {
           (section.path == "lines.NAME" && key.name.rfind("initial_", 0) == 0))
         extra.push_back("line_types.chain={diameter: 0.2, mass_per_length: 40, EA: [[0, 0], [0.01, 8.0e5], [0.02, "
                         "1.5e6]], BA: 1.0e6, EA_dynamic: 1.53e8, working_curve: {shape: linear}}");
+      // VIV's keys besides Cl: a lift coefficient with them.
+      if (section.path == "line_types.NAME.viv" && key.name != "Cl") extra.push_back("line_types.chain.viv.Cl=0.7");
       // kBase gives solver.dt, which cfl and accuracy may not be given with.
       std::string base = with_objects;
       if (section.path == "solver") base = std::regex_replace(base, std::regex("dt: 0.002, "), "");

@@ -591,3 +591,40 @@ TEST(Breaking, ASyropeRopeSplitMidLineKeepsEachSegmentsStateAndMemory) {
   EXPECT_TRUE(d.allFinite());
   EXPECT_EQ(d.segment(ob + b.nodeStateSize() + (n - s), n - s).cwiseAbs().maxCoeff(), 0.0);
 }
+
+TEST(Breaking, AVivLineSplitMidLineKeepsEachNodesPhaseAndMemory) {
+  // A VIV line's internal nodes carry their shedding phase and their memory (velocity,
+  // acceleration, second moments) after the nodes' states. Split at node s, piece A keeps
+  // internal nodes 1 .. s-1 and piece B s+1 .. 9, each with its own values (all different).
+  auto spec = breakableLine(1.0e4 + 1.0e2);  // as MidLineSplitConservesMassMomentumAndPositionsExactly: node 4
+  spec.line_types[0].viv.Cl = 0.7;
+  system::System sys(spec);
+  VecX x = sys.initialState();
+  const int n = 10, m = n - 1, nodes = 6 * m, mem = model::Line::kVivMemory;
+  ASSERT_EQ(x.size(), nodes + (1 + mem) * m);
+  for (int i = 1; i <= 4; ++i) x[3 * (i - 1)] -= 0.03;
+  for (int j = 0; j < m; ++j) {
+    x[nodes + j] = 0.1 + j;
+    for (int c = 0; c < mem; ++c) x[nodes + m + mem * j + c] = 100.0 * j + c;
+  }
+  const auto events = checkAt(sys, 0.0, x);
+  ASSERT_EQ(events.size(), 1u);
+  const int s = events[0].node;
+  ASSERT_EQ(s, 4);
+  const model::Line &a = sys.lines()[sys.pieces(0)[0]], &b = sys.lines()[sys.pieces(0)[1]];
+  const int ma = a.internalNodes(), mb = b.internalNodes(), ob = a.stateSize();
+  ASSERT_EQ(ma, s - 1);
+  ASSERT_EQ(mb, n - s - 1);
+  ASSERT_EQ(a.vivStates(), (1 + mem) * ma);
+  for (int j = 0; j < ma; ++j) {  // old internal node j + 1
+    EXPECT_EQ(x[a.nodeStateSize() + j], 0.1 + j) << "A, node " << j + 1;
+    for (int c = 0; c < mem; ++c) EXPECT_EQ(x[a.nodeStateSize() + ma + mem * j + c], 100.0 * j + c);
+  }
+  for (int j = 0; j < mb; ++j) {  // old internal node s + 1 + j
+    EXPECT_EQ(x[ob + b.nodeStateSize() + j], 0.1 + (s + j)) << "B, node " << j + 1;
+    for (int c = 0; c < mem; ++c) EXPECT_EQ(x[ob + b.nodeStateSize() + mb + mem * j + c], 100.0 * (s + j) + c);
+  }
+  VecX d(x.size());
+  sys.rhs(0.0, x, d);
+  EXPECT_TRUE(d.allFinite());
+}
