@@ -647,3 +647,99 @@ TEST(BodyError, APinNamesABodyOnAPrescribedMotionDefinedBeforeIt) {
         << m;
   }
 }
+
+TEST(Bodies, ABodyTurnedByALinePulledRoundItTurnsAsMoorDynsTestSays) {
+  // MoorDyn's body_tests/rotatingBody check (tests/bodies.cpp), on a farm of ours with its
+  // numbers: a free body (10 kg, inertia 5 kg m^2, no gravity) held at its centre by six taut
+  // nylon lines to fixed points 1 m away, and turned by a seventh line from a point 1 m out on
+  // it to a moving point 2 m out. The moving point goes round a quarter circle about the
+  // centre in 2 s three times (x to z, z to y, y to x, each then held 5 cm further out for
+  // 0.5 s); after each the body's point is where the line pulled it, within MoorDyn's
+  // tolerances (numpy's allclose, rtol 0.1, atol 0.15), and at the end the body has turned 90
+  // deg about x (axis within 0.85 of x, angle within 10 deg): 87.5 deg here, 89.9 deg with 5 s
+  // quarters (the geometric phase of the octant's path, less the body's swing). The path is
+  // smooth: in 20 straight pieces a quarter (MoorDyn's test moves its point in 0.1 s steps, and
+  // jumps it at each) the kinks set the undamped body swinging, and it ends at 73 deg.
+  const Vec3 c(0.0, 0.0, 5.0);
+  struct Row {
+    double t;
+    Vec3 p;  // the moving point from the centre
+  };
+  const double T = 20.0;  // each quarter circle [s]
+  std::vector<Row> rows{{0.0, {2, 0, 0}}, {0.1, {2, 0, 0}}};
+  auto quarter = [&](double from, auto at) {
+    for (int k = 1; k <= 200; ++k) rows.push_back({from + T * k / 200, at(0.5 * kPi * k / 200)});
+  };
+  const double t1 = 0.1 + T, t2 = t1 + 0.5 + T, t3 = t2 + 0.5 + T;
+  quarter(0.1, [](double a) { return Vec3(2 * std::cos(a), 0, 2 * std::sin(a)); });
+  rows.push_back({t1 + 0.1, {0, 0, 2.05}}), rows.push_back({t1 + 0.5, {0, 0, 2.05}});
+  quarter(t1 + 0.5, [](double a) { return Vec3(0, 2 * std::sin(a), 2 * std::cos(a)); });
+  rows.push_back({t2 + 0.1, {0, 2.05, 0}}), rows.push_back({t2 + 0.5, {0, 2.05, 0}});
+  quarter(t2 + 0.5, [](double a) { return Vec3(2 * std::sin(a), 2 * std::cos(a), 0); });
+  rows.push_back({t3 + 0.1, {2.05, 0, 0}}), rows.push_back({t3 + 0.5, {2.05, 0, 0}});
+  std::string table;
+  for (const Row& r : rows) {
+    const Vec3 w = c + r.p - Vec3(2, 0, 5);  // the mover's displacement from its placement
+    table += (table.empty() ? "[" : ", [") + std::to_string(r.t) + ", " + std::to_string(w.x()) + ", " +
+             std::to_string(w.y()) + ", " + std::to_string(w.z()) + ", 0, 0, 0]";
+  }
+  const std::string farm = R"(
+environment: {depth: 70, water_density: 1025, gravity: 0}
+line_types:
+  nylon: {diameter: 0.124, mass_per_length: 13.76, EA: 25152.0, BA: -0.4, Ca: 1.0, CaAx: 1.6}
+bodies:
+  mover: {position: [0, 0, 0], motion: {type: table, rows: [)" + table + R"(]}}
+  B1: {position: [0, 0, 5], mass: 10, volume: 0, inertia: [5, 5, 5]}
+points:
+  P1: {type: body, body: B1, position: [0, 0, 0]}
+  P2: {type: fixed, position: [1, 0, 5]}
+  P3: {type: fixed, position: [-1, 0, 5]}
+  P4: {type: fixed, position: [0, 1, 5]}
+  P5: {type: fixed, position: [0, -1, 5]}
+  P6: {type: fixed, position: [0, 0, 6]}
+  P7: {type: fixed, position: [0, 0, 4]}
+  P8: {type: body, body: B1, position: [1, 0, 0]}
+  P9: {type: body, body: mover, position: [2, 0, 5]}
+lines:
+  L1: {type: nylon, length: 0.9, segments: 1, end_a: P1, end_b: P2}
+  L2: {type: nylon, length: 0.9, segments: 1, end_a: P1, end_b: P3}
+  L3: {type: nylon, length: 0.9, segments: 1, end_a: P1, end_b: P4}
+  L4: {type: nylon, length: 0.9, segments: 1, end_a: P1, end_b: P5}
+  L5: {type: nylon, length: 0.9, segments: 1, end_a: P1, end_b: P6}
+  L6: {type: nylon, length: 0.9, segments: 1, end_a: P1, end_b: P7}
+  L7: {type: nylon, length: 1.0, segments: 1, end_a: P8, end_b: P9}
+statics: {enabled: false}
+)";
+  const auto spec = io::readFarm(testfarms::writeTmp("rotating.yaml", farm));
+  system::System sys(spec);
+  int p8 = -1, b1 = -1;
+  for (std::size_t i = 0; i < spec.points.size(); ++i)
+    if (spec.points[i].name == "P8") p8 = static_cast<int>(i);
+  for (std::size_t i = 0; i < sys.bodies().size(); ++i)
+    if (sys.bodies()[i].name == "B1") b1 = static_cast<int>(i);
+  ASSERT_GE(p8, 0);
+  ASSERT_GE(b1, 0);
+  VecX x = sys.initialState();
+  auto rk2 = solve::makeIntegrator("rk2");
+  auto allclose = [](const Vec3& a, const Vec3& b) {
+    for (int i = 0; i < 3; ++i)
+      if (!(std::abs(a[i] - b[i]) <= 0.15 + 0.1 * std::abs(b[i]))) return false;
+    return true;
+  };
+  struct Nothing : solve::Observer {
+    void record(double, const system::System&) override {}
+  } none;
+  double t = 0.0;
+  for (const auto& [until, expected] : {std::pair{t1 + 0.5, Vec3(0, 0, 1)}, {t2 + 0.5, Vec3(0, 1, 0)}, {t3 + 0.5, Vec3(1, 0, 0)}}) {
+    // The deck's step, 0.5 ms, with rk2; the clock goes on from where it stopped.
+    solve::runDynamics(sys, x, *rk2, 5e-4, until - t, 1000000, none, t);
+    t = until;
+    VecX d(x.size());
+    sys.rhs(t, x, d);
+    const Vec3 rel = sys.pointPosition(p8) - c;
+    EXPECT_TRUE(allclose(rel, expected)) << "t = " << t << ": " << rel.transpose() << " against " << expected.transpose();
+  }
+  const Eigen::AngleAxisd turned(sys.bodyPose(b1).rotation);
+  EXPECT_GT(std::abs(turned.axis().x()), 0.85) << turned.axis().transpose();
+  EXPECT_NEAR(turned.angle() * 180.0 / kPi, 90.0, 10.0);
+}
