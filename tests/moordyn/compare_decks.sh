@@ -242,3 +242,8 @@ run_case bodies_rods_piercing30 BR_piercing30.dat 20 0.1 "--no-ic" "--no-ic"
 run_case viv viv/viv.txt 15 0.01 "--dt 0.0001" ""
 variant viv/viv_cl0.txt viv/viv.txt 's/ 0\.7 #$/ 0 #/; s/^0\.001( +threshIC)/1.0e-9\1/; s/^100( +TmaxIC)/3000\1/'
 run_case viv_cl0 viv/viv_cl0.txt 15 0.01 "--dt 0.0001" ""
+
+# A body held at its centre by six taut lines in the air (no gravity), its seventh line's
+# coupled point swaying 0.5 m over 5 s. The deck's lift coefficient column (Cl 0.05 where its
+# headings are one column short) is VIV of lines in the air: no lift.
+run_case rotating_body body_tests/rotatingBody.txt 10 0.05 "--no-ic --sway 0.5 5 -90" "--no-ic --sway 0.5 5 -90"
