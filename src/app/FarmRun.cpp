@@ -223,8 +223,10 @@ solve::RunResult FarmRun::dynamics(VecX& x, solve::Observer& observer) {
       if (checks) checks->warn = nullptr;
     }
   } unhook{checks_};
-  return solve::runDynamics(*sys_, x, *integrator, step_.dt, spec_.solver.duration, recordEvery(), observer, 0.0,
-                            guard);
+  const solve::RunResult r = solve::runDynamics(*sys_, x, *integrator, step_.dt, spec_.solver.duration, recordEvery(),
+                                                observer, 0.0, guard);
+  for (const std::string& w : sys_->singularBodies()) observer.warning(0.0, w);
+  return r;
 }
 
 void FarmRun::advance(VecX& x, double t, double span, solve::Integrator& integrator) {

@@ -73,6 +73,7 @@ System::System(const FarmSpec& spec, const Ownership& own, Exchange* exchange)
   body_pose_.resize(bodies_.size());
   pin_accel_.assign(bodies_.size(), Vec3::Zero());
   pin_force_.assign(bodies_.size(), Vec3::Zero());
+  body_rank_deficient_.assign(bodies_.size(), -1);
   body_probes_.resize(bodies_.size());
   buoyancy_probes_.resize(bodies_.size());
   for (auto* probes : {&body_probes_, &buoyancy_probes_})

@@ -238,6 +238,9 @@ class System {
   const std::vector<model::Body>& bodies() const { return bodies_; }
   /// A body's structural mass with that of the rods fixed to it [kg].
   double bodyMass(int b) const;
+  /// The free bodies evaluated so far that have no rotational inertia about some line through
+  /// their centre of mass (their mass all on it): a warning each, naming them.
+  std::vector<std::string> singularBodies() const;
   const std::vector<model::Rod>& rods() const { return rods_; }
   /// Rod r's end A (position, velocity, ...) and orientation: its axis is rotation.col(2).
   const model::Pose& rodPose(int r) const { return rod_pose_[r]; }
@@ -367,6 +370,7 @@ class System {
   bool static_ = false;
   double relax_dt_ = 0.0, relax_scale_dt_ = 0.0;  // setRelaxedMasses
   std::vector<double> relax_scale_;               // each body's factor, 0 until found
+  std::vector<signed char> body_rank_deficient_;  // per body: its mass matrix singular (-1: not yet known)
   /// The factor (<= 1) setRelaxedMasses applies to body b's assembled mass matrix m.
   double relaxedMassScale(int b, const core::Mat6& m) const;
   double time_ = 0.0;  // of the evaluation under way

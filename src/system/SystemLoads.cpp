@@ -316,7 +316,19 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
     }
     core::Vec6 acc;
     if (body.pin_platform < 0) {
-      acc = m.partialPivLu().solve(f);
+      // A body whose mass lies on one line through its centre of mass (point masses on it, no
+      // inertia of its own) has none for turning about that line: its mass matrix is singular,
+      // and LU turns the round-off in the moment about it into a growing spin (MoorDyn's
+      // orbitalBody: NaN at 7 s). A rank-revealing solve leaves that turning as it is, as no
+      // moment can act about a line that carries all of the body's mass. The rank is a property
+      // of the body (its points, rods and inertia), found at its first evaluation.
+      if (body_rank_deficient_[b] < 0) {
+        Eigen::ColPivHouseholderQR<core::Mat6> qr(m);
+        qr.setThreshold(1e-9);
+        body_rank_deficient_[b] = qr.rank() < 6;
+      }
+      acc = body_rank_deficient_[b] ? core::Vec6(Eigen::ColPivHouseholderQR<core::Mat6>(m).solve(f))
+                                    : core::Vec6(m.partialPivLu().solve(f));
     } else {
       // Pinned: the reference point's acceleration is its platform's there, so the rotational
       // rows alone are equations, alpha = Mrr^-1 (tau - Mrt a_pin), and the pin puts the rest

@@ -242,6 +242,17 @@ System::LineSprings System::lineSprings(double mass, const std::vector<int>& poi
   return sp;
 }
 
+std::vector<std::string> System::singularBodies() const {
+  std::vector<std::string> out;
+  for (std::size_t b = 0; b < bodies_.size(); ++b)
+    if (b < body_rank_deficient_.size() && body_rank_deficient_[b] > 0)
+      out.push_back("body " + bodies_[b].name +
+                    " has no rotational inertia about a line through its centre of mass (its mass lies on that "
+                    "line): its turning about it is left as it is, as no moment acts there (give it `inertia` "
+                    "to model that turning)");
+  return out;
+}
+
 double System::bodyMass(int b) const {
   double m = bodies_[b].mass;
   for (int r : body_rods_[b])

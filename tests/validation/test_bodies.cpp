@@ -743,3 +743,59 @@ statics: {enabled: false}
   EXPECT_GT(std::abs(turned.axis().x()), 0.85) << turned.axis().transpose();
   EXPECT_NEAR(turned.angle() * 180.0 / kPi, 90.0, 10.0);
 }
+
+TEST(Bodies, ABodySpinningAboutItsCentreOfMassAwayFromItsOriginOrbitsAsMoorDynsTestSays) {
+  // MoorDyn's body_tests/orbitalBody check (tests/bodies.cpp, "Excentric body"), on a farm of
+  // ours with its numbers: two bodies of no mass of their own, their origin at (0, 10, 20)
+  // and their centre of mass 10 m from it at (0, 0, 20), the one's mass two 20 kg points 2 m
+  // either side of the centre, the other's a 4 m rod of 10 kg/m there; no gravity. Each starts
+  // spinning at 0.2 rad/s about x through its centre of mass (its origin moving at 2 m/s): every
+  // 0.25 s for 10 s its origin is 10 m from the centre to 1e-6 of it, and has gone round at
+  // 0.2 rad/s on average to 1e-6 of it (MoorDyn's tolerances).
+  const char* farm = R"(
+environment: {depth: 70, water_density: 1025, gravity: 0.0}
+rod_types:
+  buoy: {diameter: 1, mass_per_length: 1.0e1}
+bodies:
+  B1: {position: [0, 10, 20], mass: 0, cg: [0, -10, 0], volume: 0, inertia: [0, 0, 0]}
+  B2: {position: [0, 10, 20], mass: 0, cg: [0, -10, 0], volume: 0, inertia: [0, 0, 0]}
+rods:
+  R1: {type: buoy, attachment: body, body: B2, end_a: [0, -10, -2], end_b: [0, -10.0, 2], segments: 10}
+points:
+  P1: {type: body, body: B1, position: [0.0, -10, -2], mass: 20.0}
+  P2: {type: body, body: B1, position: [0.0, -10, 2], mass: 20.0}
+statics: {enabled: false}
+)";
+  const auto spec = io::readFarm(testfarms::writeTmp("orbital.yaml", farm));
+  system::System sys(spec);
+  VecX x = sys.initialState();
+  constexpr int kBody = model::Body::kStateSize, kVel = model::Body::kPositionPart;
+  ASSERT_EQ(x.size(), 2 * kBody);  // the two bodies: nothing else moves
+  const double radius = 10.0, omega = 0.2;
+  const Vec3 r0(0.0, 0.0, 20.0);
+  for (int b = 0; b < 2; ++b) {
+    x.segment<3>(b * kBody + kVel) = Vec3(0.0, 0.0, radius * omega);
+    x.segment<3>(b * kBody + kVel + 3) = Vec3(omega, 0.0, 0.0);
+  }
+  struct Orbit : solve::Observer {
+    Vec3 r0;
+    double radius = 0.0, omega = 0.0, worst_r = 0.0, worst_w = 0.0;
+    int checks = 0;
+    void record(double t, const system::System& s) override {
+      if (t <= 0.0) return;
+      for (int b = 0; b < 2; ++b) {
+        const Vec3 q = (s.bodyPose(b).position - r0) / radius;
+        worst_r = std::max(worst_r, std::abs((s.bodyPose(b).position - r0).norm() - radius));
+        worst_w = std::max(worst_w, std::abs(std::atan2(q.z(), q.y()) / t - omega));
+      }
+      ++checks;
+    }
+  } orbit;
+  orbit.r0 = r0, orbit.radius = radius, orbit.omega = omega;
+  auto rk2 = solve::makeIntegrator("rk2");  // the deck's scheme and step
+  solve::runDynamics(sys, x, *rk2, 1e-3, 10.0, 250, orbit);
+  EXPECT_EQ(orbit.checks, 40);
+  EXPECT_LE(orbit.worst_r, 1e-6 * radius);
+  EXPECT_LE(orbit.worst_w, 1e-6 * omega);
+  std::printf("orbit: radius within %.3g m, rate within %.3g rad/s\n", orbit.worst_r, orbit.worst_w);
+}
