@@ -782,3 +782,51 @@ TEST(RodError, AJointHasItsEndsAtOnePlaceAndIsFree) {
   m = error({"points.J={type: free, position: [0, 0, -1]}"});
   EXPECT_NE(m.find("a point named 'J' exists already"), std::string::npos) << m;
 }
+
+TEST(Rod, PinnedBuoyantRodsSwingUpAsInvertedPendulums) {
+  // MoorDyn's RodPinnedFloating check (tests/rods.cpp), on a farm of ours with its numbers:
+  // two 1 m rods (0.25 m wide, 10 kg/m, 49.1 kg/m of water displaced, no drag or added mass)
+  // pinned at one end 5 m down, lying level along x and along y. Buoyancy swings each up like
+  // an inverted pendulum from rest, over the vertical to level on the other side and back:
+  // after 10 s their far end is above the pinned one (MoorDyn's check), and more: it stays at
+  // or above it throughout, rises to straight above it, and passes there at the angular speed
+  // the energy gives, sqrt(2 (rho A - w) g L (L / 2) / I), I = w L (L^2 / 3 + d^2 / 16) about
+  // the pin (a solid cylinder).
+  const char* farm = R"(
+environment: {depth: 10, water_density: 1000}
+rod_types:
+  rod: {diameter: 0.25, mass_per_length: 10.0}
+rods:
+  R1: {type: rod, attachment: pinned, end_a: [0, 0, -5], end_b: [1, 0, -5], segments: 1}
+  R2: {type: rod, attachment: pinned, end_a: [0, 0, -5], end_b: [0, 1, -5], segments: 1}
+statics: {enabled: false}
+)";
+  const auto spec = io::readFarm(testfarms::writeTmp("pinned_floating.yaml", farm));
+  system::System sys(spec);
+  VecX x = sys.initialState();
+  const double d = 0.25, w = 10.0, L = 1.0, g = 9.80665;
+  const double lift = (1000.0 * 0.25 * kPi * d * d - w) * g * L, inertia = w * L * (L * L / 3.0 + d * d / 16.0);
+  const double omega_top = std::sqrt(2.0 * lift * 0.5 * L / inertia);
+  struct Swing : solve::Observer {
+    double lowest[2] = {1e9, 1e9}, highest[2] = {-1e9, -1e9}, fastest[2] = {0, 0}, last[2] = {0, 0};
+    void record(double, const system::System& s) override {
+      for (int r = 0; r < 2; ++r) {
+        const double rise = s.rodEnd(r, true).z() - s.rodEnd(r, false).z();
+        lowest[r] = std::min(lowest[r], rise), highest[r] = std::max(highest[r], rise), last[r] = rise;
+        fastest[r] = std::max(fastest[r], s.rodPose(r).omega.norm());
+      }
+    }
+  } swing;
+  auto rk2 = solve::makeIntegrator("rk2");  // the deck's scheme; 0.1 ms (its dtM is 10 us): w dt = 1e-3
+  solve::runDynamics(sys, x, *rk2, 1e-4, 10.0, 1, swing);
+  for (int r = 0; r < 2; ++r) {
+    EXPECT_GT(swing.last[r], 0.0) << "rod " << r + 1 << ": the far end above the pinned one after 10 s";
+    // Never below level: at its turning points the rod is level, rk2's energy error over the
+    // ten swings takes it 5e-9 m under; 1e-6 m is far above that and far below a sinking rod.
+    EXPECT_GT(swing.lowest[r], -1e-6) << "never below level";
+    EXPECT_NEAR(swing.highest[r], L, 1e-6) << "straight up at the top of its swing";
+    // Recorded every step (w dt = 1e-3 from the top): the largest speed seen within 1e-6.
+    EXPECT_NEAR(swing.fastest[r], omega_top, 1e-5 * omega_top);
+  }
+  std::printf("pinned rods: top speed %.8g and %.8g rad/s, energy's %.8g\n", swing.fastest[0], swing.fastest[1], omega_top);
+}
