@@ -247,3 +247,17 @@ run_case viv_cl0 viv/viv_cl0.txt 15 0.01 "--dt 0.0001" ""
 # coupled point swaying 0.5 m over 5 s. The deck's lift coefficient column (Cl 0.05 where its
 # headings are one column short) is VIV of lines in the air: no lift.
 run_case rotating_body body_tests/rotatingBody.txt 10 0.05 "--no-ic --sway 0.5 5 -90" "--no-ic --sway 0.5 5 -90"
+
+# Bodies with no mass of their own (their points' and rod's), at rest (no gravity): nothing
+# moves in either code (MoorDyn's orbit check, which spins them, is ported to ctest).
+run_case orbital_body body_tests/orbitalBody.txt 10 0.5 "--no-ic" "--no-ic"
+# Two buoyant rods pinned at one end swinging up from level, from rest as the deck has it
+# (TmaxIC 0; MoorDyn's initial solve leaves them level, moorfarm's stands them up).
+run_case rod_pinned_floating RodPinnedFloating.txt 20 0.5 "--no-ic" "--no-ic"
+# A 1 t mass falling 0.5 m on a slack, nearly undamped line (EA 1e9, zeta 0.01) and snapping
+# slack and taut 16 times a second: after the first snaps neither code is converged in its
+# step (moorfarm at 0.1, 0.05, 0.025 ms: the mass 2.8 cm apart at 1 s; the codes 9 mm).
+run_case lifting lifting.txt 10 0.5 "--no-ic" "--no-ic"
+# A coupled body with points only: no line, nothing to compare (the rotation conventions it
+# tests are ported to ctest).
+run_case nwu rotations/nwu.txt 10 0.5 "" ""
