@@ -184,6 +184,7 @@ void FarmBuilder::addLine(LineDef d, const std::string& prefix) {
       d.at(key).fail("only a Syrope rope (a line type with `working_curve`) has a history; line type '" + d.type +
                      "' has none");
   ls.rope_tmax0 = d.rope_tmax0, ls.rope_tmean0 = d.rope_tmean0;
+  ls.length_rate = d.length_rate;
   if (spec_.line_types[ls.type].syrope()) {
     // Every curve the rope can be on from its history on must be softer than its dynamic branch.
     const char* what = "";
@@ -432,7 +433,19 @@ void buildFarm(const Field& root, const std::vector<Field>& sources, const std::
     spec.breaking.enabled = br.boolean("enabled", spec.breaking.enabled);
     keys::readBound(br, k, spec.breaking);  // scale
   }
-  if (spec.breaking.enabled) b.addBreakPoints();
+  if (spec.breaking.enabled) {
+    // A break splits a line in two: which piece the winch would pay out is not defined.
+    for (const system::LineSpec& l : spec.lines)
+      if (l.length_rate != 0.0 && spec.line_types[l.type].breaking_strength > 0.0) {
+        const std::string text = "line " + l.name + " has a length_rate and can break (breaking.enabled, line type '" +
+                                 spec.line_types[l.type].name + "' with a breaking_strength): a line whose length "
+                                 "changes cannot break; allowed: one or the other";
+        if (root.has("lines") && root["lines"].has(l.name) && root["lines"][l.name].has("length_rate"))
+          root["lines"][l.name]["length_rate"].fail(text);
+        root["breaking"].fail(text);
+      }
+    b.addBreakPoints();
+  }
   if (spec.platforms.size() + spec.bodies.size() > static_cast<std::size_t>(kMaxPlatforms))
     root["layout"].fail(std::to_string(spec.platforms.size() + spec.bodies.size()) +
                         " platforms and bodies; a farm holds at most " + std::to_string(kMaxPlatforms));

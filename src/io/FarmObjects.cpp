@@ -92,6 +92,7 @@ LineDef readLine(const Field& f, const std::string& name) {
             f.choice("rod_ends", k["rod_ends"].default_text, k["rod_ends"].choices) == "pinned"};
   d.rope_tmax0 = keys::read(f, k["initial_largest_mean_tension"], 0.0);
   if (f.has("initial_mean_tension")) d.rope_tmean0 = keys::read(f, k["initial_mean_tension"], 0.0);
+  d.length_rate = keys::read(f, k["length_rate"], 0.0);
   return d;
 }
 

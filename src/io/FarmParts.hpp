@@ -47,6 +47,7 @@ struct LineDef {
   bool rod_ends_pinned = false;
   bool generated = false;  // by a pattern (`radial`): `where` is the pattern's, with no such keys
   double rope_tmax0 = 0.0, rope_tmean0 = -1.0;  // a Syrope rope's history (-1: not given)
+  double length_rate = 0.0;                     // [m/s]
   /// Where a key of the line is written, for messages.
   Field at(const char* key) const { return generated ? where : where[key]; }
 };

@@ -121,6 +121,19 @@ FarmSpec readFarmUnguarded(const std::string& file, const std::vector<std::strin
   }
 
   if (root.has("solver")) farm::readSolver(root["solver"], spec.solver);
+  // A winch must leave its line a length over the whole run.
+  for (const system::LineSpec& l : spec.lines) {
+    if (l.length_rate >= 0.0) continue;
+    const double end = l.length + l.length_rate * spec.solver.duration;
+    if (end > 0.0) continue;
+    const std::string text = "line " + l.name + ": length " + keys::num(l.length) + " m at length_rate " +
+                             keys::num(l.length_rate) + " m/s reaches 0 at t = " + keys::num(-l.length / l.length_rate) +
+                             " s, within solver.duration = " + keys::num(spec.solver.duration) +
+                             " s; allowed: a rate that leaves it a length to the end, or a shorter run";
+    if (root.has("lines") && root["lines"].has(l.name) && root["lines"][l.name].has("length_rate"))
+      root["lines"][l.name]["length_rate"].fail(text);
+    root.fail(text);
+  }
   if (root.has("statics")) farm::readStatics(root["statics"], spec.statics);
   if (root.has("output")) farm::readOutput(root["output"], spec.output);
   spec.inputs = inputs.files();

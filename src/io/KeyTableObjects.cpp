@@ -310,6 +310,11 @@ void objectSections(std::vector<Section>& t) {
           number("initial_mean_tension", "N", nonNegative("N"), 0.0, "(the static solve's)",
                  "a Syrope rope's mean tension at the start, the same for every segment: its static branches start "
                  "at this tension on their curves instead of at rest in the line's static shape"),
+          number("length_rate", "m/s", any("m/s"), 0.0, "0",
+                 "a winch: the unstretched length changes at this rate from the start (negative hauls in), its "
+                 "segments all alike, their mass, weight, buoyancy and water loads with them (BA in N s held); the "
+                 "static solve is at the starting length. The length must stay above 0 over solver.duration, and "
+                 "such a line cannot break"),
       }});
   t.push_back(Section{
       "points.NAME",

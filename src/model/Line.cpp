@@ -243,21 +243,7 @@ Line::Line(std::string name, const LineType& type, double unstretched_length, in
   ux_.setZero(), uy_.setZero(), uz_.setZero(), wx_.setZero(), wy_.setZero(), wz_.setZero();
   assert(segments >= 1 && unstretched_length > 0.0);
   const double rho = env.water_density;
-  const double d = type.diameter;
-  const double area = 0.25 * kPi * d * d;
-  const double volume = area * l0_;
-  weight_z_ = (rho * area - type.mass_per_length) * env.gravity * l0_;
-  buoyancy_z_ = rho * area * env.gravity * l0_;
-  dry_mass_ = type.mass_per_length * l0_;
-  drag_n_ = 0.5 * rho * type.Cd * d * l0_;
-  drag_t_ = 0.5 * rho * type.CdAx * kPi * d * l0_;
-  lift_ = 0.5 * rho * type.viv.Cl * d * l0_;
-  mass_iso_ = type.mass_per_length * l0_ + rho * volume * type.Ca;
-  mass_axial_ = rho * volume * (type.CaAx - type.Ca);
-  inertia_n_ = rho * volume * (1.0 + type.Ca);
-  inertia_t_ = rho * volume * (1.0 + type.CaAx);
-  bed_k_ = env.seabed.stiffness * d * l0_;
-  bed_c_ = env.seabed.damping * d * l0_;
+  setUnstretchedLength(unstretched_length);
   // A negative BA is a damping ratio zeta of the segment's axial mode: BA = zeta l0 sqrt(EA w)
   // makes the line's highest axial mode (nodes moving in antiphase) exactly zeta-damped.
   damping_ba_ = type.BA >= 0.0
@@ -279,6 +265,26 @@ Line::Line(std::string name, const LineType& type, double unstretched_length, in
   }
   on_bathymetry_ = has_seabed_ && env.bathymetry.active();
   if (on_bathymetry_) bed_x_.setZero(segments + 1), bed_y_.setZero(segments + 1), bed_z_.setZero(segments + 1);
+}
+
+void Line::setUnstretchedLength(double length) {
+  length_ = length, l0_ = length / n_, inv_l0_ = n_ / length;
+  const double rho = env_->water_density, g = env_->gravity;
+  const double d = type_.diameter, w = type_.mass_per_length;
+  const double area = 0.25 * kPi * d * d;
+  const double volume = area * l0_;
+  weight_z_ = (rho * area - w) * g * l0_;
+  buoyancy_z_ = rho * area * g * l0_;
+  dry_mass_ = w * l0_;
+  drag_n_ = 0.5 * rho * type_.Cd * d * l0_;
+  drag_t_ = 0.5 * rho * type_.CdAx * kPi * d * l0_;
+  lift_ = 0.5 * rho * type_.viv.Cl * d * l0_;
+  mass_iso_ = w * l0_ + rho * volume * type_.Ca;
+  mass_axial_ = rho * volume * (type_.CaAx - type_.Ca);
+  inertia_n_ = rho * volume * (1.0 + type_.Ca);
+  inertia_t_ = rho * volume * (1.0 + type_.CaAx);
+  bed_k_ = env_->seabed.stiffness * d * l0_;
+  bed_c_ = env_->seabed.damping * d * l0_;
 }
 
 double Line::axialTension(double strain) const {

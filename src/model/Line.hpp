@@ -96,6 +96,9 @@ class Line {
   /// The static branch's spring EA_1 [N] that puts it in series with EA_2 at EA.
   double staticBranchEA(double ea2) const { return ea2 * type_.EA / (ea2 - type_.EA); }
   double unstretchedLength() const { return length_; }
+  /// A winch's line at `length` [m]: its segments all alike, every per-node constant (mass,
+  /// added mass, weight, buoyancy, drag, contact) with them; BA [N s] as it was.
+  void setUnstretchedLength(double length);
   double segmentLength() const { return l0_; }
 
   /// Evaluate the line at one instant. `pos`/`vel` point at the 3*(N-1) internal-node

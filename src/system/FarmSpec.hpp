@@ -33,6 +33,8 @@ struct LineSpec {
   /// A Syrope rope's history (model::Line::setRopeHistory): its segments' largest mean tension
   /// before the run [N], and their mean tension at the start (< 0: the static solve's).
   double rope_tmax0 = 0.0, rope_tmean0 = -1.0;
+  /// The unstretched length's rate of change from the start [m/s] (a winch; negative hauls in).
+  double length_rate = 0.0;
 };
 
 /// Failures from the line types' breaking strengths: a line breaks where its tension first

@@ -371,6 +371,8 @@ class System {
   double relax_dt_ = 0.0, relax_scale_dt_ = 0.0;  // setRelaxedMasses
   std::vector<double> relax_scale_;               // each body's factor, 0 until found
   std::vector<signed char> body_rank_deficient_;  // per body: its mass matrix singular (-1: not yet known)
+  std::vector<double> winch_rate_, winch_length_;  // per line: LineSpec::length_rate and its starting length
+  double run_duration_ = 0.0;                      // solver.duration: a winch's shortest length is at its end
   /// The factor (<= 1) setRelaxedMasses applies to body b's assembled mass matrix m.
   double relaxedMassScale(int b, const core::Mat6& m) const;
   double time_ = 0.0;  // of the evaluation under way

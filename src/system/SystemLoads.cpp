@@ -183,6 +183,8 @@ void System::rhs(double t, const VecX& x, VecX& dxdt) {
   for (int k : my_lines_) {
     model::Line& line = lines_[k];
     line.setClock(t, !static_);  // the static solve is in still water
+    if (k < static_cast<int>(winch_rate_.size()) && winch_rate_[k] != 0.0)  // a winch; the static solve at the start
+      line.setUnstretchedLength(winch_length_[k] + winch_rate_[k] * (static_ ? 0.0 : t));
     const int o = line_offset_[k];
     const int half = line.nodeStateSize() / 2;
     const int a = line_end_a_[k], b = line_end_b_[k];

@@ -18,6 +18,9 @@ bool System::unforced() const {
   // hold the run to.
   for (const model::Line& l : lines_)
     if (l.type().viscoelastic()) return false;
+  // A winch works on its line (and takes mass away with its length).
+  for (const double rate : winch_rate_)
+    if (rate != 0.0) return false;
   return true;
 }
 
@@ -369,7 +372,12 @@ std::vector<model::SceneMode> System::guardModes() {
     const model::Line& line = lines_[k];
     seabed_in_guard_[k] = line.canReachSeabed();
     modes.clear();
+    // A winch hauling in: its segments' modes at the run's shortest length, the fastest.
+    const bool winch = k < static_cast<int>(winch_rate_.size()) && winch_rate_[k] < 0.0;
+    const double now = line.unstretchedLength();
+    if (winch) lines_[k].setUnstretchedLength(winch_length_[k] + winch_rate_[k] * run_duration_);
     line.appendModes(modes, seabed_in_guard_[k] != 0, guard_provisional_);
+    if (winch) lines_[k].setUnstretchedLength(now);
     for (const model::Mode& m : modes) out.push_back({m, "line " + line.name()});
   }
   // Failures still to come (timed or by a tension threshold): their lines' modes as they will

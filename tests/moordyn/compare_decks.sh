@@ -256,7 +256,8 @@ run_case orbital_body body_tests/orbitalBody.txt 10 0.5 "--no-ic" "--no-ic"
 run_case rod_pinned_floating RodPinnedFloating.txt 20 0.5 "--no-ic" "--no-ic"
 # A 1 t mass falling 0.5 m on a slack, nearly undamped line (EA 1e9, zeta 0.01) and snapping
 # slack and taut 16 times a second: after the first snaps neither code is converged in its
-# step (moorfarm at 0.1, 0.05, 0.025 ms: the mass 2.8 cm apart at 1 s; the codes 9 mm).
+# step (moorfarm at 0.1, 0.05, 0.025 ms: the mass 2.8 cm apart at 1 s; the codes 9 mm). MoorDyn's
+# own check hauls the line in through its API (moorfarm: lines.NAME.length_rate), in ctest.
 run_case lifting lifting.txt 10 0.5 "--no-ic" "--no-ic"
 # A coupled body with points only: no line, nothing to compare (the rotation conventions it
 # tests are ported to ctest).

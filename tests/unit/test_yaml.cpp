@@ -1052,3 +1052,24 @@ TEST(KeyTable, TheReaderHoldsEveryNumberToItsRangeAndEverySectionToItsKeys) {
       EXPECT_NE(unknown.find(name), std::string::npos) << section.path << ": " << unknown;
   }
 }
+
+TEST(FarmYamlError, AWinchMustLeaveItsLineALengthAndItCannotBreak) {
+  const std::string farm = R"(
+environment: {depth: 500}
+line_types: {main: {diameter: 0.1, mass_per_length: 10, EA: 1.0e9, breaking_strength: 1.0e7}}
+points:
+  P1: {type: fixed, position: [0, 0, 0]}
+  P2: {type: free, position: [0, 0, -100], mass: 1000}
+lines:
+  L1: {type: main, length: 100.5, segments: 20, end_a: P1, end_b: P2, length_rate: -1.0}
+solver: {duration: DURATION}
+)";
+  auto with = [&](const char* duration) { return replaced(farm, "DURATION", duration); };
+  EXPECT_NO_THROW(io::readFarm(testfarms::writeTmp("winch.yaml", with("100"))));
+  const std::string out = errorOf(with("101"));
+  EXPECT_NE(out.find(".yaml:8:84: lines.L1.length_rate: "), std::string::npos) << out;  // file, line, key
+  EXPECT_NE(out.find("line L1: length 100.5 m at length_rate -1 m/s reaches 0 at t = 100.5 s, within solver.duration = 101 s"),
+            std::string::npos) << out;
+  const std::string breaks = errorOf(with("10") + "breaking: {enabled: true}\n");
+  EXPECT_NE(breaks.find("line L1 has a length_rate and can break"), std::string::npos) << breaks;
+}

@@ -2,11 +2,17 @@
 // transverse natural frequencies.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <vector>
 
 #include "TestFarms.hpp"
+#include "io/FarmReader.hpp"
 #include "solve/Integrator.hpp"
+#include "solve/Simulation.hpp"
+#include "solve/Stability.hpp"
 #include "system/System.hpp"
 
 using namespace moorfarm;
@@ -133,4 +139,83 @@ TEST(BendingValidation, NoBendingTermsWhenEIIsZero) {
   system::System bent(spec);
   bent.rhs(0.0, x, d);
   EXPECT_LT(d[4], 0.0);  // bending pushes the kink back towards straight
+}
+
+TEST(Winch, AMassHauledUpOnALineWhoseLengthShrinksFollowsIt) {
+  // MoorDyn's lifting check (tests/lifting.cpp on its lifting.txt), on a farm of ours with its
+  // numbers: a 1 t mass on a 100.5 m line (EA 1e9, zeta 0.01, neutrally buoyant) from a fixed
+  // point 100 m above it, the line hauled in at 1 m/s (lines.NAME.length_rate). Every second for
+  // 10 s the length is 100.5 - t and the mass is as far below the fixed point, to MoorDyn's 0.5
+  // m. From the deck's start (0.5 m slack: the mass falls and snaps the line taut) and, closer,
+  // from the static equilibrium: there the mass, at rest as the haul starts at full speed, lags
+  // it (by 6 cm at 0.2 s, 3.3 cm at 1 s) until its line's damped response dies out: from 5 s on
+  // it is within 2 mm of the stretched length L (1 + W / EA) (1.3 mm measured; the haul's step
+  // on the line's 90-100 rad/s axial mode alone would swing it by 1 cm at most). From the slack
+  // start at 0.05 ms: at MoorDyn's 0.1 ms the instability monitor stops that run at 3.6 s for
+  // the mass's velocity growing 33-fold over 512 steps as the line snaps it up from a turning
+  // point, though the run at half the step, complete, is as far from it as snapping runs are
+  // from each other (2.5 cm): a false verdict on a snap, left open (the closing note).
+  for (const bool settled : {false, true}) {
+    const auto spec = io::readFarm(testfarms::writeTmp("lifting.yaml", std::string(R"(
+environment: {depth: 500, water_density: 1000}
+line_types:
+  main: {diameter: 0.1, mass_per_length: 7.85398, EA: 1.0e9, BA: -0.01}
+points:
+  P1: {type: fixed, position: [0, 0, 0]}
+  P2: {type: free, position: [0, 0, -100], mass: 1000}
+lines:
+  L1: {type: main, length: 100.5, segments: 20, end_a: P1, end_b: P2, length_rate: -1.0}
+solver: {scheme: rk4, dt: 1.0e-4, duration: 10}
+statics: {enabled: )") + (settled ? "true" : "false") + "}\n"));
+    system::System sys(spec);
+    VecX x = sys.initialState();
+    if (settled) {
+      ASSERT_TRUE(solve::solveStatics(sys, x, spec.statics, nullptr).converged);
+      // The guard holds the line's axial modes at the run's shortest length, 90.5 m at 10 s:
+      // their step is the segment's length's share of the starting one's (axial: k / m ~ 1 / l0^2).
+      auto rk4 = solve::makeIntegrator("rk4");
+      VecX d(x.size());
+      sys.rhs(0.0, x, d);
+      const double hauled = solve::guardLimit(sys, *rk4, 10.0).dt;
+      system::System still(io::readFarm(testfarms::writeTmp("still.yaml", R"(
+environment: {depth: 500, water_density: 1000}
+line_types:
+  main: {diameter: 0.1, mass_per_length: 7.85398, EA: 1.0e9, BA: -0.01}
+points:
+  P1: {type: fixed, position: [0, 0, 0]}
+  P2: {type: free, position: [0, 0, -100], mass: 1000}
+lines:
+  L1: {type: main, length: 100.5, segments: 20, end_a: P1, end_b: P2}
+solver: {scheme: rk4, dt: 1.0e-4, duration: 10}
+)")));
+      VecX y = still.initialState();
+      ASSERT_TRUE(solve::solveStatics(still, y, spec.statics, nullptr).converged);
+      VecX e(y.size());
+      still.rhs(0.0, y, e);
+      const double held = solve::guardLimit(still, *rk4, 10.0).dt;
+      // The BA held in N s damps the shorter segments' mode a little more: within 1 %.
+      EXPECT_NEAR(hauled / held, 90.5 / 100.5, 0.01 * 90.5 / 100.5) << hauled << " against " << held;
+    }
+    struct Follow : solve::Observer {
+      double worst_length = 0.0, worst_z = 0.0, worst_late = 0.0;
+      double stretch = 0.0;  // W / EA
+      void record(double t, const system::System& s) override {
+        if (t < 1.0) return;  // MoorDyn's checks: every second from 1 s
+        const double length = s.lines()[0].unstretchedLength();
+        const double off = std::abs(length * (1.0 + stretch) + s.pointPosition(1).z());
+        worst_length = std::max(worst_length, std::abs(length - (100.5 - t)));
+        worst_z = std::max(worst_z, off);
+        if (t >= 5.0) worst_late = std::max(worst_late, off);
+      }
+    } follow;
+    follow.stretch = settled ? 1000.0 * 9.80665 / 1.0e9 : 0.0;
+    auto rk4 = solve::makeIntegrator("rk4");
+    const double dt = settled ? 1e-4 : 5e-5;
+    solve::runDynamics(sys, x, *rk4, dt, 10.0, std::lround(1.0 / dt), follow);
+    EXPECT_LT(follow.worst_length, 1e-9);
+    EXPECT_LE(follow.worst_z, 0.5) << (settled ? "from the equilibrium" : "from the deck's start");
+    if (settled) EXPECT_LE(follow.worst_late, 2e-3);
+    std::printf("winch (%s): length within %.3g m, the mass within %.3g m (%.3g m from 5 s)\n",
+                settled ? "settled" : "slack", follow.worst_length, follow.worst_z, follow.worst_late);
+  }
 }
