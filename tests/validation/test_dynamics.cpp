@@ -155,8 +155,9 @@ TEST(Winch, AMassHauledUpOnALineWhoseLengthShrinksFollowsIt) {
   // the mass's velocity growing 33-fold over 512 steps as the line snaps it up from a turning
   // point, though the run at half the step, complete, is as far from it as snapping runs are
   // from each other (2.5 cm): a false verdict on a snap, left open (the closing note).
-  for (const bool settled : {false, true}) {
-    const auto spec = io::readFarm(testfarms::writeTmp("lifting.yaml", std::string(R"(
+  // The deck's numbers, with the haul's rate and whether the static solve runs first.
+  auto lifting = [](double rate, bool statics) {
+    return io::readFarm(testfarms::writeTmp("lifting.yaml", R"(
 environment: {depth: 500, water_density: 1000}
 line_types:
   main: {diameter: 0.1, mass_per_length: 7.85398, EA: 1.0e9, BA: -0.01}
@@ -164,9 +165,12 @@ points:
   P1: {type: fixed, position: [0, 0, 0]}
   P2: {type: free, position: [0, 0, -100], mass: 1000}
 lines:
-  L1: {type: main, length: 100.5, segments: 20, end_a: P1, end_b: P2, length_rate: -1.0}
+  L1: {type: main, length: 100.5, segments: 20, end_a: P1, end_b: P2, length_rate: )" + std::to_string(rate) + R"(}
 solver: {scheme: rk4, dt: 1.0e-4, duration: 10}
-statics: {enabled: )") + (settled ? "true" : "false") + "}\n"));
+statics: {enabled: )" + (statics ? "true" : "false") + "}\n"));
+  };
+  for (const bool settled : {false, true}) {
+    const auto spec = lifting(-1.0, settled);
     system::System sys(spec);
     VecX x = sys.initialState();
     if (settled) {
@@ -177,17 +181,7 @@ statics: {enabled: )") + (settled ? "true" : "false") + "}\n"));
       VecX d(x.size());
       sys.rhs(0.0, x, d);
       const double hauled = solve::guardLimit(sys, *rk4, 10.0).dt;
-      system::System still(io::readFarm(testfarms::writeTmp("still.yaml", R"(
-environment: {depth: 500, water_density: 1000}
-line_types:
-  main: {diameter: 0.1, mass_per_length: 7.85398, EA: 1.0e9, BA: -0.01}
-points:
-  P1: {type: fixed, position: [0, 0, 0]}
-  P2: {type: free, position: [0, 0, -100], mass: 1000}
-lines:
-  L1: {type: main, length: 100.5, segments: 20, end_a: P1, end_b: P2}
-solver: {scheme: rk4, dt: 1.0e-4, duration: 10}
-)")));
+      system::System still(lifting(0.0, true));
       VecX y = still.initialState();
       ASSERT_TRUE(solve::solveStatics(still, y, spec.statics, nullptr).converged);
       VecX e(y.size());
