@@ -665,7 +665,7 @@ TEST(Bodies, ABodyTurnedByALinePulledRoundItTurnsAsMoorDynsTestSays) {
     double t;
     Vec3 p;  // the moving point from the centre
   };
-  const double T = 20.0;  // each quarter circle [s]
+  const double T = 2.0;  // each quarter circle [s], in 200 straight pieces
   std::vector<Row> rows{{0.0, {2, 0, 0}}, {0.1, {2, 0, 0}}};
   auto quarter = [&](double from, auto at) {
     for (int k = 1; k <= 200; ++k) rows.push_back({from + T * k / 200, at(0.5 * kPi * k / 200)});
@@ -741,6 +741,10 @@ statics: {enabled: false}
   }
   const Eigen::AngleAxisd turned(sys.bodyPose(b1).rotation);
   EXPECT_GT(std::abs(turned.axis().x()), 0.85) << turned.axis().transpose();
+  EXPECT_LT(std::abs(turned.axis().y()), 0.2) << turned.axis().transpose();
+  EXPECT_LT(std::abs(turned.axis().z()), 0.2) << turned.axis().transpose();
+  std::printf("rotating body: turned %.4g deg about (%.3g, %.3g, %.3g)\n", turned.angle() * 180.0 / kPi,
+              turned.axis().x(), turned.axis().y(), turned.axis().z());
   EXPECT_NEAR(turned.angle() * 180.0 / kPi, 90.0, 10.0);
 }
 
