@@ -213,3 +213,95 @@ statics: {enabled: )" + (statics ? "true" : "false") + "}\n"));
                 settled ? "settled" : "slack", follow.worst_length, follow.worst_z, follow.worst_late);
   }
 }
+
+namespace {
+
+/// A farm of MoorDyn's local_euler chains (0.252 m, 390 kg/m, EA 1.674e9, critically damped,
+/// Cd 1.37, Ca 1, CdAx 0.64), with the points and lines given (a run of 1 s).
+system::FarmSpec localEulerChains(const std::string& points_and_lines, double depth) {
+  return io::readFarm(testfarms::writeTmp("local_euler.yaml", R"(
+environment: {depth: )" + std::to_string(depth) + R"(, water_density: 1025, seabed: {stiffness: 1.0e5, damping: 1.0e4}}
+line_types:
+  chain: {diameter: 0.252, mass_per_length: 390, EA: 1.674e9, BA: -1.0, Cd: 1.37, Ca: 1.0, CdAx: 0.64, CaAx: 0.0}
+)" + points_and_lines + "solver: {duration: 1}\nstatics: {tolerance: 1.0e-6}\n"));
+}
+
+/// Statics, then 1 s at the guard's step for rk4 (its bodies towed as the farm says).
+void settleAndRunOneSecond(system::System& sys, VecX& x, const system::FarmSpec& spec) {
+  ASSERT_TRUE(solve::solveStatics(sys, x, spec.statics, nullptr).converged);
+  auto rk4 = solve::makeIntegrator("rk4");
+  VecX d(x.size());
+  sys.rhs(0.0, x, d);
+  const double dt = 1.0 / std::ceil(1.0 / (0.9 * solve::guardLimit(sys, *rk4, 1.0).dt));
+  struct Nothing : solve::Observer {
+    void record(double, const system::System&) override {}
+  } none;
+  solve::runDynamics(sys, x, *rk4, dt, 1.0, 1L << 40, none);
+  sys.rhs(1.0, x, d);  // the lines' nodes where the run left them
+}
+
+}  // namespace
+
+TEST(LocalEulerCases, TwoResolutionsOfOneChainAgreeAtRestAndWhenTheFairleadMoves) {
+  // MoorDyn's local_euler check on its duplicated.txt ("Duplicated line with different
+  // resolutions"), on a farm of ours with its numbers: two 760 m chains from one anchor at
+  // (700, 0, -200) to one fairlead at the surface, in 76 and 152 segments; node i of the first
+  // and node 2i of the second within 1e-4 of the length (in x and z) at rest and after the
+  // fairlead moved 1 m towards the anchor in 1 s (MoorDyn's tolerance; its scheme, local
+  // Euler, aside: rk4 at its stable step here).
+  const auto spec = localEulerChains(R"(
+bodies: {vessel: {position: [0, 0, 0], motion: {type: tow, velocity: [-1, 0, 0, 0, 0, 0]}}}
+points:
+  A: {type: fixed, position: [700, 0, -200]}
+  F: {type: body, body: vessel, position: [0, 0, 0]}
+lines:
+  L1: {type: chain, length: 760, segments: 76, end_a: A, end_b: F}
+  L2: {type: chain, length: 760, segments: 152, end_a: A, end_b: F}
+)", 200.0);
+  system::System sys(spec);
+  VecX x = sys.initialState();
+  auto apart = [&]() {
+    double worst = 0.0;
+    for (int i = 0; i <= 76; ++i) {
+      const Vec3 a = sys.lines()[0].nodePosition(i), b = sys.lines()[1].nodePosition(2 * i);
+      worst = std::max(worst, std::hypot(a.x() - b.x(), a.z() - b.z()));
+    }
+    return worst / 760.0;
+  };
+  ASSERT_TRUE(solve::solveStatics(sys, x, spec.statics, nullptr).converged);
+  VecX d(x.size());
+  sys.rhs(0.0, x, d);
+  const double at_rest = apart();
+  EXPECT_LE(at_rest, 1e-4);
+  settleAndRunOneSecond(sys, x, spec);
+  const double moved = apart();
+  EXPECT_LE(moved, 1e-4);
+  EXPECT_NEAR(sys.lines()[0].nodePosition(76).x(), -1.0, 1e-9) << "the fairlead went 1 m";
+  std::printf("duplicated chains: %.3g of the length apart at rest, %.3g after 1 s\n", at_rest, moved);
+}
+
+TEST(LocalEulerCases, AChainHungInTwoUnequalHalvesKeepsItsJointOnTheMiddle) {
+  // MoorDyn's local_euler check on its hanging.txt ("Hanging split line"), on a farm of ours
+  // with its numbers: two 380 m chain halves, 76 and 152 segments, from points at x = -350 and
+  // 350 at the surface to a free joint; the ends move towards each other at 1 m/s for 1 s: the
+  // joint stays within 0.1 m of x = 0 (MoorDyn's tolerance), the halves differing only in
+  // their segment count.
+  const auto spec = localEulerChains(R"(
+bodies:
+  left: {position: [0, 0, 0], motion: {type: tow, velocity: [1, 0, 0, 0, 0, 0]}}
+  right: {position: [0, 0, 0], motion: {type: tow, velocity: [-1, 0, 0, 0, 0, 0]}}
+points:
+  P1: {type: body, body: left, position: [-350, 0, 0]}
+  P2: {type: body, body: right, position: [350, 0, 0]}
+  J: {type: free, position: [0, 0, -140]}
+lines:
+  L1: {type: chain, length: 380, segments: 76, end_a: P1, end_b: J}
+  L2: {type: chain, length: 380, segments: 152, end_a: P2, end_b: J}
+)", 1000.0);
+  system::System sys(spec);
+  VecX x = sys.initialState();
+  settleAndRunOneSecond(sys, x, spec);
+  const double joint = sys.lines()[0].nodePosition(76).x();
+  EXPECT_LT(std::abs(joint), 0.1);
+  std::printf("hanging halves: the joint at x = %.3g m after 1 s\n", joint);
+}
