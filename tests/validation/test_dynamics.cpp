@@ -305,3 +305,50 @@ lines:
   EXPECT_LT(std::abs(joint), 0.1);
   std::printf("hanging halves: the joint at x = %.3g m after 1 s\n", joint);
 }
+
+TEST(PendulumValidation, MoorDynsPendulumKeepsItsLengthItsBeatAndItsAmplitude) {
+  // MoorDyn's pendulum check (tests/pendulum.cpp on its pendulum.txt), on a farm of ours with
+  // its numbers: a 1e5 kg mass on a neutrally buoyant 100.5 m line (EA 1e9, zeta 0.01, no drag)
+  // from a fixed point, let go 10 m to the side and 100 m down. Over five periods T = 2 pi
+  // sqrt(l0 / g): its distance from the fixed point within 1 % of l0 at every step, its turning
+  // points at i T / 2 within 0.025 T, and each swing's reach within 1 % of the 10 m it started
+  // at (MoorDyn's tolerances; from the deck's positions, as its check runs).
+  const auto spec = io::readFarm(testfarms::writeTmp("pendulum.yaml", R"(
+environment: {depth: 500, water_density: 1000}
+line_types:
+  main: {diameter: 0.1, mass_per_length: 7.85398, EA: 1.0e9, BA: -0.01}
+points:
+  P1: {type: fixed, position: [0, 0, 0]}
+  P2: {type: free, position: [10, 0, -100], mass: 1.0e5}
+lines:
+  L1: {type: main, length: 100.5, segments: 20, end_a: P1, end_b: P2}
+statics: {enabled: false}
+)"));
+  system::System sys(spec);
+  VecX x = sys.initialState();
+  const double x0 = 10.0, l0 = std::hypot(10.0, 100.0), T = 2.0 * kPi / std::sqrt(9.80665 / l0);
+  struct Swing : solve::Observer {
+    double l0 = 0.0, worst_length = 0.0, last_x = 0.0, last_v = 0.0;
+    std::vector<double> turn_t, turn_x;
+    void record(double t, const system::System& s) override {
+      const Vec3 p = s.pointPosition(1);
+      worst_length = std::max(worst_length, std::abs(p.norm() - l0) / l0);
+      const double v = p.x() - last_x;
+      if (t > 0.0 && last_v != 0.0 && (v > 0.0) != (last_v > 0.0)) turn_t.push_back(t), turn_x.push_back(last_x);
+      if (t > 0.0) last_v = v;
+      last_x = p.x();
+    }
+  } swing;
+  swing.l0 = l0, swing.last_x = x0;
+  auto rk4 = solve::makeIntegrator("rk4");
+  const double dt = T / 100000.0;  // below the line's axial limit (0.6 ms); the turning points to T / 1e5
+  solve::runDynamics(sys, x, *rk4, dt, 5.0 * T, 1, swing);
+  EXPECT_LE(swing.worst_length, 0.01);
+  ASSERT_GE(swing.turn_t.size(), 9u);  // ten half swings, the last at the run's end
+  for (std::size_t i = 0; i < swing.turn_t.size(); ++i) {
+    EXPECT_NEAR(swing.turn_t[i], (i + 1) * 0.5 * T, 0.025 * T) << "turning point " << i + 1;
+    EXPECT_NEAR(std::abs(swing.turn_x[i]), x0, 0.01 * x0) << "turning point " << i + 1;
+  }
+  std::printf("pendulum: length within %.3g, %zu turning points, the last at %.5g T reaching %.5g m\n",
+              swing.worst_length, swing.turn_t.size(), swing.turn_t.back() / T, std::abs(swing.turn_x.back()));
+}
