@@ -141,6 +141,28 @@ TEST(BendingValidation, NoBendingTermsWhenEIIsZero) {
   EXPECT_LT(d[4], 0.0);  // bending pushes the kink back towards straight
 }
 
+namespace {
+
+/// MoorDyn's pendulum and lifting decks: a mass [kg] at `at` on a neutrally buoyant 100.5 m
+/// line (EA 1e9, zeta 0.01, no drag) from a fixed point at the origin, its length changing at
+/// `rate` [m/s], with the static solve first or not.
+system::FarmSpec massOnALine(double mass, const Vec3& at, double rate, bool statics) {
+  auto num = [](double v) { return std::to_string(v); };
+  return io::readFarm(testfarms::writeTmp("mass_on_a_line.yaml", R"(
+environment: {depth: 500, water_density: 1000}
+line_types:
+  main: {diameter: 0.1, mass_per_length: 7.85398, EA: 1.0e9, BA: -0.01}
+points:
+  P1: {type: fixed, position: [0, 0, 0]}
+  P2: {type: free, position: [)" + num(at.x()) + ", " + num(at.y()) + ", " + num(at.z()) + "], mass: " + num(mass) + R"(}
+lines:
+  L1: {type: main, length: 100.5, segments: 20, end_a: P1, end_b: P2, length_rate: )" + num(rate) + R"(}
+solver: {scheme: rk4, dt: 1.0e-4, duration: 10}
+statics: {enabled: )" + (statics ? "true" : "false") + "}\n"));
+}
+
+}  // namespace
+
 TEST(Winch, AMassHauledUpOnALineWhoseLengthShrinksFollowsIt) {
   // MoorDyn's lifting check (tests/lifting.cpp on its lifting.txt), on a farm of ours with its
   // numbers: a 1 t mass on a 100.5 m line (EA 1e9, zeta 0.01, neutrally buoyant) from a fixed
@@ -155,22 +177,8 @@ TEST(Winch, AMassHauledUpOnALineWhoseLengthShrinksFollowsIt) {
   // the mass's velocity growing 33-fold over 512 steps as the line snaps it up from a turning
   // point, though the run at half the step, complete, is as far from it as snapping runs are
   // from each other (2.5 cm): a false verdict on a snap, left open (the closing note).
-  // The deck's numbers, with the haul's rate and whether the static solve runs first.
-  auto lifting = [](double rate, bool statics) {
-    return io::readFarm(testfarms::writeTmp("lifting.yaml", R"(
-environment: {depth: 500, water_density: 1000}
-line_types:
-  main: {diameter: 0.1, mass_per_length: 7.85398, EA: 1.0e9, BA: -0.01}
-points:
-  P1: {type: fixed, position: [0, 0, 0]}
-  P2: {type: free, position: [0, 0, -100], mass: 1000}
-lines:
-  L1: {type: main, length: 100.5, segments: 20, end_a: P1, end_b: P2, length_rate: )" + std::to_string(rate) + R"(}
-solver: {scheme: rk4, dt: 1.0e-4, duration: 10}
-statics: {enabled: )" + (statics ? "true" : "false") + "}\n"));
-  };
   for (const bool settled : {false, true}) {
-    const auto spec = lifting(-1.0, settled);
+    const auto spec = massOnALine(1000.0, Vec3(0, 0, -100), -1.0, settled);
     system::System sys(spec);
     VecX x = sys.initialState();
     if (settled) {
@@ -181,7 +189,7 @@ statics: {enabled: )" + (statics ? "true" : "false") + "}\n"));
       VecX d(x.size());
       sys.rhs(0.0, x, d);
       const double hauled = solve::guardLimit(sys, *rk4, 10.0).dt;
-      system::System still(lifting(0.0, true));
+      system::System still(massOnALine(1000.0, Vec3(0, 0, -100), 0.0, true));
       VecX y = still.initialState();
       ASSERT_TRUE(solve::solveStatics(still, y, spec.statics, nullptr).converged);
       VecX e(y.size());
@@ -313,17 +321,7 @@ TEST(PendulumValidation, MoorDynsPendulumKeepsItsLengthItsBeatAndItsAmplitude) {
   // sqrt(l0 / g): its distance from the fixed point within 1 % of l0 at every step, its turning
   // points at i T / 2 within 0.025 T, and each swing's reach within 1 % of the 10 m it started
   // at (MoorDyn's tolerances; from the deck's positions, as its check runs).
-  const auto spec = io::readFarm(testfarms::writeTmp("pendulum.yaml", R"(
-environment: {depth: 500, water_density: 1000}
-line_types:
-  main: {diameter: 0.1, mass_per_length: 7.85398, EA: 1.0e9, BA: -0.01}
-points:
-  P1: {type: fixed, position: [0, 0, 0]}
-  P2: {type: free, position: [10, 0, -100], mass: 1.0e5}
-lines:
-  L1: {type: main, length: 100.5, segments: 20, end_a: P1, end_b: P2}
-statics: {enabled: false}
-)"));
+  const auto spec = massOnALine(1.0e5, Vec3(10, 0, -100), 0.0, false);
   system::System sys(spec);
   VecX x = sys.initialState();
   const double x0 = 10.0, l0 = std::hypot(10.0, 100.0), T = 2.0 * kPi / std::sqrt(9.80665 / l0);
