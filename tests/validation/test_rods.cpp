@@ -830,3 +830,86 @@ statics: {enabled: false}
   }
   std::printf("pinned rods: top speed %.8g and %.8g rad/s, energy's %.8g\n", swing.fastest[0], swing.fastest[1], omega_top);
 }
+
+TEST(Rod, MoorDynsBuoyantRodRisesAtNetBuoyancyOverMassAndAddedMassAtEveryNode) {
+  // MoorDyn's added_mass check (tests/rods.cpp on its rod_tests/AddedMass.txt), on a farm of
+  // ours with its numbers: a free 2 m rod (0.5 m wide, 100 kg/m, Ca 1, no drag) lying level
+  // 10 m down rises from rest; every 0.1 s until it nears the surface each of its ends is at
+  // z = -10 + a t^2 / 2, a = (B - W) / (m + rho V Ca), to MoorDyn's rtol 1e-8 (atol 1e-10):
+  // no drag, so a constant acceleration, which rk4 integrates exactly.
+  const auto spec = io::readFarm(testfarms::writeTmp("added_mass.yaml", R"(
+environment: {depth: 16, water_density: 1025}
+rod_types:
+  floatRod: {diameter: 0.5, mass_per_length: 100.0, Ca: 1.0}
+rods:
+  R1: {type: floatRod, attachment: free, end_a: [0, -1, -10], end_b: [0, 1, -10], segments: 4}
+statics: {enabled: false}
+)"));
+  system::System sys(spec);
+  VecX x = sys.initialState();
+  const double L = 2.0, m = 100.0 * L, V = L * kPi * 0.25 * 0.25, rho = 1025.0, g = 9.80665;
+  const double a = (rho * V - m) * g / (m + rho * V);
+  struct Rise : solve::Observer {
+    double a = 0.0, worst = 0.0;
+    int checks = 0;
+    void record(double t, const system::System& s) override {
+      if (t > 2.3 + 1e-9) return;  // z = -1 at 2.3 s: the surface is near
+      const double expected = -10.0 + 0.5 * a * t * t;
+      for (bool b : {false, true}) {
+        const double z = s.rodEnd(0, b).z();
+        worst = std::max(worst, std::abs(z - expected) / (1e-10 + 1e-8 * std::abs(expected)));
+      }
+      ++checks;
+    }
+  } rise;
+  rise.a = a;
+  auto rk4 = solve::makeIntegrator("rk4");
+  solve::runDynamics(sys, x, *rk4, 5e-4, 2.5, 200, rise);  // the deck's scheme and step
+  EXPECT_EQ(rise.checks, 24);  // t = 0, 0.1, ..., 2.3
+  EXPECT_LE(rise.worst, 1.0) << "the largest error over MoorDyn's allowance (1 = at it)";
+  std::printf("rising rod: the largest error %.3g of MoorDyn's allowance\n", rise.worst);
+}
+
+TEST(Rod, MoorDynsRodHungFromTwoEqualRopesHangsLevelAndDoesNotTurn) {
+  // MoorDyn's hanging check (tests/rods.cpp on its RodHanging.txt), on a farm of ours with its
+  // numbers: a free 20 m rod (0.25 m wide, 77.7 kg/m) 75 m down, hung by its ends from two
+  // equal 450 m ropes (0.09 m, 77.7 kg/m, EA 384 MN, 45 segments) to points 900 m apart at the
+  // surface; from those first shapes, 10 s of the deck's rk2: its ends within 1 % of the length
+  // of x = -10 and 10 m, of y = 0, and of each other's height (MoorDyn's tolerance).
+  const auto spec = io::readFarm(testfarms::writeTmp("rod_hanging.yaml", R"(
+environment: {depth: 150, water_density: 1025}
+line_types:
+  rope: {diameter: 0.09, mass_per_length: 77.7066, EA: 384.243e6, BA: -0.3, Cd: 1.6, Ca: 1.0, CdAx: 0.1}
+rod_types:
+  rod: {diameter: 0.25, mass_per_length: 77.7066, Cd: 1.6, Ca: 1.0, CdEnd: 1.6, CaEnd: 1.0}
+rods:
+  R1: {type: rod, attachment: free, end_a: [-10, 0, -75], end_b: [10, 0, -75], segments: 1}
+points:
+  P1: {type: fixed, position: [-450, 0, 0]}
+  P2: {type: fixed, position: [450, 0, 0]}
+lines:
+  L1: {type: rope, length: 450, segments: 45, end_a: P1, end_b: R1.A}
+  L2: {type: rope, length: 450, segments: 45, end_a: P2, end_b: R1.B}
+statics: {enabled: false}
+)"));
+  system::System sys(spec);
+  VecX x = sys.initialState();
+  auto rk2 = solve::makeIntegrator("rk2");
+  VecX d(x.size());
+  sys.rhs(0.0, x, d);
+  const double dt = 10.0 / std::ceil(10.0 / std::min(2e-3, 0.9 * solve::guardLimit(sys, *rk2, 10.0).dt));
+  struct Nothing : solve::Observer {
+    void record(double, const system::System&) override {}
+  } none;
+  solve::runDynamics(sys, x, *rk2, dt, 10.0, 1L << 40, none);
+  sys.rhs(10.0, x, d);
+  const Vec3 a = sys.rodEnd(0, false), b = sys.rodEnd(0, true);
+  const double tol = 0.01 * 20.0;
+  EXPECT_NEAR(a.x(), -10.0, tol);
+  EXPECT_NEAR(b.x(), 10.0, tol);
+  EXPECT_NEAR(a.y(), 0.0, tol);
+  EXPECT_NEAR(b.y(), 0.0, tol);
+  EXPECT_NEAR(a.z(), b.z(), tol);
+  std::printf("hanging rod after 10 s (dt %.3g s): ends at x %.4g, %.4g, heights %.4g, %.4g m\n", dt, a.x(), b.x(),
+              a.z(), b.z());
+}
