@@ -4,9 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
+#include "TestFarms.hpp"
 #include "core/Error.hpp"
+#include "io/FarmReader.hpp"
 #include "model/Catenary.hpp"
 #include "solve/Simulation.hpp"
 #include "solve/Stability.hpp"
@@ -162,4 +165,53 @@ TEST(QuasiStaticChain, SeabedFrictionEntersTheStableStep) {
   EXPECT_LT(anchorDrift(0.9 * rough.dt, 1.0), 1e-4);
   EXPECT_GT(anchorDrift(1.05 * rough.dt, 1.0), 1e-3);
   EXPECT_GT(anchorDrift(0.9 * est.dt, 1.0), 1e-3);
+}
+
+TEST(Oc3, MoorDynsMinimalCheckANodeOfTheSecondLineHalfASecondAfterStatics) {
+  // MoorDyn's minimal check (tests/minimal.cpp on its lines.txt, the OC3-Hywind spar's three
+  // chains), on a farm of ours with its numbers: 0.5 s after the initial solve, the second
+  // line's middle node (10 of 20 segments) at (-203.22, 351.98, -273.62) m with the mean of its
+  // two segments' tension vectors (367382, -636317, 220304) N, each component within 1 %
+  // (MoorDyn's numbers and tolerance), the fairleads held.
+  const auto spec = io::readFarm(testfarms::writeTmp("oc3_minimal.yaml", R"(
+environment: {depth: 320, water_density: 1025, seabed: {stiffness: 3.0e6, damping: 3.0e5}}
+line_types:
+  main: {diameter: 0.09, mass_per_length: 77.7066, EA: 384.243e6, BA: -0.8, Cd: 1.6, Ca: 1.0, CdAx: 0.1, CaAx: 0.0}
+points:
+  A1: {type: fixed, position: [853.87, 0, -320]}
+  A2: {type: fixed, position: [-426.94, 739.47, -320]}
+  A3: {type: fixed, position: [-426.94, -739.47, -320]}
+  F1: {type: fixed, position: [5.2, 0, -70]}
+  F2: {type: fixed, position: [-2.6, 4.5, -70]}
+  F3: {type: fixed, position: [-2.6, -4.5, -70]}
+lines:
+  L1: {type: main, length: 902.2, segments: 20, end_a: A1, end_b: F1}
+  L2: {type: main, length: 902.2, segments: 20, end_a: A2, end_b: F2}
+  L3: {type: main, length: 902.2, segments: 20, end_a: A3, end_b: F3}
+statics: {tolerance: 1.0e-6}
+)"));
+  system::System sys(spec);
+  VecX x = sys.initialState();
+  ASSERT_TRUE(solve::solveStatics(sys, x, spec.statics, nullptr).converged);
+  struct Nothing : solve::Observer {
+    void record(double, const system::System&) override {}
+  } none;
+  auto rk2 = solve::makeIntegrator("rk2");  // the deck's scheme and step
+  solve::runDynamics(sys, x, *rk2, 0.002, 0.5, 1L << 40, none);
+  VecX d(x.size());
+  sys.rhs(0.5, x, d);
+  const model::Line& line = sys.lines()[1];
+  const Vec3 p = line.nodePosition(10);
+  auto along = [&](int s) {  // segment s's tension vector, from its node towards the next
+    const Vec3 dir = (line.nodePosition(s + 1) - line.nodePosition(s)).normalized();
+    return Vec3(line.segmentTension(s) * dir);
+  };
+  const Vec3 ten = 0.5 * (along(9) + along(10));
+  const Vec3 p_md(-203.22, 351.98, -273.62), t_md(367382.06, -636317.09, 220304.04);
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(p[c], p_md[c], 0.01 * std::abs(p_md[c])) << "position " << c;
+    EXPECT_NEAR(ten[c], t_md[c], 0.01 * std::abs(t_md[c])) << "tension " << c;
+  }
+  std::printf("OC3 line 2 node 10: (%.2f, %.2f, %.2f) m, (%.0f, %.0f, %.0f) N\n", p.x(), p.y(), p.z(), ten.x(), ten.y(),
+              ten.z());
 }
