@@ -167,13 +167,12 @@ TEST(QuasiStaticChain, SeabedFrictionEntersTheStableStep) {
   EXPECT_GT(anchorDrift(0.9 * est.dt, 1.0), 1e-3);
 }
 
-TEST(Oc3, MoorDynsMinimalCheckANodeOfTheSecondLineHalfASecondAfterStatics) {
-  // MoorDyn's minimal check (tests/minimal.cpp on its lines.txt, the OC3-Hywind spar's three
-  // chains), on a farm of ours with its numbers: 0.5 s after the initial solve, the second
-  // line's middle node (10 of 20 segments) at (-203.22, 351.98, -273.62) m with the mean of its
-  // two segments' tension vectors (367382, -636317, 220304) N, each component within 1 %
-  // (MoorDyn's numbers and tolerance), the fairleads held.
-  const auto spec = io::readFarm(testfarms::writeTmp("oc3_minimal.yaml", R"(
+namespace {
+
+/// MoorDyn's lines.txt (the OC3-Hywind spar's three chains, its fairleads held) as a farm of
+/// ours; `first_fairlead` replaces the first fairlead's point (with what it needs: a body).
+system::FarmSpec oc3Chains(const std::string& first_fairlead = "F1: {type: fixed, position: [5.2, 0, -70]}") {
+  return io::readFarm(testfarms::writeTmp("oc3_chains.yaml", R"(
 environment: {depth: 320, water_density: 1025, seabed: {stiffness: 3.0e6, damping: 3.0e5}}
 line_types:
   main: {diameter: 0.09, mass_per_length: 77.7066, EA: 384.243e6, BA: -0.8, Cd: 1.6, Ca: 1.0, CdAx: 0.1, CaAx: 0.0}
@@ -181,25 +180,43 @@ points:
   A1: {type: fixed, position: [853.87, 0, -320]}
   A2: {type: fixed, position: [-426.94, 739.47, -320]}
   A3: {type: fixed, position: [-426.94, -739.47, -320]}
-  F1: {type: fixed, position: [5.2, 0, -70]}
   F2: {type: fixed, position: [-2.6, 4.5, -70]}
   F3: {type: fixed, position: [-2.6, -4.5, -70]}
+  )" + first_fairlead + R"(
 lines:
   L1: {type: main, length: 902.2, segments: 20, end_a: A1, end_b: F1}
   L2: {type: main, length: 902.2, segments: 20, end_a: A2, end_b: F2}
   L3: {type: main, length: 902.2, segments: 20, end_a: A3, end_b: F3}
 statics: {tolerance: 1.0e-6}
 )"));
-  system::System sys(spec);
+}
+
+/// The initial solve, then 0.5 s at the deck's scheme and step (RK2, 2 ms): the system's
+/// read-outs are then those of t = 0.5 s. False when the solve does not converge.
+bool settleAndRunHalfASecond(system::System& sys, const system::FarmSpec& spec) {
   VecX x = sys.initialState();
-  ASSERT_TRUE(solve::solveStatics(sys, x, spec.statics, nullptr).converged);
+  if (!solve::solveStatics(sys, x, spec.statics, nullptr).converged) return false;
   struct Nothing : solve::Observer {
     void record(double, const system::System&) override {}
   } none;
-  auto rk2 = solve::makeIntegrator("rk2");  // the deck's scheme and step
+  auto rk2 = solve::makeIntegrator("rk2");
   solve::runDynamics(sys, x, *rk2, 0.002, 0.5, 1L << 40, none);
   VecX d(x.size());
   sys.rhs(0.5, x, d);
+  return true;
+}
+
+}  // namespace
+
+TEST(Oc3, MoorDynsMinimalCheckANodeOfTheSecondLineHalfASecondAfterStatics) {
+  // MoorDyn's minimal check (tests/minimal.cpp on its lines.txt, the OC3-Hywind spar's three
+  // chains), on a farm of ours with its numbers: 0.5 s after the initial solve, the second
+  // line's middle node (10 of 20 segments) at (-203.22, 351.98, -273.62) m with the mean of its
+  // two segments' tension vectors (367382, -636317, 220304) N, each component within 1 %
+  // (MoorDyn's numbers and tolerance), the fairleads held.
+  const auto spec = oc3Chains();
+  system::System sys(spec);
+  ASSERT_TRUE(settleAndRunHalfASecond(sys, spec));
   const model::Line& line = sys.lines()[1];
   const Vec3 p = line.nodePosition(10);
   auto along = [&](int s) {  // segment s's tension vector, from its node towards the next
@@ -214,4 +231,23 @@ statics: {tolerance: 1.0e-6}
   }
   std::printf("OC3 line 2 node 10: (%.2f, %.2f, %.2f) m, (%.0f, %.0f, %.0f) N\n", p.x(), p.y(), p.z(), ten.x(), ten.y(),
               ten.z());
+}
+
+TEST(Oc3, MoorDynsSurgingFairleadPullsAsItsCheck) {
+  // MoorDyn's other check on lines.txt (tests/test_minimal.py): from the initial solve, the
+  // first fairlead moves at 0.1 m/s in surge for 0.5 s, the others held; the x-force of the
+  // lines on it is then 7.2e5 N within 1 % (MoorDyn's number and tolerance). Here the fairlead
+  // rides a towed body (the tow starts at the speed, as MoorDyn's coupled point does). At rest
+  // it is 7.266e5 N; the 5 cm towards the anchor slacken it by 0.16 % (measured).
+  const auto spec = oc3Chains(R"(F1: {type: body, body: V, position: [0, 0, 0]}
+bodies:
+  V: {position: [5.2, 0, -70], motion: {type: tow, velocity: [0.1, 0, 0, 0, 0, 0]}})");
+  system::System sys(spec);
+  ASSERT_TRUE(settleAndRunHalfASecond(sys, spec));
+  int f1 = 0;
+  while (spec.points[f1].name != "F1") ++f1;
+  const double fx = sys.pointForce(f1).x();
+  EXPECT_NEAR(sys.pointPosition(f1).x(), 5.25, 1e-9);  // 0.05 m out
+  EXPECT_NEAR(fx, 7.2e5, 0.01 * 7.2e5);
+  std::printf("OC3 fairlead 1 surging at 0.1 m/s: Fx %.0f N at 0.5 s\n", fx);
 }

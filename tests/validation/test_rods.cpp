@@ -701,6 +701,79 @@ std::vector<Vec3> beamAtRest(const char* yaml, const std::vector<std::string>& o
 
 }  // namespace
 
+namespace {
+
+// MoorDyn's beam checks (its tests/beam.cpp on BeamSimplySupported.txt and BeamCantilevered.txt),
+// on farms of ours with those decks' numbers: a 10 m pipe of 19 segments, EI 1e7 N m^2,
+// 100 kg/m, 10 m above 10 m of water (in air), at rest. Every node against the closed form of
+// the small-deflection beam under its uniform weight p = w g.
+constexpr double kBeamL = 10.0, kBeamEI = 1.0e7, kBeamP = 100.0 * 9.80665;
+
+const char* kSimplySupported = R"(
+environment: {depth: 10.0}
+line_types: {beam: {diameter: 0.25, mass_per_length: 100.0, EA: 1.5e9, EI: 1.0e7, BA: -1.0, Cd: 0.0, Ca: 0.0, CdAx: 0.1, CaAx: 0.0}}
+points: {P1: {type: fixed, position: [0, 0, 10]}, P2: {type: fixed, position: [10, 0, 10]}}
+lines: {L: {type: beam, length: 10.0, segments: 19, end_a: P1, end_b: P2}}
+solver: {duration: 0}
+statics: {tolerance: 1.0e-6, max_iterations: 4000000}
+)";
+
+const char* kCantileverDeck = R"(
+environment: {depth: 10.0}
+rod_types: {cantilever: {diameter: 0.25, mass_per_length: 100.0, Cd: 0.0, Ca: 0.0, CdEnd: 0.0, CaEnd: 0.0}}
+line_types: {beam: {diameter: 0.05, mass_per_length: 100.0, EA: 1.5e9, EI: 1.0e7, BA: -1.0, Cd: 0.0, Ca: 0.0, CdAx: 0.1, CaAx: 0.0}}
+rods: {R: {type: cantilever, attachment: fixed, end_a: [-10, 0, 10], end_b: [0, 0, 10], segments: 1}}
+points: {tip: {type: free, position: [10, 0, 9.9]}}
+lines: {L: {type: beam, length: 10.0, segments: 19, end_a: R.B, end_b: tip}}
+solver: {duration: 0}
+statics: {tolerance: 1.0e-6, max_iterations: 4000000}
+)";
+
+/// The worst error of the nodes' heights against a closed-form deflection w(x) (downward
+/// positive), relative to the largest deflection, printed node by node.
+double worstProfileError(const std::vector<Vec3>& nodes, double (*w)(double), const char* what) {
+  double w_max = 0.0, worst = 0.0;
+  for (const Vec3& n : nodes) w_max = std::max(w_max, std::abs(w(n.x())));
+  for (std::size_t i = 0; i < nodes.size(); ++i) {
+    const double drop = 10.0 - nodes[i].z(), exact = w(nodes[i].x());
+    worst = std::max(worst, std::abs(drop - exact) / w_max);
+    std::printf("%s node %2zu: x %.4f m, drop %.4f mm, closed form %.4f mm\n", what, i, nodes[i].x(), 1e3 * drop,
+                1e3 * exact);
+  }
+  return worst;
+}
+
+double simplySupported(double x) {
+  const double L = kBeamL;
+  return kBeamP * x * (L * L * L - 2.0 * x * x * L + x * x * x) / (24.0 * kBeamEI);
+}
+
+double cantilevered(double x) {
+  const double L = kBeamL;
+  return kBeamP * x * x * (6.0 * L * L - 4.0 * x * L + x * x) / (24.0 * kBeamEI);
+}
+
+}  // namespace
+
+TEST(Rod, MoorDynsSimplySupportedBeamMatchesItsClosedFormNodeByNode) {
+  // MoorDyn checks each node within 50 % of the closed form (its TOL). Here every node is
+  // within 0.39 % of the largest deflection (measured; 0.22 % with an EA 1000 times lower: the
+  // lumped beam's discretisation alone, ~ (pi / 19)^2 / 12 = 0.23 %, the rest the cable action
+  // of a beam whose ends are held 10 m apart), and the ends exactly: 1 % is the test.
+  const auto nodes = beamAtRest(kSimplySupported);
+  EXPECT_EQ(nodes.front().z(), 10.0);
+  EXPECT_EQ(nodes.back().z(), 10.0);
+  EXPECT_LT(worstProfileError(nodes, simplySupported, "simply supported"), 0.01);
+}
+
+TEST(Rod, MoorDynsCantileverMatchesItsClosedFormNodeByNode) {
+  // The same pipe clamped to the end of a fixed rod, its tip free: every node as the closed
+  // form (MoorDyn's bound 50 %), within 0.28 % of the tip's deflection (measured: the lumped
+  // beam's discretisation, a free tip has no cable action): 1 % is the test.
+  const auto nodes = beamAtRest(kCantileverDeck);
+  EXPECT_LT(worstProfileError(nodes, cantilevered, "cantilever"), 0.01);
+}
+
 TEST(Rod, AJointOfZeroLengthCarriesBendingAsTheLineWould) {
   // The joint's axis balances the clamps of the two halves at it, so the bending passes
   // through: the beam sags as the whole line does (both 21 nodes along it, at the same places),
