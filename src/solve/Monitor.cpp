@@ -12,14 +12,19 @@ namespace {
 /// as much (in log) as the earlier half. Motion starting from rest (the statics' residual, a
 /// load switched on) grows like a power of time, fast at first and then slower: that is not an
 /// instability. The span must start above twice the round-off floor: a jump from rest to a
-/// snap's level (a line taking up a failed neighbour's load) is no growth seen.
+/// snap's level (a line taking up a failed neighbour's load) is no growth seen. And the growth
+/// counts from the largest level of the k values before the span too: motion that only comes
+/// back from a dip (a turning point, a lull between snaps) to where it was has not grown, while
+/// an instability grows past any level its object had.
 /// `of` reads the watched quantity from a value.
 template <class V, class Of>
 bool grewSteadily(const std::vector<V>& h, Of of, int k, double factor, double fraction, double floor) {
   const int n = static_cast<int>(h.size());
   if (n < k) return false;
   const double first = of(h[n - k]), mid = of(h[n - k / 2 - 1]), last = of(h[n - 1]);
-  if (!(last > factor * first) || !(first > 2.0 * floor) || !(mid > 0.0)) return false;
+  double before = first;
+  for (int i = std::max(0, n - 2 * k); i < n - k; ++i) before = std::max(before, of(h[i]));
+  if (!(last > factor * before) || !(first > 2.0 * floor) || !(mid > 0.0)) return false;
   if (std::log(last / mid) < 0.5 * std::log(mid / first)) return false;
   int up = 0;
   for (int i = n - k + 1; i < n; ++i) up += of(h[i]) > of(h[i - 1]);

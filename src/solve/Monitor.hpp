@@ -23,8 +23,9 @@
 //    or by kSlowGrowth over the last 16, 32, 64 or 128 with at least 80 % of them above the one
 //    before, and in both cases exponentially (the later half of the span growing at least half
 //    as fast as the earlier: motion from rest grows like a power of time, quickly and then
-//    ever slower), and from above twice the round-off floor (a jump from rest is no growth
-//    seen). Judged over 128 steps to two million, this catches an instability that takes
+//    ever slower), from above twice the round-off floor (a jump from rest is no growth
+//    seen) and past the largest level of the span before (a swing back from a turning point,
+//    a line snapping a mass taut again, is no growth either). Judged over 128 steps to two million, this catches an instability that takes
 //    the whole run to show as well as one that explodes. A zig-zag's free part (across the
 //    line in open water, along slack segments) within the amplitude quadratic drag holds a
 //    scheme's growth to (1 % of the diameter, which the guard allows) is not judged: while it

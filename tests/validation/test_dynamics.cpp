@@ -172,11 +172,10 @@ TEST(Winch, AMassHauledUpOnALineWhoseLengthShrinksFollowsIt) {
   // from the static equilibrium: there the mass, at rest as the haul starts at full speed, lags
   // it (by 6 cm at 0.2 s, 3.3 cm at 1 s) until its line's damped response dies out: from 5 s on
   // it is within 2 mm of the stretched length L (1 + W / EA) (1.3 mm measured; the haul's step
-  // on the line's 90-100 rad/s axial mode alone would swing it by 1 cm at most). From the slack
-  // start at 0.05 ms: at MoorDyn's 0.1 ms the instability monitor stops that run at 3.6 s for
-  // the mass's velocity growing 33-fold over 512 steps as the line snaps it up from a turning
-  // point, though the run at half the step, complete, is as far from it as snapping runs are
-  // from each other (2.5 cm): a false verdict on a snap, left open (the closing note).
+  // on the line's 90-100 rad/s axial mode alone would swing it by 1 cm at most). Both at
+  // MoorDyn's 0.1 ms: from the slack start the instability monitor once stopped that run at
+  // 3.6 s, the mass's velocity grown 33-fold from a turning point to the next snap, as if from
+  // nothing (the growth now counts from the level the motion had before the dip).
   for (const bool settled : {false, true}) {
     const auto spec = massOnALine(1000.0, Vec3(0, 0, -100), -1.0, settled);
     system::System sys(spec);
@@ -212,8 +211,7 @@ TEST(Winch, AMassHauledUpOnALineWhoseLengthShrinksFollowsIt) {
     } follow;
     follow.stretch = settled ? 1000.0 * 9.80665 / 1.0e9 : 0.0;
     auto rk4 = solve::makeIntegrator("rk4");
-    const double dt = settled ? 1e-4 : 5e-5;
-    solve::runDynamics(sys, x, *rk4, dt, 10.0, std::lround(1.0 / dt), follow);
+    solve::runDynamics(sys, x, *rk4, 1e-4, 10.0, 10000, follow);
     EXPECT_LT(follow.worst_length, 1e-9);
     EXPECT_LE(follow.worst_z, 0.5) << (settled ? "from the equilibrium" : "from the deck's start");
     if (settled) EXPECT_LE(follow.worst_late, 2e-3);
