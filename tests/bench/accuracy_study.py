@@ -9,7 +9,8 @@ of the guard's step. A reference, rk4 at a tenth of the smallest step the pilot 
 each run's actual error (and rk4 at twice the reference's step shows how far it is converged): the same measure the pilot estimates (solve/Accuracy.hpp), the largest
 over the lines of the relative L2 error of the line's two end tensions over the records. It
 prints, per scene and target:
-  - the choice, its predicted error, its actual error and their ratio (the claim: within 2x);
+  - the choice, its predicted error, its actual error and their ratio (the claim: within 2x;
+    a prediction below 1e-6, the smallest target, is a bound: the claim is the actual below it);
   - its cost in right-hand-side evaluations and wall time, against the cheapest sweep run whose
     actual error meets the target (the claim: within 1.5x), and against the cheapest among the
     schemes the pilot considers for the scene (no euler where there are free bodies);
@@ -29,6 +30,8 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.join(HERE, "..", "..")
+# The smallest target solver.accuracy takes: below it the pilot's estimate is a bound.
+FLOOR = 1e-6
 EVALS = {"euler": 1, "rk2": 2, "heun": 2, "rk4": 4, "ab2": 1, "ab3": 1}
 SURGE = "{type: harmonic, amplitude: [5, 0, 1, 0, 2, 0], period: [20, 0, 10, 0, 25, 0]}"
 SCENES = {
@@ -158,8 +161,15 @@ def main():
             best = (f"{r['best_scheme']} {r['best_dt']:.4g} s ({r['best_actual']:.2g})" if "best_scheme" in r else "none")
             ratio = f"{r['evaluations'] / r['best_evaluations']:.2f}" if "best_scheme" in r else "-"
             ratio_c = f"{r['evaluations'] / r['considered_evaluations']:.2f}" if "considered_evaluations" in r else "-"
-            print(f"| {name} | {r['target']:g} | {r['scheme']} {r['dt']:.4g} s | {r['predicted']:.2g} | {r['actual']:.2g} "
-                  f"| {r['predicted'] / r['actual']:.2f} | {r['evaluations']} | {best} | {r.get('best_evaluations', '-')} "
+            # Below 1e-6 (the smallest target) the pilot stands by a bound, not its estimate
+            # (solve/Accuracy.cpp): the claim there is that the actual error is under it.
+            if r["predicted"] < FLOOR:
+                predicted = f"< {FLOOR:g} ({r['predicted']:.2g})"
+                judged = "bound holds" if r["actual"] < FLOOR else "BOUND FAILS"
+            else:
+                predicted, judged = f"{r['predicted']:.2g}", f"{r['predicted'] / r['actual']:.2f}"
+            print(f"| {name} | {r['target']:g} | {r['scheme']} {r['dt']:.4g} s | {predicted} | {r['actual']:.2g} "
+                  f"| {judged} | {r['evaluations']} | {best} | {r.get('best_evaluations', '-')} "
                   f"| {ratio} | {ratio_c} | {r['pilot_evaluations'] / r['evaluations']:.2f} | {r['pilot_wall']:.3g} / {r['wall']:.3g} s "
                   f"| {r['dt_ref']:.3g} s ({r['ref_error']:.1g}) |", flush=True)
     if args.json:
