@@ -495,6 +495,18 @@ if(MOORFARM_MOORDYN_ROOT)
   set_target_properties(moordyn_driver PROPERTIES BUILD_RPATH ${MOORFARM_MOORDYN_ROOT}/lib)
 endif()
 
+# MoorDyn's checks that need its reference tables (a quasi-static code's tensions, Lowe &
+# Langley's digitised curves), which only MoorDyn's tree holds: configure with
+# -DMOORFARM_MOORDYN_TESTS=<MoorDyn source>/tests/Mooring to run them in ctest
+# (tests/README.md, "MoorDyn's own checks"). They read the tables there; nothing is copied.
+set(MOORFARM_MOORDYN_TESTS "" CACHE PATH "MoorDyn's tests/Mooring folder, for the checks on its reference tables")
+if(MOORFARM_MOORDYN_TESTS)
+  foreach(check quasi_static_check lowe_langley_check)
+    add_test(NAME moordyn.${check}
+      COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/moordyn/${check}.py ${MOORFARM_MOORDYN_TESTS} $<TARGET_FILE:moorfarm>)
+  endforeach()
+endif()
+
 # The portable build (MOORFARM_NATIVE=OFF): generic x86-64 with the hot loops cloned for
 # x86-64-v3 and chosen at start (core/Dispatch.hpp). It builds, names its clones, and computes
 # the floating OC4 platform in waves as this build does, to rounding. Started first (COST): its
