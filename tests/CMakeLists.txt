@@ -501,7 +501,7 @@ endif()
 # (tests/README.md, "MoorDyn's own checks"). They read the tables there; nothing is copied.
 set(MOORFARM_MOORDYN_TESTS "" CACHE PATH "MoorDyn's tests/Mooring folder, for the checks on its reference tables")
 if(MOORFARM_MOORDYN_TESTS)
-  foreach(check quasi_static_check lowe_langley_check)
+  foreach(check quasi_static_check lowe_langley_check polyester_check)
     add_test(NAME moordyn.${check}
       COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/moordyn/${check}.py ${MOORFARM_MOORDYN_TESTS} $<TARGET_FILE:moorfarm>)
   endforeach()
