@@ -11,6 +11,7 @@
 #include "io/KeyRows.hpp"
 #include "model/LineType.hpp"
 #include "model/Rod.hpp"
+#include "solve/Accuracy.hpp"
 #include "system/FarmSpec.hpp"
 
 namespace moorfarm::io::keys {
@@ -341,7 +342,7 @@ std::vector<Section> rows() {
           number("duration", "s", Range{0.0, 1e9, false, false, "s"}, 60.0, "60",
                  "simulated time; 0 means statics only; at most 1e11 steps of the step used (refused before "
                  "anything runs)"),
-          number("accuracy", "-", Range{1e-6, 0.5, false, false, "relative error of line-end tensions"}, 0.0, "(none)",
+          number("accuracy", "-", Range{solve::kSmallestAccuracy, 0.5, false, false, "relative error of line-end tensions"}, 0.0, "(none)",
                  "the relative error of line-end tensions the run may have (the largest over the lines of the "
                  "relative L2 error of its end tensions over the run); the scheme and step are then chosen by a "
                  "pilot run ([tests/README.md](../tests/README.md), \"Speed or accuracy by a number\"); with "

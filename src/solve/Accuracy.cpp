@@ -130,8 +130,8 @@ std::string AccuracyChoice::report() const {
   if (!skipped.empty()) m << "  " << skipped << "\n";
   if (!excluded.empty()) m << "  " << excluded << "\n";
   m << "accuracy: chose " << scheme << " at dt = " << dt << " s, predicted error ";
-  if (predicted_error < 1e-6)
-    m << "below 1e-6 (the window's estimate " << predicted_error << ")";
+  if (predicted_error < kSmallestAccuracy)
+    m << "below " << kSmallestAccuracy << " (the window's estimate " << predicted_error << ")";
   else
     m << predicted_error;
   m << " (target " << target << "), " << run_evaluations << " evaluations, about " << run_seconds
@@ -140,9 +140,9 @@ std::string AccuracyChoice::report() const {
   // runs at the level of the static solve's tolerance, and an error that grows slowly through
   // the run (a chain lying on a frictionless seabed, which nothing holds along it) is far
   // beyond what the window shows: the step is then the stable limit's, not the target's.
-  if (predicted_error < 1e-6)
-    m << "; below 1e-6 the pilot stands by the bound, not the estimate (the step is set by stability, far inside "
-         "the target)";
+  if (predicted_error < kSmallestAccuracy)
+    m << "; below " << kSmallestAccuracy << " the pilot stands by the bound, not the estimate (the step is set by "
+         "stability, far inside the target)";
   return m.str();
 }
 

@@ -74,6 +74,10 @@
 
 namespace moorfarm::solve {
 
+/// The smallest target solver.accuracy takes. Below it a pilot's estimate is a difference of
+/// two runs near the static solve's tolerance, and the pilot stands by this bound instead.
+constexpr double kSmallestAccuracy = 1e-6;
+
 struct AccuracyTrial {
   std::string scheme;
   double dt = 0.0;                   ///< [s]

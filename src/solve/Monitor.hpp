@@ -25,8 +25,9 @@
 //    as fast as the earlier: motion from rest grows like a power of time, quickly and then
 //    ever slower), from above twice the round-off floor (a jump from rest is no growth
 //    seen) and past the largest level of the span before (a swing back from a turning point,
-//    a line snapping a mass taut again, is no growth either). Judged over 128 steps to two million, this catches an instability that takes
-//    the whole run to show as well as one that explodes. A zig-zag's free part (across the
+//    a line snapping a mass taut again, is no growth either). Judged over 128 steps to two
+//    million, this catches an instability that takes the whole run to show as well as one that
+//    explodes. A zig-zag's free part (across the
 //    line in open water, along slack segments) within the amplitude quadratic drag holds a
 //    scheme's growth to (1 % of the diameter, which the guard allows) is not judged: while it
 //    is, only the held part's growth is;
