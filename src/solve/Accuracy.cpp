@@ -128,7 +128,6 @@ std::string AccuracyChoice::report() const {
     m << "\n";
   }
   if (!skipped.empty()) m << "  " << skipped << "\n";
-  if (!excluded.empty()) m << "  " << excluded << "\n";
   m << "accuracy: chose " << scheme << " at dt = " << dt << " s, predicted error ";
   if (predicted_error < kSmallestAccuracy)
     m << "below " << kSmallestAccuracy << " (the window's estimate " << predicted_error << ")";
@@ -217,7 +216,7 @@ AccuracyChoice chooseForAccuracy(const system::SolverSpec& solver, double output
     part(0.0, window, duration, 0.0);
   }
   // The estimate of the error at h, the largest over the lines. Two runs (a at h, b at h / 2):
-  // their difference times Richardson's factor. Three (c at h / 4): a against the reference the
+  // their difference (the caller applies Richardson's factor). Three (c at h / 4): a against the reference the
   // finest pair extrapolates to, T* = c + (c - b) / (2^p - 1); with `drift`, the part of the
   // scheme's order, 2^p (b - T*), counts as grown through the run (piece.grow) and the rest as
   // it is (module comment). `*drifting` is set to the grown part's share alone.
@@ -258,8 +257,7 @@ AccuracyChoice chooseForAccuracy(const system::SolverSpec& solver, double output
           }
         }
         if (ref > 0.0) {
-          const double factor = c ? 1.0 : richardson(order);
-          const double e = std::sqrt(sum / ref) * factor;
+          const double e = std::sqrt(sum / ref);
           if (e > worst) worst = e, worst_drift = std::sqrt(grown / ref);
         }
       }
@@ -382,7 +380,7 @@ AccuracyChoice chooseForAccuracy(const system::SolverSpec& solver, double output
     t.unstable = coarse.unstable || fine.unstable;
     double d = 0.0;
     if (!t.unstable) {
-      d = estimate(coarse, fine, nullptr, s.c->order, false, nullptr) / richardson(s.c->order);
+      d = estimate(coarse, fine, nullptr, s.c->order, false, nullptr);
       t.error = d * richardson(s.c->order);
       t.floor = d > s.previous / 1.5;
       // Three runs: always for a drift, else where the factor alone decides the verdict.

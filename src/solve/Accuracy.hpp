@@ -103,7 +103,6 @@ struct AccuracyChoice {
   std::vector<AccuracyTrial> trials;  ///< in the order run
   std::string note;                   ///< what the pilot's farm changed (pilotFarm), or empty
   std::string skipped;                ///< the schemes not worth a trial, or empty
-  std::string excluded;               ///< the schemes left out for the scene, and why, or empty
   /// The pilot's table and the choice, for the log.
   std::string report() const;
 };

@@ -40,11 +40,11 @@ System::System(const FarmSpec& spec, const Ownership& own, Exchange* exchange)
   const int np = static_cast<int>(points_.size());
   point_lines_.resize(np);
   lines_.reserve(spec.lines.size());
+  run_duration_ = spec.solver.duration;  // a winch's shortest length is at its end
   for (const LineSpec& ls : spec.lines) {
     const int k = static_cast<int>(lines_.size());
     lines_.emplace_back(ls.name, spec.line_types.at(ls.type), ls.length, ls.segments, *env_);
     winch_rate_.push_back(ls.length_rate), winch_length_.push_back(ls.length);
-    run_duration_ = spec.solver.duration;
     lines_.back().setRopeHistory(ls.rope_tmax0, ls.rope_tmean0);
     line_end_a_.push_back(ls.end_a);
     line_end_b_.push_back(ls.end_b);

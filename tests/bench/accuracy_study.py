@@ -122,7 +122,8 @@ def study(exe, name, targets, tmp):
         target = r["target"]
         ok = [s for s in runs if s["kind"] == "sweep" and s["rc"] == 0 and s["actual"] <= target]
         best = min(ok, key=lambda s: s["evaluations"]) if ok else None
-        # Among the schemes the pilot considers for this scene (no euler where there are free bodies).
+        # Among the schemes the pilot considers for this scene (all of them since euler is measured with
+        # three runs where there are free bodies; a pilot that says "euler not tried" leaves it out).
         considered = [s for s in ok if not (r.get("euler_excluded") and s["scheme"] == "euler")]
         best_considered = min(considered, key=lambda s: s["evaluations"]) if considered else None
         row = {"scene": name, "target": target, "dt_ref": dt_ref, "ref_error": ref_error, "rc": r["rc"]}

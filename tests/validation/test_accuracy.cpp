@@ -372,7 +372,8 @@ TEST(Accuracy, AFirstOrderSchemeWhereFreeBodiesMoveIsMeasuredWithThreeRunsAndIts
   // platforms in a JONSWAP sea: 60 s spans of a 300 s run 1.3e-3 to 3.6e-3 at 2.5 ms, the two-run
   // estimate 2.2e-4), so its trials take a third run at a quarter of the step, and the part of
   // its error of the scheme's order is grown through the run (solve/Accuracy.hpp); the report
-  // says so. Whether the farm names euler or not, it is tried.
+  // says so. Named by the farm, euler is tried; otherwise it is a candidate like any scheme (here
+  // heun meets the target first), and wherever it is tried it takes the three runs.
   const std::string farm = testfarms::sourcePath("farm/buoy_assembly.yaml");
   for (const std::string solver : {"{accuracy: 1.0e-2, duration: 20}", "{scheme: euler, accuracy: 1.0e-2, duration: 20}"}) {
     const system::FarmSpec spec = io::readFarm(farm, {"solver=" + solver});
@@ -384,7 +385,6 @@ TEST(Accuracy, AFirstOrderSchemeWhereFreeBodiesMoveIsMeasuredWithThreeRunsAndIts
       ADD_FAILURE() << solver << ": " << e.what();
       continue;
     }
-    EXPECT_TRUE(c.excluded.empty()) << c.report();
     int euler = 0;
     for (const auto& t : c.trials) {
       if (t.scheme != "euler") continue;
